@@ -1,0 +1,85 @@
+//! Translations, composition, rotation about an axis through a point, and moving points.
+
+use super::{Angle, Vector3, point, point_coords, rotation};
+use crate::algebra::{DualQuaternion, Quaternion};
+use crate::error::{Error, Result};
+use crate::scalar::{Field, Ring, Sqrt, Trig};
+
+/// The translation by `v`: α_t = 1 + ε(v₁/2 i + v₂/2 j + v₃/2 k).
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::translation;
+/// use exactdq::{rational, Rational};
+/// let a_t = translation([rational(-3, 1), rational(-2, 1), rational(-1, 1)]);
+/// assert_eq!(a_t.dual.vector(), [rational(-3, 2), rational(-1, 1), rational(-1, 2)]);
+/// ```
+pub fn translation<T: Field>(v: Vector3<T>) -> DualQuaternion<T> {
+    let [x, y, z] = v;
+    let mut d = [T::zero(), x.half(), y.half(), z.half()];
+    T::normalize_many(&mut d);
+    DualQuaternion::new(Quaternion::one(), Quaternion::from_coefficients(d))
+}
+
+/// "First `first`, then `then`": the product `then · first` (later motions multiply on the
+/// left, so the paper's "rotate, then translate" is `compose(α_r, α_t) = α_t · α_r`).
+pub fn compose<T: Ring>(first: &DualQuaternion<T>, then: &DualQuaternion<T>) -> DualQuaternion<T> {
+    then * first
+}
+
+/// The rotation by `angle` about the axis `u` through the point `p` (the paper's Remark 3):
+/// translate(p) · rotate(u, angle) · translate(−p).
+///
+/// # Errors
+/// As [`rotation`].
+///
+/// # Examples
+/// A half turn about the vertical line through (1, 0, 0) takes the origin to (2, 0, 0):
+/// ```
+/// use exactdq::geometry::{rotation_about, transform_point, Angle};
+/// use exactdq::{rational, Rational};
+/// let z = |n| rational(n, 1);
+/// let m = rotation_about([z(0), z(0), z(1)], Angle::pi_fraction(1, 1)?, [z(1), z(0), z(0)])?;
+/// assert_eq!(transform_point(&m, [z(0), z(0), z(0)])?, [z(2), z(0), z(0)]);
+/// # Ok::<(), exactdq::Error>(())
+/// ```
+pub fn rotation_about<T: Trig + Sqrt>(
+    u: Vector3<T>,
+    angle: Angle,
+    p: Vector3<T>,
+) -> Result<DualQuaternion<T>> {
+    let r = rotation(u, angle)?;
+    let back = translation(p.clone().map(|c| -c));
+    let there = translation(p);
+    Ok(&(&there * &r) * &back)
+}
+
+/// The sandwich α ξ α̃ with the combined (third-kind) conjugate α̃ = r̄ − εd̄: for a unit α and
+/// a point ξ it is the moved point.
+pub fn transform<T: Ring>(alpha: &DualQuaternion<T>, xi: &DualQuaternion<T>) -> DualQuaternion<T> {
+    &(alpha * xi) * &alpha.conjugate_combined()
+}
+
+/// The image of the point `p` under the motion `alpha`: reads X̃ back from α ξ α̃.
+///
+/// # Errors
+/// [`Error::NotUnit`] when, for an exact scalar, `alpha` is not a unit dual quaternion (then
+/// α ξ α̃ is not a point and the read-back would be meaningless).
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::{transform_point, translation};
+/// use exactdq::{rational, Rational};
+/// let t = translation([rational(1, 1), rational(0, 1), rational(-1, 2)]);
+/// let p = transform_point(&t, [rational(4, 1), rational(2, 1), rational(2, 1)])?;
+/// assert_eq!(p, [rational(5, 1), rational(2, 1), rational(3, 2)]);
+/// # Ok::<(), exactdq::Error>(())
+/// ```
+pub fn transform_point<T: Ring>(alpha: &DualQuaternion<T>, p: Vector3<T>) -> Result<Vector3<T>> {
+    if T::is_exact() && !alpha.is_unit() {
+        return Err(Error::NotUnit {
+            value: format!("the motion {:?}", alpha.coefficients()),
+        });
+    }
+    Ok(point_coords(&transform(alpha, &point(p))))
+}

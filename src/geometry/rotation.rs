@@ -1,0 +1,107 @@
+//! Rotations about axes through the origin: α_r = cos(φ/2) + sin(φ/2)(u₁ i + u₂ j + u₃ k).
+
+use super::{Angle, Vector3};
+use crate::algebra::{DualQuaternion, Quaternion};
+use crate::error::{Error, Result};
+use crate::scalar::{Ring, Sqrt, Trig};
+
+
+/// The axis `u` scaled to unit length, exactly.
+///
+/// An axis that is already a unit vector is returned unchanged (no square root is taken).
+///
+/// # Errors
+/// [`Error::ZeroAxis`] for the zero vector; the scalar's square-root error (for example
+/// [`Error::NotInField`]) when the length `√(u₁² + u₂² + u₃²)` is not in the field.
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::normalize_axis;
+/// use exactdq::{rational, Rational};
+/// let u = normalize_axis([rational(1, 1), rational(2, 1), rational(2, 1)])?; // length 3
+/// assert_eq!(u, [rational(1, 3), rational(2, 3), rational(2, 3)]);
+/// assert!(normalize_axis([rational(1, 1), rational(1, 1), rational(0, 1)]).is_err()); // √2 ∉ ℚ
+/// # Ok::<(), exactdq::Error>(())
+/// ```
+pub fn normalize_axis<T: Sqrt>(u: Vector3<T>) -> Result<Vector3<T>> {
+    let [x, y, z] = &u;
+    let length_squared = x.clone() * x + &(y.clone() * y) + &(z.clone() * z);
+    if length_squared.is_zero() {
+        return Err(Error::ZeroAxis);
+    }
+    if length_squared.is_one() {
+        return Ok(u);
+    }
+    let length = length_squared.try_sqrt()?;
+    let [x, y, z] = u;
+    Ok([x.try_div(&length)?, y.try_div(&length)?, z.try_div(&length)?])
+}
+
+/// The rotation by `angle` about the axis `u` through the origin (right-hand rule):
+/// α_r = cos(φ/2) + sin(φ/2)(u₁ i + u₂ j + u₃ k). A non-unit axis is normalised exactly.
+///
+/// # Errors
+/// [`Error::ZeroAxis`]; [`Error::NotInField`] when the axis length or cos(φ/2), sin(φ/2) are not
+/// in the field (the message says what they need, e.g. `√(2 + √2)` for φ = π/4).
+///
+/// # Examples
+/// The paper's rotation by π/3 about (1/3, 2/3, 2/3):
+/// ```
+/// use exactdq::geometry::{rotation, Angle};
+/// use exactdq::{Q3, Quaternion, rational};
+/// let u = [rational(1, 3), rational(2, 3), rational(2, 3)].map(Q3::from);
+/// let a_r = rotation(u, Angle::pi_fraction(1, 3)?)?;
+/// let expected = Quaternion::new(
+///     Q3::new(rational(0, 1), rational(1, 2)), // √3/2
+///     Q3::from(rational(1, 6)),
+///     Q3::from(rational(1, 3)),
+///     Q3::from(rational(1, 3)),
+/// );
+/// assert_eq!(a_r.real, expected);
+/// assert!(a_r.dual.is_zero());
+/// # Ok::<(), exactdq::Error>(())
+/// ```
+pub fn rotation<T: Trig + Sqrt>(u: Vector3<T>, angle: Angle) -> Result<DualQuaternion<T>> {
+    let half = angle.half()?;
+    let (c, s) = T::try_cos_sin_pi(half.numer(), half.denom())?;
+    let u = normalize_axis(u)?;
+    Ok(from_unit_axis(u, c, s))
+}
+
+/// The rotation with the given cosine `c` and sine `s` of the half-angle about the axis `u`:
+/// α_r = c + s(u₁ i + u₂ j + u₃ k). A non-unit axis is normalised exactly.
+///
+/// # Errors
+/// [`Error::ZeroAxis`]; the square-root error of a non-unit axis whose length is not in the
+/// field; [`Error::NotUnit`] when, in an exact field, c² + s² ≠ 1.
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::rotation_cos_sin_half;
+/// use exactdq::{rational, Rational};
+/// // (3/5, 4/5) is a valid half-angle cosine and sine (3² + 4² = 5²); the axis is normalised
+/// let r = rotation_cos_sin_half(
+///     [rational(0, 1), rational(0, 1), rational(2, 1)],
+///     rational(3, 5),
+///     rational(4, 5),
+/// )?;
+/// assert_eq!(r.real.z, rational(4, 5));
+/// assert!(rotation_cos_sin_half([rational(0, 1), rational(0, 1), rational(1, 1)], rational(1, 1), rational(1, 1)).is_err());
+/// # Ok::<(), exactdq::Error>(())
+/// ```
+pub fn rotation_cos_sin_half<T: Sqrt>(u: Vector3<T>, c: T, s: T) -> Result<DualQuaternion<T>> {
+    if T::is_exact() && !(c.clone() * &c + &(s.clone() * &s)).is_one() {
+        return Err(Error::NotUnit {
+            value: format!("cos² + sin² of the half-angle ({c:?}, {s:?})"),
+        });
+    }
+    let u = normalize_axis(u)?;
+    Ok(from_unit_axis(u, c, s))
+}
+
+fn from_unit_axis<T: Ring>(u: Vector3<T>, c: T, s: T) -> DualQuaternion<T> {
+    let [x, y, z] = u;
+    let mut coefficients = [c, s.clone() * &x, s.clone() * &y, s * &z];
+    T::normalize_many(&mut coefficients);
+    DualQuaternion::from_real(Quaternion::from_coefficients(coefficients))
+}

@@ -1,0 +1,19 @@
+#![doc = include_str!("../README.md")]
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+#![deny(unconditional_recursion)]
+
+#[macro_use]
+mod macros;
+
+pub mod algebra;
+pub mod check;
+pub mod error;
+pub mod geometry;
+pub mod paper;
+pub mod render;
+pub mod scalar;
+
+pub use algebra::{Dual, DualQuaternion, Quaternion};
+pub use error::{Error, Result};
+pub use scalar::{Field, Q3, Quadratic, Rational, Ring, Signed, Sqrt, ToF64, Trig, rational};

@@ -1,0 +1,148 @@
+//! The number layer: the scalar traits the algebra is generic over, and their implementations.
+//!
+//! The traits are small and each is a *capability*:
+//!
+//! | trait | what it gives | exact fields | `f64` |
+//! |---|---|---|---|
+//! | [`Ring`] | `+ − ×`, by value and by reference, embedding of ℚ | exact | rounded |
+//! | [`Field`] | division, as a fallible operation | exact, errors on 0 | errors on 0 |
+//! | [`Signed`] | the exact sign, hence a total order | exact | IEEE |
+//! | [`ToF64`] | conversion to `f64` | correctly rounded | identity |
+//! | [`Sqrt`] | square root, fallible | "not in this field" | `f64::sqrt` |
+//! | [`Trig`] | cos and sin of rational multiples of π, fallible | "not in this field" | `f64::cos` |
+//!
+//! An exact field answers "not in this field" ([`Error::NotInField`]) instead of approximating.
+//!
+//! Implementations: [`Rational`] (ℚ, num-rational's `BigRational`), [`Quadratic`] (ℚ(√d) for
+//! any square-free `d`), and `f64`.
+//!
+//! # Laws
+//! For every `Ring`: `+` and `×` are associative and commutative, `×` distributes over `+`,
+//! `0` and `1` are identities, `a + (−a) = 0`. Exact implementations satisfy them with `==`;
+//! `f64` up to rounding.
+
+mod float;
+mod quadratic;
+mod rational;
+mod round;
+mod trig;
+
+pub use quadratic::{Q3, Quadratic};
+pub use rational::{Rational, rational, try_rational};
+pub use round::ratio_to_f64;
+pub use trig::{SurdForm, cos_pi_surd, pi_fraction_text};
+
+use crate::error::Result;
+use num_traits::{One, Zero};
+use std::cmp::Ordering;
+use std::fmt::Debug;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// A commutative ring with identity that the algebra is generic over.
+///
+/// Operators come by value and with a borrowed right-hand side (`a + &b`), so generic code can
+/// avoid clones without extra `where` clauses.
+///
+/// # Laws
+/// `a + b = b + a`, `(a + b) + c = a + (b + c)`, `a·(b + c) = a·b + a·c`, `a·b = b·a`,
+/// `(a·b)·c = a·(b·c)`, `0 + a = a`, `1·a = a`, `a + (−a) = 0`.
+pub trait Ring:
+    Sized
+    + Clone
+    + PartialEq
+    + Debug
+    + Zero
+    + One
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Neg<Output = Self>
+    + for<'a> Add<&'a Self, Output = Self>
+    + for<'a> Sub<&'a Self, Output = Self>
+    + for<'a> Mul<&'a Self, Output = Self>
+{
+    /// The integer `n` in this ring.
+    fn from_i64(n: i64) -> Self;
+
+    /// The rational number `r` in this ring: exact for exact fields, rounded for `f64`.
+    fn from_rational(r: &Rational) -> Self;
+
+    /// Whether arithmetic in this ring is exact (`false` only for floating point).
+    fn is_exact() -> bool;
+
+    /// A representation hint: the values belong together (the coefficients of one quaternion or
+    /// dual quaternion). An implementation may bring them to a shared, reduced form (for example
+    /// one common denominator). It never changes any value. The default does nothing.
+    fn normalize_many(_values: &mut [Self]) {}
+
+    /// `2·self`, without building the constant 2.
+    fn double(&self) -> Self {
+        self.clone() + self
+    }
+}
+
+/// A ring in which every non-zero element has an inverse. Division is fallible: dividing by an
+/// exact zero is an [`Error::DivisionByZero`](crate::Error::DivisionByZero), never a panic.
+pub trait Field: Ring {
+    /// The multiplicative inverse, or an error when `self` is zero.
+    fn try_inv(&self) -> Result<Self>;
+
+    /// `self / rhs`, or an error when `rhs` is zero.
+    fn try_div(&self, rhs: &Self) -> Result<Self> {
+        Ok(self.clone() * &rhs.try_inv()?)
+    }
+
+    /// `self / 2`, exact (never routed through `f64`).
+    fn half(&self) -> Self {
+        self.clone() * &Self::from_rational(&rational(1, 2))
+    }
+}
+
+/// An ordered ring: the exact sign of every element, and so a total order.
+pub trait Signed: Ring {
+    /// The sign of `self` compared with zero, decided exactly (no floating point for exact types).
+    fn sign(&self) -> Ordering;
+
+    /// Compares two values exactly through the sign of their difference.
+    fn cmp_exact(&self, other: &Self) -> Ordering {
+        (self.clone() - other).sign()
+    }
+
+    /// The absolute value.
+    fn abs_exact(&self) -> Self {
+        if self.sign() == Ordering::Less {
+            -self.clone()
+        } else {
+            self.clone()
+        }
+    }
+}
+
+/// Conversion to `f64`. For exact types it is **correctly rounded** (round to nearest, ties to
+/// even), even when the value is a difference of nearly equal large numbers.
+pub trait ToF64 {
+    /// The nearest `f64` to the exact value.
+    fn to_f64(&self) -> f64;
+}
+
+/// Square roots as a fallible capability: an exact field returns the root when it lies in the
+/// field and [`Error::NotInField`](crate::Error::NotInField) otherwise.
+pub trait Sqrt: Field {
+    /// The non-negative square root of `self`.
+    ///
+    /// # Errors
+    /// [`Error::NegativeSqrt`](crate::Error::NegativeSqrt) for a negative value;
+    /// [`Error::NotInField`](crate::Error::NotInField) when the root is not in the field.
+    fn try_sqrt(&self) -> Result<Self>;
+}
+
+/// Cosine and sine of rational multiples of π, as a fallible capability.
+pub trait Trig: Field {
+    /// `(cos(pπ/q), sin(pπ/q))`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidAngle`](crate::Error::InvalidAngle) when `q == 0`;
+    /// [`Error::NotInField`](crate::Error::NotInField) when the cosine or sine is not in the
+    /// field (the message says what it needs, e.g. `√(2 + √2)` for cos(π/8)).
+    fn try_cos_sin_pi(p: i64, q: i64) -> Result<(Self, Self)>;
+}

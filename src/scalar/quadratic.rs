@@ -1,0 +1,649 @@
+//! ℚ(√D): numbers `a + b√D` with `a`, `b` rational, for a square-free integer `D > 1`.
+//!
+//! # Representation
+//! A value is three big integers, `(a + b√D) / den` with `den > 0`: **one common denominator per
+//! value** instead of two separate fractions. Arithmetic is *lazy*: `×` multiplies denominators
+//! and `+` of values with the same denominator just adds numerators, neither computes a gcd.
+//! Reduction to lowest terms happens where it pays:
+//! [`Ring::normalize_many`] (called by the algebra after every quaternion and dual quaternion
+//! product) brings a whole group of coefficients to one shared, reduced denominator with a single
+//! gcd chain; [`Quadratic::reduce`] does the same for one value, and inversion, printing and
+//! hashing use the reduced form. Equality is exact whatever the representation (`==` compares
+//! by value), and [`Hash`] agrees with it.
+//!
+//! The radicand is a const parameter, so mixing ℚ(√2) and ℚ(√3) is a compile-time error, not a
+//! run-time surprise; fields chosen at run time (and their composita) are the general scalar's
+//! job.
+
+use super::rational::{Rational, square_free_part};
+use super::round::ratio_to_f64;
+use super::trig::cos_sin_in;
+use super::{Field, Ring, Signed, Sqrt, ToF64, Trig};
+use crate::error::{Error, Result};
+use num_bigint::{BigInt, Sign};
+use num_integer::Integer;
+use num_traits::{One, Signed as _, Zero};
+use std::cmp::Ordering;
+use std::hash::{Hash, Hasher};
+
+/// An element `a + b√D` of the real quadratic field ℚ(√D).
+///
+/// `D` must be a square-free integer greater than 1 ([`Quadratic::check_radicand`] says why
+/// another value is refused). Values with `b = 0` are rationals and exist for every `D`.
+///
+/// # Examples
+/// ```
+/// use exactdq::{Q3, rational};
+/// let s = Q3::sqrt_d(); // √3
+/// let x = Q3::new(rational(1, 3), rational(1, 1)); // 1/3 + √3
+/// assert_eq!(&s * &s, Q3::from(rational(3, 1)));
+/// assert_eq!(x.rational_part(), rational(1, 3));
+/// assert_eq!(x.surd_part(), rational(1, 1));
+/// ```
+#[derive(Clone, Debug)]
+pub struct Quadratic<const D: i64> {
+    a: BigInt,
+    b: BigInt,
+    den: BigInt,
+}
+
+/// ℚ(√3), the field of the paper's example.
+pub type Q3 = Quadratic<3>;
+
+/// # Construction
+impl<const D: i64> Quadratic<D> {
+    /// Whether `D` defines a real quadratic field: `Ok` for square-free `D > 1`, otherwise an
+    /// [`Error::InvalidRadicand`] that says why and what to use instead.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::Quadratic;
+    /// assert!(Quadratic::<5>::check_radicand().is_ok());
+    /// let e = Quadratic::<8>::check_radicand().unwrap_err().to_string();
+    /// assert!(e.contains("ℚ(√2)"), "{e}");
+    /// ```
+    pub fn check_radicand() -> Result<()> {
+        let reason = if D == 0 || D == 1 {
+            format!("√{D} = {D} is rational; use Rational")
+        } else if D < 0 {
+            format!(
+                "√{D} is not a real number; exactdq's fields are real (ordered, with exact signs and f64 values)"
+            )
+        } else {
+            let (k, m) = square_free_part(&BigInt::from(D));
+            if m.is_one() {
+                format!("{D} = {k}², so √{D} = {k} is rational; use Rational")
+            } else if !k.is_one() {
+                format!("{D} = {k}²·{m} is not square-free; use ℚ(√{m}), where √{D} = {k}√{m}")
+            } else {
+                return Ok(());
+            }
+        };
+        Err(Error::InvalidRadicand { d: D, reason })
+    }
+
+    /// The radicand `D`.
+    pub fn radicand() -> i64 {
+        D
+    }
+
+    /// `a + b√D`.
+    ///
+    /// # Panics
+    /// **Panics if `b ≠ 0` and `D` is not a valid radicand** (see [`Self::check_radicand`]).
+    /// Use [`Self::try_new`] when `D` or the values come from users.
+    pub fn new(a: Rational, b: Rational) -> Self {
+        match Self::try_new(a, b) {
+            Ok(x) => x,
+            Err(e) => panic!("{e}"),
+        }
+    }
+
+    /// `a + b√D`, or an error when `b ≠ 0` and `D` is not a valid radicand.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::{Quadratic, rational};
+    /// assert!(Quadratic::<4>::try_new(rational(1, 1), rational(1, 1)).is_err());
+    /// assert!(Quadratic::<4>::try_new(rational(1, 2), rational(0, 1)).is_ok()); // a rational
+    /// ```
+    pub fn try_new(a: Rational, b: Rational) -> Result<Self> {
+        if !b.is_zero() {
+            Self::check_radicand()?;
+        }
+        // (p/q + r/s·√D) = (p·s + r·q·√D)/(q·s), then reduced
+        let (p, q) = a.into_raw();
+        let (r, s) = b.into_raw();
+        let mut x = if q == s {
+            Quadratic { a: p, b: r, den: q }
+        } else {
+            Quadratic {
+                a: p * &s,
+                b: r * &q,
+                den: q * s,
+            }
+        };
+        x.reduce();
+        Ok(x)
+    }
+
+    /// `√D` itself.
+    ///
+    /// # Panics
+    /// **Panics if `D` is not a valid radicand.** Use [`Self::try_sqrt_d`] otherwise.
+    pub fn sqrt_d() -> Self {
+        Self::new(Rational::zero(), Rational::one())
+    }
+
+    /// `√D`, or an error when `D` is not a valid radicand.
+    pub fn try_sqrt_d() -> Result<Self> {
+        Self::try_new(Rational::zero(), Rational::one())
+    }
+
+    fn from_parts_unreduced(a: BigInt, b: BigInt, den: BigInt) -> Self {
+        Quadratic { a, b, den }
+    }
+}
+
+/// # Parts and field operations
+impl<const D: i64> Quadratic<D> {
+    /// The rational part `a` of `a + b√D`, reduced.
+    pub fn rational_part(&self) -> Rational {
+        Rational::new(self.a.clone(), self.den.clone())
+    }
+
+    /// The coefficient `b` of `√D` in `a + b√D`, reduced.
+    pub fn surd_part(&self) -> Rational {
+        Rational::new(self.b.clone(), self.den.clone())
+    }
+
+    /// Whether the value is rational (`b = 0`).
+    pub fn is_rational(&self) -> bool {
+        self.b.is_zero()
+    }
+
+    /// The Galois conjugate `a − b√D`.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::{Q3, rational};
+    /// let x = Q3::new(rational(1, 2), rational(1, 1));
+    /// assert_eq!(x.conjugate(), Q3::new(rational(1, 2), rational(-1, 1)));
+    /// ```
+    pub fn conjugate(&self) -> Self {
+        Quadratic {
+            a: self.a.clone(),
+            b: -&self.b,
+            den: self.den.clone(),
+        }
+    }
+
+    /// The field norm `(a + b√D)(a − b√D) = a² − D·b²`, a rational.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::{Q3, rational};
+    /// assert_eq!(Q3::new(rational(2, 1), rational(1, 1)).norm(), rational(1, 1));
+    /// ```
+    pub fn norm(&self) -> Rational {
+        let n = &self.a * &self.a - &self.b * &self.b * D;
+        Rational::new(n, &self.den * &self.den)
+    }
+
+    /// Brings the value to lowest terms: `gcd(a, b, den) = 1`. Values are equal whether or not
+    /// they are reduced; this only makes the numbers smaller.
+    pub fn reduce(&mut self) {
+        Self::normalize_many(std::slice::from_mut(self));
+    }
+
+    /// The value in lowest terms.
+    pub fn reduced(mut self) -> Self {
+        self.reduce();
+        self
+    }
+
+    /// Numerators and common denominator `(a, b, den)` of `(a + b√D)/den`, in lowest terms.
+    pub fn to_integers(&self) -> (BigInt, BigInt, BigInt) {
+        let r = self.clone().reduced();
+        (r.a, r.b, r.den)
+    }
+
+    /// The size of the value: the largest bit length among numerators and denominator (reduced).
+    pub fn bits(&self) -> u64 {
+        let (a, b, d) = self.to_integers();
+        a.bits().max(b.bits()).max(d.bits())
+    }
+
+    /// A short text for error messages (`3 + 2√2`); rendering proper lives in `render`.
+    fn describe(&self) -> String {
+        let (a, b) = (self.rational_part(), self.surd_part());
+        match (a.is_zero(), b.is_zero()) {
+            (_, true) => a.to_string(),
+            (true, false) => format!("{b}·√{D}"),
+            (false, false) if b.is_negative() => format!("{a} - {}·√{D}", -b),
+            _ => format!("{a} + {b}·√{D}"),
+        }
+    }
+}
+
+impl<const D: i64> From<Rational> for Quadratic<D> {
+    fn from(r: Rational) -> Self {
+        let (a, den) = r.into_raw();
+        Quadratic {
+            a,
+            b: BigInt::zero(),
+            den,
+        }
+    }
+}
+
+impl<const D: i64> From<i64> for Quadratic<D> {
+    fn from(n: i64) -> Self {
+        Quadratic {
+            a: BigInt::from(n),
+            b: BigInt::zero(),
+            den: BigInt::one(),
+        }
+    }
+}
+
+// ---------------------------------------------------------------- equality, hashing, order
+
+impl<const D: i64> PartialEq for Quadratic<D> {
+    /// Exact equality by value, whatever the representation.
+    fn eq(&self, other: &Self) -> bool {
+        if self.den == other.den {
+            self.a == other.a && self.b == other.b
+        } else {
+            // a1/n1 = a2/n2 and b1/n1 = b2/n2
+            &self.a * &other.den == &other.a * &self.den
+                && &self.b * &other.den == &other.b * &self.den
+        }
+    }
+}
+
+impl<const D: i64> Eq for Quadratic<D> {}
+
+impl<const D: i64> Hash for Quadratic<D> {
+    /// Hashes the reduced form, so that equal values hash equally.
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        let (a, b, den) = self.to_integers();
+        a.hash(state);
+        b.hash(state);
+        den.hash(state);
+    }
+}
+
+impl<const D: i64> PartialOrd for Quadratic<D> {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl<const D: i64> Ord for Quadratic<D> {
+    /// The exact order of the real numbers, decided without floating point.
+    fn cmp(&self, other: &Self) -> Ordering {
+        (self - other).sign()
+    }
+}
+
+// ---------------------------------------------------------------- arithmetic
+
+impl<const D: i64> Zero for Quadratic<D> {
+    fn zero() -> Self {
+        Quadratic {
+            a: BigInt::zero(),
+            b: BigInt::zero(),
+            den: BigInt::one(),
+        }
+    }
+    fn is_zero(&self) -> bool {
+        self.a.is_zero() && self.b.is_zero()
+    }
+}
+
+impl<const D: i64> One for Quadratic<D> {
+    fn one() -> Self {
+        Quadratic {
+            a: BigInt::one(),
+            b: BigInt::zero(),
+            den: BigInt::one(),
+        }
+    }
+}
+
+/// `x·m` for a big integer and a machine integer, skipping the work for `m = 1`.
+fn times(x: &BigInt, m: i64) -> BigInt {
+    if m == 1 { x.clone() } else { x * m }
+}
+
+// (a1 + b1√D)/n1 + (a2 + b2√D)/n2: with equal denominators just add the numerators;
+// otherwise bring both over lcm(n1, n2).
+macro_rules! add_like {
+    ($imp:ident, $method:ident, $op:tt) => {
+        impl<'a, 'b, const D: i64> std::ops::$imp<&'b Quadratic<D>> for &'a Quadratic<D> {
+            type Output = Quadratic<D>;
+            fn $method(self, rhs: &'b Quadratic<D>) -> Quadratic<D> {
+                if self.den == rhs.den {
+                    return Quadratic::from_parts_unreduced(
+                        &self.a $op &rhs.a,
+                        &self.b $op &rhs.b,
+                        self.den.clone(),
+                    );
+                }
+                let g = self.den.gcd(&rhs.den);
+                let (l, r) = if g.is_one() {
+                    (rhs.den.clone(), self.den.clone())
+                } else {
+                    (&rhs.den / &g, &self.den / &g)
+                };
+                Quadratic::from_parts_unreduced(
+                    &self.a * &l $op &rhs.a * &r,
+                    &self.b * &l $op &rhs.b * &r,
+                    &self.den * &l,
+                )
+            }
+        }
+    };
+}
+add_like!(Add, add, +);
+add_like!(Sub, sub, -);
+
+// (a1 + b1√D)(a2 + b2√D) / (n1·n2) = (a1·a2 + D·b1·b2 + (a1·b2 + a2·b1)√D) / (n1·n2)
+impl<'a, 'b, const D: i64> std::ops::Mul<&'b Quadratic<D>> for &'a Quadratic<D> {
+    type Output = Quadratic<D>;
+    fn mul(self, rhs: &'b Quadratic<D>) -> Quadratic<D> {
+        let den = if self.den.is_one() {
+            rhs.den.clone()
+        } else if rhs.den.is_one() {
+            self.den.clone()
+        } else {
+            &self.den * &rhs.den
+        };
+        let (a, b) = match (self.b.is_zero(), rhs.b.is_zero()) {
+            (true, true) => (&self.a * &rhs.a, BigInt::zero()),
+            (true, false) => (&self.a * &rhs.a, &self.a * &rhs.b),
+            (false, true) => (&self.a * &rhs.a, &self.b * &rhs.a),
+            (false, false) => (
+                &self.a * &rhs.a + times(&(&self.b * &rhs.b), D),
+                &self.a * &rhs.b + &self.b * &rhs.a,
+            ),
+        };
+        Quadratic::from_parts_unreduced(a, b, den)
+    }
+}
+
+impl<const D: i64> std::ops::Neg for &Quadratic<D> {
+    type Output = Quadratic<D>;
+    fn neg(self) -> Quadratic<D> {
+        Quadratic::from_parts_unreduced(-&self.a, -&self.b, self.den.clone())
+    }
+}
+
+forward_binop!([const D: i64] Quadratic<D>, Quadratic<D>, Add, add, AddAssign, add_assign;);
+forward_binop!([const D: i64] Quadratic<D>, Quadratic<D>, Sub, sub, SubAssign, sub_assign;);
+forward_binop!([const D: i64] Quadratic<D>, Quadratic<D>, Mul, mul, MulAssign, mul_assign;);
+forward_neg!([const D: i64] Quadratic<D>;);
+
+// ---------------------------------------------------------------- the scalar traits
+
+impl<const D: i64> Ring for Quadratic<D> {
+    fn from_i64(n: i64) -> Self {
+        Self::from(n)
+    }
+    fn from_rational(r: &Rational) -> Self {
+        Self::from(r.clone())
+    }
+    fn is_exact() -> bool {
+        true
+    }
+
+    /// Brings the values to **one shared denominator in lowest terms**: afterwards all carry the
+    /// same `den`, and `gcd(den, every numerator) = 1`. Sums of products of such values then
+    /// need no gcd at all, which is what makes long exact chains fast.
+    fn normalize_many(values: &mut [Self]) {
+        let Some(first) = values.first() else {
+            return;
+        };
+        // 1. a common denominator (the lcm; usually they are already equal)
+        let mut common = first.den.clone();
+        for v in values.iter().skip(1) {
+            if v.den != common {
+                common = common.lcm(&v.den);
+            }
+        }
+        for v in values.iter_mut() {
+            if v.den != common {
+                let f = &common / &v.den;
+                v.a *= &f;
+                v.b *= &f;
+                v.den = common.clone();
+            }
+        }
+        // 2. the gcd of that denominator with every numerator, smallest numerators first
+        if common.is_one() {
+            return;
+        }
+        let mut g = common.clone();
+        let mut nums: Vec<&BigInt> = values
+            .iter()
+            .flat_map(|v| [&v.a, &v.b])
+            .filter(|n| !n.is_zero())
+            .collect();
+        if nums.is_empty() {
+            for v in values.iter_mut() {
+                v.den = BigInt::one();
+            }
+            return;
+        }
+        nums.sort_by_key(|n| n.bits());
+        for n in nums {
+            g = g.gcd(n);
+            if g.is_one() {
+                return;
+            }
+        }
+        for v in values.iter_mut() {
+            v.a /= &g;
+            v.b /= &g;
+            v.den /= &g;
+        }
+    }
+}
+
+impl<const D: i64> Field for Quadratic<D> {
+    /// `1/(a + b√D) = (a − b√D)/(a² − D·b²)`; zero has no inverse.
+    fn try_inv(&self) -> Result<Self> {
+        if self.is_zero() {
+            return Err(Error::DivisionByZero {
+                what: format!("1/0 (0 in ℚ(√{D}) has no inverse)"),
+            });
+        }
+        // ((a + b√D)/n)⁻¹ = n(a − b√D)/(a² − D b²); a² − D b² ≠ 0 as D is not a square
+        let norm = &self.a * &self.a - times(&(&self.b * &self.b), D);
+        let mut r = Quadratic::from_parts_unreduced(&self.den * &self.a, -(&self.den * &self.b), norm);
+        if r.den.is_negative() {
+            r = Quadratic::from_parts_unreduced(-r.a, -r.b, -r.den);
+        }
+        r.reduce();
+        Ok(r)
+    }
+}
+
+impl<const D: i64> Signed for Quadratic<D> {
+    /// The exact sign of `a + b√D`: when `a` and `b` have opposite signs, compares `a²` with
+    /// `D·b²` in integers.
+    fn sign(&self) -> Ordering {
+        let sa = self.a.sign();
+        let sb = self.b.sign();
+        let ord = |s: Sign| match s {
+            Sign::Minus => Ordering::Less,
+            Sign::NoSign => Ordering::Equal,
+            Sign::Plus => Ordering::Greater,
+        };
+        if sb == Sign::NoSign || sa == sb {
+            return ord(sa);
+        }
+        if sa == Sign::NoSign {
+            return ord(sb);
+        }
+        // opposite signs: the larger of |a| and |b|√D wins
+        if &self.a * &self.a > times(&(&self.b * &self.b), D) {
+            ord(sa)
+        } else {
+            ord(sb)
+        }
+    }
+}
+
+impl<const D: i64> ToF64 for Quadratic<D> {
+    /// Correctly rounded, even under cancellation: `(√2 − 1)³⁰ = 152139002499 − 107578520350√2`
+    /// gives `3.2865…e-12`, not the `0` (or noise) that evaluating it in `f64` gives.
+    ///
+    /// The value is enclosed between two rationals from an integer square root with `k` extra
+    /// bits; when both round to the same `f64`, that is the answer, otherwise `k` grows. An
+    /// irrational value is never exactly halfway between two floats, so this terminates. Under
+    /// cancellation (`a`, `b` of opposite signs) the value is rewritten
+    /// `(a² − D·b²)/(a − b√D)`, whose denominator has no cancellation.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::{Quadratic, ToF64, rational};
+    /// let x = Quadratic::<2>::new(rational(152139002499, 1), rational(-107578520350, 1));
+    /// assert_eq!(x.to_f64(), 3.2865240123082275e-12);
+    /// ```
+    fn to_f64(&self) -> f64 {
+        if self.b.is_zero() {
+            return ratio_to_f64(&self.a, &self.den);
+        }
+        let negative = self.sign() == Ordering::Less;
+        let (a, b) = (self.a.abs(), self.b.abs());
+        let cancel = self.a.sign() != self.b.sign() && !self.a.is_zero();
+        let b2d = times(&(&b * &b), D);
+        let mut k: u64 = 64;
+        loop {
+            // s_lo ≤ b√D·2^k < s_lo + 1
+            let s_lo = (&b2d << (2 * k)).sqrt();
+            let s_hi = &s_lo + 1u32;
+            let a_k = &a << k;
+            let (lo, hi) = if cancel {
+                // |value| = |a² − D b²| · 2^k / (den · (|a|·2^k + |b|√D·2^k))
+                let m = (&a * &a - &b2d).abs() << k;
+                (
+                    ratio_to_f64(&m, &(&self.den * (&a_k + &s_hi))),
+                    ratio_to_f64(&m, &(&self.den * (&a_k + &s_lo))),
+                )
+            } else {
+                let scale = &self.den << k;
+                (
+                    ratio_to_f64(&(&a_k + &s_lo), &scale),
+                    ratio_to_f64(&(&a_k + &s_hi), &scale),
+                )
+            };
+            if lo == hi || k > 1 << 20 {
+                return if negative { -lo } else { lo };
+            }
+            k += 64;
+        }
+    }
+}
+
+impl<const D: i64> Sqrt for Quadratic<D> {
+    /// The square root inside ℚ(√D) when there is one: √(4/9) = 2/3, √12 = 2√3,
+    /// √(7 + 4√3) = 2 + √3. Otherwise [`Error::NotInField`] naming the root that is needed.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::{Q3, Sqrt, rational};
+    /// let x = Q3::new(rational(7, 1), rational(4, 1));
+    /// assert_eq!(x.try_sqrt()?, Q3::new(rational(2, 1), rational(1, 1)));
+    /// assert_eq!(Q3::from(rational(12, 1)).try_sqrt()?, Q3::new(rational(0, 1), rational(2, 1)));
+    /// assert!(Q3::from(rational(2, 1)).try_sqrt().is_err());
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    fn try_sqrt(&self) -> Result<Self> {
+        match self.sign() {
+            Ordering::Less => {
+                return Err(Error::NegativeSqrt {
+                    value: self.describe(),
+                });
+            }
+            Ordering::Equal => return Ok(Self::zero()),
+            Ordering::Greater => {}
+        }
+        let not_in_field = || Error::NotInField {
+            value: format!("√({})", self.describe()),
+            field: format!("ℚ(√{D})"),
+            needs: format!("√({})", self.describe()),
+        };
+        let p = self.rational_part();
+        let q = self.surd_part();
+        if q.is_zero() {
+            // √p is rational, or a rational multiple of √D
+            if let Ok(r) = p.try_sqrt() {
+                return Ok(Self::from(r));
+            }
+            let d = Rational::from_integer(BigInt::from(D));
+            return match (&p / &d).try_sqrt() {
+                Ok(c) if Self::check_radicand().is_ok() => Ok(Self::new(Rational::zero(), c)),
+                _ => Err(not_in_field()),
+            };
+        }
+        // (x + y√D)² = x² + D y² + 2xy√D = p + q√D  ⇒  x² = (p ± √(p² − D q²))/2, y = q/(2x)
+        let d = Rational::from_integer(BigInt::from(D));
+        let disc = &p * &p - &d * &q * &q;
+        let Ok(root) = disc.try_sqrt() else {
+            return Err(not_in_field());
+        };
+        let two = Rational::from_integer(BigInt::from(2));
+        for x2 in [(&p + &root) / &two, (&p - &root) / &two] {
+            if x2.is_negative() || x2.is_zero() {
+                continue;
+            }
+            if let Ok(x) = x2.try_sqrt() {
+                let y = &q / (&two * &x);
+                let r = Self::new(x, y);
+                return Ok(if r.sign() == Ordering::Less { -r } else { r });
+            }
+        }
+        // x = 0 is impossible here (q ≠ 0), and the root may be a multiple of √D only when
+        // p + q√D = D·y², i.e. q = 0; so there is no root in the field.
+        Err(not_in_field())
+    }
+}
+
+impl<const D: i64> Trig for Quadratic<D> {
+    /// Exact when cos and sin lie in ℚ(√D): multiples of π/6 in ℚ(√3), of π/4 in ℚ(√2), and the
+    /// cosines of multiples of π/5 in ℚ(√5).
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::{Q3, Quadratic, Trig, rational};
+    /// let (c, s) = Q3::try_cos_sin_pi(1, 6)?;
+    /// assert_eq!(c, Q3::new(rational(0, 1), rational(1, 2))); // √3/2
+    /// assert_eq!(s, Q3::from(rational(1, 2)));
+    /// let e = Q3::try_cos_sin_pi(1, 8).unwrap_err().to_string();
+    /// assert_eq!(e, "cos(π/8) is not in ℚ(√3); it needs √(2 + √2). Use a scalar type whose field contains it");
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    fn try_cos_sin_pi(p: i64, q: i64) -> Result<(Self, Self)> {
+        let valid = Self::check_radicand().is_ok();
+        cos_sin_in(
+            p,
+            q,
+            &format!("ℚ(√{D})"),
+            |r| valid && r == D,
+            |a, b, _| {
+                let (x, y) = (Self::from(a), Self::from(b));
+                if y.is_zero() {
+                    x
+                } else {
+                    x + y * Self::sqrt_d()
+                }
+            },
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests;

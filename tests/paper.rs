@@ -1,0 +1,132 @@
+//! The paper's Example 1, every printed quantity, coefficient by coefficient, with exact `==`.
+//!
+//! The expected values below are typed in from the paper, not computed.
+
+use exactdq::check::cross_check;
+use exactdq::paper::example_1;
+use exactdq::{DualQuaternion, Q3, Rational, rational};
+
+/// `a + b√3` from two fractions written as `(numerator, denominator)`.
+fn s(a: (i64, i64), b: (i64, i64)) -> Q3 {
+    Q3::new(rational(a.0, a.1), rational(b.0, b.1))
+}
+
+/// A rational in ℚ(√3).
+fn r(n: i64, d: i64) -> Q3 {
+    Q3::from(rational(n, d))
+}
+
+/// A dual quaternion from its coefficients in the order [1, i, j, k, ε, εi, εj, εk].
+fn dq(c: [Q3; 8]) -> DualQuaternion<Q3> {
+    DualQuaternion::from_coefficients(c)
+}
+
+const ZERO: (i64, i64) = (0, 1);
+
+#[test]
+fn every_quantity_matches_the_paper() {
+    let ex = example_1::<Q3>().expect("ℚ(√3) holds cos(π/6) and sin(π/6)");
+    let zero = || r(0, 1);
+
+    // ξ = 1 + 4εi + 2εj + 2εk
+    let xi = dq([r(1, 1), zero(), zero(), zero(), zero(), r(4, 1), r(2, 1), r(2, 1)]);
+    assert_eq!(ex.xi, xi);
+
+    // α_r = √3/2 + 1/6 i + 1/3 j + 1/3 k
+    let half_sqrt3 = s(ZERO, (1, 2));
+    let alpha_r = dq([half_sqrt3.clone(), r(1, 6), r(1, 3), r(1, 3), zero(), zero(), zero(), zero()]);
+    assert_eq!(ex.alpha_r, alpha_r);
+
+    // ᾱ_r = √3/2 − 1/6 i − 1/3 j − 1/3 k
+    let alpha_r_bar = dq([half_sqrt3.clone(), r(-1, 6), r(-1, 3), r(-1, 3), zero(), zero(), zero(), zero()]);
+    assert_eq!(ex.alpha_r_bar, alpha_r_bar);
+
+    // α_t = 1 − 3/2 εi − εj − 1/2 εk
+    let alpha_t = dq([r(1, 1), zero(), zero(), zero(), zero(), r(-3, 2), r(-1, 1), r(-1, 2)]);
+    assert_eq!(ex.alpha_t, alpha_t);
+
+    // α̂_t, as printed: 1 − 3/2 εi − εj − 1/2 εk
+    assert_eq!(ex.alpha_t_hat, alpha_t);
+
+    // α = √3/2 + 3/4 ε + (1/6 + (−1/6 − 3√3/4)ε) i + (1/3 + (5/12 − √3/2)ε) j
+    //     + (1/3 + (−1/3 − √3/4)ε) k
+    let alpha = dq([
+        half_sqrt3.clone(),
+        r(1, 6),
+        r(1, 3),
+        r(1, 3),
+        r(3, 4),
+        s((-1, 6), (-3, 4)),
+        s((5, 12), (-1, 2)),
+        s((-1, 3), (-1, 4)),
+    ]);
+    assert_eq!(ex.alpha, alpha);
+
+    // α̃ = √3/2 − 3/4 ε + (−1/6 + (−1/6 − 3√3/4)ε) i + (−1/3 + (5/12 − √3/2)ε) j
+    //     + (−1/3 + (−1/3 − √3/4)ε) k
+    let alpha_tilde = dq([
+        half_sqrt3,
+        r(-1, 6),
+        r(-1, 3),
+        r(-1, 3),
+        r(-3, 4),
+        s((-1, 6), (-3, 4)),
+        s((5, 12), (-1, 2)),
+        s((-1, 3), (-1, 4)),
+    ]);
+    assert_eq!(ex.alpha_tilde, alpha_tilde);
+
+    // ξ̃ = 1 + (−1/3 ε) i + ((1/3 + √3) ε) j + ((4/3 − √3) ε) k
+    let xi_tilde = dq([
+        r(1, 1),
+        zero(),
+        zero(),
+        zero(),
+        zero(),
+        r(-1, 3),
+        s((1, 3), (1, 1)),
+        s((4, 3), (-1, 1)),
+    ]);
+    assert_eq!(ex.xi_tilde, xi_tilde);
+
+    // X̃ = (−1/3, 1/3 + √3, 4/3 − √3)
+    assert_eq!(ex.x_tilde, [r(-1, 3), s((1, 3), (1, 1)), s((4, 3), (-1, 1))]);
+}
+
+#[test]
+fn the_papers_hat_is_the_combined_conjugate_not_the_dual_number_conjugate() {
+    let ex = example_1::<Q3>().unwrap();
+    // the printed α̂_t equals the combined (third-kind) conjugate r̄ − εd̄ of α_t …
+    assert_eq!(ex.alpha_t_hat, ex.alpha_t.conjugate_combined());
+    // … and not its dual-number conjugate r − εd = 1 + 3/2 εi + εj + 1/2 εk
+    assert_ne!(ex.alpha_t_hat, ex.alpha_t.conjugate_dual());
+    let dual_conjugate = ex.alpha_t.conjugate_dual();
+    assert_eq!(dual_conjugate.dual.x, r(3, 2));
+    // α̃ = α̃_r · α̂_t is the combined conjugate of α; for the real α_r, first and third kind agree
+    assert_eq!(ex.alpha_tilde, ex.alpha.conjugate_combined());
+    assert_eq!(ex.alpha_r.conjugate_combined(), ex.alpha_r_bar);
+    // the motion is a unit dual quaternion
+    assert!(ex.alpha.is_unit());
+}
+
+#[test]
+fn the_same_generic_function_in_f64_agrees() {
+    let exact = example_1::<Q3>().unwrap();
+    let float = example_1::<f64>().unwrap();
+    let report = cross_check(&exact.x_tilde, &float.x_tilde);
+    assert!(report.agrees_within(1e-12), "{report}");
+    let report = cross_check(&exact.alpha, &float.alpha);
+    assert!(report.agrees_within(1e-12), "{report}");
+    // the exact result, rounded, is the agreed float answer of ../shared/bench (example)
+    assert_eq!(report.exact.len(), 8);
+    assert_eq!(
+        cross_check(&exact.x_tilde, &[0.0; 3]).exact,
+        vec![-0.3333333333333333, 2.0653841409022107, -0.39871747423554393]
+    );
+}
+
+#[test]
+fn over_the_rationals_the_example_says_what_it_needs() {
+    let err = example_1::<Rational>().unwrap_err().to_string();
+    assert_eq!(err, "cos(π/6) is not in ℚ; it needs √3. Use a scalar type whose field contains it");
+}

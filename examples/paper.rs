@@ -17,22 +17,49 @@ fn main() -> Result<(), exactdq::Error> {
     let (x, u, phi, v) = example_1_data();
     println!("% Example 1 (Kureš): rotate X about u by φ, then translate by v; exact in ℚ(√3).");
     println!(r"X = {}", vector_latex(&x));
-    println!(r"\vec{{u}} = {}", vector_latex(&u).replace(r"\left[", r"\left(").replace(r"\right]", r"\right)"));
-    println!(r"\varphi = \frac{{{}\pi}}{{{}}}", if phi.numer() == 1 { String::new() } else { phi.numer().to_string() }, phi.denom());
-    println!(r"\vec{{v}} = {}", vector_latex(&v).replace(r"\left[", r"\left(").replace(r"\right]", r"\right)"));
+    println!(
+        r"\vec{{u}} = {}",
+        vector_latex(&u)
+            .replace(r"\left[", r"\left(")
+            .replace(r"\right]", r"\right)")
+    );
+    println!(
+        r"\varphi = \frac{{{}\pi}}{{{}}}",
+        if phi.numer() == 1 {
+            String::new()
+        } else {
+            phi.numer().to_string()
+        },
+        phi.denom()
+    );
+    println!(
+        r"\vec{{v}} = {}",
+        vector_latex(&v)
+            .replace(r"\left[", r"\left(")
+            .replace(r"\right]", r"\right)")
+    );
 
     let ex = example_1::<Q3>()?;
     println!(r"\xi = {}", latex(&ex.xi));
     println!(r"\alpha_r = {}", latex(&ex.alpha_r));
-    println!(r"\bar{{\alpha}}_r = {}  % first kind: \bar r + \varepsilon \bar d", latex(&ex.alpha_r_bar));
+    println!(
+        r"\bar{{\alpha}}_r = {}  % first kind: \bar r + \varepsilon \bar d",
+        latex(&ex.alpha_r_bar)
+    );
     println!(r"\alpha_t = {}", latex(&ex.alpha_t));
     println!(
         r"\hat{{\alpha}}_t = {}  % the paper says second kind; the value printed is the combined conjugate \bar r - \varepsilon \bar d",
         latex(&ex.alpha_t_hat)
     );
     println!(r"\alpha = \alpha_t \cdot \alpha_r = {}", latex(&ex.alpha));
-    println!(r"\tilde{{\alpha}} = \tilde{{\alpha}}_r \cdot \hat{{\alpha}}_t = {}", latex(&ex.alpha_tilde));
-    println!(r"\tilde{{\xi}} = \alpha \cdot \xi \cdot \tilde{{\alpha}} = {}", latex(&ex.xi_tilde));
+    println!(
+        r"\tilde{{\alpha}} = \tilde{{\alpha}}_r \cdot \hat{{\alpha}}_t = {}",
+        latex(&ex.alpha_tilde)
+    );
+    println!(
+        r"\tilde{{\xi}} = \alpha \cdot \xi \cdot \tilde{{\alpha}} = {}",
+        latex(&ex.xi_tilde)
+    );
     println!(r"\tilde{{X}} = {}", vector_latex(&ex.x_tilde));
 
     let float = example_1::<f64>()?;

@@ -34,7 +34,9 @@ impl<const D: i64> Coefficients for Quadratic<D> {
 
 impl<X: Coefficients, const N: usize> Coefficients for [X; N] {
     fn coefficients_f64(&self) -> Vec<f64> {
-        self.iter().flat_map(Coefficients::coefficients_f64).collect()
+        self.iter()
+            .flat_map(Coefficients::coefficients_f64)
+            .collect()
     }
 }
 
@@ -108,10 +110,17 @@ impl std::fmt::Display for CrossCheck {
 /// let report = cross_check(&exact, &float);
 /// assert!(report.agrees_within(1e-15));
 /// ```
-pub fn cross_check<E: Coefficients + ?Sized, F: Coefficients + ?Sized>(exact: &E, float: &F) -> CrossCheck {
+pub fn cross_check<E: Coefficients + ?Sized, F: Coefficients + ?Sized>(
+    exact: &E,
+    float: &F,
+) -> CrossCheck {
     let exact = exact.coefficients_f64();
     let float = float.coefficients_f64();
-    let mut max_abs_error = if exact.len() == float.len() { 0.0 } else { f64::INFINITY };
+    let mut max_abs_error = if exact.len() == float.len() {
+        0.0
+    } else {
+        f64::INFINITY
+    };
     let mut worst = 0;
     for (i, (e, f)) in exact.iter().zip(&float).enumerate() {
         let d = (e - f).abs();
@@ -128,4 +137,3 @@ pub fn cross_check<E: Coefficients + ?Sized, F: Coefficients + ?Sized>(exact: &E
         worst,
     }
 }
-

@@ -41,7 +41,12 @@ pub struct PaperExample<T> {
 }
 
 /// The paper's data: the point X, the axis u, the angle φ and the translation v.
-pub fn example_1_data() -> (Vector3<Rational>, Vector3<Rational>, Angle, Vector3<Rational>) {
+pub fn example_1_data() -> (
+    Vector3<Rational>,
+    Vector3<Rational>,
+    Angle,
+    Vector3<Rational>,
+) {
     (
         [rational(4, 1), rational(2, 1), rational(2, 1)],
         [rational(1, 3), rational(2, 3), rational(2, 3)],
@@ -99,4 +104,3 @@ pub fn example_1<T: Trig + Sqrt>() -> Result<PaperExample<T>> {
         x_tilde,
     })
 }
-

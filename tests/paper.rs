@@ -29,20 +29,56 @@ fn every_quantity_matches_the_paper() {
     let zero = || r(0, 1);
 
     // ξ = 1 + 4εi + 2εj + 2εk
-    let xi = dq([r(1, 1), zero(), zero(), zero(), zero(), r(4, 1), r(2, 1), r(2, 1)]);
+    let xi = dq([
+        r(1, 1),
+        zero(),
+        zero(),
+        zero(),
+        zero(),
+        r(4, 1),
+        r(2, 1),
+        r(2, 1),
+    ]);
     assert_eq!(ex.xi, xi);
 
     // α_r = √3/2 + 1/6 i + 1/3 j + 1/3 k
     let half_sqrt3 = s(ZERO, (1, 2));
-    let alpha_r = dq([half_sqrt3.clone(), r(1, 6), r(1, 3), r(1, 3), zero(), zero(), zero(), zero()]);
+    let alpha_r = dq([
+        half_sqrt3.clone(),
+        r(1, 6),
+        r(1, 3),
+        r(1, 3),
+        zero(),
+        zero(),
+        zero(),
+        zero(),
+    ]);
     assert_eq!(ex.alpha_r, alpha_r);
 
     // ᾱ_r = √3/2 − 1/6 i − 1/3 j − 1/3 k
-    let alpha_r_bar = dq([half_sqrt3.clone(), r(-1, 6), r(-1, 3), r(-1, 3), zero(), zero(), zero(), zero()]);
+    let alpha_r_bar = dq([
+        half_sqrt3.clone(),
+        r(-1, 6),
+        r(-1, 3),
+        r(-1, 3),
+        zero(),
+        zero(),
+        zero(),
+        zero(),
+    ]);
     assert_eq!(ex.alpha_r_bar, alpha_r_bar);
 
     // α_t = 1 − 3/2 εi − εj − 1/2 εk
-    let alpha_t = dq([r(1, 1), zero(), zero(), zero(), zero(), r(-3, 2), r(-1, 1), r(-1, 2)]);
+    let alpha_t = dq([
+        r(1, 1),
+        zero(),
+        zero(),
+        zero(),
+        zero(),
+        r(-3, 2),
+        r(-1, 1),
+        r(-1, 2),
+    ]);
     assert_eq!(ex.alpha_t, alpha_t);
 
     // α̂_t, as printed: 1 − 3/2 εi − εj − 1/2 εk
@@ -90,7 +126,10 @@ fn every_quantity_matches_the_paper() {
     assert_eq!(ex.xi_tilde, xi_tilde);
 
     // X̃ = (−1/3, 1/3 + √3, 4/3 − √3)
-    assert_eq!(ex.x_tilde, [r(-1, 3), s((1, 3), (1, 1)), s((4, 3), (-1, 1))]);
+    assert_eq!(
+        ex.x_tilde,
+        [r(-1, 3), s((1, 3), (1, 1)), s((4, 3), (-1, 1))]
+    );
 }
 
 #[test]
@@ -121,12 +160,19 @@ fn the_same_generic_function_in_f64_agrees() {
     assert_eq!(report.exact.len(), 8);
     assert_eq!(
         cross_check(&exact.x_tilde, &[0.0; 3]).exact,
-        vec![-0.3333333333333333, 2.0653841409022107, -0.39871747423554393]
+        vec![
+            -0.3333333333333333,
+            2.0653841409022107,
+            -0.39871747423554393
+        ]
     );
 }
 
 #[test]
 fn over_the_rationals_the_example_says_what_it_needs() {
     let err = example_1::<Rational>().unwrap_err().to_string();
-    assert_eq!(err, "cos(π/6) is not in ℚ; it needs √3. Use a scalar type whose field contains it");
+    assert_eq!(
+        err,
+        "cos(π/6) is not in ℚ; it needs √3. Use a scalar type whose field contains it"
+    );
 }

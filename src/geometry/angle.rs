@@ -120,8 +120,14 @@ mod tests {
         assert!(Angle::pi_fraction(1, 0).is_err());
         assert_eq!(Angle::degrees(23), Angle { p: 23, q: 180 });
         assert_eq!(Angle::degrees(-90), Angle { p: -1, q: 2 });
-        assert_eq!(Angle::pi_fraction(1, 3).unwrap().half().unwrap(), Angle { p: 1, q: 6 });
-        assert_eq!(Angle::pi_fraction(2, 3).unwrap().half().unwrap(), Angle { p: 1, q: 3 });
+        assert_eq!(
+            Angle::pi_fraction(1, 3).unwrap().half().unwrap(),
+            Angle { p: 1, q: 6 }
+        );
+        assert_eq!(
+            Angle::pi_fraction(2, 3).unwrap().half().unwrap(),
+            Angle { p: 1, q: 3 }
+        );
         assert!(Angle::pi_fraction(1, i64::MAX).unwrap().half().is_err());
         assert!(Angle::pi_fraction(i64::MIN, -1).is_err()); // 2^63 does not fit
     }

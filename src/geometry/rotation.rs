@@ -5,7 +5,6 @@ use crate::algebra::{DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
 use crate::scalar::{Ring, Sqrt, Trig};
 
-
 /// The axis `u` scaled to unit length, exactly.
 ///
 /// An axis that is already a unit vector is returned unchanged (no square root is taken).
@@ -34,7 +33,11 @@ pub fn normalize_axis<T: Sqrt>(u: Vector3<T>) -> Result<Vector3<T>> {
     }
     let length = length_squared.try_sqrt()?;
     let [x, y, z] = u;
-    Ok([x.try_div(&length)?, y.try_div(&length)?, z.try_div(&length)?])
+    Ok([
+        x.try_div(&length)?,
+        y.try_div(&length)?,
+        z.try_div(&length)?,
+    ])
 }
 
 /// The rotation by `angle` about the axis `u` through the origin (right-hand rule):

@@ -193,7 +193,10 @@ impl<const D: i64> Quadratic<D> {
     /// Brings the value to lowest terms: `gcd(a, b, den) = 1`. Values are equal whether or not
     /// they are reduced; this only makes the numbers smaller.
     pub fn reduce(&mut self) {
-        Self::normalize_many(std::slice::from_mut(self));
+        let values = std::slice::from_mut(self);
+        if let Some(common) = share_denominator(values) {
+            cancel_gcd(values, common);
+        }
     }
 
     /// The value in lowest terms.
@@ -350,7 +353,7 @@ add_like!(Add, add, +);
 add_like!(Sub, sub, -);
 
 // (a1 + b1√D)(a2 + b2√D) / (n1·n2) = (a1·a2 + D·b1·b2 + (a1·b2 + a2·b1)√D) / (n1·n2)
-impl<'a, 'b, const D: i64> std::ops::Mul<&'b Quadratic<D>> for &'a Quadratic<D> {
+impl<'b, const D: i64> std::ops::Mul<&'b Quadratic<D>> for &Quadratic<D> {
     type Output = Quadratic<D>;
     fn mul(self, rhs: &'b Quadratic<D>) -> Quadratic<D> {
         let den = if self.den.is_one() {
@@ -398,57 +401,122 @@ impl<const D: i64> Ring for Quadratic<D> {
         true
     }
 
-    /// Brings the values to **one shared denominator in lowest terms**: afterwards all carry the
-    /// same `den`, and `gcd(den, every numerator) = 1`. Sums of products of such values then
-    /// need no gcd at all, which is what makes long exact chains fast.
+    /// Brings the values to **one shared denominator** and cancels common factors: afterwards
+    /// all carry the same `den`. Sums of products of such values then need no gcd at all, which
+    /// is what makes long exact chains fast.
+    ///
+    /// While the denominator is small (up to 128 bits) the result is in lowest terms. Beyond
+    /// that, a full gcd of big integers would dominate the cost of a chain of products, so only
+    /// common factors made of primes below 100 are cancelled, which takes two remainders by a
+    /// machine word per number. Values are exact and equal either way (`==` and `Hash` go by
+    /// value); [`Quadratic::reduce`] always reaches lowest terms.
     fn normalize_many(values: &mut [Self]) {
-        let Some(first) = values.first() else {
+        let Some(common) = share_denominator(values) else {
             return;
         };
-        // 1. a common denominator (the lcm; usually they are already equal)
-        let mut common = first.den.clone();
-        for v in values.iter().skip(1) {
-            if v.den != common {
-                common = common.lcm(&v.den);
-            }
-        }
-        for v in values.iter_mut() {
-            if v.den != common {
-                let f = &common / &v.den;
-                v.a *= &f;
-                v.b *= &f;
-                v.den = common.clone();
-            }
-        }
-        // 2. the gcd of that denominator with every numerator, smallest numerators first
-        if common.is_one() {
-            return;
-        }
-        let mut g = common.clone();
-        let mut nums: Vec<&BigInt> = values
-            .iter()
-            .flat_map(|v| [&v.a, &v.b])
-            .filter(|n| !n.is_zero())
-            .collect();
-        if nums.is_empty() {
-            for v in values.iter_mut() {
-                v.den = BigInt::one();
-            }
-            return;
-        }
-        nums.sort_by_key(|n| n.bits());
-        for n in nums {
-            g = g.gcd(n);
-            if g.is_one() {
-                return;
-            }
-        }
-        for v in values.iter_mut() {
-            v.a /= &g;
-            v.b /= &g;
-            v.den /= &g;
+        if common.bits() <= 128 {
+            cancel_gcd(values, common);
+        } else {
+            cancel_small_primes(values);
         }
     }
+}
+
+/// Rewrites the values over their least common denominator and returns it (`None` for an empty
+/// slice).
+fn share_denominator<const D: i64>(values: &mut [Quadratic<D>]) -> Option<BigInt> {
+    let first = values.first()?;
+    let mut common = first.den.clone();
+    for v in values.iter().skip(1) {
+        if v.den != common {
+            common = common.lcm(&v.den);
+        }
+    }
+    for v in values.iter_mut() {
+        if v.den != common {
+            let f = &common / &v.den;
+            v.a *= &f;
+            v.b *= &f;
+            v.den = common.clone();
+        }
+    }
+    Some(common)
+}
+
+/// Divides values that share the denominator `common` by the gcd of it and every numerator:
+/// lowest terms. Zero values end with denominator 1 when all are zero.
+fn cancel_gcd<const D: i64>(values: &mut [Quadratic<D>], common: BigInt) {
+    if common.is_one() {
+        return;
+    }
+    let mut nums: Vec<&BigInt> = values
+        .iter()
+        .flat_map(|v| [&v.a, &v.b])
+        .filter(|n| !n.is_zero())
+        .collect();
+    // smallest numerators first: the gcd shrinks fastest and usually reaches 1 at once
+    nums.sort_by_key(|n| n.bits());
+    let mut g = common;
+    for n in nums {
+        g = g.gcd(n);
+        if g.is_one() {
+            return;
+        }
+    }
+    for v in values.iter_mut() {
+        v.a /= &g;
+        v.b /= &g;
+        v.den /= &g;
+    }
+}
+
+/// The products of the primes below 100, in two machine words.
+const SMALL_PRIME_PRODUCTS: [u64; 2] = [
+    2 * 3 * 5 * 7 * 11 * 13 * 17 * 19 * 23 * 29 * 31 * 37 * 41 * 43 * 47,
+    53 * 59 * 61 * 67 * 71 * 73 * 79 * 83 * 89 * 97,
+];
+
+/// Cancels every common factor of the shared denominator and all numerators that is made of
+/// primes below 100, using only remainders by machine words.
+fn cancel_small_primes<const D: i64>(values: &mut [Quadratic<D>]) {
+    for modulus in SMALL_PRIME_PRODUCTS {
+        loop {
+            // the primes of `modulus` that divide the denominator …
+            let mut g = gcd_u64(modulus, rem_u64(&values[0].den, modulus));
+            // … and every numerator
+            for v in values.iter() {
+                for n in [&v.a, &v.b] {
+                    if g == 1 {
+                        break;
+                    }
+                    if !n.is_zero() {
+                        g = gcd_u64(g, rem_u64(n, g));
+                    }
+                }
+            }
+            if g == 1 {
+                break;
+            }
+            for v in values.iter_mut() {
+                v.a /= g;
+                v.b /= g;
+                v.den /= g;
+            }
+        }
+    }
+}
+
+/// `|n| mod m` for a machine-word modulus.
+fn rem_u64(n: &BigInt, m: u64) -> u64 {
+    use num_traits::ToPrimitive;
+    (n.magnitude() % m).to_u64().unwrap_or(0)
+}
+
+fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
 }
 
 impl<const D: i64> Field for Quadratic<D> {
@@ -461,7 +529,8 @@ impl<const D: i64> Field for Quadratic<D> {
         }
         // ((a + b√D)/n)⁻¹ = n(a − b√D)/(a² − D b²); a² − D b² ≠ 0 as D is not a square
         let norm = &self.a * &self.a - times(&(&self.b * &self.b), D);
-        let mut r = Quadratic::from_parts_unreduced(&self.den * &self.a, -(&self.den * &self.b), norm);
+        let mut r =
+            Quadratic::from_parts_unreduced(&self.den * &self.a, -(&self.den * &self.b), norm);
         if r.den.is_negative() {
             r = Quadratic::from_parts_unreduced(-r.a, -r.b, -r.den);
         }
@@ -510,7 +579,7 @@ impl<const D: i64> ToF64 for Quadratic<D> {
     /// ```
     /// use exactdq::{Quadratic, ToF64, rational};
     /// let x = Quadratic::<2>::new(rational(152139002499, 1), rational(-107578520350, 1));
-    /// assert_eq!(x.to_f64(), 3.2865240123082275e-12);
+    /// assert_eq!(x.to_f64(), 3.286468241457587e-12); // ≈ 3.2865e-12
     /// ```
     fn to_f64(&self) -> f64 {
         if self.b.is_zero() {

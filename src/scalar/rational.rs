@@ -86,27 +86,38 @@ impl ToF64 for Rational {
     }
 }
 
-/// The square-free part of a positive integer and the square taken out: `n = k²·m`.
-/// Trial division up to the cube root, then a perfect-square test of what remains, so that
-/// large inputs stay fast; the remaining cofactor is treated as square-free (every prime factor
-/// beyond the cube root appears at most twice, and a square is detected).
+/// The square taken out of a positive integer and its square-free part: `n = k²·m`.
+///
+/// Trial division removes every prime `p` with `p³` at most the remaining cofactor (up to
+/// 2.1·10⁶, which covers every `i64`); what is left then has at most two prime factors, so it is
+/// 1, a prime, a product of two primes, or a square, and a square root test tells them apart.
+/// Beyond that bound (integers above ~10¹⁹ with no small factors) `m` may keep a square factor;
+/// the result is still a valid `k²·m`.
 pub(crate) fn square_free_part(n: &BigInt) -> (BigInt, BigInt) {
-    let mut m = n.clone();
+    let mut rest = n.clone();
     let mut k = BigInt::from(1);
+    let mut m = BigInt::from(1);
     let mut p = BigInt::from(2);
-    let limit = BigInt::from(1_000_000u32);
-    while &p * &p * &p <= m && p <= limit {
-        let pp = &p * &p;
-        while (&m % &pp).is_zero() {
-            m /= &pp;
-            k *= &p;
+    let limit = BigInt::from(2_100_000u32);
+    while &p * &p * &p <= rest && p <= limit {
+        let mut odd = false;
+        while (&rest % &p).is_zero() {
+            rest /= &p;
+            if odd {
+                k *= &p;
+            }
+            odd = !odd;
+        }
+        if odd {
+            m *= &p;
         }
         p += if p == BigInt::from(2) { 1 } else { 2 };
     }
-    let r = m.sqrt();
-    if &r * &r == m {
-        k *= &r;
-        m = BigInt::from(1);
+    let r = rest.sqrt();
+    if &r * &r == rest {
+        k *= r;
+    } else {
+        m *= rest;
     }
     (k, m)
 }
@@ -166,9 +177,41 @@ mod tests {
         assert_eq!(rational(0, 1).try_sqrt().unwrap(), rational(0, 1));
         let err = rational(8, 1).try_sqrt().unwrap_err().to_string();
         assert!(err.contains("√2"), "{err}");
-        assert!(matches!(rational(-1, 4).try_sqrt(), Err(Error::NegativeSqrt { .. })));
-        assert_eq!(square_free_part(&BigInt::from(72)), (BigInt::from(6), BigInt::from(2)));
-        assert_eq!(square_free_part(&BigInt::from(49)), (BigInt::from(7), BigInt::from(1)));
+        assert!(matches!(
+            rational(-1, 4).try_sqrt(),
+            Err(Error::NegativeSqrt { .. })
+        ));
+        assert_eq!(
+            square_free_part(&BigInt::from(72)),
+            (BigInt::from(6), BigInt::from(2))
+        );
+        assert_eq!(
+            square_free_part(&BigInt::from(49)),
+            (BigInt::from(7), BigInt::from(1))
+        );
+        assert_eq!(
+            square_free_part(&BigInt::from(12)),
+            (BigInt::from(2), BigInt::from(3))
+        );
+        assert_eq!(
+            square_free_part(&BigInt::from(1)),
+            (BigInt::from(1), BigInt::from(1))
+        );
+        // 2^3 · 3^5 · 1000003^2 = (2·9·1000003)^2 · (2·3)
+        let n = BigInt::from(8 * 243) * BigInt::from(1_000_003u64) * BigInt::from(1_000_003u64);
+        assert_eq!(
+            square_free_part(&n),
+            (BigInt::from(18 * 1_000_003u64), BigInt::from(6))
+        );
+        for n in 1..2000u32 {
+            let (k, m) = square_free_part(&BigInt::from(n));
+            assert_eq!(&k * &k * &m, BigInt::from(n));
+            let mm: u32 = m.try_into().unwrap();
+            assert!(
+                (2..mm).all(|p| mm % (p * p) != 0),
+                "{n}: {mm} is not square-free"
+            );
+        }
     }
 
     #[test]

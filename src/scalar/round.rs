@@ -119,11 +119,17 @@ mod tests {
     fn extremes() {
         let big = BigInt::from(1) << 1100u32;
         assert_eq!(ratio_to_f64(&big, &BigInt::from(1)), f64::INFINITY);
-        assert_eq!(ratio_to_f64(&-big.clone(), &BigInt::from(1)), f64::NEG_INFINITY);
+        assert_eq!(
+            ratio_to_f64(&-big.clone(), &BigInt::from(1)),
+            f64::NEG_INFINITY
+        );
         assert_eq!(ratio_to_f64(&BigInt::from(1), &big), 0.0);
         let tiny = BigInt::from(1) << 1074u32;
         assert_eq!(ratio_to_f64(&BigInt::from(1), &tiny), f64::from_bits(1));
-        assert_eq!(ratio_to_f64(&BigInt::from(3), &(tiny.clone() << 1u32)), f64::from_bits(2));
+        assert_eq!(
+            ratio_to_f64(&BigInt::from(3), &(tiny.clone() << 1u32)),
+            f64::from_bits(2)
+        );
         assert_eq!(ratio_to_f64(&BigInt::from(1), &(tiny << 1u32)), 0.0); // tie to even
     }
 }

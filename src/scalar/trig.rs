@@ -219,15 +219,25 @@ mod tests {
         assert_eq!(cos_pi_surd(13, 6).unwrap(), cos_pi_surd(1, 6).unwrap());
         assert_eq!(cos_pi_surd(1, -3).unwrap(), cos_pi_surd(1, 3).unwrap());
         assert!(cos_pi_surd(1, 0).is_err());
-        assert_eq!(cos_pi_surd(i64::MIN, i64::MAX).unwrap(), cos_pi_surd(i64::MIN, i64::MAX).unwrap());
+        assert_eq!(
+            cos_pi_surd(i64::MIN, i64::MAX).unwrap(),
+            cos_pi_surd(i64::MIN, i64::MAX).unwrap()
+        );
     }
 
     #[test]
     fn needs_descriptions() {
-        assert_eq!(cos_pi_surd(1, 8).unwrap(), SurdForm::Needs("√(2 + √2)".into()));
-        let SurdForm::Needs(s) = cos_pi_surd(2, 7).unwrap() else { panic!() };
+        assert_eq!(
+            cos_pi_surd(1, 8).unwrap(),
+            SurdForm::Needs("√(2 + √2)".into())
+        );
+        let SurdForm::Needs(s) = cos_pi_surd(2, 7).unwrap() else {
+            panic!()
+        };
         assert!(s.contains("degree 3"), "{s}");
-        let SurdForm::Needs(s) = cos_pi_surd(1, 16).unwrap() else { panic!() };
+        let SurdForm::Needs(s) = cos_pi_surd(1, 16).unwrap() else {
+            panic!()
+        };
         assert!(s.contains("nested"), "{s}");
     }
 

@@ -33,7 +33,8 @@ fn arithmetic_in_all_operator_forms() {
 fn equality_and_hash_ignore_representation() {
     use std::collections::hash_map::DefaultHasher;
     let x = q3((1, 2), (1, 2));
-    let unreduced = Quadratic::<3>::from_parts_unreduced(BigInt::from(6), BigInt::from(6), BigInt::from(12));
+    let unreduced =
+        Quadratic::<3>::from_parts_unreduced(BigInt::from(6), BigInt::from(6), BigInt::from(12));
     assert_eq!(x, unreduced);
     let h = |v: &Q3| {
         let mut s = DefaultHasher::new();
@@ -51,16 +52,26 @@ fn normalize_many_shares_a_reduced_denominator() {
     Q3::normalize_many(&mut v);
     assert_eq!(v, before);
     assert!(v.iter().all(|x| x.den == BigInt::from(6)));
-    let mut w = [Quadratic::<3>::from_parts_unreduced(BigInt::from(4), BigInt::from(2), BigInt::from(8))];
+    let mut w = [Quadratic::<3>::from_parts_unreduced(
+        BigInt::from(4),
+        BigInt::from(2),
+        BigInt::from(8),
+    )];
     Q3::normalize_many(&mut w);
-    assert_eq!((w[0].a.clone(), w[0].b.clone(), w[0].den.clone()), (BigInt::from(2), BigInt::from(1), BigInt::from(4)));
+    assert_eq!(
+        (w[0].a.clone(), w[0].b.clone(), w[0].den.clone()),
+        (BigInt::from(2), BigInt::from(1), BigInt::from(4))
+    );
 }
 
 #[test]
 fn inverse() {
     let x = q3((2, 3), (-5, 7));
     assert_eq!(&x * &x.try_inv().unwrap(), Q3::one());
-    assert!(matches!(Q3::zero().try_inv(), Err(Error::DivisionByZero { .. })));
+    assert!(matches!(
+        Q3::zero().try_inv(),
+        Err(Error::DivisionByZero { .. })
+    ));
     let two = Q3::from(2);
     assert_eq!(two.try_div(&Q3::from(4)).unwrap(), q3((1, 2), (0, 1)));
 }
@@ -71,9 +82,22 @@ fn sign_and_order_are_exact() {
     assert_eq!(q3((-1351, 780), (1, 1)).sign(), Ordering::Less);
     assert_eq!(q3((-265, 153), (1, 1)).sign(), Ordering::Greater);
     assert_eq!(Q3::zero().sign(), Ordering::Equal);
-    let mut v = vec![q3((2, 1), (0, 1)), q3((0, 1), (1, 1)), q3((1, 1), (1, 2)), q3((-1, 1), (1, 1))];
+    let mut v = vec![
+        q3((2, 1), (0, 1)),
+        q3((0, 1), (1, 1)),
+        q3((1, 1), (1, 2)),
+        q3((-1, 1), (1, 1)),
+    ];
     v.sort();
-    assert_eq!(v, vec![q3((-1, 1), (1, 1)), q3((0, 1), (1, 1)), q3((1, 1), (1, 2)), q3((2, 1), (0, 1))]);
+    assert_eq!(
+        v,
+        vec![
+            q3((-1, 1), (1, 1)),
+            q3((0, 1), (1, 1)),
+            q3((1, 1), (1, 2)),
+            q3((2, 1), (0, 1))
+        ]
+    );
 }
 
 #[test]
@@ -82,17 +106,24 @@ fn to_f64_is_correctly_rounded_under_cancellation() {
     let base = Q2::new(rational(-1, 1), rational(1, 1));
     let mut x = Q2::one();
     for _ in 0..30 {
-        x = x * &base;
+        x *= &base;
     }
-    assert_eq!(x, Q2::new(rational(152139002499, 1), rational(-107578520350, 1)));
+    assert_eq!(
+        x,
+        Q2::new(rational(152139002499, 1), rational(-107578520350, 1))
+    );
     let naive = 152139002499.0 - 107578520350.0 * 2f64.sqrt();
-    assert!((naive - 3.2865e-12).abs() > 1e-13, "the naive value is wrong: {naive}");
+    assert!(
+        (naive - 3.2865e-12).abs() > 1e-13,
+        "the naive value is wrong: {naive}"
+    );
     let f = x.to_f64();
-    assert!((f - 3.2865240123082e-12).abs() < 1e-24, "{f}");
+    // the correctly rounded value of 3.2864682414575872366…e-12
+    assert_eq!(f, 3.286468241457587e-12);
     // a correctly rounded value: (√2 − 1)^30 = 1/(√2 + 1)^30, and (√2 + 1)^30 has no cancellation
     let mut y = Q2::one();
     for _ in 0..30 {
-        y = y * Q2::new(rational(1, 1), rational(1, 1));
+        y *= Q2::new(rational(1, 1), rational(1, 1));
     }
     assert_eq!(f, 1.0 / y.to_f64());
     assert_eq!(Q3::sqrt_d().to_f64(), 3f64.sqrt());
@@ -105,16 +136,37 @@ fn to_f64_is_correctly_rounded_under_cancellation() {
 fn sqrt_in_the_field() {
     assert_eq!(q3((4, 9), (0, 1)).try_sqrt().unwrap(), q3((2, 3), (0, 1)));
     assert_eq!(q3((3, 4), (0, 1)).try_sqrt().unwrap(), q3((0, 1), (1, 2)));
-    assert_eq!(Q2::new(rational(3, 1), rational(2, 1)).try_sqrt().unwrap(), Q2::new(rational(1, 1), rational(1, 1)));
-    assert_eq!(Q2::new(rational(3, 1), rational(-2, 1)).try_sqrt().unwrap(), Q2::new(rational(-1, 1), rational(1, 1)));
-    assert!(matches!(q3((-1, 1), (0, 1)).try_sqrt(), Err(Error::NegativeSqrt { .. })));
-    assert!(matches!(q3((2, 1), (0, 1)).try_sqrt(), Err(Error::NotInField { .. })));
-    assert!(matches!(q3((1, 1), (1, 1)).try_sqrt(), Err(Error::NotInField { .. })));
+    assert_eq!(
+        Q2::new(rational(3, 1), rational(2, 1)).try_sqrt().unwrap(),
+        Q2::new(rational(1, 1), rational(1, 1))
+    );
+    assert_eq!(
+        Q2::new(rational(3, 1), rational(-2, 1)).try_sqrt().unwrap(),
+        Q2::new(rational(-1, 1), rational(1, 1))
+    );
+    assert!(matches!(
+        q3((-1, 1), (0, 1)).try_sqrt(),
+        Err(Error::NegativeSqrt { .. })
+    ));
+    assert!(matches!(
+        q3((2, 1), (0, 1)).try_sqrt(),
+        Err(Error::NotInField { .. })
+    ));
+    assert!(matches!(
+        q3((1, 1), (1, 1)).try_sqrt(),
+        Err(Error::NotInField { .. })
+    ));
 }
 
 #[test]
 fn invalid_radicands_are_typed_errors() {
-    for (bad, needle) in [(4, "2²"), (12, "ℚ(√3)"), (1, "rational"), (0, "rational"), (-3, "real")] {
+    for (bad, needle) in [
+        (4, "2²"),
+        (12, "ℚ(√3)"),
+        (1, "rational"),
+        (0, "rational"),
+        (-3, "real"),
+    ] {
         let e = match bad {
             4 => Quadratic::<4>::try_sqrt_d(),
             12 => Quadratic::<12>::try_sqrt_d().map(|_| Quadratic::<4>::zero()),
@@ -132,9 +184,23 @@ fn invalid_radicands_are_typed_errors() {
 
 #[test]
 fn trig_in_q_sqrt_d() {
-    assert_eq!(Q3::try_cos_sin_pi(1, 3).unwrap(), (q3((1, 2), (0, 1)), q3((0, 1), (1, 2))));
-    assert_eq!(Q2::try_cos_sin_pi(3, 4).unwrap(), (Q2::new(rational(0, 1), rational(-1, 2)), Q2::new(rational(0, 1), rational(1, 2))));
-    let (c, _) = Quadratic::<5>::try_cos_sin_pi(1, 5).map_err(|e| e.to_string()).unwrap_err().split_once("sin").map(|_| (0, 0)).unwrap();
+    assert_eq!(
+        Q3::try_cos_sin_pi(1, 3).unwrap(),
+        (q3((1, 2), (0, 1)), q3((0, 1), (1, 2)))
+    );
+    assert_eq!(
+        Q2::try_cos_sin_pi(3, 4).unwrap(),
+        (
+            Q2::new(rational(0, 1), rational(-1, 2)),
+            Q2::new(rational(0, 1), rational(1, 2))
+        )
+    );
+    let (c, _) = Quadratic::<5>::try_cos_sin_pi(1, 5)
+        .map_err(|e| e.to_string())
+        .unwrap_err()
+        .split_once("sin")
+        .map(|_| (0, 0))
+        .unwrap();
     assert_eq!(c, 0);
     let e = Q2::try_cos_sin_pi(1, 6).unwrap_err().to_string();
     assert!(e.contains("√3") && e.contains("ℚ(√2)"), "{e}");

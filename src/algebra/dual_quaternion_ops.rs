@@ -1,0 +1,102 @@
+//! Operators on [`DualQuaternion<T>`], for any scalar `T: Ring`.
+//!
+//! Provided, each in the four forms `a op b`, `a op &b`, `&a op b`, `&a op &b` and as `op=`
+//! (by value and by reference):
+//! - `DualQuaternion + DualQuaternion`, `DualQuaternion − DualQuaternion` (coefficient-wise;
+//!   `+` is not composition of motions, `*` is);
+//! - `DualQuaternion × DualQuaternion` (the product; composition of motions, later motions on
+//!   the left), followed by one [`Ring::normalize_many`] hint on all eight coefficients;
+//! - `DualQuaternion × T` (scaling every coefficient, [`DualQuaternion::scale`]);
+//! - unary `−DualQuaternion`.
+//!
+//! The canonical implementation of each operator takes both operands by reference; the other
+//! forms are derived by `forward_binop!` / `forward_neg!`.
+
+use super::{DualQuaternion, Quaternion};
+use crate::scalar::Ring;
+use core::ops::{Add, Mul, Neg, Sub};
+
+// (r₁ + εd₁) + (r₂ + εd₂) = (r₁ + r₂) + ε(d₁ + d₂)
+impl<'b, T: Ring> Add<&'b DualQuaternion<T>> for &DualQuaternion<T> {
+    type Output = DualQuaternion<T>;
+    fn add(self, rhs: &'b DualQuaternion<T>) -> DualQuaternion<T> {
+        DualQuaternion::new(
+            self.real.clone().add_owned(&rhs.real),
+            self.dual.clone().add_owned(&rhs.dual),
+        )
+    }
+}
+forward_binop!([T: Ring] DualQuaternion<T>, DualQuaternion<T>, Add, add, AddAssign, add_assign; T: Ring);
+
+// (r₁ + εd₁) − (r₂ + εd₂) = (r₁ − r₂) + ε(d₁ − d₂)
+impl<'b, T: Ring> Sub<&'b DualQuaternion<T>> for &DualQuaternion<T> {
+    type Output = DualQuaternion<T>;
+    fn sub(self, rhs: &'b DualQuaternion<T>) -> DualQuaternion<T> {
+        DualQuaternion::new(
+            self.real.clone().sub_owned(&rhs.real),
+            self.dual.clone().sub_owned(&rhs.dual),
+        )
+    }
+}
+forward_binop!([T: Ring] DualQuaternion<T>, DualQuaternion<T>, Sub, sub, SubAssign, sub_assign; T: Ring);
+
+/// The dual quaternion product (composition of motions: `α_t * α_r` rotates, then translates).
+///
+/// The three quaternion products are Hamilton products; the eight result coefficients get one
+/// [`Ring::normalize_many`] hint together. For exact `T` a zero dual part skips its products.
+///
+/// # Examples
+/// ```
+/// use exactdq::{DualQuaternion, rational};
+///
+/// let q = |n: i64| rational(n, 1);
+/// // ε·ε = 0
+/// let eps = DualQuaternion::from_coefficients([q(0), q(0), q(0), q(0), q(1), q(0), q(0), q(0)]);
+/// assert_eq!(&eps * &eps, DualQuaternion::zero());
+///
+/// // (i + εj)(j + εk) = ij + ε(ik + jj) = k + ε(−j − 1)
+/// let a = DualQuaternion::from_coefficients([q(0), q(1), q(0), q(0), q(0), q(0), q(1), q(0)]);
+/// let b = DualQuaternion::from_coefficients([q(0), q(0), q(1), q(0), q(0), q(0), q(0), q(1)]);
+/// assert_eq!(
+///     (a * b).coefficients(),
+///     [q(0), q(0), q(0), q(1), q(-1), q(0), q(-1), q(0)],
+/// );
+/// ```
+// (r₁ + εd₁)(r₂ + εd₂) = r₁r₂ + ε(r₁d₂ + d₁r₂), since ε² = 0
+impl<'b, T: Ring> Mul<&'b DualQuaternion<T>> for &DualQuaternion<T> {
+    type Output = DualQuaternion<T>;
+    fn mul(self, rhs: &'b DualQuaternion<T>) -> DualQuaternion<T> {
+        let (r1, d1) = (&self.real, &self.dual);
+        let (r2, d2) = (&rhs.real, &rhs.dual);
+        let real = r1.mul_raw(r2);
+        // Exact zeros (pure rotations) skip their products; f64 always computes them, so that
+        // NaN, infinities and signed zeros propagate as IEEE arithmetic says.
+        let skip = T::is_exact();
+        let dual = match (skip && d1.is_zero(), skip && d2.is_zero()) {
+            (true, true) => Quaternion::zero(),
+            (true, false) => r1.mul_raw(d2),
+            (false, true) => d1.mul_raw(r2),
+            (false, false) => r1.mul_raw(d2).add_owned(&d1.mul_raw(r2)),
+        };
+        DualQuaternion::new(real, dual).normalized()
+    }
+}
+forward_binop!([T: Ring] DualQuaternion<T>, DualQuaternion<T>, Mul, mul, MulAssign, mul_assign; T: Ring);
+
+// (r + εd)·t = rt + ε dt
+impl<'b, T: Ring> Mul<&'b T> for &DualQuaternion<T> {
+    type Output = DualQuaternion<T>;
+    fn mul(self, rhs: &'b T) -> DualQuaternion<T> {
+        self.scale(rhs)
+    }
+}
+forward_binop!([T: Ring] DualQuaternion<T>, T, Mul, mul, MulAssign, mul_assign; T: Ring);
+
+// −(r + εd) = −r + ε(−d)
+impl<T: Ring> Neg for &DualQuaternion<T> {
+    type Output = DualQuaternion<T>;
+    fn neg(self) -> DualQuaternion<T> {
+        DualQuaternion::new(-&self.real, -&self.dual)
+    }
+}
+forward_neg!([T: Ring] DualQuaternion<T>; T: Ring);

@@ -1,0 +1,65 @@
+//! Presentation: LaTeX and plain text, both from one format-neutral [`Formula`] tree.
+//!
+//! Every value converts to a [`Formula`] through [`ToFormula`]; a backend then spells the tree:
+//! [`latex`](fn@latex) / [`ToLatex::latex`] for LaTeX, [`plain`](fn@plain) / `Display` /
+//! [`ToPlain::plain`] for plain text in the expression language's syntax. The number and
+//! algebra layers know nothing of this module (their `Display` impls are in `plain.rs`).
+//!
+//! ```
+//! use exactdq::render::{ToLatex, latex};
+//! use exactdq::{Dual, rational};
+//!
+//! let x = Dual { real: rational(1, 6), dual: rational(-3, 2) };
+//! assert_eq!(latex(&x), r"\frac{1}{6} - \frac{3}{2}\varepsilon");
+//! assert_eq!(format!("{}", x.latex()), r"\frac{1}{6} - \frac{3}{2}\varepsilon");
+//! assert_eq!(x.to_string(), "1/6 - 3/2*eps");
+//! ```
+//!
+//! # Layout rules (the paper's, the same in every backend)
+//!
+//! 1. **Zeros are omitted**: a zero term is dropped; a value with no terms left is `0`.
+//! 2. **Unit coefficients are omitted**: `i`, not `1 i`; `\varepsilon j`, not `1\varepsilon j`;
+//!    a coefficient `-1` leaves just the sign (`- k`).
+//! 3. **Signs are folded**: a negative term is subtracted (`a - b`, never `a + -b`); a leading
+//!    negative term starts with `-`. Signs of factors are lifted in front of the product.
+//! 4. **Rationals** are `n` or `\frac{n}{d}` (`n/d`). **A surd** `b√D` with `b = ±p/q` is one
+//!    term: `\sqrt{3}`, `2\sqrt{3}`, `\frac{\sqrt{3}}{2}`, `\frac{3\sqrt{3}}{4}`
+//!    (`sqrt(3)`, `2*sqrt(3)`, `sqrt(3)/2`, `3*sqrt(3)/4`), with the sign in front. An element
+//!    `a + b√D` of ℚ(√D) is the rational part, then the surd term.
+//! 5. **`f64`** values are integers when integral, otherwise Rust's shortest round-trip decimal
+//!    (`0.8660254037844386`), never an exponent; `-0.0` is `0`.
+//! 6. **A dual number** `a + bε` is `a`, then `b` times `ε` (`\frac{3}{4}\varepsilon`). **A
+//!    quaternion** is `w`, then `x i`, `y j`, `z k`.
+//! 7. **A dual quaternion** (the default [`Layout::Paper`]) is the scalar part as a dual number,
+//!    then, for each unit `i`, `j`, `k`, its dual-number coefficient times the unit. Other
+//!    layouts: [`Layout::Terms`] (eight terms, `… + 4\varepsilon i`) and [`Layout::Parts`]
+//!    (`r + \varepsilon\left(d\right)`), through [`dual_quaternion_formula`].
+//! 8. **Coefficient times unit** (rules 6 and 7): the coefficient comes first. A coefficient
+//!    that is a sum of two or more terms is parenthesised (`\left(\frac{1}{3} + \sqrt{3}\right)
+//!    i`, `\left(\frac{5}{12} - \frac{\sqrt{3}}{2}\right)\varepsilon`). A single-term
+//!    coefficient is not: a product merges into one product (`4\varepsilon i`,
+//!    `\left(\frac{1}{3} + \sqrt{3}\right)\varepsilon j`), and a negative one folds into the
+//!    surrounding sum (`1 - \frac{1}{3}\varepsilon i`, where the paper prints
+//!    `1 + \left(-\frac{1}{3}\varepsilon\right) i`).
+//! 9. **Parentheses only where precedence needs them**, decided in one place for every
+//!    backend (from loosest to tightest: `=`, sum, unary minus, product, power, atom; a
+//!    LaTeX `\frac` binds like a power, a plain `a/b` like a product). LaTeX writes
+//!    `\left(…\right)`, plain text `(…)`.
+//! 10. **LaTeX spacing** in a product: a space before a factor that starts with a letter
+//!     (`\frac{1}{6} i`, `\varepsilon i`, `\right) i`), ` \cdot ` before one that starts with a
+//!     digit, nothing otherwise (`3\sqrt{3}`, `\frac{3}{4}\varepsilon`).
+//!
+//! So the paper's α renders as
+//! `\frac{\sqrt{3}}{2} + \frac{3}{4}\varepsilon + \left(\frac{1}{6} + \left(-\frac{1}{6} -
+//! \frac{3\sqrt{3}}{4}\right)\varepsilon\right) i + …`, and in plain text as
+//! `sqrt(3)/2 + 3/4*eps + (1/6 + (-1/6 - 3*sqrt(3)/4)*eps)*i + …`.
+
+mod formula;
+mod latex;
+mod plain;
+#[cfg(test)]
+mod tests;
+
+pub use formula::{Accent, Formula, Layout, Symbol, ToFormula, dual_quaternion_formula};
+pub use latex::{Latex, ToLatex, latex, write_latex};
+pub use plain::{Plain, ToPlain, plain, write_plain};

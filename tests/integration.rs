@@ -1,0 +1,5 @@
+mod laws;
+mod paper;
+mod render;
+mod support;
+mod workloads;

@@ -1,0 +1,565 @@
+//! Algebraic and geometric laws, checked by property tests with exact `==` (no tolerances),
+//! except where an `f64` value is compared with the exact one it approximates.
+//!
+//! - scalar field laws on ℚ(√3), ℚ and ℚ(√2): ring axioms, inverses, exact sign and order, the
+//!   correctly rounded conversion to `f64`, and `Hash` agreeing with `==`;
+//! - quaternion and dual quaternion products: associativity, distributivity, the (anti-)
+//!   multiplicativity of every conjugate, the multiplicative norm, and inverses;
+//! - rigid motions built exactly: unit norm, exact preservation of distances, composition, and
+//!   agreement of the same motion built in `f64`.
+
+use crate::support::{
+    Motion, config, dual_q3, dual_quaternion_q3, motion, near_zero_q2, near_zero_q3,
+    nonzero_rational, point_q3, q2, q3, quaternion_q2, quaternion_q3, rational_scalar,
+};
+use exactdq::check::cross_check;
+use exactdq::geometry::{Vector3, compose, transform_point};
+use exactdq::{
+    Dual, DualQuaternion, Error, Field, Q3, Quadratic, Quaternion, Rational, Ring, Signed, ToF64,
+};
+use num_traits::Zero;
+use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
+use std::cmp::Ordering;
+use std::collections::hash_map::DefaultHasher;
+use std::fmt::Debug;
+use std::hash::{Hash, Hasher};
+
+type Outcome = Result<(), TestCaseError>;
+
+/// Turns a library error into a test failure that names it.
+fn ok<V>(r: exactdq::Result<V>, what: &str) -> Result<V, TestCaseError> {
+    r.map_err(|e| TestCaseError::fail(format!("{what}: {e}")))
+}
+
+fn hash_of<V: Hash>(v: &V) -> u64 {
+    let mut h = DefaultHasher::new();
+    v.hash(&mut h);
+    h.finish()
+}
+
+// ---------------------------------------------------------------- scalar laws, generic
+
+/// The commutative ring axioms, with `==`.
+fn ring_laws<T: Ring>(a: &T, b: &T, c: &T) -> Outcome {
+    let (a, b, c) = (a.clone(), b.clone(), c.clone());
+    prop_assert_eq!(a.clone() + &b, b.clone() + &a, "a + b = b + a");
+    prop_assert_eq!(a.clone() * &b, b.clone() * &a, "a·b = b·a");
+    prop_assert_eq!(
+        (a.clone() + &b) + &c,
+        a.clone() + &(b.clone() + &c),
+        "(a + b) + c = a + (b + c)"
+    );
+    prop_assert_eq!(
+        (a.clone() * &b) * &c,
+        a.clone() * &(b.clone() * &c),
+        "(a·b)·c = a·(b·c)"
+    );
+    prop_assert_eq!(
+        a.clone() * &(b.clone() + &c),
+        a.clone() * &b + &(a.clone() * &c),
+        "a·(b + c) = a·b + a·c"
+    );
+    prop_assert_eq!(
+        (a.clone() - &b) * &c,
+        a.clone() * &c - &(b.clone() * &c),
+        "(a − b)·c = a·c − b·c"
+    );
+    prop_assert_eq!(T::zero() + &a, a.clone(), "0 + a = a");
+    prop_assert_eq!(T::one() * &a, a.clone(), "1·a = a");
+    prop_assert_eq!(T::zero() * &a, T::zero(), "0·a = 0");
+    prop_assert!((a.clone() + &(-a.clone())).is_zero(), "a + (−a) = 0");
+    prop_assert_eq!(
+        a.clone() - &b,
+        a.clone() + &(-b.clone()),
+        "a − b = a + (−b)"
+    );
+    prop_assert_eq!(a.double(), a.clone() + &a, "double(a) = a + a");
+    Ok(())
+}
+
+/// Inverses and division: `x·x⁻¹ = 1` for `x ≠ 0`, an error for `x = 0`.
+fn field_laws<T: Field>(a: &T, b: &T) -> Outcome {
+    if a.is_zero() {
+        prop_assert!(a.try_inv().is_err(), "0⁻¹ must be an error");
+        prop_assert!(b.try_div(a).is_err(), "b / 0 must be an error");
+    } else {
+        let inv = ok(a.try_inv(), "a⁻¹")?;
+        prop_assert_eq!(a.clone() * &inv, T::one(), "a·a⁻¹ = 1");
+        prop_assert_eq!(ok(inv.try_inv(), "(a⁻¹)⁻¹")?, a.clone(), "(a⁻¹)⁻¹ = a");
+        let q = ok(b.try_div(a), "b / a")?;
+        prop_assert_eq!(q * a, b.clone(), "(b / a)·a = b");
+    }
+    prop_assert_eq!(a.half().double(), a.clone(), "2·(a/2) = a");
+    Ok(())
+}
+
+/// The exact sign, the order it induces (through `Ord`, `PartialOrd` and `cmp_exact`), and
+/// their agreement with the correctly rounded `f64` value.
+fn order_laws<T: Signed + Ord + ToF64>(a: &T, b: &T, c: &T) -> Outcome {
+    // the sign matches the f64 value (no underflow for these magnitudes)
+    for x in [a, b, c] {
+        let f = x.to_f64();
+        prop_assert!(f.is_finite(), "to_f64 is finite");
+        prop_assert_eq!(
+            Some(x.sign()),
+            f.partial_cmp(&0.0),
+            "sign of {:?} (≈ {})",
+            x,
+            f
+        );
+        prop_assert_eq!(x.sign(), x.cmp(&T::zero()), "sign = cmp with 0");
+        prop_assert_eq!(
+            (-x.clone()).sign(),
+            x.sign().reverse(),
+            "sign(−x) = −sign(x)"
+        );
+        let abs = x.abs_exact();
+        prop_assert!(abs.sign() != Ordering::Less, "|x| ≥ 0");
+        prop_assert!(abs == *x || abs == -x.clone(), "|x| = ±x");
+    }
+    // Ord, PartialOrd, cmp_exact and the sign of the difference agree
+    let ab = a.cmp(b);
+    prop_assert_eq!(Some(ab), a.partial_cmp(b));
+    prop_assert_eq!(ab, a.cmp_exact(b));
+    prop_assert_eq!(ab, (a.clone() - b).sign());
+    prop_assert_eq!(ab, b.cmp(a).reverse(), "antisymmetry");
+    prop_assert_eq!(ab == Ordering::Equal, a == b, "cmp = Equal exactly when ==");
+    // a sorted triple is pairwise ordered (transitivity)
+    let mut sorted = [a.clone(), b.clone(), c.clone()];
+    sorted.sort();
+    prop_assert!(sorted[0] <= sorted[1] && sorted[1] <= sorted[2] && sorted[0] <= sorted[2]);
+    prop_assert!(
+        sorted[0].to_f64() <= sorted[2].to_f64(),
+        "to_f64 is monotone"
+    );
+    // compatible with + and with × by a positive number
+    prop_assert_eq!(
+        (a.clone() + c).cmp(&(b.clone() + c)),
+        ab,
+        "a < b ⇒ a + c < b + c"
+    );
+    let c2 = c.clone() * c;
+    if !c2.is_zero() {
+        prop_assert_eq!(
+            (a.clone() * &c2).cmp(&(b.clone() * &c2)),
+            ab,
+            "c² > 0 preserves <"
+        );
+    }
+    // monotonicity of the rounding: a < b ⇒ to_f64(a) ≤ to_f64(b)
+    if ab == Ordering::Less {
+        prop_assert!(a.to_f64() <= b.to_f64());
+    }
+    Ok(())
+}
+
+/// `to_f64` of a sum (product) is the sum (product) of the `to_f64`s up to a few roundings.
+fn f64_laws<T: Ring + ToF64 + Debug>(a: &T, b: &T) -> Outcome {
+    let (fa, fb) = (a.to_f64(), b.to_f64());
+    let sum = (a.clone() + b).to_f64();
+    let bound = 4.0 * f64::EPSILON * (fa.abs() + fb.abs());
+    prop_assert!(
+        (sum - (fa + fb)).abs() <= bound,
+        "to_f64({:?} + {:?}) = {} but {} + {} = {}",
+        a,
+        b,
+        sum,
+        fa,
+        fb,
+        fa + fb
+    );
+    let product = (a.clone() * b).to_f64();
+    let bound = 4.0 * f64::EPSILON * (fa * fb).abs();
+    prop_assert!(
+        (product - fa * fb).abs() <= bound,
+        "to_f64({:?} · {:?}) = {} but {} · {} = {}",
+        a,
+        b,
+        product,
+        fa,
+        fb,
+        fa * fb
+    );
+    prop_assert_eq!((-a.clone()).to_f64(), -fa, "to_f64(−a) = −to_f64(a)");
+    Ok(())
+}
+
+/// Equal values hash equally, whatever their internal representation: `x`, `(x·k)/k` and
+/// `(x + y) − y` are equal but (for lazily reduced types) stored differently.
+fn hash_laws<T: Field + Hash>(x: &T, y: &T, k: &Rational) -> Outcome {
+    let k = T::from_rational(k);
+    let k_inv = ok(k.try_inv(), "k⁻¹")?;
+    let scaled = x.clone() * &k * &k_inv;
+    let shifted = x.clone() + y - y;
+    prop_assert_eq!(&scaled, x);
+    prop_assert_eq!(&shifted, x);
+    prop_assert_eq!(hash_of(&scaled), hash_of(x), "hash((x·k)/k) = hash(x)");
+    prop_assert_eq!(hash_of(&shifted), hash_of(x), "hash((x + y) − y) = hash(x)");
+    Ok(())
+}
+
+macro_rules! scalar_laws {
+    ($module:ident, $t:ty, $strategy:expr) => {
+        mod $module {
+            use super::*;
+
+            proptest! {
+                #![proptest_config(config())]
+
+                #[test]
+                fn ring_axioms(a in $strategy, b in $strategy, c in $strategy) {
+                    ring_laws::<$t>(&a, &b, &c)?;
+                }
+
+                #[test]
+                fn inverse_and_division(a in $strategy, b in $strategy) {
+                    field_laws::<$t>(&a, &b)?;
+                }
+
+                #[test]
+                fn sign_and_order(a in $strategy, b in $strategy, c in $strategy) {
+                    order_laws::<$t>(&a, &b, &c)?;
+                }
+
+                #[test]
+                fn to_f64_of_sums_and_products(a in $strategy, b in $strategy) {
+                    f64_laws::<$t>(&a, &b)?;
+                }
+
+                #[test]
+                fn hash_agrees_with_eq(x in $strategy, y in $strategy, k in nonzero_rational()) {
+                    hash_laws::<$t>(&x, &y, &k)?;
+                }
+            }
+        }
+    };
+}
+
+scalar_laws!(q3_scalar, Q3, q3());
+scalar_laws!(rational_field, Rational, rational_scalar());
+scalar_laws!(q2_scalar, Quadratic<2>, q2());
+
+/// Tiny values with large, nearly cancelling coefficients: exact sign, exact order against a
+/// neighbour, and a correctly rounded `f64` (checked against the cancellation-free reciprocal).
+fn near_zero_laws<const D: i64>(x: &Quadratic<D>, y: &Quadratic<D>) -> Outcome {
+    prop_assert!(!x.is_zero());
+    let f = x.to_f64();
+    prop_assert_eq!(
+        Some(x.sign()),
+        f.partial_cmp(&0.0),
+        "sign of {:?} (≈ {:e})",
+        x,
+        f
+    );
+    // x = ±(m/k)·u^n with |u| < 1, so 1/x has no cancellation and converts accurately
+    let inv = ok(x.try_inv(), "x⁻¹")?;
+    let f_inv = inv.to_f64();
+    prop_assert!(
+        ((f * f_inv) - 1.0).abs() <= 4.0 * f64::EPSILON,
+        "to_f64({:?}) = {:e}, but 1/to_f64(x⁻¹) = {:e}",
+        x,
+        f,
+        1.0 / f_inv
+    );
+    // y + x is next to y, yet exactly ordered
+    let z = y.clone() + x;
+    prop_assert_eq!(z.cmp(y), x.sign(), "y + x vs y has the sign of x");
+    prop_assert!(z != *y);
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn near_zero_q3_is_exact(x in near_zero_q3(), y in q3()) {
+        near_zero_laws(&x, &y)?;
+    }
+
+    #[test]
+    fn near_zero_q2_is_exact(x in near_zero_q2(), y in q2()) {
+        near_zero_laws(&x, &y)?;
+    }
+}
+
+// ---------------------------------------------------------------- quaternions
+
+fn quaternion_laws<T: Field>(p: &Quaternion<T>, q: &Quaternion<T>, r: &Quaternion<T>) -> Outcome {
+    prop_assert_eq!((p * q) * r, p * (q * r), "(pq)r = p(qr)");
+    prop_assert_eq!(p * (q + r), p * q + p * r, "p(q + r) = pq + pr");
+    prop_assert_eq!((p + q) * r, p * r + q * r, "(p + q)r = pr + qr");
+    prop_assert_eq!(
+        (p * q).conjugate(),
+        q.conjugate() * p.conjugate(),
+        "conj(pq) = conj(q)conj(p)"
+    );
+    prop_assert_eq!(
+        (p * q).norm_squared(),
+        p.norm_squared() * q.norm_squared(),
+        "|pq|² = |p|²|q|²"
+    );
+    prop_assert_eq!(
+        p * p.conjugate(),
+        Quaternion::from_scalar(p.norm_squared()),
+        "p p̄ = |p|²"
+    );
+    Ok(())
+}
+
+fn quaternion_inverse_laws<T: Field>(p: &Quaternion<T>, q: &Quaternion<T>) -> Outcome {
+    if p.is_zero() {
+        prop_assert!(p.try_inverse().is_err(), "0 has no inverse");
+        return Ok(());
+    }
+    let inv = ok(p.try_inverse(), "p⁻¹")?;
+    prop_assert_eq!(p * &inv, Quaternion::one(), "p p⁻¹ = 1");
+    prop_assert_eq!(&inv * p, Quaternion::one(), "p⁻¹ p = 1");
+    if !q.is_zero() {
+        let pq_inv = ok((p * q).try_inverse(), "(pq)⁻¹")?;
+        let q_inv = ok(q.try_inverse(), "q⁻¹")?;
+        prop_assert_eq!(pq_inv, q_inv * inv, "(pq)⁻¹ = q⁻¹p⁻¹");
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn quaternion_q3_product_laws(p in quaternion_q3(), q in quaternion_q3(), r in quaternion_q3()) {
+        quaternion_laws(&p, &q, &r)?;
+    }
+
+    #[test]
+    fn quaternion_q2_product_laws(p in quaternion_q2(), q in quaternion_q2(), r in quaternion_q2()) {
+        quaternion_laws(&p, &q, &r)?;
+    }
+
+    #[test]
+    fn quaternion_q3_inverse(p in quaternion_q3(), q in quaternion_q3()) {
+        quaternion_inverse_laws(&p, &q)?;
+    }
+
+}
+
+#[test]
+fn quaternion_zero_has_no_inverse() {
+    let zero = Quaternion::<Q3>::zero();
+    assert!(matches!(
+        zero.try_inverse(),
+        Err(Error::NotInvertible { .. })
+    ));
+}
+
+// ---------------------------------------------------------------- dual numbers
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn dual_number_laws(a in dual_q3(), b in dual_q3(), c in dual_q3()) {
+        prop_assert_eq!((&a * &b) * &c, &a * &(&b * &c), "(ab)c = a(bc)");
+        prop_assert_eq!(&a * &b, &b * &a, "ab = ba");
+        prop_assert_eq!(&a * &(&b + &c), &a * &b + &a * &c, "a(b + c) = ab + ac");
+        prop_assert_eq!(
+            &a * &a.conjugate(),
+            Dual::from_real(a.real.clone() * &a.real),
+            "(x + yε)(x − yε) = x²"
+        );
+        prop_assert_eq!((&a * &b).conjugate(), a.conjugate() * b.conjugate(), "conj(ab) = conj(a)conj(b)");
+    }
+
+    #[test]
+    fn dual_number_inverse(a in dual_q3()) {
+        if a.real.is_zero() {
+            prop_assert!(
+                matches!(a.try_inverse(), Err(Error::NotInvertible { .. })),
+                "{:?} must not be invertible",
+                a
+            );
+        } else {
+            let inv = ok(a.try_inverse(), "a⁻¹")?;
+            prop_assert_eq!(&a * &inv, Dual::one(), "a a⁻¹ = 1");
+            prop_assert_eq!(&inv * &a, Dual::one(), "a⁻¹ a = 1");
+        }
+    }
+
+    #[test]
+    fn dual_number_with_zero_real_part_has_no_inverse(b in q3()) {
+        let a = Dual::new(Q3::zero(), b);
+        prop_assert!(matches!(a.try_inverse(), Err(Error::NotInvertible { .. })), "{:?}", a);
+    }
+}
+
+// ---------------------------------------------------------------- dual quaternions
+
+/// The dual number `n` as a dual quaternion `n.real + ε n.dual`.
+fn dual_scalar(n: &Dual<Q3>) -> DualQuaternion<Q3> {
+    DualQuaternion::new(
+        Quaternion::from_scalar(n.real.clone()),
+        Quaternion::from_scalar(n.dual.clone()),
+    )
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn dual_quaternion_product_is_associative_and_distributive(
+        a in dual_quaternion_q3(),
+        b in dual_quaternion_q3(),
+        c in dual_quaternion_q3(),
+    ) {
+        prop_assert_eq!((&a * &b) * &c, &a * &(&b * &c), "(αβ)γ = α(βγ)");
+        prop_assert_eq!(&a * &(&b + &c), &a * &b + &a * &c, "α(β + γ) = αβ + αγ");
+        prop_assert_eq!((&a + &b) * &c, &a * &c + &b * &c, "(α + β)γ = αγ + βγ");
+        prop_assert_eq!(&a * &DualQuaternion::identity(), a.clone(), "α·1 = α");
+        prop_assert_eq!(&DualQuaternion::identity() * &a, a.clone(), "1·α = α");
+    }
+
+    #[test]
+    fn dual_quaternion_conjugates(a in dual_quaternion_q3(), b in dual_quaternion_q3()) {
+        let ab = &a * &b;
+        prop_assert_eq!(
+            ab.conjugate_quaternion(),
+            b.conjugate_quaternion() * a.conjugate_quaternion(),
+            "first kind: (αβ)‾ = β̄ᾱ"
+        );
+        prop_assert_eq!(
+            ab.conjugate_dual(),
+            a.conjugate_dual() * b.conjugate_dual(),
+            "second kind: (αβ)^ = α̂β̂"
+        );
+        prop_assert_eq!(
+            ab.conjugate_combined(),
+            b.conjugate_combined() * a.conjugate_combined(),
+            "third kind: (αβ)~ = β̃α̃"
+        );
+        prop_assert_eq!(
+            a.conjugate_combined(),
+            a.conjugate_quaternion().conjugate_dual(),
+            "third kind = first kind of second kind"
+        );
+        for (kind, twice) in [
+            ("first", a.conjugate_quaternion().conjugate_quaternion()),
+            ("second", a.conjugate_dual().conjugate_dual()),
+            ("third", a.conjugate_combined().conjugate_combined()),
+        ] {
+            prop_assert_eq!(&twice, &a, "the {} conjugate is an involution", kind);
+        }
+    }
+
+    #[test]
+    fn dual_quaternion_norm_is_multiplicative(a in dual_quaternion_q3(), b in dual_quaternion_q3()) {
+        prop_assert_eq!((&a * &b).norm(), a.norm() * b.norm(), "N(αβ) = N(α)N(β)");
+        prop_assert_eq!(&a * &a.conjugate_quaternion(), dual_scalar(&a.norm()), "N(α) = αᾱ");
+        prop_assert_eq!(a.norm() == Dual::one(), a.is_unit(), "is_unit ⇔ N(α) = 1");
+    }
+
+    #[test]
+    fn dual_quaternion_inverse(a in dual_quaternion_q3(), b in dual_quaternion_q3()) {
+        if a.real.is_zero() {
+            prop_assert!(
+                matches!(a.try_inverse(), Err(Error::NotInvertible { .. })),
+                "{:?} must not be invertible",
+                a
+            );
+            return Ok(());
+        }
+        let inv = ok(a.try_inverse(), "α⁻¹")?;
+        prop_assert_eq!(&a * &inv, DualQuaternion::identity(), "α α⁻¹ = 1");
+        prop_assert_eq!(&inv * &a, DualQuaternion::identity(), "α⁻¹ α = 1");
+        if !b.real.is_zero() {
+            let ab_inv = ok((&a * &b).try_inverse(), "(αβ)⁻¹")?;
+            let b_inv = ok(b.try_inverse(), "β⁻¹")?;
+            prop_assert_eq!(ab_inv, b_inv * inv, "(αβ)⁻¹ = β⁻¹α⁻¹");
+        }
+    }
+
+    #[test]
+    fn dual_quaternion_with_zero_real_part_has_no_inverse(a in dual_quaternion_q3()) {
+        let zero_real = DualQuaternion::from_dual(a.dual.clone());
+        prop_assert!(
+            matches!(zero_real.try_inverse(), Err(Error::NotInvertible { .. })),
+            "{:?}",
+            zero_real
+        );
+    }
+}
+
+// ---------------------------------------------------------------- rigid motions
+
+fn build_q3(m: &Motion) -> Result<DualQuaternion<Q3>, TestCaseError> {
+    ok(m.build::<Q3>(), "building the exact motion")
+}
+
+fn squared_distance(p: &Vector3<Q3>, q: &Vector3<Q3>) -> Q3 {
+    p.iter()
+        .zip(q)
+        .map(|(a, b)| {
+            let d = a.clone() - b;
+            d.clone() * &d
+        })
+        .fold(Q3::zero(), |acc, x| acc + &x)
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn built_motions_are_units(m in motion(), n in motion()) {
+        let (a, b) = (build_q3(&m)?, build_q3(&n)?);
+        prop_assert!(a.is_unit(), "{:?} built {:?}", m, a);
+        prop_assert!((&b * &a).is_unit(), "a product of motions is a motion");
+        prop_assert_eq!(a.norm(), Dual::one());
+        // the inverse of a unit is its first-kind conjugate
+        prop_assert_eq!(ok(a.try_inverse(), "α⁻¹")?, a.conjugate_quaternion());
+        // a doubled motion is not a unit, and cannot move points
+        let doubled = a.scale(&Q3::from(2));
+        prop_assert!(!doubled.is_unit());
+        let origin = [Q3::zero(), Q3::zero(), Q3::zero()];
+        prop_assert!(
+            matches!(transform_point(&doubled, origin), Err(Error::NotUnit { .. })),
+            "transform_point must refuse the non-unit {:?}",
+            doubled
+        );
+    }
+
+    #[test]
+    fn motions_preserve_distances_exactly(m in motion(), p in point_q3(), q in point_q3()) {
+        let a = build_q3(&m)?;
+        let tp = ok(transform_point(&a, p.clone()), "T(p)")?;
+        let tq = ok(transform_point(&a, q.clone()), "T(q)")?;
+        prop_assert_eq!(squared_distance(&tp, &tq), squared_distance(&p, &q), "|T(p) − T(q)|² = |p − q|²");
+        // the moved point is a point again: α ξ α̃ = 1 + ε(x'i + y'j + z'k)
+        let moved = exactdq::geometry::transform(&a, &exactdq::geometry::point(p.clone()));
+        prop_assert!(exactdq::geometry::is_point(&moved), "α ξ α̃ = {:?} is not a point", moved);
+        // and the inverse motion takes it back
+        let back = ok(transform_point(&a.conjugate_quaternion(), tp), "T⁻¹(T(p))")?;
+        prop_assert_eq!(back, p, "T⁻¹(T(p)) = p");
+    }
+
+    #[test]
+    fn composition_is_applying_one_after_another(m in motion(), n in motion(), p in point_q3()) {
+        let (a, b) = (build_q3(&m)?, build_q3(&n)?);
+        let ba = &b * &a;
+        prop_assert_eq!(&compose(&a, &b), &ba, "compose(a, b) = b·a");
+        let once = ok(transform_point(&ba, p.clone()), "(b·a)(p)")?;
+        let twice = ok(transform_point(&b, ok(transform_point(&a, p), "a(p)")?), "b(a(p))")?;
+        prop_assert_eq!(once, twice, "(b·a)(p) = b(a(p))");
+    }
+
+    #[test]
+    fn f64_motion_agrees_with_exact(m in motion(), p in point_q3()) {
+        let exact = build_q3(&m)?;
+        let float = ok(m.build::<f64>(), "building the f64 motion")?;
+        let motion_report = cross_check(&exact, &float);
+        prop_assert!(motion_report.agrees_within(1e-9), "motion: {}", motion_report);
+        let p_f64 = p.each_ref().map(ToF64::to_f64);
+        let exact_image = ok(transform_point(&exact, p), "exact T(p)")?;
+        let float_image = ok(transform_point(&float, p_f64), "f64 T(p)")?;
+        let report = cross_check(&exact_image, &float_image);
+        prop_assert!(report.agrees_within(1e-9), "point: {}", report);
+    }
+}

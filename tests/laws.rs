@@ -9,13 +9,17 @@
 //!   agreement of the same motion built in `f64`.
 
 use crate::support::{
-    Motion, config, dual_q3, dual_quaternion_q3, motion, near_zero_q2, near_zero_q3,
+    Motion, RotationSpec, config, dual_q3, dual_quaternion_q3, motion, near_zero_q2, near_zero_q3,
     nonzero_rational, point_q3, q2, q3, quaternion_q2, quaternion_q3, rational_scalar,
+    rotation_spec,
 };
 use exactdq::check::cross_check;
-use exactdq::geometry::{Vector3, compose, transform_point};
+use exactdq::geometry::{
+    Angle, Vector3, compose, is_point, point, rotation, transform, transform_point, translation,
+};
 use exactdq::{
     Dual, DualQuaternion, Error, Field, Q3, Quadratic, Quaternion, Rational, Ring, Signed, ToF64,
+    Trig,
 };
 use num_traits::Zero;
 use proptest::prelude::*;
@@ -154,6 +158,40 @@ fn order_laws<T: Signed + Ord + ToF64>(a: &T, b: &T, c: &T) -> Outcome {
     Ok(())
 }
 
+/// The next `f64` towards +∞ (for finite `f`).
+fn next_up(f: f64) -> f64 {
+    if f == 0.0 {
+        f64::from_bits(1)
+    } else if f > 0.0 {
+        f64::from_bits(f.to_bits() + 1)
+    } else {
+        f64::from_bits(f.to_bits() - 1)
+    }
+}
+
+/// `to_f64` is correctly rounded: no `f64` neighbour of the result is closer to the exact value
+/// (distances compared exactly, with the floats converted to exact rationals).
+fn rounding_law<T: Signed + ToF64 + Debug>(x: &T) -> Outcome {
+    let f = x.to_f64();
+    prop_assert!(f.is_finite());
+    let exact = |g: f64| Rational::from_float(g).map(|r| T::from_rational(&r));
+    let distance = |g: f64| exact(g).map(|e| (x.clone() - &e).abs_exact());
+    let Some(d) = distance(f) else {
+        return Err(TestCaseError::fail(format!("{f} is not a finite rational")));
+    };
+    for g in [next_up(f), -next_up(-f)] {
+        let Some(dg) = distance(g) else { continue };
+        prop_assert!(
+            d.cmp_exact(&dg) != Ordering::Greater,
+            "to_f64({:?}) = {:e}, but {:e} is closer",
+            x,
+            f,
+            g
+        );
+    }
+    Ok(())
+}
+
 /// `to_f64` of a sum (product) is the sum (product) of the `to_f64`s up to a few roundings.
 fn f64_laws<T: Ring + ToF64 + Debug>(a: &T, b: &T) -> Outcome {
     let (fa, fb) = (a.to_f64(), b.to_f64());
@@ -228,6 +266,11 @@ macro_rules! scalar_laws {
                 }
 
                 #[test]
+                fn to_f64_is_correctly_rounded(a in $strategy) {
+                    rounding_law::<$t>(&a)?;
+                }
+
+                #[test]
                 fn hash_agrees_with_eq(x in $strategy, y in $strategy, k in nonzero_rational()) {
                     hash_laws::<$t>(&x, &y, &k)?;
                 }
@@ -275,11 +318,13 @@ proptest! {
     #[test]
     fn near_zero_q3_is_exact(x in near_zero_q3(), y in q3()) {
         near_zero_laws(&x, &y)?;
+        rounding_law(&x)?;
     }
 
     #[test]
     fn near_zero_q2_is_exact(x in near_zero_q2(), y in q2()) {
         near_zero_laws(&x, &y)?;
+        rounding_law(&x)?;
     }
 }
 
@@ -515,6 +560,9 @@ proptest! {
         prop_assert_eq!(a.norm(), Dual::one());
         // the inverse of a unit is its first-kind conjugate
         prop_assert_eq!(ok(a.try_inverse(), "α⁻¹")?, a.conjugate_quaternion());
+        // a unit real part with a dual part not orthogonal to it is not a unit
+        let skewed = DualQuaternion::new(a.real.clone(), &a.dual + &a.real);
+        prop_assert!(!skewed.is_unit(), "r·d ≠ 0 yet {:?} counts as a unit", skewed);
         // a doubled motion is not a unit, and cannot move points
         let doubled = a.scale(&Q3::from(2));
         prop_assert!(!doubled.is_unit());
@@ -533,8 +581,8 @@ proptest! {
         let tq = ok(transform_point(&a, q.clone()), "T(q)")?;
         prop_assert_eq!(squared_distance(&tp, &tq), squared_distance(&p, &q), "|T(p) − T(q)|² = |p − q|²");
         // the moved point is a point again: α ξ α̃ = 1 + ε(x'i + y'j + z'k)
-        let moved = exactdq::geometry::transform(&a, &exactdq::geometry::point(p.clone()));
-        prop_assert!(exactdq::geometry::is_point(&moved), "α ξ α̃ = {:?} is not a point", moved);
+        let moved = transform(&a, &point(p.clone()));
+        prop_assert!(is_point(&moved), "α ξ α̃ = {:?} is not a point", moved);
         // and the inverse motion takes it back
         let back = ok(transform_point(&a.conjugate_quaternion(), tp), "T⁻¹(T(p))")?;
         prop_assert_eq!(back, p, "T⁻¹(T(p)) = p");
@@ -561,5 +609,83 @@ proptest! {
         let float_image = ok(transform_point(&float, p_f64), "f64 T(p)")?;
         let report = cross_check(&exact_image, &float_image);
         prop_assert!(report.agrees_within(1e-9), "point: {}", report);
+    }
+}
+
+// ---------------------------------------------------------------- what the motions are
+
+fn add(p: &Vector3<Q3>, q: &Vector3<Q3>) -> Vector3<Q3> {
+    [0, 1, 2].map(|i| p[i].clone() + &q[i])
+}
+
+fn scale(p: &Vector3<Q3>, t: &Q3) -> Vector3<Q3> {
+    p.each_ref().map(|c| c.clone() * t)
+}
+
+fn cross(p: &Vector3<Q3>, q: &Vector3<Q3>) -> Vector3<Q3> {
+    let m = |i: usize, j: usize| p[i].clone() * &q[j] - &(p[j].clone() * &q[i]);
+    [m(1, 2), m(2, 0), m(0, 1)]
+}
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn translation_adds_its_vector(v in point_q3(), p in point_q3()) {
+        let t = translation(v.clone());
+        prop_assert!(t.is_unit());
+        prop_assert_eq!(ok(transform_point(&t, p.clone()), "t(p)")?, add(&p, &v), "t(p) = p + v");
+    }
+
+    #[test]
+    fn a_motion_rotates_then_translates(m in motion(), p in point_q3()) {
+        let rotations_only = Motion { translation: m.translation.clone().map(|_| Rational::zero()), ..m.clone() };
+        let r = build_q3(&rotations_only)?;
+        let v = m.translation.each_ref().map(|c| Q3::from(c.clone()));
+        let rotated = ok(transform_point(&r, p.clone()), "r(p)")?;
+        prop_assert_eq!(ok(transform_point(&build_q3(&m)?, p), "m(p)")?, add(&rotated, &v), "(α_t α_r)(p) = r(p) + v");
+    }
+
+    #[test]
+    fn a_rotation_fixes_its_axis(spec in rotation_spec(), lambda in q3()) {
+        let alpha = ok(spec.build::<Q3>(), "building the rotation")?;
+        prop_assert!(alpha.is_unit());
+        let (axis, through, cos_half) = match &spec {
+            RotationSpec::HalfAngleTangent { t, axis } => {
+                let t = Q3::from(t.clone());
+                let one = Q3::from(1);
+                let c = ok((one.clone() - &(t.clone() * &t)).try_div(&(one + &(t.clone() * &t))), "c")?;
+                (axis, None, c)
+            }
+            RotationSpec::PiThirds { k, axis } => (axis, None, ok(Q3::try_cos_sin_pi(*k, 6), "cos")?.0),
+            RotationSpec::PiThirdsAbout { k, axis, through } => {
+                (axis, Some(through), ok(Q3::try_cos_sin_pi(*k, 6), "cos")?.0)
+            }
+        };
+        let u = ok(axis.vector::<Q3>(), "axis")?;
+        // α_r = cos(φ/2) + sin(φ/2)·(unit axis): scalar part cos(φ/2), vector part along the axis
+        prop_assert_eq!(&alpha.real.w, &cos_half, "the scalar part is cos(φ/2)");
+        prop_assert_eq!(cross(&alpha.real.vector(), &u), [Q3::zero(), Q3::zero(), Q3::zero()], "the vector part is along the axis");
+        // every point of the axis stays where it is
+        let base = through.map_or([Q3::zero(), Q3::zero(), Q3::zero()], |p| p.each_ref().map(|c| Q3::from(c.clone())));
+        let on_axis = add(&base, &scale(&u, &lambda));
+        prop_assert_eq!(ok(transform_point(&alpha, on_axis.clone()), "α(p)")?, on_axis, "points of the axis are fixed");
+        // six turns by kπ/3 are k full turns: (−1)^k as a dual quaternion
+        if let RotationSpec::PiThirds { k, .. } | RotationSpec::PiThirdsAbout { k, .. } = &spec {
+            let sixth = (0..6).fold(DualQuaternion::identity(), |acc, _| &acc * &alpha);
+            let sign = if k % 2 == 0 { DualQuaternion::identity() } else { -DualQuaternion::identity() };
+            prop_assert_eq!(sixth, sign, "(rotation by kπ/3)⁶ = (−1)^k");
+        }
+    }
+
+    #[test]
+    fn rotations_follow_the_right_hand_rule(k in -6i64..=6, n in 1i64..=3, flip in any::<bool>()) {
+        // by kπ/3 about +z (or by −kπ/3 about −z), (1, 0, 0) goes to (cos kπ/3, sin kπ/3, 0)
+        let axis = [0, 0, if flip { -n } else { n }].map(Q3::from);
+        let angle = ok(Angle::pi_fraction(if flip { -k } else { k }, 3), "angle")?;
+        let alpha = ok(rotation(axis, angle), "rotation")?;
+        let (c, s) = ok(Q3::try_cos_sin_pi(k, 3), "cos, sin")?;
+        let image = ok(transform_point(&alpha, [Q3::from(1), Q3::zero(), Q3::zero()]), "α(e₁)")?;
+        prop_assert_eq!(image, [c, s, Q3::zero()]);
     }
 }

@@ -156,7 +156,7 @@ impl<T: Field> Dual<T> {
     /// ```
     pub fn try_inverse(&self) -> Result<Self> {
         let a_inv = self.real.try_inv().map_err(|_| Error::NotInvertible {
-            value: super::describe(self),
+            value: super::describe("dual number", &[&self.real, &self.dual]),
             reason: "its real part is zero, and a dual number with zero real part has no inverse"
                 .to_owned(),
         })?;
@@ -170,7 +170,7 @@ impl<T: Field> Dual<T> {
     /// [`Error::DivisionByZero`] when `t` is zero.
     pub fn try_div_scalar(&self, t: &T) -> Result<Self> {
         let t_inv = t.try_inv().map_err(|_| Error::DivisionByZero {
-            what: format!("a dual number divided by the scalar {}", super::describe(t)),
+            what: format!("a dual number divided by the scalar {}", t.describe()),
         })?;
         Ok(self.scale(&t_inv))
     }

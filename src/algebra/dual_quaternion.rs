@@ -374,7 +374,7 @@ impl<T: Field> DualQuaternion<T> {
     /// ```
     pub fn try_inverse(&self) -> Result<Self> {
         let not_invertible = |reason: &str| Error::NotInvertible {
-            value: super::describe(self),
+            value: super::describe("dual quaternion", &self.coefficient_refs()),
             reason: reason.to_owned(),
         };
         if self.real.is_zero() {
@@ -404,10 +404,7 @@ impl<T: Field> DualQuaternion<T> {
     /// [`Error::DivisionByZero`] when `t` is zero.
     pub fn try_div_scalar(&self, t: &T) -> Result<Self> {
         let t_inv = t.try_inv().map_err(|_| Error::DivisionByZero {
-            what: format!(
-                "a dual quaternion divided by the scalar {}",
-                super::describe(t)
-            ),
+            what: format!("a dual quaternion divided by the scalar {}", t.describe()),
         })?;
         Ok(self.scale(&t_inv))
     }

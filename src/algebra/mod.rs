@@ -44,8 +44,12 @@ pub use dual::Dual;
 pub use dual_quaternion::DualQuaternion;
 pub use quaternion::Quaternion;
 
-/// Formats a value for an error message. The algebra layer does not render (that is
-/// `render/`'s job), so errors carry the value's `Debug` form.
-fn describe<V: core::fmt::Debug>(value: &V) -> String {
-    format!("{value:?}")
+/// Names a value for an error message: `the quaternion (0, 0, 0, 0)`, its coefficients in their
+/// canonical order, each in the scalar's short text ([`Ring::describe`]). The algebra layer does
+/// not render (that is `render/`'s job).
+///
+/// [`Ring::describe`]: crate::Ring::describe
+fn describe<T: crate::Ring>(kind: &str, coefficients: &[&T]) -> String {
+    let parts: Vec<String> = coefficients.iter().map(|c| c.describe()).collect();
+    format!("the {kind} ({})", parts.join(", "))
 }

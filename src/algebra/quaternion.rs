@@ -312,7 +312,7 @@ impl<T: Field> Quaternion<T> {
             .norm_squared()
             .try_inv()
             .map_err(|_| Error::NotInvertible {
-                value: super::describe(self),
+                value: super::describe("quaternion", &self.coefficient_refs()),
                 reason: if self.is_zero() {
                     "it is the zero quaternion".to_owned()
                 } else {
@@ -328,7 +328,7 @@ impl<T: Field> Quaternion<T> {
     /// [`Error::DivisionByZero`] when `t` is zero.
     pub fn try_div_scalar(&self, t: &T) -> Result<Self> {
         let t_inv = t.try_inv().map_err(|_| Error::DivisionByZero {
-            what: format!("a quaternion divided by the scalar {}", super::describe(t)),
+            what: format!("a quaternion divided by the scalar {}", t.describe()),
         })?;
         Ok(self.scale(&t_inv))
     }

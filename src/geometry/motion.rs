@@ -78,7 +78,10 @@ pub fn transform<T: Ring>(alpha: &DualQuaternion<T>, xi: &DualQuaternion<T>) -> 
 pub fn transform_point<T: Ring>(alpha: &DualQuaternion<T>, p: Vector3<T>) -> Result<Vector3<T>> {
     if T::is_exact() && !alpha.is_unit() {
         return Err(Error::NotUnit {
-            value: format!("the motion {:?}", alpha.coefficients()),
+            value: format!(
+                "the motion ({})",
+                alpha.coefficient_refs().map(|c| c.describe()).join(", ")
+            ),
         });
     }
     Ok(point_coords(&transform(alpha, &point(p))))

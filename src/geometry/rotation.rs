@@ -95,7 +95,11 @@ pub fn rotation<T: Trig + Sqrt>(u: Vector3<T>, angle: Angle) -> Result<DualQuate
 pub fn rotation_cos_sin_half<T: Sqrt>(u: Vector3<T>, c: T, s: T) -> Result<DualQuaternion<T>> {
     if T::is_exact() && !(c.clone() * &c + &(s.clone() * &s)).is_one() {
         return Err(Error::NotUnit {
-            value: format!("cos² + sin² of the half-angle ({c:?}, {s:?})"),
+            value: format!(
+                "the half-angle cosine and sine ({}, {}), whose squares do not add up to 1,",
+                c.describe(),
+                s.describe()
+            ),
         });
     }
     let u = normalize_axis(u)?;

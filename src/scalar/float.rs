@@ -17,6 +17,9 @@ impl Ring for f64 {
     fn is_exact() -> bool {
         false
     }
+    fn describe(&self) -> String {
+        self.to_string()
+    }
 }
 
 impl Field for f64 {

@@ -75,6 +75,12 @@ pub trait Ring:
     /// one common denominator). It never changes any value. The default does nothing.
     fn normalize_many(_values: &mut [Self]) {}
 
+    /// A short plain-text form of the value for error messages (`1/2`, `4/3 - 1·√3`).
+    /// Rendering proper (LaTeX, the paper's layout) is the `render` layer's job.
+    fn describe(&self) -> String {
+        format!("{self:?}")
+    }
+
     /// `2·self`, without building the constant 2.
     fn double(&self) -> Self {
         self.clone() + self

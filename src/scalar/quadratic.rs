@@ -216,17 +216,6 @@ impl<const D: i64> Quadratic<D> {
         let (a, b, d) = self.to_integers();
         a.bits().max(b.bits()).max(d.bits())
     }
-
-    /// A short text for error messages (`3 + 2√2`); rendering proper lives in `render`.
-    fn describe(&self) -> String {
-        let (a, b) = (self.rational_part(), self.surd_part());
-        match (a.is_zero(), b.is_zero()) {
-            (_, true) => a.to_string(),
-            (true, false) => format!("{b}·√{D}"),
-            (false, false) if b.is_negative() => format!("{a} - {}·√{D}", -b),
-            _ => format!("{a} + {b}·√{D}"),
-        }
-    }
 }
 
 impl<const D: i64> From<Rational> for Quadratic<D> {
@@ -399,6 +388,17 @@ impl<const D: i64> Ring for Quadratic<D> {
     }
     fn is_exact() -> bool {
         true
+    }
+
+    /// `3 + 2·√2`, `-1/2·√3`.
+    fn describe(&self) -> String {
+        let (a, b) = (self.rational_part(), self.surd_part());
+        match (a.is_zero(), b.is_zero()) {
+            (_, true) => a.to_string(),
+            (true, false) => format!("{b}·√{D}"),
+            (false, false) if b.is_negative() => format!("{a} - {}·√{D}", -b),
+            _ => format!("{a} + {b}·√{D}"),
+        }
     }
 
     /// Brings the values to **one shared denominator** and cancels common factors: afterwards
@@ -649,13 +649,19 @@ impl<const D: i64> Sqrt for Quadratic<D> {
         let q = self.surd_part();
         if q.is_zero() {
             // √p is rational, or a rational multiple of √D
-            if let Ok(r) = p.try_sqrt() {
-                return Ok(Self::from(r));
-            }
+            let needs = match p.try_sqrt() {
+                Ok(r) => return Ok(Self::from(r)),
+                Err(Error::NotInField { needs, .. }) => needs,
+                Err(e) => return Err(e),
+            };
             let d = Rational::from_integer(BigInt::from(D));
             return match (&p / &d).try_sqrt() {
                 Ok(c) if Self::check_radicand().is_ok() => Ok(Self::new(Rational::zero(), c)),
-                _ => Err(not_in_field()),
+                _ => Err(Error::NotInField {
+                    value: format!("√({p})"),
+                    field: format!("ℚ(√{D})"),
+                    needs,
+                }),
             };
         }
         // (x + y√D)² = x² + D y² + 2xy√D = p + q√D  ⇒  x² = (p ± √(p² − D q²))/2, y = q/(2x)

@@ -55,6 +55,9 @@ impl Ring for Rational {
     fn is_exact() -> bool {
         true
     }
+    fn describe(&self) -> String {
+        self.to_string()
+    }
 }
 
 impl Field for Rational {

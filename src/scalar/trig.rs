@@ -219,10 +219,11 @@ mod tests {
         assert_eq!(cos_pi_surd(13, 6).unwrap(), cos_pi_surd(1, 6).unwrap());
         assert_eq!(cos_pi_surd(1, -3).unwrap(), cos_pi_surd(1, 3).unwrap());
         assert!(cos_pi_surd(1, 0).is_err());
-        assert_eq!(
-            cos_pi_surd(i64::MIN, i64::MAX).unwrap(),
-            cos_pi_surd(i64::MIN, i64::MAX).unwrap()
-        );
+        // extreme angles reduce without overflow; −2⁶³π/(2⁶³ − 1) ≡ (2⁶³ − 2)π/(2⁶³ − 1): no table entry
+        assert!(matches!(
+            cos_pi_surd(i64::MIN, i64::MAX),
+            Ok(SurdForm::Needs(_))
+        ));
     }
 
     #[test]

@@ -60,11 +60,16 @@ pub fn transform<T: Ring>(alpha: &DualQuaternion<T>, xi: &DualQuaternion<T>) -> 
     &(alpha * xi) * &alpha.conjugate_combined()
 }
 
-/// The image of the point `p` under the motion `alpha`: reads X̃ back from α ξ α̃.
+/// The image of the point `p` under the unit dual quaternion `alpha = r + εd`.
+///
+/// It equals the point read back from the sandwich α ξ α̃ ([`transform`]), computed without
+/// forming the two dual quaternion products: for a unit α,
+/// α ξ α̃ = 1 + ε(r p r̄ + 2·vec(d r̄)), and
+/// r p r̄ = (w² − |u|²) p + 2 (u·p) u + 2w (u × p) for r = w + u.
 ///
 /// # Errors
 /// [`Error::NotUnit`] when, for an exact scalar, `alpha` is not a unit dual quaternion (then
-/// α ξ α̃ is not a point and the read-back would be meaningless).
+/// α ξ α̃ is not a point and the read-back would be meaningless). For `f64` no check is made.
 ///
 /// # Examples
 /// ```
@@ -84,5 +89,50 @@ pub fn transform_point<T: Ring>(alpha: &DualQuaternion<T>, p: Vector3<T>) -> Res
             ),
         });
     }
-    Ok(point_coords(&transform(alpha, &point(p))))
+    let r = &alpha.real;
+    let u = [&r.x, &r.y, &r.z];
+    let w = &r.w;
+    // r p r̄ = (w² − |u|²) p + 2 (u·p) u + 2w (u × p)
+    let uu = u[0].clone() * u[0] + &(u[1].clone() * u[1]) + &(u[2].clone() * u[2]);
+    let s = w.clone() * w - &uu;
+    let up = (u[0].clone() * &p[0] + &(u[1].clone() * &p[1]) + &(u[2].clone() * &p[2])).double();
+    let w2 = w.double();
+    let cross = [
+        u[1].clone() * &p[2] - &(u[2].clone() * &p[1]),
+        u[2].clone() * &p[0] - &(u[0].clone() * &p[2]),
+        u[0].clone() * &p[1] - &(u[1].clone() * &p[0]),
+    ];
+    // translation 2·vec(d r̄)
+    let t = (&alpha.dual * &r.conjugate()).vector();
+    let mut out: Vector3<T> = std::array::from_fn(|i| {
+        s.clone() * &p[i] + &(up.clone() * u[i]) + &(w2.clone() * &cross[i]) + &t[i].double()
+    });
+    T::normalize_many(&mut out);
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scalar::{Q3, rational};
+
+    #[test]
+    fn transform_point_equals_the_sandwich() {
+        let q = |n, d| Q3::from(rational(n, d));
+        let axis = [q(2, 7), q(-3, 7), q(6, 7)];
+        let r = rotation(axis, Angle::pi_fraction(5, 3).unwrap()).unwrap();
+        let t = translation([q(1, 2), q(-5, 1), q(3, 1)]);
+        let m = &(&t * &r)
+            * &rotation_about(
+                [q(0, 1), q(1, 1), q(0, 1)],
+                Angle::degrees(120),
+                [q(1, 1), q(2, 1), q(3, 1)],
+            )
+            .unwrap();
+        let p = [q(4, 1), q(-2, 3), q(7, 5)];
+        let fast = transform_point(&m, p.clone()).unwrap();
+        let sandwich = transform(&m, &point(p));
+        assert!(super::super::is_point(&sandwich));
+        assert_eq!(fast, point_coords(&sandwich));
+    }
 }

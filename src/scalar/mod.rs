@@ -11,7 +11,8 @@
 //! | [`Sqrt`] | square root, fallible | "not in this field" | `f64::sqrt` |
 //! | [`Trig`] | cos and sin of rational multiples of π, fallible | "not in this field" | `f64::cos` |
 //!
-//! An exact field answers "not in this field" ([`Error::NotInField`]) instead of approximating.
+//! An exact field answers "not in this field" ([`Error::NotInField`](crate::Error::NotInField))
+//! instead of approximating.
 //!
 //! Implementations: [`Rational`] (ℚ, num-rational's `BigRational`), [`Quadratic`] (ℚ(√d) for
 //! any square-free `d`), and `f64`.

@@ -1,6 +1,6 @@
 //! Translations, composition, rotation about an axis through a point, and moving points.
 
-use super::{Angle, Vector3, point, point_coords, rotation};
+use super::{Angle, Vector3, rotation};
 use crate::algebra::{DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
 use crate::scalar::{Field, Ring, Sqrt, Trig};
@@ -114,6 +114,7 @@ pub fn transform_point<T: Ring>(alpha: &DualQuaternion<T>, p: Vector3<T>) -> Res
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::{point, point_coords};
     use crate::scalar::{Q3, rational};
 
     #[test]

@@ -9,9 +9,9 @@
 //!   agreement of the same motion built in `f64`.
 
 use crate::support::{
-    Motion, RotationSpec, config, dual_q3, dual_quaternion_q3, motion, near_zero_q2, near_zero_q3,
-    nonzero_rational, point_q3, q2, q3, quaternion_q2, quaternion_q3, rational_scalar,
-    rotation_spec,
+    Motion, RotationSpec, config, dual_q3, dual_quaternion_q3, dual_quaternion_q3_large, motion,
+    near_zero_q2, near_zero_q3, nonzero_rational, point_q3, q2, q3, quaternion_q2, quaternion_q3,
+    rational_scalar, rotation_spec,
 };
 use exactdq::check::cross_check;
 use exactdq::geometry::{
@@ -21,7 +21,7 @@ use exactdq::{
     Dual, DualQuaternion, Error, Field, Q3, Quadratic, Quaternion, Rational, Ring, Signed, ToF64,
     Trig,
 };
-use num_traits::Zero;
+use num_traits::{One, Zero};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 use std::cmp::Ordering;
@@ -372,12 +372,20 @@ proptest! {
     #![proptest_config(config())]
 
     #[test]
-    fn quaternion_q3_product_laws(p in quaternion_q3(), q in quaternion_q3(), r in quaternion_q3()) {
+    fn quaternion_q3_product_laws(
+        p in quaternion_q3(),
+        q in quaternion_q3(),
+        r in quaternion_q3(),
+    ) {
         quaternion_laws(&p, &q, &r)?;
     }
 
     #[test]
-    fn quaternion_q2_product_laws(p in quaternion_q2(), q in quaternion_q2(), r in quaternion_q2()) {
+    fn quaternion_q2_product_laws(
+        p in quaternion_q2(),
+        q in quaternion_q2(),
+        r in quaternion_q2(),
+    ) {
         quaternion_laws(&p, &q, &r)?;
     }
 
@@ -385,7 +393,6 @@ proptest! {
     fn quaternion_q3_inverse(p in quaternion_q3(), q in quaternion_q3()) {
         quaternion_inverse_laws(&p, &q)?;
     }
-
 }
 
 #[test]
@@ -412,7 +419,11 @@ proptest! {
             Dual::from_real(a.real.clone() * &a.real),
             "(x + yε)(x − yε) = x²"
         );
-        prop_assert_eq!((&a * &b).conjugate(), a.conjugate() * b.conjugate(), "conj(ab) = conj(a)conj(b)");
+        prop_assert_eq!(
+            (&a * &b).conjugate(),
+            a.conjugate() * b.conjugate(),
+            "conj(ab) = conj(a)conj(b)"
+        );
     }
 
     #[test]
@@ -464,6 +475,25 @@ proptest! {
     }
 
     #[test]
+    fn large_denominators_keep_products_exact(
+        a in dual_quaternion_q3_large(),
+        b in dual_quaternion_q3_large(),
+        c in dual_quaternion_q3_large(),
+    ) {
+        let left = (&a * &b) * &c;
+        let right = &a * &(&b * &c);
+        prop_assert_eq!(&left, &right, "(αβ)γ = α(βγ)");
+        prop_assert_eq!(hash_of(&left), hash_of(&right), "equal products hash equally");
+        prop_assert_eq!(&a * &(&b + &c), &a * &b + &a * &c, "α(β + γ) = αβ + αγ");
+        let ab = &a * &b;
+        prop_assert_eq!(ab.norm(), a.norm() * b.norm(), "N(αβ) = N(α)N(β)");
+        for (x, y) in left.coefficient_refs().into_iter().zip(right.coefficient_refs()) {
+            prop_assert_eq!(x.to_f64(), y.to_f64(), "equal coefficients round equally");
+            prop_assert_eq!(x.clone().reduced().to_integers(), y.clone().reduced().to_integers());
+        }
+    }
+
+    #[test]
     fn dual_quaternion_conjugates(a in dual_quaternion_q3(), b in dual_quaternion_q3()) {
         let ab = &a * &b;
         prop_assert_eq!(
@@ -496,7 +526,10 @@ proptest! {
     }
 
     #[test]
-    fn dual_quaternion_norm_is_multiplicative(a in dual_quaternion_q3(), b in dual_quaternion_q3()) {
+    fn dual_quaternion_norm_is_multiplicative(
+        a in dual_quaternion_q3(),
+        b in dual_quaternion_q3(),
+    ) {
         prop_assert_eq!((&a * &b).norm(), a.norm() * b.norm(), "N(αβ) = N(α)N(β)");
         prop_assert_eq!(&a * &a.conjugate_quaternion(), dual_scalar(&a.norm()), "N(α) = αᾱ");
         prop_assert_eq!(a.norm() == Dual::one(), a.is_unit(), "is_unit ⇔ N(α) = 1");
@@ -579,7 +612,11 @@ proptest! {
         let a = build_q3(&m)?;
         let tp = ok(transform_point(&a, p.clone()), "T(p)")?;
         let tq = ok(transform_point(&a, q.clone()), "T(q)")?;
-        prop_assert_eq!(squared_distance(&tp, &tq), squared_distance(&p, &q), "|T(p) − T(q)|² = |p − q|²");
+        prop_assert_eq!(
+            squared_distance(&tp, &tq),
+            squared_distance(&p, &q),
+            "|T(p) − T(q)|² = |p − q|²"
+        );
         // the moved point is a point again: α ξ α̃ = 1 + ε(x'i + y'j + z'k)
         let moved = transform(&a, &point(p.clone()));
         prop_assert!(is_point(&moved), "α ξ α̃ = {:?} is not a point", moved);
@@ -627,6 +664,65 @@ fn cross(p: &Vector3<Q3>, q: &Vector3<Q3>) -> Vector3<Q3> {
     [m(1, 2), m(2, 0), m(0, 1)]
 }
 
+/// "Rotate, then translate": the motion moves `p` to its rotated image plus the translation.
+fn rotate_then_translate_law(m: &Motion, p: &Vector3<Q3>) -> Outcome {
+    let rotations_only = Motion {
+        translation: m.translation.clone().map(|_| Rational::zero()),
+        ..m.clone()
+    };
+    let r = build_q3(&rotations_only)?;
+    let v = m.translation.each_ref().map(|c| Q3::from(c.clone()));
+    let rotated = ok(transform_point(&r, p.clone()), "r(p)")?;
+    let moved = ok(transform_point(&build_q3(m)?, p.clone()), "m(p)")?;
+    prop_assert_eq!(moved, add(&rotated, &v), "(α_t α_r)(p) = r(p) + v");
+    Ok(())
+}
+
+/// A rotation is cos(φ/2) + sin(φ/2)·(unit axis), fixes every point of its axis, and six turns by
+/// kπ/3 make (−1)^k.
+fn rotation_axis_law(spec: &RotationSpec, lambda: &Q3) -> Outcome {
+    let alpha = ok(spec.build::<Q3>(), "building the rotation")?;
+    prop_assert!(alpha.is_unit());
+    let cos_pi_sixths = |k: i64| ok(Q3::try_cos_sin_pi(k, 6), "cos(kπ/6)").map(|(c, _)| c);
+    let (axis, through, cos_half) = match spec {
+        RotationSpec::HalfAngleTangent { t, axis } => {
+            let t = Q3::from(t.clone());
+            let t2 = t.clone() * &t;
+            let c = ok((Q3::one() - &t2).try_div(&(Q3::one() + &t2)), "c")?;
+            (axis, None, c)
+        }
+        RotationSpec::PiThirds { k, axis } => (axis, None, cos_pi_sixths(*k)?),
+        RotationSpec::PiThirdsAbout { k, axis, through } => {
+            (axis, Some(through), cos_pi_sixths(*k)?)
+        }
+    };
+    let u = ok(axis.vector::<Q3>(), "axis")?;
+    let zero = || [Q3::zero(), Q3::zero(), Q3::zero()];
+    // scalar part cos(φ/2), vector part along the axis
+    prop_assert_eq!(&alpha.real.w, &cos_half, "the scalar part is cos(φ/2)");
+    prop_assert_eq!(
+        cross(&alpha.real.vector(), &u),
+        zero(),
+        "the vector part is along the axis"
+    );
+    // every point of the axis stays where it is
+    let base = through.map_or_else(zero, |p| p.each_ref().map(|c| Q3::from(c.clone())));
+    let on_axis = add(&base, &scale(&u, lambda));
+    let image = ok(transform_point(&alpha, on_axis.clone()), "α(p)")?;
+    prop_assert_eq!(image, on_axis, "points of the axis are fixed");
+    // six turns by kπ/3 are k full turns: (−1)^k as a dual quaternion
+    if let RotationSpec::PiThirds { k, .. } | RotationSpec::PiThirdsAbout { k, .. } = spec {
+        let sixth = (0..6).fold(DualQuaternion::identity(), |acc, _| &acc * &alpha);
+        let sign = if k % 2 == 0 {
+            DualQuaternion::identity()
+        } else {
+            -DualQuaternion::identity()
+        };
+        prop_assert_eq!(sixth, sign, "(rotation by kπ/3)⁶ = (−1)^k");
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(config())]
 
@@ -634,58 +730,30 @@ proptest! {
     fn translation_adds_its_vector(v in point_q3(), p in point_q3()) {
         let t = translation(v.clone());
         prop_assert!(t.is_unit());
-        prop_assert_eq!(ok(transform_point(&t, p.clone()), "t(p)")?, add(&p, &v), "t(p) = p + v");
+        let moved = ok(transform_point(&t, p.clone()), "t(p)")?;
+        prop_assert_eq!(moved, add(&p, &v), "t(p) = p + v");
     }
 
     #[test]
     fn a_motion_rotates_then_translates(m in motion(), p in point_q3()) {
-        let rotations_only = Motion { translation: m.translation.clone().map(|_| Rational::zero()), ..m.clone() };
-        let r = build_q3(&rotations_only)?;
-        let v = m.translation.each_ref().map(|c| Q3::from(c.clone()));
-        let rotated = ok(transform_point(&r, p.clone()), "r(p)")?;
-        prop_assert_eq!(ok(transform_point(&build_q3(&m)?, p), "m(p)")?, add(&rotated, &v), "(α_t α_r)(p) = r(p) + v");
+        rotate_then_translate_law(&m, &p)?;
     }
 
     #[test]
     fn a_rotation_fixes_its_axis(spec in rotation_spec(), lambda in q3()) {
-        let alpha = ok(spec.build::<Q3>(), "building the rotation")?;
-        prop_assert!(alpha.is_unit());
-        let (axis, through, cos_half) = match &spec {
-            RotationSpec::HalfAngleTangent { t, axis } => {
-                let t = Q3::from(t.clone());
-                let one = Q3::from(1);
-                let c = ok((one.clone() - &(t.clone() * &t)).try_div(&(one + &(t.clone() * &t))), "c")?;
-                (axis, None, c)
-            }
-            RotationSpec::PiThirds { k, axis } => (axis, None, ok(Q3::try_cos_sin_pi(*k, 6), "cos")?.0),
-            RotationSpec::PiThirdsAbout { k, axis, through } => {
-                (axis, Some(through), ok(Q3::try_cos_sin_pi(*k, 6), "cos")?.0)
-            }
-        };
-        let u = ok(axis.vector::<Q3>(), "axis")?;
-        // α_r = cos(φ/2) + sin(φ/2)·(unit axis): scalar part cos(φ/2), vector part along the axis
-        prop_assert_eq!(&alpha.real.w, &cos_half, "the scalar part is cos(φ/2)");
-        prop_assert_eq!(cross(&alpha.real.vector(), &u), [Q3::zero(), Q3::zero(), Q3::zero()], "the vector part is along the axis");
-        // every point of the axis stays where it is
-        let base = through.map_or([Q3::zero(), Q3::zero(), Q3::zero()], |p| p.each_ref().map(|c| Q3::from(c.clone())));
-        let on_axis = add(&base, &scale(&u, &lambda));
-        prop_assert_eq!(ok(transform_point(&alpha, on_axis.clone()), "α(p)")?, on_axis, "points of the axis are fixed");
-        // six turns by kπ/3 are k full turns: (−1)^k as a dual quaternion
-        if let RotationSpec::PiThirds { k, .. } | RotationSpec::PiThirdsAbout { k, .. } = &spec {
-            let sixth = (0..6).fold(DualQuaternion::identity(), |acc, _| &acc * &alpha);
-            let sign = if k % 2 == 0 { DualQuaternion::identity() } else { -DualQuaternion::identity() };
-            prop_assert_eq!(sixth, sign, "(rotation by kπ/3)⁶ = (−1)^k");
-        }
+        rotation_axis_law(&spec, &lambda)?;
     }
 
     #[test]
     fn rotations_follow_the_right_hand_rule(k in -6i64..=6, n in 1i64..=3, flip in any::<bool>()) {
-        // by kπ/3 about +z (or by −kπ/3 about −z), (1, 0, 0) goes to (cos kπ/3, sin kπ/3, 0)
+        // by kπ/3 about +z (or by −kπ/3 about −z),
+        // (1, 0, 0) goes to (cos kπ/3, sin kπ/3, 0)
         let axis = [0, 0, if flip { -n } else { n }].map(Q3::from);
         let angle = ok(Angle::pi_fraction(if flip { -k } else { k }, 3), "angle")?;
         let alpha = ok(rotation(axis, angle), "rotation")?;
         let (c, s) = ok(Q3::try_cos_sin_pi(k, 3), "cos, sin")?;
-        let image = ok(transform_point(&alpha, [Q3::from(1), Q3::zero(), Q3::zero()]), "α(e₁)")?;
+        let e1 = [Q3::from(1), Q3::zero(), Q3::zero()];
+        let image = ok(transform_point(&alpha, e1), "α(e₁)")?;
         prop_assert_eq!(image, [c, s, Q3::zero()]);
     }
 }

@@ -89,6 +89,27 @@ pub fn near_zero_q3() -> impl Strategy<Value = Q3> {
     near_zero_quadratic::<3>((2, 1))
 }
 
+/// Primes above 100: factors that the library's cheap small-prime cancellation cannot remove.
+const LARGE_PRIMES: [i64; 12] = [101, 103, 107, 109, 113, 127, 131, 137, 139, 149, 151, 157];
+
+/// A product of three primes from [`LARGE_PRIMES`] (below 4·10⁶).
+fn large_integer() -> impl Strategy<Value = i64> {
+    [
+        prop::sample::select(&LARGE_PRIMES[..]),
+        prop::sample::select(&LARGE_PRIMES[..]),
+        prop::sample::select(&LARGE_PRIMES[..]),
+    ]
+    .prop_map(|[p, q, r]| p * q * r)
+}
+
+/// `(a + b√3)·(P/Q)` with `P`, `Q` products of primes above 100: products of a few dual
+/// quaternions over these have denominators beyond 128 bits, where the library keeps values
+/// only partly reduced, so equal values may be stored differently.
+pub fn q3_large() -> impl Strategy<Value = Q3> {
+    (plain_quadratic::<3>(), large_integer(), large_integer())
+        .prop_map(|(x, p, q)| x * Q3::from(rational(p, q)))
+}
+
 /// An element of ℚ(√2), built like [`q3`].
 pub fn q2() -> impl Strategy<Value = Quadratic<2>> {
     prop_oneof![
@@ -141,6 +162,11 @@ pub fn dual_q3() -> impl Strategy<Value = Dual<Q3>> {
 /// A dual quaternion over ℚ(√3) (in general not a unit).
 pub fn dual_quaternion_q3() -> impl Strategy<Value = DualQuaternion<Q3>> {
     dual_quaternion_of(q3)
+}
+
+/// A dual quaternion over ℚ(√3) with large denominators ([`q3_large`]).
+pub fn dual_quaternion_q3_large() -> impl Strategy<Value = DualQuaternion<Q3>> {
+    dual_quaternion_of(q3_large)
 }
 
 /// A point of ℚ(√3)³.

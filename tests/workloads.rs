@@ -75,15 +75,11 @@ fn workload_chain_100_is_exact() {
     check_exact("chain-100");
 }
 
-/// Release builds only: about 2.2 s in a debug build (unoptimised big-integer arithmetic) on a
-/// 2-core machine, versus ≈ 0.1 s optimised. Run with `cargo test --release`, or
-/// `cargo test -- --ignored` to force it in a debug build. The composite reaches ≈ 1400 bits and
-/// the point ≈ 2760.
+/// Measured on a 2-core machine: ≈ 0.09 s in a debug build, ≈ 0.016 s optimised (it was 2.2 s in
+/// debug before `normalize_many` stopped taking full big-integer gcds; if it grows past ≈ 2 s
+/// again, gate it with `#[cfg_attr(debug_assertions, ignore)]`). The composite reaches ≈ 1400
+/// bits and the point ≈ 2760.
 #[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "slow in debug builds (≈ 2 s); runs with `cargo test --release`"
-)]
 fn workload_chain_1000_is_exact() {
     let (m, p) = check_exact("chain-1000");
     let composite_bits = m.coefficients().iter().map(Q3::bits).max().unwrap_or(0);

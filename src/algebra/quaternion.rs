@@ -244,10 +244,11 @@ impl<T: Ring> Quaternion<T> {
     /// once at the end.
     pub(crate) fn mul_raw(&self, rhs: &Self) -> Self {
         let (a, b) = (self, rhs);
-        let w = a.w.clone() * &b.w - a.x.clone() * &b.x - a.y.clone() * &b.y - a.z.clone() * &b.z;
-        let x = a.w.clone() * &b.x + a.x.clone() * &b.w + a.y.clone() * &b.z - a.z.clone() * &b.y;
-        let y = a.w.clone() * &b.y - a.x.clone() * &b.z + a.y.clone() * &b.w + a.z.clone() * &b.x;
-        let z = a.w.clone() * &b.z + a.x.clone() * &b.y - a.y.clone() * &b.x + a.z.clone() * &b.w;
+        let m = T::mul_ref;
+        let w = m(&a.w, &b.w) - m(&a.x, &b.x) - m(&a.y, &b.y) - m(&a.z, &b.z);
+        let x = m(&a.w, &b.x) + m(&a.x, &b.w) + m(&a.y, &b.z) - m(&a.z, &b.y);
+        let y = m(&a.w, &b.y) - m(&a.x, &b.z) + m(&a.y, &b.w) + m(&a.z, &b.x);
+        let z = m(&a.w, &b.z) + m(&a.x, &b.y) - m(&a.y, &b.x) + m(&a.z, &b.w);
         Quaternion::new(w, x, y, z)
     }
 

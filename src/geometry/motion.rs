@@ -89,23 +89,27 @@ pub fn transform_point<T: Ring>(alpha: &DualQuaternion<T>, p: Vector3<T>) -> Res
             ),
         });
     }
-    let r = &alpha.real;
-    let u = [&r.x, &r.y, &r.z];
-    let w = &r.w;
+    let m = T::mul_ref;
+    let (r, d) = (&alpha.real, &alpha.dual);
+    let (w, u) = (&r.w, [&r.x, &r.y, &r.z]);
+    let dv = [&d.x, &d.y, &d.z];
+    let cross = |a: [&T; 3], b: [&T; 3]| -> [T; 3] {
+        [
+            m(a[1], b[2]) - m(a[2], b[1]),
+            m(a[2], b[0]) - m(a[0], b[2]),
+            m(a[0], b[1]) - m(a[1], b[0]),
+        ]
+    };
     // r p r̄ = (w² − |u|²) p + 2 (u·p) u + 2w (u × p)
-    let uu = u[0].clone() * u[0] + &(u[1].clone() * u[1]) + &(u[2].clone() * u[2]);
-    let s = w.clone() * w - &uu;
-    let up = (u[0].clone() * &p[0] + &(u[1].clone() * &p[1]) + &(u[2].clone() * &p[2])).double();
+    let s = m(w, w) - m(u[0], u[0]) - m(u[1], u[1]) - m(u[2], u[2]);
+    let up = (m(u[0], &p[0]) + m(u[1], &p[1]) + m(u[2], &p[2])).double();
     let w2 = w.double();
-    let cross = [
-        u[1].clone() * &p[2] - &(u[2].clone() * &p[1]),
-        u[2].clone() * &p[0] - &(u[0].clone() * &p[2]),
-        u[0].clone() * &p[1] - &(u[1].clone() * &p[0]),
-    ];
-    // translation 2·vec(d r̄)
-    let t = (&alpha.dual * &r.conjugate()).vector();
+    let up_cross = cross(u, [&p[0], &p[1], &p[2]]);
+    // vec(d r̄) = w·d⃗ − d_w·u − d⃗ × u, and the translation is twice that
+    let du_cross = cross(dv, u);
     let mut out: Vector3<T> = std::array::from_fn(|i| {
-        s.clone() * &p[i] + &(up.clone() * u[i]) + &(w2.clone() * &cross[i]) + &t[i].double()
+        let t = m(w, dv[i]) - m(&d.w, u[i]) - &du_cross[i];
+        m(&s, &p[i]) + m(&up, u[i]) + m(&w2, &up_cross[i]) + t.double()
     });
     T::normalize_many(&mut out);
     Ok(out)

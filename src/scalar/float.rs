@@ -20,6 +20,9 @@ impl Ring for f64 {
     fn describe(&self) -> String {
         self.to_string()
     }
+    fn mul_ref(&self, rhs: &Self) -> Self {
+        self * rhs
+    }
 }
 
 impl Field for f64 {

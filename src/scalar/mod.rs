@@ -82,6 +82,12 @@ pub trait Ring:
         format!("{self:?}")
     }
 
+    /// `self · rhs`, borrowing both. The default clones `self`; big-number types override it
+    /// to multiply without the clone (the algebra's products use it).
+    fn mul_ref(&self, rhs: &Self) -> Self {
+        self.clone() * rhs
+    }
+
     /// `2·self`, without building the constant 2.
     fn double(&self) -> Self {
         self.clone() + self

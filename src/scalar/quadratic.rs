@@ -390,6 +390,10 @@ impl<const D: i64> Ring for Quadratic<D> {
         true
     }
 
+    fn mul_ref(&self, rhs: &Self) -> Self {
+        self * rhs
+    }
+
     /// `3 + 2·√2`, `-1/2·√3`.
     fn describe(&self) -> String {
         let (a, b) = (self.rational_part(), self.surd_part());
@@ -405,19 +409,19 @@ impl<const D: i64> Ring for Quadratic<D> {
     /// all carry the same `den`. Sums of products of such values then need no gcd at all, which
     /// is what makes long exact chains fast.
     ///
-    /// While the denominator is small (up to 128 bits) the result is in lowest terms. Beyond
-    /// that, a full gcd of big integers would dominate the cost of a chain of products, so only
-    /// common factors made of primes below 100 are cancelled, which takes two remainders by a
-    /// machine word per number. Values are exact and equal either way (`==` and `Hash` go by
+    /// While the denominator fits in a machine word the result is in lowest terms (a gcd in
+    /// machine words). Beyond that, a full gcd of big integers would dominate the cost of a chain
+    /// of products, so only common factors made of primes below 100 are cancelled, which takes
+    /// two remainders by a machine word per number. Values are exact and equal either way (`==` and `Hash` go by
     /// value); [`Quadratic::reduce`] always reaches lowest terms.
     fn normalize_many(values: &mut [Self]) {
         let Some(common) = share_denominator(values) else {
             return;
         };
-        if common.bits() <= 128 {
-            cancel_gcd(values, common);
-        } else {
-            cancel_small_primes(values);
+        match u64::try_from(&common) {
+            Ok(1) => {}
+            Ok(small) => cancel_word_gcd(values, small),
+            Err(_) => cancel_small_primes(values),
         }
     }
 }
@@ -470,6 +474,30 @@ fn cancel_gcd<const D: i64>(values: &mut [Quadratic<D>], common: BigInt) {
     }
 }
 
+/// Like [`cancel_gcd`] for a denominator that fits in a machine word: every numerator is
+/// reduced modulo the running gcd first, so no big-integer gcd is needed.
+fn cancel_word_gcd<const D: i64>(values: &mut [Quadratic<D>], common: u64) {
+    let mut g = common;
+    for v in values.iter() {
+        for n in [&v.a, &v.b] {
+            if g == 1 {
+                return;
+            }
+            if !n.is_zero() {
+                g = gcd_u64(g, rem_u64(n, g));
+            }
+        }
+    }
+    if g == 1 {
+        return;
+    }
+    for v in values.iter_mut() {
+        v.a /= g;
+        v.b /= g;
+        v.den /= g;
+    }
+}
+
 /// The products of the primes below 100, in two machine words.
 const SMALL_PRIME_PRODUCTS: [u64; 2] = [
     2 * 3 * 5 * 7 * 11 * 13 * 17 * 19 * 23 * 29 * 31 * 37 * 41 * 43 * 47,
@@ -506,10 +534,13 @@ fn cancel_small_primes<const D: i64>(values: &mut [Quadratic<D>]) {
     }
 }
 
-/// `|n| mod m` for a machine-word modulus.
+/// `|n| mod m` for a machine-word modulus, digit by digit from the top (no allocation).
 fn rem_u64(n: &BigInt, m: u64) -> u64 {
-    use num_traits::ToPrimitive;
-    (n.magnitude() % m).to_u64().unwrap_or(0)
+    let m = u128::from(m);
+    n.magnitude()
+        .iter_u64_digits()
+        .rev()
+        .fold(0u128, |r, digit| ((r << 64) | u128::from(digit)) % m) as u64
 }
 
 fn gcd_u64(mut a: u64, mut b: u64) -> u64 {

@@ -58,6 +58,9 @@ impl Ring for Rational {
     fn describe(&self) -> String {
         self.to_string()
     }
+    fn mul_ref(&self, rhs: &Self) -> Self {
+        self * rhs
+    }
 }
 
 impl Field for Rational {

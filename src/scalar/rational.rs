@@ -94,30 +94,34 @@ impl ToF64 for Rational {
 
 /// The square taken out of a positive integer and its square-free part: `n = k²·m`.
 ///
-/// Trial division removes every prime `p` with `p³` at most the remaining cofactor (up to
-/// 2.1·10⁶, which covers every `i64`); what is left then has at most two prime factors, so it is
-/// 1, a prime, a product of two primes, or a square, and a square root test tells them apart.
-/// Beyond that bound (integers above ~10¹⁹ with no small factors) `m` may keep a square factor;
-/// the result is still a valid `k²·m`.
+/// Trial division removes every prime `p` with `p³` at most the remaining cofactor; what is left
+/// then has at most two prime factors, so it is 1, a prime, a product of two primes, or a square,
+/// and a square root test tells them apart. Integers that fit in 64 bits (every radicand `D`)
+/// are handled exactly in machine words. Larger ones (only met in error messages) are tried up
+/// to 10⁵, so that no input makes this slow; beyond that `m` may keep a square factor, and the
+/// result is still a valid `k²·m`.
 pub(crate) fn square_free_part(n: &BigInt) -> (BigInt, BigInt) {
+    if let Ok(small) = u64::try_from(n) {
+        let (k, m) = square_free_part_u64(small);
+        return (BigInt::from(k), BigInt::from(m));
+    }
     let mut rest = n.clone();
     let mut k = BigInt::from(1);
     let mut m = BigInt::from(1);
-    let mut p = BigInt::from(2);
-    let limit = BigInt::from(2_100_000u32);
-    while &p * &p * &p <= rest && p <= limit {
+    let mut p = 2u32;
+    while BigInt::from(p).pow(3) <= rest && p <= 100_000 {
         let mut odd = false;
-        while (&rest % &p).is_zero() {
-            rest /= &p;
+        while (&rest % p).is_zero() {
+            rest /= p;
             if odd {
-                k *= &p;
+                k *= p;
             }
             odd = !odd;
         }
         if odd {
-            m *= &p;
+            m *= p;
         }
-        p += if p == BigInt::from(2) { 1 } else { 2 };
+        p += if p == 2 { 1 } else { 2 };
     }
     let r = rest.sqrt();
     if &r * &r == rest {
@@ -126,6 +130,31 @@ pub(crate) fn square_free_part(n: &BigInt) -> (BigInt, BigInt) {
         m *= rest;
     }
     (k, m)
+}
+
+fn square_free_part_u64(mut rest: u64) -> (u64, u64) {
+    let (mut k, mut m) = (1u64, 1u64);
+    let mut p = 2u64;
+    while rest > 0 && p.saturating_mul(p).saturating_mul(p) <= rest {
+        let mut odd = false;
+        while rest % p == 0 {
+            rest /= p;
+            if odd {
+                k *= p;
+            }
+            odd = !odd;
+        }
+        if odd {
+            m *= p;
+        }
+        p += if p == 2 { 1 } else { 2 };
+    }
+    let r = rest.isqrt();
+    if r * r == rest {
+        (k * r, m)
+    } else {
+        (k, m * rest)
+    }
 }
 
 impl Sqrt for Rational {
@@ -208,6 +237,12 @@ mod tests {
         assert_eq!(
             square_free_part(&n),
             (BigInt::from(18 * 1_000_003u64), BigInt::from(6))
+        );
+        // beyond 64 bits: 2^70 · 3 = (2^35)^2 · 3
+        let big = BigInt::from(3) << 70u32;
+        assert_eq!(
+            square_free_part(&big),
+            (BigInt::from(1u64 << 35), BigInt::from(3))
         );
         for n in 1..2000u32 {
             let (k, m) = square_free_part(&BigInt::from(n));

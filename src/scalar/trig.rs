@@ -124,7 +124,9 @@ pub fn cos_pi_surd(p: i64, q: i64) -> Result<SurdForm> {
 fn beyond_one_root(a: i128, b: i128) -> String {
     // cos(aπ/b) = cos(2π·k/n) with n = 2b/gcd(a, 2b); its degree over ℚ is φ(n)/2.
     let n = 2 * b / gcd(a, 2 * b);
-    let phi = totient(n);
+    let Some(phi) = totient(n) else {
+        return format!("a number field of very high degree (cos(2π/{n}) has degree φ({n})/2)");
+    };
     let degree = (phi / 2).max(1);
     if phi & (phi - 1) == 0 {
         format!("nested square roots (an algebraic number of degree {degree})")
@@ -133,10 +135,15 @@ fn beyond_one_root(a: i128, b: i128) -> String {
     }
 }
 
-fn totient(mut n: i128) -> i128 {
+/// Euler's φ(n), or `None` when `n` has a prime factor above 10⁶ besides its largest (so that
+/// a huge prime denominator answers at once instead of after billions of trial divisions).
+fn totient(mut n: i128) -> Option<i128> {
     let mut result = n;
     let mut p = 2;
     while p * p <= n {
+        if p > 1_000_000 {
+            return None;
+        }
         if n % p == 0 {
             while n % p == 0 {
                 n /= p;
@@ -148,7 +155,7 @@ fn totient(mut n: i128) -> i128 {
     if n > 1 {
         result -= result / n;
     }
-    result
+    Some(result)
 }
 
 /// Exact `(cos(pπ/q), sin(pπ/q))` in a field, or the precise reason why not.
@@ -236,6 +243,11 @@ mod tests {
             panic!()
         };
         assert!(s.contains("degree 3"), "{s}");
+        // a huge prime denominator answers at once
+        let SurdForm::Needs(s) = cos_pi_surd(1, 2_305_843_009_213_693_951).unwrap() else {
+            panic!()
+        };
+        assert!(s.contains("very high degree"), "{s}");
         let SurdForm::Needs(s) = cos_pi_surd(1, 16).unwrap() else {
             panic!()
         };

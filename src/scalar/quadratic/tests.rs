@@ -205,3 +205,14 @@ fn trig_in_q_sqrt_d() {
     let e = Q2::try_cos_sin_pi(1, 6).unwrap_err().to_string();
     assert!(e.contains("√3") && e.contains("ℚ(√2)"), "{e}");
 }
+
+#[test]
+fn large_radicands_are_checked_quickly() {
+    // 2⁶³ − 25 is prime: the check is trial division in machine words up to its cube root
+    let start = std::time::Instant::now();
+    assert!(Quadratic::<9_223_372_036_854_775_783>::check_radicand().is_ok());
+    // 3037000453² = 9223371751522205209, a square just below 2⁶³
+    let e = Quadratic::<9_223_371_751_522_205_209>::check_radicand().unwrap_err();
+    assert!(e.to_string().contains("3037000453²"), "{e}");
+    assert!(start.elapsed().as_secs() < 5, "took {:?}", start.elapsed());
+}

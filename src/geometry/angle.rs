@@ -1,7 +1,7 @@
 //! Exact angles: rational multiples of π.
 
 use crate::error::{Error, Result};
-use crate::scalar::pi_fraction_text;
+use crate::scalar::{pi_fraction_text, reduce_fraction};
 
 /// An exact angle `p·π/q`, kept in lowest terms with `q > 0`.
 ///
@@ -31,13 +31,7 @@ impl Angle {
                 angle: format!("{p}π/0"),
             });
         }
-        let (mut p, mut q) = (p as i128, q as i128);
-        if q < 0 {
-            p = -p;
-            q = -q;
-        }
-        let g = gcd(p.unsigned_abs(), q.unsigned_abs()).max(1) as i128;
-        let (p, q) = (p / g, q / g);
+        let (p, q) = reduce_fraction(p, q);
         match (i64::try_from(p), i64::try_from(q)) {
             (Ok(p), Ok(q)) => Ok(Angle { p, q }),
             _ => Err(Error::InvalidAngle {
@@ -48,10 +42,11 @@ impl Angle {
 
     /// The angle of `d` degrees, `d·π/180`.
     pub fn degrees(d: i64) -> Self {
-        let g = gcd(d.unsigned_abs() as u128, 180).max(1) as i64;
+        let (p, q) = reduce_fraction(d, 180);
+        // |p| ≤ |d| and q ≤ 180, so both fit
         Angle {
-            p: d / g,
-            q: 180 / g,
+            p: p as i64,
+            q: q as i64,
         }
     }
 
@@ -100,13 +95,6 @@ impl std::fmt::Display for Angle {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(&pi_fraction_text(self.p, self.q))
     }
-}
-
-fn gcd(mut a: u128, mut b: u128) -> u128 {
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
 }
 
 #[cfg(test)]

@@ -31,6 +31,7 @@ mod trig;
 pub use quadratic::{Q3, Quadratic};
 pub use rational::{Rational, rational, try_rational};
 pub use round::ratio_to_f64;
+pub(crate) use trig::reduce_fraction;
 pub use trig::{SurdForm, cos_pi_surd, pi_fraction_text};
 
 use crate::error::Result;

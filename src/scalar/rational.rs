@@ -101,56 +101,43 @@ impl ToF64 for Rational {
 /// to 10⁵, so that no input makes this slow; beyond that `m` may keep a square factor, and the
 /// result is still a valid `k²·m`.
 pub(crate) fn square_free_part(n: &BigInt) -> (BigInt, BigInt) {
-    if let Ok(small) = u64::try_from(n) {
-        let (k, m) = square_free_part_u64(small);
-        return (BigInt::from(k), BigInt::from(m));
+    match u64::try_from(n) {
+        Ok(small) => {
+            // 2.1·10⁶ cubed is just under 2⁶⁴: every prime below the cube root of a u64 is tried
+            let (k, m) = split_square(small, 2_100_000);
+            (BigInt::from(k), BigInt::from(m))
+        }
+        Err(_) => split_square(n.clone(), 100_000),
     }
-    let mut rest = n.clone();
-    let mut k = BigInt::from(1);
-    let mut m = BigInt::from(1);
+}
+
+/// `n = k²·m` by trial division with the primes up to `limit` (see [`square_free_part`]).
+fn split_square<N>(n: N, limit: u32) -> (N, N)
+where
+    N: num_integer::Integer + num_integer::Roots + Clone + From<u32>,
+{
+    let (mut rest, mut k, mut m) = (n, N::one(), N::one());
     let mut p = 2u32;
-    while BigInt::from(p).pow(3) <= rest && p <= 100_000 {
+    while p <= limit {
+        let prime = N::from(p);
+        if prime.clone() * prime.clone() * prime.clone() > rest {
+            break;
+        }
         let mut odd = false;
-        while (&rest % p).is_zero() {
-            rest /= p;
+        while (rest.clone() % prime.clone()).is_zero() {
+            rest = rest / prime.clone();
             if odd {
-                k *= p;
+                k = k * prime.clone();
             }
             odd = !odd;
         }
         if odd {
-            m *= p;
+            m = m * prime;
         }
         p += if p == 2 { 1 } else { 2 };
     }
     let r = rest.sqrt();
-    if &r * &r == rest {
-        k *= r;
-    } else {
-        m *= rest;
-    }
-    (k, m)
-}
-
-fn square_free_part_u64(mut rest: u64) -> (u64, u64) {
-    let (mut k, mut m) = (1u64, 1u64);
-    let mut p = 2u64;
-    while rest > 0 && p.saturating_mul(p).saturating_mul(p) <= rest {
-        let mut odd = false;
-        while rest % p == 0 {
-            rest /= p;
-            if odd {
-                k *= p;
-            }
-            odd = !odd;
-        }
-        if odd {
-            m *= p;
-        }
-        p += if p == 2 { 1 } else { 2 };
-    }
-    let r = rest.isqrt();
-    if r * r == rest {
+    if r.clone() * r.clone() == rest {
         (k * r, m)
     } else {
         (k, m * rest)

@@ -25,15 +25,21 @@ pub enum SurdForm {
     Needs(String),
 }
 
-/// The angle pπ/q as text, reduced: `0`, `π`, `π/3`, `-2π/5`, `3π/8`.
-pub fn pi_fraction_text(p: i64, q: i64) -> String {
+/// The fraction `p/q` in lowest terms with a positive denominator, in 128 bits so that no
+/// `i64` input overflows. For `q = 0` it returns `(sign of p, 0)`.
+pub(crate) fn reduce_fraction(p: i64, q: i64) -> (i128, i128) {
     let (mut p, mut q) = (p as i128, q as i128);
     if q < 0 {
         p = -p;
         q = -q;
     }
-    let g = gcd(p.abs(), q).max(1);
-    let (p, q) = (p / g, q / g);
+    let g = gcd(p, q).max(1);
+    (p / g, q / g)
+}
+
+/// The angle pπ/q as text, reduced: `0`, `π`, `π/3`, `-2π/5`, `3π/8`.
+pub fn pi_fraction_text(p: i64, q: i64) -> String {
+    let (p, q) = reduce_fraction(p, q);
     let head = match p {
         0 => return "0".to_string(),
         1 => "π".to_string(),
@@ -73,15 +79,9 @@ pub fn cos_pi_surd(p: i64, q: i64) -> Result<SurdForm> {
             angle: format!("{p}π/0"),
         });
     }
-    let (mut p, mut q) = (p as i128, q as i128);
-    if q < 0 {
-        p = -p;
-        q = -q;
-    }
     // reduce the angle to a/b·π with 0 ≤ a/b < 2, in lowest terms
-    let p = p.rem_euclid(2 * q);
-    let g = gcd(p, q).max(1);
-    let (mut a, b) = (p / g, q / g);
+    let (p, q) = reduce_fraction(p, q);
+    let (mut a, b) = (p.rem_euclid(2 * q), q);
     // cos is even about π: fold into [0, π]
     if a > b {
         a = 2 * b - a;

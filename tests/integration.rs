@@ -1,3 +1,4 @@
+mod cli;
 mod errors;
 mod laws;
 mod paper;

@@ -176,3 +176,69 @@ fn over_the_rationals_the_example_says_what_it_needs() {
         "cos(π/6) is not in ℚ; it needs √3. Use a scalar type whose field contains it"
     );
 }
+
+/// Compares `actual` with the golden file `tests/golden/NAME`; `UPDATE_GOLDEN=1` rewrites it.
+pub fn assert_golden(name: &str, actual: &str) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/golden")
+        .join(name);
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        std::fs::write(&path, actual).expect("write the golden file");
+    }
+    let expected = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+    if expected != actual {
+        for (n, (e, a)) in expected.lines().zip(actual.lines()).enumerate() {
+            if e != a {
+                panic!(
+                    "{name}: line {} differs\nexpected: {e}\nactual:   {a}\n(UPDATE_GOLDEN=1 rewrites the file)",
+                    n + 1
+                );
+            }
+        }
+        panic!("{name}: the outputs differ in length (UPDATE_GOLDEN=1 rewrites the file)");
+    }
+}
+
+#[test]
+fn the_step_by_step_report_is_pinned_in_both_notations() {
+    use exactdq::paper::{Notation, report};
+    let latex = report(Notation::Latex).unwrap();
+    assert_golden("paper-example-1.latex.txt", &latex);
+    assert_golden(
+        "paper-example-1.plain.txt",
+        &report(Notation::Plain).unwrap(),
+    );
+    // the acceptance string of the issue, verbatim, on the α line
+    let alpha = r"\alpha = \alpha_t \cdot \alpha_r = \frac{\sqrt{3}}{2} + \frac{3}{4}\varepsilon + \left(\frac{1}{6} + \left(-\frac{1}{6} - \frac{3\sqrt{3}}{4}\right)\varepsilon\right) i + \left(\frac{1}{3} + \left(\frac{5}{12} - \frac{\sqrt{3}}{2}\right)\varepsilon\right) j + \left(\frac{1}{3} + \left(-\frac{1}{3} - \frac{\sqrt{3}}{4}\right)\varepsilon\right) k";
+    assert!(latex.lines().any(|l| l == alpha), "{latex}");
+    // the paper's order of steps
+    let order = [
+        r"\xi =",
+        r"\alpha_r =",
+        r"\bar{\alpha}_r =",
+        r"\alpha_t =",
+        r"\hat{\alpha}_t =",
+        r"\alpha =",
+        r"\tilde{\alpha} =",
+        r"\tilde{\xi} =",
+        r"\tilde{X} =",
+    ];
+    let starts: Vec<usize> = order
+        .iter()
+        .map(|o| {
+            latex
+                .lines()
+                .position(|l| l.starts_with(o))
+                .unwrap_or_else(|| panic!("no line {o}"))
+        })
+        .collect();
+    assert!(starts.windows(2).all(|w| w[0] < w[1]), "{starts:?}");
+    assert!(
+        latex
+            .lines()
+            .last()
+            .unwrap()
+            .contains("largest absolute error")
+    );
+}

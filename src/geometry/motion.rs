@@ -16,9 +16,12 @@ use crate::scalar::{Field, Ring, Sqrt, Trig};
 /// ```
 pub fn translation<T: Field>(v: Vector3<T>) -> DualQuaternion<T> {
     let [x, y, z] = v;
-    let mut d = [T::zero(), x.half(), y.half(), z.half()];
-    T::normalize_many(&mut d);
-    DualQuaternion::new(Quaternion::one(), Quaternion::from_coefficients(d))
+    // all eight coefficients share one denominator, so products with it take the fast path
+    DualQuaternion::new(
+        Quaternion::one(),
+        Quaternion::new(T::zero(), x.half(), y.half(), z.half()),
+    )
+    .normalized()
 }
 
 /// "First `first`, then `then`": the product `then · first` (later motions multiply on the

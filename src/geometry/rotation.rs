@@ -108,7 +108,7 @@ pub fn rotation_cos_sin_half<T: Sqrt>(u: Vector3<T>, c: T, s: T) -> Result<DualQ
 
 fn from_unit_axis<T: Ring>(u: Vector3<T>, c: T, s: T) -> DualQuaternion<T> {
     let [x, y, z] = u;
-    let mut coefficients = [c, s.clone() * &x, s.clone() * &y, s * &z];
-    T::normalize_many(&mut coefficients);
-    DualQuaternion::from_real(Quaternion::from_coefficients(coefficients))
+    let real = Quaternion::new(c, s.mul_ref(&x), s.mul_ref(&y), s * &z);
+    // all eight coefficients share one denominator, so products with it take the fast path
+    DualQuaternion::from_real(real).normalized()
 }

@@ -9,10 +9,13 @@ mod macros;
 pub mod algebra;
 pub mod check;
 pub mod error;
+mod escape;
+pub mod formula;
 pub mod geometry;
 pub mod paper;
 pub mod render;
 pub mod scalar;
+pub mod trace;
 
 pub use algebra::{Dual, DualQuaternion, Quaternion};
 pub use error::{Error, Result};

@@ -4,7 +4,7 @@
 //! and its commands come with a later release):
 //!
 //! ```text
-//! exactdq [paper] [--latex | --plain]
+//! exactdq [paper] [--latex | --plain | --json | --tex]
 //! exactdq --help | --version
 //! ```
 //!
@@ -17,13 +17,16 @@ const USAGE: &str = "\
 exactdq: exact dual quaternions
 
 Usage:
-  exactdq [paper] [--latex | --plain]   the paper's Example 1, step by step, exactly
-  exactdq --help                        this text
-  exactdq --version                     the version
+  exactdq [paper] [--latex | --plain | --json | --tex]
+                    the paper's Example 1, step by step, exactly
+  exactdq --help    this text
+  exactdq --version the version
 
 Options:
-  --latex   LaTeX math lines (the default)
-  --plain   plain text in the expression syntax
+  --latex   the derivation as one LaTeX align* block (the default)
+  --plain   plain Unicode text, one line per step
+  --json    JSON, one object per step (exact values in SymPy-readable syntax, and f64)
+  --tex     a standalone LaTeX document (article + amsmath) for pdflatex
 ";
 
 /// What the command line asks for.
@@ -42,6 +45,8 @@ fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> {
             "paper" => {}
             "--latex" => notation = Notation::Latex,
             "--plain" => notation = Notation::Plain,
+            "--json" => notation = Notation::Json,
+            "--tex" => notation = Notation::Tex,
             "-h" | "--help" => return Ok(Command::Help),
             "-V" | "--version" => return Ok(Command::Version),
             other => {
@@ -100,6 +105,8 @@ mod tests {
             args(&["--plain", "--latex"]),
             Ok(Command::Paper(Notation::Latex))
         );
+        assert_eq!(args(&["--json"]), Ok(Command::Paper(Notation::Json)));
+        assert_eq!(args(&["paper", "--tex"]), Ok(Command::Paper(Notation::Tex)));
         assert_eq!(args(&["--help"]), Ok(Command::Help));
         assert_eq!(args(&["-V"]), Ok(Command::Version));
         let e = args(&["--frobnicate"]).unwrap_err();

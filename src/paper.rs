@@ -1,25 +1,32 @@
 //! The paper's Example 1 (Kureš, *A very quick introduction to moving in space using dual
-//! quaternions*) as one generic computation.
+//! quaternions*) as one generic computation, and as a derivation.
 //!
 //! The point X = (4, 2, 2) is rotated about the unit axis u = (1/3, 2/3, 2/3) through the
-//! origin by φ = π/3, then translated by v = (−3, −2, −1). [`example_1`] computes every quantity
-//! the paper prints, in the paper's order, over any scalar that has the needed cosines: exactly
-//! in ℚ(√3), approximately in `f64` — the same code for both.
+//! origin by φ = π/3, then translated by v = (−3, −2, −1). [`example_1_with`] computes every
+//! quantity the paper prints, in the paper's order and notation (ξ, α_r, ᾱ_r, α_t, α̂_t,
+//! α = α_t·α_r, α̃ = α̃_r·α̂_t, ξ̃ = α ξ α̃, X̃), over any scalar that has the needed cosines —
+//! exactly in ℚ(√3), approximately in `f64`, the same code for both — and reports each step to a
+//! [`Trace`] sink: [`example_1`] records nothing, [`example_1_derivation`] keeps the steps.
 //!
 //! The paper calls α̂_t "the conjugate of the second kind" but prints 1 − 3/2 εi − εj − 1/2 εk,
 //! which is the *combined* conjugate r̄ − εd̄ of α_t (equal to α_t itself for a translation), not
-//! the dual-number conjugate r − εd. [`PaperExample::alpha_t_hat`] follows the printed value and
-//! says which conjugate it is.
+//! the dual-number conjugate r − εd. The derivation computes it with the combined conjugate,
+//! shows the rule `α̂_t = α̃_t`, and adds a note; [`PaperExample::alpha_t_hat`] says the same.
 //!
-//! [`report`] lays the whole example out step by step, in LaTeX or plain text: the main job
+//! [`report`] prints the derivation as LaTeX, text, JSON or a standalone document; the main job
 //! (`cargo run --release --example paper`, or the `exactdq` binary) prints it.
 
-use crate::algebra::DualQuaternion;
+use crate::algebra::{Conjugate, DualQuaternion};
 use crate::check::cross_check;
 use crate::error::Result;
-use crate::geometry::{Angle, Vector3, point, point_coords, rotation, transform, translation};
-use crate::render::{Formula, ToFormula, latex, plain};
-use crate::scalar::{Q3, Rational, Sqrt, ToF64, Trig, rational};
+use crate::formula::{Accent, Formula, ToFormula};
+use crate::geometry::{
+    Angle, Vector3, compose_with, conjugate, conjugate_with, point_coords_with, point_with,
+    product_with, rotation_with, sandwich_with, translation_with,
+};
+use crate::render::{RenderOptions, Report};
+use crate::scalar::{Q3, Rational, Sqrt, Trig, rational};
+use crate::trace::{Derivation, Label, Names, NoTrace, Note, Operation, Step, Trace, Value};
 
 /// Every quantity of Example 1, named as the paper names it.
 #[derive(Clone, Debug, PartialEq)]
@@ -60,7 +67,43 @@ pub fn example_1_data() -> (
     )
 }
 
-/// Computes Example 1 over the scalar `T`.
+/// The paper's labels.
+pub mod labels {
+    use crate::formula::Accent;
+    use crate::geometry::names as n;
+    use crate::trace::Label;
+
+    /// X, the point.
+    pub const X: Label = Label::new(n::X);
+    /// u, the axis.
+    pub const U: Label = Label::new(n::U);
+    /// φ, the angle.
+    pub const PHI: Label = Label::new(n::PHI);
+    /// v, the translation.
+    pub const V: Label = Label::new(n::V);
+    /// ξ.
+    pub const XI: Label = Label::new(n::XI);
+    /// α_r.
+    pub const ALPHA_R: Label = Label::sub(n::ALPHA, n::SUB_R);
+    /// ᾱ_r.
+    pub const ALPHA_R_BAR: Label = Label::accented(Accent::Bar, n::ALPHA, Some(n::SUB_R));
+    /// α̃_r.
+    pub const ALPHA_R_TILDE: Label = Label::accented(Accent::Tilde, n::ALPHA, Some(n::SUB_R));
+    /// α_t.
+    pub const ALPHA_T: Label = Label::sub(n::ALPHA, n::SUB_T);
+    /// α̂_t.
+    pub const ALPHA_T_HAT: Label = Label::accented(Accent::Hat, n::ALPHA, Some(n::SUB_T));
+    /// α.
+    pub const ALPHA: Label = Label::new(n::ALPHA);
+    /// α̃.
+    pub const ALPHA_TILDE: Label = Label::accented(Accent::Tilde, n::ALPHA, None);
+    /// ξ̃.
+    pub const XI_TILDE: Label = Label::accented(Accent::Tilde, n::XI, None);
+    /// X̃.
+    pub const X_TILDE: Label = Label::accented(Accent::Tilde, n::X, None);
+}
+
+/// Computes Example 1 over the scalar `T`, recording nothing.
 ///
 /// # Errors
 /// The field's error when cos(π/6) or sin(π/6) is not in it (for example over [`Rational`]:
@@ -86,17 +129,70 @@ pub fn example_1_data() -> (
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 pub fn example_1<T: Trig + Sqrt>() -> Result<PaperExample<T>> {
+    example_1_with(&mut NoTrace)
+}
+
+/// Computes Example 1 over the scalar `T`, reporting every step to `trace` in the paper's order:
+/// the given X, u, φ, v, then ξ, α_r, ᾱ_r, α_t, α̂_t, α, α̃, ξ̃, X̃.
+///
+/// # Errors
+/// As [`example_1`].
+pub fn example_1_with<T: Trig + Sqrt>(trace: &mut impl Trace<T>) -> Result<PaperExample<T>> {
+    use labels::*;
     let (x, u, phi, v) = example_1_data();
-    let lift = |c: Vector3<Rational>| c.map(|r| T::from_rational(&r));
-    let xi = point(lift(x));
-    let alpha_r = rotation(lift(u), phi)?;
-    let alpha_r_bar = alpha_r.conjugate_quaternion();
-    let alpha_t = translation(lift(v));
-    let alpha_t_hat = alpha_t.conjugate_combined();
-    let alpha = &alpha_t * &alpha_r;
-    let alpha_tilde = &alpha_r.conjugate_combined() * &alpha_t_hat;
-    let xi_tilde = transform(&alpha, &xi);
-    let x_tilde = point_coords(&xi_tilde);
+    let lift = |c: &Vector3<Rational>| c.clone().map(|r| T::from_rational(&r));
+    let (x, u, v) = (lift(&x), lift(&u), lift(&v));
+    trace.step(|| Step::new(X, Operation::Given, Value::Point(x.clone())));
+    trace.step(|| Step::new(U, Operation::Given, Value::Vector(u.clone())));
+    trace.step(|| {
+        Step::new(
+            PHI,
+            Operation::Given,
+            Value::Angle {
+                numer: phi.numer(),
+                denom: phi.denom(),
+            },
+        )
+    });
+    trace.step(|| Step::new(V, Operation::Given, Value::Vector(v.clone())));
+
+    let xi = point_with(x, &Names::new(XI, [X]), trace);
+    let alpha_r = rotation_with(u, phi, &Names::new(ALPHA_R, [U, PHI]), trace)?;
+    let alpha_r_bar = conjugate_with(
+        Conjugate::Quaternion,
+        &alpha_r,
+        &Names::new(ALPHA_R_BAR, [ALPHA_R]),
+        trace,
+    );
+    let alpha_t = translation_with(v, &Names::new(ALPHA_T, [V]), trace);
+    // the paper's "second kind" label on the value of the combined conjugate
+    let alpha_t_hat = conjugate_with(
+        Conjugate::Combined,
+        &alpha_t,
+        &Names::new(ALPHA_T_HAT, [ALPHA_T]),
+        trace,
+    );
+    let alpha = compose_with(
+        &alpha_r,
+        &alpha_t,
+        &Names::new(ALPHA, [ALPHA_R, ALPHA_T]),
+        trace,
+    );
+    let alpha_r_tilde = conjugate(Conjugate::Combined, &alpha_r);
+    let alpha_tilde = product_with(
+        &alpha_r_tilde,
+        &alpha_t_hat,
+        &Names::new(ALPHA_TILDE, [ALPHA_R_TILDE, ALPHA_T_HAT]),
+        trace,
+    );
+    let xi_tilde = sandwich_with(
+        &alpha,
+        &xi,
+        &alpha_tilde,
+        &Names::new(XI_TILDE, [ALPHA, XI, ALPHA_TILDE]),
+        trace,
+    );
+    let x_tilde = point_coords_with(&xi_tilde, &Names::new(X_TILDE, [XI_TILDE]), trace);
     Ok(PaperExample {
         xi,
         alpha_r,
@@ -110,18 +206,118 @@ pub fn example_1<T: Trig + Sqrt>() -> Result<PaperExample<T>> {
     })
 }
 
+/// Example 1 as a [`Derivation`] over `T`: the steps of [`example_1_with`], with the notes on
+/// the paper's conjugate labels (DESIGN.md §1) attached to ᾱ_r, α̂_t and α̃.
+///
+/// # Errors
+/// As [`example_1`].
+///
+/// # Examples
+/// ```
+/// use exactdq::paper::example_1_derivation;
+/// use exactdq::algebra::Conjugate;
+/// use exactdq::trace::Operation;
+/// use exactdq::Q3;
+/// let d = example_1_derivation::<Q3>()?;
+/// let hat = d.find("alpha_t_hat").expect("the step α̂_t");
+/// assert_eq!(hat.operation, Operation::Conjugate(Conjugate::Combined)); // not Conjugate::Dual
+/// assert!(hat.note.is_some());
+/// # Ok::<(), exactdq::Error>(())
+/// ```
+pub fn example_1_derivation<T: Trig + Sqrt + ToFormula>() -> Result<Derivation<T>> {
+    let mut d = Derivation::new();
+    let ex = example_1_with(&mut d)?;
+    let label = |l: &Label| l.formula();
+    let value = |dq: &DualQuaternion<T>| dq.to_formula();
+    let notes = [
+        (
+            "alpha_r_bar",
+            Note::new()
+                .text("as ")
+                .math(label(&labels::ALPHA_R))
+                .text(" has no dual part, this is also its combined conjugate ")
+                .math(label(&labels::ALPHA_R_TILDE))
+                .text(", used for the conjugate of the motion below"),
+        ),
+        (
+            "alpha_t_hat",
+            Note::new()
+                .text("the paper calls ")
+                .math(label(&labels::ALPHA_T_HAT))
+                .text(" the conjugate of the second kind, but the value it prints is the combined conjugate ")
+                .math(label(&labels::ALPHA_T.with_accent(Accent::Tilde)))
+                .text(" (third kind), which for a translation equals ")
+                .math(label(&labels::ALPHA_T))
+                .text(" itself; the dual-number conjugate (second kind) would be ")
+                .math(value(&ex.alpha_t.conjugate_dual())),
+        ),
+        ("alpha_tilde", {
+            let direct = ex.alpha_tilde == ex.alpha.conjugate_combined();
+            Note::new()
+                .text("with ")
+                .math(Formula::equals([
+                    label(&labels::ALPHA_R_TILDE),
+                    label(&labels::ALPHA_R_BAR),
+                ]))
+                .text(" and the combined conjugate ")
+                .math(label(&labels::ALPHA_T_HAT))
+                .text(
+                    if direct {
+                        ", this is the combined conjugate of the motion (checked: it equals the combined conjugate of "
+                    } else {
+                        ", this is the combined conjugate of the motion up to rounding (computed directly from "
+                    },
+                )
+                .math(label(&labels::ALPHA))
+                .text("), the conjugate the sandwich needs")
+        }),
+    ];
+    for (id, note) in notes {
+        if let Some(step) = d.steps_mut().iter_mut().find(|s| s.label.id() == id) {
+            step.note = Some(note);
+        }
+    }
+    Ok(d)
+}
+
+/// The title of Example 1's report.
+pub const TITLE: &str = "Example 1 (Kureš): moving a point by a dual quaternion";
+
+/// The summary of Example 1's report.
+pub const SUMMARY: &str = "The point X is rotated about the unit axis u through the origin by the angle φ, then translated by v. Every value is exact, in the field ℚ(√3), and the steps follow the paper's order and notation.";
+
+/// Example 1 as a [`Report`] over ℚ(√3): the derivation, and the cross-check of X̃ against the
+/// same generic derivation run in `f64`.
+///
+/// # Errors
+/// None in practice (ℚ(√3) holds every value); the type allows the scalar layer's errors.
+pub fn example_1_report() -> Result<Report<Q3>> {
+    let exact = example_1::<Q3>()?;
+    let float = example_1::<f64>()?;
+    let check = cross_check(&exact.x_tilde, &float.x_tilde);
+    Ok(Report {
+        title: TITLE.to_owned(),
+        summary: SUMMARY.to_owned(),
+        derivation: example_1_derivation::<Q3>()?,
+        cross_check: Some((labels::X_TILDE, check)),
+    })
+}
+
 /// The notation of a [`report`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Notation {
-    /// LaTeX math lines (`\alpha_r = …`), comments after `%`.
+    /// LaTeX: the derivation as one `align*` block, notes and the cross-check as `%` comments.
     Latex,
-    /// Plain text in the expression syntax (`alpha_r = …`), comments after `#`.
+    /// Unicode text, one line per step (`α = α_t·α_r = √3/2 + 3/4ε + …`).
     Plain,
+    /// JSON, one object per step (see the README's schema).
+    Json,
+    /// A standalone LaTeX document (article + amsmath) that pdflatex compiles.
+    Tex,
 }
 
-/// Example 1 step by step, exactly in ℚ(√3), in the paper's order and notation: the data, ξ,
-/// α_r, ᾱ_r, α_t, α̂_t, α = α_t·α_r, α̃ = α̃_r·α̂_t, ξ̃ = α ξ α̃, X̃; then the same generic
-/// computation in `f64` and its largest absolute error. One line per step.
+/// Example 1 step by step, exactly in ℚ(√3), in the paper's order and notation, in the chosen
+/// notation, followed by the f64 cross-check.
 ///
 /// # Errors
 /// None in practice (ℚ(√3) holds every value); the type allows the scalar layer's errors.
@@ -130,129 +326,42 @@ pub enum Notation {
 /// ```
 /// use exactdq::paper::{report, Notation};
 /// let text = report(Notation::Latex)?;
-/// assert!(text.contains(r"\tilde{X} = \left[-\frac{1}{3}, \frac{1}{3} + \sqrt{3}, \frac{4}{3} - \sqrt{3}\right]"));
+/// assert!(text.contains(r"\tilde{X} &= \left[-\frac{1}{3}, \frac{1}{3} + \sqrt{3}, \frac{4}{3} - \sqrt{3}\right]"));
 /// let text = report(Notation::Plain)?;
-/// assert!(text.contains("tilde(X) = [-1/3, 1/3 + sqrt(3), 4/3 - sqrt(3)]"));
+/// assert!(text.contains("X̃ = [−1/3, 1/3 + √3, 4/3 − √3]"));
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 pub fn report(notation: Notation) -> Result<String> {
-    let show = |x: &dyn ToFormulaDyn| match notation {
-        Notation::Latex => latex(&x.formula()),
-        Notation::Plain => plain(&x.formula()),
-    };
-    let vector = |v: &[&dyn ToFormulaDyn], round: bool| {
-        let parts: Vec<String> = v.iter().map(|c| show(*c)).collect();
-        match (notation, round) {
-            (Notation::Latex, true) => format!(r"\left({}\right)", parts.join(", ")),
-            (Notation::Latex, false) => format!(r"\left[{}\right]", parts.join(", ")),
-            (Notation::Plain, true) => format!("({})", parts.join(", ")),
-            (Notation::Plain, false) => format!("[{}]", parts.join(", ")),
-        }
-    };
-    let (x, u, phi, v) = example_1_data();
-    let ex = example_1::<Q3>()?;
-    let float = example_1::<f64>()?;
-    let check = cross_check(&ex.x_tilde, &float.x_tilde);
-    let (latex_names, plain_names) = (
-        [
-            r"X",
-            r"\vec{u}",
-            r"\varphi",
-            r"\vec{v}",
-            r"\xi",
-            r"\alpha_r",
-            r"\bar{\alpha}_r",
-            r"\alpha_t",
-            r"\hat{\alpha}_t",
-            r"\alpha = \alpha_t \cdot \alpha_r",
-            r"\tilde{\alpha} = \tilde{\alpha}_r \cdot \hat{\alpha}_t",
-            r"\tilde{\xi} = \alpha \cdot \xi \cdot \tilde{\alpha}",
-            r"\tilde{X}",
-        ],
-        [
-            "X",
-            "u",
-            "phi",
-            "v",
-            "xi",
-            "alpha_r",
-            "bar(alpha_r)",
-            "alpha_t",
-            "hat(alpha_t)",
-            "alpha = alpha_t*alpha_r",
-            "tilde(alpha) = tilde(alpha_r)*hat(alpha_t)",
-            "tilde(xi) = alpha*xi*tilde(alpha)",
-            "tilde(X)",
-        ],
-    );
-    let names = match notation {
-        Notation::Latex => latex_names,
-        Notation::Plain => plain_names,
-    };
-    let comment = match notation {
-        Notation::Latex => "%",
-        Notation::Plain => "#",
-    };
-    let angle = match notation {
-        Notation::Latex => match phi.numer() {
-            1 => format!(r"\frac{{\pi}}{{{}}}", phi.denom()),
-            p => format!(r"\frac{{{p}\pi}}{{{}}}", phi.denom()),
-        },
-        Notation::Plain => format!("{}*pi/{}", phi.numer(), phi.denom()).replacen("1*pi", "pi", 1),
-    };
-    let q3 = |r: &[Rational; 3]| -> [Q3; 3] { r.clone().map(Q3::from) };
-    let (xq, uq, vq) = (q3(&x), q3(&u), q3(&v));
-    let lines = [
-        format!(
-            "{comment} Example 1 (Kureš): rotate X about the unit axis u through the origin by φ, then translate by v; exact in ℚ(√3)"
-        ),
-        format!(
-            "{} = {}",
-            names[0],
-            vector(&[&xq[0], &xq[1], &xq[2]], false)
-        ),
-        format!("{} = {}", names[1], vector(&[&uq[0], &uq[1], &uq[2]], true)),
-        format!("{} = {angle}", names[2]),
-        format!("{} = {}", names[3], vector(&[&vq[0], &vq[1], &vq[2]], true)),
-        format!("{} = {}", names[4], show(&ex.xi)),
-        format!("{} = {}", names[5], show(&ex.alpha_r)),
-        format!(
-            "{} = {}  {comment} conjugate of the first kind, r̄ + εd̄",
-            names[6],
-            show(&ex.alpha_r_bar)
-        ),
-        format!("{} = {}", names[7], show(&ex.alpha_t)),
-        format!(
-            "{} = {}  {comment} the paper says \"second kind\"; this value is the combined conjugate r̄ − εd̄ (the dual-number conjugate r − εd would be {})",
-            names[8],
-            show(&ex.alpha_t_hat),
-            show(&ex.alpha_t.conjugate_dual())
-        ),
-        format!("{} = {}", names[9], show(&ex.alpha)),
-        format!("{} = {}", names[10], show(&ex.alpha_tilde)),
-        format!("{} = {}", names[11], show(&ex.xi_tilde)),
-        format!(
-            "{} = {}",
-            names[12],
-            vector(&[&ex.x_tilde[0], &ex.x_tilde[1], &ex.x_tilde[2]], false)
-        ),
-        format!(
-            "{comment} f64 cross-check: the same generic code in f64 gives {:?}; the exact X̃ rounds to {:?}; largest absolute error {:.1e}",
-            float.x_tilde,
-            ex.x_tilde.iter().map(ToF64::to_f64).collect::<Vec<_>>(),
-            check.max_abs_error
-        ),
-    ];
-    Ok(lines.join("\n") + "\n")
+    let r = example_1_report()?;
+    let opts = RenderOptions::default();
+    Ok(match notation {
+        Notation::Latex => r.to_latex(&opts),
+        Notation::Plain => r.to_text(&opts),
+        Notation::Json => r.to_json(),
+        Notation::Tex => r.to_document(&opts),
+    })
 }
 
-/// Object-safe access to [`ToFormula`], so the report can list values of different types.
-trait ToFormulaDyn {
-    fn formula(&self) -> Formula;
-}
-
-impl<X: ToFormula> ToFormulaDyn for X {
-    fn formula(&self) -> Formula {
-        self.to_formula()
+/// The standalone LaTeX document of Example 1 (article + amsmath): the title, the given data,
+/// the steps, the result and the f64 cross-check. `pdflatex` compiles it with no errors and no
+/// overfull boxes.
+///
+/// It cannot fail in practice; if the scalar layer ever reported an error, the document would
+/// say so in its text.
+///
+/// # Examples
+/// ```
+/// let doc = exactdq::paper::example_1_document();
+/// assert!(doc.starts_with("\\documentclass"));
+/// assert!(doc.contains("\\allowdisplaybreaks"));
+/// ```
+#[must_use]
+pub fn example_1_document() -> String {
+    match report(Notation::Tex) {
+        Ok(doc) => doc,
+        Err(e) => format!(
+            "\\documentclass{{article}}\n\\begin{{document}}\n{}\n\\end{{document}}\n",
+            crate::escape::latex_text(&e.to_string())
+        ),
     }
 }

@@ -22,6 +22,32 @@ fn prints_the_papers_example_step_by_step() {
     let (code, stdout, _) = exactdq(&["paper", "--plain"]);
     assert_eq!(code, 0);
     crate::paper::assert_golden("paper-example-1.plain.txt", &stdout);
+    let (code, stdout, stderr) = exactdq(&["--json"]);
+    assert_eq!((code, stderr.as_str()), (0, ""));
+    crate::paper::assert_golden("paper-example-1.json", &stdout);
+    let (code, stdout, stderr) = exactdq(&["paper", "--tex"]);
+    assert_eq!((code, stderr.as_str()), (0, ""));
+    crate::paper::assert_golden("paper-example-1.tex", &stdout);
+    assert_eq!(stdout, exactdq::paper::example_1_document());
+}
+
+#[test]
+fn the_example_prints_the_same_derivation() {
+    // `cargo run --example paper` is the README's main job; it shares the binary's flags
+    let out = Command::new(env!("CARGO"))
+        .args(["run", "--quiet", "--example", "paper", "--", "--json"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run the example");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    crate::paper::assert_golden(
+        "paper-example-1.json",
+        &String::from_utf8_lossy(&out.stdout),
+    );
 }
 
 #[test]

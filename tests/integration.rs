@@ -1,7 +1,9 @@
 mod cli;
+mod derivation;
 mod errors;
 mod laws;
 mod paper;
 mod render;
 mod support;
+mod validators;
 mod workloads;

@@ -201,44 +201,80 @@ pub fn assert_golden(name: &str, actual: &str) {
 }
 
 #[test]
-fn the_step_by_step_report_is_pinned_in_both_notations() {
+fn the_derivation_is_pinned_in_every_notation() {
     use exactdq::paper::{Notation, report};
-    let latex = report(Notation::Latex).unwrap();
-    assert_golden("paper-example-1.latex.txt", &latex);
+    assert_golden(
+        "paper-example-1.latex.txt",
+        &report(Notation::Latex).unwrap(),
+    );
     assert_golden(
         "paper-example-1.plain.txt",
         &report(Notation::Plain).unwrap(),
     );
-    // the acceptance string of the issue, verbatim, on the α line
-    let alpha = r"\alpha = \alpha_t \cdot \alpha_r = \frac{\sqrt{3}}{2} + \frac{3}{4}\varepsilon + \left(\frac{1}{6} + \left(-\frac{1}{6} - \frac{3\sqrt{3}}{4}\right)\varepsilon\right) i + \left(\frac{1}{3} + \left(\frac{5}{12} - \frac{\sqrt{3}}{2}\right)\varepsilon\right) j + \left(\frac{1}{3} + \left(-\frac{1}{3} - \frac{\sqrt{3}}{4}\right)\varepsilon\right) k";
-    assert!(latex.lines().any(|l| l == alpha), "{latex}");
-    // the paper's order of steps
-    let order = [
-        r"\xi =",
-        r"\alpha_r =",
-        r"\bar{\alpha}_r =",
-        r"\alpha_t =",
-        r"\hat{\alpha}_t =",
-        r"\alpha =",
-        r"\tilde{\alpha} =",
-        r"\tilde{\xi} =",
-        r"\tilde{X} =",
-    ];
-    let starts: Vec<usize> = order
-        .iter()
-        .map(|o| {
-            latex
-                .lines()
-                .position(|l| l.starts_with(o))
-                .unwrap_or_else(|| panic!("no line {o}"))
-        })
-        .collect();
-    assert!(starts.windows(2).all(|w| w[0] < w[1]), "{starts:?}");
-    assert!(
-        latex
-            .lines()
-            .last()
-            .unwrap()
-            .contains("largest absolute error")
+    assert_golden("paper-example-1.json", &report(Notation::Json).unwrap());
+    assert_golden("paper-example-1.tex", &exactdq::paper::example_1_document());
+    assert_eq!(
+        report(Notation::Tex).unwrap(),
+        exactdq::paper::example_1_document()
     );
+}
+
+#[test]
+fn the_derivation_follows_the_papers_order_and_says_which_conjugate() {
+    use exactdq::algebra::Conjugate;
+    use exactdq::paper::example_1_derivation;
+    use exactdq::trace::Operation;
+    let d = example_1_derivation::<Q3>().unwrap();
+    let fragments = d.latex_fragments();
+    // the acceptance string of the issue, verbatim, as the fragment of the step α
+    let alpha = r"\alpha = \alpha_t \cdot \alpha_r = \frac{\sqrt{3}}{2} + \frac{3}{4}\varepsilon + \left(\frac{1}{6} + \left(-\frac{1}{6} - \frac{3\sqrt{3}}{4}\right)\varepsilon\right) i + \left(\frac{1}{3} + \left(\frac{5}{12} - \frac{\sqrt{3}}{2}\right)\varepsilon\right) j + \left(\frac{1}{3} + \left(-\frac{1}{3} - \frac{\sqrt{3}}{4}\right)\varepsilon\right) k";
+    assert!(fragments.iter().any(|f| f == alpha), "{fragments:#?}");
+    // the paper's order of steps, after the given X, u, φ, v
+    let names: Vec<String> = d.steps().iter().map(|s| s.label.id()).collect();
+    assert_eq!(
+        names,
+        [
+            "X",
+            "u",
+            "phi",
+            "v",
+            "xi",
+            "alpha_r",
+            "alpha_r_bar",
+            "alpha_t",
+            "alpha_t_hat",
+            "alpha",
+            "alpha_tilde",
+            "xi_tilde",
+            "X_tilde"
+        ]
+    );
+    // which conjugate produced each value, whatever the paper calls it
+    let op = |id: &str| d.find(id).unwrap().operation;
+    assert_eq!(
+        op("alpha_r_bar"),
+        Operation::Conjugate(Conjugate::Quaternion)
+    );
+    assert_eq!(op("alpha_t_hat"), Operation::Conjugate(Conjugate::Combined));
+    assert_eq!(op("alpha"), Operation::Composition);
+    assert_eq!(op("alpha_tilde"), Operation::Product);
+    assert_eq!(op("xi_tilde"), Operation::Sandwich);
+    let hat = d.find("alpha_t_hat").unwrap();
+    assert!(fragments.contains(&r"\hat{\alpha}_t = \tilde{\alpha}_t = 1 - \frac{3}{2}\varepsilon i - \varepsilon j - \frac{1}{2}\varepsilon k".to_owned()));
+    let note = exactdq::render::note_text(hat.note.as_ref().unwrap());
+    assert!(note.contains("second kind"), "{note}");
+    assert!(note.contains("1 + 3/2εi + εj + 1/2εk"), "{note}");
+    // the values are the paper's, and the same as the untraced computation
+    let ex = example_1::<Q3>().unwrap();
+    assert_eq!(
+        d.find("X_tilde").unwrap().value,
+        exactdq::trace::Value::Point(ex.x_tilde.clone())
+    );
+    assert_eq!(
+        d.find("alpha").unwrap().value,
+        exactdq::trace::Value::DualQuaternion(ex.alpha.clone())
+    );
+    // and the f64 derivation is the same code
+    let f = example_1_derivation::<f64>().unwrap();
+    assert_eq!(f.len(), d.len());
 }

@@ -3,7 +3,7 @@
 //! exact result converted to `f64` up to rounding.
 
 #[path = "support/workload.rs"]
-mod workload;
+pub(crate) mod workload;
 
 use exactdq::{DualQuaternion, Q3, ToF64};
 use std::time::Instant;

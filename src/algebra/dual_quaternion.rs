@@ -109,8 +109,48 @@ impl<T: Clone> DualQuaternion<T> {
     }
 }
 
+/// Which of the three conjugates of a dual quaternion α = r + εd.
+///
+/// | variant | paper's name | value | method |
+/// |---|---|---|---|
+/// | [`Conjugate::Quaternion`] | first kind, ᾱ | r̄ + ε d̄ | [`DualQuaternion::conjugate_quaternion`] |
+/// | [`Conjugate::Dual`] | second kind, α̂ | r − ε d | [`DualQuaternion::conjugate_dual`] |
+/// | [`Conjugate::Combined`] | third kind, α̃ | r̄ − ε d̄ | [`DualQuaternion::conjugate_combined`] |
+///
+/// A derivation records the variant with each conjugate it takes, so it can say which one
+/// produced a value whatever the value is called.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Conjugate {
+    /// The quaternion conjugate r̄ + ε d̄ (first kind, ᾱ).
+    Quaternion,
+    /// The dual-number conjugate r − ε d (second kind, α̂).
+    Dual,
+    /// The combined conjugate r̄ − ε d̄ (third kind, α̃), the one the point transform uses.
+    Combined,
+}
+
 /// # Ring operations (no division)
 impl<T: Ring> DualQuaternion<T> {
+    /// The conjugate of the given kind: one of [`conjugate_quaternion`](Self::conjugate_quaternion),
+    /// [`conjugate_dual`](Self::conjugate_dual), [`conjugate_combined`](Self::conjugate_combined).
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::algebra::Conjugate;
+    /// use exactdq::{DualQuaternion, rational};
+    /// let q = |n: i64| rational(n, 1);
+    /// let a = DualQuaternion::from_coefficients([q(1), q(2), q(3), q(4), q(5), q(6), q(7), q(8)]);
+    /// assert_eq!(a.conjugate(Conjugate::Combined), a.conjugate_combined());
+    /// ```
+    #[must_use]
+    pub fn conjugate(&self, kind: Conjugate) -> Self {
+        match kind {
+            Conjugate::Quaternion => self.conjugate_quaternion(),
+            Conjugate::Dual => self.conjugate_dual(),
+            Conjugate::Combined => self.conjugate_combined(),
+        }
+    }
+
     /// The zero dual quaternion (all eight coefficients 0).
     #[inline]
     pub fn zero() -> Self {
@@ -373,6 +413,15 @@ impl<T: Field> DualQuaternion<T> {
     /// # }
     /// ```
     pub fn try_inverse(&self) -> Result<Self> {
+        self.try_inverse_from_norm(&self.norm())
+    }
+
+    /// The inverse α⁻¹ = ᾱ · (α ᾱ)⁻¹ from the already computed [`norm`](Self::norm) α ᾱ = `norm`
+    /// (the traced inverse records the norm as a step of its own, then calls this).
+    ///
+    /// # Errors
+    /// As [`try_inverse`](Self::try_inverse).
+    pub fn try_inverse_from_norm(&self, norm: &Dual<T>) -> Result<Self> {
         let not_invertible = |reason: &str| Error::NotInvertible {
             value: super::describe("dual quaternion", &self.coefficient_refs()),
             reason: reason.to_owned(),
@@ -383,13 +432,12 @@ impl<T: Field> DualQuaternion<T> {
                  invertible exactly when r ≠ 0)",
             ));
         }
-        let norm = self.norm();
         let a_inv = norm
             .real
             .try_inv()
             .map_err(|_| not_invertible("the squared norm of its real part is zero"))?;
         // (a + bε)⁻¹ = a⁻¹ − b a⁻² ε
-        let b_inv = -(norm.dual * &a_inv * &a_inv);
+        let b_inv = -(norm.dual.mul_ref(&a_inv) * &a_inv);
         // (r̄ + εd̄)(a' + b'ε) = a' r̄ + ε (b' r̄ + a' d̄)
         let r_bar = self.real.conjugate();
         let d_bar = self.dual.conjugate();

@@ -41,7 +41,7 @@ mod quaternion_ops;
 mod tests;
 
 pub use dual::Dual;
-pub use dual_quaternion::DualQuaternion;
+pub use dual_quaternion::{Conjugate, DualQuaternion};
 pub use quaternion::Quaternion;
 
 /// Names a value for an error message: `the quaternion (0, 0, 0, 0)`, its coefficients in their

@@ -8,6 +8,15 @@
 //! | rotation about an axis through p | α_t(p) · α_r · α_t(−p) | [`rotation_about`] |
 //! | "first a, then b" | b · a | [`compose`] |
 //! | moving a point | ξ' = α ξ α̃ (α̃ the combined conjugate) | [`transform`], [`transform_point`] |
+//! | the three conjugates | ᾱ, α̂, α̃ | [`conjugate`] |
+//! | inverse, unit | ᾱ (α ᾱ)⁻¹, α / ‖α‖ | [`inverse`], [`normalize`] |
+//!
+//! # Traced variants
+//! Each algorithm is written once, as `*_with(…, names, trace)`: it reports every value it
+//! produces to a [`Trace`](crate::trace::Trace) sink, named by [`Names`](crate::trace::Names)
+//! (the result's label and its inputs'). The plain function is the same code with the no-op
+//! sink [`NoTrace`](crate::trace::NoTrace) and the default labels of [`names`], so it records
+//! and clones nothing. Pass a [`Derivation`](crate::trace::Derivation) to keep the steps.
 //!
 //! Angles are exact: an [`Angle`] is a rational multiple of π, and the rotation needs the exact
 //! cosine and sine of the half-angle from the scalar field ([`Trig`](crate::Trig)). A field
@@ -15,13 +24,20 @@
 
 mod angle;
 mod motion;
+pub mod names;
 mod point;
 mod rotation;
+mod unit;
 
 pub use angle::Angle;
-pub use motion::{compose, rotation_about, transform, transform_point, translation};
-pub use point::{is_point, point, point_coords};
-pub use rotation::{normalize_axis, rotation, rotation_cos_sin_half};
+pub use motion::{
+    compose, compose_with, conjugate, conjugate_accent, conjugate_with, product, product_with,
+    rotation_about, sandwich_with, transform, transform_point, transform_point_with,
+    transform_with, translation, translation_with,
+};
+pub use point::{is_point, point, point_coords, point_coords_with, point_with};
+pub use rotation::{normalize_axis, rotation, rotation_cos_sin_half, rotation_with};
+pub use unit::{inverse, inverse_with, normalize, normalize_with};
 
 /// A vector of three scalars `(x, y, z)`.
 pub type Vector3<T> = [T; 3];

@@ -1,9 +1,11 @@
 //! Translations, composition, rotation about an axis through a point, and moving points.
 
-use super::{Angle, Vector3, rotation};
-use crate::algebra::{DualQuaternion, Quaternion};
+use super::{Angle, Vector3, names, rotation};
+use crate::algebra::{Conjugate, DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
+use crate::formula::{Accent, Formula, Symbol};
 use crate::scalar::{Field, Ring, Sqrt, Trig};
+use crate::trace::{Label, Names, NoTrace, Operation, Step, Trace, Value};
 
 /// The translation by `v`: α_t = 1 + ε(v₁/2 i + v₂/2 j + v₃/2 k).
 ///
@@ -14,20 +16,175 @@ use crate::scalar::{Field, Ring, Sqrt, Trig};
 /// let a_t = translation([rational(-3, 1), rational(-2, 1), rational(-1, 1)]);
 /// assert_eq!(a_t.dual.vector(), [rational(-3, 2), rational(-1, 1), rational(-1, 2)]);
 /// ```
+#[inline]
 pub fn translation<T: Field>(v: Vector3<T>) -> DualQuaternion<T> {
+    translation_with(v, &names::TRANSLATION, &mut NoTrace)
+}
+
+/// [`translation`], recording `α_t = 1 + ε(v₁/2 i + v₂/2 j + v₃/2 k) = …` (`names`: α_t from v).
+#[inline]
+pub fn translation_with<T: Field>(
+    v: Vector3<T>,
+    names: &Names<1>,
+    trace: &mut impl Trace<T>,
+) -> DualQuaternion<T> {
     let [x, y, z] = v;
     // all eight coefficients share one denominator, so products with it take the fast path
-    DualQuaternion::new(
+    let alpha = DualQuaternion::new(
         Quaternion::one(),
         Quaternion::new(T::zero(), x.half(), y.half(), z.half()),
     )
-    .normalized()
+    .normalized();
+    trace.step(|| {
+        let [input] = &names.inputs;
+        let half = |n| Formula::frac(input.component(n), Formula::int(2));
+        let rule = Formula::sum([
+            Formula::one(),
+            Formula::Product(vec![
+                Formula::sym(Symbol::EPSILON),
+                Formula::group(Formula::quaternion(
+                    Formula::zero(),
+                    half(1),
+                    half(2),
+                    half(3),
+                )),
+            ]),
+        ]);
+        Step::new(
+            names.out.clone(),
+            Operation::Translation,
+            Value::DualQuaternion(alpha.clone()),
+        )
+        .with_rule(rule)
+        .with_inputs([input.clone()])
+    });
+    alpha
+}
+
+/// The product `a · b` of two dual quaternions (the operator `&a * &b`), as a traced step.
+#[inline]
+pub fn product<T: Ring>(a: &DualQuaternion<T>, b: &DualQuaternion<T>) -> DualQuaternion<T> {
+    product_with(a, b, &names::PRODUCT, &mut NoTrace)
+}
+
+/// [`product`], recording `γ = α · β = …` (`names`: the result from `[a, b]`).
+#[inline]
+pub fn product_with<T: Ring>(
+    a: &DualQuaternion<T>,
+    b: &DualQuaternion<T>,
+    names: &Names<2>,
+    trace: &mut impl Trace<T>,
+) -> DualQuaternion<T> {
+    let out = a * b;
+    trace.step(|| {
+        let [la, lb] = &names.inputs;
+        Step::new(
+            names.out.clone(),
+            Operation::Product,
+            Value::DualQuaternion(out.clone()),
+        )
+        .with_rule(Formula::dot([la.formula(), lb.formula()]))
+        .with_inputs(names.inputs.clone())
+    });
+    out
 }
 
 /// "First `first`, then `then`": the product `then · first` (later motions multiply on the
 /// left, so the paper's "rotate, then translate" is `compose(α_r, α_t) = α_t · α_r`).
+#[inline]
 pub fn compose<T: Ring>(first: &DualQuaternion<T>, then: &DualQuaternion<T>) -> DualQuaternion<T> {
-    then * first
+    compose_with(first, then, &names::COMPOSE, &mut NoTrace)
+}
+
+/// [`compose`], recording `α = α₂ · α₁ = …` (`names`: the result from `[first, then]`).
+#[inline]
+pub fn compose_with<T: Ring>(
+    first: &DualQuaternion<T>,
+    then: &DualQuaternion<T>,
+    names: &Names<2>,
+    trace: &mut impl Trace<T>,
+) -> DualQuaternion<T> {
+    let out = then * first;
+    trace.step(|| {
+        let [l_first, l_then] = &names.inputs;
+        Step::new(
+            names.out.clone(),
+            Operation::Composition,
+            Value::DualQuaternion(out.clone()),
+        )
+        .with_rule(Formula::dot([l_then.formula(), l_first.formula()]))
+        .with_inputs(names.inputs.clone())
+    });
+    out
+}
+
+/// The accent a book puts on each conjugate: ᾱ (first kind), α̂ (second), α̃ (third).
+#[must_use]
+pub fn conjugate_accent(kind: Conjugate) -> Accent {
+    match kind {
+        Conjugate::Quaternion => Accent::Bar,
+        Conjugate::Dual => Accent::Hat,
+        Conjugate::Combined => Accent::Tilde,
+    }
+}
+
+/// The conjugate of the given kind ([`DualQuaternion::conjugate`]), as a traced step.
+#[inline]
+pub fn conjugate<T: Ring>(kind: Conjugate, alpha: &DualQuaternion<T>) -> DualQuaternion<T> {
+    conjugate_with(kind, alpha, &names::CONJUGATE, &mut NoTrace)
+}
+
+/// [`conjugate`], recording the step with the operation `Conjugate(kind)`. When the result's
+/// label is not the kind's own accent over the input (a book calls the value something else),
+/// the rule shows the conjugate actually taken: `\hat{\alpha}_t = \tilde{\alpha}_t = …`.
+///
+/// # Examples
+/// The paper's α̂_t, which is the combined conjugate of α_t:
+/// ```
+/// use exactdq::algebra::Conjugate;
+/// use exactdq::geometry::{conjugate_with, translation};
+/// use exactdq::paper::labels::{ALPHA_T, ALPHA_T_HAT};
+/// use exactdq::trace::{Derivation, Names, Operation};
+/// use exactdq::rational;
+/// let alpha_t = translation([rational(-3, 1), rational(-2, 1), rational(-1, 1)]);
+/// let names = Names::new(ALPHA_T_HAT, [ALPHA_T]);
+/// let mut d = Derivation::new();
+/// let hat = conjugate_with(Conjugate::Combined, &alpha_t, &names, &mut d);
+/// assert_eq!(hat, alpha_t); // for a translation r̄ − εd̄ = 1 + εd
+/// assert_eq!(d.steps()[0].operation, Operation::Conjugate(Conjugate::Combined));
+/// assert_eq!(
+///     d.latex_fragments()[0],
+///     r"\hat{\alpha}_t = \tilde{\alpha}_t = 1 - \frac{3}{2}\varepsilon i - \varepsilon j - \frac{1}{2}\varepsilon k"
+/// );
+/// ```
+#[inline]
+pub fn conjugate_with<T: Ring>(
+    kind: Conjugate,
+    alpha: &DualQuaternion<T>,
+    names: &Names<1>,
+    trace: &mut impl Trace<T>,
+) -> DualQuaternion<T> {
+    let out = alpha.conjugate(kind);
+    trace.step(|| {
+        let [input] = &names.inputs;
+        let accent = conjugate_accent(kind);
+        let taken = match input.accent() {
+            None => input.with_accent(accent).formula(),
+            Some(_) => Formula::accent(accent, Formula::group(input.formula())),
+        };
+        let step = Step::new(
+            names.out.clone(),
+            Operation::Conjugate(kind),
+            Value::DualQuaternion(out.clone()),
+        )
+        .with_inputs([input.clone()]);
+        if taken == names.out.formula() {
+            step
+        } else {
+            step.with_rule(taken)
+        }
+    });
+    out
 }
 
 /// The rotation by `angle` about the axis `u` through the point `p` (the paper's Remark 3):
@@ -59,8 +216,88 @@ pub fn rotation_about<T: Trig + Sqrt>(
 
 /// The sandwich α ξ α̃ with the combined (third-kind) conjugate α̃ = r̄ − εd̄: for a unit α and
 /// a point ξ it is the moved point.
+#[inline]
 pub fn transform<T: Ring>(alpha: &DualQuaternion<T>, xi: &DualQuaternion<T>) -> DualQuaternion<T> {
-    &(alpha * xi) * &alpha.conjugate_combined()
+    transform_with(alpha, xi, &names::TRANSFORM, &mut NoTrace)
+}
+
+/// [`transform`], recording two steps (`names`: ξ̃ from `[α, ξ]`): the combined conjugate
+/// `α̃`, then `ξ̃ = α · ξ · α̃ = …` ([`sandwich_with`]).
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::{names, point, transform, transform_with, translation};
+/// use exactdq::trace::Derivation;
+/// use exactdq::rational;
+/// let t = translation([rational(2, 1), rational(0, 1), rational(0, 1)]);
+/// let xi = point([rational(1, 1), rational(1, 1), rational(0, 1)]);
+/// let mut d = Derivation::new();
+/// let moved = transform_with(&t, &xi, &names::TRANSFORM, &mut d);
+/// assert_eq!(moved, transform(&t, &xi));
+/// assert_eq!(
+///     d.latex_fragments(),
+///     [
+///         r"\tilde{\alpha} = 1 + \varepsilon i", // for a translation, α itself
+///         r"\tilde{\xi} = \alpha \cdot \xi \cdot \tilde{\alpha} = 1 + 3\varepsilon i + \varepsilon j",
+///     ]
+/// );
+/// ```
+#[inline]
+pub fn transform_with<T: Ring>(
+    alpha: &DualQuaternion<T>,
+    xi: &DualQuaternion<T>,
+    names: &Names<2>,
+    trace: &mut impl Trace<T>,
+) -> DualQuaternion<T> {
+    let [l_alpha, l_xi] = &names.inputs;
+    let conj_names = if trace.enabled() {
+        let tilde = l_alpha.with_accent(Accent::Tilde);
+        Some((
+            Names::new(tilde.clone(), [l_alpha.clone()]),
+            Names::new(names.out.clone(), [l_alpha.clone(), l_xi.clone(), tilde]),
+        ))
+    } else {
+        None
+    };
+    let (conj, sandwich) = match &conj_names {
+        Some((c, s)) => (c, s),
+        None => (&names::CONJUGATE, &SANDWICH),
+    };
+    let alpha_tilde = conjugate_with(Conjugate::Combined, alpha, conj, trace);
+    sandwich_with(alpha, xi, &alpha_tilde, sandwich, trace)
+}
+
+static SANDWICH: Names<3> = Names::new(
+    Label::accented(Accent::Tilde, names::XI, None),
+    [
+        Label::new(names::ALPHA),
+        Label::new(names::XI),
+        Label::accented(Accent::Tilde, names::ALPHA, None),
+    ],
+);
+
+/// The sandwich `(α ξ) α̃` with the conjugate `alpha_tilde` already computed, recording
+/// `ξ̃ = α · ξ · α̃ = …` (`names`: the result from `[α, ξ, α̃]`). [`transform`] is this with
+/// `alpha_tilde` the combined conjugate of `alpha`.
+#[inline]
+pub fn sandwich_with<T: Ring>(
+    alpha: &DualQuaternion<T>,
+    xi: &DualQuaternion<T>,
+    alpha_tilde: &DualQuaternion<T>,
+    names: &Names<3>,
+    trace: &mut impl Trace<T>,
+) -> DualQuaternion<T> {
+    let out = &(alpha * xi) * alpha_tilde;
+    trace.step(|| {
+        Step::new(
+            names.out.clone(),
+            Operation::Sandwich,
+            Value::DualQuaternion(out.clone()),
+        )
+        .with_rule(Formula::dot(names.inputs.iter().map(Label::formula)))
+        .with_inputs(names.inputs.clone())
+    });
+    out
 }
 
 /// The image of the point `p` under the unit dual quaternion `alpha = r + εd`.
@@ -83,7 +320,22 @@ pub fn transform<T: Ring>(alpha: &DualQuaternion<T>, xi: &DualQuaternion<T>) -> 
 /// assert_eq!(p, [rational(5, 1), rational(2, 1), rational(3, 2)]);
 /// # Ok::<(), exactdq::Error>(())
 /// ```
+#[inline]
 pub fn transform_point<T: Ring>(alpha: &DualQuaternion<T>, p: Vector3<T>) -> Result<Vector3<T>> {
+    transform_point_with(alpha, p, &names::TRANSFORM_POINT, &mut NoTrace)
+}
+
+/// [`transform_point`], recording the moved point (`names`: X̃ from `[α, X]`).
+///
+/// # Errors
+/// As [`transform_point`].
+#[inline]
+pub fn transform_point_with<T: Ring>(
+    alpha: &DualQuaternion<T>,
+    p: Vector3<T>,
+    names: &Names<2>,
+    trace: &mut impl Trace<T>,
+) -> Result<Vector3<T>> {
     if T::is_exact() && !alpha.is_unit() {
         return Err(Error::NotUnit {
             value: format!(
@@ -115,6 +367,14 @@ pub fn transform_point<T: Ring>(alpha: &DualQuaternion<T>, p: Vector3<T>) -> Res
         m(&s, &p[i]) + m(&up, u[i]) + m(&w2, &up_cross[i]) + t.double()
     });
     T::normalize_many(&mut out);
+    trace.step(|| {
+        Step::new(
+            names.out.clone(),
+            Operation::TransformPoint,
+            Value::Point(out.clone()),
+        )
+        .with_inputs(names.inputs.clone())
+    });
     Ok(out)
 }
 

@@ -1,9 +1,11 @@
 //! Rotations about axes through the origin: α_r = cos(φ/2) + sin(φ/2)(u₁ i + u₂ j + u₃ k).
 
-use super::{Angle, Vector3};
+use super::{Angle, Vector3, names};
 use crate::algebra::{DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
+use crate::formula::{Accent, Formula, Symbol};
 use crate::scalar::{Ring, Sqrt, Trig};
+use crate::trace::{Names, NoTrace, Operation, Step, Trace, Value};
 
 /// The axis `u` scaled to unit length, exactly.
 ///
@@ -64,11 +66,75 @@ pub fn normalize_axis<T: Sqrt>(u: Vector3<T>) -> Result<Vector3<T>> {
 /// assert!(a_r.dual.is_zero());
 /// # Ok::<(), exactdq::Error>(())
 /// ```
+#[inline]
 pub fn rotation<T: Trig + Sqrt>(u: Vector3<T>, angle: Angle) -> Result<DualQuaternion<T>> {
+    rotation_with(u, angle, &names::ROTATION, &mut NoTrace)
+}
+
+/// [`rotation`], recording the steps (`names`: α_r from u and φ): the axis scaled to unit length
+/// `û` when it was not a unit vector, then
+/// `α_r = cos(φ/2) + sin(φ/2)(u₁ i + u₂ j + u₃ k) = …`.
+///
+/// # Errors
+/// As [`rotation`].
+#[inline]
+pub fn rotation_with<T: Trig + Sqrt>(
+    u: Vector3<T>,
+    angle: Angle,
+    names: &Names<2>,
+    trace: &mut impl Trace<T>,
+) -> Result<DualQuaternion<T>> {
     let half = angle.half()?;
     let (c, s) = T::try_cos_sin_pi(half.numer(), half.denom())?;
-    let u = normalize_axis(u)?;
-    Ok(from_unit_axis(u, c, s))
+    let [axis, phi] = &names.inputs;
+    let mut normalised = false;
+    let unit = if trace.enabled() {
+        let unit = normalize_axis(u.clone())?;
+        normalised = unit != u;
+        if normalised {
+            trace.step(|| {
+                Step::new(
+                    axis.with_accent(Accent::Hat),
+                    Operation::AxisNormalisation,
+                    Value::Vector(unit.clone()),
+                )
+                .with_inputs([axis.clone()])
+            });
+        }
+        unit
+    } else {
+        normalize_axis(u)?
+    };
+    let alpha = from_unit_axis(unit, c, s);
+    trace.step(|| {
+        let axis_used = if normalised {
+            axis.with_accent(Accent::Hat)
+        } else {
+            axis.clone()
+        };
+        let half_phi = || Formula::frac(phi.formula(), Formula::int(2));
+        let trig = |latex, plain| Formula::call(Symbol::from_static(latex, plain), half_phi());
+        let rule = Formula::sum([
+            trig(r"\cos", "cos"),
+            Formula::Product(vec![
+                trig(r"\sin", "sin"),
+                Formula::group(Formula::quaternion(
+                    Formula::zero(),
+                    axis_used.component(1),
+                    axis_used.component(2),
+                    axis_used.component(3),
+                )),
+            ]),
+        ]);
+        Step::new(
+            names.out.clone(),
+            Operation::Rotation,
+            Value::DualQuaternion(alpha.clone()),
+        )
+        .with_rule(rule)
+        .with_inputs([axis_used, phi.clone()])
+    });
+    Ok(alpha)
 }
 
 /// The rotation with the given cosine `c` and sine `s` of the half-angle about the axis `u`:

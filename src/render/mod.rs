@@ -1,9 +1,17 @@
-//! Presentation: LaTeX and plain text, both from one format-neutral [`Formula`] tree.
+//! Presentation: LaTeX, plain syntax, Unicode text and JSON, all from one format-neutral
+//! [`Formula`] tree; and derivations in all of them.
 //!
 //! Every value converts to a [`Formula`] through [`ToFormula`]; a backend then spells the tree:
-//! [`latex`](fn@latex) / [`ToLatex::latex`] for LaTeX, [`plain`](fn@plain) / `Display` /
-//! [`ToPlain::plain`] for plain text in the expression language's syntax. The number and
-//! algebra layers know nothing of this module (their `Display` impls are in `plain.rs`).
+//! [`latex`](fn@latex) / [`ToLatex::latex`] for LaTeX ([`latex_with`] for inline fractions),
+//! [`plain`](fn@plain) / `Display` / [`ToPlain::plain`] for plain text in the expression
+//! language's syntax, [`text`](fn@text) for Unicode text a reader sees in a terminal. The number
+//! and algebra layers know nothing of this module (their `Display` impls are in `plain.rs`).
+//!
+//! A [`Derivation`](crate::trace::Derivation) renders as LaTeX fragments (one per step,
+//! `latex_fragments`), one `align*` block (`to_align`), Unicode text (`to_text`) and JSON
+//! (`to_json`); a [`Report`] adds a title, a summary and the f64 cross-check, and renders as a
+//! standalone LaTeX document (`to_document`). [`RenderOptions`] picks the layout, the fractions
+//! and the line width.
 //!
 //! ```
 //! use exactdq::render::{ToLatex, latex};
@@ -32,8 +40,9 @@
 //!    quaternion** is `w`, then `x i`, `y j`, `z k`.
 //! 7. **A dual quaternion** (the default [`Layout::Paper`]) is the scalar part as a dual number,
 //!    then, for each unit `i`, `j`, `k`, its dual-number coefficient times the unit. Other
-//!    layouts: [`Layout::Terms`] (eight terms, `… + 4\varepsilon i`) and [`Layout::Parts`]
-//!    (`r + \varepsilon\left(d\right)`), through [`dual_quaternion_formula`].
+//!    layouts: [`Layout::Terms`] (eight terms, `… + 4\varepsilon i`), [`Layout::Parts`]
+//!    (`r + \varepsilon\left(d\right)`) and [`Layout::ScalarVector`] (`(s, (v₁, v₂, v₃))`, each
+//!    a dual number), through [`dual_quaternion_formula`].
 //! 8. **Coefficient times unit** (rules 6 and 7): the coefficient comes first. A coefficient
 //!    that is a sum of two or more terms is parenthesised (`\left(\frac{1}{3} + \sqrt{3}\right)
 //!    i`, `\left(\frac{5}{12} - \frac{\sqrt{3}}{2}\right)\varepsilon`). A single-term
@@ -54,12 +63,22 @@
 //! \frac{3\sqrt{3}}{4}\right)\varepsilon\right) i + …`, and in plain text as
 //! `sqrt(3)/2 + 3/4*eps + (1/6 + (-1/6 - 3*sqrt(3)/4)*eps)*i + …`.
 
-mod formula;
+mod breaking;
+mod derivation;
+mod document;
+mod json;
 mod latex;
 mod plain;
 #[cfg(test)]
 mod tests;
+mod text;
 
-pub use formula::{Accent, Formula, Layout, Symbol, ToFormula, dual_quaternion_formula};
-pub use latex::{Latex, ToLatex, latex, write_latex};
+pub use crate::formula::{
+    Accent, Delim, Formula, FracLayout, Layout, Symbol, ToFormula, dual_quaternion_formula,
+};
+pub use derivation::{RenderOptions, note_latex, note_text, step_formula, value_formula};
+pub use document::Report;
+pub use json::{Json, step_json};
+pub use latex::{Latex, ToLatex, latex, latex_with, write_latex, write_latex_with};
 pub use plain::{Plain, ToPlain, plain, write_plain};
+pub use text::{text, write_text};

@@ -23,8 +23,8 @@
 //! The `Display` impls of [`Quadratic`], [`Dual`], [`Quaternion`] and [`DualQuaternion`] live
 //! here (not beside the types), so the number and algebra layers stay free of presentation.
 
-use super::formula::{Formula, FracLayout, Slot, ToFormula, needs_parens};
 use crate::algebra::{Dual, DualQuaternion, Quaternion};
+use crate::formula::{Formula, FracLayout, Slot, ToFormula, needs_parens};
 use crate::scalar::Quadratic;
 use std::fmt;
 
@@ -215,6 +215,22 @@ fn write_bare<W: fmt::Write + ?Sized>(out: &mut W, f: &Formula) -> fmt::Result {
                 write_in(out, side, Slot::RelationSide)?;
             }
             Ok(())
+        }
+        Formula::Call { name, arg } => {
+            write!(out, "{}(", name.plain())?;
+            write_in(out, arg, Slot::Top)?;
+            out.write_char(')')
+        }
+        Formula::Tuple { delim, items } => {
+            let (open, close) = delim.chars();
+            out.write_char(open)?;
+            for (idx, item) in items.iter().enumerate() {
+                if idx > 0 {
+                    out.write_str(", ")?;
+                }
+                write_in(out, item, Slot::Top)?;
+            }
+            out.write_char(close)
         }
     }
 }

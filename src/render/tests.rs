@@ -1,8 +1,8 @@
 //! Unit tests of the formula constructors, the precedence rule and both backends.
 
-use super::formula::{FracLayout, Slot, needs_parens};
 use super::*;
 use crate::algebra::{Dual, DualQuaternion, Quaternion};
+use crate::formula::{FracLayout, Slot, needs_parens};
 use crate::scalar::{Q3, Rational, rational};
 
 fn int(n: i64) -> Formula {
@@ -393,4 +393,96 @@ fn adapters_and_writers_agree() {
     assert_eq!(s, "4/3 - sqrt(3)");
     assert_eq!(2.5_f64.plain().to_string(), "2.5");
     assert_eq!(latex(&&&x), latex(&x));
+}
+
+mod derivations {
+    use crate::formula::{Formula, FracLayout};
+    use crate::render::breaking::{split_sum, width};
+    use crate::render::derivation::angle_formula;
+    use crate::render::{RenderOptions, latex, note_latex, text};
+    use crate::trace::{Derivation, Label, Note, Operation, Step, Value};
+    use crate::{DualQuaternion, rational};
+
+    #[test]
+    fn angles_are_fractions_of_pi() {
+        assert_eq!(latex(&angle_formula(1, 3)), r"\frac{\pi}{3}");
+        assert_eq!(latex(&angle_formula(-2, 5)), r"-\frac{2\pi}{5}");
+        assert_eq!(latex(&angle_formula(1, 1)), r"\pi");
+        assert_eq!(latex(&angle_formula(0, 1)), "0");
+        assert_eq!(text(&angle_formula(3, 4)), "3π/4");
+    }
+
+    #[test]
+    fn widths_grow_with_the_formula_and_sums_split_within_the_budget() {
+        let n = |k: i64| Formula::int(k);
+        let small = Formula::frac(n(1), n(2));
+        let big = Formula::sum([small.clone(), Formula::sqrt(n(3))]);
+        assert!(width(&big, FracLayout::Stacked) > width(&small, FracLayout::Stacked));
+        assert!(width(&small, FracLayout::Inline) > width(&small, FracLayout::Stacked));
+        let long = Formula::sum(
+            (1..=30).map(|k| Formula::product([n(k), Formula::sym(crate::formula::Symbol::I)])),
+        );
+        let lines = split_sum(&long, 20.0, FracLayout::Stacked);
+        assert!(lines.len() > 3);
+        assert_eq!(lines.iter().map(Vec::len).sum::<usize>(), 30);
+        for line in &lines {
+            let w: f64 = line
+                .iter()
+                .map(|t| width(t, FracLayout::Stacked) + 2.6)
+                .sum();
+            assert!(w <= 20.0 || line.len() == 1, "{w}");
+        }
+        // not a sum: one line
+        assert_eq!(split_sum(&small, 1.0, FracLayout::Stacked).len(), 1);
+    }
+
+    #[test]
+    fn notes_escape_their_text_and_set_their_math() {
+        let note = Note::new()
+            .text("50% of {x} & ")
+            .math(Formula::frac(Formula::int(1), Formula::int(2)));
+        assert_eq!(
+            note_latex(&note, FracLayout::Stacked),
+            r"50\% of \{x\} \& $\frac{1}{2}$"
+        );
+        assert_eq!(
+            note_latex(&note, FracLayout::Inline),
+            r"50\% of \{x\} \& $1/2$"
+        );
+    }
+
+    #[test]
+    fn a_small_derivation_in_every_output() {
+        let mut d = Derivation::new();
+        let t = DualQuaternion::from_coefficients([1, 0, 0, 0, 0, 1, 0, 0].map(|n| rational(n, 1)));
+        d.push(
+            Step::new(
+                Label::user("t"),
+                Operation::Translation,
+                Value::DualQuaternion(t),
+            )
+            .with_note(Note::new().text("a note")),
+        );
+        d.given(Label::user("s"), Value::Scalar(rational(-1, 2)));
+        let opts = RenderOptions::default();
+        assert_eq!(
+            d.latex_fragments(),
+            [r"t = 1 + \varepsilon i", r"s = -\frac{1}{2}"]
+        );
+        assert_eq!(
+            d.to_align(&opts),
+            "\\begin{align*}\nt &= 1 + \\varepsilon i \\\\\ns &= -\\frac{1}{2}\n\\end{align*}\n"
+        );
+        assert_eq!(d.to_text(&opts), "t = 1 + εi\n    note: a note\ns = −1/2\n");
+        let json = d.to_json();
+        assert!(
+            json.contains("\"exact\": [\"1\", \"0\", \"0\", \"0\", \"0\", \"1\", \"0\", \"0\"]"),
+            "{json}"
+        );
+        assert!(
+            json.contains("\"exact\": [\"-1/2\"],\n      \"f64\": [-0.5]"),
+            "{json}"
+        );
+        assert!(json.contains("\"note\": \"a note\""), "{json}");
+    }
 }

@@ -6,28 +6,38 @@
 //! simplification rules once, for every backend: zeros are dropped, unit factors are dropped,
 //! signs are lifted to the front of a product and folded into the sum around it.
 //!
-//! Parentheses are not stored: each backend asks [`needs_parens`] (the one place where
+//! Parentheses are not stored: each backend asks `needs_parens` (the one place where
 //! precedence is decided) whether a child needs them in its slot.
+//!
+//! This module sits below the trace layer (a derivation step's rule is a `Formula` over named
+//! inputs) and knows only the number and algebra types; the backends that spell a tree
+//! (LaTeX, plain syntax, Unicode text) are in [`render`](crate::render), which re-exports these
+//! types.
 
-use crate::algebra::{Dual, DualQuaternion, Quaternion};
-use crate::scalar::{Quadratic, Rational};
 use num_bigint::BigInt;
-use num_traits::{FromPrimitive, One, Signed as _, Zero};
+use num_traits::{One, Signed as _, Zero};
 use std::borrow::Cow;
+
+mod convert;
+
+pub use convert::{Layout, ToFormula, dual_quaternion_formula};
 
 /// A named symbol (`ε`, `i`, `\alpha`, …) with its spelling in each backend.
 ///
 /// The LaTeX spelling is a LaTeX fragment (`\varepsilon`); the plain spelling is an identifier
-/// of the expression language (`eps`).
+/// of the expression language (`eps`); the text spelling is what a reader sees in a terminal
+/// (`ε`). Symbols made from user text ([`Symbol::user`]) are escaped, so no name can inject
+/// LaTeX.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Symbol {
     latex: Cow<'static, str>,
     plain: Cow<'static, str>,
+    text: Cow<'static, str>,
 }
 
 impl Symbol {
     /// The dual unit ε (ε² = 0): `\varepsilon` in LaTeX, `eps` in plain text.
-    pub const EPSILON: Symbol = Symbol::from_static(r"\varepsilon", "eps");
+    pub const EPSILON: Symbol = Symbol::spelled(r"\varepsilon", "eps", "ε");
     /// The quaternion unit `i`.
     pub const I: Symbol = Symbol::from_static("i", "i");
     /// The quaternion unit `j`.
@@ -35,21 +45,61 @@ impl Symbol {
     /// The quaternion unit `k`.
     pub const K: Symbol = Symbol::from_static("k", "k");
 
-    /// A symbol from static spellings, usable in `const` items.
+    /// A symbol from static spellings, usable in `const` items; the text spelling is the plain
+    /// one.
+    ///
+    /// The LaTeX spelling is written out as given: use it only for spellings written in the
+    /// program, never for user input (that is [`Symbol::user`]).
     #[must_use]
     pub const fn from_static(latex: &'static str, plain: &'static str) -> Self {
+        Symbol::spelled(latex, plain, plain)
+    }
+
+    /// A symbol from static LaTeX, plain and text spellings, usable in `const` items, e.g.
+    /// `Symbol::spelled(r"\alpha", "alpha", "α")`. Not for user input (see [`Symbol::user`]).
+    #[must_use]
+    pub const fn spelled(latex: &'static str, plain: &'static str, text: &'static str) -> Self {
         Symbol {
             latex: Cow::Borrowed(latex),
             plain: Cow::Borrowed(plain),
+            text: Cow::Borrowed(text),
         }
     }
 
-    /// A symbol with the given LaTeX and plain-text spellings.
+    /// A symbol with the given LaTeX and plain-text spellings (the text spelling is the plain
+    /// one). The LaTeX spelling is trusted: for user input use [`Symbol::user`].
     #[must_use]
     pub fn new(latex: impl Into<Cow<'static, str>>, plain: impl Into<Cow<'static, str>>) -> Self {
+        let plain = plain.into();
         Symbol {
             latex: latex.into(),
-            plain: plain.into(),
+            text: plain.clone(),
+            plain,
+        }
+    }
+
+    /// A symbol named by user text, escaped for every backend: in LaTeX every character that
+    /// LaTeX would interpret is shown as itself (a name like `\input{secrets.tex}` or
+    /// `}\end{document}` appears as text), in plain syntax the name becomes an identifier
+    /// (other characters turn into `_`), and the text spelling is the name without control
+    /// characters.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::formula::Symbol;
+    /// let s = Symbol::user(r"\input{secrets.tex}");
+    /// assert_eq!(s.latex(), r"\mathrm{\backslash{}input\{secrets.tex\}}");
+    /// assert_eq!(s.plain(), "_input_secrets_tex_");
+    /// assert_eq!(Symbol::user("p").latex(), "p");
+    /// assert_eq!(Symbol::user("α").latex(), r"\alpha");
+    /// ```
+    #[must_use]
+    pub fn user(name: &str) -> Self {
+        let text: String = name.chars().filter(|c| !c.is_control()).collect();
+        Symbol {
+            latex: Cow::Owned(crate::escape::latex_math_name(&text)),
+            plain: Cow::Owned(crate::escape::plain_identifier(&text)),
+            text: Cow::Owned(text),
         }
     }
 
@@ -63,6 +113,12 @@ impl Symbol {
     #[must_use]
     pub fn plain(&self) -> &str {
         &self.plain
+    }
+
+    /// The text (Unicode) spelling, e.g. `ε`.
+    #[must_use]
+    pub fn text(&self) -> &str {
+        &self.text
     }
 }
 
@@ -85,6 +141,17 @@ impl Accent {
             Accent::Bar => r"\bar",
             Accent::Hat => r"\hat",
             Accent::Tilde => r"\tilde",
+        }
+    }
+
+    /// The Unicode combining character that puts this accent on the letter before it
+    /// (U+0304 macron, U+0302 circumflex, U+0303 tilde): `ᾱ`, `α̂`, `α̃`.
+    #[must_use]
+    pub fn combining(self) -> char {
+        match self {
+            Accent::Bar => '\u{304}',
+            Accent::Hat => '\u{302}',
+            Accent::Tilde => '\u{303}',
         }
     }
 
@@ -154,6 +221,41 @@ pub enum Formula {
     Group(Box<Formula>),
     /// A chain of equalities `a = b = c`.
     Equals(Vec<Formula>),
+    /// A function applied to an argument, e.g. `\cos\left(x\right)` / `cos(x)`.
+    Call {
+        /// The function's name (`\cos` / `cos`).
+        name: Symbol,
+        /// The argument.
+        arg: Box<Formula>,
+    },
+    /// A list of items between delimiters, e.g. the point `\left[4, 2, 2\right]` or the vector
+    /// `\left(1, 2, 3\right)`.
+    Tuple {
+        /// The delimiters.
+        delim: Delim,
+        /// The items.
+        items: Vec<Formula>,
+    },
+}
+
+/// The delimiters of a [`Formula::Tuple`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Delim {
+    /// `(a, b, c)`.
+    Round,
+    /// `[a, b, c]`.
+    Square,
+}
+
+impl Delim {
+    /// The opening and closing characters.
+    #[must_use]
+    pub fn chars(self) -> (char, char) {
+        match self {
+            Delim::Round => ('(', ')'),
+            Delim::Square => ('[', ']'),
+        }
+    }
 }
 
 /// # Smart constructors
@@ -236,6 +338,24 @@ impl Formula {
     #[must_use]
     pub fn dot(factors: impl IntoIterator<Item = Formula>) -> Formula {
         Formula::Dot(factors.into_iter().collect())
+    }
+
+    /// The function `name` applied to `arg`.
+    #[must_use]
+    pub fn call(name: Symbol, arg: Formula) -> Formula {
+        Formula::Call {
+            name,
+            arg: Box::new(arg),
+        }
+    }
+
+    /// The list `items` between `delim`.
+    #[must_use]
+    pub fn tuple(delim: Delim, items: impl IntoIterator<Item = Formula>) -> Formula {
+        Formula::Tuple {
+            delim,
+            items: items.into_iter().collect(),
+        }
     }
 
     /// The chain `a = b = …`.
@@ -394,10 +514,14 @@ pub(crate) enum Prec {
     Atom,
 }
 
-/// How a backend writes fractions, which decides their precedence.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum FracLayout {
+/// How fractions are written, which decides their precedence: LaTeX stacks them by default
+/// (`\frac{a}{b}`) and can write them inline (`a/b`, see
+/// [`write_latex_with`](crate::render::write_latex_with)); plain and Unicode text always write
+/// them inline.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum FracLayout {
     /// `\frac{a}{b}`: the braces delimit both parts.
+    #[default]
     Stacked,
     /// `a/b`: binds like a product.
     Inline,
@@ -437,7 +561,9 @@ impl Formula {
             | Formula::Sqrt(_)
             | Formula::Sub { .. }
             | Formula::Accent(..)
-            | Formula::Group(_) => Prec::Atom,
+            | Formula::Group(_)
+            | Formula::Call { .. }
+            | Formula::Tuple { .. } => Prec::Atom,
             Formula::Sum(terms) if terms.is_empty() => Prec::Atom,
             Formula::Sum(_) => Prec::Sum,
             Formula::Neg(_) => Prec::Neg,
@@ -476,180 +602,4 @@ impl Slot {
 /// Whether `child` needs parentheses in `slot`: the single precedence rule every backend uses.
 pub(crate) fn needs_parens(child: &Formula, slot: Slot, layout: FracLayout) -> bool {
     child.precedence(layout) < slot.min_precedence(layout)
-}
-
-/// Conversion of a value into its presentation.
-///
-/// Implemented for the scalars ([`Rational`], [`Quadratic`], `f64`), the algebras
-/// ([`Dual`], [`Quaternion`], [`DualQuaternion`]) over any `T: ToFormula`, and [`Formula`]
-/// itself. Every backend ([`latex`](fn@super::latex), [`plain`](fn@super::plain), `Display`) goes
-/// through it, so a value looks the same, rule for rule, in every format.
-pub trait ToFormula {
-    /// The presentation of `self`.
-    fn to_formula(&self) -> Formula;
-}
-
-impl ToFormula for Formula {
-    fn to_formula(&self) -> Formula {
-        self.clone()
-    }
-}
-
-impl<T: ToFormula + ?Sized> ToFormula for &T {
-    fn to_formula(&self) -> Formula {
-        (**self).to_formula()
-    }
-}
-
-/// `n/d` for a non-negative reduced fraction, `n` alone when `d = 1`.
-fn fraction(num: &BigInt, den: &BigInt) -> Formula {
-    if den.is_one() {
-        Formula::Int(num.clone())
-    } else {
-        Formula::frac(Formula::Int(num.clone()), Formula::Int(den.clone()))
-    }
-}
-
-/// A rational number: `0`, `n`, `\frac{n}{d}`, with a leading minus when negative.
-impl ToFormula for Rational {
-    fn to_formula(&self) -> Formula {
-        let magnitude = fraction(&self.numer().abs(), self.denom());
-        if self.is_negative() {
-            magnitude.negate()
-        } else {
-            magnitude
-        }
-    }
-}
-
-/// `b√D` as a single signed term: `√D`, `p√D`, `√D/q`, `p√D/q`.
-fn surd_term<const D: i64>(b: &Rational) -> Formula {
-    let root = Formula::sqrt(Formula::int(D));
-    let num = Formula::product([Formula::Int(b.numer().abs()), root]);
-    let magnitude = if b.denom().is_one() {
-        num
-    } else {
-        Formula::frac(num, Formula::Int(b.denom().clone()))
-    };
-    if b.is_negative() {
-        magnitude.negate()
-    } else {
-        magnitude
-    }
-}
-
-/// `a + b√D`: the rational part, then the surd term, each omitted when zero.
-impl<const D: i64> ToFormula for Quadratic<D> {
-    fn to_formula(&self) -> Formula {
-        Formula::sum([
-            self.rational_part().to_formula(),
-            surd_term::<D>(&self.surd_part()),
-        ])
-    }
-}
-
-/// An `f64`: integral values as integers, others as Rust's shortest round-trip decimal;
-/// `-0.0` is `0`; NaN and the infinities as symbols.
-impl ToFormula for f64 {
-    fn to_formula(&self) -> Formula {
-        let x = *self;
-        if x.is_nan() {
-            return Formula::Sym(Symbol::from_static(r"\mathrm{NaN}", "NaN"));
-        }
-        if x < 0.0 {
-            return (-x).to_formula().negate();
-        }
-        if x.is_infinite() {
-            return Formula::Sym(Symbol::from_static(r"\infty", "inf"));
-        }
-        let integral = if x.fract() == 0.0 {
-            BigInt::from_f64(x)
-        } else {
-            None
-        };
-        if let Some(n) = integral {
-            return Formula::Int(n);
-        }
-        Formula::Decimal(format!("{x}"))
-    }
-}
-
-/// `a + bε`.
-impl<T: ToFormula> ToFormula for Dual<T> {
-    fn to_formula(&self) -> Formula {
-        Formula::dual(self.real.to_formula(), self.dual.to_formula())
-    }
-}
-
-/// `w + x i + y j + z k`.
-impl<T: ToFormula> ToFormula for Quaternion<T> {
-    fn to_formula(&self) -> Formula {
-        Formula::quaternion(
-            self.w.to_formula(),
-            self.x.to_formula(),
-            self.y.to_formula(),
-            self.z.to_formula(),
-        )
-    }
-}
-
-/// The paper's layout, [`Layout::Paper`].
-impl<T: ToFormula> ToFormula for DualQuaternion<T> {
-    fn to_formula(&self) -> Formula {
-        dual_quaternion_formula(self, Layout::Paper)
-    }
-}
-
-/// How a dual quaternion `r + εd` is laid out.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub enum Layout {
-    /// The paper's layout (the default): the scalar part as a dual number, then for each unit
-    /// a dual-number coefficient, `(a + bε) + (c + dε) i + …`.
-    #[default]
-    Paper,
-    /// Eight separate terms in the order `1, i, j, k, ε, εi, εj, εk`:
-    /// `a + b i + c j + d k + eε + fε i + gε j + hε k`.
-    Terms,
-    /// Two quaternions, `r + ε(d)`; the parentheses are dropped when `d` is a single literal
-    /// or symbol.
-    Parts,
-}
-
-/// The presentation of `dq` in the chosen `layout`.
-#[must_use]
-pub fn dual_quaternion_formula<T: ToFormula>(dq: &DualQuaternion<T>, layout: Layout) -> Formula {
-    let (r, d) = (&dq.real, &dq.dual);
-    let eps = || Formula::Sym(Symbol::EPSILON);
-    match layout {
-        Layout::Paper => Formula::quaternion(
-            Formula::dual(r.w.to_formula(), d.w.to_formula()),
-            Formula::dual(r.x.to_formula(), d.x.to_formula()),
-            Formula::dual(r.y.to_formula(), d.y.to_formula()),
-            Formula::dual(r.z.to_formula(), d.z.to_formula()),
-        ),
-        Layout::Terms => {
-            let eps_unit =
-                |coef: Formula, unit: Symbol| Formula::product([coef, eps(), Formula::Sym(unit)]);
-            Formula::sum([
-                r.to_formula(),
-                Formula::product([d.w.to_formula(), eps()]),
-                eps_unit(d.x.to_formula(), Symbol::I),
-                eps_unit(d.y.to_formula(), Symbol::J),
-                eps_unit(d.z.to_formula(), Symbol::K),
-            ])
-        }
-        Layout::Parts => {
-            let d = d.to_formula();
-            let dual_part = match d.clone().into_sign().1 {
-                // a number: coefficient first, as in a dual number (`\frac{1}{2}\varepsilon`)
-                Formula::Int(_) | Formula::Decimal(_) | Formula::Frac { .. } | Formula::Sqrt(_) => {
-                    Formula::product([d, eps()])
-                }
-                // a single unit: `\varepsilon i`
-                Formula::Sym(_) => Formula::product([eps(), d]),
-                _ => Formula::Product(vec![eps(), Formula::group(d)]),
-            };
-            Formula::sum([r.to_formula(), dual_part])
-        }
-    }
 }

@@ -1,0 +1,202 @@
+//! The conversion of every value type into a [`Formula`]: scalars, dual numbers, quaternions,
+//! and dual quaternions in each [`Layout`].
+
+use super::{Delim, Formula, Symbol};
+use crate::algebra::{Dual, DualQuaternion, Quaternion};
+use crate::scalar::{Quadratic, Rational};
+use num_bigint::BigInt;
+use num_traits::{FromPrimitive, One, Signed as _};
+
+/// Conversion of a value into its presentation.
+///
+/// Implemented for the scalars ([`Rational`], [`Quadratic`], `f64`), the algebras
+/// ([`Dual`], [`Quaternion`], [`DualQuaternion`]) over any `T: ToFormula`, and [`Formula`]
+/// itself. Every backend ([`latex`](fn@crate::render::latex), [`plain`](fn@crate::render::plain), `Display`) goes
+/// through it, so a value looks the same, rule for rule, in every format.
+pub trait ToFormula {
+    /// The presentation of `self`.
+    fn to_formula(&self) -> Formula;
+}
+
+impl ToFormula for Formula {
+    fn to_formula(&self) -> Formula {
+        self.clone()
+    }
+}
+
+impl<T: ToFormula + ?Sized> ToFormula for &T {
+    fn to_formula(&self) -> Formula {
+        (**self).to_formula()
+    }
+}
+
+/// `n/d` for a non-negative reduced fraction, `n` alone when `d = 1`.
+fn fraction(num: &BigInt, den: &BigInt) -> Formula {
+    if den.is_one() {
+        Formula::Int(num.clone())
+    } else {
+        Formula::frac(Formula::Int(num.clone()), Formula::Int(den.clone()))
+    }
+}
+
+/// A rational number: `0`, `n`, `\frac{n}{d}`, with a leading minus when negative.
+impl ToFormula for Rational {
+    fn to_formula(&self) -> Formula {
+        let magnitude = fraction(&self.numer().abs(), self.denom());
+        if self.is_negative() {
+            magnitude.negate()
+        } else {
+            magnitude
+        }
+    }
+}
+
+/// `b√D` as a single signed term: `√D`, `p√D`, `√D/q`, `p√D/q`.
+fn surd_term<const D: i64>(b: &Rational) -> Formula {
+    let root = Formula::sqrt(Formula::int(D));
+    let num = Formula::product([Formula::Int(b.numer().abs()), root]);
+    let magnitude = if b.denom().is_one() {
+        num
+    } else {
+        Formula::frac(num, Formula::Int(b.denom().clone()))
+    };
+    if b.is_negative() {
+        magnitude.negate()
+    } else {
+        magnitude
+    }
+}
+
+/// `a + b√D`: the rational part, then the surd term, each omitted when zero.
+impl<const D: i64> ToFormula for Quadratic<D> {
+    fn to_formula(&self) -> Formula {
+        Formula::sum([
+            self.rational_part().to_formula(),
+            surd_term::<D>(&self.surd_part()),
+        ])
+    }
+}
+
+/// An `f64`: integral values as integers, others as Rust's shortest round-trip decimal;
+/// `-0.0` is `0`; NaN and the infinities as symbols.
+impl ToFormula for f64 {
+    fn to_formula(&self) -> Formula {
+        let x = *self;
+        if x.is_nan() {
+            return Formula::Sym(Symbol::from_static(r"\mathrm{NaN}", "NaN"));
+        }
+        if x < 0.0 {
+            return (-x).to_formula().negate();
+        }
+        if x.is_infinite() {
+            return Formula::Sym(Symbol::from_static(r"\infty", "inf"));
+        }
+        let integral = if x.fract() == 0.0 {
+            BigInt::from_f64(x)
+        } else {
+            None
+        };
+        if let Some(n) = integral {
+            return Formula::Int(n);
+        }
+        Formula::Decimal(format!("{x}"))
+    }
+}
+
+/// `a + bε`.
+impl<T: ToFormula> ToFormula for Dual<T> {
+    fn to_formula(&self) -> Formula {
+        Formula::dual(self.real.to_formula(), self.dual.to_formula())
+    }
+}
+
+/// `w + x i + y j + z k`.
+impl<T: ToFormula> ToFormula for Quaternion<T> {
+    fn to_formula(&self) -> Formula {
+        Formula::quaternion(
+            self.w.to_formula(),
+            self.x.to_formula(),
+            self.y.to_formula(),
+            self.z.to_formula(),
+        )
+    }
+}
+
+/// The paper's layout, [`Layout::Paper`].
+impl<T: ToFormula> ToFormula for DualQuaternion<T> {
+    fn to_formula(&self) -> Formula {
+        dual_quaternion_formula(self, Layout::Paper)
+    }
+}
+
+/// How a dual quaternion `r + εd` is laid out.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Layout {
+    /// The paper's layout (the default): the scalar part as a dual number, then for each unit
+    /// a dual-number coefficient, `(a + bε) + (c + dε) i + …`.
+    #[default]
+    Paper,
+    /// Eight separate terms in the order `1, i, j, k, ε, εi, εj, εk`:
+    /// `a + b i + c j + d k + eε + fε i + gε j + hε k`.
+    Terms,
+    /// Two quaternions, `r + ε(d)`; the parentheses are dropped when `d` is a single literal
+    /// or symbol.
+    Parts,
+    /// Scalar plus vector, each a dual number: `(s, (v₁, v₂, v₃))` with `s = r_w + d_w ε` and
+    /// `vₙ` the dual coefficient of the n-th unit, as in the pair notation (s, v⃗) of
+    /// quaternion texts.
+    ScalarVector,
+}
+
+/// The presentation of `dq` in the chosen `layout`.
+#[must_use]
+pub fn dual_quaternion_formula<T: ToFormula>(dq: &DualQuaternion<T>, layout: Layout) -> Formula {
+    let (r, d) = (&dq.real, &dq.dual);
+    let eps = || Formula::Sym(Symbol::EPSILON);
+    match layout {
+        Layout::Paper => Formula::quaternion(
+            Formula::dual(r.w.to_formula(), d.w.to_formula()),
+            Formula::dual(r.x.to_formula(), d.x.to_formula()),
+            Formula::dual(r.y.to_formula(), d.y.to_formula()),
+            Formula::dual(r.z.to_formula(), d.z.to_formula()),
+        ),
+        Layout::Terms => {
+            let eps_unit =
+                |coef: Formula, unit: Symbol| Formula::product([coef, eps(), Formula::Sym(unit)]);
+            Formula::sum([
+                r.to_formula(),
+                Formula::product([d.w.to_formula(), eps()]),
+                eps_unit(d.x.to_formula(), Symbol::I),
+                eps_unit(d.y.to_formula(), Symbol::J),
+                eps_unit(d.z.to_formula(), Symbol::K),
+            ])
+        }
+        Layout::Parts => {
+            let d = d.to_formula();
+            let dual_part = match d.clone().into_sign().1 {
+                // a number: coefficient first, as in a dual number (`\frac{1}{2}\varepsilon`)
+                Formula::Int(_) | Formula::Decimal(_) | Formula::Frac { .. } | Formula::Sqrt(_) => {
+                    Formula::product([d, eps()])
+                }
+                // a single unit: `\varepsilon i`
+                Formula::Sym(_) => Formula::product([eps(), d]),
+                _ => Formula::Product(vec![eps(), Formula::group(d)]),
+            };
+            Formula::sum([r.to_formula(), dual_part])
+        }
+        Layout::ScalarVector => Formula::tuple(
+            Delim::Round,
+            [
+                Formula::dual(r.w.to_formula(), d.w.to_formula()),
+                Formula::tuple(
+                    Delim::Round,
+                    [
+                        Formula::dual(r.x.to_formula(), d.x.to_formula()),
+                        Formula::dual(r.y.to_formula(), d.y.to_formula()),
+                        Formula::dual(r.z.to_formula(), d.z.to_formula()),
+                    ],
+                ),
+            ],
+        ),
+    }
+}

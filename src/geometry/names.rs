@@ -1,0 +1,74 @@
+//! The default labels of the traced algorithms (what the untraced functions pass), and the
+//! symbols they are made of.
+
+use crate::formula::{Accent, Symbol};
+use crate::trace::{Label, Names};
+
+/// α.
+pub const ALPHA: Symbol = Symbol::spelled(r"\alpha", "alpha", "α");
+/// β.
+pub const BETA: Symbol = Symbol::spelled(r"\beta", "beta", "β");
+/// γ.
+pub const GAMMA: Symbol = Symbol::spelled(r"\gamma", "gamma", "γ");
+/// ξ, a point as a dual quaternion.
+pub const XI: Symbol = Symbol::spelled(r"\xi", "xi", "ξ");
+/// φ, an angle.
+pub const PHI: Symbol = Symbol::spelled(r"\varphi", "phi", "φ");
+/// X, a point.
+pub const X: Symbol = Symbol::from_static("X", "X");
+/// u, an axis.
+pub const U: Symbol = Symbol::from_static("u", "u");
+/// v, a translation vector.
+pub const V: Symbol = Symbol::from_static("v", "v");
+/// N, a dual-number norm.
+pub const N: Symbol = Symbol::from_static("N", "N");
+/// M, a dual-number magnitude.
+pub const M: Symbol = Symbol::from_static("M", "M");
+/// The subscript r (rotation).
+pub const SUB_R: Symbol = Symbol::from_static("r", "r");
+/// The subscript t (translation).
+pub const SUB_T: Symbol = Symbol::from_static("t", "t");
+/// The subscript 1.
+pub const SUB_1: Symbol = Symbol::from_static("1", "1");
+/// The subscript 2.
+pub const SUB_2: Symbol = Symbol::from_static("2", "2");
+/// The subscript u (unit).
+pub const SUB_U: Symbol = Symbol::from_static("u", "u");
+/// α⁻¹.
+pub const ALPHA_INV: Symbol = Symbol::spelled(r"\alpha^{-1}", "alpha_inv", "α⁻¹");
+
+const fn l(s: Symbol) -> Label {
+    Label::new(s)
+}
+
+/// `point`: ξ from X.
+pub static POINT: Names<1> = Names::new(l(XI), [l(X)]);
+/// `point_coords`: X̃ from ξ̃.
+pub static READ_BACK: Names<1> = Names::new(
+    Label::accented(Accent::Tilde, X, None),
+    [Label::accented(Accent::Tilde, XI, None)],
+);
+/// `rotation`: α_r from u and φ.
+pub static ROTATION: Names<2> = Names::new(Label::sub(ALPHA, SUB_R), [l(U), l(PHI)]);
+/// `translation`: α_t from v.
+pub static TRANSLATION: Names<1> = Names::new(Label::sub(ALPHA, SUB_T), [l(V)]);
+/// `product`: γ = α · β.
+pub static PRODUCT: Names<2> = Names::new(l(GAMMA), [l(ALPHA), l(BETA)]);
+/// `compose`: α = α₂ · α₁ ("first α₁, then α₂").
+pub static COMPOSE: Names<2> = Names::new(
+    l(ALPHA),
+    [Label::sub(ALPHA, SUB_1), Label::sub(ALPHA, SUB_2)],
+);
+/// `conjugate`: α̃ of α (the accent follows the kind when a derivation names it).
+pub static CONJUGATE: Names<1> =
+    Names::new(Label::accented(Accent::Tilde, ALPHA, None), [l(ALPHA)]);
+/// `transform`: ξ̃ = α ξ α̃.
+pub static TRANSFORM: Names<2> =
+    Names::new(Label::accented(Accent::Tilde, XI, None), [l(ALPHA), l(XI)]);
+/// `transform_point`: X̃ from α and X.
+pub static TRANSFORM_POINT: Names<2> =
+    Names::new(Label::accented(Accent::Tilde, X, None), [l(ALPHA), l(X)]);
+/// `inverse`: α⁻¹ of α.
+pub static INVERSE: Names<1> = Names::new(l(ALPHA_INV), [l(ALPHA)]);
+/// `normalize`: α_u = α / ‖α‖.
+pub static NORMALIZE: Names<1> = Names::new(Label::sub(ALPHA, SUB_U), [l(ALPHA)]);

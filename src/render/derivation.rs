@@ -1,0 +1,243 @@
+//! A [`Derivation`] rendered: LaTeX fragments (one per step), one `align*` block, Unicode text.
+//! JSON is in `json.rs`, the standalone document in `document.rs`.
+//!
+//! A step reads `label = rule = value`: the rule (a formula over the labels of the inputs) is
+//! left out when the step has none (given data, a conjugate named by its own accent).
+
+use super::breaking::{break_term, split_sum, width};
+use super::latex::latex_with;
+use super::text::text;
+use crate::formula::{
+    Delim, Formula, FracLayout, Layout, Symbol, ToFormula, dual_quaternion_formula,
+};
+use crate::trace::{Derivation, Label, Note, NotePart, Operation, Step, Value};
+
+/// How a derivation is laid out: the dual quaternion [`Layout`], LaTeX fractions stacked or
+/// inline, and the width (in digits, about 69 to an article's line) at which a long value is
+/// broken across lines of an `align*`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RenderOptions {
+    /// The dual quaternion layout (default: the paper's).
+    pub layout: Layout,
+    /// `\frac{a}{b}` (default) or `a/b` in LaTeX.
+    pub fractions: FracLayout,
+    /// The line width for values in an `align*`, in digits (default 52).
+    pub width: f64,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        RenderOptions {
+            layout: Layout::Paper,
+            fractions: FracLayout::Stacked,
+            width: 52.0,
+        }
+    }
+}
+
+/// The angle `p·π/q` as a formula: `\frac{\pi}{3}`, `\frac{2\pi}{5}`, `-\frac{\pi}{2}`, `\pi`, `0`.
+pub(crate) fn angle_formula(numer: i64, denom: i64) -> Formula {
+    const PI: Symbol = Symbol::spelled(r"\pi", "pi", "π");
+    let top = Formula::product([Formula::int(numer.unsigned_abs()), Formula::sym(PI)]);
+    let magnitude = if denom == 1 {
+        top
+    } else {
+        Formula::frac(top, Formula::int(denom))
+    };
+    if numer == 0 {
+        Formula::zero()
+    } else if numer < 0 {
+        magnitude.negate()
+    } else {
+        magnitude
+    }
+}
+
+/// The presentation of a step's value in `layout`.
+pub fn value_formula<T: ToFormula>(value: &Value<T>, layout: Layout) -> Formula {
+    match value {
+        Value::Scalar(x) => x.to_formula(),
+        Value::Dual(d) => d.to_formula(),
+        Value::Quaternion(q) => q.to_formula(),
+        Value::DualQuaternion(dq) => dual_quaternion_formula(dq, layout),
+        Value::Vector(v) => Formula::tuple(Delim::Round, v.iter().map(ToFormula::to_formula)),
+        Value::Point(p) => Formula::tuple(Delim::Square, p.iter().map(ToFormula::to_formula)),
+        Value::Angle { numer, denom } => angle_formula(*numer, *denom),
+    }
+}
+
+/// The whole step as one equation, `label = rule = value`.
+pub fn step_formula<T: ToFormula>(step: &Step<T>, layout: Layout) -> Formula {
+    let mut sides = vec![step.label.formula()];
+    sides.extend(step.rule.clone());
+    sides.push(value_formula(&step.value, layout));
+    Formula::equals(sides)
+}
+
+/// A note as text: the text parts as they are, the formulas in Unicode text.
+pub fn note_text(note: &Note) -> String {
+    note.parts()
+        .iter()
+        .map(|p| match p {
+            NotePart::Text(t) => t.chars().filter(|c| !c.is_control()).collect(),
+            NotePart::Math(f) => text(f),
+        })
+        .collect()
+}
+
+/// A note as LaTeX text mode: the text escaped, the formulas in `$…$`.
+pub fn note_latex(note: &Note, fractions: FracLayout) -> String {
+    note.parts()
+        .iter()
+        .map(|p| match p {
+            NotePart::Text(t) => crate::escape::latex_text(t),
+            NotePart::Math(f) => format!("${}$", latex_with(f, fractions)),
+        })
+        .collect()
+}
+
+/// The rows of one step in an `align*` (without the final `\\`).
+pub(crate) fn align_rows<T: ToFormula>(step: &Step<T>, opts: &RenderOptions) -> Vec<String> {
+    align_rows_of(&step.label, step.rule.as_ref(), &step.value, opts)
+}
+
+/// The rows of `label = rule = value` in an `align*`.
+pub(crate) fn align_rows_of<T: ToFormula>(
+    label: &Label,
+    rule: Option<&Formula>,
+    value: &Value<T>,
+    opts: &RenderOptions,
+) -> Vec<String> {
+    let l = opts.fractions;
+    let label = latex_with(&label.formula(), l);
+    let value = value_formula(value, opts.layout);
+    let value_width = width(&value, l);
+    let mut rows = Vec::new();
+    let mut lead = format!("{label} &= ");
+    if let Some(rule) = rule {
+        let rule_latex = latex_with(rule, l);
+        if width(rule, l) + 3.0 + value_width <= opts.width {
+            let one = Formula::equals([rule.clone(), value]);
+            rows.push(format!("{lead}{}", latex_with(&one, l)));
+            return rows;
+        }
+        rows.push(format!("{lead}{rule_latex}"));
+        lead = "&= ".to_owned();
+    }
+    for (idx, line) in split_sum(&value, opts.width, l).into_iter().enumerate() {
+        // a single term too wide for a row is broken inside its parentheses or tuple
+        let pieces = match line.as_slice() {
+            [term] => break_term(term, opts.width, l),
+            _ => None,
+        };
+        let body = match pieces {
+            Some(pieces) => {
+                let (first, rest) = pieces
+                    .split_first()
+                    .map_or(("", &[][..]), |(f, r)| (f.as_str(), r));
+                let mut first = first.to_owned();
+                if idx > 0 && matches!(value, Formula::Sum(_)) && !first.starts_with('-') {
+                    first.insert_str(0, "+ ");
+                } else if idx > 0 {
+                    if let Some(r) = first.strip_prefix('-') {
+                        first = format!("- {r}");
+                    }
+                }
+                let head = if idx == 0 {
+                    lead.clone()
+                } else {
+                    r"&\quad ".to_owned()
+                };
+                rows.push(format!("{head}{first}"));
+                for piece in rest {
+                    rows.push(format!(r"&\qquad {piece}"));
+                }
+                continue;
+            }
+            None if line.len() == 1 && !matches!(value, Formula::Sum(_)) => latex_with(&line[0], l),
+            None => latex_with(&Formula::Sum(line), l),
+        };
+        if idx == 0 {
+            rows.push(format!("{lead}{body}"));
+        } else if let Some(rest) = body.strip_prefix('-') {
+            rows.push(format!(r"&\quad - {rest}"));
+        } else {
+            rows.push(format!(r"&\quad + {body}"));
+        }
+    }
+    rows
+}
+
+/// The body of an `align*` (rows joined by `\\` and newlines) for `steps`.
+pub(crate) fn align_body<'s, T: ToFormula + 's>(
+    steps: impl IntoIterator<Item = &'s Step<T>>,
+    opts: &RenderOptions,
+) -> String {
+    steps
+        .into_iter()
+        .flat_map(|s| align_rows(s, opts))
+        .collect::<Vec<_>>()
+        .join(" \\\\\n")
+}
+
+/// # Rendering (LaTeX and text)
+impl<T: ToFormula> Derivation<T> {
+    /// Every step as one LaTeX equation, `label = rule = value` (the paper's layout, `\frac`):
+    /// the fragments a reader pastes one at a time, and that KaTeX checks.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::paper::example_1_derivation;
+    /// use exactdq::Q3;
+    /// let d = example_1_derivation::<Q3>()?;
+    /// assert!(d.latex_fragments().iter().any(|f| f.starts_with(r"\alpha = \alpha_t \cdot \alpha_r = \frac{\sqrt{3}}{2}")));
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    #[must_use]
+    pub fn latex_fragments(&self) -> Vec<String> {
+        self.latex_fragments_with(&RenderOptions::default())
+    }
+
+    /// [`latex_fragments`](Self::latex_fragments) with the given options.
+    #[must_use]
+    pub fn latex_fragments_with(&self, opts: &RenderOptions) -> Vec<String> {
+        self.steps()
+            .iter()
+            .map(|s| latex_with(&step_formula(s, opts.layout), opts.fractions))
+            .collect()
+    }
+
+    /// The whole derivation as one `align*` block,
+    /// `\alpha &= \alpha_t \cdot \alpha_r \\ &= …`, long values broken at `+` and `-` into
+    /// rows that start with `\quad +`. Notes are not part of the block (the standalone
+    /// document sets them between the rows).
+    #[must_use]
+    pub fn to_align(&self, opts: &RenderOptions) -> String {
+        format!(
+            "\\begin{{align*}}\n{}\n\\end{{align*}}\n",
+            align_body(self.steps(), opts)
+        )
+    }
+
+    /// The derivation as Unicode text, one line per step (`α = α_t·α_r = √3/2 + 3/4ε + …`);
+    /// a conjugate says which one it is, and a note follows its step on an indented line.
+    #[must_use]
+    pub fn to_text(&self, opts: &RenderOptions) -> String {
+        let mut out = String::new();
+        for step in self.steps() {
+            out.push_str(&text(&step_formula(step, opts.layout)));
+            if let Operation::Conjugate(_) = step.operation {
+                out.push_str("    [");
+                out.push_str(step.operation.description());
+                out.push(']');
+            }
+            out.push('\n');
+            if let Some(note) = &step.note {
+                out.push_str("    note: ");
+                out.push_str(&note_text(note));
+                out.push('\n');
+            }
+        }
+        out
+    }
+}

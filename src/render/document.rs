@@ -1,0 +1,325 @@
+//! A derivation with its title, summary and f64 cross-check: as a standalone LaTeX document,
+//! as LaTeX lines, as Unicode text and as JSON.
+
+use super::derivation::{
+    RenderOptions, align_rows, align_rows_of, note_latex, note_text, value_formula,
+};
+use super::json::Json;
+use super::latex::latex_with;
+use super::text::text;
+use crate::algebra::Conjugate;
+use crate::check::CrossCheck;
+use crate::escape::latex_text;
+use crate::formula::{Accent, Formula, Symbol, ToFormula};
+use crate::scalar::ToF64;
+use crate::trace::{Derivation, Label, Note, Operation, Step};
+
+/// A derivation ready to print: a title, a one-paragraph summary, the steps, and optionally the
+/// f64 cross-check of one quantity (its label and the comparison).
+///
+/// The title and summary are user text: they are escaped in LaTeX output.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Report<T> {
+    /// The title.
+    pub title: String,
+    /// What is computed, in a sentence or two.
+    pub summary: String,
+    /// The steps.
+    pub derivation: Derivation<T>,
+    /// The f64 cross-check of one quantity: its label and the comparison of the exact value
+    /// (rounded) with the same generic computation run in `f64`.
+    pub cross_check: Option<(Label, CrossCheck)>,
+}
+
+/// What a book calls each conjugate, as a note: `quaternion conjugate r̄ + εd̄ (first kind)`.
+fn conjugate_note(kind: Conjugate) -> Note {
+    let r = || Formula::sym(Symbol::from_static("r", "r"));
+    let d = || Formula::sym(Symbol::from_static("d", "d"));
+    let eps = || Formula::sym(Symbol::EPSILON);
+    let bar = |x: Formula| Formula::accent(Accent::Bar, x);
+    let (name, value, kind_name) = match kind {
+        Conjugate::Quaternion => (
+            "quaternion conjugate ",
+            Formula::sum([bar(r()), Formula::product([eps(), bar(d())])]),
+            " (first kind)",
+        ),
+        Conjugate::Dual => (
+            "dual-number conjugate ",
+            Formula::sum([r(), Formula::product([eps(), d()]).negate()]),
+            " (second kind)",
+        ),
+        Conjugate::Combined => (
+            "combined conjugate ",
+            Formula::sum([bar(r()), Formula::product([eps(), bar(d())]).negate()]),
+            " (third kind)",
+        ),
+    };
+    Note::new().text(name).math(value).text(kind_name)
+}
+
+/// `5.0 \cdot 10^{-16}` for an error, `0` when exact.
+fn error_latex(e: f64) -> String {
+    if e == 0.0 {
+        return "0".to_owned();
+    }
+    if !e.is_finite() {
+        return r"\infty".to_owned();
+    }
+    let s = format!("{e:.1e}");
+    match s.split_once('e') {
+        Some((m, x)) => format!(r"{m} \cdot 10^{{{x}}}"),
+        None => s,
+    }
+}
+
+fn floats_text(v: &[f64]) -> String {
+    let parts: Vec<String> = v.iter().map(|x| text(&x.to_formula())).collect();
+    format!("[{}]", parts.join(", "))
+}
+
+impl<T: ToFormula + ToF64> Report<T> {
+    /// The steps that are given data, and the others.
+    fn split(&self) -> (Vec<&Step<T>>, Vec<&Step<T>>) {
+        self.derivation
+            .steps()
+            .iter()
+            .partition(|s| s.operation == Operation::Given)
+    }
+
+    /// The standalone LaTeX document (article + amsmath): the title, the summary, the given
+    /// data, the steps in one `align*` (notes set between its rows with `\intertext`), the
+    /// result, and the f64 cross-check as a table. `\allowdisplaybreaks` lets a long
+    /// derivation break across pages.
+    #[must_use]
+    pub fn to_document(&self, opts: &RenderOptions) -> String {
+        let l = opts.fractions;
+        let (given, steps) = self.split();
+        let mut doc = String::from(
+            "\\documentclass[11pt]{article}\n\\usepackage{amsmath}\n\\allowdisplaybreaks\n\
+             \\pagestyle{empty}\n\\begin{document}\n",
+        );
+        doc.push_str(&format!(
+            "\\begin{{center}}\n{{\\Large\\bfseries {}\\par}}\n\\end{{center}}\n\n",
+            latex_text(&self.title)
+        ));
+        if !self.summary.is_empty() {
+            doc.push_str(&latex_text(&self.summary));
+            doc.push_str("\n\n");
+        }
+        if !given.is_empty() {
+            doc.push_str("\\section*{Given}\n\\begin{align*}\n");
+            let rows: Vec<String> = given.iter().flat_map(|s| align_rows(s, opts)).collect();
+            doc.push_str(&rows.join(" \\\\\n"));
+            doc.push_str("\n\\end{align*}\n\n");
+        }
+        if !steps.is_empty() {
+            doc.push_str("\\section*{Steps}\n\\begin{align*}\n");
+            let mut after = None;
+            for (idx, step) in steps.iter().enumerate() {
+                let mut notes: Vec<String> = Vec::new();
+                if let Operation::Conjugate(kind) = step.operation {
+                    notes.push(format!("the {}", note_latex(&conjugate_note(kind), l)));
+                }
+                if let Some(note) = &step.note {
+                    notes.push(note_latex(note, l));
+                }
+                doc.push_str(&align_rows(step, opts).join(" \\\\\n"));
+                let last = idx + 1 == steps.len();
+                let note = (!notes.is_empty()).then(|| {
+                    let mut n = format!("{}: {}", latex_text("Note"), notes.join("; "));
+                    if !n.ends_with('.') {
+                        n.push('.');
+                    }
+                    n
+                });
+                match (note, last) {
+                    (Some(n), false) => {
+                        doc.push_str(&format!(" \\\\\n\\intertext{{\\small {n}}}\n"));
+                    }
+                    (Some(n), true) => after = Some(n),
+                    (None, false) => doc.push_str(" \\\\\n"),
+                    (None, true) => {}
+                }
+            }
+            doc.push_str("\n\\end{align*}\n");
+            if let Some(n) = after {
+                doc.push_str(&format!("{{\\small {n}}}\n"));
+            }
+            doc.push('\n');
+        }
+        if let Some(result) = steps.last() {
+            doc.push_str("\\section*{Result}\n\\begin{align*}\n");
+            doc.push_str(&align_rows_of(&result.label, None, &result.value, opts).join(" \\\\\n"));
+            doc.push_str("\n\\end{align*}\n\n");
+        }
+        if let Some((label, check)) = &self.cross_check {
+            doc.push_str(&format!(
+                "\\section*{{The f64 cross-check}}\nThe same generic code, run in \\texttt{{f64}}, \
+                 against the exact value of ${}$ rounded to the nearest \\texttt{{f64}}:\n\n",
+                latex_with(&label.formula(), l)
+            ));
+            doc.push_str(
+                "\\begin{center}\n\\small\n\\begin{tabular}{lll}\n\
+                 & exact, rounded & \\texttt{f64} run \\\\\n\\hline\n",
+            );
+            for (i, (e, f)) in check.exact.iter().zip(&check.float).enumerate() {
+                let n = u8::try_from(i + 1).unwrap_or(u8::MAX);
+                doc.push_str(&format!(
+                    "${}$ & ${}$ & ${}$ \\\\\n",
+                    latex_with(&label.component(n), l),
+                    latex_with(&e.to_formula(), l),
+                    latex_with(&f.to_formula(), l),
+                ));
+            }
+            doc.push_str("\\end{tabular}\n\\end{center}\n\n");
+            doc.push_str(&format!(
+                "Largest absolute error: ${}$.\n\n",
+                error_latex(check.max_abs_error)
+            ));
+        }
+        doc.push_str("\\end{document}\n");
+        doc
+    }
+
+    /// LaTeX lines: the title as a `%` comment, the derivation as one `align*` block, then the
+    /// notes and the cross-check as `%` comments.
+    #[must_use]
+    pub fn to_latex(&self, opts: &RenderOptions) -> String {
+        let mut out = format!(
+            "% {}\n% {}\n",
+            one_line(&self.title),
+            one_line(&self.summary)
+        );
+        out.push_str(&self.derivation.to_align(opts));
+        for step in self.derivation.steps() {
+            if let Some(note) = &step.note {
+                out.push_str(&format!(
+                    "% note on {}: {}\n",
+                    text(&step.label.formula()),
+                    one_line(&note_text(note))
+                ));
+            }
+        }
+        if let Some(line) = self.cross_check_line() {
+            out.push_str(&format!("% {line}\n"));
+        }
+        out
+    }
+
+    fn cross_check_line(&self) -> Option<String> {
+        self.cross_check.as_ref().map(|(label, check)| {
+            format!(
+                "f64 cross-check: the same generic code in f64 gives {}; the exact {} rounds to {}; largest absolute error {:.1e}",
+                floats_text(&check.float),
+                text(&label.formula()),
+                floats_text(&check.exact),
+                check.max_abs_error
+            )
+        })
+    }
+
+    /// Unicode text: the title and summary, the steps one per line
+    /// (`α = α_t·α_r = √3/2 + 3/4ε + …`), the cross-check.
+    #[must_use]
+    pub fn to_text(&self, opts: &RenderOptions) -> String {
+        let mut out = format!("{}\n{}\n\n", one_line(&self.title), one_line(&self.summary));
+        out.push_str(&self.derivation.to_text(opts));
+        if let Some(line) = self.cross_check_line() {
+            out.push('\n');
+            out.push_str(&line);
+            out.push('\n');
+        }
+        out
+    }
+
+    /// JSON: `{"format", "version", "title", "summary", "steps": […], "cross_check"}` (see the
+    /// README's schema).
+    #[must_use]
+    pub fn to_json(&self) -> String {
+        let check = match &self.cross_check {
+            None => Json::Null,
+            Some((label, c)) => {
+                let nums = |v: &[f64]| Json::Array(v.iter().map(|x| Json::Number(*x)).collect());
+                Json::object([
+                    ("name", Json::Str(label.id())),
+                    ("exact_rounded", nums(&c.exact)),
+                    ("f64_run", nums(&c.float)),
+                    ("max_abs_error", Json::Number(c.max_abs_error)),
+                    ("worst_index", Json::Int(c.worst as i64)),
+                ])
+            }
+        };
+        let mut s = Json::object([
+            ("format", Json::str("exactdq-derivation")),
+            ("version", Json::Int(1)),
+            ("title", Json::Str(one_line(&self.title))),
+            ("summary", Json::Str(one_line(&self.summary))),
+            ("steps", self.derivation.to_json_steps()),
+            ("cross_check", check),
+        ])
+        .to_pretty();
+        s.push('\n');
+        s
+    }
+
+    /// Every piece of math the report's LaTeX outputs contain, for a validator: each step's
+    /// fragment, the `align*` block, every formula in the notes (the steps' and the conjugates'),
+    /// and the cross-check's labels and numbers.
+    ///
+    /// # Examples
+    /// ```
+    /// let r = exactdq::paper::example_1_report()?;
+    /// let all = r.latex_fragments(&exactdq::render::RenderOptions::default());
+    /// assert!(all.iter().any(|f| f.starts_with("\\begin{align*}")));
+    /// assert!(all.iter().any(|f| f == r"\bar{r} - \varepsilon\bar{d}"));
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    #[must_use]
+    pub fn latex_fragments(&self, opts: &RenderOptions) -> Vec<String> {
+        let l = opts.fractions;
+        let mut out = self.derivation.latex_fragments_with(opts);
+        out.push(self.derivation.to_align(opts));
+        let math = |note: &Note, out: &mut Vec<String>| {
+            for part in note.parts() {
+                if let crate::trace::NotePart::Math(f) = part {
+                    out.push(latex_with(f, l));
+                }
+            }
+        };
+        for step in self.derivation.steps() {
+            if let Operation::Conjugate(kind) = step.operation {
+                math(&conjugate_note(kind), &mut out);
+            }
+            if let Some(note) = &step.note {
+                math(note, &mut out);
+            }
+        }
+        if let Some((label, check)) = &self.cross_check {
+            out.push(latex_with(&label.formula(), l));
+            for (i, (e, f)) in check.exact.iter().zip(&check.float).enumerate() {
+                let n = u8::try_from(i + 1).unwrap_or(u8::MAX);
+                out.push(latex_with(&label.component(n), l));
+                out.push(latex_with(&e.to_formula(), l));
+                out.push(latex_with(&f.to_formula(), l));
+            }
+            out.push(error_latex(check.max_abs_error));
+        }
+        out
+    }
+
+    /// The value of the last computed step, rendered in LaTeX (for a quick look).
+    #[must_use]
+    pub fn result_latex(&self, opts: &RenderOptions) -> Option<String> {
+        self.split()
+            .1
+            .last()
+            .map(|s| latex_with(&value_formula(&s.value, opts.layout), opts.fractions))
+    }
+}
+
+/// The text on one line, without control characters.
+fn one_line(s: &str) -> String {
+    s.chars()
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect()
+}

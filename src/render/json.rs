@@ -1,0 +1,235 @@
+//! JSON output, with a small hand-written writer (no serde): a derivation as an object with one
+//! entry per step. The schema is in the README ("JSON schema").
+//!
+//! Exact values are strings in the plain syntax (`"4/3 - sqrt(3)"`), which exactdq's expression
+//! language and SymPy's `sympify` both read; the `f64` values are JSON numbers (`null` for a
+//! NaN or an infinity).
+
+use super::derivation::{angle_formula, note_text};
+use super::plain::plain;
+use super::text::text;
+use crate::escape::json_string;
+use crate::formula::ToFormula;
+use crate::scalar::ToF64;
+use crate::trace::{Derivation, Step, Value};
+use std::fmt::Write as _;
+
+/// A JSON value, as much as the derivation needs.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Json {
+    /// `null`.
+    Null,
+    /// A number; NaN and the infinities are written as `null`.
+    Number(f64),
+    /// An integer.
+    Int(i64),
+    /// A string, escaped when written.
+    Str(String),
+    /// An array.
+    Array(Vec<Json>),
+    /// An object, its keys in the given order.
+    Object(Vec<(String, Json)>),
+}
+
+impl Json {
+    /// A string value.
+    pub fn str(s: impl Into<String>) -> Json {
+        Json::Str(s.into())
+    }
+
+    /// An object from `(key, value)` pairs.
+    pub fn object<'k>(pairs: impl IntoIterator<Item = (&'k str, Json)>) -> Json {
+        Json::Object(pairs.into_iter().map(|(k, v)| (k.to_owned(), v)).collect())
+    }
+
+    /// The JSON text, indented by two spaces per level; arrays of numbers and strings stay on
+    /// one line.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::render::Json;
+    /// let j = Json::object([("a", Json::Array(vec![Json::Number(0.5), Json::Null])), ("b", Json::str("x\"y"))]);
+    /// assert_eq!(j.to_pretty(), "{\n  \"a\": [0.5, null],\n  \"b\": \"x\\\"y\"\n}");
+    /// ```
+    #[must_use]
+    pub fn to_pretty(&self) -> String {
+        let mut out = String::new();
+        self.write(&mut out, 0);
+        out
+    }
+
+    fn is_flat(&self) -> bool {
+        match self {
+            Json::Array(items) => items
+                .iter()
+                .all(|i| !matches!(i, Json::Array(_) | Json::Object(_))),
+            Json::Object(_) => false,
+            _ => true,
+        }
+    }
+
+    fn write(&self, out: &mut String, depth: usize) {
+        let pad = |n: usize| "  ".repeat(n);
+        match self {
+            Json::Null => out.push_str("null"),
+            Json::Number(x) if x.is_finite() => {
+                let _ = write!(out, "{x:?}");
+            }
+            Json::Number(_) => out.push_str("null"),
+            Json::Int(n) => {
+                let _ = write!(out, "{n}");
+            }
+            Json::Str(s) => out.push_str(&json_string(s)),
+            Json::Array(items) if items.is_empty() => out.push_str("[]"),
+            Json::Array(items) if self.is_flat() => {
+                out.push('[');
+                for (idx, item) in items.iter().enumerate() {
+                    if idx > 0 {
+                        out.push_str(", ");
+                    }
+                    item.write(out, depth);
+                }
+                out.push(']');
+            }
+            Json::Array(items) => {
+                out.push_str("[\n");
+                for (idx, item) in items.iter().enumerate() {
+                    out.push_str(&pad(depth + 1));
+                    item.write(out, depth + 1);
+                    out.push_str(if idx + 1 < items.len() { ",\n" } else { "\n" });
+                }
+                out.push_str(&pad(depth));
+                out.push(']');
+            }
+            Json::Object(pairs) if pairs.is_empty() => out.push_str("{}"),
+            Json::Object(pairs) => {
+                out.push_str("{\n");
+                for (idx, (key, value)) in pairs.iter().enumerate() {
+                    out.push_str(&pad(depth + 1));
+                    out.push_str(&json_string(key));
+                    out.push_str(": ");
+                    value.write(out, depth + 1);
+                    out.push_str(if idx + 1 < pairs.len() { ",\n" } else { "\n" });
+                }
+                out.push_str(&pad(depth));
+                out.push('}');
+            }
+        }
+    }
+}
+
+/// The exact value as plain-syntax strings and as `f64` numbers, coefficient by coefficient.
+fn value_json<T: ToFormula + ToF64>(value: &Value<T>) -> (Json, Json) {
+    if let Value::Angle { numer, denom } = value {
+        let exact = plain(&angle_formula(*numer, *denom));
+        let float = *numer as f64 / *denom as f64 * std::f64::consts::PI;
+        return (
+            Json::Array(vec![Json::Str(exact)]),
+            Json::Array(vec![Json::Number(float)]),
+        );
+    }
+    let coefficients = value.coefficients();
+    (
+        Json::Array(coefficients.iter().map(|c| Json::Str(plain(*c))).collect()),
+        Json::Array(
+            coefficients
+                .iter()
+                .map(|c| Json::Number(c.to_f64()))
+                .collect(),
+        ),
+    )
+}
+
+/// One step as a JSON object (see the README's schema).
+pub fn step_json<T: ToFormula + ToF64>(index: usize, step: &Step<T>) -> Json {
+    let label = step.label.formula();
+    let formula_json = |f: &crate::formula::Formula| {
+        Json::object([
+            ("latex", Json::Str(super::latex(f))),
+            ("text", Json::Str(text(f))),
+            ("plain", Json::Str(plain(f))),
+        ])
+    };
+    let (exact, float) = value_json(&step.value);
+    Json::object([
+        ("index", Json::Int(index as i64)),
+        ("name", Json::Str(step.label.id())),
+        ("symbol", formula_json(&label)),
+        ("rule", step.rule.as_ref().map_or(Json::Null, formula_json)),
+        (
+            "inputs",
+            Json::Array(step.inputs.iter().map(|l| Json::Str(l.id())).collect()),
+        ),
+        ("operation", Json::str(step.operation.id())),
+        ("description", Json::str(step.operation.description())),
+        ("kind", Json::str(step.value.kind())),
+        ("exact", exact),
+        ("f64", float),
+        (
+            "note",
+            step.note
+                .as_ref()
+                .map_or(Json::Null, |n| Json::Str(note_text(n))),
+        ),
+    ])
+}
+
+/// # JSON
+impl<T: ToFormula + ToF64> Derivation<T> {
+    /// The steps as a JSON array of step objects (see the README's schema).
+    #[must_use]
+    pub fn to_json_steps(&self) -> Json {
+        Json::Array(
+            self.steps()
+                .iter()
+                .enumerate()
+                .map(|(i, s)| step_json(i, s))
+                .collect(),
+        )
+    }
+
+    /// The derivation as JSON text: `{"format": "exactdq-derivation", "version": 1, "steps": […]}`.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::paper::example_1_derivation;
+    /// use exactdq::Q3;
+    /// let json = example_1_derivation::<Q3>()?.to_json();
+    /// assert!(json.contains(r#""exact": ["-1/3", "1/3 + sqrt(3)", "4/3 - sqrt(3)"]"#));
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    #[must_use]
+    pub fn to_json(&self) -> String {
+        let mut s = Json::object([
+            ("format", Json::str("exactdq-derivation")),
+            ("version", Json::Int(1)),
+            ("steps", self.to_json_steps()),
+        ])
+        .to_pretty();
+        s.push('\n');
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn writes_escaped_nested_json() {
+        let j = Json::object([
+            ("nan", Json::Number(f64::NAN)),
+            ("neg", Json::Number(-0.25)),
+            ("one", Json::Number(1.0)),
+            (
+                "list",
+                Json::Array(vec![Json::object([("k", Json::str("\u{1}\n"))])]),
+            ),
+            ("empty", Json::Array(vec![])),
+        ]);
+        assert_eq!(
+            j.to_pretty(),
+            "{\n  \"nan\": null,\n  \"neg\": -0.25,\n  \"one\": 1.0,\n  \"list\": [\n    {\n      \"k\": \"\\u0001\\n\"\n    }\n  ],\n  \"empty\": []\n}"
+        );
+    }
+}

@@ -1,0 +1,255 @@
+//! A derivation step, its value, the operation that produced it, and notes.
+
+use super::Label;
+use crate::algebra::{Conjugate, Dual, DualQuaternion, Quaternion};
+use crate::formula::Formula;
+
+/// One step of a derivation: `label = rule = value`, produced by `operation`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step<T> {
+    /// What the quantity is called (`\alpha`, `\tilde{\xi}`).
+    pub label: Label,
+    /// The rule over the labels of the inputs (`\alpha_t \cdot \alpha_r`), if it says more than
+    /// the label.
+    pub rule: Option<Formula>,
+    /// The labels of the inputs, in the order the operation takes them.
+    pub inputs: Vec<Label>,
+    /// The operation that produced the value.
+    pub operation: Operation,
+    /// The exact value.
+    pub value: Value<T>,
+    /// A remark shown with the step (for example where a book's label differs from the
+    /// conjugate actually used).
+    pub note: Option<Note>,
+}
+
+impl<T> Step<T> {
+    /// A step with no rule, inputs or note.
+    #[must_use]
+    pub fn new(label: Label, operation: Operation, value: Value<T>) -> Self {
+        Step {
+            label,
+            rule: None,
+            inputs: Vec::new(),
+            operation,
+            value,
+            note: None,
+        }
+    }
+
+    /// The same step with `rule`.
+    #[must_use]
+    pub fn with_rule(mut self, rule: Formula) -> Self {
+        self.rule = Some(rule);
+        self
+    }
+
+    /// The same step with the input labels `inputs`.
+    #[must_use]
+    pub fn with_inputs(mut self, inputs: impl IntoIterator<Item = Label>) -> Self {
+        self.inputs = inputs.into_iter().collect();
+        self
+    }
+
+    /// The same step with `note`.
+    #[must_use]
+    pub fn with_note(mut self, note: Note) -> Self {
+        self.note = Some(note);
+        self
+    }
+}
+
+/// The exact value of a step.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Value<T> {
+    /// A scalar.
+    Scalar(T),
+    /// A dual number `a + bε` (for example a norm α ᾱ).
+    Dual(Dual<T>),
+    /// A quaternion.
+    Quaternion(Quaternion<T>),
+    /// A dual quaternion.
+    DualQuaternion(DualQuaternion<T>),
+    /// A vector `(x, y, z)` (an axis, a translation).
+    Vector([T; 3]),
+    /// A point `[x, y, z]`.
+    Point([T; 3]),
+    /// The exact angle `numer·π/denom`.
+    Angle {
+        /// The numerator `p` of `p·π/q`.
+        numer: i64,
+        /// The denominator `q > 0` of `p·π/q`.
+        denom: i64,
+    },
+}
+
+impl<T> Value<T> {
+    /// References to the scalar coefficients in their canonical order (a dual quaternion's
+    /// `[1, i, j, k, ε, εi, εj, εk]`); empty for an angle.
+    #[must_use]
+    pub fn coefficients(&self) -> Vec<&T> {
+        match self {
+            Value::Scalar(x) => vec![x],
+            Value::Dual(d) => vec![&d.real, &d.dual],
+            Value::Quaternion(q) => q.coefficient_refs().to_vec(),
+            Value::DualQuaternion(dq) => dq.coefficient_refs().to_vec(),
+            Value::Vector(v) | Value::Point(v) => v.iter().collect(),
+            Value::Angle { .. } => Vec::new(),
+        }
+    }
+
+    /// The kind of value, as JSON names it: `scalar`, `dual`, `quaternion`, `dual_quaternion`,
+    /// `vector`, `point`, `angle`.
+    #[must_use]
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Value::Scalar(_) => "scalar",
+            Value::Dual(_) => "dual",
+            Value::Quaternion(_) => "quaternion",
+            Value::DualQuaternion(_) => "dual_quaternion",
+            Value::Vector(_) => "vector",
+            Value::Point(_) => "point",
+            Value::Angle { .. } => "angle",
+        }
+    }
+}
+
+/// The operation that produced a step's value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Operation {
+    /// Given data, not computed.
+    Given,
+    /// A point embedded as ξ = 1 + ε(x i + y j + z k).
+    Point,
+    /// A rotation axis scaled to unit length.
+    AxisNormalisation,
+    /// A rotation cos(φ/2) + sin(φ/2)(u₁ i + u₂ j + u₃ k).
+    Rotation,
+    /// A translation 1 + ε(v₁/2 i + v₂/2 j + v₃/2 k).
+    Translation,
+    /// A product a · b.
+    Product,
+    /// A composition "first a, then b", the product b · a.
+    Composition,
+    /// One of the three conjugates.
+    Conjugate(Conjugate),
+    /// The sandwich α ξ α̃ that moves a point.
+    Sandwich,
+    /// The dual-number norm α ᾱ.
+    Norm,
+    /// The inverse ᾱ (α ᾱ)⁻¹.
+    Inverse,
+    /// The dual-number magnitude ‖α‖ = √(α ᾱ).
+    Magnitude,
+    /// The unit dual quaternion α / ‖α‖.
+    Normalisation,
+    /// A point read back from the εi, εj, εk slots.
+    ReadBack,
+    /// A point moved by a motion directly (without the two products of the sandwich).
+    TransformPoint,
+}
+
+impl Operation {
+    /// A short machine name (`conjugate_combined`, `composition`, …), as JSON gives it.
+    #[must_use]
+    pub fn id(&self) -> &'static str {
+        match self {
+            Operation::Given => "given",
+            Operation::Point => "point",
+            Operation::AxisNormalisation => "axis_normalisation",
+            Operation::Rotation => "rotation",
+            Operation::Translation => "translation",
+            Operation::Product => "product",
+            Operation::Composition => "composition",
+            Operation::Conjugate(Conjugate::Quaternion) => "conjugate_quaternion",
+            Operation::Conjugate(Conjugate::Dual) => "conjugate_dual",
+            Operation::Conjugate(Conjugate::Combined) => "conjugate_combined",
+            Operation::Sandwich => "sandwich",
+            Operation::Norm => "norm",
+            Operation::Inverse => "inverse",
+            Operation::Magnitude => "magnitude",
+            Operation::Normalisation => "normalisation",
+            Operation::ReadBack => "read_back",
+            Operation::TransformPoint => "transform_point",
+        }
+    }
+
+    /// A description for a reader, e.g. `combined conjugate r̄ − εd̄ (third kind)`.
+    #[must_use]
+    pub fn description(&self) -> &'static str {
+        match self {
+            Operation::Given => "given",
+            Operation::Point => "point as a dual quaternion 1 + ε(x i + y j + z k)",
+            Operation::AxisNormalisation => "axis scaled to unit length",
+            Operation::Rotation => "rotation cos(φ/2) + sin(φ/2)(u₁ i + u₂ j + u₃ k)",
+            Operation::Translation => "translation 1 + ε(v₁/2 i + v₂/2 j + v₃/2 k)",
+            Operation::Product => "product",
+            Operation::Composition => "composition: the later motion multiplies on the left",
+            Operation::Conjugate(Conjugate::Quaternion) => {
+                "quaternion conjugate r̄ + εd̄ (first kind)"
+            }
+            Operation::Conjugate(Conjugate::Dual) => "dual-number conjugate r − εd (second kind)",
+            Operation::Conjugate(Conjugate::Combined) => "combined conjugate r̄ − εd̄ (third kind)",
+            Operation::Sandwich => "the point moved by the sandwich α ξ α̃",
+            Operation::Norm => "dual-number norm α ᾱ",
+            Operation::Inverse => "inverse ᾱ (α ᾱ)⁻¹",
+            Operation::Magnitude => "dual-number magnitude √(α ᾱ)",
+            Operation::Normalisation => "unit dual quaternion α / ‖α‖",
+            Operation::ReadBack => "the point read back from the εi, εj, εk coefficients",
+            Operation::TransformPoint => "the point moved by the motion",
+        }
+    }
+}
+
+/// A part of a [`Note`]: text, or a formula set as mathematics.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum NotePart {
+    /// Text (escaped in LaTeX output).
+    Text(String),
+    /// A formula.
+    Math(Formula),
+}
+
+/// A remark attached to a step: text with formulas in it.
+///
+/// # Examples
+/// ```
+/// use exactdq::trace::Note;
+/// use exactdq::formula::Formula;
+/// let n = Note::new().text("equals ").math(Formula::int(1));
+/// assert_eq!(n.parts().len(), 2);
+/// ```
+#[derive(Clone, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Note {
+    parts: Vec<NotePart>,
+}
+
+impl Note {
+    /// An empty note.
+    #[must_use]
+    pub fn new() -> Self {
+        Note::default()
+    }
+
+    /// The note followed by `text`.
+    #[must_use]
+    pub fn text(mut self, text: impl Into<String>) -> Self {
+        self.parts.push(NotePart::Text(text.into()));
+        self
+    }
+
+    /// The note followed by the formula `math`.
+    #[must_use]
+    pub fn math(mut self, math: Formula) -> Self {
+        self.parts.push(NotePart::Math(math));
+        self
+    }
+
+    /// The parts, in order.
+    #[must_use]
+    pub fn parts(&self) -> &[NotePart] {
+        &self.parts
+    }
+}

@@ -57,6 +57,46 @@ pub enum Error {
         /// The value, written out.
         value: String,
     },
+    /// A field or a value grew past the configured [`Limits`](crate::scalar::Limits).
+    LimitExceeded {
+        /// The value (or operation) that needed more.
+        value: String,
+        /// The field it lives in, or would have needed.
+        field: String,
+        /// The limit that was hit, with its current setting (`"field degree 128"`).
+        limit: String,
+        /// How much was needed (`"degree 256"`, `"2000000 bits"`).
+        needed: String,
+    },
+    /// A polynomial given to define a number field is not irreducible over ℚ.
+    ReduciblePolynomial {
+        /// The polynomial, written out.
+        poly: String,
+        /// Its factorisation over ℚ, written out.
+        factors: String,
+    },
+    /// A polynomial cannot define a real algebraic number (constant, zero, or without the
+    /// requested real root).
+    InvalidPolynomial {
+        /// The polynomial, written out.
+        poly: String,
+        /// Why it is refused and what to do instead.
+        reason: String,
+    },
+    /// Two values live in fields whose compositum this version cannot build.
+    IncompatibleFields {
+        /// The first field.
+        first: String,
+        /// The second field.
+        second: String,
+        /// Why, and what to do instead.
+        reason: String,
+    },
+    /// An internal invariant did not hold; please report it as a bug.
+    Internal {
+        /// What was found.
+        what: String,
+    },
 }
 
 impl fmt::Display for Error {
@@ -94,6 +134,37 @@ impl fmt::Display for Error {
             Error::NotUnit { value } => write!(
                 f,
                 "{value} is not a unit (its norm is not 1); normalise it first"
+            ),
+            Error::LimitExceeded {
+                value,
+                field,
+                limit,
+                needed,
+            } => write!(
+                f,
+                "{value} in {field} needs {needed}, past the limit of {limit}; raise it with \
+                 Limits::set (or Limits::with for one computation), or keep the computation in \
+                 a smaller field"
+            ),
+            Error::ReduciblePolynomial { poly, factors } => write!(
+                f,
+                "the polynomial {poly} is not irreducible over ℚ: {poly} = {factors}; give one \
+                 irreducible factor instead"
+            ),
+            Error::InvalidPolynomial { poly, reason } => {
+                write!(
+                    f,
+                    "the polynomial {poly} cannot define a real number: {reason}"
+                )
+            }
+            Error::IncompatibleFields {
+                first,
+                second,
+                reason,
+            } => write!(f, "cannot combine values of {first} and {second}: {reason}"),
+            Error::Internal { what } => write!(
+                f,
+                "internal error in exactdq: {what}; please report this as a bug"
             ),
         }
     }

@@ -16,4 +16,6 @@ pub mod scalar;
 
 pub use algebra::{Dual, DualQuaternion, Quaternion};
 pub use error::{Error, Result};
-pub use scalar::{Field, Q3, Quadratic, Rational, Ring, Signed, Sqrt, ToF64, Trig, rational};
+pub use scalar::{
+    Field, Limits, Q3, Quadratic, Rational, Real, Ring, Signed, Sqrt, ToF64, Trig, rational,
+};

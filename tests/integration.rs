@@ -2,6 +2,8 @@ mod cli;
 mod errors;
 mod laws;
 mod paper;
+mod real;
 mod render;
 mod support;
+mod trig;
 mod workloads;

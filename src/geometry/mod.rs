@@ -23,5 +23,14 @@ pub use motion::{compose, rotation_about, transform, transform_point, translatio
 pub use point::{is_point, point, point_coords};
 pub use rotation::{normalize_axis, rotation, rotation_cos_sin_half};
 
+/// The error of the first invalid coefficient (see [`Ring::check`](crate::Ring::check)): every
+/// geometry function that returns a `Result` checks its result, so an exact scalar whose
+/// infallible operators had to give up (a field past the limits) is reported, not returned.
+pub(crate) fn check_all<'a, T: crate::Ring + 'a>(
+    values: impl IntoIterator<Item = &'a T>,
+) -> crate::Result<()> {
+    values.into_iter().try_for_each(|v| v.check())
+}
+
 /// A vector of three scalars `(x, y, z)`.
 pub type Vector3<T> = [T; 3];

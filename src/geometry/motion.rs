@@ -1,6 +1,6 @@
 //! Translations, composition, rotation about an axis through a point, and moving points.
 
-use super::{Angle, Vector3, rotation};
+use super::{Angle, Vector3, check_all, rotation};
 use crate::algebra::{DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
 use crate::scalar::{Field, Ring, Sqrt, Trig};
@@ -54,7 +54,9 @@ pub fn rotation_about<T: Trig + Sqrt>(
     let r = rotation(u, angle)?;
     let back = translation(p.clone().map(|c| -c));
     let there = translation(p);
-    Ok(&(&there * &r) * &back)
+    let m = &(&there * &r) * &back;
+    check_all(m.coefficient_refs())?;
+    Ok(m)
 }
 
 /// The sandwich α ξ α̃ with the combined (third-kind) conjugate α̃ = r̄ − εd̄: for a unit α and
@@ -84,6 +86,8 @@ pub fn transform<T: Ring>(alpha: &DualQuaternion<T>, xi: &DualQuaternion<T>) -> 
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 pub fn transform_point<T: Ring>(alpha: &DualQuaternion<T>, p: Vector3<T>) -> Result<Vector3<T>> {
+    check_all(alpha.coefficient_refs())?;
+    check_all(&p)?;
     if T::is_exact() && !alpha.is_unit() {
         return Err(Error::NotUnit {
             value: format!(
@@ -115,6 +119,7 @@ pub fn transform_point<T: Ring>(alpha: &DualQuaternion<T>, p: Vector3<T>) -> Res
         m(&s, &p[i]) + m(&up, u[i]) + m(&w2, &up_cross[i]) + t.double()
     });
     T::normalize_many(&mut out);
+    check_all(&out)?;
     Ok(out)
 }
 

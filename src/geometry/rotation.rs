@@ -1,6 +1,6 @@
 //! Rotations about axes through the origin: α_r = cos(φ/2) + sin(φ/2)(u₁ i + u₂ j + u₃ k).
 
-use super::{Angle, Vector3};
+use super::{Angle, Vector3, check_all};
 use crate::algebra::{DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
 use crate::scalar::{Ring, Sqrt, Trig};
@@ -24,7 +24,9 @@ use crate::scalar::{Ring, Sqrt, Trig};
 /// ```
 pub fn normalize_axis<T: Sqrt>(u: Vector3<T>) -> Result<Vector3<T>> {
     let [x, y, z] = &u;
+    check_all(&u)?;
     let length_squared = x.clone() * x + &(y.clone() * y) + &(z.clone() * z);
+    length_squared.check()?;
     if length_squared.is_zero() {
         return Err(Error::ZeroAxis);
     }
@@ -33,11 +35,13 @@ pub fn normalize_axis<T: Sqrt>(u: Vector3<T>) -> Result<Vector3<T>> {
     }
     let length = length_squared.try_sqrt()?;
     let [x, y, z] = u;
-    Ok([
+    let out = [
         x.try_div(&length)?,
         y.try_div(&length)?,
         z.try_div(&length)?,
-    ])
+    ];
+    check_all(&out)?;
+    Ok(out)
 }
 
 /// The rotation by `angle` about the axis `u` through the origin (right-hand rule):
@@ -67,8 +71,11 @@ pub fn normalize_axis<T: Sqrt>(u: Vector3<T>) -> Result<Vector3<T>> {
 pub fn rotation<T: Trig + Sqrt>(u: Vector3<T>, angle: Angle) -> Result<DualQuaternion<T>> {
     let half = angle.half()?;
     let (c, s) = T::try_cos_sin_pi(half.numer(), half.denom())?;
+    check_all([&c, &s])?;
     let u = normalize_axis(u)?;
-    Ok(from_unit_axis(u, c, s))
+    let r = from_unit_axis(u, c, s);
+    check_all(r.coefficient_refs())?;
+    Ok(r)
 }
 
 /// The rotation with the given cosine `c` and sine `s` of the half-angle about the axis `u`:
@@ -93,6 +100,7 @@ pub fn rotation<T: Trig + Sqrt>(u: Vector3<T>, angle: Angle) -> Result<DualQuate
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 pub fn rotation_cos_sin_half<T: Sqrt>(u: Vector3<T>, c: T, s: T) -> Result<DualQuaternion<T>> {
+    check_all([&c, &s])?;
     if T::is_exact() && !(c.clone() * &c + &(s.clone() * &s)).is_one() {
         return Err(Error::NotUnit {
             value: format!(
@@ -103,7 +111,9 @@ pub fn rotation_cos_sin_half<T: Sqrt>(u: Vector3<T>, c: T, s: T) -> Result<DualQ
         });
     }
     let u = normalize_axis(u)?;
-    Ok(from_unit_axis(u, c, s))
+    let r = from_unit_axis(u, c, s);
+    check_all(r.coefficient_refs())?;
+    Ok(r)
 }
 
 fn from_unit_axis<T: Ring>(u: Vector3<T>, c: T, s: T) -> DualQuaternion<T> {

@@ -57,9 +57,11 @@
 mod formula;
 mod latex;
 mod plain;
+mod real;
 #[cfg(test)]
 mod tests;
 
 pub use formula::{Accent, Formula, Layout, Symbol, ToFormula, dual_quaternion_formula};
 pub use latex::{Latex, ToLatex, latex, write_latex};
 pub use plain::{Plain, ToPlain, plain, write_plain};
+pub use real::{GeneratorDefinition, definitions};

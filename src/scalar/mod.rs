@@ -15,21 +15,28 @@
 //! instead of approximating.
 //!
 //! Implementations: [`Rational`] (ℚ, num-rational's `BigRational`), [`Quadratic`] (ℚ(√d) for
-//! any square-free `d`), and `f64`.
+//! any square-free `d`), [`Real`] (any real number field, built at run time as values need
+//! it: several and nested square roots, cyclotomic and user-given number fields; its `sqrt`
+//! and trigonometry never answer "not in this field"), and `f64`.
 //!
 //! # Laws
 //! For every `Ring`: `+` and `×` are associative and commutative, `×` distributes over `+`,
 //! `0` and `1` are identities, `a + (−a) = 0`. Exact implementations satisfy them with `==`;
 //! `f64` up to rounding.
 
+pub mod cyclotomic;
 mod float;
+mod fraction;
+pub mod poly;
 mod quadratic;
 mod rational;
+pub mod real;
 mod round;
 mod trig;
 
 pub use quadratic::{Q3, Quadratic};
 pub use rational::{Rational, rational, try_rational};
+pub use real::{Limits, Real, Term};
 pub use round::ratio_to_f64;
 pub(crate) use trig::reduce_fraction;
 pub use trig::{SurdForm, cos_pi_surd, pi_fraction_text};
@@ -87,6 +94,16 @@ pub trait Ring:
     /// to multiply without the clone (the algebra's products use it).
     fn mul_ref(&self, rhs: &Self) -> Self {
         self.clone() * rhs
+    }
+
+    /// `Ok(())` for a usable value; the error an invalid value carries otherwise.
+    ///
+    /// Infallible operators (`+`, `×`) of a scalar whose fields grow at run time
+    /// ([`Real`]) cannot return an error; a result they could not compute is an invalid value
+    /// that carries the error. Functions that return a `Result` call this on their results.
+    /// The default (every value is usable) is right for all other scalars.
+    fn check(&self) -> Result<()> {
+        Ok(())
     }
 
     /// `2·self`, without building the constant 2.

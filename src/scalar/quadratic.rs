@@ -15,6 +15,7 @@
 //! run-time surprise; fields chosen at run time (and their composita) are the general scalar's
 //! job.
 
+use super::fraction::{CommonDenominator, normalize_group, reduce_group};
 use super::rational::{Rational, square_free_part};
 use super::round::ratio_to_f64;
 use super::trig::cos_sin_in;
@@ -193,10 +194,7 @@ impl<const D: i64> Quadratic<D> {
     /// Brings the value to lowest terms: `gcd(a, b, den) = 1`. Values are equal whether or not
     /// they are reduced; this only makes the numbers smaller.
     pub fn reduce(&mut self) {
-        let values = std::slice::from_mut(self);
-        if let Some(common) = share_denominator(values) {
-            cancel_gcd(values, common);
-        }
+        reduce_group(std::slice::from_mut(self));
     }
 
     /// The value in lowest terms.
@@ -415,139 +413,35 @@ impl<const D: i64> Ring for Quadratic<D> {
     /// two remainders by a machine word per number. Values are exact and equal either way (`==` and `Hash` go by
     /// value); [`Quadratic::reduce`] always reaches lowest terms.
     fn normalize_many(values: &mut [Self]) {
-        let Some(common) = share_denominator(values) else {
-            return;
-        };
-        match u64::try_from(&common) {
-            Ok(1) => {}
-            Ok(small) => cancel_word_gcd(values, small),
-            Err(_) => cancel_small_primes(values),
-        }
+        normalize_group(values);
     }
 }
 
-/// Rewrites the values over their least common denominator and returns it (`None` for an empty
-/// slice).
-fn share_denominator<const D: i64>(values: &mut [Quadratic<D>]) -> Option<BigInt> {
-    let first = values.first()?;
-    let mut common = first.den.clone();
-    for v in values.iter().skip(1) {
-        if v.den != common {
-            common = common.lcm(&v.den);
-        }
+impl<const D: i64> CommonDenominator for Quadratic<D> {
+    fn den(&self) -> &BigInt {
+        &self.den
     }
-    for v in values.iter_mut() {
-        if v.den != common {
-            let f = &common / &v.den;
-            v.a *= &f;
-            v.b *= &f;
-            v.den = common.clone();
-        }
+    fn numerators(&self) -> impl Iterator<Item = &BigInt> {
+        [&self.a, &self.b].into_iter()
     }
-    Some(common)
-}
-
-/// Divides values that share the denominator `common` by the gcd of it and every numerator:
-/// lowest terms. Zero values end with denominator 1 when all are zero.
-fn cancel_gcd<const D: i64>(values: &mut [Quadratic<D>], common: BigInt) {
-    if common.is_one() {
-        return;
+    fn rescale(&mut self, f: &BigInt) {
+        self.a *= f;
+        self.b *= f;
+        self.den *= f;
     }
-    let mut nums: Vec<&BigInt> = values
-        .iter()
-        .flat_map(|v| [&v.a, &v.b])
-        .filter(|n| !n.is_zero())
-        .collect();
-    // smallest numerators first: the gcd shrinks fastest and usually reaches 1 at once
-    nums.sort_by_key(|n| n.bits());
-    let mut g = common;
-    for n in nums {
-        g = g.gcd(n);
-        if g.is_one() {
-            return;
-        }
+    fn divide(&mut self, g: &BigInt) {
+        self.a /= g;
+        self.b /= g;
+        self.den /= g;
     }
-    for v in values.iter_mut() {
-        v.a /= &g;
-        v.b /= &g;
-        v.den /= &g;
+    fn divide_word(&mut self, g: u64) {
+        self.a /= g;
+        self.b /= g;
+        self.den /= g;
     }
-}
-
-/// Like [`cancel_gcd`] for a denominator that fits in a machine word: every numerator is
-/// reduced modulo the running gcd first, so no big-integer gcd is needed.
-fn cancel_word_gcd<const D: i64>(values: &mut [Quadratic<D>], common: u64) {
-    let mut g = common;
-    for v in values.iter() {
-        for n in [&v.a, &v.b] {
-            if g == 1 {
-                return;
-            }
-            if !n.is_zero() {
-                g = gcd_u64(g, rem_u64(n, g));
-            }
-        }
+    fn set_zero_den(&mut self, den: &BigInt) {
+        self.den = den.clone();
     }
-    if g == 1 {
-        return;
-    }
-    for v in values.iter_mut() {
-        v.a /= g;
-        v.b /= g;
-        v.den /= g;
-    }
-}
-
-/// The products of the primes below 100, in two machine words.
-const SMALL_PRIME_PRODUCTS: [u64; 2] = [
-    2 * 3 * 5 * 7 * 11 * 13 * 17 * 19 * 23 * 29 * 31 * 37 * 41 * 43 * 47,
-    53 * 59 * 61 * 67 * 71 * 73 * 79 * 83 * 89 * 97,
-];
-
-/// Cancels every common factor of the shared denominator and all numerators that is made of
-/// primes below 100, using only remainders by machine words.
-fn cancel_small_primes<const D: i64>(values: &mut [Quadratic<D>]) {
-    for modulus in SMALL_PRIME_PRODUCTS {
-        loop {
-            // the primes of `modulus` that divide the denominator …
-            let mut g = gcd_u64(modulus, rem_u64(&values[0].den, modulus));
-            // … and every numerator
-            for v in values.iter() {
-                for n in [&v.a, &v.b] {
-                    if g == 1 {
-                        break;
-                    }
-                    if !n.is_zero() {
-                        g = gcd_u64(g, rem_u64(n, g));
-                    }
-                }
-            }
-            if g == 1 {
-                break;
-            }
-            for v in values.iter_mut() {
-                v.a /= g;
-                v.b /= g;
-                v.den /= g;
-            }
-        }
-    }
-}
-
-/// `|n| mod m` for a machine-word modulus, digit by digit from the top (no allocation).
-fn rem_u64(n: &BigInt, m: u64) -> u64 {
-    let m = u128::from(m);
-    n.magnitude()
-        .iter_u64_digits()
-        .rev()
-        .fold(0u128, |r, digit| ((r << 64) | u128::from(digit)) % m) as u64
-}
-
-fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
 }
 
 impl<const D: i64> Field for Quadratic<D> {

@@ -1,0 +1,153 @@
+use super::*;
+use crate::render::{latex, plain};
+
+fn r(n: i64) -> Real {
+    Real::from(n)
+}
+
+fn both(x: &Real) -> (String, String) {
+    (latex(x), plain(x))
+}
+
+#[test]
+fn rationals_and_prime_roots() {
+    assert_eq!(both(&r(0)), ("0".into(), "0".into()));
+    assert_eq!(
+        both(&Real::rational(-3, 4)),
+        (r"-\frac{3}{4}".into(), "-3/4".into())
+    );
+    let x = Real::sqrt_of(3) * Real::rational(1, 2);
+    assert_eq!(both(&x), (r"\frac{\sqrt{3}}{2}".into(), "sqrt(3)/2".into()));
+    // √2·√3 merges into √6, coefficient first
+    let y = Real::sqrt_of(2) * Real::sqrt_of(3) * r(3);
+    assert_eq!(both(&y), (r"3\sqrt{6}".into(), "3*sqrt(6)".into()));
+    // (√2 + √3)² = 5 + 2√6
+    let s = Real::sqrt_of(2) + Real::sqrt_of(3);
+    assert_eq!(plain(&(s.clone() * &s)), "5 + 2*sqrt(6)");
+    // basis order: 1, √2, √3, √6
+    let z = r(1) + Real::sqrt_of(6) - Real::sqrt_of(3) * Real::rational(3, 4) + Real::sqrt_of(2);
+    assert_eq!(plain(&z), "1 + sqrt(2) - 3*sqrt(3)/4 + sqrt(6)");
+    assert_eq!(latex(&z), r"1 + \sqrt{2} - \frac{3\sqrt{3}}{4} + \sqrt{6}");
+    assert_eq!(z.to_string(), plain(&z));
+}
+
+#[test]
+fn nested_roots() {
+    let c8 = Real::cos_pi(1, 8).unwrap();
+    assert_eq!(
+        both(&c8),
+        (
+            r"\frac{\sqrt{2 + \sqrt{2}}}{2}".into(),
+            "sqrt(2 + sqrt(2))/2".into()
+        )
+    );
+    // sin(π/8) = √(2 − √2)/2, shown as one root
+    assert_eq!(plain(&Real::sin_pi(1, 8).unwrap()), "sqrt(2 - sqrt(2))/2");
+    // cos(π/16) = √(2 + √(2 + √2))/2
+    assert_eq!(
+        latex(&Real::cos_pi(1, 16).unwrap()),
+        r"\frac{\sqrt{2 + \sqrt{2 + \sqrt{2}}}}{2}"
+    );
+    // cos(2π/5) = (√5 − 1)/4 and sin(2π/5) = √(10 + 2√5)/4
+    assert_eq!(plain(&Real::cos_pi(2, 5).unwrap()), "-1/4 + sqrt(5)/4");
+    assert_eq!(
+        latex(&Real::sin_pi(2, 5).unwrap()),
+        r"\frac{\sqrt{10 + 2\sqrt{5}}}{4}"
+    );
+    assert_eq!(
+        plain(&Real::sin_pi(1, 5).unwrap()),
+        "sqrt(10 - 2*sqrt(5))/4"
+    );
+}
+
+#[test]
+fn named_generator() {
+    let c = Real::cos_pi(2, 7).unwrap();
+    assert_eq!(both(&c), ("c".into(), "c".into()));
+    let c2 = Real::cos_pi(4, 7).unwrap(); // cos(4π/7) = 2c² − 1
+    assert_eq!(both(&c2), ("-1 + 2 c^2".into(), "-1 + 2*c^2".into()));
+    let d = c.definitions();
+    assert_eq!(d.len(), 1);
+    assert_eq!(latex(&d[0].formulas()[0]), r"c = \cos\frac{2\pi}{7}");
+    assert_eq!(plain(&d[0].formulas()[0]), "c = cos(2*pi/7)");
+    assert_eq!(latex(&d[0].equation), "8 c^3 + 4 c^2 - 4 c - 1 = 0");
+    assert_eq!(plain(&d[0].equation), "8*c^3 + 4*c^2 - 4*c - 1 = 0");
+    assert_eq!(d[0].root_index, 2);
+    assert!((d[0].approximation - (std::f64::consts::TAU / 7.0).cos()).abs() < 1e-12);
+    // one definition per field
+    assert_eq!(definitions([&c, &c2, &Real::sqrt_of(2)]).len(), 1);
+    // cos(π/7) and sin(π/7) live in ℚ(cos(π/14))
+    let (cos, sin) = <Real as crate::scalar::Trig>::try_cos_sin_pi(1, 7).unwrap();
+    let d = definitions([&cos, &sin]);
+    assert_eq!(plain(&d[0].formulas()[0]), "c = cos(pi/14)");
+}
+
+#[test]
+fn invalid_values() {
+    let bad = Real::rational(1, 0);
+    assert_eq!(plain(&bad), "invalid");
+    assert!(
+        bad.to_string()
+            .starts_with("invalid value: division by zero"),
+        "{bad}"
+    );
+}
+
+#[test]
+fn user_roots() {
+    use crate::scalar::poly::Poly;
+    // the plastic number: θ³ = θ + 1, the only real root
+    let t = Real::root_of(&Poly::from_ints(&[-1, -1, 0, 1]), 0).unwrap();
+    assert_eq!(both(&t), (r"\theta".into(), "theta".into()));
+    assert_eq!(plain(&(t.clone() * &t - r(1))), "-1 + theta^2");
+    let d = t.definitions();
+    assert_eq!(d[0].value, None);
+    assert_eq!(latex(&d[0].equation), r"\theta^3 - \theta - 1 = 0");
+    assert_eq!(plain(&d[0].equation), "theta^3 - theta - 1 = 0");
+    assert_eq!(d[0].root_index, 0);
+    assert!((d[0].approximation - 1.324_717_957_244_746).abs() < 1e-6);
+    // a non-monic polynomial is shown as given: θ = √(3/2), the larger root of 2θ² − 3
+    let u = Real::root_of(&Poly::from_ints(&[-3, 0, 2]), 1).unwrap();
+    assert_eq!(plain(&u), "theta");
+    assert_eq!(plain(&(u.clone() * Real::rational(3, 1))), "3*theta");
+    let d = u.definitions();
+    assert_eq!(plain(&d[0].equation), "2*theta^2 - 3 = 0");
+    assert_eq!(d[0].root_index, 1);
+    assert!(
+        (d[0].approximation - 1.5f64.sqrt()).abs() < 1e-6,
+        "{}",
+        d[0].approximation
+    );
+}
+
+#[test]
+fn dual_quaternions_of_reals() {
+    use crate::geometry::{Angle, rotation};
+    // the rotation by π/4 about z: cos(π/8) + sin(π/8) k
+    let axis = [r(0), r(0), r(1)];
+    let a = rotation(axis, Angle::pi_fraction(1, 4).unwrap()).unwrap();
+    assert_eq!(plain(&a), "sqrt(2 + sqrt(2))/2 + sqrt(2 - sqrt(2))/2*k");
+    assert_eq!(
+        latex(&a),
+        r"\frac{\sqrt{2 + \sqrt{2}}}{2} + \frac{\sqrt{2 - \sqrt{2}}}{2} k"
+    );
+}
+
+#[test]
+fn quadratic_subfields_of_cyclotomic_fields_show_radicals() {
+    // √7 lies in ℚ(cos(π/14)); so does 1/2 + 3√7/4
+    let (c, s) = <Real as crate::scalar::Trig>::try_cos_sin_pi(1, 7).unwrap();
+    let seven = Real::sqrt_of(7);
+    let x = (c.clone() * &c + s.clone() * &s) * Real::rational(1, 2)
+        + seven.clone() * Real::rational(3, 4)
+        + c.clone() * r(0);
+    // bring x into the cyclotomic field: add and subtract c
+    let x = x + &c - &c;
+    assert!(x.degree() > 2, "{x:?}");
+    assert_eq!(plain(&x), "1/2 + 3*sqrt(7)/4");
+    let seven = seven.clone() + &c - &c;
+    assert_eq!(latex(&seven), r"\sqrt{7}");
+    assert!(seven.definitions().is_empty());
+    // a value of no quadratic subfield keeps the generator
+    assert_eq!(plain(&Real::cos_pi(2, 7).unwrap()), "c");
+}

@@ -1,0 +1,186 @@
+//! Lazy common denominators, shared by [`Quadratic`](super::Quadratic) and
+//! [`Real`](super::Real): a value is integer numerators over one positive denominator, and
+//! groups of values (the coefficients of a quaternion) are brought to one shared, reduced
+//! denominator with a single gcd chain.
+
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Zero};
+
+/// A value stored as integer numerators over one positive denominator.
+pub(crate) trait CommonDenominator {
+    /// The denominator (positive).
+    fn den(&self) -> &BigInt;
+    /// The numerators.
+    fn numerators(&self) -> impl Iterator<Item = &BigInt>;
+    /// Multiplies every numerator and the denominator by `f` (the value is unchanged).
+    fn rescale(&mut self, f: &BigInt);
+    /// Divides every numerator and the denominator by `g`, which divides them all exactly.
+    fn divide(&mut self, g: &BigInt);
+    /// As [`Self::divide`] for a machine word.
+    fn divide_word(&mut self, g: u64);
+    /// Replaces the denominator of a value whose numerators are all zero.
+    fn set_zero_den(&mut self, den: &BigInt);
+}
+
+/// Whether every numerator is zero.
+fn is_zero_value<T: CommonDenominator>(v: &T) -> bool {
+    v.numerators().all(Zero::is_zero)
+}
+
+/// Brings the values to one shared denominator and cancels common factors.
+///
+/// While the denominator fits in a machine word the result is in lowest terms (a gcd in
+/// machine words). Beyond that, a full gcd of big integers would dominate the cost of a chain
+/// of products, so only common factors made of primes below 100 are cancelled, which takes two
+/// remainders by a machine word per number.
+pub(crate) fn normalize_group<T: CommonDenominator>(values: &mut [T]) {
+    let Some(common) = share_denominator(values) else {
+        return;
+    };
+    match u64::try_from(&common) {
+        Ok(1) => {}
+        Ok(small) => cancel_word_gcd(values, small),
+        Err(_) => cancel_small_primes(values),
+    }
+}
+
+/// Brings the values to lowest terms over one shared denominator.
+pub(crate) fn reduce_group<T: CommonDenominator>(values: &mut [T]) {
+    if let Some(common) = share_denominator(values) {
+        cancel_gcd(values, common);
+    }
+}
+
+/// Rewrites the values over their least common denominator and returns it (`None` for an empty
+/// slice).
+/// Zero values take the common denominator as it is.
+pub(crate) fn share_denominator<T: CommonDenominator>(values: &mut [T]) -> Option<BigInt> {
+    let first = values.first()?;
+    let mut common: Option<BigInt> = None;
+    for v in values.iter() {
+        if is_zero_value(v) {
+            continue;
+        }
+        match &mut common {
+            None => common = Some(v.den().clone()),
+            Some(c) if c != v.den() => *c = c.lcm(v.den()),
+            Some(_) => {}
+        }
+    }
+    let common = common.unwrap_or_else(|| first.den().clone());
+    for v in values.iter_mut() {
+        if *v.den() != common {
+            if is_zero_value(v) {
+                v.set_zero_den(&common);
+            } else {
+                let f = &common / v.den();
+                v.rescale(&f);
+            }
+        }
+    }
+    Some(common)
+}
+
+/// Divides values that share the denominator `common` by the gcd of it and every numerator:
+/// lowest terms.
+pub(crate) fn cancel_gcd<T: CommonDenominator>(values: &mut [T], common: BigInt) {
+    if common.is_one() {
+        return;
+    }
+    let mut nums: Vec<&BigInt> = values
+        .iter()
+        .flat_map(|v| v.numerators())
+        .filter(|n| !n.is_zero())
+        .collect();
+    // smallest numerators first: the gcd shrinks fastest and usually reaches 1 at once
+    nums.sort_by_key(|n| n.bits());
+    let mut g = common;
+    for n in nums {
+        g = g.gcd(n);
+        if g.is_one() {
+            return;
+        }
+    }
+    for v in values.iter_mut() {
+        v.divide(&g);
+    }
+}
+
+/// Like [`cancel_gcd`] for a denominator that fits in a machine word: every numerator is
+/// reduced modulo the running gcd first, so no big-integer gcd is needed.
+pub(crate) fn cancel_word_gcd<T: CommonDenominator>(values: &mut [T], common: u64) {
+    let mut g = common;
+    for v in values.iter() {
+        for n in v.numerators() {
+            if g == 1 {
+                return;
+            }
+            if !n.is_zero() {
+                g = gcd_u64(g, rem_u64(n, g));
+            }
+        }
+    }
+    if g == 1 {
+        return;
+    }
+    for v in values.iter_mut() {
+        v.divide_word(g);
+    }
+}
+
+/// The products of the primes below 100, in two machine words.
+const SMALL_PRIME_PRODUCTS: [u64; 2] = [
+    2 * 3 * 5 * 7 * 11 * 13 * 17 * 19 * 23 * 29 * 31 * 37 * 41 * 43 * 47,
+    53 * 59 * 61 * 67 * 71 * 73 * 79 * 83 * 89 * 97,
+];
+
+/// Cancels every common factor of the shared denominator and all numerators that is made of
+/// primes below 100, using only remainders by machine words.
+pub(crate) fn cancel_small_primes<T: CommonDenominator>(values: &mut [T]) {
+    let Some(first) = values.first() else {
+        return;
+    };
+    let mut den = first.den().clone();
+    for modulus in SMALL_PRIME_PRODUCTS {
+        loop {
+            // the primes of `modulus` that divide the denominator …
+            let mut g = gcd_u64(modulus, rem_u64(&den, modulus));
+            // … and every numerator
+            for v in values.iter() {
+                for n in v.numerators() {
+                    if g == 1 {
+                        break;
+                    }
+                    if !n.is_zero() {
+                        g = gcd_u64(g, rem_u64(n, g));
+                    }
+                }
+            }
+            if g == 1 {
+                break;
+            }
+            for v in values.iter_mut() {
+                v.divide_word(g);
+            }
+            den /= g;
+        }
+    }
+}
+
+/// `|n| mod m` for a machine-word modulus, digit by digit from the top (no allocation).
+pub(crate) fn rem_u64(n: &BigInt, m: u64) -> u64 {
+    let m = u128::from(m);
+    n.magnitude()
+        .iter_u64_digits()
+        .rev()
+        .fold(0u128, |r, digit| ((r << 64) | u128::from(digit)) % m) as u64
+}
+
+/// The gcd of two machine words.
+pub(crate) fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}

@@ -1,0 +1,86 @@
+//! The bounds that keep exact computations from growing without end.
+
+use std::cell::Cell;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Bounds on the size of exact [`Real`](super::Real) values.
+///
+/// A field whose degree over ℚ would pass `max_degree`, or a value with a numerator or
+/// denominator longer than `max_coefficient_bits`, is refused with
+/// [`Error::LimitExceeded`](crate::Error::LimitExceeded), naming the value that needed it.
+///
+/// The process-wide setting is read with [`Limits::current`] and changed with [`Limits::set`];
+/// [`Limits::with`] overrides it for one computation on the current thread.
+///
+/// # Examples
+/// ```
+/// use exactdq::scalar::{Limits, Real};
+/// assert_eq!(Limits::current().max_degree, 128);
+/// let tight = Limits { max_degree: 2, ..Limits::current() };
+/// let e = Limits::with(tight, || (Real::sqrt_of(2) + Real::sqrt_of(3)).check());
+/// assert!(e.unwrap_err().to_string().contains("field degree 2"));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Limits {
+    /// The largest degree over ℚ of a field (default 128).
+    pub max_degree: usize,
+    /// The largest bit length of a numerator or denominator (default 2²⁰).
+    pub max_coefficient_bits: u64,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Limits {
+            max_degree: 128,
+            max_coefficient_bits: 1 << 20,
+        }
+    }
+}
+
+static GLOBAL_DEGREE: AtomicU64 = AtomicU64::new(128);
+static GLOBAL_BITS: AtomicU64 = AtomicU64::new(1 << 20);
+
+/// The smallest coefficient bound ever in force anywhere: sizes up to it pass without looking
+/// the current limits up (the arithmetic's fast path).
+static SMALLEST_BITS: AtomicU64 = AtomicU64::new(1 << 20);
+
+thread_local! {
+    static OVERRIDE: Cell<Option<Limits>> = const { Cell::new(None) };
+}
+
+impl Limits {
+    /// The limits in force on this thread.
+    pub fn current() -> Limits {
+        OVERRIDE.with(|o| o.get()).unwrap_or_else(|| Limits {
+            max_degree: usize::try_from(GLOBAL_DEGREE.load(Ordering::Relaxed))
+                .unwrap_or(usize::MAX),
+            max_coefficient_bits: GLOBAL_BITS.load(Ordering::Relaxed),
+        })
+    }
+
+    /// Sets the process-wide limits (threads inside [`Limits::with`] keep their override).
+    pub fn set(limits: Limits) {
+        SMALLEST_BITS.fetch_min(limits.max_coefficient_bits, Ordering::Relaxed);
+        GLOBAL_DEGREE.store(limits.max_degree as u64, Ordering::Relaxed);
+        GLOBAL_BITS.store(limits.max_coefficient_bits, Ordering::Relaxed);
+    }
+
+    /// Runs `f` with `limits` in force on the current thread, then restores the previous ones.
+    pub fn with<R>(limits: Limits, f: impl FnOnce() -> R) -> R {
+        SMALLEST_BITS.fetch_min(limits.max_coefficient_bits, Ordering::Relaxed);
+        struct Restore(Option<Limits>);
+        impl Drop for Restore {
+            fn drop(&mut self) {
+                OVERRIDE.with(|o| o.set(self.0));
+            }
+        }
+        let _restore = Restore(OVERRIDE.with(|o| o.replace(Some(limits))));
+        f()
+    }
+}
+
+/// Whether a coefficient of `bits` bits is within the current limit (cheap when it is far
+/// below every limit ever set).
+pub(crate) fn bits_allowed(bits: u64) -> bool {
+    bits <= SMALLEST_BITS.load(Ordering::Relaxed) || bits <= Limits::current().max_coefficient_bits
+}

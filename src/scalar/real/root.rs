@@ -1,0 +1,194 @@
+//! Real roots of user polynomials: [`Real::root_of`] and [`Real::root_of_factored`].
+
+use super::{BottomKind, Real, Tower};
+use crate::error::{Error, Result};
+use crate::scalar::poly::{Poly, RootInterval, factor, real_root_intervals, sign_at};
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+use std::cmp::Ordering;
+
+impl Real {
+    /// The `index`-th real root (counted from the smallest, from 0) of the polynomial `poly`,
+    /// which must be **irreducible** over ℚ; the value generates the field ℚ(θ).
+    ///
+    /// # Errors
+    /// [`Error::ReduciblePolynomial`] when `poly` factors over ℚ (the message gives the
+    /// factorisation and the factor that has the chosen root; [`Real::root_of_factored`] picks
+    /// it for you); [`Error::InvalidPolynomial`] for a constant polynomial or when it has no
+    /// `index`-th real root; [`Error::LimitExceeded`] past the limits.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::scalar::{poly::Poly, Real};
+    /// // the real root of x³ − 2
+    /// let c = Real::root_of(&Poly::from_ints(&[-2, 0, 0, 1]), 0)?;
+    /// assert_eq!(&c * &c * &c, Real::from(2));
+    /// let e = Real::root_of(&Poly::from_ints(&[2, 0, -3, 0, 1]), 3).unwrap_err();
+    /// assert!(e.to_string().contains("not irreducible"), "{e}");
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    pub fn root_of(poly: &Poly, index: usize) -> Result<Real> {
+        real_root(poly, index, true)
+    }
+
+    /// The `index`-th real root (from the smallest, from 0) of any non-constant polynomial:
+    /// the polynomial is **factored** over ℚ and the irreducible factor that has the chosen
+    /// root defines the field (a rational root is returned as a rational).
+    ///
+    /// # Errors
+    /// As [`Real::root_of`], except that reducible polynomials are accepted.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::scalar::{poly::Poly, Real};
+    /// // (x² − 1)(x² − 2): roots −√2, −1, 1, √2
+    /// let p = Poly::from_ints(&[2, 0, -3, 0, 1]);
+    /// assert_eq!(Real::root_of_factored(&p, 3)?, Real::sqrt_of(2));
+    /// assert_eq!(Real::root_of_factored(&p, 1)?, Real::from(-1));
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    pub fn root_of_factored(poly: &Poly, index: usize) -> Result<Real> {
+        real_root(poly, index, false)
+    }
+}
+
+fn real_root(poly: &Poly, index: usize, strict: bool) -> Result<Real> {
+    if poly.degree().unwrap_or(0) == 0 {
+        return Err(Error::InvalidPolynomial {
+            poly: poly.to_string(),
+            reason: "a constant polynomial has no roots to choose from; give a polynomial of \
+                     degree at least 1"
+                .into(),
+        });
+    }
+    let degree = poly.degree().unwrap_or(0);
+    let limit = super::Limits::current().max_degree;
+    if degree > limit {
+        return Err(Error::LimitExceeded {
+            value: format!("the root number {index} of {poly}"),
+            field: "ℚ(θ)".into(),
+            limit: format!("field degree {limit}"),
+            needed: format!("a polynomial of degree {degree}"),
+        });
+    }
+    let roots = real_root_intervals(poly);
+    let Some(chosen) = roots.get(index) else {
+        return Err(Error::InvalidPolynomial {
+            poly: poly.to_string(),
+            reason: format!(
+                "it has {} real root(s), so there is no root with index {index} (indices count \
+                 the real roots from the smallest, starting at 0)",
+                roots.len()
+            ),
+        });
+    };
+    let factors = factor(poly)?;
+    let holder = factors
+        .iter()
+        .map(|(f, _)| f)
+        .find(|f| has_root_in(f, chosen))
+        .ok_or_else(|| Error::Internal {
+            what: format!("no factor of {poly} has its root number {index}"),
+        })?;
+    if strict && !(factors.len() == 1 && factors[0].1 == 1) {
+        let text = factors
+            .iter()
+            .map(|(f, m)| {
+                if *m == 1 {
+                    format!("({f})")
+                } else {
+                    format!("({f})^{m}")
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("·");
+        let lc = poly.leading();
+        let text = if lc.is_one() {
+            text
+        } else {
+            format!("{lc}·{text}")
+        };
+        return Err(Error::ReduciblePolynomial {
+            poly: poly.to_string(),
+            factors: format!(
+                "{text} (its root number {index} is a root of {holder}; pass that factor, or use \
+                 Real::root_of_factored, which picks it)"
+            ),
+        });
+    }
+    from_irreducible(holder, chosen)
+}
+
+/// Whether the irreducible factor `f` has the root isolated by `iv` (an isolating interval of
+/// a multiple of `f`: at most one root of `f` lies in it, and its ends are not roots).
+fn has_root_in(f: &Poly, iv: &RootInterval) -> bool {
+    if iv.is_exact() {
+        return f.eval(&iv.lo).is_zero();
+    }
+    let (a, b) = (sign_at(f, &iv.lo), sign_at(f, &iv.hi));
+    a != b && a != Ordering::Equal && b != Ordering::Equal
+}
+
+/// The root of the irreducible `f` in `iv` as a [`Real`] generating ℚ(θ).
+fn from_irreducible(f: &Poly, iv: &RootInterval) -> Result<Real> {
+    let d = f.degree().unwrap_or(0);
+    if d == 1 || iv.is_exact() {
+        // a·x + b: the root −b/a
+        let root = if iv.is_exact() {
+            iv.lo.clone()
+        } else {
+            -f.coeff(0) / f.coeff(1)
+        };
+        return Ok(Real::from(root));
+    }
+    let (_, ints) = f.primitive_ints();
+    let lc = ints[d].clone();
+    // f's own isolating intervals; the chosen root is the one with the most roots below it
+    let own = real_root_intervals(f);
+    let index = own
+        .iter()
+        .position(|r| overlaps_root(f, r, iv))
+        .ok_or_else(|| Error::Internal {
+            what: format!("the root of {f} was lost while isolating it"),
+        })?;
+    let mine = &own[index];
+    // θ' = lc·α is an algebraic integer: its minimal polynomial is lc^(d−1)·f(x/lc)
+    let mut minpoly = Vec::with_capacity(d + 1);
+    let mut pow = BigInt::one();
+    for i in (0..d).rev() {
+        minpoly.push(&ints[i] * &pow);
+        pow *= &lc;
+    }
+    minpoly.reverse();
+    minpoly.push(BigInt::one());
+    let scale = BigRational::from_integer(lc.clone());
+    let tower = Tower::with_bottom(
+        BottomKind::Root {
+            poly: Poly::from_bigints(&ints),
+            index,
+        },
+        minpoly,
+        (&mine.lo * &scale, &mine.hi * &scale),
+    )?;
+    let mut num = vec![BigInt::zero(); tower.degree()];
+    num[1] = BigInt::one();
+    Ok(Real::from_tower_coefficients(tower, num, lc))
+}
+
+/// Whether the root of `f` isolated by `own` (one of `f`'s intervals) is the root in `iv`.
+///
+/// The root β in `own` lies in `iv` exactly when it lies in their intersection; no end of
+/// either interval is a root of `f`, and `own` holds one root, so a sign change decides it.
+pub(crate) fn overlaps_root(f: &Poly, own: &RootInterval, iv: &RootInterval) -> bool {
+    if own.is_exact() {
+        return iv.contains(&own.lo);
+    }
+    let lo = if own.lo > iv.lo { &own.lo } else { &iv.lo };
+    let hi = if own.hi < iv.hi { &own.hi } else { &iv.hi };
+    if lo >= hi {
+        return false;
+    }
+    let (a, b) = (sign_at(f, lo), sign_at(f, hi));
+    a != b && a != Ordering::Equal && b != Ordering::Equal
+}

@@ -1,0 +1,579 @@
+//! Exact cos(pπ/q) and sin(pπ/q) as [`Real`]s, for every integer p and q ≠ 0.
+//!
+//! The angle pπ/q is 2π·a/M with a/M = p/(2q) in lowest terms. The pair (cos, sin) generates
+//! the real subfield of ℚ(ζ_N), N = lcm(M, 4), of degree φ(N)/2; that degree is checked
+//! against [`Limits`](super::Limits) before anything is built.
+//!
+//! * **Constructible** M (φ(M) a power of two: M = 2^e·F₁⋯F_r with distinct Fermat primes):
+//!   radicals, built with [`Real::sqrt`] and field operations. The unit e^{2πia/M} is the
+//!   product of e^{2πi·b_j/m_j} over the coprime parts m_j of M (a/M = Σ b_j/m_j, from the
+//!   Chinese remainder theorem), each a power of a base unit:
+//!   - e^{2πi/2^e} by half angles from e^{iπ/2} = i: cos(x/2) = √((1 + cos x)/2),
+//!     sin(x/2) = sin x / (2cos(x/2)) (so cos(π/8) = √(2 + √2)/2);
+//!   - e^{2πi/F} for a Fermat prime F from θ_F = 2cos(2π/F), computed by **Gauss periods**:
+//!     the periods of the real subfield form levels, each a quadratic over the previous one,
+//!     whose coefficients are computed exactly in ℤ\[ζ_F\] ([`fermat_theta`]); then
+//!     sin(2π/F) = √(1 − cos²(2π/F)). So cos(2π/5) = (√5 − 1)/4 and sin(2π/5) = √(10 + 2√5)/4.
+//! * **Otherwise** the cyclotomic bottom θ_N = 2cos(2π/N) (`BottomKind::Cyclotomic(N)`, minimal
+//!   polynomial Ψ_N) with cos(2πk/N) = D_k(θ_N)/2 reduced mod Ψ_N (D_k the Dickson polynomial),
+//!   and sin x = cos(x − π/2).
+
+use super::{BottomKind, Limits, Real, Tower};
+use crate::error::{Error, Result};
+use crate::scalar::cyclotomic::{self, CyclicInt, FERMAT_PRIMES, RealCyclotomic};
+use crate::scalar::poly::{Poly, real_root_intervals};
+use crate::scalar::{Field, Rational, Ring, Sqrt, Trig, pi_fraction_text};
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::Zero;
+use std::sync::Arc;
+
+/// The angle pπ/q as 2π·a/M: `(a, M)` with 0 ≤ a < M, gcd(a, M) = 1 (or a = 0, M = 1).
+///
+/// # Errors
+/// [`Error::InvalidAngle`] when `q == 0`.
+pub(crate) fn turn_fraction(p: i64, q: i64) -> Result<(u128, u128)> {
+    if q == 0 {
+        return Err(Error::InvalidAngle {
+            angle: format!("{p}π/0"),
+        });
+    }
+    // pπ/q = 2π·p/(2q)
+    let (mut num, mut den) = (p as i128, 2 * q as i128);
+    if den < 0 {
+        num = -num;
+        den = -den;
+    }
+    let g = num.gcd(&den).max(1);
+    let (num, den) = (num / g, den / g);
+    Ok((num.rem_euclid(den) as u128, den as u128))
+}
+
+/// The degree over ℚ of ℚ(cos(2π/M), sin(2π/M)) = ℚ(ζ_lcm(M,4))⁺: φ(M)/2 when 4 | M, φ(M)
+/// otherwise (1 for M ≤ 2). `None` beyond 64 bits.
+pub(crate) fn cos_sin_degree(m: u128) -> Option<u128> {
+    if m <= 2 {
+        return Some(1);
+    }
+    let phi = cyclotomic::totient(u64::try_from(m).ok()?) as u128;
+    Some(if m % 4 == 0 { phi / 2 } else { phi })
+}
+
+/// A point on the unit circle, cos x + i sin x, with exact coordinates.
+#[derive(Clone, Debug)]
+pub(crate) struct Unit<T> {
+    pub(crate) cos: T,
+    pub(crate) sin: T,
+}
+
+impl<T: Ring> Unit<T> {
+    /// The angle 0.
+    pub(crate) fn one() -> Self {
+        Unit {
+            cos: T::one(),
+            sin: T::zero(),
+        }
+    }
+
+    /// The sum of the angles: (c₁c₂ − s₁s₂) + i(c₁s₂ + s₁c₂).
+    pub(crate) fn mul(&self, other: &Unit<T>) -> Unit<T> {
+        Unit {
+            cos: self.cos.mul_ref(&other.cos) - self.sin.mul_ref(&other.sin),
+            sin: self.cos.mul_ref(&other.sin) + self.sin.mul_ref(&other.cos),
+        }
+    }
+
+    /// `k` times the angle (binary powering).
+    pub(crate) fn pow(&self, mut k: u128) -> Unit<T> {
+        let mut result = Unit::one();
+        let mut base = self.clone();
+        while k > 0 {
+            if k & 1 == 1 {
+                result = result.mul(&base);
+            }
+            k >>= 1;
+            if k > 0 {
+                base = base.mul(&base);
+            }
+        }
+        result
+    }
+}
+
+/// e^{2πi/2^e} by half angles from e^{iπ/2} = i.
+pub(crate) fn two_power_unit<T: Sqrt>(e: u32) -> Result<Unit<T>> {
+    match e {
+        0 => return Ok(Unit::one()),
+        1 => {
+            return Ok(Unit {
+                cos: T::from_i64(-1),
+                sin: T::zero(),
+            });
+        }
+        _ => {}
+    }
+    let mut w = Unit {
+        cos: T::zero(),
+        sin: T::one(),
+    };
+    for _ in 2..e {
+        // cos(x/2) = √((1 + cos x)/2) > 0, sin(x/2) = sin x / (2cos(x/2)), for 0 < x ≤ π/2
+        let cos = (T::one() + &w.cos).half().try_sqrt()?;
+        let sin = w.sin.half().try_div(&cos)?;
+        w = Unit { cos, sin };
+    }
+    Ok(w)
+}
+
+/// θ_F = 2cos(2π/F) for a Fermat prime F (3, 5, 17, 257, 65537), by Gauss periods.
+///
+/// The multiplicative group mod F is cyclic of order 2^n with generator g = 3. The periods of
+/// level j are η_{j,i} = Σ_{t ≡ i (mod 2^j)} ζ^{g^t} (i < 2^j); η_{0,0} = −1, and each pair
+/// η_{j,i}, η_{j,i+2^{j−1}} are the roots of X² − η_{j−1,i}X + P with P = η_{j,i}·η_{j,i+2^{j−1}},
+/// computed in ℤ\[ζ_F\] and rewritten in the periods of level j − 1 (it is invariant under their
+/// group). The larger root takes +√. Level n − 1 holds η = ζ^a + ζ^{−a}, and θ_F = η_{n−1,0}.
+pub(crate) fn fermat_theta<T: Sqrt>(f: u64) -> Result<T> {
+    if !FERMAT_PRIMES.contains(&f) {
+        return Err(Error::Internal {
+            what: format!("{f} is not a Fermat prime"),
+        });
+    }
+    if f == 3 {
+        return Ok(T::from_i64(-1));
+    }
+    let order = f as usize;
+    let n = (f - 1).trailing_zeros(); // f − 1 = 2^n
+    let mut powers = Vec::with_capacity(order - 1); // g^t mod f
+    let mut x = 1u64;
+    for _ in 0..f - 1 {
+        powers.push(x);
+        x = x * 3 % f;
+    }
+    let period = |level: u32, i: usize| {
+        let mut p = CyclicInt::zero(order);
+        let step = 1usize << level;
+        for &e in powers.iter().skip(i).step_by(step) {
+            p.add_term(e as i64, &BigInt::from(1));
+        }
+        p
+    };
+    let numeric = |level: u32, i: usize| -> f64 {
+        let step = 1usize << level;
+        powers
+            .iter()
+            .skip(i)
+            .step_by(step)
+            .map(|&e| (std::f64::consts::TAU * e as f64 / f as f64).cos())
+            .sum()
+    };
+    let mut values: Vec<T> = vec![T::from_i64(-1)];
+    for level in 1..n {
+        let half = 1usize << (level - 1);
+        let last = level == n - 1;
+        let mut next: Vec<Option<T>> = (0..2 * half).map(|_| None).collect();
+        for i in 0..if last { 1 } else { half } {
+            let prod = period(level, i).mul(&period(level, i + half));
+            let c0 = prod.coefficient(0).clone();
+            let mut product = T::zero();
+            for (k, value) in values.iter().enumerate() {
+                let a = prod.coefficient(powers[k] as i64) - &c0;
+                if !a.is_zero() {
+                    product = product + &(T::from_rational(&Rational::from_integer(a)) * value);
+                }
+            }
+            let sum = &values[i];
+            let disc = sum.mul_ref(sum) - &(product * &T::from_i64(4));
+            let root = disc.try_sqrt()?;
+            let big = (sum.clone() + &root).half();
+            let small = (sum.clone() - &root).half();
+            if numeric(level, i) > numeric(level, i + half) {
+                next[i] = Some(big);
+                next[i + half] = Some(small);
+            } else {
+                next[i] = Some(small);
+                next[i + half] = Some(big);
+            }
+        }
+        if last {
+            return next[0].take().ok_or_else(|| Error::Internal {
+                what: "a Gauss period was not computed".into(),
+            });
+        }
+        values = next
+            .into_iter()
+            .map(|v| v.unwrap_or_else(T::zero))
+            .collect();
+    }
+    // n = 1 only for f = 3, handled above; n = 2 (f = 5) returns at level 1
+    Err(Error::Internal {
+        what: format!("no Gauss period level for {f}"),
+    })
+}
+
+/// e^{2πi/F} for a Fermat prime F: cos = θ_F/2, sin = √(1 − cos²) > 0 (the [`Real`] path
+/// uses the cached `fermat_unit_cached`).
+#[cfg(test)]
+pub(crate) fn fermat_unit<T: Sqrt>(f: u64) -> Result<Unit<T>> {
+    let cos = fermat_theta::<T>(f)?.half();
+    let sin = (T::one() - &cos.mul_ref(&cos)).try_sqrt()?;
+    Ok(Unit { cos, sin })
+}
+
+/// e^{2πia/M} for a constructible M, from the coprime parts of M (2^e and Fermat primes):
+/// a/M ≡ Σ b_j/m_j (mod 1) with b_j = a·(M/m_j)^{−1} mod m_j.
+#[cfg(test)]
+pub(crate) fn constructible_unit<T: Sqrt>(a: u128, m: u128) -> Result<Unit<T>> {
+    constructible_unit_with(a, m, &fermat_unit::<T>)
+}
+
+/// [`constructible_unit`] with the units e^{2πi/F} of the Fermat primes from `fermat`.
+pub(crate) fn constructible_unit_with<T: Sqrt>(
+    a: u128,
+    m: u128,
+    fermat_base: &dyn Fn(u64) -> Result<Unit<T>>,
+) -> Result<Unit<T>> {
+    let mut parts: Vec<(u128, Option<u64>)> = Vec::new(); // (m_j, Fermat prime or None for 2^e)
+    let e = m.trailing_zeros();
+    if e > 0 {
+        parts.push((1u128 << e, None));
+    }
+    let mut odd = m >> e;
+    for f in FERMAT_PRIMES {
+        if odd % f as u128 == 0 {
+            parts.push((f as u128, Some(f)));
+            odd /= f as u128;
+        }
+    }
+    if odd != 1 {
+        return Err(Error::Internal {
+            what: format!("{m} is not constructible"),
+        });
+    }
+    let mut result = Unit::one();
+    for (mj, fermat) in parts {
+        let rest = m / mj;
+        // b_j = a·rest^{−1} mod m_j
+        let inv = mod_inverse(rest % mj, mj).ok_or_else(|| Error::Internal {
+            what: format!("{rest} has no inverse mod {mj}"),
+        })?;
+        let b = mul_mod_u128(a % mj, inv, mj);
+        if b == 0 {
+            continue;
+        }
+        let base = match fermat {
+            Some(f) => fermat_base(f)?,
+            None => two_power_unit::<T>(mj.trailing_zeros())?,
+        };
+        result = result.mul(&base.pow(b));
+    }
+    Ok(result)
+}
+
+/// `a·b mod m` for m < 2⁶⁴·2 (the operands are reduced first; products of two values below
+/// 2⁶⁴ fit in 128 bits).
+fn mul_mod_u128(a: u128, b: u128, m: u128) -> u128 {
+    (a % m) * (b % m) % m
+}
+
+/// The inverse of `a` modulo `m`, if gcd(a, m) = 1.
+fn mod_inverse(a: u128, m: u128) -> Option<u128> {
+    if m == 1 {
+        return Some(0);
+    }
+    let (mut r0, mut r1) = (m as i128, a as i128);
+    let (mut t0, mut t1) = (0i128, 1i128);
+    while r1 != 0 {
+        let q = r0 / r1;
+        (r0, r1) = (r1, r0 - q * r1);
+        (t0, t1) = (t1, t0 - q * t1);
+    }
+    (r0 == 1).then(|| t0.rem_euclid(m as i128) as u128)
+}
+
+/// θ_F = 2cos(2π/F) as a [`Real`], computed once per Fermat prime (the Gauss periods of 257
+/// take seconds).
+fn fermat_theta_cached(f: u64) -> Result<Real> {
+    use std::collections::HashMap;
+    use std::sync::{Mutex, OnceLock};
+    static CACHE: OnceLock<Mutex<HashMap<u64, Real>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    let lock = || {
+        cache
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    };
+    if let Some(t) = lock().get(&f) {
+        return Ok(t.clone());
+    }
+    let theta = fermat_theta::<Real>(f)?;
+    theta.check()?;
+    lock().insert(f, theta.clone());
+    Ok(theta)
+}
+
+/// e^{2πi/F} as [`Real`]s, computed once per Fermat prime.
+fn fermat_unit_cached(f: u64) -> Result<Unit<Real>> {
+    use std::collections::HashMap;
+    use std::sync::{Mutex, OnceLock};
+    static CACHE: OnceLock<Mutex<HashMap<u64, Unit<Real>>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    let lock = || {
+        cache
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    };
+    if let Some(u) = lock().get(&f) {
+        return Ok(u.clone());
+    }
+    let cos = fermat_theta_cached(f)?.half();
+    let sin = (Real::from(1) - &cos.mul_ref(&cos)).sqrt()?;
+    sin.check()?;
+    let unit = Unit { cos, sin };
+    lock().insert(f, unit.clone());
+    Ok(unit)
+}
+
+/// The degree check, before anything is built: `what` names the value, `n` is the conductor of
+/// the field it needs and `degree` that field's degree.
+fn check_degree(what: impl Fn() -> String, n: u128, degree: Option<u128>) -> Result<()> {
+    match degree {
+        Some(d) if d <= Limits::current().max_degree as u128 => Ok(()),
+        _ => Err(limit_error(what(), n, degree)),
+    }
+}
+
+/// The error for a value that needs ℚ(ζ_n)⁺ of this degree (`None`: beyond 64 bits).
+fn limit_error(value: String, n: u128, degree: Option<u128>) -> Error {
+    let limit = Limits::current().max_degree;
+    Error::LimitExceeded {
+        value,
+        field: format!("ℚ(ζ_{n})⁺, the real subfield of the {n}-th cyclotomic field"),
+        limit: format!("field degree {limit}"),
+        needed: match degree {
+            Some(d) => format!("degree {d}"),
+            None => format!("degree φ({n})/2, beyond 64 bits"),
+        },
+    }
+}
+
+/// The tower ℚ(θ_N), θ_N = 2cos(2π/N) the largest root of Ψ_N, and the field's cosine table.
+fn cyclotomic_field(n: u64) -> Result<(Arc<Tower>, Arc<RealCyclotomic>)> {
+    let field = RealCyclotomic::shared(n);
+    let psi = field.psi().clone();
+    let roots = real_root_intervals(&Poly::from_bigints(&psi));
+    let top = roots.last().ok_or_else(|| Error::Internal {
+        what: format!("Ψ_{n} has no real root"),
+    })?;
+    let tower = Tower::with_bottom(
+        BottomKind::Cyclotomic(n),
+        psi,
+        (top.lo.clone(), top.hi.clone()),
+    )?;
+    Ok((tower, field))
+}
+
+/// cos(2πk/N) = D_k(θ_N)/2 in the tower ℚ(θ_N).
+fn cyclotomic_cos(tower: &Arc<Tower>, field: &RealCyclotomic, k: i128) -> Real {
+    let n = field.order() as i128;
+    let mut num = field.two_cos(k.rem_euclid(n) as i64);
+    num.resize(tower.degree(), BigInt::zero());
+    Real::from_tower_coefficients(tower.clone(), num, BigInt::from(2))
+}
+
+/// A conductor `M` with M ≡ 2 (mod 4) and the same real cyclotomic field as M/2 is written as
+/// M/2: e^{2πia/M} = (−1)^a·ζ_{M/2}^{a(M/2+1)/2}. Returns `(sign, a', M')`.
+fn normalize_conductor(a: u128, m: u128) -> (bool, u128, u128) {
+    if m % 4 != 2 || m == 2 {
+        return (false, a, m);
+    }
+    let h = m / 2;
+    (a % 2 == 1, a % h * h.div_ceil(2) % h, h)
+}
+
+/// What `cos`/`sin` of pπ/q is called in messages: `cos(π/7)`.
+fn name(f: &str, p: i64, q: i64) -> String {
+    format!("{f}({})", pi_fraction_text(p, q))
+}
+
+impl Real {
+    /// The exact cos(pπ/q), in radicals when q's odd part is a product of distinct Fermat
+    /// primes (cos(π/8) = √(2 + √2)/2), otherwise in ℚ(θ) for θ = 2cos(2π/N) (cos(2π/7) is θ/2
+    /// with θ³ + θ² − 2θ − 1 = 0).
+    ///
+    /// # Errors
+    /// [`Error::InvalidAngle`] when `q == 0`; [`Error::LimitExceeded`] when the value's field
+    /// would pass [`Limits::max_degree`] (cos(π/65537) has degree 32768).
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::scalar::Real;
+    /// let half = Real::rational(1, 2);
+    /// // cos(π/8) = √(2 + √2)/2
+    /// assert_eq!(Real::cos_pi(1, 8)?, (Real::from(2) + Real::sqrt_of(2)).sqrt()? * half);
+    /// // cos(2π/5) = (√5 − 1)/4
+    /// assert_eq!(Real::cos_pi(2, 5)?, (Real::sqrt_of(5) - Real::from(1)) * Real::rational(1, 4));
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    pub fn cos_pi(p: i64, q: i64) -> Result<Real> {
+        let (a, m) = turn_fraction(p, q)?;
+        cos_turn(a, m, || name("cos", p, q))
+    }
+
+    /// The exact sin(pπ/q) = cos((q − 2p)π/(2q)); see [`Real::cos_pi`].
+    ///
+    /// # Errors
+    /// As [`Real::cos_pi`].
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::scalar::Real;
+    /// // sin(π/5) = √(10 − 2√5)/4
+    /// let want = (Real::from(10) - Real::from(2) * Real::sqrt_of(5)).sqrt()? * Real::rational(1, 4);
+    /// assert_eq!(Real::sin_pi(1, 5)?, want);
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    pub fn sin_pi(p: i64, q: i64) -> Result<Real> {
+        let (a, m) = turn_fraction(p, q)?;
+        // sin(2πa/M) = cos(2π(M − 4a)/(4M)), reduced in 128 bits (M ≤ 2⁶⁴)
+        let (num, den) = (m as i128 - 4 * a as i128, 4 * m as i128);
+        let g = num.gcd(&den).max(1);
+        let (num, den) = (num / g, den / g);
+        cos_turn(num.rem_euclid(den) as u128, den as u128, || {
+            name("sin", p, q)
+        })
+    }
+}
+
+/// cos(2πa/M) for 0 ≤ a < M, gcd(a, M) = 1; `what` names the value for errors.
+///
+/// The degree checked is that of the field the construction builds: φ(M)/2 in the cyclotomic
+/// case and for a single Fermat prime (D_a(θ_F)/2, no sine needed); otherwise the radicals go
+/// through the sines of the coprime parts, in ℚ(ζ_lcm(M,4))⁺.
+fn cos_turn(a: u128, m: u128, what: impl Fn() -> String) -> Result<Real> {
+    let (negate, a, m) = normalize_conductor(a, m);
+    let c = if m <= 2 {
+        Real::from(if a == 0 { 1 } else { -1 })
+    } else {
+        let Ok(m64) = u64::try_from(m) else {
+            return Err(limit_error(what(), m, None));
+        };
+        let fermat = FERMAT_PRIMES.contains(&m64);
+        if cyclotomic::is_constructible(m64) && !fermat {
+            check_degree(what, m, cos_sin_degree(m))?;
+            constructible_unit_with(a, m, &fermat_unit_cached)?.cos
+        } else {
+            check_degree(what, m, Some(cyclotomic::totient(m64) as u128 / 2))?;
+            if fermat {
+                dickson_value(&fermat_theta_cached(m64)?, a.min(m - a)).half()
+            } else {
+                let (tower, field) = cyclotomic_field(m64)?;
+                cyclotomic_cos(&tower, &field, a as i128)
+            }
+        }
+    };
+    let c = if negate { -c } else { c };
+    c.check()?;
+    Ok(shrink(c))
+}
+
+/// The value in the smallest field of its tower's chain that holds it: top generators whose
+/// coefficients are all zero are dropped (a rational value becomes a plain rational).
+fn shrink(x: Real) -> Real {
+    if let Some(q) = x.to_rational() {
+        return Real::from(q);
+    }
+    let (Some(tower), Some((num, den))) = (x.tower(), x.coefficients()) else {
+        return x;
+    };
+    let mut k = tower.generators().len();
+    let mut len = num.len();
+    while k > 0 && num[len / 2..len].iter().all(Zero::is_zero) {
+        k -= 1;
+        len /= 2;
+    }
+    if k == tower.generators().len() {
+        return x;
+    }
+    match tower.truncated(k, "a cosine") {
+        Ok(t) => Real::from_tower_coefficients(t, num[..len].to_vec(), den.clone()),
+        Err(_) => x,
+    }
+}
+
+/// A rational value as a plain rational (so that it combines with any field for free).
+fn rational_if_possible(x: Real) -> Real {
+    match x.to_rational() {
+        Some(q) => Real::from(q),
+        None => x,
+    }
+}
+
+/// D_k(θ) (so 2cos(kx) from θ = 2cos x) by doubling: D_{2j} = D_j² − 2,
+/// D_{2j+1} = D_j·D_{j+1} − θ.
+pub(crate) fn dickson_value<T: Ring>(theta: &T, k: u128) -> T {
+    let two = T::from_i64(2);
+    let (mut d0, mut d1) = (two.clone(), theta.clone()); // (D_j, D_{j+1}), j = 0
+    for bit in (0..128 - k.leading_zeros()).rev() {
+        let odd = d0.mul_ref(&d1) - theta;
+        if k >> bit & 1 == 1 {
+            d1 = d1.mul_ref(&d1) - &two;
+            d0 = odd;
+        } else {
+            d0 = d0.mul_ref(&d0) - &two;
+            d1 = odd;
+        }
+    }
+    d0
+}
+
+/// Exact cos and sin of rational multiples of π, in radicals where they exist (q's odd part
+/// a product of distinct Fermat primes) and in a cyclotomic number field otherwise.
+impl Trig for Real {
+    /// `(cos(pπ/q), sin(pπ/q))`, both in the real subfield of ℚ(ζ_N) for N = lcm(M, 4),
+    /// pπ/q = 2πa/M (degree φ(N)/2, checked against the limits first).
+    ///
+    /// # Errors
+    /// [`Error::InvalidAngle`] when `q == 0`; [`Error::LimitExceeded`] when the field passes
+    /// [`Limits::max_degree`].
+    fn try_cos_sin_pi(p: i64, q: i64) -> Result<(Real, Real)> {
+        let (a, m) = turn_fraction(p, q)?;
+        let what = || format!("{} and {}", name("cos", p, q), name("sin", p, q));
+        let n = if m % 4 == 0 {
+            m
+        } else {
+            m * 4 / if m % 2 == 0 { 2 } else { 1 }
+        };
+        check_degree(what, n, cos_sin_degree(m))?;
+        // the quarter turns are rational
+        let quarter: Option<(i64, i64)> = match (a, m) {
+            (0, _) => Some((1, 0)),
+            (1, 2) => Some((-1, 0)),
+            (1, 4) => Some((0, 1)),
+            (3, 4) => Some((0, -1)),
+            _ => None,
+        };
+        if let Some((c, s)) = quarter {
+            return Ok((Real::from(c), Real::from(s)));
+        }
+        let unit = if cyclotomic::is_constructible(m as u64) {
+            constructible_unit_with(a, m, &fermat_unit_cached)?
+        } else {
+            // both in ℚ(θ_N): e^{2πia/M} = ζ_N^{aN/M}, sin x = cos(x − π/2)
+            let (tower, field) = cyclotomic_field(n as u64)?;
+            let k = (a * (n / m)) as i128;
+            Unit {
+                cos: cyclotomic_cos(&tower, &field, k),
+                sin: cyclotomic_cos(&tower, &field, k - (n / 4) as i128),
+            }
+        };
+        unit.cos.check()?;
+        unit.sin.check()?;
+        Ok((
+            rational_if_possible(unit.cos),
+            rational_if_possible(unit.sin),
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,507 @@
+//! The compositum of two towers, cached per pair, and the embeddings of both into it.
+//!
+//! Bottoms must agree: equal, one absent, or both cyclotomic (then ℚ(θ_L), L = lcm, with
+//! θ_N = D_{L/N}(θ_L)). The quadratic generators of both are then re-adjoined in canonical order
+//! (primes ascending, then nested ones, those of the first tower first) with the square-root
+//! membership test: a generator whose root already lies in the field built so far is not
+//! adjoined but expressed.
+
+use super::elem::El;
+use super::{Bottom, BottomKind, QuadGen, QuadKind, Tower};
+use crate::error::{Error, Result};
+use crate::scalar::cyclotomic::{RealCyclotomic, embed_theta};
+use crate::scalar::poly::{Poly, RootInterval, compositum, real_root_intervals};
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// How the basis of a source tower maps into a target tower.
+#[derive(Debug)]
+pub(crate) enum Embedding {
+    /// The same tower.
+    Identity,
+    /// Basis element `j` goes to `±` basis element `to[j].0` (`to[j].1` says whether negated).
+    Monomial(Vec<(usize, bool)>),
+    /// Basis element `j` goes to `images[j] / den`.
+    Linear {
+        images: Vec<Vec<BigInt>>,
+        den: BigInt,
+    },
+}
+
+impl Embedding {
+    /// The numerators and denominator of `num / den` mapped into the target (of degree `n`).
+    pub(crate) fn apply(&self, num: &[BigInt], den: &BigInt, n: usize) -> (Vec<BigInt>, BigInt) {
+        match self {
+            Embedding::Identity => (num.to_vec(), den.clone()),
+            Embedding::Monomial(to) => {
+                let mut out = vec![BigInt::zero(); n];
+                for (c, &(j, neg)) in num.iter().zip(to) {
+                    if !c.is_zero() {
+                        out[j] = if neg { -c } else { c.clone() };
+                    }
+                }
+                (out, den.clone())
+            }
+            Embedding::Linear { images, den: l } => {
+                let mut out = vec![BigInt::zero(); n];
+                for (c, img) in num.iter().zip(images) {
+                    if c.is_zero() {
+                        continue;
+                    }
+                    for (o, x) in out.iter_mut().zip(img) {
+                        if !x.is_zero() {
+                            *o += c * x;
+                        }
+                    }
+                }
+                (out, den * l)
+            }
+        }
+    }
+}
+
+/// The compositum of two towers and the two embeddings.
+#[derive(Debug)]
+pub(crate) struct Union {
+    pub(crate) tower: Arc<Tower>,
+    pub(crate) left: Embedding,
+    pub(crate) right: Embedding,
+}
+
+type Cache = Mutex<HashMap<(u64, u64), Arc<Union>>>;
+
+fn cache() -> &'static Cache {
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    CACHE.get_or_init(|| Mutex::new(HashMap::new()))
+}
+
+/// The compositum of `a` and `b` (cached per pair).
+///
+/// # Errors
+/// [`Error::IncompatibleFields`] for bottoms that cannot be combined;
+/// [`Error::LimitExceeded`] when the compositum is too large; the errors of the membership test.
+pub(crate) fn union(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<Arc<Union>> {
+    let key = (a.id(), b.id());
+    {
+        let map = cache()
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        if let Some(u) = map.get(&key) {
+            let limit = super::Limits::current().max_degree;
+            if u.tower.degree() <= limit {
+                return Ok(u.clone());
+            }
+            return Err(Error::LimitExceeded {
+                value: format!(
+                    "combining values of {} and {}",
+                    a.field_description(),
+                    b.field_description()
+                ),
+                field: u.tower.field_description(),
+                limit: format!("field degree {limit}"),
+                needed: format!("degree {}", u.tower.degree()),
+            });
+        }
+    }
+    let (tower, left, right) = build(a, b)?;
+    let (l2, r2) = (left.clone_embedding(), right.clone_embedding());
+    let u = Arc::new(Union {
+        tower: tower.clone(),
+        left,
+        right,
+    });
+    let swapped = Arc::new(Union {
+        tower,
+        left: r2,
+        right: l2,
+    });
+    let mut map = cache()
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    // the compositum contains both: later unions of it with either are known at once (this
+    // also covers subfields that a fresh union could not recognise, such as the parts of a
+    // primitive element)
+    let t = &u.tower;
+    if !Arc::ptr_eq(t, a) && !Arc::ptr_eq(t, b) {
+        for (src, emb) in [(a, &u.left), (b, &u.right)] {
+            map.entry((t.id(), src.id())).or_insert_with(|| {
+                Arc::new(Union {
+                    tower: t.clone(),
+                    left: Embedding::Identity,
+                    right: emb.clone_embedding(),
+                })
+            });
+            map.entry((src.id(), t.id())).or_insert_with(|| {
+                Arc::new(Union {
+                    tower: t.clone(),
+                    left: emb.clone_embedding(),
+                    right: Embedding::Identity,
+                })
+            });
+        }
+    }
+    map.insert(key, u.clone());
+    map.insert((b.id(), a.id()), swapped);
+    Ok(u)
+}
+
+impl Embedding {
+    fn clone_embedding(&self) -> Embedding {
+        match self {
+            Embedding::Identity => Embedding::Identity,
+            Embedding::Monomial(v) => Embedding::Monomial(v.clone()),
+            Embedding::Linear { images, den } => Embedding::Linear {
+                images: images.clone(),
+                den: den.clone(),
+            },
+        }
+    }
+}
+
+/// The merged bottom and the image of each source bottom generator in it (`None`: no bottom).
+type BottomImage = Option<El>;
+
+fn merge_bottoms(a: &Tower, b: &Tower) -> Result<(Option<Bottom>, BottomImage, BottomImage)> {
+    let ident = |bt: &Bottom| Some(El::unit(1, bt.minpoly.len() - 1));
+    match (a.bottom(), b.bottom()) {
+        (None, None) => Ok((None, None, None)),
+        (Some(x), None) => Ok((Some(x.clone()), ident(x), None)),
+        (None, Some(y)) => Ok((Some(y.clone()), None, ident(y))),
+        (Some(x), Some(y)) if x.kind == y.kind && x.minpoly == y.minpoly => {
+            Ok((Some(x.clone()), ident(x), ident(y)))
+        }
+        (Some(x), Some(y)) => match (&x.kind, &y.kind) {
+            (BottomKind::Cyclotomic(m), BottomKind::Cyclotomic(n)) => {
+                let l = m.lcm(n);
+                let field = RealCyclotomic::new(l);
+                let d = field.degree();
+                let bottom = cyclotomic_bottom(&field, a, b)?;
+                let img = |k: u64| {
+                    embed_theta(k, &field).map(|p| {
+                        let mut num = p;
+                        num.resize(d, BigInt::zero());
+                        El {
+                            num,
+                            den: BigInt::one(),
+                        }
+                    })
+                };
+                match (img(*m), img(*n)) {
+                    (Some(ia), Some(ib)) => Ok((Some(bottom), Some(ia), Some(ib))),
+                    _ => Err(Error::Internal {
+                        what: format!("θ_{m} or θ_{n} not expressible in ℚ(θ_{l})"),
+                    }),
+                }
+            }
+            _ => primitive_element(a, b, x, y),
+        },
+    }
+}
+
+/// ℚ(θ_a, θ_b) = ℚ(γ) for two different bottoms, from the `poly` module's primitive element.
+fn primitive_element(
+    a: &Tower,
+    b: &Tower,
+    x: &Bottom,
+    y: &Bottom,
+) -> Result<(Option<Bottom>, BottomImage, BottomImage)> {
+    let f = Poly::from_bigints(&x.minpoly);
+    let g = Poly::from_bigints(&y.minpoly);
+    let rf = RootInterval::new(x.interval.0.clone(), x.interval.1.clone());
+    let rg = RootInterval::new(y.interval.0.clone(), y.interval.1.clone());
+    let c = compositum(&f, &rf, &g, &rg)?;
+    let (_, ints) = c.poly.primitive_ints();
+    let monic_integral = ints.last().is_some_and(One::is_one);
+    let index = real_root_intervals(&c.poly)
+        .iter()
+        .position(|r| super::root::overlaps_root(&c.poly, r, &c.root));
+    let (Some(index), true) = (index, monic_integral) else {
+        return Err(Error::IncompatibleFields {
+            first: a.field_description(),
+            second: b.field_description(),
+            reason: format!(
+                "the primitive element of their compositum (a root of {}) could not be \
+                 used as a field generator",
+                c.poly
+            ),
+        });
+    };
+    let d = ints.len() - 1;
+    let bottom = Bottom {
+        kind: BottomKind::Root {
+            poly: Poly::from_bigints(&ints),
+            index,
+        },
+        minpoly: ints,
+        interval: (c.root.lo.clone(), c.root.hi.clone()),
+    };
+    let image = |p: &Poly| {
+        let coeffs: Vec<BigRational> = (0..d).map(|i| p.coeff(i)).collect();
+        let l = coeffs.iter().fold(BigInt::one(), |l, c| l.lcm(c.denom()));
+        El {
+            num: coeffs
+                .iter()
+                .map(|c| c.numer() * (&l / c.denom()))
+                .collect(),
+            den: l,
+        }
+    };
+    Ok((Some(bottom), Some(image(&c.alpha)), Some(image(&c.beta))))
+}
+
+/// The bottom ℚ(θ_L) for θ_L = 2cos(2π/L), the largest real root of Ψ_L.
+fn cyclotomic_bottom(field: &RealCyclotomic, a: &Tower, b: &Tower) -> Result<Bottom> {
+    let l = field.order();
+    let psi = field.psi().clone();
+    let limit = super::Limits::current().max_degree;
+    if psi.len() - 1 > limit {
+        return Err(Error::LimitExceeded {
+            value: format!(
+                "combining values of {} and {}",
+                a.field_description(),
+                b.field_description()
+            ),
+            field: format!("ℚ(2cos(2π/{l}))"),
+            limit: format!("field degree {limit}"),
+            needed: format!("degree {}", psi.len() - 1),
+        });
+    }
+    let roots = real_root_intervals(&Poly::from_bigints(&psi));
+    let top = roots.last().ok_or_else(|| Error::Internal {
+        what: format!("Ψ_{l} has no real root"),
+    })?;
+    Ok(Bottom {
+        kind: BottomKind::Cyclotomic(l),
+        minpoly: psi,
+        interval: (top.lo.clone(), top.hi.clone()),
+    })
+}
+
+/// Images of a source tower's generators in the target built so far.
+struct Source<'a> {
+    tower: &'a Tower,
+    /// Image of θ (over the current target basis), if the source has a bottom.
+    theta: Option<El>,
+    /// Images of the generators found so far.
+    gens: Vec<El>,
+}
+
+fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embedding)> {
+    if Arc::ptr_eq(a, b) {
+        return Ok((a.clone(), Embedding::Identity, Embedding::Identity));
+    }
+    let what = || {
+        format!(
+            "combining values of {} and {}",
+            a.field_description(),
+            b.field_description()
+        )
+    };
+    let (bottom, ta, tb) = merge_bottoms(a, b)?;
+    let mut target = Tower::intern(bottom, Vec::new(), &what())?;
+    let mut src = [
+        Source {
+            tower: a,
+            theta: ta,
+            gens: Vec::new(),
+        },
+        Source {
+            tower: b,
+            theta: tb,
+            gens: Vec::new(),
+        },
+    ];
+    // the primes, ascending; then the nested generators in order, the first tower's first
+    let mut primes: Vec<u64> = [a, b]
+        .iter()
+        .flat_map(|t| t.generators().iter())
+        .filter_map(|g| match g.kind {
+            QuadKind::Prime(p) => Some(p),
+            QuadKind::Nested => None,
+        })
+        .collect();
+    primes.sort_unstable();
+    primes.dedup();
+    let mut images_of_primes: Vec<(u64, El)> = Vec::new();
+    for p in primes {
+        let n = target.degree();
+        let r = El::rational(BigInt::from(p), BigInt::one(), n);
+        let found = if target.bottom().is_none() && target.generators().is_empty() {
+            None
+        } else if target.bottom().is_none() {
+            // distinct primes are independent over ℚ
+            None
+        } else {
+            super::sqrt::sqrt_in(&target, target.generators().len(), &r)?
+        };
+        let img = match found {
+            Some(e) => e,
+            None => {
+                let old_n = target.degree();
+                target = target.adjoin(QuadKind::Prime(p), r.num, &what())?;
+                relift(&mut src, &mut images_of_primes, target.degree());
+                El::unit(old_n, target.degree())
+            }
+        };
+        images_of_primes.push((p, img));
+    }
+    // the images of the source primes
+    for s in &mut src {
+        for g in s.tower.generators() {
+            if let QuadKind::Prime(p) = g.kind {
+                let img = images_of_primes
+                    .iter()
+                    .find(|(q, _)| *q == p)
+                    .map(|(_, e)| e.clone())
+                    .ok_or_else(|| Error::Internal {
+                        what: format!("prime {p} lost in a union"),
+                    })?;
+                s.gens.push(img);
+            }
+        }
+    }
+    for si in 0..2 {
+        let gens = src[si].tower.generators().to_vec();
+        for (i, g) in gens.iter().enumerate() {
+            if g.kind != QuadKind::Nested {
+                continue;
+            }
+            // the radicand, mapped from the source's level i into the target
+            let r = map_element(&target, &src[si], &g.radicand, &BigInt::one(), i);
+            let k = target.generators().len();
+            let img = match super::sqrt::sqrt_in(&target, k, &r)? {
+                Some(e) => e,
+                None => {
+                    let (radicand, scale) = super::sqrt::integral_radicand(&r);
+                    let old_n = target.degree();
+                    target = target.adjoin(QuadKind::Nested, radicand, &what())?;
+                    let n = target.degree();
+                    relift(&mut src, &mut images_of_primes, n);
+                    El::unit(old_n, n).scale(scale.numer(), scale.denom())
+                }
+            };
+            src[si].gens.push(img);
+        }
+    }
+    let n = target.degree();
+    let left = embedding(&target, &src[0], n);
+    let right = embedding(&target, &src[1], n);
+    Ok((target, left, right))
+}
+
+/// Widens every image to the new target degree (the old basis is a prefix of the new one).
+fn relift(src: &mut [Source<'_>; 2], primes: &mut [(u64, El)], n: usize) {
+    for s in src.iter_mut() {
+        if let Some(t) = s.theta.take() {
+            s.theta = Some(t.widened(n));
+        }
+        for g in &mut s.gens {
+            *g = std::mem::replace(g, El::zero(0)).widened(n);
+        }
+    }
+    for (_, e) in primes.iter_mut() {
+        *e = std::mem::replace(e, El::zero(0)).widened(n);
+    }
+}
+
+/// The image in `target` of the element `num/den` of the source's level `level`, from the
+/// images of its generators.
+fn map_element(target: &Tower, s: &Source<'_>, num: &[BigInt], den: &BigInt, level: usize) -> El {
+    let n = target.degree();
+    let k = target.generators().len();
+    let d = s.tower.bottom_degree();
+    let mut acc = El::zero(n);
+    // basis images built on the fly: θ^e · ∏ g_i^{b_i}
+    let theta_pows = theta_powers(target, s, d);
+    for (j, c) in num.iter().enumerate() {
+        if c.is_zero() {
+            continue;
+        }
+        let (e, mask) = (j % d, j / d);
+        let mut m = theta_pows[e].clone();
+        for i in 0..level {
+            if mask >> i & 1 == 1 {
+                m = target.el_mul(k, &m, &s.gens[i]);
+            }
+        }
+        acc = acc.add(&m.scale(c, &BigInt::one()));
+    }
+    acc.scale(&BigInt::one(), den)
+}
+
+fn theta_powers(target: &Tower, s: &Source<'_>, d: usize) -> Vec<El> {
+    let n = target.degree();
+    let k = target.generators().len();
+    let mut out = vec![El::unit(0, n)];
+    if let Some(t) = &s.theta {
+        for e in 1..d {
+            let next = target.el_mul(k, &out[e - 1], t);
+            out.push(next);
+        }
+    }
+    out
+}
+
+/// The embedding of a whole source tower into the target.
+fn embedding(target: &Tower, s: &Source<'_>, n: usize) -> Embedding {
+    let m = s.tower.degree();
+    let level = s.tower.generators().len();
+    let images: Vec<El> = (0..m)
+        .map(|j| {
+            let mut unit = vec![BigInt::zero(); m];
+            unit[j] = BigInt::one();
+            map_element(target, s, &unit, &BigInt::one(), level)
+        })
+        .collect();
+    // a monomial map when every image is ± one basis element
+    let mono: Option<Vec<(usize, bool)>> = images
+        .iter()
+        .map(|e| {
+            if !e.den.is_one() {
+                return None;
+            }
+            let mut nz = e.num.iter().enumerate().filter(|(_, c)| !c.is_zero());
+            let (j, c) = nz.next()?;
+            if nz.next().is_some() {
+                return None;
+            }
+            if c.is_one() {
+                Some((j, false))
+            } else if (-c).is_one() {
+                Some((j, true))
+            } else {
+                None
+            }
+        })
+        .collect();
+    if let Some(to) = mono {
+        if m == n && to.iter().enumerate().all(|(i, &(j, neg))| i == j && !neg) {
+            return Embedding::Identity;
+        }
+        return Embedding::Monomial(to);
+    }
+    let l = images.iter().fold(BigInt::one(), |l, e| l.lcm(&e.den));
+    let images = images
+        .into_iter()
+        .map(|e| {
+            let f = &l / &e.den;
+            e.num.into_iter().map(|c| c * &f).collect()
+        })
+        .collect();
+    Embedding::Linear { images, den: l }
+}
+
+impl QuadGen {
+    /// The radicand as an element of the level below.
+    #[allow(dead_code)]
+    pub(crate) fn radicand_el(&self) -> El {
+        El {
+            num: self.radicand.clone(),
+            den: BigInt::one(),
+        }
+    }
+}

@@ -39,5 +39,14 @@ pub use point::{is_point, point, point_coords, point_coords_with, point_with};
 pub use rotation::{normalize_axis, rotation, rotation_cos_sin_half, rotation_with};
 pub use unit::{inverse, inverse_with, normalize, normalize_with};
 
+/// The error of the first invalid coefficient (see [`Ring::check`](crate::Ring::check)): every
+/// geometry function that returns a `Result` checks its result, so an exact scalar whose
+/// infallible operators had to give up (a field past the limits) is reported, not returned.
+pub(crate) fn check_all<'a, T: crate::Ring + 'a>(
+    values: impl IntoIterator<Item = &'a T>,
+) -> crate::Result<()> {
+    values.into_iter().try_for_each(|v| v.check())
+}
+
 /// A vector of three scalars `(x, y, z)`.
 pub type Vector3<T> = [T; 3];

@@ -1,6 +1,6 @@
 //! Translations, composition, rotation about an axis through a point, and moving points.
 
-use super::{Angle, Vector3, names, rotation};
+use super::{Angle, Vector3, check_all, names, rotation};
 use crate::algebra::{Conjugate, DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
 use crate::formula::{Accent, Formula, Symbol};
@@ -211,7 +211,9 @@ pub fn rotation_about<T: Trig + Sqrt>(
     let r = rotation(u, angle)?;
     let back = translation(p.clone().map(|c| -c));
     let there = translation(p);
-    Ok(&(&there * &r) * &back)
+    let m = &(&there * &r) * &back;
+    check_all(m.coefficient_refs())?;
+    Ok(m)
 }
 
 /// The sandwich α ξ α̃ with the combined (third-kind) conjugate α̃ = r̄ − εd̄: for a unit α and
@@ -336,6 +338,8 @@ pub fn transform_point_with<T: Ring>(
     names: &Names<2>,
     trace: &mut impl Trace<T>,
 ) -> Result<Vector3<T>> {
+    check_all(alpha.coefficient_refs())?;
+    check_all(&p)?;
     if T::is_exact() && !alpha.is_unit() {
         return Err(Error::NotUnit {
             value: format!(
@@ -367,6 +371,7 @@ pub fn transform_point_with<T: Ring>(
         m(&s, &p[i]) + m(&up, u[i]) + m(&w2, &up_cross[i]) + t.double()
     });
     T::normalize_many(&mut out);
+    check_all(&out)?;
     trace.step(|| {
         Step::new(
             names.out.clone(),

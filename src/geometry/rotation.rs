@@ -1,6 +1,6 @@
 //! Rotations about axes through the origin: α_r = cos(φ/2) + sin(φ/2)(u₁ i + u₂ j + u₃ k).
 
-use super::{Angle, Vector3, names};
+use super::{Angle, Vector3, check_all, names};
 use crate::algebra::{DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
 use crate::formula::{Accent, Formula, Symbol};
@@ -26,7 +26,9 @@ use crate::trace::{Names, NoTrace, Operation, Step, Trace, Value};
 /// ```
 pub fn normalize_axis<T: Sqrt>(u: Vector3<T>) -> Result<Vector3<T>> {
     let [x, y, z] = &u;
+    check_all(&u)?;
     let length_squared = x.clone() * x + &(y.clone() * y) + &(z.clone() * z);
+    length_squared.check()?;
     if length_squared.is_zero() {
         return Err(Error::ZeroAxis);
     }
@@ -35,11 +37,13 @@ pub fn normalize_axis<T: Sqrt>(u: Vector3<T>) -> Result<Vector3<T>> {
     }
     let length = length_squared.try_sqrt()?;
     let [x, y, z] = u;
-    Ok([
+    let out = [
         x.try_div(&length)?,
         y.try_div(&length)?,
         z.try_div(&length)?,
-    ])
+    ];
+    check_all(&out)?;
+    Ok(out)
 }
 
 /// The rotation by `angle` about the axis `u` through the origin (right-hand rule):
@@ -86,6 +90,7 @@ pub fn rotation_with<T: Trig + Sqrt>(
 ) -> Result<DualQuaternion<T>> {
     let half = angle.half()?;
     let (c, s) = T::try_cos_sin_pi(half.numer(), half.denom())?;
+    check_all([&c, &s])?;
     let [axis, phi] = &names.inputs;
     let mut normalised = false;
     let unit = if trace.enabled() {
@@ -106,6 +111,7 @@ pub fn rotation_with<T: Trig + Sqrt>(
         normalize_axis(u)?
     };
     let alpha = from_unit_axis(unit, c, s);
+    check_all(alpha.coefficient_refs())?;
     trace.step(|| {
         let axis_used = if normalised {
             axis.with_accent(Accent::Hat)
@@ -159,6 +165,7 @@ pub fn rotation_with<T: Trig + Sqrt>(
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 pub fn rotation_cos_sin_half<T: Sqrt>(u: Vector3<T>, c: T, s: T) -> Result<DualQuaternion<T>> {
+    check_all([&c, &s])?;
     if T::is_exact() && !(c.clone() * &c + &(s.clone() * &s)).is_one() {
         return Err(Error::NotUnit {
             value: format!(
@@ -169,7 +176,9 @@ pub fn rotation_cos_sin_half<T: Sqrt>(u: Vector3<T>, c: T, s: T) -> Result<DualQ
         });
     }
     let u = normalize_axis(u)?;
-    Ok(from_unit_axis(u, c, s))
+    let r = from_unit_axis(u, c, s);
+    check_all(r.coefficient_refs())?;
+    Ok(r)
 }
 
 fn from_unit_axis<T: Ring>(u: Vector3<T>, c: T, s: T) -> DualQuaternion<T> {

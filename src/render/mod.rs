@@ -69,6 +69,7 @@ mod document;
 mod json;
 mod latex;
 mod plain;
+mod real;
 #[cfg(test)]
 mod tests;
 mod text;
@@ -81,4 +82,5 @@ pub use document::Report;
 pub use json::{Json, step_json};
 pub use latex::{Latex, ToLatex, latex, latex_with, write_latex, write_latex_with};
 pub use plain::{Plain, ToPlain, plain, write_plain};
+pub use real::{GeneratorDefinition, definitions};
 pub use text::{text, write_text};

@@ -4,8 +4,8 @@
 //!
 //! - `real/chain-{100,1000}`: the shared ℚ(√3) motion chains
 //!   (`../shared/bench/workloads/chain-*.json`) on `Real` and on the dedicated `Q3` **in the same
-//!   run**, stage by stage (`compose`, `apply`, `build+compose+apply`, as in `benches/exact.rs`).
-//!   The target is `Real` at most 1.5× `Q3`.
+//!   run**, stage by stage (`build`, `compose`, `apply`, `build+compose+apply`, as in
+//!   `benches/exact.rs`). The target is `Real` at most 1.5× `Q3`.
 //! - `real/mixed-100`: rotations by π/2, π/3, π/4 about (1, 1, 0), (1, 1, 1), (1, 2, 2), taken in
 //!   turn 100 times, composed and applied to the point (1, 2, 3). The values live in
 //!   ℚ(√2, √3)(√(2 + √2)); the degree and the coefficient sizes reached are printed.
@@ -90,6 +90,12 @@ fn bench_chain(c: &mut Criterion, name: &str) {
     });
     g.bench_function("apply/Real", |b| {
         b.iter(|| transform_point(black_box(&mr), black_box(pr.clone())))
+    });
+    g.bench_function("build/Q3", |b| {
+        b.iter(|| workload::build::<Q3>(black_box(&w)).expect("builds"))
+    });
+    g.bench_function("build/Real", |b| {
+        b.iter(|| workload::build::<Real>(black_box(&w)).expect("builds"))
     });
     g.bench_function("build+compose+apply/Q3", |b| {
         b.iter(|| workload::run::<Q3>(black_box(&w)).expect("runs"))

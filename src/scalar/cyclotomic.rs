@@ -129,17 +129,23 @@ pub fn dickson(k: usize) -> IntPoly {
     }
     let mut cur = int_poly(&[0, 1]);
     for _ in 1..k {
-        let mut next = vec![BigInt::zero(); cur.len() + 1];
-        for (i, c) in cur.iter().enumerate() {
-            next[i + 1] += c;
-        }
-        for (i, c) in prev.iter().enumerate() {
-            next[i] -= c;
-        }
-        trim(&mut next);
-        prev = std::mem::replace(&mut cur, next);
+        dickson_step(&mut prev, &mut cur);
     }
     cur
+}
+
+/// One step of the Dickson recurrence D_{k+1} = x·D_k − D_{k−1}: `(prev, cur)` = (D_{k−1}, D_k)
+/// becomes (D_k, D_{k+1}).
+fn dickson_step(prev: &mut IntPoly, cur: &mut IntPoly) {
+    let mut next = vec![BigInt::zero(); cur.len() + 1];
+    for (i, c) in cur.iter().enumerate() {
+        next[i + 1] += c;
+    }
+    for (i, c) in prev.iter().enumerate() {
+        next[i] -= c;
+    }
+    trim(&mut next);
+    *prev = std::mem::replace(cur, next);
 }
 
 /// The minimal polynomial Ψ_M of θ_M = 2cos(2π/M) over ℚ: monic with integer coefficients, of
@@ -172,15 +178,7 @@ pub fn psi(m: u64) -> IntPoly {
         for (i, c) in cur.iter().enumerate() {
             out[i] += c * &phi[n + k];
         }
-        let mut next = vec![BigInt::zero(); cur.len() + 1];
-        for (i, c) in cur.iter().enumerate() {
-            next[i + 1] += c;
-        }
-        for (i, c) in prev.iter().enumerate() {
-            next[i] -= c;
-        }
-        trim(&mut next);
-        prev = std::mem::replace(&mut cur, next);
+        dickson_step(&mut prev, &mut cur);
     }
     trim(&mut out);
     out
@@ -233,20 +231,7 @@ pub fn scale(p: &[BigInt], c: &BigInt) -> IntPoly {
 /// `p · q` (no reduction).
 #[must_use]
 pub fn mul(p: &[BigInt], q: &[BigInt]) -> IntPoly {
-    if p.is_empty() || q.is_empty() {
-        return Vec::new();
-    }
-    let mut out = vec![BigInt::zero(); p.len() + q.len() - 1];
-    for (i, a) in p.iter().enumerate() {
-        if a.is_zero() {
-            continue;
-        }
-        for (j, b) in q.iter().enumerate() {
-            out[i + j] += a * b;
-        }
-    }
-    trim(&mut out);
-    out
+    crate::scalar::poly::zx_mul(p, q)
 }
 
 /// `p · q mod f` for a monic `f`.

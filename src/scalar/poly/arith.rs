@@ -269,31 +269,11 @@ fn mul_coeffs(a: &[BigRational], b: &[BigRational]) -> Poly {
         // Integer products with one common denominator: one gcd per coefficient at the end.
         let (ai, da) = int_parts(a);
         let (bi, db) = int_parts(b);
-        let mut c = vec![BigInt::zero(); a.len() + b.len() - 1];
-        for (i, x) in ai.iter().enumerate() {
-            if x.is_zero() {
-                continue;
-            }
-            for (j, y) in bi.iter().enumerate() {
-                if !y.is_zero() {
-                    c[i + j] += x * y;
-                }
-            }
-        }
-        return from_scaled(c, &(da * db));
+        return from_scaled(super::zpoly::zx_mul(&ai, &bi), &(da * db));
     }
-    let mut c = vec![BigRational::zero(); a.len() + b.len() - 1];
-    for (i, x) in a.iter().enumerate() {
-        if x.is_zero() {
-            continue;
-        }
-        for (j, y) in b.iter().enumerate() {
-            if !y.is_zero() {
-                c[i + j] += x * y;
-            }
-        }
-    }
-    Poly::from_coeffs(c)
+    // a constant times a polynomial
+    let (x, p) = if a.len() == 1 { (&a[0], b) } else { (&b[0], a) };
+    Poly::from_coeffs(p.iter().map(|y| x * y).collect())
 }
 
 impl Add<&Poly> for &Poly {

@@ -3,9 +3,10 @@
 //! lifted factors with trial division in ℤ\[x\].
 
 use super::Poly;
-use super::hensel::{Zx, lift, symmetric, zx_mul};
+use super::hensel::{Zx, lift, symmetric};
 use super::modp::{Fp, Rng, Zp, primes_from};
 use super::roots::root_bound_exponent;
+use super::zpoly::zx_mul;
 use crate::error::{Error, Result};
 use crate::scalar::Limits;
 use num_bigint::BigInt;

@@ -2,6 +2,7 @@
 //! von zur Gathen–Gerhard, with a balanced factor tree).
 
 use super::modp::{Fp, Zp};
+use super::zpoly::zx_mul;
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Zero};
@@ -32,25 +33,6 @@ pub(crate) fn symmetric(a: &[BigInt], m: &BigInt) -> Zx {
             if r > half { r - m } else { r }
         })
         .collect();
-    trim(&mut c);
-    c
-}
-
-pub(crate) fn zx_mul(a: &[BigInt], b: &[BigInt]) -> Zx {
-    if a.is_empty() || b.is_empty() {
-        return Vec::new();
-    }
-    let mut c = vec![BigInt::zero(); a.len() + b.len() - 1];
-    for (i, x) in a.iter().enumerate() {
-        if x.is_zero() {
-            continue;
-        }
-        for (j, y) in b.iter().enumerate() {
-            if !y.is_zero() {
-                c[i + j] += x * y;
-            }
-        }
-    }
     trim(&mut c);
     c
 }

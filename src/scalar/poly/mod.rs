@@ -50,6 +50,7 @@ pub use roots::{
     RootInterval, cauchy_bound, count_real_roots, real_root_intervals, refine, sign_at,
 };
 pub use trager::sqrt_mod;
+pub(crate) use zpoly::zx_mul;
 
 use num_bigint::BigInt;
 use num_rational::BigRational;

@@ -611,8 +611,9 @@ fn isolation_of_close_roots() {
 
 #[test]
 fn modular_factoring_and_lifting() {
-    use super::hensel::{lift, reduce, zx_mul};
+    use super::hensel::{lift, reduce};
     use super::modp::{Rng, Zp};
+    use super::zpoly::zx_mul;
     // x⁴ − 10x² + 1 mod 7 splits into quadratics; x⁸ − 1 mod 17 into linear factors.
     let zp = Zp { p: 17 };
     let f: Vec<u64> = {

@@ -6,6 +6,31 @@ use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
 use std::cmp::Ordering;
 
+/// `a · b` for integer polynomials (schoolbook; zero coefficients skipped), trailing zeros
+/// trimmed; the zero polynomial is the empty vector. The one integer polynomial product: ℚ\[x\]
+/// products on a common denominator, Hensel lifting, the number-field towers and the cyclotomic
+/// helpers all call it.
+pub(crate) fn zx_mul(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
+    if a.is_empty() || b.is_empty() {
+        return Vec::new();
+    }
+    let mut c = vec![BigInt::zero(); a.len() + b.len() - 1];
+    for (i, x) in a.iter().enumerate() {
+        if x.is_zero() {
+            continue;
+        }
+        for (j, y) in b.iter().enumerate() {
+            if !y.is_zero() {
+                c[i + j] += x * y;
+            }
+        }
+    }
+    while c.last().is_some_and(Zero::is_zero) {
+        c.pop();
+    }
+    c
+}
+
 /// The sign of `p(x)` for a rational `x`, with integer arithmetic only: the sign of the
 /// homogenised value `Σ pᵢ aⁱ b^{n−i}` for `x = a/b`, `b > 0` (a power of two is a shift).
 pub(crate) fn sign_at_rational(p: &[BigInt], x: &BigRational) -> Ordering {

@@ -89,6 +89,26 @@ impl Real {
         self.tower().map_or(0, |t| t.degree())
     }
 
+    /// The size of the value: the largest bit length among its numerators (the coordinates
+    /// over its field's basis) and their common denominator, in lowest terms, as
+    /// [`Quadratic::bits`](crate::Quadratic::bits). 0 for an invalid value.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::scalar::Real;
+    /// assert_eq!(Real::rational(3, 8).bits(), 4); // 8 has 4 bits
+    /// assert_eq!((Real::from(5) + Real::sqrt_of(2)).bits(), 3); // (5 + 1·√2)/1
+    /// // (6 + 2√3)/4 = (3 + √3)/2
+    /// let x = (Real::from(6) + Real::from(2) * Real::sqrt_of(3)) * Real::rational(1, 4);
+    /// assert_eq!(x.bits(), 2);
+    /// ```
+    pub fn bits(&self) -> u64 {
+        let mut r = self.clone();
+        r.reduce();
+        r.coefficients()
+            .map_or(0, |(num, den)| super::ops::max_bits(num, den))
+    }
+
     /// The field the value is stored in: `ℚ`, `ℚ(√2, √3)`, `ℚ(√2)(√(2 + √2))`,
     /// `ℚ(2cos(2π/7))`. An invalid value gives `"(invalid)"`.
     ///

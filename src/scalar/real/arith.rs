@@ -8,7 +8,7 @@
 //! multiplied and reduced modulo the monic minimal polynomial of θ.
 
 use super::{QuadKind, Tower};
-use crate::scalar::poly::Poly;
+use crate::scalar::poly::{Poly, zx_mul};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_rational::BigRational;
@@ -128,19 +128,9 @@ impl Tower {
             return vec![&a[0] * &b[0]];
         };
         let d = self.bottom_degree;
-        let mut t = vec![BigInt::zero(); 2 * d - 1];
-        for (i, x) in a.iter().enumerate() {
-            if x.is_zero() {
-                continue;
-            }
-            for (j, y) in b.iter().enumerate() {
-                if !y.is_zero() {
-                    t[i + j] += x * y;
-                }
-            }
-        }
+        let mut t = zx_mul(a, b);
         reduce_mod_monic(&mut t, &bottom.minpoly);
-        t.truncate(d);
+        t.resize(d, BigInt::zero());
         t
     }
 

@@ -65,6 +65,11 @@ pub(super) fn align<'a>(a: &'a Real, b: &'a Real) -> std::result::Result<Aligned
     }
 }
 
+/// The largest bit length among the numerators and the denominator.
+pub(super) fn max_bits(num: &[BigInt], den: &BigInt) -> u64 {
+    num.iter().map(BigInt::bits).fold(den.bits(), u64::max)
+}
+
 /// Checks the coefficient-size limit of a fresh result.
 pub(super) fn checked(
     tower: Arc<Tower>,
@@ -73,12 +78,7 @@ pub(super) fn checked(
     what: &'static str,
 ) -> Real {
     let num = num.into();
-    let bits = num
-        .iter()
-        .map(BigInt::bits)
-        .max()
-        .unwrap_or(0)
-        .max(den.bits());
+    let bits = max_bits(&num, &den);
     if !super::limits::bits_allowed(bits) {
         let limit = Limits::current().max_coefficient_bits;
         return Real::invalid(Error::LimitExceeded {
@@ -243,56 +243,46 @@ impl std::ops::Neg for &Real {
 
 // By value, `+` and `−` work in place in the left operand's buffers (the algebra's sums of
 // products take this path, so they allocate nothing new).
-impl std::ops::Add<&Real> for Real {
-    type Output = Real;
-    #[inline]
-    fn add(mut self, rhs: &Real) -> Real {
-        self.add_in_place(rhs, false);
-        self
-    }
+macro_rules! in_place_add_sub {
+    ($op:ident, $method:ident, $op_assign:ident, $method_assign:ident, $negate:literal) => {
+        impl std::ops::$op<&Real> for Real {
+            type Output = Real;
+            #[inline]
+            fn $method(mut self, rhs: &Real) -> Real {
+                self.add_in_place(rhs, $negate);
+                self
+            }
+        }
+        impl std::ops::$op<Real> for Real {
+            type Output = Real;
+            #[inline]
+            fn $method(mut self, rhs: Real) -> Real {
+                self.add_in_place(&rhs, $negate);
+                self
+            }
+        }
+        impl std::ops::$op_assign<&Real> for Real {
+            #[inline]
+            fn $method_assign(&mut self, rhs: &Real) {
+                self.add_in_place(rhs, $negate);
+            }
+        }
+        impl std::ops::$op_assign<Real> for Real {
+            #[inline]
+            fn $method_assign(&mut self, rhs: Real) {
+                self.add_in_place(&rhs, $negate);
+            }
+        }
+    };
 }
-impl std::ops::Add<Real> for Real {
-    type Output = Real;
-    #[inline]
-    fn add(mut self, rhs: Real) -> Real {
-        self.add_in_place(&rhs, false);
-        self
-    }
-}
+in_place_add_sub!(Add, add, AddAssign, add_assign, false);
+in_place_add_sub!(Sub, sub, SubAssign, sub_assign, true);
 impl std::ops::Add<Real> for &Real {
     type Output = Real;
     #[inline]
     fn add(self, mut rhs: Real) -> Real {
         rhs.add_in_place(self, false);
         rhs
-    }
-}
-impl std::ops::AddAssign<&Real> for Real {
-    #[inline]
-    fn add_assign(&mut self, rhs: &Real) {
-        self.add_in_place(rhs, false);
-    }
-}
-impl std::ops::AddAssign<Real> for Real {
-    #[inline]
-    fn add_assign(&mut self, rhs: Real) {
-        self.add_in_place(&rhs, false);
-    }
-}
-impl std::ops::Sub<&Real> for Real {
-    type Output = Real;
-    #[inline]
-    fn sub(mut self, rhs: &Real) -> Real {
-        self.add_in_place(rhs, true);
-        self
-    }
-}
-impl std::ops::Sub<Real> for Real {
-    type Output = Real;
-    #[inline]
-    fn sub(mut self, rhs: Real) -> Real {
-        self.add_in_place(&rhs, true);
-        self
     }
 }
 impl std::ops::Sub<Real> for &Real {
@@ -303,18 +293,6 @@ impl std::ops::Sub<Real> for &Real {
         let mut r = -rhs;
         r.add_in_place(self, false);
         r
-    }
-}
-impl std::ops::SubAssign<&Real> for Real {
-    #[inline]
-    fn sub_assign(&mut self, rhs: &Real) {
-        self.add_in_place(rhs, true);
-    }
-}
-impl std::ops::SubAssign<Real> for Real {
-    #[inline]
-    fn sub_assign(&mut self, rhs: Real) {
-        self.add_in_place(&rhs, true);
     }
 }
 forward_binop!([] Real, Real, Mul, mul, MulAssign, mul_assign;);
@@ -392,12 +370,7 @@ impl Real {
             }
             *den *= &l;
         }
-        let bits = num
-            .iter()
-            .map(BigInt::bits)
-            .max()
-            .unwrap_or(0)
-            .max(den.bits());
+        let bits = max_bits(num, den);
         if !super::limits::bits_allowed(bits) {
             let (t, n, d) = (tower.clone(), std::mem::take(num), std::mem::take(den));
             *self = checked(t, n, d, "a sum");

@@ -194,6 +194,28 @@ impl Ring for Real {
     /// (see [`Quadratic`](crate::Quadratic)'s `normalize_many`). An invalid value among them
     /// leaves the group unchanged.
     fn normalize_many(values: &mut [Self]) {
+        // the common case (the coefficients of a motion): every value already in one field, or
+        // in ℚ; then no union is looked up and only the rational values move
+        let mut shared: Option<&Arc<Tower>> = None;
+        let mut one_field = true;
+        for v in values.iter() {
+            match (v.tower(), shared) {
+                (None, _) => return,
+                (Some(t), _) if t.is_rationals() => {}
+                (Some(t), None) => shared = Some(t),
+                (Some(t), Some(s)) if Arc::ptr_eq(s, t) => {}
+                (Some(_), Some(_)) => one_field = false,
+            }
+        }
+        if one_field {
+            if let Some(target) = shared.cloned() {
+                for v in values.iter_mut() {
+                    v.move_to(&target);
+                }
+            }
+            normalize_group(values);
+            return;
+        }
         let mut target: Option<Arc<Tower>> = None;
         for v in values.iter() {
             let Some(t) = v.tower() else {

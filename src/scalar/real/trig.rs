@@ -290,47 +290,71 @@ fn mod_inverse(a: u128, m: u128) -> Option<u128> {
     (r0 == 1).then(|| t0.rem_euclid(m as i128) as u128)
 }
 
-/// θ_F = 2cos(2π/F) as a [`Real`], computed once per Fermat prime (the Gauss periods of 257
-/// take seconds).
-fn fermat_theta_cached(f: u64) -> Result<Real> {
-    use std::collections::HashMap;
-    use std::sync::{Mutex, OnceLock};
-    static CACHE: OnceLock<Mutex<HashMap<u64, Real>>> = OnceLock::new();
-    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+/// A bounded memo table, shared by every thread: at most [`MEMO_ENTRIES`] values (past that it
+/// is emptied and starts again, so a program that asks for many different angles keeps no more
+/// than that alive).
+type Memo<K, V> = std::sync::OnceLock<std::sync::Mutex<std::collections::HashMap<K, V>>>;
+
+/// How many values a [`Memo`] holds at most.
+const MEMO_ENTRIES: usize = 512;
+
+/// The value for `key` in `memo`, computed by `compute` when it is not there yet. Errors are not
+/// stored (a later call computes again, under the limits then in force). The lock is not held
+/// while computing, so a computation may use other memo tables (or this one).
+fn memoized<K, V>(
+    memo: &'static Memo<K, V>,
+    key: K,
+    compute: impl FnOnce() -> Result<V>,
+) -> Result<V>
+where
+    K: std::hash::Hash + Eq,
+    V: Clone,
+{
+    let table = memo.get_or_init(Default::default);
     let lock = || {
-        cache
+        table
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
     };
-    if let Some(t) = lock().get(&f) {
-        return Ok(t.clone());
+    if let Some(v) = lock().get(&key) {
+        return Ok(v.clone());
     }
-    let theta = fermat_theta::<Real>(f)?;
-    theta.check()?;
-    lock().insert(f, theta.clone());
-    Ok(theta)
+    let v = compute()?;
+    let mut t = lock();
+    if t.len() >= MEMO_ENTRIES {
+        t.clear();
+    }
+    t.insert(key, v.clone());
+    Ok(v)
+}
+
+/// θ_F = 2cos(2π/F) as a [`Real`], computed once per Fermat prime (the Gauss periods of 257
+/// take seconds).
+fn fermat_theta_cached(f: u64) -> Result<Real> {
+    static MEMO: Memo<u64, Real> = Memo::new();
+    memoized(&MEMO, f, || {
+        let theta = fermat_theta::<Real>(f)?;
+        theta.check()?;
+        Ok(theta)
+    })
 }
 
 /// e^{2πi/F} as [`Real`]s, computed once per Fermat prime.
 fn fermat_unit_cached(f: u64) -> Result<Unit<Real>> {
-    use std::collections::HashMap;
-    use std::sync::{Mutex, OnceLock};
-    static CACHE: OnceLock<Mutex<HashMap<u64, Unit<Real>>>> = OnceLock::new();
-    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
-    let lock = || {
-        cache
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner)
-    };
-    if let Some(u) = lock().get(&f) {
-        return Ok(u.clone());
-    }
-    let cos = fermat_theta_cached(f)?.half();
-    let sin = (Real::from(1) - &cos.mul_ref(&cos)).sqrt()?;
-    sin.check()?;
-    let unit = Unit { cos, sin };
-    lock().insert(f, unit.clone());
-    Ok(unit)
+    static MEMO: Memo<u64, Unit<Real>> = Memo::new();
+    memoized(&MEMO, f, || {
+        let cos = fermat_theta_cached(f)?.half();
+        let sin = (Real::from(1) - &cos.mul_ref(&cos)).sqrt()?;
+        sin.check()?;
+        Ok(Unit { cos, sin })
+    })
+}
+
+/// The key of a memoized cosine or (cos, sin) pair: the turn fraction a/M and the limits in
+/// force (a value built under larger limits is not handed out under smaller ones).
+fn trig_key(a: u128, m: u128) -> (u128, u128, usize, u64) {
+    let l = Limits::current();
+    (a, m, l.max_degree, l.max_coefficient_bits)
 }
 
 /// The degree check, before anything is built: `what` names the value, `n` is the conductor of
@@ -449,7 +473,15 @@ impl Real {
 /// The degree checked is that of the field the construction builds: φ(M)/2 in the cyclotomic
 /// case and for a single Fermat prime (D_a(θ_F)/2, no sine needed); otherwise the radicals go
 /// through the sines of the coprime parts, in ℚ(ζ_lcm(M,4))⁺.
+///
+/// Memoized per (a, M) and the limits in force: a chain of rotations asks for the same angles
+/// again and again.
 fn cos_turn(a: u128, m: u128, what: impl Fn() -> String) -> Result<Real> {
+    static MEMO: Memo<(u128, u128, usize, u64), Real> = Memo::new();
+    memoized(&MEMO, trig_key(a, m), || cos_turn_uncached(a, m, what))
+}
+
+fn cos_turn_uncached(a: u128, m: u128, what: impl Fn() -> String) -> Result<Real> {
     let (negate, a, m) = normalize_conductor(a, m);
     let c = if m <= 2 {
         Real::from(if a == 0 { 1 } else { -1 })
@@ -535,44 +567,53 @@ impl Trig for Real {
     /// # Errors
     /// [`Error::InvalidAngle`] when `q == 0`; [`Error::LimitExceeded`] when the field passes
     /// [`Limits::max_degree`].
+    ///
+    /// Memoized per reduced angle (and the limits in force), like [`Real::cos_pi`].
     fn try_cos_sin_pi(p: i64, q: i64) -> Result<(Real, Real)> {
         let (a, m) = turn_fraction(p, q)?;
-        let what = || format!("{} and {}", name("cos", p, q), name("sin", p, q));
-        let n = if m % 4 == 0 {
-            m
-        } else {
-            m * 4 / if m % 2 == 0 { 2 } else { 1 }
-        };
-        check_degree(what, n, cos_sin_degree(m))?;
-        // the quarter turns are rational
-        let quarter: Option<(i64, i64)> = match (a, m) {
-            (0, _) => Some((1, 0)),
-            (1, 2) => Some((-1, 0)),
-            (1, 4) => Some((0, 1)),
-            (3, 4) => Some((0, -1)),
-            _ => None,
-        };
-        if let Some((c, s)) = quarter {
-            return Ok((Real::from(c), Real::from(s)));
-        }
-        let unit = if cyclotomic::is_constructible(m as u64) {
-            constructible_unit_with(a, m, &fermat_unit_cached)?
-        } else {
-            // both in ℚ(θ_N): e^{2πia/M} = ζ_N^{aN/M}, sin x = cos(x − π/2)
-            let (tower, field) = cyclotomic_field(n as u64)?;
-            let k = (a * (n / m)) as i128;
-            Unit {
-                cos: cyclotomic_cos(&tower, &field, k),
-                sin: cyclotomic_cos(&tower, &field, k - (n / 4) as i128),
-            }
-        };
-        unit.cos.check()?;
-        unit.sin.check()?;
-        Ok((
-            rational_if_possible(unit.cos),
-            rational_if_possible(unit.sin),
-        ))
+        static MEMO: Memo<(u128, u128, usize, u64), (Real, Real)> = Memo::new();
+        memoized(&MEMO, trig_key(a, m), || cos_sin_turn(a, m, p, q))
     }
+}
+
+/// (cos 2πa/M, sin 2πa/M) for the reduced turn fraction of pπ/q (`p`, `q` name the values for
+/// errors); see [`Trig::try_cos_sin_pi`] for [`Real`].
+fn cos_sin_turn(a: u128, m: u128, p: i64, q: i64) -> Result<(Real, Real)> {
+    let what = || format!("{} and {}", name("cos", p, q), name("sin", p, q));
+    let n = if m % 4 == 0 {
+        m
+    } else {
+        m * 4 / if m % 2 == 0 { 2 } else { 1 }
+    };
+    check_degree(what, n, cos_sin_degree(m))?;
+    // the quarter turns are rational
+    let quarter: Option<(i64, i64)> = match (a, m) {
+        (0, _) => Some((1, 0)),
+        (1, 2) => Some((-1, 0)),
+        (1, 4) => Some((0, 1)),
+        (3, 4) => Some((0, -1)),
+        _ => None,
+    };
+    if let Some((c, s)) = quarter {
+        return Ok((Real::from(c), Real::from(s)));
+    }
+    let unit = if cyclotomic::is_constructible(m as u64) {
+        constructible_unit_with(a, m, &fermat_unit_cached)?
+    } else {
+        // both in ℚ(θ_N): e^{2πia/M} = ζ_N^{aN/M}, sin x = cos(x − π/2)
+        let (tower, field) = cyclotomic_field(n as u64)?;
+        let k = (a * (n / m)) as i128;
+        Unit {
+            cos: cyclotomic_cos(&tower, &field, k),
+            sin: cyclotomic_cos(&tower, &field, k - (n / 4) as i128),
+        }
+    };
+    unit.cos.check()?;
+    unit.sin.check()?;
+    Ok((
+        rational_if_possible(unit.cos),
+        rational_if_possible(unit.sin),
+    ))
 }
 
 #[cfg(test)]

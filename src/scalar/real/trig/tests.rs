@@ -198,3 +198,44 @@ fn rational_values_are_plain_rationals() {
     // sin(2π/17) keeps its sine generator, cos(2π/17) drops it
     assert_eq!(Real::sin_pi(2, 17).unwrap().degree(), 16);
 }
+
+#[test]
+fn memoized_values_respect_the_limits_in_force() {
+    // computed (and memoized) under the default limits …
+    assert_eq!(Real::cos_pi(2, 7).unwrap().degree(), 3);
+    assert!(Real::try_cos_sin_pi(2, 7).is_ok());
+    // … not handed out under smaller ones
+    let tight = Limits {
+        max_degree: 2,
+        ..Limits::current()
+    };
+    Limits::with(tight, || {
+        assert!(matches!(
+            Real::cos_pi(2, 7),
+            Err(Error::LimitExceeded { .. })
+        ));
+        assert!(matches!(
+            Real::try_cos_sin_pi(2, 7),
+            Err(Error::LimitExceeded { .. })
+        ));
+    });
+    // and the same values again afterwards
+    assert_eq!(Real::cos_pi(2, 7).unwrap(), Real::cos_pi(-2, 7).unwrap());
+}
+
+#[test]
+fn the_memo_is_bounded() {
+    static MEMO: Memo<u32, u32> = Memo::new();
+    for k in 0..(MEMO_ENTRIES as u32 + 10) {
+        assert_eq!(memoized(&MEMO, k, || Ok(k * 2)).unwrap(), k * 2);
+        assert!(MEMO.get().unwrap().lock().unwrap().len() <= MEMO_ENTRIES);
+    }
+    // errors are not stored
+    assert!(
+        memoized(&MEMO, 10_000, || Err(Error::DivisionByZero {
+            what: "x".into()
+        }))
+        .is_err()
+    );
+    assert_eq!(memoized(&MEMO, 10_000, || Ok(1)).unwrap(), 1);
+}

@@ -56,6 +56,109 @@ fn latin_letter(c: char) -> bool {
     matches!(c, '\u{C0}'..='\u{17F}') && c.is_alphabetic() && c != '\u{D7}' && c != '\u{F7}'
 }
 
+/// How user text is escaped for one LaTeX mode: what is not an ASCII letter or digit, nor
+/// punctuation both modes set as itself, nor one of the characters both modes escape alike.
+struct LatexMode {
+    /// The spelling of a character this mode treats on its own (`None`: not one of them).
+    special: fn(char) -> Option<&'static str>,
+    /// Written around a Greek letter's command (which has no backslash).
+    greek: [&'static str; 2],
+    /// Written around a Latin-1 or Latin Extended-A letter.
+    latin: [&'static str; 2],
+}
+
+/// Math mode: Greek letters as `\alpha{}`, accented letters in `\text{…}`.
+const MATH: LatexMode = LatexMode {
+    special: math_special,
+    greek: ["\\", "{}"],
+    latin: [r"\text{", "}"],
+};
+
+/// Text mode: Greek letters as `$\alpha$`, accented letters as they are.
+const TEXT: LatexMode = LatexMode {
+    special: text_special,
+    greek: ["$\\", "$"],
+    latin: ["", ""],
+};
+
+fn math_special(c: char) -> Option<&'static str> {
+    Some(match c {
+        '<' => "<",
+        '>' => ">",
+        '|' => "|",
+        ' ' => r"\ ",
+        '\\' => r"\backslash{}",
+        '^' => r"\wedge{}",
+        '~' => r"\sim{}",
+        '\'' | '`' => r"{}'",
+        '"' => r"{}''",
+        _ => return None,
+    })
+}
+
+/// Also spells out a few typographic characters (`−`, `…`, curly quotes, dashes).
+fn text_special(c: char) -> Option<&'static str> {
+    Some(match c {
+        ' ' => " ",
+        '\'' | '`' | '\u{2018}' | '\u{2019}' => "'",
+        '\\' => r"\textbackslash{}",
+        '^' => r"\textasciicircum{}",
+        '~' => r"\textasciitilde{}",
+        '<' => r"\textless{}",
+        '>' => r"\textgreater{}",
+        '|' => r"\textbar{}",
+        '"' | '\u{201D}' => "''",
+        '\u{201C}' => "``",
+        '\u{2212}' => "$-$",
+        '\u{211A}' => r"$\mathbf{Q}$",
+        '\u{221A}' => r"$\surd$",
+        '\u{B7}' => r"$\cdot$",
+        '\u{2013}' => "--",
+        '\u{2014}' => "---",
+        '\u{2026}' => r"\dots{}",
+        '\n' | '\t' | '\r' => " ",
+        _ => return None,
+    })
+}
+
+/// Punctuation that both modes set as itself.
+const PUNCTUATION: &str = ".,:;()[]/+-=!?*@";
+
+/// The characters both modes escape alike.
+fn shared_special(c: char) -> Option<&'static str> {
+    Some(match c {
+        '{' => r"\{",
+        '}' => r"\}",
+        '_' => r"\_",
+        '#' => r"\#",
+        '$' => r"\$",
+        '%' => r"\%",
+        '&' => r"\&",
+        _ => return None,
+    })
+}
+
+/// Appends `text` to `out`, escaped for `mode`; a character that cannot be set becomes `?`.
+fn push_latex(out: &mut String, text: &str, mode: &LatexMode) {
+    for c in text.chars() {
+        if c.is_ascii_alphanumeric() || PUNCTUATION.contains(c) {
+            out.push(c);
+        } else if let Some(s) = shared_special(c).or_else(|| (mode.special)(c)) {
+            out.push_str(s);
+        } else if let Some((cmd, _)) = greek(c) {
+            out.push_str(mode.greek[0]);
+            out.push_str(cmd);
+            out.push_str(mode.greek[1]);
+        } else if latin_letter(c) {
+            out.push_str(mode.latin[0]);
+            out.push(c);
+            out.push_str(mode.latin[1]);
+        } else {
+            out.push('?');
+        }
+    }
+}
+
 /// A name in LaTeX math mode: a single ASCII letter as itself (`p`), a single Greek letter as
 /// its command (`\alpha`), anything else upright in `\mathrm{…}` with every special character
 /// escaped (`\mathrm{\backslash{}input\{secrets.tex\}}`). The empty name is `\mathrm{?}`.
@@ -74,39 +177,7 @@ pub(crate) fn latex_math_name(name: &str) -> String {
     if name.is_empty() {
         out.push('?');
     }
-    for c in name.chars() {
-        match c {
-            c if c.is_ascii_alphanumeric() => out.push(c),
-            '.' | ',' | ':' | ';' | '(' | ')' | '[' | ']' | '/' | '+' | '-' | '=' | '!' | '?'
-            | '*' | '<' | '>' | '|' | '@' => out.push(c),
-            ' ' => out.push_str(r"\ "),
-            '\\' => out.push_str(r"\backslash{}"),
-            '{' => out.push_str(r"\{"),
-            '}' => out.push_str(r"\}"),
-            '_' => out.push_str(r"\_"),
-            '#' => out.push_str(r"\#"),
-            '$' => out.push_str(r"\$"),
-            '%' => out.push_str(r"\%"),
-            '&' => out.push_str(r"\&"),
-            '^' => out.push_str(r"\wedge{}"),
-            '~' => out.push_str(r"\sim{}"),
-            '\'' | '`' => out.push_str(r"{}'"),
-            '"' => out.push_str(r"{}''"),
-            c => match greek(c) {
-                Some((cmd, _)) => {
-                    out.push('\\');
-                    out.push_str(cmd);
-                    out.push_str("{}");
-                }
-                None if latin_letter(c) => {
-                    out.push_str(r"\text{");
-                    out.push(c);
-                    out.push('}');
-                }
-                None => out.push('?'),
-            },
-        }
-    }
+    push_latex(&mut out, name, &MATH);
     out.push('}');
     out
 }
@@ -115,48 +186,7 @@ pub(crate) fn latex_math_name(name: &str) -> String {
 /// `$…$`, a few typographic characters spelled out, others that pdflatex cannot set as `?`.
 pub(crate) fn latex_text(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            c if c.is_ascii_alphanumeric() || c == ' ' => out.push(c),
-            '.' | ',' | ':' | ';' | '(' | ')' | '[' | ']' | '/' | '+' | '-' | '=' | '!' | '?'
-            | '*' | '@' | '\'' => out.push(c),
-            '\\' => out.push_str(r"\textbackslash{}"),
-            '{' => out.push_str(r"\{"),
-            '}' => out.push_str(r"\}"),
-            '_' => out.push_str(r"\_"),
-            '#' => out.push_str(r"\#"),
-            '$' => out.push_str(r"\$"),
-            '%' => out.push_str(r"\%"),
-            '&' => out.push_str(r"\&"),
-            '^' => out.push_str(r"\textasciicircum{}"),
-            '~' => out.push_str(r"\textasciitilde{}"),
-            '<' => out.push_str(r"\textless{}"),
-            '>' => out.push_str(r"\textgreater{}"),
-            '|' => out.push_str(r"\textbar{}"),
-            '"' => out.push_str("''"),
-            '`' => out.push('\''),
-            '\u{2212}' => out.push_str("$-$"),
-            '\u{211A}' => out.push_str(r"$\mathbf{Q}$"),
-            '\u{221A}' => out.push_str(r"$\surd$"),
-            '\u{B7}' => out.push_str(r"$\cdot$"),
-            '\u{2013}' => out.push_str("--"),
-            '\u{2014}' => out.push_str("---"),
-            '\u{2026}' => out.push_str(r"\dots{}"),
-            '\u{2018}' | '\u{2019}' => out.push('\''),
-            '\u{201C}' => out.push_str("``"),
-            '\u{201D}' => out.push_str("''"),
-            '\n' | '\t' | '\r' => out.push(' '),
-            c => match greek(c) {
-                Some((cmd, _)) => {
-                    out.push_str("$\\");
-                    out.push_str(cmd);
-                    out.push('$');
-                }
-                None if latin_letter(c) => out.push(c),
-                None => out.push('?'),
-            },
-        }
-    }
+    push_latex(&mut out, text, &TEXT);
     out
 }
 

@@ -3,7 +3,7 @@
 use super::names;
 use crate::algebra::{Dual, DualQuaternion};
 use crate::error::{Error, Result};
-use crate::formula::{Accent, Formula};
+use crate::formula::{Accent, Formula, Symbol};
 use crate::scalar::{Field, Sqrt};
 use crate::trace::{Label, Names, NoTrace, Operation, Step, Trace, Value};
 
@@ -34,37 +34,47 @@ pub fn inverse_with<T: Field>(
     names: &Names<1>,
     trace: &mut impl Trace<T>,
 ) -> Result<DualQuaternion<T>> {
-    let [input] = &names.inputs;
-    let norm = alpha.norm();
-    trace.step(|| norm_step(input, &norm));
+    let (input, norm) = traced_norm(alpha, names, trace);
     let inv = alpha.try_inverse_from_norm(&norm)?;
     trace.step(|| {
-        let rule = Formula::dot([
-            input.with_accent(Accent::Bar).formula(),
-            Formula::pow(Formula::sym(names::N), Formula::int(-1)),
-        ]);
-        Step::new(
-            names.out.clone(),
-            Operation::Inverse,
-            Value::DualQuaternion(inv.clone()),
-        )
-        .with_rule(rule)
-        .with_inputs([input.clone()])
+        let bar = input.with_accent(Accent::Bar).formula();
+        over_step(names, Operation::Inverse, bar, names::N, &inv)
     });
     Ok(inv)
 }
 
-fn norm_step<T: Clone>(input: &Label, norm: &Dual<T>) -> Step<T> {
-    Step::new(
-        Label::new(names::N),
-        Operation::Norm,
-        Value::Dual(norm.clone()),
-    )
-    .with_rule(Formula::dot([
-        input.formula(),
-        input.with_accent(Accent::Bar).formula(),
-    ]))
-    .with_inputs([input.clone()])
+/// Computes the norm `N = α · ᾱ` of `alpha` and records it; returns α's label with it.
+fn traced_norm<'n, T: Field>(
+    alpha: &DualQuaternion<T>,
+    names: &'n Names<1>,
+    trace: &mut impl Trace<T>,
+) -> (&'n Label, Dual<T>) {
+    let [input] = &names.inputs;
+    let norm = alpha.norm();
+    trace.step(|| {
+        let rule = Formula::dot([input.formula(), input.with_accent(Accent::Bar).formula()]);
+        dual_step(names::N, Operation::Norm, rule, &norm).with_inputs([input.clone()])
+    });
+    (input, norm)
+}
+
+/// The step `out = left · d⁻¹ = value` of the operation `op`, from the input in `names`.
+fn over_step<T: Clone>(
+    names: &Names<1>,
+    op: Operation,
+    left: Formula,
+    d: Symbol,
+    value: &DualQuaternion<T>,
+) -> Step<T> {
+    let rule = Formula::dot([left, Formula::pow(Formula::sym(d), Formula::int(-1))]);
+    Step::new(names.out.clone(), op, Value::DualQuaternion(value.clone()))
+        .with_rule(rule)
+        .with_inputs(names.inputs.clone())
+}
+
+/// The step `name = rule = value` of `op`, for an intermediate dual number.
+fn dual_step<T: Clone>(name: Symbol, op: Operation, rule: Formula, value: &Dual<T>) -> Step<T> {
+    Step::new(Label::new(name), op, Value::Dual(value.clone())).with_rule(rule)
 }
 
 /// The unit dual quaternion α / ‖α‖, where ‖α‖ = √(α ᾱ) is the dual-number magnitude: for
@@ -100,9 +110,7 @@ pub fn normalize_with<T: Sqrt>(
     names: &Names<1>,
     trace: &mut impl Trace<T>,
 ) -> Result<DualQuaternion<T>> {
-    let [input] = &names.inputs;
-    let norm = alpha.norm();
-    trace.step(|| norm_step(input, &norm));
+    let (input, norm) = traced_norm(alpha, names, trace);
     if alpha.real.is_zero() || norm.real.is_zero() {
         return Err(Error::NotInvertible {
             value: format!(
@@ -116,28 +124,21 @@ pub fn normalize_with<T: Sqrt>(
     let root = norm.real.try_sqrt()?;
     let magnitude = Dual::new(root.clone(), norm.dual.try_div(&root.double())?);
     trace.step(|| {
-        Step::new(
-            Label::new(names::M),
-            Operation::Magnitude,
-            Value::Dual(magnitude.clone()),
-        )
-        .with_rule(Formula::sqrt(Formula::sym(names::N)))
+        let rule = Formula::sqrt(Formula::sym(names::N));
+        dual_step(names::M, Operation::Magnitude, rule, &magnitude)
     });
     // (s + tε)⁻¹ = 1/s − t/s² ε
     let s_inv = root.try_inv()?;
     let inv = Dual::new(s_inv.clone(), -(magnitude.dual.mul_ref(&s_inv) * &s_inv));
     let unit = alpha.scale_dual(&inv);
     trace.step(|| {
-        Step::new(
-            names.out.clone(),
+        over_step(
+            names,
             Operation::Normalisation,
-            Value::DualQuaternion(unit.clone()),
-        )
-        .with_rule(Formula::dot([
             input.formula(),
-            Formula::pow(Formula::sym(names::M), Formula::int(-1)),
-        ]))
-        .with_inputs([input.clone()])
+            names::M,
+            &unit,
+        )
     });
     Ok(unit)
 }

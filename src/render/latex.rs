@@ -11,8 +11,9 @@
 //! - scripts `x_t`, `x^2`, braced when longer than one character (`x_{12}`);
 //! - accents `\bar{x}`, `\hat{x}`, `\tilde{x}`; equalities `a = b`.
 
-use crate::formula::{Formula, FracLayout, Slot, ToFormula, needs_parens};
-use std::fmt;
+use super::walk::{self, Spelling};
+use crate::formula::{Accent, Formula, FracLayout, Slot, Symbol, ToFormula};
+use std::fmt::{self, Write};
 
 /// The LaTeX (math mode) source of `x`, in the paper's layout.
 ///
@@ -36,18 +37,15 @@ use std::fmt;
 /// ```
 #[must_use]
 pub fn latex<X: ToFormula + ?Sized>(x: &X) -> String {
-    let mut out = String::new();
-    // Writing into a `String` cannot fail.
-    let _ = write_latex(&mut out, &x.to_formula());
-    out
+    walk::render(&LatexSpelling(FracLayout::Stacked), &x.to_formula())
 }
 
 /// Writes the LaTeX source of `formula` into `out`.
 ///
 /// # Errors
 /// Only the errors of `out` itself.
-pub fn write_latex<W: fmt::Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Result {
-    write_in(out, formula, Slot::Top, FracLayout::Stacked)
+pub fn write_latex<W: Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Result {
+    write_latex_with(out, formula, FracLayout::Stacked)
 }
 
 /// Writes the LaTeX source of `formula` into `out`, with fractions stacked (`\frac{a}{b}`, the
@@ -66,20 +64,18 @@ pub fn write_latex<W: fmt::Write + ?Sized>(out: &mut W, formula: &Formula) -> fm
 /// assert_eq!(s, r"1/3 - 3\sqrt{3}/4");
 /// # Ok::<(), std::fmt::Error>(())
 /// ```
-pub fn write_latex_with<W: fmt::Write + ?Sized>(
+pub fn write_latex_with<W: Write + ?Sized>(
     out: &mut W,
     formula: &Formula,
     fractions: FracLayout,
 ) -> fmt::Result {
-    write_in(out, formula, Slot::Top, fractions)
+    walk::write_in(&LatexSpelling(fractions), out, formula, Slot::Top)
 }
 
 /// The LaTeX source of `formula`, with fractions stacked or inline ([`write_latex_with`]).
 #[must_use]
 pub fn latex_with(formula: &Formula, fractions: FracLayout) -> String {
-    let mut out = String::new();
-    let _ = write_in(&mut out, formula, Slot::Top, fractions);
-    out
+    walk::render(&LatexSpelling(fractions), formula)
 }
 
 /// A `Display` adapter that shows a value as LaTeX; see [`ToLatex::latex`].
@@ -110,168 +106,71 @@ pub trait ToLatex: ToFormula {
 
 impl<X: ToFormula + ?Sized> ToLatex for X {}
 
-/// Writes `f` in `slot`, in `\left(…\right)` when its precedence requires it.
-fn write_in<W: fmt::Write + ?Sized>(
-    out: &mut W,
-    f: &Formula,
-    slot: Slot,
-    l: FracLayout,
-) -> fmt::Result {
-    if needs_parens(f, slot, l) {
-        out.write_str(r"\left(")?;
-        write_bare(out, f, l)?;
-        out.write_str(r"\right)")
-    } else {
-        write_bare(out, f, l)
+/// The LaTeX spelling (see the module docs), with fractions stacked or inline.
+struct LatexSpelling(FracLayout);
+
+impl Spelling for LatexSpelling {
+    const SIZED: [&'static str; 2] = [r"\left", r"\right"];
+    const DOT: &'static str = r" \cdot ";
+    const LOOKS_AROUND: bool = true;
+
+    fn layout(&self) -> FracLayout {
+        self.0
     }
-}
 
-/// `f` rendered alone, into a fresh string.
-fn render_in(f: &Formula, slot: Slot, l: FracLayout) -> String {
-    let mut s = String::new();
-    let _ = write_in(&mut s, f, slot, l);
-    s
-}
-
-/// Writes a script (`_` or `^` part): bare when one character long, braced otherwise.
-fn write_script<W: fmt::Write + ?Sized>(
-    out: &mut W,
-    script: &Formula,
-    l: FracLayout,
-) -> fmt::Result {
-    let s = render_in(script, Slot::Script, l);
-    if s.chars().count() == 1 {
-        out.write_str(&s)
-    } else {
-        write!(out, "{{{s}}}")
+    fn symbol<'s>(&self, s: &'s Symbol) -> &'s str {
+        s.latex()
     }
-}
 
-/// Writes `f` without outer parentheses.
-fn write_bare<W: fmt::Write + ?Sized>(out: &mut W, f: &Formula, l: FracLayout) -> fmt::Result {
-    match f {
-        Formula::Int(n) => write!(out, "{n}"),
-        Formula::Decimal(s) => out.write_str(s),
-        Formula::Sym(s) => out.write_str(s.latex()),
-        Formula::Sum(terms) if terms.is_empty() => out.write_char('0'),
-        Formula::Sum(terms) => {
-            for (idx, term) in terms.iter().enumerate() {
-                match (idx, term.negated_operand()) {
-                    (0, Some(x)) => {
-                        out.write_char('-')?;
-                        write_in(out, &x, Slot::NegOperand, l)?;
-                    }
-                    (0, None) => write_in(out, term, Slot::SumTerm, l)?,
-                    (_, Some(x)) => {
-                        out.write_str(" - ")?;
-                        write_in(out, &x, Slot::NegOperand, l)?;
-                    }
-                    (_, None) => {
-                        out.write_str(" + ")?;
-                        write_in(out, term, Slot::SumTerm, l)?;
-                    }
-                }
-            }
-            Ok(())
+    /// Juxtaposition, but a space before a letter (`\frac{1}{6} i`) and ` \cdot ` before a
+    /// number (`2 \cdot 3`).
+    fn times(&self, _: Option<char>, next: Option<char>) -> &'static str {
+        match next {
+            Some(c) if c.is_ascii_alphabetic() => " ",
+            Some(c) if c.is_ascii_digit() || c == '.' => r" \cdot ",
+            _ => "",
         }
-        Formula::Neg(x) => {
-            out.write_char('-')?;
-            write_in(out, x, Slot::NegOperand, l)
+    }
+
+    /// `\frac{a}{b}`, or `a/b` inline.
+    fn frac<W: Write + ?Sized>(&self, out: &mut W, num: &Formula, den: &Formula) -> fmt::Result {
+        if self.0 == FracLayout::Inline {
+            return walk::inline_frac(self, out, num, den);
         }
-        Formula::Product(factors) if factors.is_empty() => out.write_char('1'),
-        Formula::Product(factors) => {
-            for (idx, factor) in factors.iter().enumerate() {
-                let s = render_in(factor, Slot::Factor, l);
-                if idx > 0 {
-                    match s.chars().next() {
-                        Some(c) if c.is_ascii_alphabetic() => out.write_char(' ')?,
-                        Some(c) if c.is_ascii_digit() || c == '.' => out.write_str(r" \cdot ")?,
-                        _ => {}
-                    }
-                }
-                out.write_str(&s)?;
-            }
-            Ok(())
+        out.write_str(r"\frac{")?;
+        walk::write_in(self, out, num, Slot::FracNum)?;
+        out.write_str("}{")?;
+        walk::write_in(self, out, den, Slot::FracDen)?;
+        out.write_char('}')
+    }
+
+    fn sqrt<W: Write + ?Sized>(&self, out: &mut W, x: &Formula) -> fmt::Result {
+        walk::wrapped(self, out, r"\sqrt{", x, "}")
+    }
+
+    /// Bare when one character long, braced otherwise (`x_t`, `x_{12}`).
+    fn script<W: Write + ?Sized>(&self, out: &mut W, script: &Formula) -> fmt::Result {
+        let s = walk::render_in(self, script, Slot::Script);
+        if s.chars().count() == 1 {
+            out.write_str(&s)
+        } else {
+            write!(out, "{{{s}}}")
         }
-        Formula::Dot(factors) if factors.is_empty() => out.write_char('1'),
-        Formula::Dot(factors) => {
-            for (idx, factor) in factors.iter().enumerate() {
-                if idx > 0 {
-                    out.write_str(r" \cdot ")?;
-                }
-                write_in(out, factor, Slot::Factor, l)?;
-            }
-            Ok(())
-        }
-        Formula::Frac { num, den } if l == FracLayout::Inline => {
-            write_in(out, num, Slot::FracNum, l)?;
-            out.write_char('/')?;
-            write_in(out, den, Slot::FracDen, l)
-        }
-        Formula::Frac { num, den } => {
-            out.write_str(r"\frac{")?;
-            write_in(out, num, Slot::FracNum, l)?;
-            out.write_str("}{")?;
-            write_in(out, den, Slot::FracDen, l)?;
+    }
+
+    /// `x_a_b` is a LaTeX error ("double subscript"): an inner subscript is braced.
+    fn sub_base<W: Write + ?Sized>(&self, out: &mut W, base: &Formula) -> fmt::Result {
+        if let Formula::Sub { .. } = base {
+            out.write_char('{')?;
+            walk::write_bare(self, out, base)?;
             out.write_char('}')
+        } else {
+            walk::write_in(self, out, base, Slot::Base)
         }
-        Formula::Sqrt(x) => {
-            out.write_str(r"\sqrt{")?;
-            write_in(out, x, Slot::Top, l)?;
-            out.write_char('}')
-        }
-        Formula::Pow { base, exp } => {
-            write_in(out, base, Slot::Base, l)?;
-            out.write_char('^')?;
-            write_script(out, exp, l)
-        }
-        Formula::Sub { base, script } => {
-            if let Formula::Sub { .. } = **base {
-                // `x_a_b` is a LaTeX error ("double subscript"): brace the inner one.
-                out.write_char('{')?;
-                write_bare(out, base, l)?;
-                out.write_char('}')?;
-            } else {
-                write_in(out, base, Slot::Base, l)?;
-            }
-            out.write_char('_')?;
-            write_script(out, script, l)
-        }
-        Formula::Accent(accent, body) => {
-            write!(out, "{}{{", accent.latex())?;
-            write_in(out, body, Slot::Top, l)?;
-            out.write_char('}')
-        }
-        Formula::Group(x) => {
-            out.write_str(r"\left(")?;
-            write_in(out, x, Slot::Top, l)?;
-            out.write_str(r"\right)")
-        }
-        Formula::Equals(sides) => {
-            for (idx, side) in sides.iter().enumerate() {
-                if idx > 0 {
-                    out.write_str(" = ")?;
-                }
-                write_in(out, side, Slot::RelationSide, l)?;
-            }
-            Ok(())
-        }
-        Formula::Call { name, arg } => {
-            out.write_str(name.latex())?;
-            out.write_str(r"\left(")?;
-            write_in(out, arg, Slot::Top, l)?;
-            out.write_str(r"\right)")
-        }
-        Formula::Tuple { delim, items } => {
-            let (open, close) = delim.chars();
-            write!(out, r"\left{open}")?;
-            for (idx, item) in items.iter().enumerate() {
-                if idx > 0 {
-                    out.write_str(", ")?;
-                }
-                write_in(out, item, Slot::Top, l)?;
-            }
-            write!(out, r"\right{close}")
-        }
+    }
+
+    fn accent<W: Write + ?Sized>(&self, out: &mut W, a: Accent, body: &Formula) -> fmt::Result {
+        out.write_str(a.latex())?;
+        walk::wrapped(self, out, "{", body, "}")
     }
 }

@@ -73,6 +73,7 @@ mod real;
 #[cfg(test)]
 mod tests;
 mod text;
+mod walk;
 
 pub use crate::formula::{
     Accent, Delim, Formula, FracLayout, Layout, Symbol, ToFormula, dual_quaternion_formula,

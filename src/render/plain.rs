@@ -23,12 +23,11 @@
 //! The `Display` impls of [`Quadratic`], [`Dual`], [`Quaternion`] and [`DualQuaternion`] live
 //! here (not beside the types), so the number and algebra layers stay free of presentation.
 
+use super::walk::{self, Spelling};
 use crate::algebra::{Dual, DualQuaternion, Quaternion};
-use crate::formula::{Formula, FracLayout, Slot, ToFormula, needs_parens};
+use crate::formula::{Formula, Slot, Symbol, ToFormula};
 use crate::scalar::Quadratic;
 use std::fmt;
-
-const LAYOUT: FracLayout = FracLayout::Inline;
 
 /// The plain-text form of `x`, in the expression language's syntax.
 ///
@@ -42,10 +41,7 @@ const LAYOUT: FracLayout = FracLayout::Inline;
 /// ```
 #[must_use]
 pub fn plain<X: ToFormula + ?Sized>(x: &X) -> String {
-    let mut out = String::new();
-    // Writing into a `String` cannot fail.
-    let _ = write_plain(&mut out, &x.to_formula());
-    out
+    walk::render(&PlainSpelling, &x.to_formula())
 }
 
 /// Writes the plain-text form of `formula` into `out`.
@@ -53,7 +49,7 @@ pub fn plain<X: ToFormula + ?Sized>(x: &X) -> String {
 /// # Errors
 /// Only the errors of `out` itself.
 pub fn write_plain<W: fmt::Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Result {
-    write_in(out, formula, Slot::Top)
+    walk::write_in(&PlainSpelling, out, formula, Slot::Top)
 }
 
 /// A `Display` adapter that shows a value as plain text; see [`ToPlain::plain`].
@@ -120,117 +116,17 @@ impl<T: ToFormula> fmt::Display for DualQuaternion<T> {
     }
 }
 
-/// Writes `f` in `slot`, in parentheses when its precedence requires it.
-fn write_in<W: fmt::Write + ?Sized>(out: &mut W, f: &Formula, slot: Slot) -> fmt::Result {
-    if needs_parens(f, slot, LAYOUT) {
-        out.write_char('(')?;
-        write_bare(out, f)?;
-        out.write_char(')')
-    } else {
-        write_bare(out, f)
-    }
-}
+/// The plain syntax: the walker's default spelling, with `*` for every product.
+struct PlainSpelling;
 
-/// Writes the factors of a product joined by `*`.
-fn write_factors<W: fmt::Write + ?Sized>(out: &mut W, factors: &[Formula]) -> fmt::Result {
-    if factors.is_empty() {
-        return out.write_char('1');
-    }
-    for (idx, factor) in factors.iter().enumerate() {
-        if idx > 0 {
-            out.write_char('*')?;
-        }
-        write_in(out, factor, Slot::Factor)?;
-    }
-    Ok(())
-}
+impl Spelling for PlainSpelling {
+    const DOT: &'static str = "*";
 
-/// Writes `f` without outer parentheses.
-fn write_bare<W: fmt::Write + ?Sized>(out: &mut W, f: &Formula) -> fmt::Result {
-    match f {
-        Formula::Int(n) => write!(out, "{n}"),
-        Formula::Decimal(s) => out.write_str(s),
-        Formula::Sym(s) => out.write_str(s.plain()),
-        Formula::Sum(terms) if terms.is_empty() => out.write_char('0'),
-        Formula::Sum(terms) => {
-            for (idx, term) in terms.iter().enumerate() {
-                match (idx, term.negated_operand()) {
-                    (0, Some(x)) => {
-                        out.write_char('-')?;
-                        write_in(out, &x, Slot::NegOperand)?;
-                    }
-                    (0, None) => write_in(out, term, Slot::SumTerm)?,
-                    (_, Some(x)) => {
-                        out.write_str(" - ")?;
-                        write_in(out, &x, Slot::NegOperand)?;
-                    }
-                    (_, None) => {
-                        out.write_str(" + ")?;
-                        write_in(out, term, Slot::SumTerm)?;
-                    }
-                }
-            }
-            Ok(())
-        }
-        Formula::Neg(x) => {
-            out.write_char('-')?;
-            write_in(out, x, Slot::NegOperand)
-        }
-        Formula::Product(factors) | Formula::Dot(factors) => write_factors(out, factors),
-        Formula::Frac { num, den } => {
-            write_in(out, num, Slot::FracNum)?;
-            out.write_char('/')?;
-            write_in(out, den, Slot::FracDen)
-        }
-        Formula::Sqrt(x) => {
-            out.write_str("sqrt(")?;
-            write_in(out, x, Slot::Top)?;
-            out.write_char(')')
-        }
-        Formula::Pow { base, exp } => {
-            write_in(out, base, Slot::Base)?;
-            out.write_char('^')?;
-            write_in(out, exp, Slot::Script)
-        }
-        Formula::Sub { base, script } => {
-            write_in(out, base, Slot::Base)?;
-            out.write_char('_')?;
-            write_in(out, script, Slot::Script)
-        }
-        Formula::Accent(accent, body) => {
-            write!(out, "{}(", accent.plain())?;
-            write_in(out, body, Slot::Top)?;
-            out.write_char(')')
-        }
-        Formula::Group(x) => {
-            out.write_char('(')?;
-            write_in(out, x, Slot::Top)?;
-            out.write_char(')')
-        }
-        Formula::Equals(sides) => {
-            for (idx, side) in sides.iter().enumerate() {
-                if idx > 0 {
-                    out.write_str(" = ")?;
-                }
-                write_in(out, side, Slot::RelationSide)?;
-            }
-            Ok(())
-        }
-        Formula::Call { name, arg } => {
-            write!(out, "{}(", name.plain())?;
-            write_in(out, arg, Slot::Top)?;
-            out.write_char(')')
-        }
-        Formula::Tuple { delim, items } => {
-            let (open, close) = delim.chars();
-            out.write_char(open)?;
-            for (idx, item) in items.iter().enumerate() {
-                if idx > 0 {
-                    out.write_str(", ")?;
-                }
-                write_in(out, item, Slot::Top)?;
-            }
-            out.write_char(close)
-        }
+    fn symbol<'s>(&self, s: &'s Symbol) -> &'s str {
+        s.plain()
+    }
+
+    fn times(&self, _: Option<char>, _: Option<char>) -> &'static str {
+        "*"
     }
 }

@@ -11,10 +11,9 @@
 //! This is for reading, not for parsing back: the parseable plain syntax is
 //! [`plain`](super::plain).
 
-use crate::formula::{Formula, FracLayout, Slot, ToFormula, needs_parens};
-use std::fmt;
-
-const LAYOUT: FracLayout = FracLayout::Inline;
+use super::walk::{self, Spelling};
+use crate::formula::{Accent, Formula, Slot, Symbol, ToFormula};
+use std::fmt::{self, Write};
 
 /// The Unicode text of `x`.
 ///
@@ -27,33 +26,15 @@ const LAYOUT: FracLayout = FracLayout::Inline;
 /// ```
 #[must_use]
 pub fn text<X: ToFormula + ?Sized>(x: &X) -> String {
-    let mut out = String::new();
-    let _ = write_text(&mut out, &x.to_formula());
-    out
+    walk::render(&TextSpelling, &x.to_formula())
 }
 
 /// Writes the Unicode text of `formula` into `out`.
 ///
 /// # Errors
 /// Only the errors of `out` itself.
-pub fn write_text<W: fmt::Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Result {
-    write_in(out, formula, Slot::Top)
-}
-
-fn write_in<W: fmt::Write + ?Sized>(out: &mut W, f: &Formula, slot: Slot) -> fmt::Result {
-    if needs_parens(f, slot, LAYOUT) {
-        out.write_char('(')?;
-        write_bare(out, f)?;
-        out.write_char(')')
-    } else {
-        write_bare(out, f)
-    }
-}
-
-fn render_in(f: &Formula, slot: Slot) -> String {
-    let mut s = String::new();
-    let _ = write_in(&mut s, f, slot);
-    s
+pub fn write_text<W: Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Result {
+    walk::write_in(&TextSpelling, out, formula, Slot::Top)
 }
 
 /// The superscript digits of a small non-negative integer, if it is one.
@@ -69,135 +50,60 @@ fn superscript(f: &Formula) -> Option<String> {
     }
 }
 
-fn write_bare<W: fmt::Write + ?Sized>(out: &mut W, f: &Formula) -> fmt::Result {
-    match f {
-        Formula::Int(n) if n.sign() == num_bigint::Sign::Minus => write!(out, "−{}", -n),
-        Formula::Int(n) => write!(out, "{n}"),
-        Formula::Decimal(s) => out.write_str(s),
-        Formula::Sym(s) => out.write_str(s.text()),
-        Formula::Sum(terms) if terms.is_empty() => out.write_char('0'),
-        Formula::Sum(terms) => {
-            for (idx, term) in terms.iter().enumerate() {
-                match (idx, term.negated_operand()) {
-                    (0, Some(x)) => {
-                        out.write_char('−')?;
-                        write_in(out, &x, Slot::NegOperand)?;
-                    }
-                    (0, None) => write_in(out, term, Slot::SumTerm)?,
-                    (_, Some(x)) => {
-                        out.write_str(" − ")?;
-                        write_in(out, &x, Slot::NegOperand)?;
-                    }
-                    (_, None) => {
-                        out.write_str(" + ")?;
-                        write_in(out, term, Slot::SumTerm)?;
-                    }
-                }
+/// The Unicode text spelling (see the module docs).
+struct TextSpelling;
+
+impl Spelling for TextSpelling {
+    const MINUS: &'static str = "−";
+    const DOT: &'static str = "·";
+    const LOOKS_AROUND: bool = true;
+
+    fn symbol<'s>(&self, s: &'s Symbol) -> &'s str {
+        s.text()
+    }
+
+    /// Juxtaposition, but ` ` between a digit and a letter (`1/6 i`) and `·` between two
+    /// numbers (`2·3`).
+    fn times(&self, prev: Option<char>, next: Option<char>) -> &'static str {
+        match (prev, next) {
+            (Some(p), Some(c)) if p.is_ascii_digit() && (c.is_ascii_digit() || c == '.') => "·",
+            (Some(p), Some(c)) if p.is_ascii_digit() && c.is_ascii_alphabetic() => " ",
+            _ => "",
+        }
+    }
+
+    /// `√3`, `√ε` for an atom, `√(2 + √2)` otherwise.
+    fn sqrt<W: Write + ?Sized>(&self, out: &mut W, x: &Formula) -> fmt::Result {
+        match x {
+            Formula::Int(_) | Formula::Sym(_) | Formula::Decimal(_) => {
+                out.write_char('√')?;
+                walk::write_bare(self, out, x)
             }
-            Ok(())
+            _ => walk::wrapped(self, out, "√(", x, ")"),
         }
-        Formula::Neg(x) => {
-            out.write_char('−')?;
-            write_in(out, x, Slot::NegOperand)
-        }
-        Formula::Product(factors) if factors.is_empty() => out.write_char('1'),
-        Formula::Product(factors) => {
-            let mut prev: Option<char> = None;
-            for factor in factors {
-                let s = render_in(factor, Slot::Factor);
-                if let (Some(p), Some(c)) = (prev, s.chars().next()) {
-                    if p.is_ascii_digit() && (c.is_ascii_digit() || c == '.') {
-                        out.write_char('·')?;
-                    } else if p.is_ascii_digit() && c.is_ascii_alphabetic() {
-                        out.write_char(' ')?;
-                    }
-                }
-                prev = s.chars().last();
-                out.write_str(&s)?;
-            }
-            Ok(())
-        }
-        Formula::Dot(factors) if factors.is_empty() => out.write_char('1'),
-        Formula::Dot(factors) => {
-            for (idx, factor) in factors.iter().enumerate() {
-                if idx > 0 {
-                    out.write_char('·')?;
-                }
-                write_in(out, factor, Slot::Factor)?;
-            }
-            Ok(())
-        }
-        Formula::Frac { num, den } => {
-            write_in(out, num, Slot::FracNum)?;
-            out.write_char('/')?;
-            write_in(out, den, Slot::FracDen)
-        }
-        Formula::Sqrt(x) => {
-            out.write_char('√')?;
-            match **x {
-                Formula::Int(_) | Formula::Sym(_) | Formula::Decimal(_) => write_bare(out, x),
-                _ => {
-                    out.write_char('(')?;
-                    write_in(out, x, Slot::Top)?;
-                    out.write_char(')')
-                }
+    }
+
+    /// `x²` for a small integer exponent, `x^e` otherwise.
+    fn power<W: Write + ?Sized>(&self, out: &mut W, exp: &Formula) -> fmt::Result {
+        match superscript(exp) {
+            Some(s) => out.write_str(&s),
+            None => {
+                out.write_char('^')?;
+                self.script(out, exp)
             }
         }
-        Formula::Pow { base, exp } => {
-            write_in(out, base, Slot::Base)?;
-            match superscript(exp) {
-                Some(s) => out.write_str(&s),
-                None => {
-                    out.write_char('^')?;
-                    write_in(out, exp, Slot::Base)
-                }
+    }
+
+    /// A combining accent on a single character (`α̃`), `tilde(…)` otherwise.
+    fn accent<W: Write + ?Sized>(&self, out: &mut W, a: Accent, body: &Formula) -> fmt::Result {
+        let inner = walk::render(self, body);
+        let mut chars = inner.chars();
+        match (chars.next(), chars.next()) {
+            (Some(c), None) => {
+                out.write_char(c)?;
+                out.write_char(a.combining())
             }
-        }
-        Formula::Sub { base, script } => {
-            write_in(out, base, Slot::Base)?;
-            out.write_char('_')?;
-            write_in(out, script, Slot::Base)
-        }
-        Formula::Accent(accent, body) => {
-            let inner = render_in(body, Slot::Top);
-            let mut chars = inner.chars();
-            match (chars.next(), chars.next()) {
-                (Some(c), None) => {
-                    out.write_char(c)?;
-                    out.write_char(accent.combining())
-                }
-                _ => write!(out, "{}({inner})", accent.plain()),
-            }
-        }
-        Formula::Group(x) => {
-            out.write_char('(')?;
-            write_in(out, x, Slot::Top)?;
-            out.write_char(')')
-        }
-        Formula::Equals(sides) => {
-            for (idx, side) in sides.iter().enumerate() {
-                if idx > 0 {
-                    out.write_str(" = ")?;
-                }
-                write_in(out, side, Slot::RelationSide)?;
-            }
-            Ok(())
-        }
-        Formula::Call { name, arg } => {
-            write!(out, "{}(", name.text())?;
-            write_in(out, arg, Slot::Top)?;
-            out.write_char(')')
-        }
-        Formula::Tuple { delim, items } => {
-            let (open, close) = delim.chars();
-            out.write_char(open)?;
-            for (idx, item) in items.iter().enumerate() {
-                if idx > 0 {
-                    out.write_str(", ")?;
-                }
-                write_in(out, item, Slot::Top)?;
-            }
-            out.write_char(close)
+            _ => write!(out, "{}({inner})", a.plain()),
         }
     }
 }
@@ -205,7 +111,6 @@ fn write_bare<W: fmt::Write + ?Sized>(out: &mut W, f: &Formula) -> fmt::Result {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::formula::{Accent, Symbol};
     use crate::{DualQuaternion, Q3, rational};
 
     #[test]

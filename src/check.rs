@@ -24,7 +24,7 @@ macro_rules! scalar_coefficients {
         }
     )*};
 }
-scalar_coefficients!(f64, Rational);
+scalar_coefficients!(f64, Rational, crate::scalar::Real);
 
 impl<const D: i64> Coefficients for Quadratic<D> {
     fn coefficients_f64(&self) -> Vec<f64> {

@@ -314,6 +314,7 @@ fn json_parses_and_every_step_has_the_schemas_keys() {
             "title",
             "summary",
             "steps",
+            "definitions",
             "cross_check"
         ]
     );

@@ -494,7 +494,9 @@ fn fragments_of_derivation<T: ToFormula + exactdq::ToF64>(
     for (i, f) in d.latex_fragments_with(opts).into_iter().enumerate() {
         out.push((tag(&format!("step {}", i + 1)), f));
     }
-    out.push((tag("align*"), d.to_align(opts)));
+    for f in fragments_of_report(&d.to_align(opts)) {
+        out.push((tag("align*"), f));
+    }
     for (i, f) in fragments_of_report(&report.to_latex(opts))
         .into_iter()
         .enumerate()
@@ -726,4 +728,96 @@ fn every_traced_algorithm_renders_for_katex_and_compiles() {
         pdflatex_compile(&exact.to_document(&opts));
         pdflatex_compile(&float.to_document(&opts));
     }
+}
+
+// ---------------------------------------------------------------- the general scalar Real
+
+/// Every LaTeX that the rendering of `Real` writes for the cases of `tests/trig.rs` and
+/// `src/render/real/tests.rs`: cos and sin of pπ/q for every q ≤ 24 and 0 ≤ p < 2q (rationals,
+/// prime roots, nested radicals, named generators), Gauss's cos(2π/17), values of mixed
+/// fields, a user's root θ, rotations as dual quaternions, and every generator definition — as
+/// formulas and as the `where $…$` line a derivation adds — with stacked and inline fractions.
+#[test]
+fn katex_accepts_every_rendering_of_real_values() {
+    use exactdq::render::{GeneratorDefinition, definitions, definitions_latex};
+    use exactdq::scalar::Real;
+    use exactdq::scalar::poly::Poly;
+    let mut values: Vec<(String, Real)> = Vec::new();
+    for q in 1..=24 {
+        for p in 0..2 * q {
+            let (c, s) =
+                <Real as exactdq::Trig>::try_cos_sin_pi(p, q).expect("cos and sin of pπ/q");
+            values.push((format!("cos({p}π/{q})"), c));
+            values.push((format!("sin({p}π/{q})"), s));
+        }
+    }
+    let sqrt = |x: Real| x.sqrt().expect("a root");
+    let mixed = [
+        (
+            "cos(2π/7) + cos(2π/9)",
+            Real::cos_pi(2, 7).expect("cos") + Real::cos_pi(2, 9).expect("cos"),
+        ),
+        (
+            "√2 + √3 + √5",
+            sqrt(Real::from(2)) + sqrt(Real::from(3)) + sqrt(Real::from(5)),
+        ),
+        (
+            "√(3 + 2√2)",
+            sqrt(Real::from(3) + Real::from(2) * sqrt(Real::from(2))),
+        ),
+        (
+            "cos(π/14) + √7",
+            Real::cos_pi(1, 14).expect("cos") + sqrt(Real::from(7)),
+        ),
+        ("θ² − 1 (plastic number)", {
+            let t = Real::root_of(&Poly::from_ints(&[-1, -1, 0, 1]), 0).expect("θ");
+            t.clone() * &t - Real::from(1)
+        }),
+        (
+            "3θ, 2θ² = 3",
+            Real::root_of(&Poly::from_ints(&[-3, 0, 2]), 1).expect("θ") * Real::from(3),
+        ),
+    ];
+    values.extend(mixed.into_iter().map(|(n, v)| (n.to_owned(), v)));
+    let mut fragments = Vec::new();
+    let mut defs: Vec<GeneratorDefinition> = Vec::new();
+    for (name, v) in &values {
+        for l in [FracLayout::Stacked, FracLayout::Inline] {
+            fragments.push((format!("{name} ({l:?})"), latex_with(&v.to_formula(), l)));
+        }
+        defs.extend(definitions([v]));
+    }
+    for (axis, p, q) in [
+        ([0, 0, 1], 1, 4),
+        ([1, 1, 1], 1, 4),
+        ([1, 2, 2], 2, 7),
+        ([1, 1, 0], 2, 5),
+    ] {
+        let a = rotation(
+            axis.map(Real::from),
+            Angle::pi_fraction(p, q).expect("an angle"),
+        )
+        .expect("a rotation");
+        for layout in LAYOUTS {
+            fragments.push((
+                format!("rotation by {p}π/{q} about {axis:?} ({layout:?})"),
+                latex(&dual_quaternion_formula(&a, layout)),
+            ));
+        }
+        defs.extend(ToFormula::definitions(&a));
+    }
+    assert!(defs.len() > 20, "{}", defs.len());
+    assert!(defs.iter().any(|d| d.value.is_none()), "a user's root");
+    for (i, d) in defs.iter().enumerate() {
+        for l in [FracLayout::Stacked, FracLayout::Inline] {
+            for f in d.formulas() {
+                fragments.push((format!("definition {i} ({l:?})"), latex_with(&f, l)));
+            }
+            let line = definitions_latex(std::slice::from_ref(d), l).expect("a line");
+            for f in fragments_of_report(&line) {
+                fragments.push((format!("definition line {i} ({l:?})"), f));
+            }
+        }
+    }
+    katex_check_named(&fragments);
 }

@@ -1,7 +1,7 @@
 //! The conversion of every value type into a [`Formula`]: scalars, dual numbers, quaternions,
 //! and dual quaternions in each [`Layout`].
 
-use super::{Delim, Formula, Symbol};
+use super::{Delim, Formula, GeneratorDefinition, Symbol, definitions_of};
 use crate::algebra::{Dual, DualQuaternion, Quaternion};
 use crate::scalar::{Quadratic, Rational};
 use num_bigint::BigInt;
@@ -16,6 +16,14 @@ use num_traits::{FromPrimitive, One, Signed as _};
 pub trait ToFormula {
     /// The presentation of `self`.
     fn to_formula(&self) -> Formula;
+
+    /// The definitions of the named symbols that the presentation uses and a reader must be
+    /// told — a number field's generator `c`, with `c = cos(2π/7)` and its minimal polynomial —
+    /// each once. None by default; [`Real`](crate::scalar::Real) gives its generators', and the
+    /// algebras collect their coefficients'. Every output of a derivation states them.
+    fn definitions(&self) -> Vec<GeneratorDefinition> {
+        Vec::new()
+    }
 }
 
 impl ToFormula for Formula {
@@ -27,6 +35,10 @@ impl ToFormula for Formula {
 impl<T: ToFormula + ?Sized> ToFormula for &T {
     fn to_formula(&self) -> Formula {
         (**self).to_formula()
+    }
+
+    fn definitions(&self) -> Vec<GeneratorDefinition> {
+        (**self).definitions()
     }
 }
 
@@ -108,6 +120,10 @@ impl<T: ToFormula> ToFormula for Dual<T> {
     fn to_formula(&self) -> Formula {
         Formula::dual(self.real.to_formula(), self.dual.to_formula())
     }
+
+    fn definitions(&self) -> Vec<GeneratorDefinition> {
+        definitions_of([&self.real, &self.dual])
+    }
 }
 
 /// `w + x i + y j + z k`.
@@ -120,12 +136,20 @@ impl<T: ToFormula> ToFormula for Quaternion<T> {
             self.z.to_formula(),
         )
     }
+
+    fn definitions(&self) -> Vec<GeneratorDefinition> {
+        definitions_of(self.coefficient_refs())
+    }
 }
 
 /// The paper's layout, [`Layout::Paper`].
 impl<T: ToFormula> ToFormula for DualQuaternion<T> {
     fn to_formula(&self) -> Formula {
         dual_quaternion_formula(self, Layout::Paper)
+    }
+
+    fn definitions(&self) -> Vec<GeneratorDefinition> {
+        definitions_of(self.coefficient_refs())
     }
 }
 

@@ -19,8 +19,10 @@ use num_traits::{One, Signed as _, Zero};
 use std::borrow::Cow;
 
 mod convert;
+mod definition;
 
 pub use convert::{Layout, ToFormula, dual_quaternion_formula};
+pub use definition::{GeneratorDefinition, definitions_of, merge_definitions};
 
 /// A named symbol (`ε`, `i`, `\alpha`, …) with its spelling in each backend.
 ///
@@ -101,6 +103,14 @@ impl Symbol {
             plain: Cow::Owned(crate::escape::plain_identifier(&text)),
             text: Cow::Owned(text),
         }
+    }
+
+    /// The same symbol with another text (Unicode) spelling, e.g. `cos(2π/7)` where the plain
+    /// one is `cos(2*pi/7)`.
+    #[must_use]
+    pub fn with_text(mut self, text: impl Into<Cow<'static, str>>) -> Self {
+        self.text = text.into();
+        self
     }
 
     /// The LaTeX spelling, e.g. `\varepsilon`.

@@ -4,7 +4,7 @@
 //! Widths are in "digits": the width of one digit in display math (5 pt at 10 pt type), so an
 //! article's text width (345 pt) is about 69. The estimate errs on the wide side.
 
-use crate::formula::{Formula, FracLayout, Prec};
+use crate::formula::{Formula, FracLayout, Prec, Slot, Symbol, needs_parens};
 
 /// The estimated width of `f` set in display math, in digits.
 pub(crate) fn width(f: &Formula, l: FracLayout) -> f64 {
@@ -75,6 +75,16 @@ pub(crate) fn split_sum(value: &Formula, budget: f64, l: FracLayout) -> Vec<Vec<
     lines
 }
 
+/// The factor of a product that is set in parentheses (a group, or a sum) and is the widest of
+/// those: where a product too wide for a row is broken.
+fn wide_factor(fs: &[Formula], l: FracLayout) -> Option<usize> {
+    fs.iter()
+        .enumerate()
+        .filter(|(_, f)| matches!(f, Formula::Group(_)) || needs_parens(f, Slot::Factor, l))
+        .max_by(|(_, a), (_, b)| width(a, l).total_cmp(&width(b, l)))
+        .map(|(i, _)| i)
+}
+
 /// A piece of a term being broken across rows.
 enum Tok {
     /// Opens a delimited part: `lead`, then `text` (ending in `\left(`), closed by `close`.
@@ -90,8 +100,9 @@ enum Tok {
         body: String,
         width: f64,
     },
-    /// Closes the innermost open part.
-    Close(String),
+    /// Closes the innermost open part: the text (`\right)`, and what follows the parentheses,
+    /// ` i`) and its width.
+    Close(String, f64),
 }
 
 /// `term` as a sum term: its sign as a lead (`" + "` or `" - "`) and its LaTeX without the sign.
@@ -142,19 +153,32 @@ fn flatten(f: &Formula, lead: &'static str, budget: f64, l: FracLayout, out: &mu
             });
             flatten(x, "", budget, l, out);
         }
-        Formula::Product(fs) if matches!(fs.last(), Some(Formula::Group(_))) => {
-            let Some(Formula::Group(inner)) = fs.last() else {
+        Formula::Product(fs) if wide_factor(fs, l).is_some() => {
+            let Some(at) = wide_factor(fs, l) else {
                 return;
             };
-            let head = Formula::Product(fs[..fs.len() - 1].to_vec());
+            // the product with a placeholder for the factor that is broken inside its
+            // parentheses: the LaTeX around the placeholder is the head and the tail, with the
+            // spacing the whole product has (the factor starts with `\left(`, as the
+            // placeholder starts with a non-letter)
+            const HOLE: &str = "\u{1}";
+            let mut holed = fs.clone();
+            holed[at] = Formula::sym(Symbol::from_static(HOLE, HOLE));
+            let whole = latex(&Formula::Product(holed));
+            let (head, tail) = whole.split_once(HOLE).unwrap_or((whole.as_str(), ""));
+            let inner = match &fs[at] {
+                Formula::Group(x) => x.as_ref(),
+                other => other,
+            };
+            let tail_width = fs[at + 1..].iter().map(|x| width(x, l) + 0.3).sum::<f64>();
             out.push(Tok::Open {
                 lead,
-                text: format!(r"{}\left(", latex(&head)),
+                text: format!(r"{head}\left("),
                 close: r"\right)".to_owned(),
-                width: width(&head, l) + 1.2,
+                width: fs[..at].iter().map(|x| width(x, l) + 0.3).sum::<f64>() + 1.2,
             });
             flatten(inner, "", budget, l, out);
-            out.push(Tok::Close(r"\right)".to_owned()));
+            out.push(Tok::Close(format!(r"\right){tail}"), tail_width + 1.2));
         }
         Formula::Tuple { delim, items } => {
             let (open, close) = delim.chars();
@@ -167,13 +191,22 @@ fn flatten(f: &Formula, lead: &'static str, budget: f64, l: FracLayout, out: &mu
             for (idx, item) in items.iter().enumerate() {
                 flatten(item, if idx == 0 { "" } else { ", " }, budget, l, out);
             }
-            out.push(Tok::Close(format!(r"\right{close}")));
+            out.push(Tok::Close(format!(r"\right{close}"), 1.2));
         }
         _ => out.push(Tok::Item {
             lead,
             body: latex(f),
             width: w,
         }),
+    }
+}
+
+/// The width of the lead before a piece: a binary sign (as in [`width`] of a sum) or a comma.
+fn lead_width(lead: &str) -> f64 {
+    match lead {
+        " + " | " - " => 2.6,
+        ", " => 1.6,
+        _ => 0.0,
     }
 }
 
@@ -205,6 +238,7 @@ pub(crate) fn break_term(term: &Formula, budget: f64, l: FracLayout) -> Option<V
                 used += width;
             }
             Tok::Item { lead, body, width } => {
+                let width = width + lead_width(lead);
                 if has_content && used + width > budget {
                     if lead == ", " {
                         row.push(',');
@@ -229,9 +263,10 @@ pub(crate) fn break_term(term: &Formula, budget: f64, l: FracLayout) -> Option<V
                 used += width;
                 has_content = true;
             }
-            Tok::Close(text) => {
+            Tok::Close(text, width) => {
                 row.push_str(&text);
                 open.pop();
+                used += width;
             }
         }
     }

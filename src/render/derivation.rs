@@ -8,7 +8,8 @@ use super::breaking::{break_term, split_sum, width};
 use super::latex::latex_with;
 use super::text::text;
 use crate::formula::{
-    Delim, Formula, FracLayout, Layout, Symbol, ToFormula, dual_quaternion_formula,
+    Delim, Formula, FracLayout, GeneratorDefinition, Layout, Symbol, ToFormula, definitions_of,
+    dual_quaternion_formula, merge_definitions,
 };
 use crate::trace::{Derivation, Label, Note, NotePart, Operation, Step, Value};
 
@@ -64,6 +65,83 @@ pub fn value_formula<T: ToFormula>(value: &Value<T>, layout: Layout) -> Formula 
         Value::Point(p) => Formula::tuple(Delim::Square, p.iter().map(ToFormula::to_formula)),
         Value::Angle { numer, denom } => angle_formula(*numer, *denom),
     }
+}
+
+/// The definitions of the named symbols in a step's value (see [`ToFormula::definitions`]).
+pub fn value_definitions<T: ToFormula>(value: &Value<T>) -> Vec<GeneratorDefinition> {
+    definitions_of(value.coefficients())
+}
+
+/// The definitions that the values of `steps` need, each once, in order of first appearance.
+pub(crate) fn steps_definitions<'s, T: ToFormula + 's>(
+    steps: impl IntoIterator<Item = &'s Step<T>>,
+) -> Vec<GeneratorDefinition> {
+    let mut out = Vec::new();
+    for step in steps {
+        merge_definitions(&mut out, value_definitions(&step.value));
+    }
+    out
+}
+
+/// The clauses of one definition as `(latex, text)` pairs: its closed form
+/// (`c = \cos\frac{2\pi}{7}`), or `θ ≈ 1.2599…` when it has none, then its equation.
+fn definition_clauses(def: &GeneratorDefinition, l: FracLayout) -> Vec<(String, String)> {
+    let first = match &def.value {
+        Some(v) => (latex_with(v, l), text(v)),
+        None => {
+            let approx = def.approximation.to_formula();
+            let sym = Formula::sym(def.symbol.clone());
+            (
+                format!(
+                    r"{} \approx {}",
+                    latex_with(&sym, l),
+                    latex_with(&approx, l)
+                ),
+                format!("{} ≈ {}", text(&sym), text(&approx)),
+            )
+        }
+    };
+    vec![first, (latex_with(&def.equation, l), text(&def.equation))]
+}
+
+/// The LaTeX math of `defs`, one fragment per clause (what KaTeX checks).
+pub(crate) fn definitions_math(defs: &[GeneratorDefinition], l: FracLayout) -> Vec<String> {
+    defs.iter()
+        .flat_map(|d| definition_clauses(d, l))
+        .map(|(latex, _)| latex)
+        .collect()
+}
+
+/// The line that says what the symbols mean, in LaTeX text mode:
+/// `where $c = \cos\frac{2\pi}{7}$, $8 c^3 + 4 c^2 - 4 c - 1 = 0$.`; `None` for no definitions.
+pub fn definitions_latex(defs: &[GeneratorDefinition], l: FracLayout) -> Option<String> {
+    let parts: Vec<String> = defs
+        .iter()
+        .map(|d| {
+            definition_clauses(d, l)
+                .into_iter()
+                .map(|(latex, _)| format!("${latex}$"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .collect();
+    (!parts.is_empty()).then(|| format!("where {}.", parts.join("; ")))
+}
+
+/// The same line as Unicode text: `where c = cos(2π/7), 8c³ + 4c² − 4c − 1 = 0`; `None` for
+/// no definitions.
+pub fn definitions_text(defs: &[GeneratorDefinition]) -> Option<String> {
+    let parts: Vec<String> = defs
+        .iter()
+        .map(|d| {
+            definition_clauses(d, FracLayout::Stacked)
+                .into_iter()
+                .map(|(_, text)| text)
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+        .collect();
+    (!parts.is_empty()).then(|| format!("where {}", parts.join("; ")))
 }
 
 /// The whole step as one equation, `label = rule = value`.
@@ -207,20 +285,57 @@ impl<T: ToFormula> Derivation<T> {
             .collect()
     }
 
-    /// The whole derivation as one `align*` block,
-    /// `\alpha &= \alpha_t \cdot \alpha_r \\ &= …`, long values broken at `+` and `-` into
-    /// rows that start with `\quad +`. Notes are not part of the block (the standalone
-    /// document sets them between the rows).
+    /// The definitions of the named symbols in the values (a number field's generator `c`,
+    /// see [`ToFormula::definitions`]), each once: what every output says after the steps.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::geometry::{names, rotation_with, Angle};
+    /// use exactdq::render::RenderOptions;
+    /// use exactdq::trace::Derivation;
+    /// use exactdq::Real;
+    /// let mut d = Derivation::new();
+    /// let axis = [0, 0, 1].map(Real::from);
+    /// rotation_with(axis, Angle::pi_fraction(4, 7)?, &names::ROTATION, &mut d)?;
+    /// assert_eq!(d.definitions().len(), 1);
+    /// // cos(2π/7) and sin(2π/7) lie in ℚ(cos(π/14)): its generator c names them
+    /// let text = d.to_text(&RenderOptions::default());
+    /// assert!(text.ends_with("(−3 c + 4 c³)k\nwhere c = cos(π/14), 64 c⁶ − 112 c⁴ + 56 c² − 7 = 0\n"));
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
     #[must_use]
-    pub fn to_align(&self, opts: &RenderOptions) -> String {
+    pub fn definitions(&self) -> Vec<GeneratorDefinition> {
+        steps_definitions(self.steps())
+    }
+
+    /// The `align*` block alone.
+    pub(crate) fn align_block(&self, opts: &RenderOptions) -> String {
         format!(
             "\\begin{{align*}}\n{}\n\\end{{align*}}\n",
             align_body(self.steps(), opts)
         )
     }
 
+    /// The whole derivation as one `align*` block,
+    /// `\alpha &= \alpha_t \cdot \alpha_r \\ &= …`, long values broken at `+` and `-` into
+    /// rows that start with `\quad +`. Notes are not part of the block (the standalone
+    /// document sets them between the rows). When a value uses a named symbol, a line of text
+    /// after the block says what it is ([`definitions_latex`]:
+    /// `where $c = \cos\frac{2\pi}{7}$, $8 c^3 + 4 c^2 - 4 c - 1 = 0$.`).
+    #[must_use]
+    pub fn to_align(&self, opts: &RenderOptions) -> String {
+        let mut out = self.align_block(opts);
+        if let Some(line) = definitions_latex(&self.definitions(), opts.fractions) {
+            out.push_str(&line);
+            out.push('\n');
+        }
+        out
+    }
+
     /// The derivation as Unicode text, one line per step (`α = α_t·α_r = √3/2 + 3/4ε + …`);
-    /// a conjugate says which one it is, and a note follows its step on an indented line.
+    /// a conjugate says which one it is, and a note follows its step on an indented line. A
+    /// last line says what the named symbols are ([`definitions_text`]:
+    /// `where c = cos(2π/7), 8c³ + 4c² − 4c − 1 = 0`), when a value uses one.
     #[must_use]
     pub fn to_text(&self, opts: &RenderOptions) -> String {
         let mut out = String::new();
@@ -237,6 +352,10 @@ impl<T: ToFormula> Derivation<T> {
                 out.push_str(&note_text(note));
                 out.push('\n');
             }
+        }
+        if let Some(line) = definitions_text(&self.definitions()) {
+            out.push_str(&line);
+            out.push('\n');
         }
         out
     }

@@ -2,7 +2,8 @@
 //! as LaTeX lines, as Unicode text and as JSON.
 
 use super::derivation::{
-    RenderOptions, align_rows, align_rows_of, note_latex, note_text, value_formula,
+    RenderOptions, align_rows, align_rows_of, definitions_latex, definitions_math, note_latex,
+    note_text, steps_definitions, value_definitions, value_formula,
 };
 use super::json::Json;
 use super::latex::latex_with;
@@ -13,6 +14,34 @@ use crate::escape::latex_text;
 use crate::formula::{Accent, Formula, Symbol, ToFormula};
 use crate::scalar::ToF64;
 use crate::trace::{Derivation, Label, Note, Operation, Step};
+
+/// The most rows a step may have and still be kept on one page.
+const UNBROKEN_ROWS: usize = 8;
+
+/// The rows of one step, joined by `\\*` (no page break inside a step: with
+/// `\allowdisplaybreaks` a page may break only between steps). A step of more than
+/// [`UNBROKEN_ROWS`] rows, which might not fit on a page, may break inside, but never after its
+/// first row (the rule stays with the value) nor before its last.
+fn step_rows<T: ToFormula>(step: &Step<T>, opts: &RenderOptions) -> String {
+    join_rows(&align_rows(step, opts))
+}
+
+fn join_rows(rows: &[String]) -> String {
+    let mut out = String::new();
+    for (idx, row) in rows.iter().enumerate() {
+        if idx > 0 {
+            let keep = rows.len() <= UNBROKEN_ROWS || idx == 1 || idx + 1 == rows.len();
+            out.push_str(if keep { " \\\\*\n" } else { " \\\\\n" });
+        }
+        out.push_str(row);
+    }
+    out
+}
+
+/// The definitions line after a block, as its own paragraph (empty when none is needed).
+fn where_paragraph(defs: &[crate::formula::GeneratorDefinition], opts: &RenderOptions) -> String {
+    definitions_latex(defs, opts.fractions).map_or_else(String::new, |line| format!("{line}\n"))
+}
 
 /// A derivation ready to print: a title, a one-paragraph summary, the steps, and optionally the
 /// f64 cross-check of one quantity (its label and the comparison).
@@ -89,13 +118,15 @@ impl<T: ToFormula + ToF64> Report<T> {
     /// The standalone LaTeX document (article + amsmath): the title, the summary, the given
     /// data, the steps in one `align*` (notes set between its rows with `\intertext`), the
     /// result, and the f64 cross-check as a table. `\allowdisplaybreaks` lets a long
-    /// derivation break across pages.
+    /// derivation break across pages, between steps only (the rows of one step are joined by
+    /// `\\*`). After each block whose values use a named symbol, a line says what it is
+    /// (`where $c = \cos\frac{2\pi}{7}$, $8 c^3 + 4 c^2 - 4 c - 1 = 0$.`).
     #[must_use]
     pub fn to_document(&self, opts: &RenderOptions) -> String {
         let l = opts.fractions;
         let (given, steps) = self.split();
         let mut doc = String::from(
-            "\\documentclass[11pt]{article}\n\\usepackage{amsmath}\n\\allowdisplaybreaks\n\
+            "\\documentclass[11pt]{article}\n\\usepackage{amsmath}\n\\allowdisplaybreaks\n\\predisplaypenalty=0\n\
              \\pagestyle{empty}\n\\begin{document}\n",
         );
         doc.push_str(&format!(
@@ -108,9 +139,14 @@ impl<T: ToFormula + ToF64> Report<T> {
         }
         if !given.is_empty() {
             doc.push_str("\\section*{Given}\n\\begin{align*}\n");
-            let rows: Vec<String> = given.iter().flat_map(|s| align_rows(s, opts)).collect();
+            let rows: Vec<String> = given.iter().map(|s| step_rows(s, opts)).collect();
             doc.push_str(&rows.join(" \\\\\n"));
-            doc.push_str("\n\\end{align*}\n\n");
+            doc.push_str("\n\\end{align*}\n");
+            doc.push_str(&where_paragraph(
+                &steps_definitions(given.iter().copied()),
+                opts,
+            ));
+            doc.push('\n');
         }
         if !steps.is_empty() {
             doc.push_str("\\section*{Steps}\n\\begin{align*}\n");
@@ -123,7 +159,7 @@ impl<T: ToFormula + ToF64> Report<T> {
                 if let Some(note) = &step.note {
                     notes.push(note_latex(note, l));
                 }
-                doc.push_str(&align_rows(step, opts).join(" \\\\\n"));
+                doc.push_str(&step_rows(step, opts));
                 let last = idx + 1 == steps.len();
                 let note = (!notes.is_empty()).then(|| {
                     let mut n = format!("{}: {}", latex_text("Note"), notes.join("; "));
@@ -145,12 +181,23 @@ impl<T: ToFormula + ToF64> Report<T> {
             if let Some(n) = after {
                 doc.push_str(&format!("{{\\small {n}}}\n"));
             }
+            doc.push_str(&where_paragraph(
+                &steps_definitions(steps.iter().copied()),
+                opts,
+            ));
             doc.push('\n');
         }
         if let Some(result) = steps.last() {
             doc.push_str("\\section*{Result}\n\\begin{align*}\n");
-            doc.push_str(&align_rows_of(&result.label, None, &result.value, opts).join(" \\\\\n"));
-            doc.push_str("\n\\end{align*}\n\n");
+            doc.push_str(&join_rows(&align_rows_of(
+                &result.label,
+                None,
+                &result.value,
+                opts,
+            )));
+            doc.push_str("\n\\end{align*}\n");
+            doc.push_str(&where_paragraph(&value_definitions(&result.value), opts));
+            doc.push('\n');
         }
         if let Some((label, check)) = &self.cross_check {
             doc.push_str(&format!(
@@ -181,8 +228,9 @@ impl<T: ToFormula + ToF64> Report<T> {
         doc
     }
 
-    /// LaTeX lines: the title as a `%` comment, the derivation as one `align*` block, then the
-    /// notes and the cross-check as `%` comments.
+    /// LaTeX lines: the title as a `%` comment, the derivation as one `align*` block (and the
+    /// `where …` line of its named symbols, if any), then the notes and the cross-check as `%`
+    /// comments.
     #[must_use]
     pub fn to_latex(&self, opts: &RenderOptions) -> String {
         let mut out = format!(
@@ -232,8 +280,8 @@ impl<T: ToFormula + ToF64> Report<T> {
         out
     }
 
-    /// JSON: `{"format", "version", "title", "summary", "steps": […], "cross_check"}` (see the
-    /// README's schema).
+    /// JSON: `{"format", "version", "title", "summary", "steps": […], "definitions": […],
+    /// "cross_check"}` (see the README's schema).
     #[must_use]
     pub fn to_json(&self) -> String {
         let check = match &self.cross_check {
@@ -255,6 +303,7 @@ impl<T: ToFormula + ToF64> Report<T> {
             ("title", Json::Str(one_line(&self.title))),
             ("summary", Json::Str(one_line(&self.summary))),
             ("steps", self.derivation.to_json_steps()),
+            ("definitions", self.derivation.to_json_definitions()),
             ("cross_check", check),
         ])
         .to_pretty();
@@ -264,7 +313,7 @@ impl<T: ToFormula + ToF64> Report<T> {
 
     /// Every piece of math the report's LaTeX outputs contain, for a validator: each step's
     /// fragment, the `align*` block, every formula in the notes (the steps' and the conjugates'),
-    /// and the cross-check's labels and numbers.
+    /// the definitions of named symbols, and the cross-check's labels and numbers.
     ///
     /// # Examples
     /// ```
@@ -278,7 +327,8 @@ impl<T: ToFormula + ToF64> Report<T> {
     pub fn latex_fragments(&self, opts: &RenderOptions) -> Vec<String> {
         let l = opts.fractions;
         let mut out = self.derivation.latex_fragments_with(opts);
-        out.push(self.derivation.to_align(opts));
+        out.push(self.derivation.align_block(opts));
+        out.extend(definitions_math(&self.derivation.definitions(), l));
         let math = |note: &Note, out: &mut Vec<String>| {
             for part in note.parts() {
                 if let crate::trace::NotePart::Math(f) = part {

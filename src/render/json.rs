@@ -9,6 +9,7 @@ use super::derivation::{angle_formula, note_text};
 use super::plain::plain;
 use super::text::text;
 use crate::escape::json_string;
+use crate::formula::GeneratorDefinition;
 use crate::formula::ToFormula;
 use crate::scalar::ToF64;
 use crate::trace::{Derivation, Step, Value};
@@ -143,13 +144,6 @@ fn value_json<T: ToFormula + ToF64>(value: &Value<T>) -> (Json, Json) {
 /// One step as a JSON object (see the README's schema).
 pub fn step_json<T: ToFormula + ToF64>(index: usize, step: &Step<T>) -> Json {
     let label = step.label.formula();
-    let formula_json = |f: &crate::formula::Formula| {
-        Json::object([
-            ("latex", Json::Str(super::latex(f))),
-            ("text", Json::Str(text(f))),
-            ("plain", Json::Str(plain(f))),
-        ])
-    };
     let (exact, float) = value_json(&step.value);
     Json::object([
         ("index", Json::Int(index as i64)),
@@ -174,8 +168,44 @@ pub fn step_json<T: ToFormula + ToF64>(index: usize, step: &Step<T>) -> Json {
     ])
 }
 
+/// A formula in its three spellings, `{"latex", "text", "plain"}`.
+fn formula_json(f: &crate::formula::Formula) -> Json {
+    Json::object([
+        ("latex", Json::Str(super::latex(f))),
+        ("text", Json::Str(text(f))),
+        ("plain", Json::Str(plain(f))),
+    ])
+}
+
+/// One definition of a named symbol as a JSON object (see the README's schema).
+pub fn definition_json(def: &GeneratorDefinition) -> Json {
+    Json::object([
+        (
+            "symbol",
+            formula_json(&crate::formula::Formula::sym(def.symbol.clone())),
+        ),
+        (
+            "definition",
+            def.value.as_ref().map_or(Json::Null, formula_json),
+        ),
+        ("equation", formula_json(&def.equation)),
+        (
+            "root_index",
+            Json::Int(i64::try_from(def.root_index).unwrap_or(i64::MAX)),
+        ),
+        ("f64", Json::Number(def.approximation)),
+    ])
+}
+
 /// # JSON
 impl<T: ToFormula + ToF64> Derivation<T> {
+    /// The definitions of the named symbols in the values, as a JSON array (see the README's
+    /// schema); empty when the values use none.
+    #[must_use]
+    pub fn to_json_definitions(&self) -> Json {
+        Json::Array(self.definitions().iter().map(definition_json).collect())
+    }
+
     /// The steps as a JSON array of step objects (see the README's schema).
     #[must_use]
     pub fn to_json_steps(&self) -> Json {
@@ -188,7 +218,8 @@ impl<T: ToFormula + ToF64> Derivation<T> {
         )
     }
 
-    /// The derivation as JSON text: `{"format": "exactdq-derivation", "version": 1, "steps": […]}`.
+    /// The derivation as JSON text:
+    /// `{"format": "exactdq-derivation", "version": 1, "steps": […], "definitions": […]}`.
     ///
     /// # Examples
     /// ```
@@ -204,6 +235,7 @@ impl<T: ToFormula + ToF64> Derivation<T> {
             ("format", Json::str("exactdq-derivation")),
             ("version", Json::Int(1)),
             ("steps", self.to_json_steps()),
+            ("definitions", self.to_json_definitions()),
         ])
         .to_pretty();
         s.push('\n');

@@ -76,12 +76,16 @@ mod text;
 mod walk;
 
 pub use crate::formula::{
-    Accent, Delim, Formula, FracLayout, Layout, Symbol, ToFormula, dual_quaternion_formula,
+    Accent, Delim, Formula, FracLayout, GeneratorDefinition, Layout, Symbol, ToFormula,
+    dual_quaternion_formula,
 };
-pub use derivation::{RenderOptions, note_latex, note_text, step_formula, value_formula};
+pub use derivation::{
+    RenderOptions, definitions_latex, definitions_text, note_latex, note_text, step_formula,
+    value_definitions, value_formula,
+};
 pub use document::Report;
-pub use json::{Json, step_json};
+pub use json::{Json, definition_json, step_json};
 pub use latex::{Latex, ToLatex, latex, latex_with, write_latex, write_latex_with};
 pub use plain::{Plain, ToPlain, plain, write_plain};
-pub use real::{GeneratorDefinition, definitions};
+pub use real::definitions;
 pub use text::{text, write_text};

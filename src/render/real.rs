@@ -21,7 +21,7 @@
 //! An invalid value (see [`Real::check`]) shows as `invalid`; its `Display` prints the error.
 
 use super::plain::write_plain;
-use crate::formula::{Formula, Symbol, ToFormula};
+use crate::formula::{Formula, GeneratorDefinition, Symbol, ToFormula};
 use crate::scalar::cyclotomic;
 use crate::scalar::real::{Bottom, BottomKind, QuadGen, QuadKind, Real, Repr, Tower};
 use crate::scalar::{Rational, Ring, Signed, ToF64};
@@ -294,6 +294,10 @@ impl ToFormula for Real {
             }
         }
     }
+
+    fn definitions(&self) -> Vec<GeneratorDefinition> {
+        definitions([self])
+    }
 }
 
 /// The plain form (`sqrt(2 + sqrt(2))/2`, `c^2 - 1/2`); an invalid value prints its error.
@@ -303,33 +307,6 @@ impl fmt::Display for Real {
             Err(e) => write!(f, "invalid value: {e}"),
             Ok(()) => write_plain(f, &self.to_formula()),
         }
-    }
-}
-
-/// What a named generator in a rendered [`Real`] stands for.
-#[derive(Clone, Debug, PartialEq)]
-pub struct GeneratorDefinition {
-    /// The symbol as it appears in values (`c`, `θ`).
-    pub symbol: Symbol,
-    /// Its value in closed form when it has one: `c = cos(2π/7)`.
-    pub value: Option<Formula>,
-    /// Its minimal polynomial equation with integer coefficients: `8c³ + 4c² − 4c − 1 = 0`.
-    pub equation: Formula,
-    /// Which real root of the equation it is, counting from the smallest (0).
-    pub root_index: usize,
-    /// Its value, rounded to `f64`.
-    pub approximation: f64,
-}
-
-impl GeneratorDefinition {
-    /// The definition as formulas: the closed form (if any), then the equation.
-    #[must_use]
-    pub fn formulas(&self) -> Vec<Formula> {
-        self.value
-            .iter()
-            .cloned()
-            .chain(std::iter::once(self.equation.clone()))
-            .collect()
     }
 }
 
@@ -350,20 +327,25 @@ fn equation(coefficients: &[BigInt], symbol: &Symbol) -> Formula {
 /// `cos(2πk/N)` reduced, as one symbol: `\cos\frac{2\pi}{7}` / `cos(2*pi/7)`.
 fn cos_of_turn(n: u64) -> Formula {
     let (p, q) = if n % 2 == 0 { (1, n / 2) } else { (2, n) };
-    let (latex_num, plain_num) = if p == 1 {
-        (r"\pi".to_string(), "pi".to_string())
+    let (latex_num, plain_num, text_num) = if p == 1 {
+        (r"\pi".to_string(), "pi".to_string(), "π".to_string())
     } else {
-        (format!(r"{p}\pi"), format!("{p}*pi"))
+        (format!(r"{p}\pi"), format!("{p}*pi"), format!("{p}π"))
     };
-    let (latex, plain) = if q == 1 {
-        (format!(r"\cos {latex_num}"), format!("cos({plain_num})"))
+    let (latex, plain, text) = if q == 1 {
+        (
+            format!(r"\cos {latex_num}"),
+            format!("cos({plain_num})"),
+            format!("cos({text_num})"),
+        )
     } else {
         (
             format!(r"\cos\frac{{{latex_num}}}{{{q}}}"),
             format!("cos({plain_num}/{q})"),
+            format!("cos({text_num}/{q})"),
         )
     };
-    Formula::sym(Symbol::new(latex, plain))
+    Formula::sym(Symbol::new(latex, plain).with_text(text))
 }
 
 /// The definition of the bottom generator `b` of `tower`.

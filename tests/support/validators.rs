@@ -182,8 +182,9 @@ fn json_string_at(s: &str) -> (String, &str) {
 
 /// The math fragments of a LaTeX report text such as `paper::report(Notation::Latex)` or a golden
 /// `*.latex*` file: every `\begin{align*}` … `\end{align*}` block (or another display
-/// environment) as one fragment, every other non-blank line as one fragment with its trailing
-/// `%` comment removed; lines that are only a comment are skipped. A standalone document
+/// environment) as one fragment, the `$…$` pieces of a line of text with inline math (the
+/// `where $c = …$` line after a block), every other non-blank line as one fragment with its
+/// trailing `%` comment removed; lines that are only a comment are skipped. A standalone document
 /// (`\documentclass`) is not a fragment text: this panics on one.
 pub fn fragments_of_report(text: &str) -> Vec<String> {
     assert!(
@@ -217,12 +218,40 @@ pub fn fragments_of_report(text: &str) -> Vec<String> {
             }
             continue;
         }
+        if let Some(math) = inline_math(trimmed) {
+            fragments.extend(math);
+            continue;
+        }
         fragments.push(trimmed.to_owned());
     }
     if let Some((end, _)) = block {
         panic!("fragments_of_report: a block is not closed by {end}");
     }
     fragments
+}
+
+/// For a line of text with inline math (`where $c = \cos\frac{2\pi}{7}$, $…$.`), the pieces
+/// between unescaped `$` pairs; `None` for a line without `$`. Panics on an unpaired `$`.
+fn inline_math(line: &str) -> Option<Vec<String>> {
+    let mut pieces = Vec::new();
+    let mut current: Option<String> = None;
+    let mut escaped = false;
+    for c in line.chars() {
+        match c {
+            '$' if !escaped => match current.take() {
+                Some(math) => pieces.push(math),
+                None => current = Some(String::new()),
+            },
+            c => {
+                escaped = c == '\\' && !escaped;
+                if let Some(math) = current.as_mut() {
+                    math.push(c);
+                }
+            }
+        }
+    }
+    assert!(current.is_none(), "an unpaired $ in {line:?}");
+    (!pieces.is_empty()).then_some(pieces)
 }
 
 /// The name of the display environment `line` opens (`align*`, …), if it opens one.

@@ -35,13 +35,31 @@ pub enum Error {
     },
     /// The square root of a negative number was asked for (the fields are real).
     NegativeSqrt {
-        /// The value, written out.
+        /// The value, written out (abbreviated when long).
         value: String,
+        /// The field it lives in (for example `"ℚ(√2)"` or `"f64"`).
+        field: String,
     },
-    /// An angle given as a rational multiple of π with a zero denominator.
+    /// The square root of a rational whose square-free part exactdq cannot determine: beyond
+    /// 64 bits a radicand is factored only by trial division with the primes below 10⁵ (and a
+    /// test for a square cofactor), a fixed bound of this version, not one of the
+    /// [`Limits`](crate::scalar::Limits).
+    UnfactoredRadicand {
+        /// The square root asked for, written out (abbreviated when long).
+        value: String,
+        /// The factor of the radicand that is left unfactored (abbreviated when long).
+        cofactor: String,
+        /// The bit length of that factor.
+        bits: u64,
+    },
+    /// An angle `p·π/q` that cannot be made: a zero denominator, or a numerator or denominator
+    /// that does not fit in 64 bits once reduced.
     InvalidAngle {
         /// The angle as given.
         angle: String,
+        /// What is wrong with it and what to do, as the rest of a sentence that starts with the
+        /// angle (`"has a zero denominator; write it as p·π/q with q ≠ 0"`).
+        reason: String,
     },
     /// A rotation axis of length zero.
     ZeroAxis,
@@ -57,13 +75,17 @@ pub enum Error {
         /// The value, written out.
         value: String,
     },
-    /// A field or a value grew past the configured [`Limits`](crate::scalar::Limits).
+    /// A field or a value grew past the configured [`Limits`](crate::scalar::Limits) (or past
+    /// a fixed bound of this version).
     LimitExceeded {
         /// The value (or operation) that needed more.
         value: String,
         /// The field it lives in, or would have needed.
         field: String,
-        /// The limit that was hit, with its current setting (`"field degree 128"`).
+        /// The limit that was hit, with its current setting: a field of
+        /// [`Limits`](crate::scalar::Limits) (`"Limits::max_degree = 128"`), which the message
+        /// then says how to raise, or a fixed bound of this version, described and marked as
+        /// such (`"1000 recombination subsets (fixed)"`).
         limit: String,
         /// How much was needed (`"degree 256"`, `"2000000 bits"`).
         needed: String,
@@ -97,6 +119,61 @@ pub enum Error {
         /// What was found.
         what: String,
     },
+    /// An error met while computing something larger: `error` is what went wrong, `context`
+    /// what was being computed (`"rotation by 23π/180 about (1, 2, 3)"`). The message is
+    /// `"{context}: {error}"`; [`Error::root`] is the underlying error (also
+    /// [`std::error::Error::source`]).
+    Context {
+        /// What was being computed, with its inputs.
+        context: String,
+        /// The error met.
+        error: Box<Error>,
+    },
+}
+
+/// The `limit` text of [`Error::LimitExceeded`] for the field-degree limit in force.
+pub(crate) fn degree_limit(limit: usize) -> String {
+    format!("Limits::max_degree = {limit}")
+}
+
+/// The `limit` text of [`Error::LimitExceeded`] for the coefficient-size limit in force.
+pub(crate) fn coefficient_limit(limit: u64) -> String {
+    format!("Limits::max_coefficient_bits = {limit}")
+}
+
+impl Error {
+    /// [`Error::InvalidAngle`] for `p·π/0`.
+    pub(crate) fn zero_denominator(p: i64) -> Error {
+        Error::InvalidAngle {
+            angle: format!("{p}π/0"),
+            reason: "has a zero denominator; write it as p·π/q with q ≠ 0".into(),
+        }
+    }
+
+    /// This error as met while computing `context` (see [`Error::Context`]).
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::Error;
+    /// let e = Error::ZeroAxis.context("the rotation of the example");
+    /// assert_eq!(e.root(), &Error::ZeroAxis);
+    /// assert!(e.to_string().starts_with("the rotation of the example: the rotation axis"));
+    /// ```
+    pub fn context(self, context: impl Into<String>) -> Error {
+        Error::Context {
+            context: context.into(),
+            error: Box::new(self),
+        }
+    }
+
+    /// The underlying error, without any [`Error::Context`] around it: match on this to
+    /// tell the kinds of error apart.
+    pub fn root(&self) -> &Error {
+        match self {
+            Error::Context { error, .. } => error.root(),
+            other => other,
+        }
+    }
 }
 
 impl fmt::Display for Error {
@@ -116,14 +193,25 @@ impl fmt::Display for Error {
             Error::InvalidRadicand { d, reason } => {
                 write!(f, "ℚ(√{d}) is not a quadratic field: {reason}")
             }
-            Error::NegativeSqrt { value } => write!(
+            Error::NegativeSqrt { value, field } => write!(
                 f,
-                "square root of the negative number {value}: the fields are real, so it has no square root"
+                "square root of the negative number {value} of {field}: the fields are real, \
+                 so it has no square root"
             ),
-            Error::InvalidAngle { angle } => write!(
+            Error::UnfactoredRadicand {
+                value,
+                cofactor,
+                bits,
+            } => write!(
                 f,
-                "the angle {angle} has a zero denominator; write it as p·π/q with q ≠ 0"
+                "{value}: the square-free part of the radicand could not be determined, because \
+                 exactdq factors radicands completely only up to 64 bits and beyond that only \
+                 divides out the primes below 100000 and a square, which leaves the {bits}-bit \
+                 factor {cofactor} unfactored. This bound is fixed (it is not one of the Limits): give a \
+                 radicand whose part beyond 64 bits is a square (√(2⁹⁰·3) is 2⁴⁵·√3), or define \
+                 the root by its polynomial, Real::root_of(x² − n, 1)"
             ),
+            Error::InvalidAngle { angle, reason } => write!(f, "the angle {angle} {reason}"),
             Error::ZeroAxis => write!(
                 f,
                 "the rotation axis is the zero vector, which has no direction; give a non-zero axis"
@@ -140,12 +228,20 @@ impl fmt::Display for Error {
                 field,
                 limit,
                 needed,
-            } => write!(
-                f,
-                "{value} in {field} needs {needed}, past the limit of {limit}; raise it with \
-                 Limits::set (or Limits::with for one computation), or keep the computation in \
-                 a smaller field"
-            ),
+            } => match limit.strip_suffix(" (fixed)") {
+                Some(bound) => write!(
+                    f,
+                    "{value} in {field} needs {needed}, past the bound of {bound}, which is \
+                     fixed in this version (it is not one of the Limits); keep the computation \
+                     smaller"
+                ),
+                None => write!(
+                    f,
+                    "{value} in {field} needs {needed}, past the limit {limit}; raise it with \
+                     Limits::set (or Limits::with for one computation), or keep the \
+                     computation in a smaller field"
+                ),
+            },
             Error::ReduciblePolynomial { poly, factors } => write!(
                 f,
                 "the polynomial {poly} is not irreducible over ℚ: {poly} = {factors}; give one \
@@ -166,11 +262,19 @@ impl fmt::Display for Error {
                 f,
                 "internal error in exactdq: {what}; please report this as a bug"
             ),
+            Error::Context { context, error } => write!(f, "{context}: {error}"),
         }
     }
 }
 
-impl std::error::Error for Error {}
+impl std::error::Error for Error {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Error::Context { error, .. } => Some(error.as_ref()),
+            _ => None,
+        }
+    }
+}
 
 /// A `Result` whose error is exactdq's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;

@@ -107,7 +107,7 @@ pub mod labels {
 ///
 /// # Errors
 /// The field's error when cos(π/6) or sin(π/6) is not in it (for example over [`Rational`]:
-/// "cos(π/6) is not in ℚ; it needs √3").
+/// "rotation by π/3 about (1/3, 2/3, 2/3): cos(π/6) is not in ℚ; it needs √3").
 ///
 /// # Examples
 /// The paper's result, exactly, and the same function in `f64`:

@@ -1,7 +1,12 @@
 //! Bad input gets a typed error with a message that says what was wrong and what to do.
 
-use exactdq::geometry::{Angle, rotation, rotation_cos_sin_half, transform_point};
-use exactdq::{DualQuaternion, Error, Field, Q3, Quadratic, Quaternion, Rational, Sqrt, rational};
+use exactdq::geometry::{Angle, rotation, rotation_about, rotation_cos_sin_half, transform_point};
+use exactdq::scalar::poly::Poly;
+use exactdq::scalar::{Limits, Real};
+use exactdq::{
+    DualQuaternion, Error, Field, Q3, Quadratic, Quaternion, Rational, Sqrt, Trig, rational,
+};
+use num_bigint::BigInt;
 
 fn q3(n: i64) -> Q3 {
     Q3::from(rational(n, 1))
@@ -21,10 +26,11 @@ fn zero_axis() {
 fn axis_length_not_in_the_field() {
     // |(1, 2, 3)| = √14 is not in ℚ(√3)
     let e = rotation([q3(1), q3(2), q3(3)], Angle::pi_fraction(1, 3).unwrap()).unwrap_err();
-    assert!(matches!(e, Error::NotInField { .. }), "{e:?}");
+    assert!(matches!(e.root(), Error::NotInField { .. }), "{e:?}");
     assert_eq!(
         e.to_string(),
-        "√(14) is not in ℚ(√3); it needs √14. Use a scalar type whose field contains it"
+        "rotation by π/3 about (1, 2, 3): √(14) is not in ℚ(√3); it needs √14. Use a scalar \
+         type whose field contains it"
     );
     // |(1, 1, 1)| = √3 is: the axis is normalised exactly
     let r = rotation([q3(1), q3(1), q3(1)], Angle::pi_fraction(1, 3).unwrap()).unwrap();
@@ -37,12 +43,64 @@ fn angle_not_in_the_field() {
     let e = rotation([q3(0), q3(0), q3(1)], Angle::pi_fraction(1, 4).unwrap()).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "cos(π/8) is not in ℚ(√3); it needs √(2 + √2). Use a scalar type whose field contains it"
+        "rotation by π/4 about (0, 0, 1): cos(π/8) is not in ℚ(√3); it needs √(2 + √2). Use a \
+         scalar type whose field contains it"
     );
     let e = rotation([q3(0), q3(0), q3(1)], Angle::pi_fraction(2, 7).unwrap()).unwrap_err();
     assert!(e.to_string().contains("number field of degree 3"), "{e}");
+}
+
+#[test]
+fn angles_that_cannot_be_made() {
     let e = Angle::pi_fraction(1, 0).unwrap_err();
-    assert!(e.to_string().contains("zero denominator"), "{e}");
+    assert!(matches!(e, Error::InvalidAngle { .. }));
+    assert_eq!(
+        e.to_string(),
+        "the angle 1π/0 has a zero denominator; write it as p·π/q with q ≠ 0"
+    );
+    // −π/2⁶³: its reduced denominator does not fit, and the message says so (not "zero")
+    let e = Angle::pi_fraction(1, i64::MIN).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "the angle 1π/(-9223372036854775808) = -π/9223372036854775808 has the denominator 2⁶³, \
+         which does not fit in 64 bits (an Angle keeps p and q as i64); its cosine would need a \
+         field of degree 2⁶¹, so give an angle with a smaller denominator"
+    );
+    // and the trig functions refuse it too, for the size of its field
+    assert!(matches!(
+        Real::cos_pi(1, i64::MIN),
+        Err(Error::LimitExceeded { .. })
+    ));
+    let e = Angle::pi_fraction(1, i64::MAX).unwrap().half().unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "the angle π/9223372036854775807 cannot be halved: the half angle's denominator \
+         2·9223372036854775807 does not fit in 64 bits (its cosine would need a field of degree \
+         beyond 2⁶¹); give an angle with a smaller denominator"
+    );
+}
+
+#[test]
+fn extreme_angles_agree_with_the_trig_functions() {
+    // 2⁶³π is a whole number of turns: the angle constructor and every Trig agree
+    let a = Angle::pi_fraction(i64::MIN, -1).unwrap();
+    assert_eq!(a, Angle::zero());
+    assert_eq!(Real::cos_pi(i64::MIN, -1).unwrap(), Real::from(1));
+    assert_eq!(
+        Rational::try_cos_sin_pi(i64::MIN, -1).unwrap(),
+        (rational(1, 1), rational(0, 1))
+    );
+    // 2⁶³π/3 ≡ −4π/3: cos −1/2, sin √3/2, in ℚ(√3) as in Real
+    let a = Angle::pi_fraction(i64::MIN, -3).unwrap();
+    assert_eq!((a.numer(), a.denom()), (-4, 3));
+    let (c, s) = Q3::try_cos_sin_pi(i64::MIN, -3).unwrap();
+    assert_eq!((c.clone(), s.clone()), Q3::try_cos_sin_pi(-4, 3).unwrap());
+    assert_eq!(s, Q3::new(rational(0, 1), rational(1, 2)));
+    let r = rotation([q3(0), q3(0), q3(1)], a).unwrap();
+    assert_eq!(
+        r,
+        rotation([q3(0), q3(0), q3(1)], Angle::pi_fraction(-4, 3).unwrap()).unwrap()
+    );
 }
 
 #[test]
@@ -108,6 +166,139 @@ fn invalid_radicands_and_negative_roots() {
         .unwrap_err();
     assert_eq!(
         e.to_string(),
-        "square root of the negative number 1 - 1·√3: the fields are real, so it has no square root"
+        "square root of the negative number 1 - 1·√3 of ℚ(√3): the fields are real, so it has no \
+         square root"
+    );
+}
+
+#[test]
+fn negative_square_roots_name_the_value_and_its_field() {
+    let e = (Real::from(-3) * Real::sqrt_of(2)).sqrt().unwrap_err();
+    assert!(matches!(e, Error::NegativeSqrt { .. }));
+    assert_eq!(
+        e.to_string(),
+        "square root of the negative number -3√2 of ℚ(√2): the fields are real, so it has no \
+         square root"
+    );
+    let e = Real::rational(-1, 4).sqrt().unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "square root of the negative number -1/4 of ℚ: the fields are real, so it has no square \
+         root"
+    );
+    let e = rational(-2, 3).try_sqrt().unwrap_err();
+    assert!(e.to_string().contains("-2/3 of ℚ:"), "{e}");
+    let e = (-2.0f64).try_sqrt().unwrap_err();
+    assert!(e.to_string().contains("-2 of f64:"), "{e}");
+    // a huge value is abbreviated: its first and last digits and its length
+    let e = Real::from(-(BigInt::from(3) << 1000u32))
+        .sqrt()
+        .unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "square root of the negative number -321452582155…208128 (302 digits) of ℚ: the fields \
+         are real, so it has no square root"
+    );
+}
+
+#[test]
+fn a_radicand_that_cannot_be_factored() {
+    // p·q for two 101-bit primes: no prime factor below 10⁵, beyond the 64 bits factored fully
+    let p: BigInt = (BigInt::from(1) << 100u32) + 277;
+    let q: BigInt = (BigInt::from(1) << 100u32) + 331;
+    let n: BigInt = &p * &q;
+    let e = Real::from(n.clone()).sqrt().unwrap_err();
+    assert!(
+        matches!(e, Error::UnfactoredRadicand { bits: 201, .. }),
+        "{e:?}"
+    );
+    assert_eq!(
+        e.to_string(),
+        format!(
+            "√({n}): the square-free part of the radicand could not be determined, because \
+             exactdq factors radicands completely only up to 64 bits and beyond that only \
+             divides out the primes below 100000 and a square, which leaves the 201-bit factor \
+             {n} unfactored. This bound is fixed (it is not one of the Limits): give a radicand \
+             whose part beyond 64 bits is a square (√(2⁹⁰·3) is 2⁴⁵·√3), or define the root by \
+             its polynomial, Real::root_of(x² − n, 1)"
+        )
+    );
+    // both ways out that the message names work
+    let two90 = Real::from(BigInt::from(3) << 90u32).sqrt().unwrap();
+    assert_eq!(
+        two90,
+        Real::from(BigInt::from(1) << 45u32) * Real::sqrt_of(3)
+    );
+    let poly = Poly::from_bigints(&[-n.clone(), BigInt::from(0), BigInt::from(1)]);
+    let root = Real::root_of(&poly, 1).unwrap();
+    assert_eq!(&root * &root, Real::from(n));
+    // with a square of a big prime and small primes around it, the root is found
+    let m = BigInt::from(12) * &p * &p;
+    assert_eq!(
+        Real::from(m).sqrt().unwrap(),
+        Real::from(BigInt::from(2) * &p) * Real::sqrt_of(3)
+    );
+}
+
+#[test]
+fn limits_name_the_limit_and_the_geometric_value() {
+    let r = |n: i64| Real::from(n);
+    // the rotation by 23° about (1, 2, 3) needs ℚ(2cos(2π/720), √7), degree 192
+    let e = rotation([r(1), r(2), r(3)], Angle::degrees(23)).unwrap_err();
+    assert!(matches!(e.root(), Error::LimitExceeded { .. }), "{e:?}");
+    assert_eq!(
+        e.to_string(),
+        "rotation by 23π/180 about (1, 2, 3): combining values of ℚ(2cos(2π/720)) and ℚ(√2, √7) \
+         in ℚ(2cos(2π/720), √7) needs degree 192, past the limit Limits::max_degree = 128; raise \
+         it with Limits::set (or Limits::with for one computation), or keep the computation in a \
+         smaller field"
+    );
+    assert_eq!(
+        std::error::Error::source(&e).map(|s| s.to_string()),
+        Some(e.root().to_string())
+    );
+    // through a point: the rotation itself is what fails, and says so
+    let e = rotation_about([r(1), r(2), r(3)], Angle::degrees(23), [r(1), r(0), r(0)]).unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("rotation by 23π/180 about (1, 2, 3): "),
+        "{e}"
+    );
+    // a coefficient past the size limit names the limit's field
+    let small = Limits {
+        max_coefficient_bits: 100,
+        ..Limits::current()
+    };
+    let e = Limits::with(small, || {
+        let x = Real::from(BigInt::from(3) << 60u32) + Real::sqrt_of(2);
+        (&x * &x).check().unwrap_err()
+    });
+    assert_eq!(
+        e.to_string(),
+        "a product in ℚ(√2) needs 124 bits, past the limit Limits::max_coefficient_bits = 100; \
+         raise it with Limits::set (or Limits::with for one computation), or keep the \
+         computation in a smaller field"
+    );
+}
+
+#[test]
+fn long_field_names_are_abbreviated() {
+    let r = |n: i64| Real::from(n);
+    // cos(π/34) about (1, 2, 3): six generators, one of them with a long nested radicand
+    let tight = Limits {
+        max_degree: 32,
+        ..Limits::current()
+    };
+    let e = Limits::with(tight, || {
+        rotation([r(1), r(2), r(3)], Angle::pi_fraction(1, 17).unwrap()).unwrap_err()
+    });
+    let text = e.to_string();
+    assert!(
+        text.contains("… (6 generators, degree 64)") && text.chars().count() < 600,
+        "{text}"
+    );
+    assert!(
+        text.starts_with("rotation by π/17 about (1, 2, 3): "),
+        "{text}"
     );
 }

@@ -173,7 +173,8 @@ fn over_the_rationals_the_example_says_what_it_needs() {
     let err = example_1::<Rational>().unwrap_err().to_string();
     assert_eq!(
         err,
-        "cos(π/6) is not in ℚ; it needs √3. Use a scalar type whose field contains it"
+        "rotation by π/3 about (1/3, 2/3, 2/3): cos(π/6) is not in ℚ; it needs √3. Use a scalar \
+         type whose field contains it"
     );
 }
 

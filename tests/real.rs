@@ -229,7 +229,8 @@ fn rotation_about_1_2_3_and_1_1_1() {
     // about (1, 2, 3) it needs √7 too: degree 192, past the default limit of 128 …
     let e = rotation([r(1), r(2), r(3)], Angle::degrees(23)).unwrap_err();
     assert!(
-        e.to_string().contains("past the limit of field degree 128"),
+        e.to_string()
+            .contains("past the limit Limits::max_degree = 128"),
         "{e}"
     );
     // … and fine with a higher one
@@ -278,7 +279,8 @@ fn negative_square_root() {
     let e = (r(1) - s(2)).sqrt().unwrap_err();
     assert_eq!(
         e.to_string(),
-        "square root of the negative number 1 - √2: the fields are real, so it has no square root"
+        "square root of the negative number 1 - √2 of ℚ(√2): the fields are real, so it has no \
+         square root"
     );
     assert!(matches!(e, Error::NegativeSqrt { .. }));
     assert!(s(-3).check().is_err());
@@ -294,14 +296,19 @@ fn degree_limit() {
     assert_eq!(
         e.to_string(),
         "combining values of ℚ(√2, √3) and ℚ(√5) in ℚ(√2, √3, √5) needs degree 8, past the limit \
-         of field degree 4; raise it with Limits::set (or Limits::with for one \
+         Limits::max_degree = 4; raise it with Limits::set (or Limits::with for one \
          computation), or keep the computation in a smaller field"
     );
     // geometry functions that return a Result report it
     let e = Limits::with(tight, || {
         rotation([r(1), r(2), r(3)], Angle::pi_fraction(1, 4).unwrap()).unwrap_err()
     });
-    assert!(matches!(e, Error::LimitExceeded { .. }), "{e}");
+    assert!(matches!(e.root(), Error::LimitExceeded { .. }), "{e}");
+    assert!(
+        e.to_string()
+            .starts_with("rotation by π/4 about (1, 2, 3): "),
+        "{e}"
+    );
 }
 
 #[test]
@@ -328,8 +335,8 @@ fn coefficient_limit() {
     assert_eq!(
         e.to_string(),
         format!(
-            "a product in ℚ(√2) needs {needed}, past the limit of 100 coefficient bits; raise it \
-             with Limits::set (or Limits::with for one computation), or keep the computation in \
+            "a product in ℚ(√2) needs {needed}, past the limit Limits::max_coefficient_bits = 100; \
+             raise it with Limits::set (or Limits::with for one computation), or keep the computation in \
              a smaller field"
         )
     );
@@ -363,8 +370,8 @@ fn reducible_polynomial() {
     assert_eq!(
         e.to_string(),
         "the root number 0 of x^200 - 2 in ℚ(θ) needs a polynomial of degree 200, past the limit \
-         of field degree 128; raise it with Limits::set (or Limits::with for one computation), \
-         or keep the computation in a smaller field"
+         Limits::max_degree = 128; raise it with Limits::set (or Limits::with for one \
+         computation), or keep the computation in a smaller field"
     );
 }
 

@@ -5,6 +5,12 @@ use crate::scalar::{pi_fraction_text, reduce_fraction};
 
 /// An exact angle `p·π/q`, kept in lowest terms with `q > 0`.
 ///
+/// Every angle whose reduced `p` and `q` fit in `i64` can be made. The only `i64` inputs whose
+/// reduced numerator does not fit are `p = i64::MIN` over a negative `q` (`2⁶³·π/|q|`); such
+/// an angle is brought into range by adding a multiple of 4π, which changes neither the cosine
+/// and sine of the angle nor those of its half, so a rotation by it is the same dual
+/// quaternion, and agrees with what [`Trig`](crate::Trig) answers for the same `(p, q)`.
+///
 /// # Examples
 /// ```
 /// use exactdq::geometry::Angle;
@@ -24,18 +30,52 @@ impl Angle {
     /// The angle `p·π/q`.
     ///
     /// # Errors
-    /// [`Error::InvalidAngle`] when `q` is zero (or the fraction cannot be normalised in 64 bits).
+    /// [`Error::InvalidAngle`] when `q` is zero, or when the reduced denominator is 2⁶³ (`q =
+    /// i64::MIN` with `p` odd), which does not fit in an `i64` (its cosine would need a field
+    /// of degree 2⁶¹ anyway).
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::geometry::Angle;
+    /// use exactdq::scalar::Real;
+    /// // 2⁶³·π is a whole number of turns: the angle 0, as cos and sin say
+    /// assert_eq!(Angle::pi_fraction(i64::MIN, -1)?, Angle::zero());
+    /// assert_eq!(Real::cos_pi(i64::MIN, -1)?, Real::from(1));
+    /// assert!(Angle::pi_fraction(1, i64::MIN).is_err());
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
     pub fn pi_fraction(p: i64, q: i64) -> Result<Self> {
         if q == 0 {
-            return Err(Error::InvalidAngle {
-                angle: format!("{p}π/0"),
-            });
+            return Err(Error::zero_denominator(p));
         }
-        let (p, q) = reduce_fraction(p, q);
-        match (i64::try_from(p), i64::try_from(q)) {
-            (Ok(p), Ok(q)) => Ok(Angle { p, q }),
-            _ => Err(Error::InvalidAngle {
-                angle: format!("{p}π/{q} (numerator or denominator beyond 64 bits)"),
+        let (rp, rq) = reduce_fraction(p, q);
+        let Ok(q_reduced) = i64::try_from(rq) else {
+            return Err(Error::InvalidAngle {
+                angle: format!("{p}π/({q})"),
+                reason: format!(
+                    "= {} has the denominator 2⁶³, which does not fit in 64 bits (an Angle \
+                     keeps p and q as i64); its cosine would need a field of degree 2⁶¹, so \
+                     give an angle with a smaller denominator",
+                    pi_fraction_text_wide(rp, rq)
+                ),
+            });
+        };
+        // only 2⁶³ (from i64::MIN over a negative q) does not fit: subtract multiples of 4π,
+        // p ↦ p − 4q·k, into (−2q, 2q]; q is odd here, since p is a power of two
+        let four_q = 4 * rq;
+        let mut p_in = rp.rem_euclid(four_q);
+        if p_in > 2 * rq {
+            p_in -= four_q;
+        }
+        match i64::try_from(if i64::try_from(rp).is_ok() { rp } else { p_in }) {
+            Ok(p) => Ok(Angle { p, q: q_reduced }),
+            Err(_) => Err(Error::InvalidAngle {
+                angle: format!("{p}π/({q})"),
+                reason: format!(
+                    "= {}: its numerator does not fit in 64 bits, even after subtracting whole \
+                     multiples of 4π; give an angle with a smaller denominator",
+                    pi_fraction_text_wide(rp, rq)
+                ),
             }),
         }
     }
@@ -79,7 +119,13 @@ impl Angle {
         match self.q.checked_mul(2) {
             Some(q) => Ok(Angle { p: self.p, q }),
             None => Err(Error::InvalidAngle {
-                angle: format!("{self}/2 (denominator beyond 64 bits)"),
+                angle: format!("{self}"),
+                reason: format!(
+                    "cannot be halved: the half angle's denominator 2·{} does not fit in 64 \
+                     bits (its cosine would need a field of degree beyond 2⁶¹); give an angle \
+                     with a smaller denominator",
+                    self.q
+                ),
             }),
         }
     }
@@ -88,6 +134,17 @@ impl Angle {
     pub fn to_radians_f64(&self) -> f64 {
         self.p as f64 / self.q as f64 * std::f64::consts::PI
     }
+}
+
+/// `pπ/q` for a reduced fraction in 128 bits.
+fn pi_fraction_text_wide(p: i128, q: i128) -> String {
+    let head = match p {
+        0 => return "0".into(),
+        1 => "π".to_string(),
+        -1 => "-π".to_string(),
+        _ => format!("{p}π"),
+    };
+    if q == 1 { head } else { format!("{head}/{q}") }
 }
 
 impl std::fmt::Display for Angle {
@@ -117,6 +174,36 @@ mod tests {
             Angle { p: 1, q: 3 }
         );
         assert!(Angle::pi_fraction(1, i64::MAX).unwrap().half().is_err());
-        assert!(Angle::pi_fraction(i64::MIN, -1).is_err()); // 2^63 does not fit
+    }
+
+    #[test]
+    fn extreme_fractions_agree_with_trig() {
+        use crate::scalar::{Real, Trig};
+        // 2⁶³π ≡ 0, 2⁶³π/3 ≡ −4π/3 and 2⁶³π/5 ≡ 8π/5 (mod 4π): the same cos and sin as Trig gives for (p, q)
+        for (p, q, want) in [
+            (i64::MIN, -1, (0, 1)),
+            (i64::MIN, -3, (-4, 3)),
+            (i64::MIN, -5, (8, 5)),
+        ] {
+            let a = Angle::pi_fraction(p, q).unwrap();
+            assert_eq!((a.p, a.q), want, "{p}/{q}");
+            assert_eq!(
+                Real::try_cos_sin_pi(a.p, a.q).unwrap(),
+                Real::try_cos_sin_pi(p, q).unwrap(),
+                "{p}/{q}"
+            );
+            let h = a.half().unwrap();
+            let exact_half = Real::try_cos_sin_pi(p / 2, q).unwrap(); // p even: 2⁶²π/|q|
+            assert_eq!(
+                Real::try_cos_sin_pi(h.p, h.q).unwrap(),
+                exact_half,
+                "{p}/{q}"
+            );
+        }
+        // i64::MIN with a positive q fits as it is
+        assert_eq!(Angle::pi_fraction(i64::MIN, 1).unwrap().p, i64::MIN);
+        // a denominator of 2⁶³ cannot be kept
+        let e = Angle::pi_fraction(1, i64::MIN).unwrap_err().to_string();
+        assert!(e.contains("2⁶³") && !e.contains("zero denominator"), "{e}");
     }
 }

@@ -48,5 +48,23 @@ pub(crate) fn check_all<'a, T: crate::Ring + 'a>(
     values.into_iter().try_for_each(|v| v.check())
 }
 
+/// `e` as met while computing `what()` ([`Error::Context`](crate::Error::Context)): the
+/// scalar's errors (a value not in the field, a limit passed) then say which geometric value
+/// needed them. The geometry's own errors, which already say so (a zero axis, a non-unit
+/// half-angle pair), and errors that already have a context are left as they are.
+pub(crate) fn in_context(e: crate::Error, what: impl FnOnce() -> String) -> crate::Error {
+    use crate::Error;
+    match e {
+        Error::ZeroAxis | Error::NotUnit { .. } | Error::Context { .. } => e,
+        e => e.context(what()),
+    }
+}
+
+/// `(1, 2, 3)`: a vector in messages.
+pub(crate) fn vector_text<T: crate::Ring>(v: &Vector3<T>) -> String {
+    let [x, y, z] = v;
+    format!("({}, {}, {})", x.describe(), y.describe(), z.describe())
+}
+
 /// A vector of three scalars `(x, y, z)`.
 pub type Vector3<T> = [T; 3];

@@ -208,11 +208,19 @@ pub fn rotation_about<T: Trig + Sqrt>(
     angle: Angle,
     p: Vector3<T>,
 ) -> Result<DualQuaternion<T>> {
-    let r = rotation(u, angle)?;
+    let r = rotation(u.clone(), angle)?;
     let back = translation(p.clone().map(|c| -c));
-    let there = translation(p);
+    let there = translation(p.clone());
     let m = &(&there * &r) * &back;
-    check_all(m.coefficient_refs())?;
+    check_all(m.coefficient_refs()).map_err(|e| {
+        super::in_context(e, || {
+            format!(
+                "rotation by {angle} about {} through {}",
+                super::vector_text(&u),
+                super::vector_text(&p)
+            )
+        })
+    })?;
     Ok(m)
 }
 

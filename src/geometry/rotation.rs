@@ -1,6 +1,6 @@
 //! Rotations about axes through the origin: α_r = cos(φ/2) + sin(φ/2)(u₁ i + u₂ j + u₃ k).
 
-use super::{Angle, Vector3, check_all, names};
+use super::{Angle, Vector3, check_all, in_context, names, vector_text};
 use crate::algebra::{DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
 use crate::formula::{Accent, Formula, Symbol};
@@ -51,7 +51,9 @@ pub fn normalize_axis<T: Sqrt>(u: Vector3<T>) -> Result<Vector3<T>> {
 ///
 /// # Errors
 /// [`Error::ZeroAxis`]; [`Error::NotInField`] when the axis length or cos(φ/2), sin(φ/2) are not
-/// in the field (the message says what they need, e.g. `√(2 + √2)` for φ = π/4).
+/// in the field (the message says what they need, e.g. `√(2 + √2)` for φ = π/4). The scalar's
+/// errors come inside [`Error::Context`] naming the rotation (`rotation by π/4 about (1, 2, 3):
+/// …`); [`Error::root`] is the error itself.
 ///
 /// # Examples
 /// The paper's rotation by π/3 about (1/3, 2/3, 2/3):
@@ -88,13 +90,18 @@ pub fn rotation_with<T: Trig + Sqrt>(
     names: &Names<2>,
     trace: &mut impl Trace<T>,
 ) -> Result<DualQuaternion<T>> {
-    let half = angle.half()?;
-    let (c, s) = T::try_cos_sin_pi(half.numer(), half.denom())?;
-    check_all([&c, &s])?;
+    let context = |e| {
+        in_context(e, || {
+            format!("rotation by {angle} about {}", vector_text(&u))
+        })
+    };
+    let half = angle.half().map_err(context)?;
+    let (c, s) = T::try_cos_sin_pi(half.numer(), half.denom()).map_err(context)?;
+    check_all([&c, &s]).map_err(context)?;
     let [axis, phi] = &names.inputs;
     let mut normalised = false;
     let unit = if trace.enabled() {
-        let unit = normalize_axis(u.clone())?;
+        let unit = normalize_axis(u.clone()).map_err(context)?;
         normalised = unit != u;
         if normalised {
             trace.step(|| {
@@ -108,10 +115,10 @@ pub fn rotation_with<T: Trig + Sqrt>(
         }
         unit
     } else {
-        normalize_axis(u)?
+        normalize_axis(u.clone()).map_err(context)?
     };
     let alpha = from_unit_axis(unit, c, s);
-    check_all(alpha.coefficient_refs())?;
+    check_all(alpha.coefficient_refs()).map_err(context)?;
     trace.step(|| {
         let axis_used = if normalised {
             axis.with_accent(Accent::Hat)
@@ -148,7 +155,8 @@ pub fn rotation_with<T: Trig + Sqrt>(
 ///
 /// # Errors
 /// [`Error::ZeroAxis`]; the square-root error of a non-unit axis whose length is not in the
-/// field; [`Error::NotUnit`] when, in an exact field, c² + s² ≠ 1.
+/// field, inside [`Error::Context`] naming the rotation; [`Error::NotUnit`] when, in an exact
+/// field, c² + s² ≠ 1.
 ///
 /// # Examples
 /// ```
@@ -175,9 +183,19 @@ pub fn rotation_cos_sin_half<T: Sqrt>(u: Vector3<T>, c: T, s: T) -> Result<DualQ
             ),
         });
     }
-    let u = normalize_axis(u)?;
-    let r = from_unit_axis(u, c, s);
-    check_all(r.coefficient_refs())?;
+    let context = |e| {
+        in_context(e, || {
+            format!(
+                "rotation with the half-angle cosine and sine ({}, {}) about {}",
+                c.describe(),
+                s.describe(),
+                vector_text(&u)
+            )
+        })
+    };
+    let unit = normalize_axis(u.clone()).map_err(context)?;
+    let r = from_unit_axis(unit, c.clone(), s.clone());
+    check_all(r.coefficient_refs()).map_err(context)?;
     Ok(r)
 }
 

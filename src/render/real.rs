@@ -63,8 +63,9 @@ struct View<'a> {
     gens: &'a [QuadGen],
     d: usize,
     scale: BigInt,
-    /// The formulas √r_i of the nested generators, filled on first use.
-    roots: RefCell<Vec<Option<Formula>>>,
+    /// The formulas √r_i of the nested generators, filled on first use: `(t, √(r_i/t²))`, with
+    /// `t²` the square content of r_i as shown (see [`View::shown_square_part`]).
+    roots: RefCell<Vec<Option<(BigInt, Formula)>>>,
 }
 
 impl<'a> View<'a> {
@@ -82,7 +83,10 @@ impl<'a> View<'a> {
 
     /// θ^e·∏ g_i^{b_i} (mask over the first generators) as factors, coefficient excluded:
     /// the generator power, the merged prime root, then the nested roots in order.
-    fn monomial(&self, e: usize, mask: usize) -> Vec<Formula> {
+    /// The integer factor that the nested roots in `mask` bring out of their radicands
+    /// (`√(4c) = 2√c`), which the term's coefficient takes.
+    fn monomial(&self, e: usize, mask: usize) -> (BigInt, Vec<Formula>) {
+        let mut outside = BigInt::one();
         let mut factors = Vec::new();
         if e > 0 {
             if let Some(b) = self.bottom {
@@ -102,26 +106,56 @@ impl<'a> View<'a> {
             }
             match g.kind {
                 QuadKind::Prime(p) => primes *= p,
-                QuadKind::Nested => nested.push(self.root_of_generator(i, g)),
+                QuadKind::Nested => {
+                    let (t, root) = self.root_of_generator(i, g);
+                    outside *= t;
+                    nested.push(root);
+                }
             }
         }
         if !primes.is_one() {
             factors.push(Formula::sqrt(Formula::Int(primes)));
         }
         factors.extend(nested);
-        factors
+        (outside, factors)
     }
 
-    /// √r of the nested generator `i` (computed once per rendering).
-    fn root_of_generator(&self, i: usize, g: &QuadGen) -> Formula {
+    /// √r of the nested generator `i` as `t·√(r/t²)` (computed once per rendering): the stored
+    /// radicand is integral over θ, and written over the shown symbol (θ = 2c) it may have a
+    /// square content, which comes out (√(2θ)/2 = √(4c)/2 is shown as √c).
+    fn root_of_generator(&self, i: usize, g: &QuadGen) -> (BigInt, Formula) {
         if let Some(Some(f)) = self.roots.borrow().get(i) {
             return f.clone();
         }
-        let f = Formula::sqrt(self.element(i, &g.radicand, &BigInt::one()));
+        let t = self.shown_square_part(&g.radicand);
+        let f = (
+            t.clone(),
+            Formula::sqrt(self.element(i, &g.radicand, &(&t * &t))),
+        );
         if let Some(slot) = self.roots.borrow_mut().get_mut(i) {
             *slot = Some(f.clone());
         }
         f
+    }
+
+    /// The largest t such that t² divides every coefficient of the integral element `v` as
+    /// shown, over the powers of the shown symbol (coefficient j times scale^e, e = j mod d).
+    fn shown_square_part(&self, v: &[BigInt]) -> BigInt {
+        if self.scale.is_one() {
+            // shown as stored, whose square content is already taken out
+            return BigInt::one();
+        }
+        let content = v
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| !c.is_zero())
+            .fold(BigInt::zero(), |g, (j, c)| {
+                g.gcd(&(c * self.scale.pow((j % self.d) as u32)))
+            });
+        if content.is_zero() {
+            return BigInt::one();
+        }
+        square_root_part(&content)
     }
 
     /// `q·monomial` as one signed term: `3\sqrt{6}`, `\frac{\sqrt{3}}{2}`, `-\frac{c}{2}`.
@@ -151,8 +185,9 @@ impl<'a> View<'a> {
                 continue;
             }
             let (e, mask) = (j % self.d, j / self.d + mask_offset);
-            let q = Rational::new(c * self.scale.pow(e as u32), den.clone());
-            out.push(self.term(&q, self.monomial(e, mask)));
+            let (outside, factors) = self.monomial(e, mask);
+            let q = Rational::new(c * self.scale.pow(e as u32) * outside, den.clone());
+            out.push(self.term(&q, factors));
         }
         out
     }
@@ -255,9 +290,10 @@ impl<'a> View<'a> {
         if terms_new > 2 * terms_old || bits_new > bits_old + 32 {
             return None;
         }
-        let q = Rational::new(s, d2.clone());
+        let t = self.shown_square_part(&w);
+        let q = Rational::new(s * &t, d2.clone());
         let q = if sign == Ordering::Less { -q } else { q };
-        let root = Formula::sqrt(self.element(k - 1, &w, &BigInt::one()));
+        let root = Formula::sqrt(self.element(k - 1, &w, &(&t * &t)));
         Some(self.term(&q, vec![root]))
     }
 }

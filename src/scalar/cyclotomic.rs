@@ -528,7 +528,7 @@ impl RealCyclotomic {
             return Err(crate::Error::LimitExceeded {
                 value: format!("2cos(2π/{m})"),
                 field: format!("ℚ(2cos(2π/{m}))"),
-                limit: format!("field degree {limit}"),
+                limit: crate::error::degree_limit(limit),
                 needed: format!("degree {degree}"),
             });
         }

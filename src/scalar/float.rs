@@ -55,6 +55,7 @@ impl Sqrt for f64 {
         if *self < 0.0 {
             return Err(Error::NegativeSqrt {
                 value: self.to_string(),
+                field: "f64".into(),
             });
         }
         Ok(self.sqrt())

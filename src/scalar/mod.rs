@@ -32,6 +32,7 @@ mod quadratic;
 mod rational;
 pub mod real;
 mod round;
+mod square_free;
 mod trig;
 
 pub use quadratic::{Q3, Quadratic};

@@ -16,8 +16,9 @@
 //! job.
 
 use super::fraction::{CommonDenominator, normalize_group, reduce_group};
-use super::rational::{Rational, square_free_part};
+use super::rational::Rational;
 use super::round::ratio_to_f64;
+use super::square_free::square_free_part;
 use super::trig::cos_sin_in;
 use super::{Field, Ring, Signed, Sqrt, ToF64, Trig};
 use crate::error::{Error, Result};
@@ -394,12 +395,13 @@ impl<const D: i64> Ring for Quadratic<D> {
 
     /// `3 + 2·√2`, `-1/2·√3`.
     fn describe(&self) -> String {
+        use crate::scalar::real::rational_text as text;
         let (a, b) = (self.rational_part(), self.surd_part());
         match (a.is_zero(), b.is_zero()) {
-            (_, true) => a.to_string(),
-            (true, false) => format!("{b}·√{D}"),
-            (false, false) if b.is_negative() => format!("{a} - {}·√{D}", -b),
-            _ => format!("{a} + {b}·√{D}"),
+            (_, true) => text(&a),
+            (true, false) => format!("{}·√{D}", text(&b)),
+            (false, false) if b.is_negative() => format!("{} - {}·√{D}", text(&a), text(&-b)),
+            _ => format!("{} + {}·√{D}", text(&a), text(&b)),
         }
     }
 
@@ -560,6 +562,7 @@ impl<const D: i64> Sqrt for Quadratic<D> {
             Ordering::Less => {
                 return Err(Error::NegativeSqrt {
                     value: self.describe(),
+                    field: format!("ℚ(√{D})"),
                 });
             }
             Ordering::Equal => return Ok(Self::zero()),

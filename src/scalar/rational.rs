@@ -1,5 +1,6 @@
 //! ℚ: num-rational's `BigRational`, with the scalar traits.
 
+use super::square_free::square_free_part;
 use super::trig::cos_sin_in;
 use super::{Field, Ring, Signed, Sqrt, ToF64, Trig, round::ratio_to_f64};
 use crate::error::{Error, Result};
@@ -92,58 +93,6 @@ impl ToF64 for Rational {
     }
 }
 
-/// The square taken out of a positive integer and its square-free part: `n = k²·m`.
-///
-/// Trial division removes every prime `p` with `p³` at most the remaining cofactor; what is left
-/// then has at most two prime factors, so it is 1, a prime, a product of two primes, or a square,
-/// and a square root test tells them apart. Integers that fit in 64 bits (every radicand `D`)
-/// are handled exactly in machine words. Larger ones (only met in error messages) are tried up
-/// to 10⁵, so that no input makes this slow; beyond that `m` may keep a square factor, and the
-/// result is still a valid `k²·m`.
-pub(crate) fn square_free_part(n: &BigInt) -> (BigInt, BigInt) {
-    match u64::try_from(n) {
-        Ok(small) => {
-            // 2.1·10⁶ cubed is just under 2⁶⁴: every prime below the cube root of a u64 is tried
-            let (k, m) = split_square(small, 2_100_000);
-            (BigInt::from(k), BigInt::from(m))
-        }
-        Err(_) => split_square(n.clone(), 100_000),
-    }
-}
-
-/// `n = k²·m` by trial division with the primes up to `limit` (see [`square_free_part`]).
-fn split_square<N>(n: N, limit: u32) -> (N, N)
-where
-    N: num_integer::Integer + num_integer::Roots + Clone + From<u32>,
-{
-    let (mut rest, mut k, mut m) = (n, N::one(), N::one());
-    let mut p = 2u32;
-    while p <= limit {
-        let prime = N::from(p);
-        if prime.clone() * prime.clone() * prime.clone() > rest {
-            break;
-        }
-        let mut odd = false;
-        while (rest.clone() % prime.clone()).is_zero() {
-            rest = rest / prime.clone();
-            if odd {
-                k = k * prime.clone();
-            }
-            odd = !odd;
-        }
-        if odd {
-            m = m * prime;
-        }
-        p += if p == 2 { 1 } else { 2 };
-    }
-    let r = rest.sqrt();
-    if r.clone() * r.clone() == rest {
-        (k * r, m)
-    } else {
-        (k, m * rest)
-    }
-}
-
 impl Sqrt for Rational {
     /// The square root when numerator and denominator are perfect squares.
     ///
@@ -157,7 +106,8 @@ impl Sqrt for Rational {
     fn try_sqrt(&self) -> Result<Self> {
         if self.is_negative() {
             return Err(Error::NegativeSqrt {
-                value: self.to_string(),
+                value: crate::scalar::real::rational_text(self),
+                field: "ℚ".into(),
             });
         }
         let (n, d) = (self.numer(), self.denom());
@@ -203,43 +153,6 @@ mod tests {
             rational(-1, 4).try_sqrt(),
             Err(Error::NegativeSqrt { .. })
         ));
-        assert_eq!(
-            square_free_part(&BigInt::from(72)),
-            (BigInt::from(6), BigInt::from(2))
-        );
-        assert_eq!(
-            square_free_part(&BigInt::from(49)),
-            (BigInt::from(7), BigInt::from(1))
-        );
-        assert_eq!(
-            square_free_part(&BigInt::from(12)),
-            (BigInt::from(2), BigInt::from(3))
-        );
-        assert_eq!(
-            square_free_part(&BigInt::from(1)),
-            (BigInt::from(1), BigInt::from(1))
-        );
-        // 2^3 · 3^5 · 1000003^2 = (2·9·1000003)^2 · (2·3)
-        let n = BigInt::from(8 * 243) * BigInt::from(1_000_003u64) * BigInt::from(1_000_003u64);
-        assert_eq!(
-            square_free_part(&n),
-            (BigInt::from(18 * 1_000_003u64), BigInt::from(6))
-        );
-        // beyond 64 bits: 2^70 · 3 = (2^35)^2 · 3
-        let big = BigInt::from(3) << 70u32;
-        assert_eq!(
-            square_free_part(&big),
-            (BigInt::from(1u64 << 35), BigInt::from(3))
-        );
-        for n in 1..2000u32 {
-            let (k, m) = square_free_part(&BigInt::from(n));
-            assert_eq!(&k * &k * &m, BigInt::from(n));
-            let mm: u32 = m.try_into().unwrap();
-            assert!(
-                (2..mm).all(|p| mm % (p * p) != 0),
-                "{n}: {mm} is not square-free"
-            );
-        }
     }
 
     #[test]

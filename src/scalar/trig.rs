@@ -75,12 +75,16 @@ fn gcd(mut a: i128, mut b: i128) -> i128 {
 /// ```
 pub fn cos_pi_surd(p: i64, q: i64) -> Result<SurdForm> {
     if q == 0 {
-        return Err(Error::InvalidAngle {
-            angle: format!("{p}π/0"),
-        });
+        return Err(Error::zero_denominator(p));
     }
-    // reduce the angle to a/b·π with 0 ≤ a/b < 2, in lowest terms
     let (p, q) = reduce_fraction(p, q);
+    Ok(cos_surd(p, q))
+}
+
+/// [`cos_pi_surd`] for `p/q` in lowest terms with `0 < q ≤ 2⁶⁴` (128-bit arithmetic, so that
+/// every `i64` angle and its complement π/2 − pπ/q reduce without overflow).
+fn cos_surd(p: i128, q: i128) -> SurdForm {
+    // reduce the angle to a/b·π with 0 ≤ a/b < 2
     let (mut a, b) = (p.rem_euclid(2 * q), q);
     // cos is even about π: fold into [0, π]
     if a > b {
@@ -103,7 +107,7 @@ pub fn cos_pi_surd(p: i64, q: i64) -> Result<SurdForm> {
             radicand,
         }
     };
-    Ok(match (a, b) {
+    match (a, b) {
         (0, 1) => value((1, 1), (0, 1), 1),
         (1, 2) => value((0, 1), (0, 1), 1),
         (1, 3) => value((1, 2), (0, 1), 1),
@@ -117,7 +121,7 @@ pub fn cos_pi_surd(p: i64, q: i64) -> Result<SurdForm> {
         (3, 10) => SurdForm::Needs("√(10 - 2√5)".into()),
         (1, 12) | (5, 12) => SurdForm::Needs("√2 and √3 together (√6 ± √2)".into()),
         _ => SurdForm::Needs(beyond_one_root(a, b)),
-    })
+    }
 }
 
 /// What cos(aπ/b) needs when no single square root expresses it.
@@ -170,16 +174,11 @@ pub(crate) fn cos_sin_in<F>(
     make: impl Fn(Rational, Rational, i64) -> F,
 ) -> Result<(F, F)> {
     let cos = cos_pi_surd(p, q)?;
-    // sin(x) = cos(π/2 − x), and π/2 − pπ/q = (q − 2p)π/(2q)
-    let (sp, sq) = (q as i128 - 2 * p as i128, 2 * q as i128);
-    let sin = match (i64::try_from(sp), i64::try_from(sq)) {
-        (Ok(sp), Ok(sq)) => cos_pi_surd(sp, sq)?,
-        _ => {
-            return Err(Error::InvalidAngle {
-                angle: format!("{} (too large to reduce)", pi_fraction_text(p, q)),
-            });
-        }
-    };
+    // sin(x) = cos(π/2 − x), and π/2 − pπ/q = (q − 2p)π/(2q), reduced in 128 bits
+    let (rp, rq) = reduce_fraction(p, q);
+    let (sp, sq) = (rq - 2 * rp, 2 * rq);
+    let g = gcd(sp, sq).max(1);
+    let sin = cos_surd(sp / g, sq / g);
     let pick = |form: SurdForm, name: &str| match form {
         SurdForm::Value {
             rational,

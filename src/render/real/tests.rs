@@ -151,3 +151,18 @@ fn quadratic_subfields_of_cyclotomic_fields_show_radicals() {
     // a value of no quadratic subfield keeps the generator
     assert_eq!(plain(&Real::cos_pi(2, 7).unwrap()), "c");
 }
+
+#[test]
+fn square_content_of_a_shown_radicand_comes_out() {
+    // √c is stored as √(2θ)/2 (radicands are integral over θ = 2c): shown as √c, not √(4c)/2
+    let c = Real::cos_pi(2, 7).unwrap();
+    let root = c.sqrt().unwrap();
+    assert_eq!(both(&root), (r"\sqrt{c}".into(), "sqrt(c)".into()));
+    let three = (&c * &r(3)).sqrt().unwrap();
+    assert_eq!(plain(&three), "sqrt(3*c)");
+    // √(c/2) = √θ/2: the radicand θ = 2c has no square content, so it stays
+    let half = (&c * &Real::rational(1, 2)).sqrt().unwrap();
+    assert_eq!(plain(&half), "sqrt(2*c)/2");
+    // and the value printed is the value: 4·(√c)² = 4c
+    assert_eq!(&root * &root, c);
+}

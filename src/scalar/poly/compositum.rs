@@ -101,7 +101,7 @@ pub fn compositum(
                 g.short_text()
             ),
             field: "ℚ".into(),
-            limit: format!("field degree {limit}"),
+            limit: crate::error::degree_limit(limit),
             needed: format!("degree up to {}", m * n),
         });
     }

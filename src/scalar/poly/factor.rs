@@ -90,7 +90,7 @@ fn check_limits(f: &Poly, max_degree: usize, max_bits: u64) -> Result<()> {
         return Err(Error::LimitExceeded {
             value: format!("the factorisation of {}", f.short_text()),
             field: "ℚ[x]".into(),
-            limit: format!("field degree {max_degree}"),
+            limit: crate::error::degree_limit(max_degree),
             needed: format!("degree {n}"),
         });
     }
@@ -105,7 +105,7 @@ fn check_limits(f: &Poly, max_degree: usize, max_bits: u64) -> Result<()> {
         return Err(Error::LimitExceeded {
             value: format!("the factorisation of a polynomial of degree {n}"),
             field: "ℚ[x]".into(),
-            limit: format!("coefficient size {max_bits} bits"),
+            limit: crate::error::coefficient_limit(max_bits),
             needed: format!("{bits} bits"),
         });
     }
@@ -358,7 +358,7 @@ fn recombine(
                     return Err(Error::LimitExceeded {
                         value: format!("the factorisation of {what}"),
                         field: "ℚ[x]".into(),
-                        limit: format!("{MAX_SUBSETS} recombination subsets"),
+                        limit: format!("{MAX_SUBSETS} recombination subsets (fixed)"),
                         needed: format!("subsets of {} modular factors", remaining.len()),
                     });
                 }

@@ -176,7 +176,7 @@ impl Enclosures<'_> {
             return Err(Error::LimitExceeded {
                 value: what(),
                 field: self.tower.field_description(),
-                limit: format!("{cap} coefficient bits"),
+                limit: crate::error::coefficient_limit(cap),
                 needed: format!("{extra} guard bits to enclose it"),
             });
         }
@@ -402,7 +402,7 @@ pub(crate) fn sign_coefficients(tower: &Tower, num: &[BigInt], den: &BigInt) -> 
                 return Err(Error::LimitExceeded {
                     value: text(tower, num, den),
                     field: tower.field_description(),
-                    limit: format!("{cap} coefficient bits"),
+                    limit: crate::error::coefficient_limit(cap),
                     needed: format!("more than {cap} bits of precision to decide its sign"),
                 });
             }
@@ -480,7 +480,7 @@ pub(crate) fn to_decimal(x: &Real, digits: usize) -> Result<String> {
         return Err(Error::LimitExceeded {
             value: text(tower, num, den),
             field: tower.field_description(),
-            limit: format!("{cap} coefficient bits"),
+            limit: crate::error::coefficient_limit(cap),
             needed: format!("{digit_bits} bits to write {digits} decimal digits"),
         });
     }
@@ -510,7 +510,7 @@ pub(crate) fn to_decimal(x: &Real, digits: usize) -> Result<String> {
                 return Err(Error::LimitExceeded {
                     value: text(tower, num, den),
                     field: tower.field_description(),
-                    limit: format!("{cap} coefficient bits"),
+                    limit: crate::error::coefficient_limit(cap),
                     needed: format!("more than {bits} bits to round it to {digits} digits"),
                 });
             }

@@ -18,7 +18,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// assert_eq!(Limits::current().max_degree, 128);
 /// let tight = Limits { max_degree: 2, ..Limits::current() };
 /// let e = Limits::with(tight, || (Real::sqrt_of(2) + Real::sqrt_of(3)).check());
-/// assert!(e.unwrap_err().to_string().contains("field degree 2"));
+/// assert!(e.unwrap_err().to_string().contains("Limits::max_degree = 2"));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Limits {

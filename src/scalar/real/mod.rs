@@ -87,6 +87,7 @@ mod trig;
 mod union;
 
 pub use api::Term;
+pub(crate) use describe::rational_text;
 pub use limits::Limits;
 
 use crate::error::Error;

@@ -84,7 +84,7 @@ pub(super) fn checked(
         return Real::invalid(Error::LimitExceeded {
             value: what.to_string(),
             field: tower.field_description(),
-            limit: format!("{limit} coefficient bits"),
+            limit: crate::error::coefficient_limit(limit),
             needed: format!("{bits} bits"),
         });
     }

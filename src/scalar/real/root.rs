@@ -68,7 +68,7 @@ fn real_root(poly: &Poly, index: usize, strict: bool) -> Result<Real> {
         return Err(Error::LimitExceeded {
             value: format!("the root number {index} of {poly}"),
             field: "ℚ(θ)".into(),
-            limit: format!("field degree {limit}"),
+            limit: crate::error::degree_limit(limit),
             needed: format!("a polynomial of degree {degree}"),
         });
     }

@@ -11,9 +11,9 @@ use super::elem::El;
 use super::{BottomKind, QuadKind, Real, Repr, Tower};
 use crate::error::{Error, Result};
 use crate::scalar::Rational;
-use crate::scalar::cyclotomic::{RealCyclotomic, factorize};
+use crate::scalar::cyclotomic::RealCyclotomic;
 use crate::scalar::poly::{Poly, sqrt_mod};
-use crate::scalar::rational::square_free_part;
+use crate::scalar::square_free::{TRIAL_BOUND, split_square, square_free_part};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_rational::BigRational;
@@ -135,25 +135,35 @@ fn root_in_bottom(tower: &Arc<Tower>, r: &El) -> Result<Option<El>> {
         match &bottom.kind {
             BottomKind::Cyclotomic(m) => {
                 // √q ∈ ℚ(θ_M) iff the conductor of ℚ(√q) divides M (Gauss sums give the root)
-                let (k, sf) = square_free_part(&(&r.num[0] * &r.den));
-                let Ok(sf) = u64::try_from(&sf) else {
-                    return Ok(None);
-                };
-                if sf > 4 * m {
-                    return Ok(None);
-                }
-                let field = RealCyclotomic::new(*m);
-                let Some(mut p) = field.sqrt_int(sf) else {
-                    return Ok(None);
-                };
-                p.resize(d, BigInt::zero());
-                return Ok(Some(
-                    El {
-                        num: p,
-                        den: BigInt::one(),
+                let split = split_square(&(&r.num[0] * &r.den));
+                if !split.is_complete() {
+                    // the unfactored part has a prime factor ≥ TRIAL_BOUND to an odd power,
+                    // which the conductor then has: it cannot divide a smaller M; for a larger
+                    // M, Trager's method below decides
+                    if *m < u64::from(TRIAL_BOUND) {
+                        return Ok(None);
                     }
-                    .scale(&k, &r.den),
-                ));
+                } else {
+                    let k = split.root.clone();
+                    let Ok(sf) = u64::try_from(&split.free_part()) else {
+                        return Ok(None);
+                    };
+                    if sf > 4u64.saturating_mul(*m) {
+                        return Ok(None);
+                    }
+                    let field = RealCyclotomic::new(*m);
+                    let Some(mut p) = field.sqrt_int(sf) else {
+                        return Ok(None);
+                    };
+                    p.resize(d, BigInt::zero());
+                    return Ok(Some(
+                        El {
+                            num: p,
+                            den: BigInt::one(),
+                        }
+                        .scale(&k, &r.den),
+                    ));
+                }
             }
             BottomKind::Root { .. } if d % 2 == 1 => {
                 // a rational that is a square in a field of odd degree is a square in ℚ
@@ -232,6 +242,7 @@ impl Real {
             Ordering::Less => {
                 return Err(Error::NegativeSqrt {
                     value: self.describe_value(),
+                    field: tower.field_description(),
                 });
             }
             Ordering::Equal => return Ok(Real::from(0)),
@@ -248,7 +259,7 @@ impl Real {
             .find(|&l| d << l > top)
             .unwrap_or(tower.generators().len());
         if top == 0 {
-            return sqrt_rational(&Rational::new(num[0].clone(), den.clone()));
+            return sqrt_rational(&reduced_rational(&num[0], den));
         }
         let t = tower.truncated(level, &format!("√({})", self.describe_value()))?;
         let n = t.degree();
@@ -382,39 +393,99 @@ fn smallest_subtower(tower: &Arc<Tower>, num: &[BigInt], den: &BigInt) -> Result
     Ok(Some(Real::from_tower_coefficients(sub, x, den.clone())))
 }
 
+/// `n/d` in lowest terms (`d > 0`), by a remainder when `d` fits in a machine word:
+/// num-bigint's binary gcd takes time quadratic in the size of `n` even when `d` is tiny.
+fn reduced_rational(n: &BigInt, d: &BigInt) -> Rational {
+    use crate::scalar::fraction::{gcd_u64, rem_u64};
+    match u64::try_from(d) {
+        Ok(small) if small > 0 => {
+            let g = BigInt::from(gcd_u64(small, rem_u64(n, small)));
+            Rational::new_raw(n / &g, d / &g)
+        }
+        _ => Rational::new(n.clone(), d.clone()),
+    }
+}
+
 /// √q for a rational q > 0: k√m/den with m a product of distinct primes, in ℚ(√p₁, …).
+///
+/// # Errors
+/// [`Error::NegativeSqrt`] for q < 0; [`Error::UnfactoredRadicand`] when the square-free part
+/// of the radicand cannot be determined (see `scalar/square_free.rs`); [`Error::LimitExceeded`]
+/// when the field needs too many primes.
 pub(crate) fn sqrt_rational(q: &Rational) -> Result<Real> {
     if q.is_negative() {
         return Err(Error::NegativeSqrt {
-            value: q.to_string(),
+            value: super::describe::rational_text(q),
+            field: "ℚ".into(),
         });
     }
     if q.is_zero() {
         return Ok(Real::from(0));
     }
-    let (k, m) = square_free_part(&(q.numer() * q.denom()));
-    if m.is_one() {
-        return Ok(Real::from(Rational::new(k, q.denom().clone())));
-    }
-    let Ok(m64) = u64::try_from(&m) else {
-        return Err(Error::LimitExceeded {
-            value: format!("√({q})"),
-            field: "ℚ".into(),
-            limit: "square-free parts of radicands of at most 64 bits".into(),
-            needed: format!("the square-free part {m}, {} bits", m.bits()),
+    let what = || format!("√({})", super::describe::rational_text(q));
+    let split = split_square(&(q.numer() * q.denom()));
+    if !split.is_complete() {
+        return Err(Error::UnfactoredRadicand {
+            value: what(),
+            cofactor: super::describe::integer_text(&BigInt::from(split.unfactored.clone())),
+            bits: split.unfactored.bits(),
         });
-    };
-    let primes: Vec<u64> = factorize(m64).into_iter().map(|(p, _)| p).collect();
+    }
+    let k = split.root;
+    if split.primes.is_empty() {
+        return Ok(Real::from(reduced_rational(&k, q.denom())));
+    }
     let mut tower = Tower::rationals();
-    for &p in &primes {
-        tower = tower.adjoin(
-            QuadKind::Prime(p),
-            vec![BigInt::from(p)],
-            &format!("√({q})"),
-        )?;
+    for &p in &split.primes {
+        tower = tower.adjoin(QuadKind::Prime(p), vec![BigInt::from(p)], &what())?;
     }
     let n = tower.degree();
     let mut num = vec![BigInt::zero(); n];
     num[n - 1] = k;
     Ok(Real::from_tower_coefficients(tower, num, q.denom().clone()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// √(3·2^900000) = 2^450000·√3: the power of two comes out by its trailing zeros, so this
+    /// is quick even in a debug build (one division per factor of 2 took over a minute).
+    #[test]
+    fn huge_square_factors_come_out_at_once() {
+        let x = Real::from(BigInt::from(3) << 900_000u32);
+        let root = x.sqrt().unwrap();
+        assert_eq!(
+            root,
+            Real::from(BigInt::one() << 450_000u32) * Real::sqrt_of(3)
+        );
+        assert_eq!(root.field_description(), "ℚ(√3)");
+        // an odd prime's power over a square denominator (both fractions are in lowest terms)
+        let y = Real::from(Rational::new_raw(
+            BigInt::from(7).pow(200_001),
+            BigInt::from(4),
+        ));
+        let want = Real::from(Rational::new_raw(
+            BigInt::from(7).pow(100_000),
+            BigInt::from(2),
+        ));
+        assert_eq!(y.sqrt().unwrap(), want * Real::sqrt_of(7));
+    }
+
+    #[test]
+    fn unfactored_radicands_are_refused_with_the_reason() {
+        // (2^89 − 1)·(2^107 − 1): two Mersenne primes, no factor below 10⁵
+        let n = ((BigInt::one() << 89u32) - 1) * ((BigInt::one() << 107u32) - 1);
+        let e = Real::from(n).sqrt().unwrap_err();
+        assert!(
+            matches!(e, Error::UnfactoredRadicand { bits: 196, .. }),
+            "{e:?}"
+        );
+        // times a square and small primes, the same cofactor is named
+        let m = ((BigInt::one() << 89u32) - 1) * ((BigInt::one() << 107u32) - 1) * 12 * 49;
+        let Err(Error::UnfactoredRadicand { bits, .. }) = Real::from(m).sqrt() else {
+            panic!("expected an unfactored radicand");
+        };
+        assert_eq!(bits, 196);
+    }
 }

@@ -112,7 +112,7 @@ fn limits() {
     Limits::with(tight, || {
         let x = s(2) + s(3) + s(5);
         let e = x.check().unwrap_err().to_string();
-        assert!(e.contains("field degree 4"), "{e}");
+        assert!(e.contains("Limits::max_degree = 4"), "{e}");
         // invalid values propagate
         assert!((x.clone() * s(2)).check().is_err());
         assert!(x.try_inv().is_err());
@@ -127,7 +127,7 @@ fn limits() {
             x = &x * &x;
         }
         let e = x.check().unwrap_err().to_string();
-        assert!(e.contains("64 coefficient bits"), "{e}");
+        assert!(e.contains("Limits::max_coefficient_bits = 64"), "{e}");
     });
 }
 

@@ -106,11 +106,11 @@ impl Tower {
             .and_then(|p| p.checked_mul(d))
             .filter(|&n| n <= limit);
         let Some(degree) = degree else {
-            let text = describe_parts(bottom.as_ref(), &gens);
+            let text = super::describe::field_text(bottom.as_ref(), &gens);
             return Err(Error::LimitExceeded {
                 value: what.to_string(),
                 field: text,
-                limit: format!("field degree {limit}"),
+                limit: crate::error::degree_limit(limit),
                 needed: match u32::try_from(gens.len())
                     .ok()
                     .and_then(|k| 1usize.checked_shl(k))
@@ -170,34 +170,9 @@ impl Tower {
         self.degree == 1
     }
 
-    /// The field as text: `ℚ`, `ℚ(√2, √3)`, `ℚ(√2)(√(2 + √2))`, `ℚ(2cos(2π/7))`.
+    /// The field as text: `ℚ`, `ℚ(√2, √3)`, `ℚ(√2)(√(2 + √2))`, `ℚ(2cos(2π/7))`; a long one
+    /// abbreviated to its first generators, `… (k generators, degree n)`.
     pub fn field_description(&self) -> String {
-        describe_parts(self.bottom.as_ref(), &self.gens)
+        super::describe::field_text(self.bottom.as_ref(), &self.gens)
     }
-}
-
-/// The name of the field with this bottom and these generators.
-fn describe_parts(bottom: Option<&Bottom>, gens: &[QuadGen]) -> String {
-    let mut out = String::from("ℚ");
-    let mut group: Vec<String> = Vec::new();
-    if let Some(b) = bottom {
-        group.push(super::describe::bottom_name(b));
-    }
-    for (i, g) in gens.iter().enumerate() {
-        match g.kind {
-            QuadKind::Prime(p) => group.push(format!("√{p}")),
-            QuadKind::Nested => {
-                if !group.is_empty() {
-                    out.push_str(&format!("({})", group.join(", ")));
-                    group.clear();
-                }
-                let below = super::describe::element_text(&g.radicand, bottom, &gens[..i], None);
-                out.push_str(&format!("(√({below}))"));
-            }
-        }
-    }
-    if !group.is_empty() {
-        out.push_str(&format!("({})", group.join(", ")));
-    }
-    out
 }

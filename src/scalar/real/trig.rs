@@ -34,9 +34,7 @@ use std::sync::Arc;
 /// [`Error::InvalidAngle`] when `q == 0`.
 pub(crate) fn turn_fraction(p: i64, q: i64) -> Result<(u128, u128)> {
     if q == 0 {
-        return Err(Error::InvalidAngle {
-            angle: format!("{p}π/0"),
-        });
+        return Err(Error::zero_denominator(p));
     }
     // pπ/q = 2π·p/(2q)
     let (mut num, mut den) = (p as i128, 2 * q as i128);
@@ -372,7 +370,7 @@ fn limit_error(value: String, n: u128, degree: Option<u128>) -> Error {
     Error::LimitExceeded {
         value,
         field: format!("ℚ(ζ_{n})⁺, the real subfield of the {n}-th cyclotomic field"),
-        limit: format!("field degree {limit}"),
+        limit: crate::error::degree_limit(limit),
         needed: match degree {
             Some(d) => format!("degree {d}"),
             None => format!("degree φ({n})/2, beyond 64 bits"),

@@ -102,7 +102,7 @@ pub(crate) fn union(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<Arc<Union>> {
                     b.field_description()
                 ),
                 field: u.tower.field_description(),
-                limit: format!("field degree {limit}"),
+                limit: crate::error::degree_limit(limit),
                 needed: format!("degree {}", u.tower.degree()),
             });
         }
@@ -266,7 +266,7 @@ fn cyclotomic_bottom(field: &RealCyclotomic, a: &Tower, b: &Tower) -> Result<Bot
                 b.field_description()
             ),
             field: format!("ℚ(2cos(2π/{l}))"),
-            limit: format!("field degree {limit}"),
+            limit: crate::error::degree_limit(limit),
             needed: format!("degree {}", psi.len() - 1),
         });
     }

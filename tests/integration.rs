@@ -4,6 +4,7 @@ mod errors;
 mod laws;
 mod paper;
 mod real;
+mod real_canonical;
 mod real_derivation;
 mod render;
 mod support;

@@ -22,6 +22,7 @@ mod convert;
 mod definition;
 
 pub use convert::{Layout, ToFormula, dual_quaternion_formula};
+pub(crate) use definition::ROOT_OF;
 pub use definition::{GeneratorDefinition, definitions_of, merge_definitions};
 
 /// A named symbol (`ε`, `i`, `\alpha`, …) with its spelling in each backend.
@@ -235,7 +236,8 @@ pub enum Formula {
     Call {
         /// The function's name (`\cos` / `cos`).
         name: Symbol,
-        /// The argument.
+        /// The argument; a [`Formula::Tuple`] with [`Delim::Round`] is the list of several
+        /// arguments (`root_of(p, 1)`).
         arg: Box<Formula>,
     },
     /// A list of items between delimiters, e.g. the point `\left[4, 2, 2\right]` or the vector

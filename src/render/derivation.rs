@@ -83,44 +83,75 @@ pub(crate) fn steps_definitions<'s, T: ToFormula + 's>(
     out
 }
 
-/// The clauses of one definition as `(latex, text)` pairs: its closed form
-/// (`c = \cos\frac{2\pi}{7}`), or `θ ≈ 1.2599…` when it has none, then its equation.
-fn definition_clauses(def: &GeneratorDefinition, l: FracLayout) -> Vec<(String, String)> {
-    let first = match &def.value {
-        Some(v) => (latex_with(v, l), text(v)),
+/// One clause of a definition's line: its LaTeX in text mode (the math in `$…$`), the math
+/// fragments in it (what KaTeX checks), and its Unicode text.
+struct Clause {
+    latex: String,
+    math: Vec<String>,
+    text: String,
+}
+
+impl Clause {
+    /// A clause that is one formula.
+    fn formula(f: &Formula, l: FracLayout) -> Clause {
+        let m = latex_with(f, l);
+        Clause {
+            latex: format!("${m}$"),
+            math: vec![m],
+            text: text(f),
+        }
+    }
+}
+
+/// The clauses of one definition: its closed form (`c = \cos\frac{2\pi}{7}`), then its
+/// equation; or, for a root with no closed form, one clause that names the root by its place
+/// among the real roots and gives its value:
+/// `θ is the 2nd smallest of the 3 real roots of θ³ − 4θ + 1, θ ≈ 0.2541016883650524` (in
+/// LaTeX the words in text mode, so that a long line can break between them).
+fn definition_clauses(def: &GeneratorDefinition, l: FracLayout) -> Vec<Clause> {
+    match &def.value {
+        Some(v) => vec![Clause::formula(v, l), Clause::formula(&def.equation, l)],
         None => {
             let approx = def.approximation.to_formula();
             let sym = Formula::sym(def.symbol.clone());
-            (
-                format!(
-                    r"{} \approx {}",
-                    latex_with(&sym, l),
-                    latex_with(&approx, l)
+            let poly = def.polynomial();
+            let which = def.which_root();
+            let (sym_l, poly_l) = (latex_with(&sym, l), latex_with(&poly, l));
+            let approx_l = format!(r"{sym_l} \approx {}", latex_with(&approx, l));
+            vec![Clause {
+                latex: format!("${sym_l}$ is {which} of ${poly_l}$, ${approx_l}$"),
+                math: vec![sym_l, poly_l, approx_l],
+                text: format!(
+                    "{} is {which} of {}, {} ≈ {}",
+                    text(&sym),
+                    text(&poly),
+                    text(&sym),
+                    text(&approx)
                 ),
-                format!("{} ≈ {}", text(&sym), text(&approx)),
-            )
+            }]
         }
-    };
-    vec![first, (latex_with(&def.equation, l), text(&def.equation))]
+    }
 }
 
-/// The LaTeX math of `defs`, one fragment per clause (what KaTeX checks).
+/// The LaTeX math of `defs`, every fragment of every clause (what KaTeX checks).
 pub(crate) fn definitions_math(defs: &[GeneratorDefinition], l: FracLayout) -> Vec<String> {
     defs.iter()
         .flat_map(|d| definition_clauses(d, l))
-        .map(|(latex, _)| latex)
+        .flat_map(|c| c.math)
         .collect()
 }
 
 /// The line that says what the symbols mean, in LaTeX text mode:
-/// `where $c = \cos\frac{2\pi}{7}$, $8 c^3 + 4 c^2 - 4 c - 1 = 0$.`; `None` for no definitions.
+/// `where $c = \cos\frac{2\pi}{7}$, $8 c^3 + 4 c^2 - 4 c - 1 = 0$.`, or for a root
+/// `where $\theta$ is the 2nd smallest of the 3 real roots of $\theta^3 - 4 \theta + 1$,
+/// $\theta \approx 0.2541016883650524$.`; `None` for no definitions.
 pub fn definitions_latex(defs: &[GeneratorDefinition], l: FracLayout) -> Option<String> {
     let parts: Vec<String> = defs
         .iter()
         .map(|d| {
             definition_clauses(d, l)
                 .into_iter()
-                .map(|(latex, _)| format!("${latex}$"))
+                .map(|c| c.latex)
                 .collect::<Vec<_>>()
                 .join(", ")
         })
@@ -128,15 +159,16 @@ pub fn definitions_latex(defs: &[GeneratorDefinition], l: FracLayout) -> Option<
     (!parts.is_empty()).then(|| format!("where {}.", parts.join("; ")))
 }
 
-/// The same line as Unicode text: `where c = cos(2π/7), 8c³ + 4c² − 4c − 1 = 0`; `None` for
-/// no definitions.
+/// The same line as Unicode text: `where c = cos(2π/7), 8c³ + 4c² − 4c − 1 = 0`, or
+/// `where θ is the 2nd smallest of the 3 real roots of θ³ − 4θ + 1, θ ≈ 0.2541016883650524`;
+/// `None` for no definitions.
 pub fn definitions_text(defs: &[GeneratorDefinition]) -> Option<String> {
     let parts: Vec<String> = defs
         .iter()
         .map(|d| {
             definition_clauses(d, FracLayout::Stacked)
                 .into_iter()
-                .map(|(_, text)| text)
+                .map(|c| c.text)
                 .collect::<Vec<_>>()
                 .join(", ")
         })

@@ -38,9 +38,12 @@ fn join_rows(rows: &[String]) -> String {
     out
 }
 
-/// The definitions line after a block, as its own paragraph (empty when none is needed).
+/// The definitions line after a block, as its own paragraph (empty when none is needed);
+/// `\sloppy`, so that a line of long inline formulas and words (a root's place among the real
+/// roots, its value) breaks without an overfull box.
 fn where_paragraph(defs: &[crate::formula::GeneratorDefinition], opts: &RenderOptions) -> String {
-    definitions_latex(defs, opts.fractions).map_or_else(String::new, |line| format!("{line}\n"))
+    definitions_latex(defs, opts.fractions)
+        .map_or_else(String::new, |line| format!("{{\\sloppy {line}\\par}}\n"))
 }
 
 /// A derivation ready to print: a title, a one-paragraph summary, the steps, and optionally the

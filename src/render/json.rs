@@ -184,14 +184,16 @@ pub fn definition_json(def: &GeneratorDefinition) -> Json {
             "symbol",
             formula_json(&crate::formula::Formula::sym(def.symbol.clone())),
         ),
-        (
-            "definition",
-            def.value.as_ref().map_or(Json::Null, formula_json),
-        ),
+        // the closed form, or the root named by its index (`theta = root_of(p, 1)`)
+        ("definition", formula_json(&def.formulas()[0])),
         ("equation", formula_json(&def.equation)),
         (
             "root_index",
             Json::Int(i64::try_from(def.root_index).unwrap_or(i64::MAX)),
+        ),
+        (
+            "real_roots",
+            Json::Int(i64::try_from(def.real_roots).unwrap_or(i64::MAX)),
         ),
         ("f64", Json::Number(def.approximation)),
     ])

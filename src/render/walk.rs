@@ -246,7 +246,15 @@ pub(super) fn write_bare<S: Spelling, W: Write + ?Sized>(
         Formula::Equals(sides) => joined(sp, out, sides, " = ", Slot::RelationSide),
         Formula::Call { name, arg } => {
             out.write_str(sp.symbol(name))?;
-            delimited(sp, out, Delim::Round, std::slice::from_ref(&**arg))
+            // a round tuple is the argument list: root_of(p, 1), not root_of((p, 1))
+            let args = match &**arg {
+                Formula::Tuple {
+                    delim: Delim::Round,
+                    items,
+                } => items.as_slice(),
+                one => std::slice::from_ref(one),
+            };
+            delimited(sp, out, Delim::Round, args)
         }
         Formula::Tuple { delim, items } => delimited(sp, out, *delim, items),
     }

@@ -76,9 +76,13 @@ fn named_generator() {
     assert!((d[0].approximation - (std::f64::consts::TAU / 7.0).cos()).abs() < 1e-12);
     // one definition per field
     assert_eq!(definitions([&c, &c2, &Real::sqrt_of(2)]).len(), 1);
-    // cos(π/7) and sin(π/7) live in ℚ(cos(π/14))
+    // cos(π/7) lives in ℚ(cos(2π/7)) (it prints as cos_pi's value does), sin(π/7) in
+    // ℚ(cos(π/14))
     let (cos, sin) = <Real as crate::scalar::Trig>::try_cos_sin_pi(1, 7).unwrap();
-    let d = definitions([&cos, &sin]);
+    assert_eq!(both(&cos), both(&Real::cos_pi(1, 7).unwrap()));
+    let d = definitions([&cos]);
+    assert_eq!(plain(&d[0].formulas()[0]), "c = cos(2*pi/7)");
+    let d = definitions([&sin]);
     assert_eq!(plain(&d[0].formulas()[0]), "c = cos(pi/14)");
 }
 
@@ -104,20 +108,30 @@ fn user_roots() {
     assert_eq!(d[0].value, None);
     assert_eq!(latex(&d[0].equation), r"\theta^3 - \theta - 1 = 0");
     assert_eq!(plain(&d[0].equation), "theta^3 - theta - 1 = 0");
-    assert_eq!(d[0].root_index, 0);
+    assert_eq!((d[0].root_index, d[0].real_roots), (0, 1));
     assert!((d[0].approximation - 1.324_717_957_244_746).abs() < 1e-6);
-    // a non-monic polynomial is shown as given: θ = √(3/2), the larger root of 2θ² − 3
-    let u = Real::root_of(&Poly::from_ints(&[-3, 0, 2]), 1).unwrap();
+    // the definition names the root: plain syntax that parses back, and words
+    assert_eq!(
+        plain(&d[0].formulas()[0]),
+        "theta = root_of(theta^3 - theta - 1, 0)"
+    );
+    assert_eq!(
+        latex(&d[0].formulas()[0]),
+        r"\theta = \operatorname{root\_of}\left(\theta^3 - \theta - 1, 0\right)"
+    );
+    assert_eq!(d[0].which_root(), "the real root");
+    // a non-monic polynomial is shown as given: θ = ∛(3/2), the real root of 2θ³ − 3
+    let u = Real::root_of(&Poly::from_ints(&[-3, 0, 0, 2]), 0).unwrap();
     assert_eq!(plain(&u), "theta");
     assert_eq!(plain(&(u.clone() * Real::rational(3, 1))), "3*theta");
     let d = u.definitions();
-    assert_eq!(plain(&d[0].equation), "2*theta^2 - 3 = 0");
-    assert_eq!(d[0].root_index, 1);
-    assert!(
-        (d[0].approximation - 1.5f64.sqrt()).abs() < 1e-6,
-        "{}",
-        d[0].approximation
-    );
+    assert_eq!(plain(&d[0].equation), "2*theta^3 - 3 = 0");
+    assert_eq!(d[0].root_index, 0);
+    assert_eq!(d[0].approximation, 1.5f64.cbrt());
+    // quadratics are radicals: the larger root of 2θ² − 3 is √6/2, with no generator
+    let v = Real::root_of(&Poly::from_ints(&[-3, 0, 2]), 1).unwrap();
+    assert_eq!(plain(&v), "sqrt(6)/2");
+    assert!(v.definitions().is_empty());
 }
 
 #[test]

@@ -155,8 +155,26 @@ pub enum BottomKind {
         poly: Poly,
         /// Which real root, counted from the smallest (0).
         index: usize,
+        /// For the primitive element of a compositum, what it is made of (see [`Origin`]).
+        origin: Origin,
     },
 }
+
+/// What the primitive element γ of a compositum ℚ(θ_a, θ_b) is made of: γ = θ_a + k·θ_b, for
+/// the generators of the two bottoms it combines (`None` for a user's own root).
+///
+/// It describes the field and does not identify it (the minimal polynomial and the root index
+/// do), so any two compare equal: equal fields stay equal whatever they were built from.
+#[derive(Clone, Debug, Default)]
+pub struct Origin(pub(crate) Option<Arc<(BottomKind, BottomKind, i64)>>);
+
+impl PartialEq for Origin {
+    fn eq(&self, _: &Origin) -> bool {
+        true
+    }
+}
+
+impl Eq for Origin {}
 
 /// A quadratic generator g = √r > 0 of a tower, over the field below it.
 #[derive(Clone, Debug, PartialEq, Eq)]

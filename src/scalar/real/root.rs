@@ -3,6 +3,7 @@
 use super::{BottomKind, Real, Tower};
 use crate::error::{Error, Result};
 use crate::scalar::poly::{Poly, RootInterval, factor, real_root_intervals, sign_at};
+use crate::scalar::{Field, Signed};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Zero};
@@ -11,6 +12,13 @@ use std::cmp::Ordering;
 impl Real {
     /// The `index`-th real root (counted from the smallest, from 0) of the polynomial `poly`,
     /// which must be **irreducible** over ℚ; the value generates the field ℚ(θ).
+    ///
+    /// **Radical forms are preferred**: the root of a polynomial of degree 1 is a rational, of
+    /// a quadratic a·x² + b·x + c it is (−b ± √(b² − 4ac))/(2a), and of a biquadratic
+    /// a·x⁴ + b·x² + c it is ±√y for the root y of the quadratic (denested when it can be), so
+    /// `root_of(x² − 2, 1)` is `√2` and prints `sqrt(2)`, like [`Real::sqrt_of`]`(2)`. Every other
+    /// root is the named generator θ of a new field, whose definition (see
+    /// [`Real::definitions`]) names the root by its index and its value.
     ///
     /// # Errors
     /// [`Error::ReduciblePolynomial`] when `poly` factors over ℚ (the message gives the
@@ -24,6 +32,10 @@ impl Real {
     /// // the real root of x³ − 2
     /// let c = Real::root_of(&Poly::from_ints(&[-2, 0, 0, 1]), 0)?;
     /// assert_eq!(&c * &c * &c, Real::from(2));
+    /// // quadratics and biquadratics in radicals: the roots of x² − 2 are −√2 and √2
+    /// assert_eq!(Real::root_of(&Poly::from_ints(&[-2, 0, 1]), 1)?, Real::sqrt_of(2));
+    /// let r = Real::root_of(&Poly::from_ints(&[1, 0, -10, 0, 1]), 3)?; // √2 + √3
+    /// assert_eq!(r, Real::sqrt_of(2) + Real::sqrt_of(3));
     /// let e = Real::root_of(&Poly::from_ints(&[2, 0, -3, 0, 1]), 3).unwrap_err();
     /// assert!(e.to_string().contains("not irreducible"), "{e}");
     /// # Ok::<(), exactdq::Error>(())
@@ -130,7 +142,8 @@ fn has_root_in(f: &Poly, iv: &RootInterval) -> bool {
     a != b && a != Ordering::Equal && b != Ordering::Equal
 }
 
-/// The root of the irreducible `f` in `iv` as a [`Real`] generating ℚ(θ).
+/// The root of the irreducible `f` in `iv` as a [`Real`]: a rational or radicals when
+/// [`radical_root`] finds them, otherwise the generator of ℚ(θ).
 fn from_irreducible(f: &Poly, iv: &RootInterval) -> Result<Real> {
     let d = f.degree().unwrap_or(0);
     if d == 1 || iv.is_exact() {
@@ -141,6 +154,9 @@ fn from_irreducible(f: &Poly, iv: &RootInterval) -> Result<Real> {
             -f.coeff(0) / f.coeff(1)
         };
         return Ok(Real::from(root));
+    }
+    if let Some(root) = radical_root(f, iv)? {
+        return Ok(root);
     }
     let (_, ints) = f.primitive_ints();
     let lc = ints[d].clone();
@@ -167,6 +183,7 @@ fn from_irreducible(f: &Poly, iv: &RootInterval) -> Result<Real> {
         BottomKind::Root {
             poly: Poly::from_bigints(&ints),
             index,
+            origin: super::Origin::default(),
         },
         minpoly,
         (&mine.lo * &scale, &mine.hi * &scale),
@@ -174,6 +191,49 @@ fn from_irreducible(f: &Poly, iv: &RootInterval) -> Result<Real> {
     let mut num = vec![BigInt::zero(); tower.degree()];
     num[1] = BigInt::one();
     Ok(Real::from_tower_coefficients(tower, num, lc))
+}
+
+/// The root in `iv` of the irreducible `f` in radicals, when `f` is a quadratic
+/// a·x² + b·x + c (the root (−b ± √(b² − 4ac))/(2a)) or a biquadratic a·x⁴ + b·x² + c
+/// (±√y for a positive root y of a·y² + b·y + c, denested by [`Real::sqrt`] when it can be:
+/// x⁴ − 10x² + 1 has the root √2 + √3); `None` for every other polynomial.
+///
+/// The candidate that lies in `iv` (open: its ends are not roots of `f`) is the root.
+fn radical_root(f: &Poly, iv: &RootInterval) -> Result<Option<Real>> {
+    let c = |i: usize| f.coeff(i);
+    let quadratic_roots = |a: BigRational, b: BigRational, c: BigRational| -> Result<Vec<Real>> {
+        let disc = &b * &b - BigRational::from_integer(BigInt::from(4)) * &a * &c;
+        if disc < BigRational::zero() {
+            return Ok(Vec::new());
+        }
+        let root = Real::from(disc).sqrt()?;
+        let two_a = Real::from(a * BigRational::from_integer(BigInt::from(2)));
+        let minus_b = Real::from(-b);
+        Ok(vec![
+            (minus_b.clone() - &root).try_div(&two_a)?,
+            (minus_b + &root).try_div(&two_a)?,
+        ])
+    };
+    let candidates = match f.degree() {
+        Some(2) => quadratic_roots(c(2), c(1), c(0))?,
+        Some(4) if c(1).is_zero() && c(3).is_zero() => {
+            let mut out = Vec::new();
+            for y in quadratic_roots(c(4), c(2), c(0))? {
+                if y.sign() == Ordering::Greater {
+                    let x = y.sqrt()?;
+                    out.push(-x.clone());
+                    out.push(x);
+                }
+            }
+            out
+        }
+        _ => return Ok(None),
+    };
+    let (lo, hi) = (Real::from(iv.lo.clone()), Real::from(iv.hi.clone()));
+    Ok(candidates.into_iter().find(|x| {
+        (x.clone() - &lo).sign() == Ordering::Greater
+            && (hi.clone() - x).sign() == Ordering::Greater
+    }))
 }
 
 /// Whether the root of `f` isolated by `own` (one of `f`'s intervals) is the root in `iv`.

@@ -159,8 +159,12 @@ fn two_user_roots_combine_through_a_primitive_element() {
 #[test]
 fn square_roots_in_a_user_field() {
     use crate::scalar::poly::Poly;
-    // θ = √2 + √3, the largest root of x⁴ − 10x² + 1: √2 = (θ³ − 9θ)/2 lies in ℚ(θ)
-    let t = Real::root_of(&Poly::from_ints(&[1, 0, -10, 0, 1]), 3).unwrap();
+    // θ = 1 + √2 + √3, the largest root of x⁴ − 4x³ − 4x² + 16x − 8 (root_of gives the roots
+    // of biquadratics such as x⁴ − 10x² + 1 in radicals, so shift them): t = θ − 1 = √2 + √3
+    // and √2 = (t³ − 9t)/2 lie in ℚ(θ)
+    let theta = Real::root_of(&Poly::from_ints(&[-8, 16, -4, -4, 1]), 3).unwrap();
+    assert!(theta.tower().unwrap().bottom().is_some(), "a user field");
+    let t = theta - r(1);
     let two = Real::from(2).sqrt().unwrap();
     let in_field = (&t * &t * &t - r(9) * &t) * q(1, 2);
     assert_eq!(in_field, two);
@@ -179,16 +183,20 @@ fn square_roots_in_a_user_field() {
 #[test]
 fn cyclotomic_bottoms_combine_by_lcm() {
     use crate::scalar::Trig;
-    let (c7, _) = Real::try_cos_sin_pi(2, 7).unwrap();
-    let (c9, _) = Real::try_cos_sin_pi(2, 9).unwrap();
+    let (c7, s7) = Real::try_cos_sin_pi(2, 7).unwrap();
+    let (c9, s9) = Real::try_cos_sin_pi(2, 9).unwrap();
     let x = &c7 + &c9;
-    // TRIG puts cos(2π/7) in ℚ(2cos(2π/28)) and cos(2π/9) in ℚ(2cos(2π/36)): lcm 252
-    assert_eq!(x.field_description(), "ℚ(2cos(2π/252))");
+    // TRIG puts cos(2π/7) in ℚ(2cos(2π/7)) and cos(2π/9) in ℚ(2cos(2π/9)): lcm 63
+    assert_eq!(x.field_description(), "ℚ(2cos(2π/63))");
     assert_eq!(&x - &c9, c7);
+    // and the sines in ℚ(2cos(2π/28)) and ℚ(2cos(2π/36)): lcm 252
+    let y = &s7 + &s9;
+    assert_eq!(y.field_description(), "ℚ(2cos(2π/252))");
+    assert_eq!(&y - &s7, s9);
     // √7 lies in ℚ(2cos(2π/28)) (conductor 28): no new generator
-    let w = &c7 * s(7);
-    assert_eq!(w.degree(), c7.degree());
-    assert_eq!(&w * &w, r(7) * &c7 * &c7);
+    let w = &s7 * s(7);
+    assert_eq!(w.degree(), s7.degree());
+    assert_eq!(&w * &w, r(7) * &s7 * &s7);
 }
 
 #[test]

@@ -4,12 +4,21 @@
 //! the real subfield of ℚ(ζ_N), N = lcm(M, 4), of degree φ(N)/2; that degree is checked
 //! against [`Limits`](super::Limits) before anything is built.
 //!
+//! **Every value is built in its own smallest field**, ℚ(cos 2πa/M) = ℚ(ζ_M)⁺ (M ≡ 2 mod 4
+//! written as M/2), and the sine as the cosine cos(2π(M − 4a)/(4M)): the pair of
+//! [`Trig::try_cos_sin_pi`] is ([`Real::cos_pi`], [`Real::sin_pi`]), memoized once, so equal
+//! numbers are stored in the same tower and print alike; values of two cyclotomic fields meet
+//! in ℚ(θ_lcm) when combined.
+//!
 //! * **Constructible** M (φ(M) a power of two: M = 2^e·F₁⋯F_r with distinct Fermat primes):
 //!   radicals, built with [`Real::sqrt`] and field operations. The unit e^{2πia/M} is the
 //!   product of e^{2πi·b_j/m_j} over the coprime parts m_j of M (a/M = Σ b_j/m_j, from the
 //!   Chinese remainder theorem), each a power of a base unit:
 //!   - e^{2πi/2^e} by half angles from e^{iπ/2} = i: cos(x/2) = √((1 + cos x)/2),
 //!     sin(x/2) = sin x / (2cos(x/2)) (so cos(π/8) = √(2 + √2)/2);
+//!   - for an odd M with several Fermat prime parts (15, 51, 85, …) the cosine alone, part by
+//!     part: cos(x + y) = cos x cos y ∓ √((1 − cos²x)(1 − cos²y)), so that no sine generator
+//!     enters its field (cos(2π/15) has degree 4, not the 8 of ℚ(cos, sin));
 //!   - e^{2πi/F} for a Fermat prime F from θ_F = 2cos(2π/F), computed by **Gauss periods**:
 //!     the periods of the real subfield form levels, each a quadratic over the previous one,
 //!     whose coefficients are computed exactly in ℤ\[ζ_F\] ([`fermat_theta`]); then
@@ -458,13 +467,8 @@ impl Real {
     /// ```
     pub fn sin_pi(p: i64, q: i64) -> Result<Real> {
         let (a, m) = turn_fraction(p, q)?;
-        // sin(2πa/M) = cos(2π(M − 4a)/(4M)), reduced in 128 bits (M ≤ 2⁶⁴)
-        let (num, den) = (m as i128 - 4 * a as i128, 4 * m as i128);
-        let g = num.gcd(&den).max(1);
-        let (num, den) = (num / g, den / g);
-        cos_turn(num.rem_euclid(den) as u128, den as u128, || {
-            name("sin", p, q)
-        })
+        let (a, m) = sin_turn(a, m);
+        cos_turn(a, m, || name("sin", p, q))
     }
 }
 
@@ -490,9 +494,13 @@ fn cos_turn_uncached(a: u128, m: u128, what: impl Fn() -> String) -> Result<Real
             return Err(limit_error(what(), m, None));
         };
         let fermat = FERMAT_PRIMES.contains(&m64);
-        if cyclotomic::is_constructible(m64) && !fermat {
+        if cyclotomic::is_constructible(m64) && !fermat && m % 2 == 0 {
+            // 4 | M (M ≡ 2 mod 4 was normalised away): ℚ(cos) = ℚ(cos, sin), degree φ(M)/2
             check_degree(what, m, cos_sin_degree(m))?;
             constructible_unit_with(a, m, &fermat_unit_cached)?.cos
+        } else if cyclotomic::is_constructible(m64) && !fermat {
+            check_degree(&what, m, Some(cyclotomic::totient(m64) as u128 / 2))?;
+            odd_constructible_cos(a, m, &what)?
         } else {
             check_degree(what, m, Some(cyclotomic::totient(m64) as u128 / 2))?;
             if fermat {
@@ -506,6 +514,56 @@ fn cos_turn_uncached(a: u128, m: u128, what: impl Fn() -> String) -> Result<Real
     let c = if negate { -c } else { c };
     c.check()?;
     Ok(shrink(c))
+}
+
+/// cos(2πa/M) for an odd M that is a product of at least two distinct Fermat primes, in its own
+/// field ℚ(ζ_M)⁺ of degree φ(M)/2 (through the units e^{2πi·b/F} it would land in the field of
+/// the sines as well, of degree φ(M)).
+///
+/// With a/M ≡ Σ b_j/F_j (mod 1), the angle is a sum x + y + … of angles whose cosines live in the
+/// Gauss-period fields ℚ(θ_F); each step is cos(x + y) = cos x·cos y − sin x·sin y with
+/// sin x·sin y = ±√((1 − cos²x)(1 − cos²y)), the sign that of sin x·sin y (known from the
+/// angles). The root lies in ℚ(ζ_M)⁺, so the tower never holds a sine generator.
+fn odd_constructible_cos(a: u128, m: u128, what: &dyn Fn() -> String) -> Result<Real> {
+    // the turn t = n/d of the angle so far (0 ≤ n < d), and its cosine
+    let mut acc: Option<(u128, u128, Real)> = None;
+    for f in FERMAT_PRIMES {
+        let f = u128::from(f);
+        if m % f != 0 {
+            continue;
+        }
+        let rest = m / f;
+        let inv = mod_inverse(rest % f, f).ok_or_else(|| Error::Internal {
+            what: format!("{rest} has no inverse mod {f}"),
+        })?;
+        let b = mul_mod_u128(a % f, inv, f);
+        if b == 0 {
+            continue;
+        }
+        let cos_y = cos_turn(b, f, what)?;
+        acc = Some(match acc {
+            None => (b, f, cos_y),
+            Some((n, d, cos_x)) => {
+                let one = Real::from(1);
+                let radicand =
+                    (one.clone() - &cos_x.mul_ref(&cos_x)) * &(one - &cos_y.mul_ref(&cos_y));
+                let sines = radicand.sqrt()?;
+                // sin(2πt) > 0 ⇔ 0 < t < 1/2 (the denominators are odd: no sine is zero)
+                let positive = |n: u128, d: u128| 2 * n < d;
+                let cos = if positive(n, d) == positive(b, f) {
+                    cos_x.mul_ref(&cos_y) - &sines
+                } else {
+                    cos_x.mul_ref(&cos_y) + &sines
+                };
+                // the turn n/d + b/f (d and f coprime, both below 2⁶⁴)
+                let den = d * f;
+                ((n * f + b * d) % den, den, cos)
+            }
+        });
+    }
+    acc.map(|(_, _, c)| c).ok_or_else(|| Error::Internal {
+        what: format!("{m} has no Fermat prime part"),
+    })
 }
 
 /// The value in the smallest field of its tower's chain that holds it: top generators whose
@@ -532,14 +590,6 @@ fn shrink(x: Real) -> Real {
     }
 }
 
-/// A rational value as a plain rational (so that it combines with any field for free).
-fn rational_if_possible(x: Real) -> Real {
-    match x.to_rational() {
-        Some(q) => Real::from(q),
-        None => x,
-    }
-}
-
 /// D_k(θ) (so 2cos(kx) from θ = 2cos x) by doubling: D_{2j} = D_j² − 2,
 /// D_{2j+1} = D_j·D_{j+1} − θ.
 pub(crate) fn dickson_value<T: Ring>(theta: &T, k: u128) -> T {
@@ -561,8 +611,10 @@ pub(crate) fn dickson_value<T: Ring>(theta: &T, k: u128) -> T {
 /// Exact cos and sin of rational multiples of π, in radicals where they exist (q's odd part
 /// a product of distinct Fermat primes) and in a cyclotomic number field otherwise.
 impl Trig for Real {
-    /// `(cos(pπ/q), sin(pπ/q))`, both in the real subfield of ℚ(ζ_N) for N = lcm(M, 4),
-    /// pπ/q = 2πa/M (degree φ(N)/2, checked against the limits first).
+    /// `(cos(pπ/q), sin(pπ/q))`, each in its own smallest field, exactly the values of
+    /// [`Real::cos_pi`] and [`Real::sin_pi`] (so equal numbers print alike); together they
+    /// generate the real subfield of ℚ(ζ_N) for N = lcm(M, 4), pπ/q = 2πa/M, whose degree
+    /// φ(N)/2 is checked against the limits first.
     ///
     /// # Errors
     /// [`Error::InvalidAngle`] when `q == 0`; [`Error::LimitExceeded`] when the field passes
@@ -578,6 +630,11 @@ impl Trig for Real {
 
 /// (cos 2πa/M, sin 2πa/M) for the reduced turn fraction of pπ/q (`p`, `q` name the values for
 /// errors); see [`Trig::try_cos_sin_pi`] for [`Real`].
+///
+/// Each value is built in its own smallest field, by the same memoized [`cos_turn`] as
+/// [`Real::cos_pi`] and [`Real::sin_pi`] (sin x = cos(π/2 − x)): so the cosine of the pair *is*
+/// `cos_pi`'s value and prints the same, and the two meet in their compositum when combined
+/// (cyclotomic bottoms by the lcm of their conductors, `union`).
 fn cos_sin_turn(a: u128, m: u128, p: i64, q: i64) -> Result<(Real, Real)> {
     let what = || format!("{} and {}", name("cos", p, q), name("sin", p, q));
     let n = if m % 4 == 0 {
@@ -586,34 +643,19 @@ fn cos_sin_turn(a: u128, m: u128, p: i64, q: i64) -> Result<(Real, Real)> {
         m * 4 / if m % 2 == 0 { 2 } else { 1 }
     };
     check_degree(what, n, cos_sin_degree(m))?;
-    // the quarter turns are rational
-    let quarter: Option<(i64, i64)> = match (a, m) {
-        (0, _) => Some((1, 0)),
-        (1, 2) => Some((-1, 0)),
-        (1, 4) => Some((0, 1)),
-        (3, 4) => Some((0, -1)),
-        _ => None,
-    };
-    if let Some((c, s)) = quarter {
-        return Ok((Real::from(c), Real::from(s)));
-    }
-    let unit = if cyclotomic::is_constructible(m as u64) {
-        constructible_unit_with(a, m, &fermat_unit_cached)?
-    } else {
-        // both in ℚ(θ_N): e^{2πia/M} = ζ_N^{aN/M}, sin x = cos(x − π/2)
-        let (tower, field) = cyclotomic_field(n as u64)?;
-        let k = (a * (n / m)) as i128;
-        Unit {
-            cos: cyclotomic_cos(&tower, &field, k),
-            sin: cyclotomic_cos(&tower, &field, k - (n / 4) as i128),
-        }
-    };
-    unit.cos.check()?;
-    unit.sin.check()?;
-    Ok((
-        rational_if_possible(unit.cos),
-        rational_if_possible(unit.sin),
-    ))
+    let cos = cos_turn(a, m, || name("cos", p, q))?;
+    let (sa, sm) = sin_turn(a, m);
+    let sin = cos_turn(sa, sm, || name("sin", p, q))?;
+    Ok((cos, sin))
+}
+
+/// The turn fraction of the sine: sin(2πa/M) = cos(2π(M − 4a)/(4M)), reduced (M ≤ 2⁶⁴, so
+/// 128 bits suffice).
+fn sin_turn(a: u128, m: u128) -> (u128, u128) {
+    let (num, den) = (m as i128 - 4 * a as i128, 4 * m as i128);
+    let g = num.gcd(&den).max(1);
+    let (num, den) = (num / g, den / g);
+    (num.rem_euclid(den) as u128, den as u128)
 }
 
 #[cfg(test)]

@@ -262,6 +262,7 @@ fn a_root_next_to_another_root() {
         BottomKind::Root {
             poly: crate::scalar::poly::Poly::from_bigints(&f),
             index: 0,
+            origin: crate::scalar::real::Origin::default(),
         },
         f,
         (q(99, 10000), q(1, 100)),

@@ -171,8 +171,22 @@ fn dickson_values_by_doubling() {
 
 #[test]
 fn single_values_live_in_their_own_field() {
-    // cos(2π/17) has degree 8 (no sine generator), cos(2π/15) is built through sines: degree 8
+    // cos(2π/17) has degree 8 (no sine generator); so has cos(2π/15) degree φ(15)/2 = 4, and
+    // cos(2π/255) degree 64, although their sines need twice that
     assert_eq!(Real::cos_pi(2, 17).unwrap().degree(), 8);
+    for (m, degree) in [(15, 4), (51, 16), (85, 32)] {
+        for a in [1, 2, 7, 11] {
+            let c = Real::cos_pi(2 * a, m).unwrap();
+            assert_eq!(c.degree(), degree, "cos(2·{a}π/{m})");
+            let x = 2.0 * a as f64 * std::f64::consts::PI / m as f64;
+            use crate::scalar::ToF64;
+            assert!(close(c.to_f64(), x.cos()), "cos(2·{a}π/{m})");
+            let (cp, s) = Real::try_cos_sin_pi(2 * a, m).unwrap();
+            assert_eq!(cp.degree(), degree);
+            assert_eq!(s.degree(), 2 * degree, "sin(2·{a}π/{m})");
+            assert_eq!(cp.clone() * &cp + s.clone() * &s, r(1));
+        }
+    }
     assert_eq!(Real::cos_pi(4, 17).unwrap().degree(), 8);
     assert_eq!(Real::cos_pi(1, 8).unwrap().degree(), 4);
     assert_eq!(Real::cos_pi(2, 7).unwrap().degree(), 3);

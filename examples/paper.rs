@@ -6,20 +6,14 @@
 //! cargo run --release --example paper -- --plain     # plain Unicode text
 //! cargo run --release --example paper -- --json      # JSON, one object per step
 //! cargo run --release --example paper -- --tex       # a standalone document for pdflatex
+//! cargo run --release --example paper -- --help      # the flags
 //! ```
+//!
+//! It reads its flags exactly as the `exactdq` binary does (`exactdq::cli`): an unknown flag is
+//! a usage error (exit status 2, with a message), `--help` prints the usage.
 
-use exactdq::paper::{Notation, report};
+use std::process::ExitCode;
 
-fn main() -> Result<(), exactdq::Error> {
-    let mut notation = Notation::Latex;
-    for arg in std::env::args().skip(1) {
-        notation = match arg.as_str() {
-            "--plain" => Notation::Plain,
-            "--json" => Notation::Json,
-            "--tex" => Notation::Tex,
-            _ => Notation::Latex,
-        };
-    }
-    print!("{}", report(notation)?);
-    Ok(())
+fn main() -> ExitCode {
+    exactdq::cli::run(&exactdq::cli::PAPER_EXAMPLE, std::env::args().skip(1))
 }

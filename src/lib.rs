@@ -8,6 +8,7 @@ mod macros;
 
 pub mod algebra;
 pub mod check;
+pub mod cli;
 pub mod error;
 mod escape;
 pub mod formula;

@@ -277,6 +277,16 @@ pub fn example_1_derivation<T: Trig + Sqrt + ToFormula>() -> Result<Derivation<T
             step.note = Some(note);
         }
     }
+    // ᾱ_r is also α̃_r (α_r has no dual part): the name the product α̃ = α̃_r · α̂_t takes it by
+    if ex.alpha_r_bar == ex.alpha_r.conjugate_combined() {
+        if let Some(step) = d
+            .steps_mut()
+            .iter_mut()
+            .find(|s| s.label == labels::ALPHA_R_BAR)
+        {
+            step.aliases.push(labels::ALPHA_R_TILDE);
+        }
+    }
     Ok(d)
 }
 

@@ -31,22 +31,104 @@ fn prints_the_papers_example_step_by_step() {
     assert_eq!(stdout, exactdq::paper::example_1_document());
 }
 
+/// The built example `paper` (`cargo build --example paper`, once per test run), found from
+/// cargo's own report of what it built.
+fn example_binary() -> std::path::PathBuf {
+    static PATH: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
+    PATH.get_or_init(|| {
+        let out = Command::new(env!("CARGO"))
+            .args([
+                "build",
+                "--quiet",
+                "--example",
+                "paper",
+                "--message-format=json",
+            ])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .expect("run cargo build --example paper");
+        assert!(
+            out.status.success(),
+            "cargo build --example paper: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let report = String::from_utf8_lossy(&out.stdout);
+        let line = report
+            .lines()
+            .find(|l| l.contains(r#""kind":["example"]"#) && l.contains(r#""name":"paper""#))
+            .expect("cargo reports building the example");
+        let key = r#""executable":""#;
+        let start = line.find(key).expect("the example's executable") + key.len();
+        let end = start + line[start..].find('"').expect("a quoted path");
+        std::path::PathBuf::from(&line[start..end])
+    })
+    .clone()
+}
+
+/// Runs the example `paper` with `args`: (exit code, stdout, stderr).
+fn example(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(example_binary())
+        .args(args)
+        .output()
+        .expect("run the example");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
 #[test]
 fn the_example_prints_the_same_derivation() {
     // `cargo run --example paper` is the README's main job; it shares the binary's flags
-    let out = Command::new(env!("CARGO"))
-        .args(["run", "--quiet", "--example", "paper", "--", "--json"])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run the example");
+    for (args, golden) in [
+        (&[][..], "paper-example-1.latex.txt"),
+        (&["--plain"][..], "paper-example-1.plain.txt"),
+        (&["--json"][..], "paper-example-1.json"),
+        (&["paper", "--tex"][..], "paper-example-1.tex"),
+    ] {
+        let (code, stdout, stderr) = example(args);
+        assert_eq!((code, stderr.as_str()), (0, ""), "{args:?}");
+        crate::paper::assert_golden(golden, &stdout);
+        assert_eq!(
+            stdout,
+            exactdq(args).1,
+            "the binary and the example differ on {args:?}"
+        );
+    }
+}
+
+#[test]
+fn the_example_reads_flags_as_the_binary_does() {
+    for args in [
+        &["--bogus"][..],
+        &["--plain", "--bogus"][..],
+        &["paper", "x"][..],
+    ] {
+        let (code, stdout, stderr) = example(args);
+        assert_eq!((code, stdout.as_str()), (2, ""), "{args:?}");
+        let bad = args[args.len() - 1];
+        assert_eq!(
+            stderr,
+            format!(
+                "paper: unknown argument `{bad}`; run `cargo run --release --example paper -- --help` for what is accepted\n"
+            )
+        );
+        assert_eq!(exactdq(args).0, 2, "{args:?}");
+    }
+    let (code, stdout, stderr) = example(&["--help"]);
+    assert_eq!((code, stderr.as_str()), (0, ""));
     assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        stdout.starts_with(
+            "exactdq: exact dual quaternions\n\nUsage:\n  cargo run --release --example paper -- [paper]"
+        ),
+        "{stdout}"
     );
-    crate::paper::assert_golden(
-        "paper-example-1.json",
-        &String::from_utf8_lossy(&out.stdout),
+    assert!(stdout.contains("--json"), "{stdout}");
+    let (code, stdout, _) = example(&["-V"]);
+    assert_eq!(
+        (code, stdout),
+        (0, format!("exactdq {}\n", env!("CARGO_PKG_VERSION")))
     );
 }
 
@@ -55,7 +137,7 @@ fn help_and_version() {
     let (code, stdout, _) = exactdq(&["--help"]);
     assert_eq!(code, 0);
     assert!(
-        stdout.starts_with("exactdq: exact dual quaternions\n\nUsage:"),
+        stdout.starts_with("exactdq: exact dual quaternions\n\nUsage:\n  exactdq [paper]"),
         "{stdout}"
     );
     let (code, stdout, _) = exactdq(&["--version"]);
@@ -67,11 +149,13 @@ fn help_and_version() {
 
 #[test]
 fn a_usage_error_exits_2_and_says_why() {
-    let (code, stdout, stderr) = exactdq(&["--frobnicate"]);
-    assert_eq!(code, 2);
-    assert_eq!(stdout, "");
-    assert_eq!(
-        stderr,
-        "exactdq: unknown argument `--frobnicate`; run `exactdq --help` for what is accepted\n"
-    );
+    for args in [&["--frobnicate"][..], &["--plain", "--frobnicate"][..]] {
+        let (code, stdout, stderr) = exactdq(args);
+        assert_eq!(code, 2);
+        assert_eq!(stdout, "");
+        assert_eq!(
+            stderr,
+            "exactdq: unknown argument `--frobnicate`; run `exactdq --help` for what is accepted\n"
+        );
+    }
 }

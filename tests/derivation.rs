@@ -248,7 +248,9 @@ fn user_names_cannot_inject_latex() {
         "{doc}"
     );
     assert!(
-        doc.contains(r"\mathrm{x\_1\wedge{}2\ \&\ 100\%\ \#\$\sim{}}"),
+        doc.contains(
+            r"\mathrm{x\_1\text{\textasciicircum{}}2\ \&\ 100\%\ \#\$\text{\textasciitilde{}}}"
+        ),
         "{doc}"
     );
     for f in r.derivation.latex_fragments() {
@@ -335,6 +337,8 @@ fn json_parses_and_every_step_has_the_schemas_keys() {
                 "symbol",
                 "rule",
                 "inputs",
+                "input_steps",
+                "aliases",
                 "operation",
                 "description",
                 "kind",

@@ -1,6 +1,7 @@
 mod cli;
 mod derivation;
 mod errors;
+mod json_names;
 mod laws;
 mod paper;
 mod real;
@@ -8,5 +9,6 @@ mod real_derivation;
 mod render;
 mod support;
 mod trig;
+mod twins;
 mod validators;
 mod workloads;

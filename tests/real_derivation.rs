@@ -68,7 +68,7 @@ fn angle<T>(a: Angle) -> Value<T> {
 }
 
 /// The derivation on `Real`, as a report with the f64 cross-check of X̃.
-fn real_report() -> Report<Real> {
+pub(crate) fn real_report() -> Report<Real> {
     let mut derivation = Derivation::new();
     let exact = two_rotations::<Real>(&mut derivation);
     let float = two_rotations::<f64>(&mut NoTrace);

@@ -91,7 +91,7 @@ impl Symbol {
     /// use exactdq::formula::Symbol;
     /// let s = Symbol::user(r"\input{secrets.tex}");
     /// assert_eq!(s.latex(), r"\mathrm{\backslash{}input\{secrets.tex\}}");
-    /// assert_eq!(s.plain(), "_input_secrets_tex_");
+    /// assert_eq!(s.plain(), "_u005cinput_u007bsecrets_u002etex_u007d");
     /// assert_eq!(Symbol::user("p").latex(), "p");
     /// assert_eq!(Symbol::user("α").latex(), r"\alpha");
     /// ```

@@ -32,11 +32,13 @@ mod unit;
 pub use angle::Angle;
 pub use motion::{
     compose, compose_with, conjugate, conjugate_accent, conjugate_with, product, product_with,
-    rotation_about, sandwich_with, transform, transform_point, transform_point_with,
-    transform_with, translation, translation_with,
+    rotation_about, rotation_about_with, sandwich_with, transform, transform_point,
+    transform_point_with, transform_with, translation, translation_with,
 };
 pub use point::{is_point, point, point_coords, point_coords_with, point_with};
-pub use rotation::{normalize_axis, rotation, rotation_cos_sin_half, rotation_with};
+pub use rotation::{
+    normalize_axis, rotation, rotation_cos_sin_half, rotation_cos_sin_half_with, rotation_with,
+};
 pub use unit::{inverse, inverse_with, normalize, normalize_with};
 
 /// The error of the first invalid coefficient (see [`Ring::check`](crate::Ring::check)): every

@@ -1,6 +1,6 @@
 //! Translations, composition, rotation about an axis through a point, and moving points.
 
-use super::{Angle, Vector3, check_all, names, rotation};
+use super::{Angle, Vector3, check_all, names, rotation, rotation_with};
 use crate::algebra::{Conjugate, DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
 use crate::formula::{Accent, Formula, Symbol};
@@ -213,6 +213,92 @@ pub fn rotation_about<T: Trig + Sqrt>(
     let there = translation(p);
     let m = &(&there * &r) * &back;
     check_all(m.coefficient_refs())?;
+    Ok(m)
+}
+
+/// [`rotation_about`], recording the steps (`names`: the result from u, φ and p): the rotation
+/// about the axis through the origin `α_r` (after `û` when the axis is not a unit vector, as
+/// [`rotation_with`]), the translations `α_p` by p and `α_{−p}` by −p, then
+/// `α = α_p · α_r · α_{−p} = …` (first −p, then the rotation, then p).
+///
+/// # Errors
+/// As [`rotation_about`].
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::{names, rotation_about, rotation_about_with, Angle};
+/// use exactdq::trace::Derivation;
+/// use exactdq::{rational, Rational};
+/// let z = |n| rational(n, 1);
+/// let (u, p) = ([z(0), z(0), z(1)], [z(1), z(0), z(0)]);
+/// let mut d = Derivation::new();
+/// let m = rotation_about_with(u.clone(), Angle::pi_fraction(1, 1)?, p.clone(), &names::ROTATION_ABOUT, &mut d)?;
+/// assert_eq!(m, rotation_about(u, Angle::pi_fraction(1, 1)?, p)?);
+/// let names: Vec<String> = d.steps().iter().map(|s| s.label.id()).collect();
+/// assert_eq!(names, ["alpha_r", "alpha_p", "alpha_minus_p", "alpha"]);
+/// assert_eq!(d.latex_fragments()[3], r"\alpha = \alpha_p \cdot \alpha_r \cdot \alpha_{-p} = -\varepsilon j + k");
+/// # Ok::<(), exactdq::Error>(())
+/// ```
+pub fn rotation_about_with<T: Trig + Sqrt>(
+    u: Vector3<T>,
+    angle: Angle,
+    p: Vector3<T>,
+    names: &Names<3>,
+    trace: &mut impl Trace<T>,
+) -> Result<DualQuaternion<T>> {
+    if !trace.enabled() {
+        return rotation_about(u, angle, p);
+    }
+    let [l_u, l_phi, l_p] = &names.inputs;
+    let l_r = Label::sub(names::ALPHA, names::SUB_R);
+    let l_there = Label::sub(names::ALPHA, names::SUB_P);
+    let l_back = Label::sub(names::ALPHA, names::SUB_MINUS_P);
+    // the same products as rotation_about, each recorded
+    let r = rotation_with(
+        u,
+        angle,
+        &Names::new(l_r.clone(), [l_u.clone(), l_phi.clone()]),
+        trace,
+    )?;
+    let back = translation(p.clone().map(|c| -c));
+    let there = translation_with(p, &Names::new(l_there.clone(), [l_p.clone()]), trace);
+    trace.step(|| {
+        let minus_half = |n| Formula::frac(l_p.component(n), Formula::int(2)).negate();
+        let rule = Formula::sum([
+            Formula::one(),
+            Formula::Product(vec![
+                Formula::sym(Symbol::EPSILON),
+                Formula::group(Formula::quaternion(
+                    Formula::zero(),
+                    minus_half(1),
+                    minus_half(2),
+                    minus_half(3),
+                )),
+            ]),
+        ]);
+        Step::new(
+            l_back.clone(),
+            Operation::Translation,
+            Value::DualQuaternion(back.clone()),
+        )
+        .with_rule(rule)
+        .with_inputs([l_p.clone()])
+    });
+    let m = &(&there * &r) * &back;
+    check_all(m.coefficient_refs())?;
+    trace.step(|| {
+        Step::new(
+            names.out.clone(),
+            Operation::Composition,
+            Value::DualQuaternion(m.clone()),
+        )
+        .with_rule(Formula::dot([
+            l_there.formula(),
+            l_r.formula(),
+            l_back.formula(),
+        ]))
+        .with_inputs([l_back.clone(), l_r.clone(), l_there.clone()])
+    });
     Ok(m)
 }
 

@@ -24,6 +24,16 @@ pub const V: Symbol = Symbol::from_static("v", "v");
 pub const N: Symbol = Symbol::from_static("N", "N");
 /// M, a dual-number magnitude.
 pub const M: Symbol = Symbol::from_static("M", "M");
+/// p, a point on a rotation axis.
+pub const P: Symbol = Symbol::from_static("p", "p");
+/// C, the cosine of a half-angle.
+pub const C: Symbol = Symbol::from_static("C", "C");
+/// S, the sine of a half-angle.
+pub const S: Symbol = Symbol::from_static("S", "S");
+/// The subscript p (the translation by p).
+pub const SUB_P: Symbol = Symbol::from_static("p", "p");
+/// The subscript −p (the translation by −p).
+pub const SUB_MINUS_P: Symbol = Symbol::spelled("-p", "minus_p", "−p");
 /// The subscript r (rotation).
 pub const SUB_R: Symbol = Symbol::from_static("r", "r");
 /// The subscript t (translation).
@@ -72,3 +82,10 @@ pub static TRANSFORM_POINT: Names<2> =
 pub static INVERSE: Names<1> = Names::new(l(ALPHA_INV), [l(ALPHA)]);
 /// `normalize`: α_u = α / ‖α‖.
 pub static NORMALIZE: Names<1> = Names::new(Label::sub(ALPHA, SUB_U), [l(ALPHA)]);
+/// `rotation_cos_sin_half`: α_r from u and the half-angle's cosine C and sine S.
+pub static ROTATION_COS_SIN_HALF: Names<3> =
+    Names::new(Label::sub(ALPHA, SUB_R), [l(U), l(C), l(S)]);
+/// `rotation_about`: α from u, φ and the point p on the axis; the steps between are named
+/// α_r (the rotation about the axis through the origin), α_p and α_{−p} (the translations by p
+/// and −p).
+pub static ROTATION_ABOUT: Names<3> = Names::new(l(ALPHA), [l(U), l(PHI), l(P)]);

@@ -5,7 +5,7 @@ use crate::algebra::{DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
 use crate::formula::{Accent, Formula, Symbol};
 use crate::scalar::{Ring, Sqrt, Trig};
-use crate::trace::{Names, NoTrace, Operation, Step, Trace, Value};
+use crate::trace::{Label, Names, NoTrace, Operation, Step, Trace, Value};
 
 /// The axis `u` scaled to unit length, exactly.
 ///
@@ -179,6 +179,92 @@ pub fn rotation_cos_sin_half<T: Sqrt>(u: Vector3<T>, c: T, s: T) -> Result<DualQ
     let r = from_unit_axis(u, c, s);
     check_all(r.coefficient_refs())?;
     Ok(r)
+}
+
+/// [`rotation_cos_sin_half`], recording the steps (`names`: α_r from u and the half-angle's
+/// cosine C and sine S): the axis scaled to unit length `û` when it was not a unit vector, then
+/// `α_r = C + S(u₁ i + u₂ j + u₃ k) = …`.
+///
+/// # Errors
+/// As [`rotation_cos_sin_half`].
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::{names, rotation_cos_sin_half, rotation_cos_sin_half_with};
+/// use exactdq::trace::Derivation;
+/// use exactdq::rational;
+/// let (u, c, s) = ([rational(0, 1), rational(0, 1), rational(2, 1)], rational(3, 5), rational(4, 5));
+/// let mut d = Derivation::new();
+/// let r = rotation_cos_sin_half_with(u.clone(), c.clone(), s.clone(), &names::ROTATION_COS_SIN_HALF, &mut d)?;
+/// assert_eq!(r, rotation_cos_sin_half(u, c, s)?);
+/// assert_eq!(
+///     d.latex_fragments(),
+///     [
+///         r"\hat{u} = \left(0, 0, 1\right)",
+///         r"\alpha_r = C + S\left(\hat{u}_1 i + \hat{u}_2 j + \hat{u}_3 k\right) = \frac{3}{5} + \frac{4}{5} k",
+///     ]
+/// );
+/// # Ok::<(), exactdq::Error>(())
+/// ```
+pub fn rotation_cos_sin_half_with<T: Sqrt>(
+    u: Vector3<T>,
+    c: T,
+    s: T,
+    names: &Names<3>,
+    trace: &mut impl Trace<T>,
+) -> Result<DualQuaternion<T>> {
+    if !trace.enabled() {
+        return rotation_cos_sin_half(u, c, s);
+    }
+    // the value, and every check, from the untraced function
+    let alpha = rotation_cos_sin_half(u.clone(), c, s)?;
+    let [axis, l_c, l_s] = &names.inputs;
+    let axis_used = traced_unit_axis(u, axis, trace)?;
+    trace.step(|| {
+        let rule = Formula::sum([
+            l_c.formula(),
+            Formula::Product(vec![
+                l_s.formula(),
+                Formula::group(Formula::quaternion(
+                    Formula::zero(),
+                    axis_used.component(1),
+                    axis_used.component(2),
+                    axis_used.component(3),
+                )),
+            ]),
+        ]);
+        Step::new(
+            names.out.clone(),
+            Operation::Rotation,
+            Value::DualQuaternion(alpha.clone()),
+        )
+        .with_rule(rule)
+        .with_inputs([axis_used.clone(), l_c.clone(), l_s.clone()])
+    });
+    Ok(alpha)
+}
+
+/// Records the axis scaled to unit length, `û`, when `u` is not a unit vector; returns the
+/// label of the axis the rotation uses (`û`, or `axis` itself).
+fn traced_unit_axis<T: Sqrt>(
+    u: Vector3<T>,
+    axis: &Label,
+    trace: &mut impl Trace<T>,
+) -> Result<Label> {
+    let unit = normalize_axis(u.clone())?;
+    if unit == u {
+        return Ok(axis.clone());
+    }
+    let hat = axis.with_accent(Accent::Hat);
+    trace.step(|| {
+        Step::new(
+            hat.clone(),
+            Operation::AxisNormalisation,
+            Value::Vector(unit),
+        )
+        .with_inputs([axis.clone()])
+    });
+    Ok(hat)
 }
 
 fn from_unit_axis<T: Ring>(u: Vector3<T>, c: T, s: T) -> DualQuaternion<T> {

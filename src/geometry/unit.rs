@@ -58,7 +58,7 @@ fn traced_norm<'n, T: Field>(
     (input, norm)
 }
 
-/// The step `out = left · d⁻¹ = value` of the operation `op`, from the input in `names`.
+/// The step `out = left · d⁻¹ = value` of the operation `op`, from the input in `names` and `d`.
 fn over_step<T: Clone>(
     names: &Names<1>,
     op: Operation,
@@ -66,10 +66,14 @@ fn over_step<T: Clone>(
     d: Symbol,
     value: &DualQuaternion<T>,
 ) -> Step<T> {
-    let rule = Formula::dot([left, Formula::pow(Formula::sym(d), Formula::int(-1))]);
+    let rule = Formula::dot([
+        left,
+        Formula::pow(Formula::sym(d.clone()), Formula::int(-1)),
+    ]);
+    let [input] = &names.inputs;
     Step::new(names.out.clone(), op, Value::DualQuaternion(value.clone()))
         .with_rule(rule)
-        .with_inputs(names.inputs.clone())
+        .with_inputs([input.clone(), Label::new(d)])
 }
 
 /// The step `name = rule = value` of `op`, for an intermediate dual number.
@@ -126,6 +130,7 @@ pub fn normalize_with<T: Sqrt>(
     trace.step(|| {
         let rule = Formula::sqrt(Formula::sym(names::N));
         dual_step(names::M, Operation::Magnitude, rule, &magnitude)
+            .with_inputs([Label::new(names::N)])
     });
     // (s + tε)⁻¹ = 1/s − t/s² ε
     let s_inv = root.try_inv()?;

@@ -225,7 +225,13 @@ impl<T: ToFormula + ToF64> Report<T> {
             ));
         }
         doc.push_str("\\end{document}\n");
-        doc
+        // letters pdflatex has no glyph for print as their code points (escape.rs)
+        let declarations = crate::escape::unicode_declarations(&doc);
+        doc.replacen(
+            "\\begin{document}\n",
+            &(declarations + "\\begin{document}\n"),
+            1,
+        )
     }
 
     /// LaTeX lines: the title as a `%` comment, the derivation as one `align*` block (and the

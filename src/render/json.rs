@@ -3,7 +3,9 @@
 //!
 //! Exact values are strings in the plain syntax (`"4/3 - sqrt(3)"`), which exactdq's expression
 //! language and SymPy's `sympify` both read; the `f64` values are JSON numbers (`null` for a
-//! NaN or an infinity).
+//! NaN or an infinity), correctly rounded (an angle p·π/q too: `scalar::pi_fraction_to_f64`).
+//! Step names are unique within a document and every input is the name of the step that holds
+//! it ([`Derivation::step_names`], [`Derivation::input_steps`]).
 
 use super::derivation::{angle_formula, note_text};
 use super::plain::plain;
@@ -123,7 +125,7 @@ impl Json {
 fn value_json<T: ToFormula + ToF64>(value: &Value<T>) -> (Json, Json) {
     if let Value::Angle { numer, denom } = value {
         let exact = plain(&angle_formula(*numer, *denom));
-        let float = *numer as f64 / *denom as f64 * std::f64::consts::PI;
+        let float = crate::scalar::pi_fraction_to_f64(*numer, *denom);
         return (
             Json::Array(vec![Json::Str(exact)]),
             Json::Array(vec![Json::Number(float)]),
@@ -141,18 +143,44 @@ fn value_json<T: ToFormula + ToF64>(value: &Value<T>) -> (Json, Json) {
     )
 }
 
-/// One step as a JSON object (see the README's schema).
-pub fn step_json<T: ToFormula + ToF64>(index: usize, step: &Step<T>) -> Json {
+/// One step as a JSON object (see the README's schema), named `name`, its inputs the steps
+/// `input_steps` of `names` (see [`Derivation::step_names`] and [`Derivation::input_steps`]).
+fn step_json<T: ToFormula + ToF64>(
+    index: usize,
+    step: &Step<T>,
+    names: &[String],
+    input_steps: &[Option<usize>],
+) -> Json {
     let label = step.label.formula();
     let (exact, float) = value_json(&step.value);
+    let inputs = step
+        .inputs
+        .iter()
+        .zip(input_steps)
+        .map(|(label, holder)| match holder {
+            Some(i) => Json::Str(names.get(*i).cloned().unwrap_or_else(|| label.id())),
+            None => Json::Str(label.id()),
+        });
+    let index_of = |holder: &Option<usize>| match holder {
+        Some(i) => Json::Int(i64::try_from(*i).unwrap_or(i64::MAX)),
+        None => Json::Null,
+    };
     Json::object([
-        ("index", Json::Int(index as i64)),
-        ("name", Json::Str(step.label.id())),
+        ("index", Json::Int(i64::try_from(index).unwrap_or(i64::MAX))),
+        (
+            "name",
+            Json::Str(names.get(index).cloned().unwrap_or_else(|| step.label.id())),
+        ),
         ("symbol", formula_json(&label)),
         ("rule", step.rule.as_ref().map_or(Json::Null, formula_json)),
+        ("inputs", Json::Array(inputs.collect())),
         (
-            "inputs",
-            Json::Array(step.inputs.iter().map(|l| Json::Str(l.id())).collect()),
+            "input_steps",
+            Json::Array(input_steps.iter().map(index_of).collect()),
+        ),
+        (
+            "aliases",
+            Json::Array(step.aliases.iter().map(|a| Json::Str(a.id())).collect()),
         ),
         ("operation", Json::str(step.operation.id())),
         ("description", Json::str(step.operation.description())),
@@ -209,11 +237,14 @@ impl<T: ToFormula + ToF64> Derivation<T> {
     /// The steps as a JSON array of step objects (see the README's schema).
     #[must_use]
     pub fn to_json_steps(&self) -> Json {
+        let names = self.step_names();
+        let holders = self.input_steps();
         Json::Array(
             self.steps()
                 .iter()
+                .zip(&holders)
                 .enumerate()
-                .map(|(i, s)| step_json(i, s))
+                .map(|(i, (s, h))| step_json(i, s, &names, h))
                 .collect(),
         )
     }

@@ -84,7 +84,7 @@ pub use derivation::{
     value_definitions, value_formula,
 };
 pub use document::Report;
-pub use json::{Json, definition_json, step_json};
+pub use json::{Json, definition_json};
 pub use latex::{Latex, ToLatex, latex, latex_with, write_latex, write_latex_with};
 pub use plain::{Plain, ToPlain, plain, write_plain};
 pub use real::definitions;

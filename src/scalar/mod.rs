@@ -27,6 +27,7 @@
 pub mod cyclotomic;
 mod float;
 mod fraction;
+mod pi;
 pub mod poly;
 mod quadratic;
 mod rational;
@@ -34,6 +35,7 @@ pub mod real;
 mod round;
 mod trig;
 
+pub use pi::pi_fraction_to_f64;
 pub use quadratic::{Q3, Quadratic};
 pub use rational::{Rational, rational, try_rational};
 pub use real::{Limits, Real, Term};

@@ -29,6 +29,7 @@
 //! ```
 
 mod label;
+mod resolve;
 mod step;
 
 pub use label::{Label, Names};

@@ -21,6 +21,10 @@ pub struct Step<T> {
     /// A remark shown with the step (for example where a book's label differs from the
     /// conjugate actually used).
     pub note: Option<Note>,
+    /// Other labels the value goes by, under which later steps may take it as an input (the
+    /// paper's ᾱ_r is also α̃_r, since α_r has no dual part). Not shown in LaTeX or text; JSON
+    /// lists them, and [`Derivation::input_steps`](super::Derivation::input_steps) finds them.
+    pub aliases: Vec<Label>,
 }
 
 impl<T> Step<T> {
@@ -34,6 +38,7 @@ impl<T> Step<T> {
             operation,
             value,
             note: None,
+            aliases: Vec::new(),
         }
     }
 
@@ -48,6 +53,13 @@ impl<T> Step<T> {
     #[must_use]
     pub fn with_inputs(mut self, inputs: impl IntoIterator<Item = Label>) -> Self {
         self.inputs = inputs.into_iter().collect();
+        self
+    }
+
+    /// The same step, also known as `alias` (see [`Step::aliases`]).
+    #[must_use]
+    pub fn with_alias(mut self, alias: Label) -> Self {
+        self.aliases.push(alias);
         self
     }
 

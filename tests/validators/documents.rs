@@ -114,10 +114,14 @@ fn scripts_picture_regenerates_the_committed_picture() {
         let png = std::fs::read(out.join("example-1.png")).expect("example-1.png");
         let size = png_size(&png);
         assert!(size.0 >= 800, "{size:?}: not readable at 110 dpi");
-        assert_eq!(
-            size,
+        // the picture itself, byte for byte: a stale PNG beside a fresh text fails here
+        assert!(
+            png == committed_png,
+            "the regenerated page 1 ({size:?}, {} bytes) differs from the committed \
+             docs/example-1.png ({:?}, {} bytes): run scripts/picture and commit docs/",
+            png.len(),
             png_size(&committed_png),
-            "the page size changed: run scripts/picture"
+            committed_png.len()
         );
     }
 }

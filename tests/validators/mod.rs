@@ -9,8 +9,8 @@
 //!   pdflatex, with no errors and no overfull boxes; so does a derivation too long for one page;
 //!   names that try to inject LaTeX (`\input{secrets.tex}`, `}\end{document}`) come out as text
 //!   and read no file.
-//! - `scripts/picture` regenerates `docs/example-1.png` and `docs/example-1.txt`, and the text
-//!   must equal the committed one.
+//! - `scripts/picture` regenerates `docs/example-1.png` and `docs/example-1.txt`, and both must
+//!   equal the committed files byte for byte.
 //!
 //! The validators come from `scripts/test`; without them these tests fail and say so.
 

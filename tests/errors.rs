@@ -284,21 +284,37 @@ fn limits_name_the_limit_and_the_geometric_value() {
 #[test]
 fn long_field_names_are_abbreviated() {
     let r = |n: i64| Real::from(n);
-    // cos(π/34) about (1, 2, 3): six generators, one of them with a long nested radicand
+    // the rotation names its angle and axis, and both fields in full while they are short
     let tight = Limits {
         max_degree: 32,
         ..Limits::current()
     };
     let e = Limits::with(tight, || {
-        rotation([r(1), r(2), r(3)], Angle::pi_fraction(1, 17).unwrap()).unwrap_err()
+        rotation([r(1), r(2), r(5)], Angle::pi_fraction(1, 17).unwrap()).unwrap_err()
+    });
+    assert_eq!(
+        e.to_string(),
+        "rotation by π/17 about (1, 2, 5): combining values of \
+         ℚ(√17)(√(34 - 2√17))(√(68 + 12√17 - 6√(34 - 2√17) - 2√17·√(34 - 2√17))) and \
+         ℚ(√2, √3, √5) in \
+         ℚ(√2, √3, √5, √17)(√(34 - 2√17))(√(68 + 12√17 - 6√(34 - 2√17) - 2√17·√(34 - 2√17))) \
+         needs degree 64, past the limit Limits::max_degree = 32; raise it with Limits::set (or \
+         Limits::with for one computation), or keep the computation in a smaller field"
+    );
+    // cos(π/34) + cos(π/20): the compositum's name would be long, so it is abbreviated
+    let tight = Limits {
+        max_degree: 16,
+        ..Limits::current()
+    };
+    let e = Limits::with(tight, || {
+        (Real::cos_pi(1, 34).unwrap() + Real::cos_pi(1, 20).unwrap())
+            .check()
+            .unwrap_err()
     });
     let text = e.to_string();
     assert!(
-        text.contains("… (6 generators, degree 64)") && text.chars().count() < 600,
-        "{text}"
-    );
-    assert!(
-        text.starts_with("rotation by π/17 about (1, 2, 3): "),
+        text.contains("… (4 generators, degree 16) and ℚ(√2, √5)(√(10 + 2√5))")
+            && text.chars().count() < 600,
         "{text}"
     );
 }

@@ -200,6 +200,16 @@ fn from_irreducible(f: &Poly, iv: &RootInterval) -> Result<Real> {
 ///
 /// The candidate that lies in `iv` (open: its ends are not roots of `f`) is the root.
 fn radical_root(f: &Poly, iv: &RootInterval) -> Result<Option<Real>> {
+    match radical_candidates(f, iv) {
+        // a radicand beyond what exactdq factors, or radicals past the limits: the root is
+        // still exact as an element of ℚ(θ), so the caller falls back to the number field
+        Err(Error::UnfactoredRadicand { .. } | Error::LimitExceeded { .. }) => Ok(None),
+        other => other,
+    }
+}
+
+/// [`radical_root`] before its fallback: the errors of the square roots it takes.
+fn radical_candidates(f: &Poly, iv: &RootInterval) -> Result<Option<Real>> {
     let c = |i: usize| f.coeff(i);
     let quadratic_roots = |a: BigRational, b: BigRational, c: BigRational| -> Result<Vec<Real>> {
         let disc = &b * &b - BigRational::from_integer(BigInt::from(4)) * &a * &c;

@@ -90,6 +90,8 @@ impl<const D: i64> ToFormula for Quadratic<D> {
 }
 
 /// An `f64`: integral values as integers, others as Rust's shortest round-trip decimal;
+/// a value with `|x| < 1e-5` or `|x| ≥ 1e16` as the shortest round-trip digits with an exponent
+/// (`1.2e-300`, which LaTeX sets as `1.2 \times 10^{-300}`), never as hundreds of digits;
 /// `-0.0` is `0`; NaN and the infinities as symbols.
 impl ToFormula for f64 {
     fn to_formula(&self) -> Formula {
@@ -102,6 +104,10 @@ impl ToFormula for f64 {
         }
         if x.is_infinite() {
             return Formula::Sym(Symbol::from_static(r"\infty", "inf"));
+        }
+        if x != 0.0 && !(1e-5..1e16).contains(&x) {
+            // `{:e}` keeps the shortest digits that round-trip, as `{}` does
+            return Formula::Decimal(format!("{x:e}"));
         }
         let integral = if x.fract() == 0.0 {
             BigInt::from_f64(x)

@@ -22,7 +22,9 @@ pub struct RenderOptions {
     pub layout: Layout,
     /// `\frac{a}{b}` (default) or `a/b` in LaTeX.
     pub fractions: FracLayout,
-    /// The line width for values in an `align*`, in digits (default 52).
+    /// The line width for rules and values in an `align*`, in digits (default 52), when the
+    /// labels of the block are at most 5 digits wide (`\hat{\alpha}_t`); a wider label takes
+    /// its excess from this width, for every row of its block.
     pub width: f64,
 }
 
@@ -174,12 +176,48 @@ pub fn note_latex(note: &Note, fractions: FracLayout) -> String {
         .collect()
 }
 
-/// The rows of one step in an `align*` (without the final `\\`).
+/// The width of the label column that a block's values are allowed for: a label up to this
+/// wide (`\hat{\alpha}_t`, `\mathrm{M12}`) leaves [`RenderOptions::width`] to the values; a wider
+/// one takes what it needs beyond from them.
+const LABEL_ALLOWANCE: f64 = 5.0;
+
+/// A label wider than this (in digits) is set on a row of its own, as a box of no width
+/// (`\rlap{$\displaystyle …$}`) that starts where the `=` of the rows below it stands: it then
+/// widens neither the label column nor any row.
+const LONG_LABEL: f64 = 12.0;
+
+/// The narrowest the values of a block are made, however wide its labels: below this, rows
+/// would hold a term or two and the label itself is what does not fit.
+const MIN_VALUE_WIDTH: f64 = 16.0;
+
+/// The options for one `align*` block whose rows have `labels`: the labels share one column, so
+/// the value width is reduced by what the widest label needs beyond [`LABEL_ALLOWANCE`] (a label
+/// wider than [`LONG_LABEL`] has a row of its own and takes nothing).
+pub(crate) fn block_options<'a>(
+    labels: impl IntoIterator<Item = &'a Label>,
+    opts: &RenderOptions,
+) -> RenderOptions {
+    let widest = labels
+        .into_iter()
+        .map(|label| width(&label.formula(), opts.fractions))
+        .filter(|w| *w <= LONG_LABEL)
+        .fold(0.0, f64::max);
+    let excess = (widest - LABEL_ALLOWANCE).max(0.0);
+    RenderOptions {
+        width: (opts.width - excess).max(MIN_VALUE_WIDTH.min(opts.width)),
+        ..*opts
+    }
+}
+
+/// The rows of one step in an `align*` (without the final `\\`), at `opts.width` (already
+/// reduced for the block's labels, see [`block_options`]).
 pub(crate) fn align_rows<T: ToFormula>(step: &Step<T>, opts: &RenderOptions) -> Vec<String> {
     align_rows_of(&step.label, step.rule.as_ref(), &step.value, opts)
 }
 
-/// The rows of `label = rule = value` in an `align*`.
+/// The rows of `label = rule = value` in an `align*`: on one row when it fits, otherwise the
+/// rule and then the value on rows of their own, each broken like a value (at its top-level
+/// `+`/`-`, then inside parentheses or between tuple items).
 pub(crate) fn align_rows_of<T: ToFormula>(
     label: &Label,
     rule: Option<&Formula>,
@@ -187,25 +225,39 @@ pub(crate) fn align_rows_of<T: ToFormula>(
     opts: &RenderOptions,
 ) -> Vec<String> {
     let l = opts.fractions;
+    let label_width = width(&label.formula(), l);
     let label = latex_with(&label.formula(), l);
     let value = value_formula(value, opts.layout);
-    let value_width = width(&value, l);
     let mut rows = Vec::new();
     let mut lead = format!("{label} &= ");
+    if label_width > LONG_LABEL {
+        rows.push(format!(r"\rlap{{$\displaystyle {label}$}}"));
+        lead = "&= ".to_owned();
+    }
     if let Some(rule) = rule {
-        let rule_latex = latex_with(rule, l);
-        if width(rule, l) + 3.0 + value_width <= opts.width {
+        if width(rule, l) + 3.0 + width(&value, l) <= opts.width {
             let one = Formula::equals([rule.clone(), value]);
             rows.push(format!("{lead}{}", latex_with(&one, l)));
             return rows;
         }
-        rows.push(format!("{lead}{rule_latex}"));
+        rows.extend(formula_rows(&lead, rule, opts.width, l));
         lead = "&= ".to_owned();
     }
-    for (idx, line) in split_sum(&value, opts.width, l).into_iter().enumerate() {
+    rows.extend(formula_rows(&lead, &value, opts.width, l));
+    rows
+}
+
+/// The rows of `f` after `lead` (`\alpha &= ` or `&= `), no wider than `budget` where that is
+/// possible: a sum is split at its top-level signs into rows that start with `&\quad +`, and a
+/// single term too wide for a row is broken inside its parentheses or between tuple items, on
+/// rows that start with `&\qquad`.
+pub(crate) fn formula_rows(lead: &str, f: &Formula, budget: f64, l: FracLayout) -> Vec<String> {
+    let mut rows = Vec::new();
+    let is_sum = matches!(f, Formula::Sum(_));
+    for (idx, line) in split_sum(f, budget, l).into_iter().enumerate() {
         // a single term too wide for a row is broken inside its parentheses or tuple
         let pieces = match line.as_slice() {
-            [term] => break_term(term, opts.width, l),
+            [term] => break_term(term, budget, l),
             _ => None,
         };
         let body = match pieces {
@@ -214,7 +266,7 @@ pub(crate) fn align_rows_of<T: ToFormula>(
                     .split_first()
                     .map_or(("", &[][..]), |(f, r)| (f.as_str(), r));
                 let mut first = first.to_owned();
-                if idx > 0 && matches!(value, Formula::Sum(_)) && !first.starts_with('-') {
+                if idx > 0 && is_sum && !first.starts_with('-') {
                     first.insert_str(0, "+ ");
                 } else if idx > 0 {
                     if let Some(r) = first.strip_prefix('-') {
@@ -222,7 +274,7 @@ pub(crate) fn align_rows_of<T: ToFormula>(
                     }
                 }
                 let head = if idx == 0 {
-                    lead.clone()
+                    lead.to_owned()
                 } else {
                     r"&\quad ".to_owned()
                 };
@@ -232,7 +284,7 @@ pub(crate) fn align_rows_of<T: ToFormula>(
                 }
                 continue;
             }
-            None if line.len() == 1 && !matches!(value, Formula::Sum(_)) => latex_with(&line[0], l),
+            None if line.len() == 1 && !is_sum => latex_with(&line[0], l),
             None => latex_with(&Formula::Sum(line), l),
         };
         if idx == 0 {
@@ -248,12 +300,13 @@ pub(crate) fn align_rows_of<T: ToFormula>(
 
 /// The body of an `align*` (rows joined by `\\` and newlines) for `steps`.
 pub(crate) fn align_body<'s, T: ToFormula + 's>(
-    steps: impl IntoIterator<Item = &'s Step<T>>,
+    steps: impl IntoIterator<Item = &'s Step<T>> + Clone,
     opts: &RenderOptions,
 ) -> String {
+    let opts = block_options(steps.clone().into_iter().map(|s| &s.label), opts);
     steps
         .into_iter()
-        .flat_map(|s| align_rows(s, opts))
+        .flat_map(|s| align_rows(s, &opts))
         .collect::<Vec<_>>()
         .join(" \\\\\n")
 }
@@ -358,5 +411,83 @@ impl<T: ToFormula> Derivation<T> {
             out.push('\n');
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::formula::Accent;
+    use crate::{Q3, rational};
+
+    fn user(name: &str) -> Label {
+        Label::user(name)
+    }
+
+    #[test]
+    fn a_wide_label_takes_its_width_from_the_values_of_its_block() {
+        let opts = RenderOptions::default();
+        let alpha = Label::sub(Symbol::spelled(r"\alpha", "alpha", "α"), Symbol::user("t"));
+        // the default labels leave the values their width
+        let narrow = [alpha.clone(), alpha.with_accent(Accent::Hat), user("M12")];
+        assert_eq!(block_options(&narrow, &opts).width, opts.width);
+        // one wide label narrows the whole block by what it needs beyond the allowance
+        let wide = [alpha.clone(), user("world_pose")];
+        let label = width(&user("world_pose").formula(), opts.fractions);
+        let block = block_options(&wide, &opts);
+        assert_eq!(block.width, opts.width - (label - LABEL_ALLOWANCE));
+        assert!(block.width < opts.width - 5.0, "{}", block.width);
+        // a label wider than LONG_LABEL has a row of its own and takes nothing
+        let long = user("world_from_camera_to_robot_base");
+        assert!(width(&long.formula(), opts.fractions) > LONG_LABEL);
+        assert_eq!(block_options([&long], &opts).width, opts.width);
+        // however wide the labels, the values keep a minimum width, and a narrow setting is
+        // never widened
+        let wide_enough = user("mmmmmm");
+        let some = RenderOptions {
+            width: 20.0,
+            ..opts
+        };
+        assert_eq!(block_options([&wide_enough], &some).width, MIN_VALUE_WIDTH);
+        let tiny = RenderOptions {
+            width: 10.0,
+            ..opts
+        };
+        assert_eq!(block_options([&wide_enough], &tiny).width, 10.0);
+    }
+
+    #[test]
+    fn a_rule_too_wide_for_a_row_is_broken_and_the_value_follows() {
+        let q = |a: i64, b: i64| Q3::from(rational(a, b));
+        let names: Vec<Formula> = (1..=6)
+            .map(|k| Formula::sym(Symbol::user(&format!("input_number_{k}"))))
+            .collect();
+        let rule = Formula::sum(names);
+        let value: Value<Q3> = Value::Scalar(q(7, 2));
+        let opts = RenderOptions::default();
+        let rows = align_rows_of(&user("sum"), Some(&rule), &value, &opts);
+        assert!(rows.len() >= 3, "{rows:#?}");
+        assert!(rows[0].starts_with(r"\mathrm{sum} &= \mathrm{input\_number\_1}"));
+        for row in &rows[1..rows.len() - 1] {
+            assert!(
+                row.starts_with(r"&\quad + \mathrm{input\_number\_"),
+                "{row}"
+            );
+        }
+        assert_eq!(rows.last().map(String::as_str), Some(r"&= \frac{7}{2}"));
+        // a short rule and value share one row
+        let short = Formula::sym(Symbol::user("x"));
+        let rows = align_rows_of(&user("y"), Some(&short), &value, &opts);
+        assert_eq!(rows, [r"y &= x = \frac{7}{2}"]);
+        // a long label is on a row of its own, a box of no width, and the rest follows
+        let long = user("world_from_camera_to_robot_base");
+        let rows = align_rows_of(&long, Some(&short), &value, &opts);
+        assert_eq!(
+            rows,
+            [
+                r"\rlap{$\displaystyle \mathrm{world\_from\_camera\_to\_robot\_base}$}",
+                r"&= x = \frac{7}{2}"
+            ]
+        );
     }
 }

@@ -2,8 +2,8 @@
 //! as LaTeX lines, as Unicode text and as JSON.
 
 use super::derivation::{
-    RenderOptions, align_rows, align_rows_of, definitions_latex, definitions_math, note_latex,
-    note_text, steps_definitions, value_definitions, value_formula,
+    RenderOptions, align_rows, align_rows_of, block_options, definitions_latex, definitions_math,
+    note_latex, note_text, steps_definitions, value_definitions, value_formula,
 };
 use super::json::Json;
 use super::latex::latex_with;
@@ -139,7 +139,8 @@ impl<T: ToFormula + ToF64> Report<T> {
         }
         if !given.is_empty() {
             doc.push_str("\\section*{Given}\n\\begin{align*}\n");
-            let rows: Vec<String> = given.iter().map(|s| step_rows(s, opts)).collect();
+            let block = block_options(given.iter().map(|s| &s.label), opts);
+            let rows: Vec<String> = given.iter().map(|s| step_rows(s, &block)).collect();
             doc.push_str(&rows.join(" \\\\\n"));
             doc.push_str("\n\\end{align*}\n");
             doc.push_str(&where_paragraph(
@@ -150,6 +151,7 @@ impl<T: ToFormula + ToF64> Report<T> {
         }
         if !steps.is_empty() {
             doc.push_str("\\section*{Steps}\n\\begin{align*}\n");
+            let block = block_options(steps.iter().map(|s| &s.label), opts);
             let mut after = None;
             for (idx, step) in steps.iter().enumerate() {
                 let mut notes: Vec<String> = Vec::new();
@@ -159,7 +161,7 @@ impl<T: ToFormula + ToF64> Report<T> {
                 if let Some(note) = &step.note {
                     notes.push(note_latex(note, l));
                 }
-                doc.push_str(&step_rows(step, opts));
+                doc.push_str(&step_rows(step, &block));
                 let last = idx + 1 == steps.len();
                 let note = (!notes.is_empty()).then(|| {
                     let mut n = format!("{}: {}", latex_text("Note"), notes.join("; "));
@@ -189,11 +191,12 @@ impl<T: ToFormula + ToF64> Report<T> {
         }
         if let Some(result) = steps.last() {
             doc.push_str("\\section*{Result}\n\\begin{align*}\n");
+            let block = block_options([&result.label], opts);
             doc.push_str(&join_rows(&align_rows_of(
                 &result.label,
                 None,
                 &result.value,
-                opts,
+                &block,
             )));
             doc.push_str("\n\\end{align*}\n");
             doc.push_str(&where_paragraph(&value_definitions(&result.value), opts));

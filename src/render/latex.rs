@@ -9,7 +9,9 @@
 //!   letter (`\frac{1}{6} i`, `\varepsilon i`) and ` \cdot ` before one that starts with a
 //!   digit (`2 \cdot 3`); explicit products ([`Formula::Dot`]) always with ` \cdot `;
 //! - scripts `x_t`, `x^2`, braced when longer than one character (`x_{12}`);
-//! - accents `\bar{x}`, `\hat{x}`, `\tilde{x}`; equalities `a = b`.
+//! - accents `\bar{x}`, `\hat{x}`, `\tilde{x}` over one letter, `\overline`, `\widehat`,
+//!   `\widetilde` over a longer name; equalities `a = b`;
+//! - a decimal with an exponent (an extreme `f64`, `1.2e-300`) as `1.2 \times 10^{-300}`.
 
 use super::walk::{self, Spelling};
 use crate::formula::{Accent, Formula, FracLayout, Slot, Symbol, ToFormula};
@@ -169,8 +171,66 @@ impl Spelling for LatexSpelling {
         }
     }
 
+    /// `\hat{x}` over one letter; over a longer base (a user's `\mathrm{shoulder}`) the wide
+    /// accents `\widehat`, `\widetilde` and `\overline`, which span it.
     fn accent<W: Write + ?Sized>(&self, out: &mut W, a: Accent, body: &Formula) -> fmt::Result {
-        out.write_str(a.latex())?;
+        let wide = match body {
+            // one letter (`u`), or a command that sets one (`\alpha`), takes the narrow accent
+            Formula::Sym(s) => {
+                let latex = s.latex();
+                let command = latex
+                    .strip_prefix('\\')
+                    .is_some_and(|w| !w.is_empty() && w.chars().all(|c| c.is_ascii_alphabetic()));
+                !command && latex.chars().count() > 1 && s.text().chars().count() > 1
+            }
+            other => super::breaking::width(other, self.0) > 1.0,
+        };
+        out.write_str(match (a, wide) {
+            (Accent::Bar, true) => r"\overline",
+            (Accent::Hat, true) => r"\widehat",
+            (Accent::Tilde, true) => r"\widetilde",
+            (a, false) => a.latex(),
+        })?;
         walk::wrapped(self, out, "{", body, "}")
+    }
+
+    /// A decimal; one with an exponent (`1.2e-300`) as `1.2 \times 10^{-300}`.
+    fn decimal<W: Write + ?Sized>(&self, out: &mut W, s: &str) -> fmt::Result {
+        match s.split_once('e') {
+            Some((m, x)) => write!(out, r"{m} \times 10^{{{x}}}"),
+            None => out.write_str(s),
+        }
+    }
+
+    fn is_compound(&self, f: &Formula) -> bool {
+        matches!(f, Formula::Decimal(s) if s.contains('e'))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn accents_span_a_long_name_and_sit_on_one_letter() {
+        let over =
+            |a: Accent, name: &str| latex(&Formula::accent(a, Formula::sym(Symbol::user(name))));
+        assert_eq!(over(Accent::Hat, "u"), r"\hat{u}");
+        assert_eq!(over(Accent::Tilde, "ξ"), r"\tilde{\xi}");
+        assert_eq!(over(Accent::Bar, "r"), r"\bar{r}");
+        assert_eq!(
+            over(Accent::Hat, "shoulder"),
+            r"\widehat{\mathrm{shoulder}}"
+        );
+        assert_eq!(over(Accent::Tilde, "ab"), r"\widetilde{\mathrm{ab}}");
+        assert_eq!(over(Accent::Bar, "world"), r"\overline{\mathrm{world}}");
+    }
+
+    #[test]
+    fn an_exponent_decimal_is_set_with_times_ten_to_the_power() {
+        let d = |s: &str| latex(&Formula::Decimal(s.to_owned()));
+        assert_eq!(d("0.5"), "0.5");
+        assert_eq!(d("1.2e-300"), r"1.2 \times 10^{-300}");
+        assert_eq!(d("5e16"), r"5 \times 10^{16}");
     }
 }

@@ -35,7 +35,8 @@
 //!    (`sqrt(3)`, `2*sqrt(3)`, `sqrt(3)/2`, `3*sqrt(3)/4`), with the sign in front. An element
 //!    `a + b√D` of ℚ(√D) is the rational part, then the surd term.
 //! 5. **`f64`** values are integers when integral, otherwise Rust's shortest round-trip decimal
-//!    (`0.8660254037844386`), never an exponent; `-0.0` is `0`.
+//!    (`0.8660254037844386`); with an exponent when `|x| < 1e-5` or `|x| ≥ 1e16` (LaTeX
+//!    `1.2 \times 10^{-300}`, text and plain `1.2e-300`, the same shortest digits); `-0.0` is `0`.
 //! 6. **A dual number** `a + bε` is `a`, then `b` times `ε` (`\frac{3}{4}\varepsilon`). **A
 //!    quaternion** is `w`, then `x i`, `y j`, `z k`.
 //! 7. **A dual quaternion** (the default [`Layout::Paper`]) is the scalar part as a dual number,

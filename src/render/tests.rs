@@ -146,8 +146,9 @@ fn floats() {
     assert_eq!(latex(&-2.0_f64), "-2");
     assert_eq!(latex(&0.1_f64), "0.1");
     assert_eq!(latex(&-0.8660254037844386_f64), "-0.8660254037844386");
-    assert_eq!(latex(&1e-7_f64), "0.0000001");
-    assert_eq!(latex(&1e20_f64), "100000000000000000000");
+    assert_eq!(latex(&1e-7_f64), r"1 \times 10^{-7}");
+    assert_eq!(latex(&1e20_f64), r"1 \times 10^{20}");
+    assert_eq!(latex(&1.5e15_f64), "1500000000000000");
     assert_eq!(latex(&f64::NAN), r"\mathrm{NaN}");
     assert_eq!(plain(&f64::NEG_INFINITY), "-inf");
     assert_eq!(latex(&f64::INFINITY), r"\infty");

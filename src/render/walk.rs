@@ -61,6 +61,17 @@ pub(super) trait Spelling: Sized {
         write_in(self, out, base, Slot::Base)
     }
 
+    /// Writes a decimal literal, as written (`0.5`, `1.2e-300`).
+    fn decimal<W: Write + ?Sized>(&self, out: &mut W, s: &str) -> fmt::Result {
+        out.write_str(s)
+    }
+
+    /// Whether `f`, an atom of the tree, is spelled as more than an atom (LaTeX's
+    /// `1.2 \times 10^{-300}`), so that it takes parentheses as the base of a power.
+    fn is_compound(&self, _f: &Formula) -> bool {
+        false
+    }
+
     /// Writes `body` under the accent `a`: `tilde(body)`.
     fn accent<W: Write + ?Sized>(&self, out: &mut W, a: Accent, body: &Formula) -> fmt::Result {
         out.write_str(a.plain())?;
@@ -88,7 +99,7 @@ pub(super) fn write_in<S: Spelling, W: Write + ?Sized>(
     f: &Formula,
     slot: Slot,
 ) -> fmt::Result {
-    if needs_parens(f, slot, sp.layout()) {
+    if needs_parens(f, slot, sp.layout()) || (slot == Slot::Base && sp.is_compound(f)) {
         open::<S, W>(out, Delim::Round)?;
         write_bare(sp, out, f)?;
         close::<S, W>(out, Delim::Round)
@@ -198,7 +209,7 @@ pub(super) fn write_bare<S: Spelling, W: Write + ?Sized>(
             write!(out, "{}", -n)
         }
         Formula::Int(n) => write!(out, "{n}"),
-        Formula::Decimal(s) => out.write_str(s),
+        Formula::Decimal(s) => sp.decimal(out, s),
         Formula::Sym(s) => out.write_str(sp.symbol(s)),
         Formula::Sum(terms) if terms.is_empty() => out.write_char('0'),
         Formula::Sum(terms) => {

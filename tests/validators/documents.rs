@@ -8,7 +8,9 @@ use super::check::{
 use super::{every_option, fragments_of_derivation};
 use exactdq::formula::Symbol;
 use exactdq::geometry::names::{ALPHA, BETA};
-use exactdq::geometry::{Angle, compose_with, rotation, translation};
+use exactdq::geometry::{
+    Angle, compose_with, rotation, rotation_with, translation, translation_with,
+};
 use exactdq::paper::example_1_document;
 use exactdq::render::{RenderOptions, Report, ToFormula};
 use exactdq::trace::{Derivation, Label, Names, Value};
@@ -310,4 +312,235 @@ fn every_traced_algorithm_renders_for_katex_and_compiles() {
         pdflatex_compile(&exact.to_document(&opts));
         pdflatex_compile(&float.to_document(&opts));
     }
+}
+
+// ---------------------------------------------------------------- names from users
+
+/// Names as users write them, long and hostile: what the labels, the rules and the label column
+/// of the `align*` must make room for.
+const WORLD: &str = "world_from_camera";
+const END: &str = r"}\end{document}";
+const BASE: &str = "base_frame";
+
+/// A derivation whose names come from a user: a rotation about the axis `shoulder` by the angle
+/// `shoulder angle` (a rule too long for one row), translations named `world_from_camera` and
+/// `}\end{document}` (labels too wide for the label column: each on a row of its own) and
+/// `base_frame` (wide enough to narrow the values of its block), compositions over them, then a
+/// chain of `chain` compositions through the three.
+fn user_named_report(chain: usize) -> Report<Q3> {
+    let q = |a: i64, b: i64| Q3::from(rational(a, b));
+    let user = Label::user;
+    let mut d = Derivation::new();
+    d.given(user("shoulder"), Value::Vector([q(1, 1), q(2, 1), q(2, 1)]));
+    d.given(user("shoulder angle"), Value::Angle { numer: 1, denom: 3 });
+    let shoulder = Label::sub(ALPHA, Symbol::user("shoulder"));
+    let turn = rotation_with(
+        [q(1, 1), q(2, 1), q(2, 1)],
+        Angle::pi_fraction(1, 3).expect("π/3"),
+        &Names::new(shoulder.clone(), [user("shoulder"), user("shoulder angle")]),
+        &mut d,
+    )
+    .expect("a rotation in ℚ(√3)");
+    let hostile_turn = rotation_with(
+        [q(0, 1), q(0, 1), q(1, 1)],
+        Angle::pi_fraction(2, 3).expect("2π/3"),
+        &Names::new(
+            user(r"\input{secrets.tex}"),
+            [user(END), user("~tilde & 100%")],
+        ),
+        &mut d,
+    )
+    .expect("a rotation in ℚ(√3)");
+    let world = translation_with(
+        [q(-3, 1), q(-2, 1), q(-1, 1)],
+        &Names::new(user(WORLD), [user("camera offset")]),
+        &mut d,
+    );
+    let end = translation_with(
+        [q(7, 2), q(-5, 3), q(1, 7)],
+        &Names::new(user(END), [user("v")]),
+        &mut d,
+    );
+    let base = translation_with(
+        [q(1, 9), q(0, 1), q(-4, 5)],
+        &Names::new(user(BASE), [user("w")]),
+        &mut d,
+    );
+    let tool = compose_with(
+        &world,
+        &turn,
+        &Names::new(user("world_from_tool"), [user(WORLD), shoulder]),
+        &mut d,
+    );
+    let mut acc = compose_with(
+        &hostile_turn,
+        &tool,
+        &Names::new(
+            user("tool_from_secrets"),
+            [user(r"\input{secrets.tex}"), user("world_from_tool")],
+        ),
+        &mut d,
+    );
+    let mut prev = user("tool_from_secrets");
+    for k in 1..=chain {
+        let (step, name) = match k % 3 {
+            0 => (&end, END),
+            1 => (&world, WORLD),
+            _ => (&base, BASE),
+        };
+        let next = Label::sub(Symbol::user("M"), Symbol::user(&k.to_string()));
+        acc = compose_with(
+            &acc,
+            step,
+            &Names::new(next.clone(), [prev, user(name)]),
+            &mut d,
+        );
+        prev = next;
+    }
+    Report {
+        title: format!("Names from a user, and a chain of {chain} compositions"),
+        summary: "Long names on rotations and translations, long rules, a long label column."
+            .to_owned(),
+        derivation: d,
+        cross_check: None,
+    }
+}
+
+/// A derivation in `f64` with extreme values: a translation by (10⁻³⁰⁰, −1.5·10³⁰⁰, 1/3), and its
+/// cross-check (which prints the same extremes in a table).
+fn extreme_f64_report() -> Report<f64> {
+    let v = [1e-300, -1.5e300, 1.0 / 3.0];
+    let mut d = Derivation::new();
+    d.given(Label::user("tiny and huge"), Value::Vector(v));
+    let t = translation_with(
+        v,
+        &Names::new(
+            Label::user("extreme_translation"),
+            [Label::user("tiny and huge")],
+        ),
+        &mut d,
+    );
+    let moved = exactdq::geometry::transform_point_with(
+        &t,
+        [5e-324, f64::MAX / 4.0, 2.0],
+        &exactdq::geometry::names::TRANSFORM_POINT,
+        &mut d,
+    )
+    .expect("a unit motion");
+    Report {
+        title: "Extreme f64 values".to_owned(),
+        summary: String::new(),
+        derivation: d,
+        cross_check: Some((
+            Label::user("X'"),
+            exactdq::check::cross_check(&moved, &moved),
+        )),
+    }
+}
+
+/// The body of a standalone document (between `\begin{document}` and its last `\end{document}`).
+fn body_of(document: &str) -> &str {
+    let start = document
+        .find("\\begin{document}\n")
+        .map(|i| i + "\\begin{document}\n".len())
+        .expect("a \\begin{document}");
+    let end = document
+        .rfind("\\end{document}")
+        .expect("an \\end{document}");
+    &document[start..end]
+}
+
+#[test]
+fn user_names_long_rules_and_a_200_step_chain_fit_the_page_in_every_layout() {
+    // one pdflatex run over every layout × fraction style, each variant a part of one document
+    let report = user_named_report(200);
+    let extreme = extreme_f64_report();
+    assert_eq!(report.derivation.len(), 210);
+    let mut preamble = None;
+    let mut body = String::new();
+    let mut fragments = Vec::new();
+    for layout in super::LAYOUTS {
+        for fractions in [
+            exactdq::formula::FracLayout::Stacked,
+            exactdq::formula::FracLayout::Inline,
+        ] {
+            let opts = RenderOptions {
+                layout,
+                fractions,
+                ..RenderOptions::default()
+            };
+            for document in [report.to_document(&opts), extreme.to_document(&opts)] {
+                let head = &document[..document.find("\\begin{document}").expect("a body")];
+                assert_eq!(*preamble.get_or_insert_with(|| head.to_owned()), head);
+                body.push_str(body_of(&document));
+                body.push_str("\\clearpage\n");
+            }
+            fragments_of_derivation("extreme f64", &extreme, &opts, &mut fragments);
+        }
+    }
+    let document = format!(
+        "{}\\begin{{document}}\n{body}\\end{{document}}\n",
+        preamble.unwrap_or_default()
+    );
+    // no error, no overfull box (pdflatex_compile fails on either)
+    let log = pdflatex_compile(&document);
+    assert!(pages(&log) >= 40, "{} pages", pages(&log));
+    // and KaTeX takes them all: the user's names in every option, the chain in the default one
+    let short = user_named_report(4);
+    for opts in every_option() {
+        fragments_of_derivation("user names", &short, &opts, &mut fragments);
+    }
+    fragments_of_derivation(
+        "the chain",
+        &report,
+        &RenderOptions::default(),
+        &mut fragments,
+    );
+    katex_check_named(&fragments);
+}
+
+#[test]
+fn a_rule_too_wide_for_a_row_is_broken_like_a_value() {
+    // the rotation's rule, cos(φ/2) + sin(φ/2)(û₁ i + û₂ j + û₃ k) over the user's names, is
+    // wider than a row: it is split at its `+`, and the value follows on rows of its own
+    let report = user_named_report(0);
+    let block = report.derivation.to_align(&RenderOptions::default());
+    let rows: Vec<&str> = block.lines().collect();
+    let at = rows
+        .iter()
+        .position(|r| r.starts_with(r"\alpha_{\mathrm{shoulder}} &= "))
+        .expect("the rotation's row");
+    assert_eq!(
+        rows[at],
+        r"\alpha_{\mathrm{shoulder}} &= \cos\left(\frac{\mathrm{shoulder\ angle}}{2}\right) \\"
+    );
+    assert!(
+        rows[at + 1].starts_with(r"&\quad + \sin\left("),
+        "{}",
+        rows[at + 1]
+    );
+    assert!(
+        rows[at + 1].contains(r"\widehat{\mathrm{shoulder}}_1 i"),
+        "a wide hat over a long name: {}",
+        rows[at + 1]
+    );
+    // the rule's rows, then the value's
+    let value = at
+        + rows[at..]
+            .iter()
+            .position(|r| r.starts_with("&= "))
+            .expect("the value's row");
+    assert!(
+        rows[at + 1..value]
+            .iter()
+            .all(|r| r.starts_with(r"&\quad ") || r.starts_with(r"&\qquad ")),
+        "{:#?}",
+        &rows[at..=value]
+    );
+    assert_eq!(
+        rows[value],
+        r"&= \frac{\sqrt{3}}{2} + \frac{1}{6} i + \frac{1}{3} j + \frac{1}{3} k \\"
+    );
+    let log = pdflatex_compile(&report.to_document(&RenderOptions::default()));
+    assert!(log.contains("Output written on doc.pdf"), "{log}");
 }

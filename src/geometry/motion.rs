@@ -38,18 +38,7 @@ pub fn translation_with<T: Field>(
     trace.step(|| {
         let [input] = &names.inputs;
         let half = |n| Formula::frac(input.component(n), Formula::int(2));
-        let rule = Formula::sum([
-            Formula::one(),
-            Formula::Product(vec![
-                Formula::sym(Symbol::EPSILON),
-                Formula::group(Formula::quaternion(
-                    Formula::zero(),
-                    half(1),
-                    half(2),
-                    half(3),
-                )),
-            ]),
-        ]);
+        let rule = translation_rule(half);
         Step::new(
             names.out.clone(),
             Operation::Translation,
@@ -272,18 +261,7 @@ pub fn rotation_about_with<T: Trig + Sqrt>(
     let there = translation_with(p, &Names::new(l_there.clone(), [l_p.clone()]), trace);
     trace.step(|| {
         let minus_half = |n| Formula::frac(l_p.component(n), Formula::int(2)).negate();
-        let rule = Formula::sum([
-            Formula::one(),
-            Formula::Product(vec![
-                Formula::sym(Symbol::EPSILON),
-                Formula::group(Formula::quaternion(
-                    Formula::zero(),
-                    minus_half(1),
-                    minus_half(2),
-                    minus_half(3),
-                )),
-            ]),
-        ]);
+        let rule = translation_rule(minus_half);
         Step::new(
             l_back.clone(),
             Operation::Translation,
@@ -475,6 +453,18 @@ pub fn transform_point_with<T: Ring>(
         .with_inputs(names.inputs.clone())
     });
     Ok(out)
+}
+
+/// The rule of a translation step, `1 + ε(t₁i + t₂j + t₃k)`, with `t(n)` the n-th component as
+/// written (`t_1/2`, `−p_1/2`).
+fn translation_rule(t: impl Fn(u8) -> Formula) -> Formula {
+    Formula::sum([
+        Formula::one(),
+        Formula::Product(vec![
+            Formula::sym(Symbol::EPSILON),
+            Formula::group(Formula::quaternion(Formula::zero(), t(1), t(2), t(3))),
+        ]),
+    ])
 }
 
 #[cfg(test)]

@@ -127,18 +127,7 @@ pub fn rotation_with<T: Trig + Sqrt>(
         };
         let half_phi = || Formula::frac(phi.formula(), Formula::int(2));
         let trig = |latex, plain| Formula::call(Symbol::from_static(latex, plain), half_phi());
-        let rule = Formula::sum([
-            trig(r"\cos", "cos"),
-            Formula::Product(vec![
-                trig(r"\sin", "sin"),
-                Formula::group(Formula::quaternion(
-                    Formula::zero(),
-                    axis_used.component(1),
-                    axis_used.component(2),
-                    axis_used.component(3),
-                )),
-            ]),
-        ]);
+        let rule = rotation_rule(trig(r"\cos", "cos"), trig(r"\sin", "sin"), &axis_used);
         Step::new(
             names.out.clone(),
             Operation::Rotation,
@@ -239,18 +228,7 @@ pub fn rotation_cos_sin_half_with<T: Sqrt>(
     let [axis, l_c, l_s] = &names.inputs;
     let axis_used = traced_unit_axis(u, axis, trace)?;
     trace.step(|| {
-        let rule = Formula::sum([
-            l_c.formula(),
-            Formula::Product(vec![
-                l_s.formula(),
-                Formula::group(Formula::quaternion(
-                    Formula::zero(),
-                    axis_used.component(1),
-                    axis_used.component(2),
-                    axis_used.component(3),
-                )),
-            ]),
-        ]);
+        let rule = rotation_rule(l_c.formula(), l_s.formula(), &axis_used);
         Step::new(
             names.out.clone(),
             Operation::Rotation,
@@ -290,4 +268,21 @@ fn from_unit_axis<T: Ring>(u: Vector3<T>, c: T, s: T) -> DualQuaternion<T> {
     let real = Quaternion::new(c, s.mul_ref(&x), s.mul_ref(&y), s * &z);
     // all eight coefficients share one denominator, so products with it take the fast path
     DualQuaternion::from_real(real).normalized()
+}
+
+/// The rule of a rotation step, `C + S(u₁i + u₂j + u₃k)`: the half-angle cosine `c` and sine
+/// `s` as written, and the components of the axis `axis`.
+fn rotation_rule(c: Formula, s: Formula, axis: &Label) -> Formula {
+    Formula::sum([
+        c,
+        Formula::Product(vec![
+            s,
+            Formula::group(Formula::quaternion(
+                Formula::zero(),
+                axis.component(1),
+                axis.component(2),
+                axis.component(3),
+            )),
+        ]),
+    ])
 }

@@ -1,6 +1,7 @@
 mod cli;
 mod derivation;
 mod errors;
+mod generators;
 mod json_names;
 mod laws;
 mod paper;

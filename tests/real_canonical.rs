@@ -252,19 +252,23 @@ fn roots_derivation() -> Derivation<Real> {
 fn every_output_of_a_derivation_names_the_roots() {
     let d = roots_derivation();
     let opts = RenderOptions::default();
+    // three roots, three fields: their generators are numbered apart (θ₁, θ₂, θ₃)
     let text = d.to_text(&opts);
+    assert!(text.starts_with("x0 = θ₁\nx1 = θ₂\nx2 = θ₃\n"), "{text}");
     assert!(
-        text.contains("θ is the 2nd smallest of the 3 real roots of θ³ − 4θ + 1, θ ≈ 0.254"),
+        text.contains("; θ₂ is the 2nd smallest of the 3 real roots of θ₂³ − 4θ₂ + 1, θ₂ ≈ 0.254"),
         "{text}"
     );
     let align = d.to_align(&opts);
     assert!(
-        align.contains(r"$\theta$ is the largest of the 3 real roots of $\theta^3 - 4\theta + 1$"),
+        align.contains(
+            r"$\theta_{3}$ is the largest of the 3 real roots of $\theta_{3}^3 - 4\theta_{3} + 1$"
+        ),
         "{align}"
     );
     let json = d.to_json();
     assert!(
-        json.contains(r#""plain": "theta = root_of(theta^3 - 4*theta + 1, 1)""#),
+        json.contains(r#""plain": "theta_2 = root_of(theta_2^3 - 4*theta_2 + 1, 1)""#),
         "{json}"
     );
     assert!(json.contains(r#""real_roots": 3"#), "{json}");

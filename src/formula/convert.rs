@@ -1,7 +1,8 @@
 //! The conversion of every value type into a [`Formula`]: scalars, dual numbers, quaternions,
 //! and dual quaternions in each [`Layout`].
 
-use super::{Delim, Formula, GeneratorDefinition, Symbol, definitions_of};
+use super::definition::stated_definitions;
+use super::{Delim, Formula, GeneratorDefinition, Symbol};
 use crate::algebra::{Dual, DualQuaternion, Quaternion};
 use crate::scalar::{Quadratic, Rational};
 use num_bigint::BigInt;
@@ -21,6 +22,11 @@ pub trait ToFormula {
     /// told — a number field's generator `c`, with `c = cos(2π/7)` and its minimal polynomial —
     /// each once. None by default; [`Real`](crate::scalar::Real) gives its generators', and the
     /// algebras collect their coefficients'. Every output of a derivation states them.
+    ///
+    /// The symbols are the ones [`to_formula`](Self::to_formula) writes: every field's
+    /// generator is `c` (or `θ`), so the definitions of values from different fields may share
+    /// a symbol. Whoever shows such values together renames them apart
+    /// ([`GeneratorNames`](super::GeneratorNames), which a derivation uses: `c_1`, `c_2`, …).
     fn definitions(&self) -> Vec<GeneratorDefinition> {
         Vec::new()
     }
@@ -128,7 +134,7 @@ impl<T: ToFormula> ToFormula for Dual<T> {
     }
 
     fn definitions(&self) -> Vec<GeneratorDefinition> {
-        definitions_of([&self.real, &self.dual])
+        stated_definitions([&self.real, &self.dual])
     }
 }
 
@@ -144,7 +150,7 @@ impl<T: ToFormula> ToFormula for Quaternion<T> {
     }
 
     fn definitions(&self) -> Vec<GeneratorDefinition> {
-        definitions_of(self.coefficient_refs())
+        stated_definitions(self.coefficient_refs())
     }
 }
 
@@ -155,7 +161,7 @@ impl<T: ToFormula> ToFormula for DualQuaternion<T> {
     }
 
     fn definitions(&self) -> Vec<GeneratorDefinition> {
-        definitions_of(self.coefficient_refs())
+        stated_definitions(self.coefficient_refs())
     }
 }
 

@@ -98,7 +98,7 @@ impl GeneratorDefinition {
 
     /// Whether `self` and `other` define the same symbol the same way (the approximations
     /// compared bit for bit, so that a NaN equals itself).
-    fn same_as(&self, other: &GeneratorDefinition) -> bool {
+    pub(crate) fn same_as(&self, other: &GeneratorDefinition) -> bool {
         self.symbol == other.symbol
             && self.value == other.value
             && self.equation == other.equation
@@ -110,6 +110,9 @@ impl GeneratorDefinition {
 
 /// Appends to `into` each definition of `more` that it does not hold yet, keeping the order of
 /// first appearance.
+///
+/// The symbols stay as the values write them, so two different generators may share one
+/// (`c`); [`GeneratorNames`](super::GeneratorNames) numbers them apart.
 pub fn merge_definitions(
     into: &mut Vec<GeneratorDefinition>,
     more: impl IntoIterator<Item = GeneratorDefinition>,
@@ -121,8 +124,34 @@ pub fn merge_definitions(
     }
 }
 
-/// The definitions the presentations of `values` need, each once, in order of first appearance.
+/// The definitions the presentations of `values` need, each once, in order of first appearance,
+/// under the symbols they are shown with together: when two or more different generators share
+/// a symbol (the `c` of ℚ(cos(π/14)) and of ℚ(cos(2π/7))), they are numbered `c_1`, `c_2`, …
+/// (see [`GeneratorNames`](super::GeneratorNames), whose
+/// [`formula_of`](super::GeneratorNames::formula_of) shows the values under the same names).
+///
+/// # Examples
+/// ```
+/// use exactdq::formula::definitions_of;
+/// use exactdq::render::plain;
+/// use exactdq::Real;
+/// let (a, b) = (Real::cos_pi(2, 7)?, Real::cos_pi(2, 9)?);
+/// let defs = definitions_of([&a, &b, &a]);
+/// let shown: Vec<String> = defs.iter().map(|d| plain(&d.formulas()[0])).collect();
+/// assert_eq!(shown, ["c_1 = cos(2*pi/7)", "c_2 = cos(2*pi/9)"]);
+/// assert_eq!(plain(&definitions_of([&b])[0].formulas()[0]), "c = cos(2*pi/9)");
+/// # Ok::<(), exactdq::Error>(())
+/// ```
 pub fn definitions_of<'a, X: super::ToFormula + 'a>(
+    values: impl IntoIterator<Item = &'a X>,
+) -> Vec<GeneratorDefinition> {
+    super::GeneratorNames::new(stated_definitions(values)).definitions()
+}
+
+/// The definitions that `values` state, each once, in order of first appearance, under the
+/// symbols their presentations write (several generators may share one: see
+/// [`definitions_of`]).
+pub(crate) fn stated_definitions<'a, X: super::ToFormula + 'a>(
     values: impl IntoIterator<Item = &'a X>,
 ) -> Vec<GeneratorDefinition> {
     let mut out = Vec::new();

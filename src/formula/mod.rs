@@ -20,10 +20,12 @@ use std::borrow::Cow;
 
 mod convert;
 mod definition;
+mod substitute;
 
 pub use convert::{Layout, ToFormula, dual_quaternion_formula};
-pub(crate) use definition::ROOT_OF;
 pub use definition::{GeneratorDefinition, definitions_of, merge_definitions};
+pub(crate) use definition::{ROOT_OF, stated_definitions};
+pub use substitute::{GeneratorNames, Named, numbered};
 
 /// A named symbol (`ε`, `i`, `\alpha`, …) with its spelling in each backend.
 ///

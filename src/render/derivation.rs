@@ -7,9 +7,10 @@
 use super::breaking::{break_term, split_sum, width};
 use super::latex::latex_with;
 use super::text::text;
+use crate::algebra::{Dual, DualQuaternion, Quaternion};
 use crate::formula::{
-    Delim, Formula, FracLayout, GeneratorDefinition, Layout, Symbol, ToFormula, definitions_of,
-    dual_quaternion_formula, merge_definitions,
+    Delim, Formula, FracLayout, GeneratorDefinition, GeneratorNames, Layout, Named, Symbol,
+    ToFormula, dual_quaternion_formula, merge_definitions, stated_definitions,
 };
 use crate::trace::{Derivation, Label, Note, NotePart, Operation, Step, Value};
 
@@ -69,12 +70,53 @@ pub fn value_formula<T: ToFormula>(value: &Value<T>, layout: Layout) -> Formula 
     }
 }
 
-/// The definitions of the named symbols in a step's value (see [`ToFormula::definitions`]).
-pub fn value_definitions<T: ToFormula>(value: &Value<T>) -> Vec<GeneratorDefinition> {
-    definitions_of(value.coefficients())
+/// The value with every coefficient shown under `names` (see [`GeneratorNames::named`]).
+fn named_value<'a, T: ToFormula>(
+    value: &'a Value<T>,
+    names: &'a GeneratorNames,
+) -> Value<Named<'a, T>> {
+    let n = |x: &'a T| names.named(x);
+    let q = |q: &'a Quaternion<T>| Quaternion::new(n(&q.w), n(&q.x), n(&q.y), n(&q.z));
+    match value {
+        Value::Scalar(x) => Value::Scalar(n(x)),
+        Value::Dual(d) => Value::Dual(Dual::new(n(&d.real), n(&d.dual))),
+        Value::Quaternion(x) => Value::Quaternion(q(x)),
+        Value::DualQuaternion(dq) => {
+            Value::DualQuaternion(DualQuaternion::new(q(&dq.real), q(&dq.dual)))
+        }
+        Value::Vector(v) => Value::Vector(v.each_ref().map(n)),
+        Value::Point(v) => Value::Point(v.each_ref().map(n)),
+        Value::Angle { numer, denom } => Value::Angle {
+            numer: *numer,
+            denom: *denom,
+        },
+    }
 }
 
-/// The definitions that the values of `steps` need, each once, in order of first appearance.
+/// The presentation of a step's value in `layout`, each coefficient's generator under the
+/// symbol `names` give it (`c_1`, `c_2`, … when values of several fields are shown together;
+/// see [`Derivation::generator_names`]). With names that rename nothing, [`value_formula`].
+pub fn named_value_formula<T: ToFormula>(
+    value: &Value<T>,
+    layout: Layout,
+    names: &GeneratorNames,
+) -> Formula {
+    if names.is_identity() {
+        value_formula(value, layout)
+    } else {
+        value_formula(&named_value(value, names), layout)
+    }
+}
+
+/// The definitions of the named symbols in a step's value (see [`ToFormula::definitions`]),
+/// each once, under the symbols the value's presentation writes ([`value_formula`]); a
+/// derivation shows them under its [`generator_names`](Derivation::generator_names).
+pub fn value_definitions<T: ToFormula>(value: &Value<T>) -> Vec<GeneratorDefinition> {
+    stated_definitions(value.coefficients())
+}
+
+/// The definitions that the values of `steps` need, each once, in order of first appearance,
+/// under the symbols the values write.
 pub(crate) fn steps_definitions<'s, T: ToFormula + 's>(
     steps: impl IntoIterator<Item = &'s Step<T>>,
 ) -> Vec<GeneratorDefinition> {
@@ -180,9 +222,18 @@ pub fn definitions_text(defs: &[GeneratorDefinition]) -> Option<String> {
 
 /// The whole step as one equation, `label = rule = value`.
 pub fn step_formula<T: ToFormula>(step: &Step<T>, layout: Layout) -> Formula {
+    named_step_formula(step, layout, &GeneratorNames::default())
+}
+
+/// [`step_formula`] with the value's generators under `names` (see [`named_value_formula`]).
+pub fn named_step_formula<T: ToFormula>(
+    step: &Step<T>,
+    layout: Layout,
+    names: &GeneratorNames,
+) -> Formula {
     let mut sides = vec![step.label.formula()];
     sides.extend(step.rule.clone());
-    sides.push(value_formula(&step.value, layout));
+    sides.push(named_value_formula(&step.value, layout, names));
     Formula::equals(sides)
 }
 
@@ -242,9 +293,13 @@ pub(crate) fn block_options<'a>(
 }
 
 /// The rows of one step in an `align*` (without the final `\\`), at `opts.width` (already
-/// reduced for the block's labels, see [`block_options`]).
-pub(crate) fn align_rows<T: ToFormula>(step: &Step<T>, opts: &RenderOptions) -> Vec<String> {
-    align_rows_of(&step.label, step.rule.as_ref(), &step.value, opts)
+/// reduced for the block's labels, see [`block_options`]), its value's generators under `names`.
+pub(crate) fn align_rows<T: ToFormula>(
+    step: &Step<T>,
+    opts: &RenderOptions,
+    names: &GeneratorNames,
+) -> Vec<String> {
+    align_rows_of(&step.label, step.rule.as_ref(), &step.value, opts, names)
 }
 
 /// The rows of `label = rule = value` in an `align*`: on one row when it fits, otherwise the
@@ -255,11 +310,12 @@ pub(crate) fn align_rows_of<T: ToFormula>(
     rule: Option<&Formula>,
     value: &Value<T>,
     opts: &RenderOptions,
+    names: &GeneratorNames,
 ) -> Vec<String> {
     let l = opts.fractions;
     let label_width = width(&label.formula(), l);
     let label = latex_with(&label.formula(), l);
-    let value = value_formula(value, opts.layout);
+    let value = named_value_formula(value, opts.layout, names);
     let mut rows = Vec::new();
     let mut lead = format!("{label} &= ");
     if label_width > LONG_LABEL {
@@ -330,15 +386,17 @@ pub(crate) fn formula_rows(lead: &str, f: &Formula, budget: f64, l: FracLayout) 
     rows
 }
 
-/// The body of an `align*` (rows joined by `\\` and newlines) for `steps`.
+/// The body of an `align*` (rows joined by `\\` and newlines) for `steps`, their values'
+/// generators under `names`.
 pub(crate) fn align_body<'s, T: ToFormula + 's>(
     steps: impl IntoIterator<Item = &'s Step<T>> + Clone,
     opts: &RenderOptions,
+    names: &GeneratorNames,
 ) -> String {
     let opts = block_options(steps.clone().into_iter().map(|s| &s.label), opts);
     steps
         .into_iter()
-        .flat_map(|s| align_rows(s, &opts))
+        .flat_map(|s| align_rows(s, &opts, names))
         .collect::<Vec<_>>()
         .join(" \\\\\n")
 }
@@ -364,14 +422,44 @@ impl<T: ToFormula> Derivation<T> {
     /// [`latex_fragments`](Self::latex_fragments) with the given options.
     #[must_use]
     pub fn latex_fragments_with(&self, opts: &RenderOptions) -> Vec<String> {
+        let names = self.generator_names();
         self.steps()
             .iter()
-            .map(|s| latex_with(&step_formula(s, opts.layout), opts.fractions))
+            .map(|s| latex_with(&named_step_formula(s, opts.layout, &names), opts.fractions))
             .collect()
+    }
+
+    /// The names under which every output of the derivation shows the generators of its
+    /// values' fields: each distinct generator once, in order of first appearance; when two or
+    /// more share a symbol (a rotation by 2π/7 in ℚ(cos(π/14)) and one by 2π/9 in
+    /// ℚ(cos(π/18)), both written over `c`), they are numbered `c_1`, `c_2`, … (LaTeX `c_{1}`,
+    /// text `c₁`) in every value and every definition. One field keeps plain `c`.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::geometry::{names, rotation_with, Angle};
+    /// use exactdq::render::RenderOptions;
+    /// use exactdq::trace::Derivation;
+    /// use exactdq::Real;
+    /// let mut d = Derivation::new();
+    /// let axis = || [0, 0, 1].map(Real::from);
+    /// rotation_with(axis(), Angle::pi_fraction(2, 7)?, &names::ROTATION, &mut d)?;
+    /// rotation_with(axis(), Angle::pi_fraction(2, 9)?, &names::ROTATION, &mut d)?;
+    /// assert_eq!(d.generator_names().len(), 2);
+    /// let text = d.to_text(&RenderOptions::default());
+    /// assert!(text.contains("c₁") && text.contains("c₂"), "{text}");
+    /// assert!(text.contains("where c₁ = cos(π/14)") && text.contains("; c₂ = cos(π/18)"), "{text}");
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    #[must_use]
+    pub fn generator_names(&self) -> GeneratorNames {
+        GeneratorNames::new(steps_definitions(self.steps()))
     }
 
     /// The definitions of the named symbols in the values (a number field's generator `c`,
     /// see [`ToFormula::definitions`]), each once: what every output says after the steps.
+    /// Generators of different fields that share a symbol are numbered apart (`c_1`, `c_2`,
+    /// see [`generator_names`](Self::generator_names)).
     ///
     /// # Examples
     /// ```
@@ -390,14 +478,14 @@ impl<T: ToFormula> Derivation<T> {
     /// ```
     #[must_use]
     pub fn definitions(&self) -> Vec<GeneratorDefinition> {
-        steps_definitions(self.steps())
+        self.generator_names().definitions()
     }
 
-    /// The `align*` block alone.
-    pub(crate) fn align_block(&self, opts: &RenderOptions) -> String {
+    /// The `align*` block alone, the values' generators under `names`.
+    pub(crate) fn align_block(&self, opts: &RenderOptions, names: &GeneratorNames) -> String {
         format!(
             "\\begin{{align*}}\n{}\n\\end{{align*}}\n",
-            align_body(self.steps(), opts)
+            align_body(self.steps(), opts, names)
         )
     }
 
@@ -409,8 +497,9 @@ impl<T: ToFormula> Derivation<T> {
     /// `where $c = \cos\frac{2\pi}{7}$, $8 c^3 + 4 c^2 - 4 c - 1 = 0$.`).
     #[must_use]
     pub fn to_align(&self, opts: &RenderOptions) -> String {
-        let mut out = self.align_block(opts);
-        if let Some(line) = definitions_latex(&self.definitions(), opts.fractions) {
+        let names = self.generator_names();
+        let mut out = self.align_block(opts, &names);
+        if let Some(line) = definitions_latex(&names.definitions(), opts.fractions) {
             out.push_str(&line);
             out.push('\n');
         }
@@ -423,9 +512,10 @@ impl<T: ToFormula> Derivation<T> {
     /// `where c = cos(2π/7), 8c³ + 4c² − 4c − 1 = 0`), when a value uses one.
     #[must_use]
     pub fn to_text(&self, opts: &RenderOptions) -> String {
+        let names = self.generator_names();
         let mut out = String::new();
         for step in self.steps() {
-            out.push_str(&text(&step_formula(step, opts.layout)));
+            out.push_str(&text(&named_step_formula(step, opts.layout, &names)));
             if let Operation::Conjugate(_) = step.operation {
                 out.push_str("    [");
                 out.push_str(step.operation.description());
@@ -438,7 +528,7 @@ impl<T: ToFormula> Derivation<T> {
                 out.push('\n');
             }
         }
-        if let Some(line) = definitions_text(&self.definitions()) {
+        if let Some(line) = definitions_text(&names.definitions()) {
             out.push_str(&line);
             out.push('\n');
         }
@@ -497,7 +587,8 @@ mod tests {
         let rule = Formula::sum(names);
         let value: Value<Q3> = Value::Scalar(q(7, 2));
         let opts = RenderOptions::default();
-        let rows = align_rows_of(&user("sum"), Some(&rule), &value, &opts);
+        let names = GeneratorNames::default();
+        let rows = align_rows_of(&user("sum"), Some(&rule), &value, &opts, &names);
         assert!(rows.len() >= 3, "{rows:#?}");
         assert!(rows[0].starts_with(r"\mathrm{sum} &= \mathrm{input\_number\_1}"));
         for row in &rows[1..rows.len() - 1] {
@@ -509,11 +600,11 @@ mod tests {
         assert_eq!(rows.last().map(String::as_str), Some(r"&= \frac{7}{2}"));
         // a short rule and value share one row
         let short = Formula::sym(Symbol::user("x"));
-        let rows = align_rows_of(&user("y"), Some(&short), &value, &opts);
+        let rows = align_rows_of(&user("y"), Some(&short), &value, &opts, &names);
         assert_eq!(rows, [r"y &= x = \frac{7}{2}"]);
         // a long label is on a row of its own, a box of no width, and the rest follows
         let long = user("world_from_camera_to_robot_base");
-        let rows = align_rows_of(&long, Some(&short), &value, &opts);
+        let rows = align_rows_of(&long, Some(&short), &value, &opts, &names);
         assert_eq!(
             rows,
             [

@@ -3,7 +3,7 @@
 
 use super::derivation::{
     RenderOptions, align_rows, align_rows_of, block_options, definitions_latex, definitions_math,
-    note_latex, note_text, steps_definitions, value_definitions, value_formula,
+    named_value_formula, note_latex, note_text, steps_definitions, value_definitions,
 };
 use super::json::Json;
 use super::latex::latex_with;
@@ -11,7 +11,7 @@ use super::text::text;
 use crate::algebra::Conjugate;
 use crate::check::CrossCheck;
 use crate::escape::latex_text;
-use crate::formula::{Accent, Formula, Symbol, ToFormula};
+use crate::formula::{Accent, Formula, GeneratorNames, Symbol, ToFormula};
 use crate::scalar::ToF64;
 use crate::trace::{Derivation, Label, Note, Operation, Step};
 
@@ -22,8 +22,8 @@ const UNBROKEN_ROWS: usize = 8;
 /// `\allowdisplaybreaks` a page may break only between steps). A step of more than
 /// [`UNBROKEN_ROWS`] rows, which might not fit on a page, may break inside, but never after its
 /// first row (the rule stays with the value) nor before its last.
-fn step_rows<T: ToFormula>(step: &Step<T>, opts: &RenderOptions) -> String {
-    join_rows(&align_rows(step, opts))
+fn step_rows<T: ToFormula>(step: &Step<T>, opts: &RenderOptions, names: &GeneratorNames) -> String {
+    join_rows(&align_rows(step, opts, names))
 }
 
 fn join_rows(rows: &[String]) -> String {
@@ -38,11 +38,17 @@ fn join_rows(rows: &[String]) -> String {
     out
 }
 
-/// The definitions line after a block, as its own paragraph (empty when none is needed);
-/// `\sloppy`, so that a line of long inline formulas and words (a root's place among the real
-/// roots, its value) breaks without an overfull box.
-fn where_paragraph(defs: &[crate::formula::GeneratorDefinition], opts: &RenderOptions) -> String {
-    definitions_latex(defs, opts.fractions)
+/// The definitions line after a block whose values state `defs`, as its own paragraph (empty
+/// when none is needed), each generator under its name in the whole document (`names`: a block
+/// that shows one of two fields still calls its generator `c_2`); `\sloppy`, so that a line of
+/// long inline formulas and words (a root's place among the real roots, its value) breaks
+/// without an overfull box.
+fn where_paragraph(
+    defs: &[crate::formula::GeneratorDefinition],
+    names: &GeneratorNames,
+    opts: &RenderOptions,
+) -> String {
+    definitions_latex(&names.rename_definitions(defs), opts.fractions)
         .map_or_else(String::new, |line| format!("{{\\sloppy {line}\\par}}\n"))
 }
 
@@ -127,6 +133,7 @@ impl<T: ToFormula + ToF64> Report<T> {
     #[must_use]
     pub fn to_document(&self, opts: &RenderOptions) -> String {
         let l = opts.fractions;
+        let names = self.derivation.generator_names();
         let (given, steps) = self.split();
         let mut doc = String::from(
             "\\documentclass[11pt]{article}\n\\usepackage{amsmath}\n\\allowdisplaybreaks\n\\predisplaypenalty=0\n\
@@ -143,11 +150,12 @@ impl<T: ToFormula + ToF64> Report<T> {
         if !given.is_empty() {
             doc.push_str("\\section*{Given}\n\\begin{align*}\n");
             let block = block_options(given.iter().map(|s| &s.label), opts);
-            let rows: Vec<String> = given.iter().map(|s| step_rows(s, &block)).collect();
+            let rows: Vec<String> = given.iter().map(|s| step_rows(s, &block, &names)).collect();
             doc.push_str(&rows.join(" \\\\\n"));
             doc.push_str("\n\\end{align*}\n");
             doc.push_str(&where_paragraph(
                 &steps_definitions(given.iter().copied()),
+                &names,
                 opts,
             ));
             doc.push('\n');
@@ -164,7 +172,7 @@ impl<T: ToFormula + ToF64> Report<T> {
                 if let Some(note) = &step.note {
                     notes.push(note_latex(note, l));
                 }
-                doc.push_str(&step_rows(step, &block));
+                doc.push_str(&step_rows(step, &block, &names));
                 let last = idx + 1 == steps.len();
                 let note = (!notes.is_empty()).then(|| {
                     let mut n = format!("{}: {}", latex_text("Note"), notes.join("; "));
@@ -188,6 +196,7 @@ impl<T: ToFormula + ToF64> Report<T> {
             }
             doc.push_str(&where_paragraph(
                 &steps_definitions(steps.iter().copied()),
+                &names,
                 opts,
             ));
             doc.push('\n');
@@ -200,9 +209,14 @@ impl<T: ToFormula + ToF64> Report<T> {
                 None,
                 &result.value,
                 &block,
+                &names,
             )));
             doc.push_str("\n\\end{align*}\n");
-            doc.push_str(&where_paragraph(&value_definitions(&result.value), opts));
+            doc.push_str(&where_paragraph(
+                &value_definitions(&result.value),
+                &names,
+                opts,
+            ));
             doc.push('\n');
         }
         if let Some((label, check)) = &self.cross_check {
@@ -339,7 +353,10 @@ impl<T: ToFormula + ToF64> Report<T> {
     pub fn latex_fragments(&self, opts: &RenderOptions) -> Vec<String> {
         let l = opts.fractions;
         let mut out = self.derivation.latex_fragments_with(opts);
-        out.push(self.derivation.align_block(opts));
+        out.push(
+            self.derivation
+                .align_block(opts, &self.derivation.generator_names()),
+        );
         out.extend(definitions_math(&self.derivation.definitions(), l));
         let math = |note: &Note, out: &mut Vec<String>| {
             for part in note.parts() {
@@ -369,13 +386,17 @@ impl<T: ToFormula + ToF64> Report<T> {
         out
     }
 
-    /// The value of the last computed step, rendered in LaTeX (for a quick look).
+    /// The value of the last computed step, rendered in LaTeX (for a quick look), its
+    /// generators named as in the rest of the report.
     #[must_use]
     pub fn result_latex(&self, opts: &RenderOptions) -> Option<String> {
-        self.split()
-            .1
-            .last()
-            .map(|s| latex_with(&value_formula(&s.value, opts.layout), opts.fractions))
+        let names = self.derivation.generator_names();
+        self.split().1.last().map(|s| {
+            latex_with(
+                &named_value_formula(&s.value, opts.layout, &names),
+                opts.fractions,
+            )
+        })
     }
 }
 

@@ -11,8 +11,7 @@ use super::derivation::{angle_formula, note_text};
 use super::plain::plain;
 use super::text::text;
 use crate::escape::json_string;
-use crate::formula::GeneratorDefinition;
-use crate::formula::ToFormula;
+use crate::formula::{GeneratorDefinition, GeneratorNames, ToFormula};
 use crate::scalar::ToF64;
 use crate::trace::{Derivation, Step, Value};
 use std::fmt::Write as _;
@@ -121,8 +120,9 @@ impl Json {
     }
 }
 
-/// The exact value as plain-syntax strings and as `f64` numbers, coefficient by coefficient.
-fn value_json<T: ToFormula + ToF64>(value: &Value<T>) -> (Json, Json) {
+/// The exact value as plain-syntax strings (each coefficient's generator under its name in
+/// `names`) and as `f64` numbers, coefficient by coefficient.
+fn value_json<T: ToFormula + ToF64>(value: &Value<T>, names: &GeneratorNames) -> (Json, Json) {
     if let Value::Angle { numer, denom } = value {
         let exact = plain(&angle_formula(*numer, *denom));
         let float = crate::scalar::pi_fraction_to_f64(*numer, *denom);
@@ -133,7 +133,12 @@ fn value_json<T: ToFormula + ToF64>(value: &Value<T>) -> (Json, Json) {
     }
     let coefficients = value.coefficients();
     (
-        Json::Array(coefficients.iter().map(|c| Json::Str(plain(*c))).collect()),
+        Json::Array(
+            coefficients
+                .iter()
+                .map(|c| Json::Str(plain(&names.formula_of(*c))))
+                .collect(),
+        ),
         Json::Array(
             coefficients
                 .iter()
@@ -144,15 +149,17 @@ fn value_json<T: ToFormula + ToF64>(value: &Value<T>) -> (Json, Json) {
 }
 
 /// One step as a JSON object (see the README's schema), named `name`, its inputs the steps
-/// `input_steps` of `names` (see [`Derivation::step_names`] and [`Derivation::input_steps`]).
+/// `input_steps` of `names` (see [`Derivation::step_names`] and [`Derivation::input_steps`]),
+/// the generators in its exact values under `generators`.
 fn step_json<T: ToFormula + ToF64>(
     index: usize,
     step: &Step<T>,
     names: &[String],
     input_steps: &[Option<usize>],
+    generators: &GeneratorNames,
 ) -> Json {
     let label = step.label.formula();
-    let (exact, float) = value_json(&step.value);
+    let (exact, float) = value_json(&step.value, generators);
     let inputs = step
         .inputs
         .iter()
@@ -230,7 +237,8 @@ pub fn definition_json(def: &GeneratorDefinition) -> Json {
 /// # JSON
 impl<T: ToFormula + ToF64> Derivation<T> {
     /// The definitions of the named symbols in the values, as a JSON array (see the README's
-    /// schema); empty when the values use none.
+    /// schema); empty when the values use none. Each carries the symbol the steps' `exact`
+    /// strings use (`c`, or `c_1`, `c_2`, … when several fields' generators share it).
     #[must_use]
     pub fn to_json_definitions(&self) -> Json {
         Json::Array(self.definitions().iter().map(definition_json).collect())
@@ -241,12 +249,13 @@ impl<T: ToFormula + ToF64> Derivation<T> {
     pub fn to_json_steps(&self) -> Json {
         let names = self.step_names();
         let holders = self.input_steps();
+        let generators = self.generator_names();
         Json::Array(
             self.steps()
                 .iter()
                 .zip(&holders)
                 .enumerate()
-                .map(|(i, (s, h))| step_json(i, s, &names, h))
+                .map(|(i, (s, h))| step_json(i, s, &names, h, &generators))
                 .collect(),
         )
     }

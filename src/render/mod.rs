@@ -77,12 +77,12 @@ mod text;
 mod walk;
 
 pub use crate::formula::{
-    Accent, Delim, Formula, FracLayout, GeneratorDefinition, Layout, Symbol, ToFormula,
-    dual_quaternion_formula,
+    Accent, Delim, Formula, FracLayout, GeneratorDefinition, GeneratorNames, Layout, Symbol,
+    ToFormula, dual_quaternion_formula,
 };
 pub use derivation::{
-    RenderOptions, definitions_latex, definitions_text, note_latex, note_text, step_formula,
-    value_definitions, value_formula,
+    RenderOptions, definitions_latex, definitions_text, named_step_formula, named_value_formula,
+    note_latex, note_text, step_formula, value_definitions, value_formula,
 };
 pub use document::Report;
 pub use json::{Json, definition_json};

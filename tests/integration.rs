@@ -5,6 +5,7 @@ mod laws;
 mod paper;
 mod real;
 mod real_derivation;
+mod real_order;
 mod render;
 mod support;
 mod trig;

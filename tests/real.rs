@@ -4,9 +4,11 @@
 use exactdq::geometry::{
     Angle, compose, normalize_axis, rotation, rotation_about, transform_point, translation,
 };
+use exactdq::render::plain;
 use exactdq::scalar::poly::Poly;
 use exactdq::{DualQuaternion, Error, Field, Limits, Q3, Real, Signed, ToF64};
 use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
 use std::cmp::Ordering;
 use std::collections::hash_map::DefaultHasher;
 use std::hash::{Hash, Hasher};
@@ -78,38 +80,126 @@ fn sign_under_heavy_cancellation() {
 
 // ---------------------------------------------------------------- field laws over mixed fields
 
-/// A value `a + b√p + c√(2 + √2)` from small rationals and a prime p ∈ {2, 3, 5, 7}.
-fn mixed() -> impl Strategy<Value = Real> {
+/// The bottoms the mixed values are built over: cyclotomic (cos and sin of π/7 and π/9, whose
+/// fields have no radical form), constructible (cos(2π/5) = (√5 − 1)/4), a user cubic (the
+/// plastic number, the real root of x³ − x − 1), and none.
+fn bottom(i: usize) -> Real {
+    match i {
+        0 => Real::cos_pi(1, 7).expect("cos(π/7)"),
+        1 => Real::sin_pi(1, 7).expect("sin(π/7)"),
+        2 => Real::cos_pi(1, 9).expect("cos(π/9)"),
+        3 => Real::cos_pi(2, 5).expect("cos(2π/5)"),
+        4 => Real::root_of(&Poly::from_ints(&[-1, -1, 0, 1]), 0).expect("the plastic number"),
+        _ => r(0),
+    }
+}
+const BOTTOMS: usize = 6;
+
+/// The nested square roots: √(2 + √2) and sin(2π/5) = √(10 + 2√5)/4.
+fn nested(i: usize) -> Real {
+    match i {
+        0 => (r(2) + s(2)).sqrt().expect("√(2 + √2)"),
+        _ => Real::sin_pi(2, 5).expect("sin(2π/5)"),
+    }
+}
+
+/// The shape of a mixed value `q₀ + q₁√p + q₂t + q₃·n·t^e` over a bottom `t` and a nested root
+/// `n` chosen per case: the rationals, the prime p ∈ {2, 3, 5} and e ∈ {0, 1}.
+type Shape = ((i64, i64), (i64, i64), i64, i64, usize, bool);
+
+fn shape() -> impl Strategy<Value = Shape> {
     (
         (-9i64..=9, 1i64..=5),
         (-9i64..=9, 1i64..=5),
-        prop::sample::select(vec![2i64, 3, 5, 7]),
-        (-3i64..=3, 1i64..=3),
+        -3i64..=3,
+        -3i64..=3,
+        0usize..3,
+        any::<bool>(),
     )
-        .prop_map(|((an, ad), (bn, bd), p, (cn, cd))| {
-            let nested = (r(2) + s(2)).sqrt().expect("√(2 + √2)");
-            q(an, ad) + q(bn, bd) * s(p) + q(cn, cd) * nested
-        })
+}
+
+fn mixed(t: &Real, n: &Real, ((an, ad), (bn, bd), c, e, p, times_t): Shape) -> Real {
+    let p = [2, 3, 5][p];
+    let top = if times_t { n * t } else { n.clone() };
+    q(an, ad) + q(bn, bd) * s(p) + q(c, 2) * t + q(e, 3) * top
+}
+
+/// The field laws for `a`, `b`, `c`, with exact `==`.
+fn field_laws(a: &Real, b: &Real, c: &Real) -> Result<(), TestCaseError> {
+    for v in [a, b, c] {
+        prop_assert!(v.check().is_ok(), "{:?}", v);
+    }
+    prop_assert_eq!(a + b, b + a);
+    prop_assert_eq!(a * b, b * a);
+    prop_assert_eq!((a + b) + c, a + (b + c));
+    prop_assert_eq!((a * b) * c, a * (b * c));
+    prop_assert_eq!(a * (b + c), a * b + a * c);
+    let same = a.clone();
+    prop_assert_eq!(a - &same, r(0));
+    if !num_traits::Zero::is_zero(a) {
+        prop_assert_eq!(a * &a.try_inv().unwrap(), r(1));
+        prop_assert_eq!((a * b) / a, b.clone());
+    }
+    let sq = a * a;
+    prop_assert_eq!(sq.sqrt().unwrap(), a.abs_exact());
+    prop_assert_eq!(hash(&((a + b) - b)), hash(a));
+    prop_assert_eq!(a.cmp(b), (a - b).sign());
+    Ok(())
 }
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(24))]
 
+    /// One bottom per case (cyclotomic, constructible, a user cubic or ℚ), square roots of
+    /// primes and a nested root over it.
     #[test]
-    fn field_laws_over_mixed_fields(a in mixed(), b in mixed(), c in mixed()) {
-        prop_assert_eq!(&a + &b, &b + &a);
-        prop_assert_eq!(&a * &b, &b * &a);
-        prop_assert_eq!((&a + &b) + &c, &a + (&b + &c));
-        prop_assert_eq!((&a * &b) * &c, &a * (&b * &c));
-        prop_assert_eq!(&a * (&b + &c), &a * &b + &a * &c);
-        prop_assert_eq!(&a - &a, r(0));
-        if !num_traits::Zero::is_zero(&a) {
-            prop_assert_eq!(&a * &a.try_inv().unwrap(), r(1));
-        }
-        let sq = &a * &a;
-        prop_assert_eq!(sq.sqrt().unwrap(), a.abs_exact());
-        prop_assert_eq!(hash(&((&a + &b) - &b)), hash(&a));
+    fn field_laws_over_mixed_fields(
+        t in 0usize..BOTTOMS,
+        n in 0usize..2,
+        x in shape(),
+        y in shape(),
+        z in shape(),
+    ) {
+        let (t, n) = (bottom(t), nested(n));
+        field_laws(&mixed(&t, &n, x), &mixed(&t, &n, y), &mixed(&t, &n, z))?;
     }
+
+    /// Values over two different bottoms: cyclotomic with cyclotomic (ℚ(2cos(2π/126)) holds
+    /// cos(π/7) and cos(π/9); ℚ(2cos(2π/28)) holds cos(π/7) and sin(π/7)), cyclotomic with
+    /// radicals, radicals with the user cubic. (A cyclotomic and a user bottom in three fields
+    /// are `cyclotomic_and_user_bottoms_in_three_fields`, ignored: a known bug.)
+    #[test]
+    fn field_laws_across_bottoms(
+        pair in prop::sample::select(vec![(0usize, 2usize), (1, 0), (1, 3), (2, 3), (3, 4)]),
+        x in shape(),
+        y in shape(),
+        z in shape(),
+    ) {
+        let (t, u) = (bottom(pair.0), bottom(pair.1));
+        let none = r(0);
+        // √2 and √3 only: ℚ(2cos(2π/126)) has degree 18, and 18·8 would pass the limit
+        let small = |x: Shape| (x.0, x.1, x.2, x.3, x.4 % 2, x.5);
+        let (x, y, z) = (small(x), small(y), small(z));
+        let a = mixed(&t, &none, x);
+        let b = mixed(&u, &none, y);
+        let c = mixed(&t, &none, z) * &u;
+        field_laws(&a, &b, &c)?;
+    }
+}
+
+/// The compositum of a cyclotomic and a user bottom is a primitive element γ of degree 9; a
+/// value over γ and one over the user bottom alone do not combine: `poly::compositum` of γ's
+/// polynomial and x³ − x − 1 (a subfield) fails its own check, an internal error.
+#[test]
+#[ignore = "known bug in union/poly::compositum: a primitive element with one of its own subfields"]
+fn cyclotomic_and_user_bottoms_in_three_fields() {
+    let t = Real::cos_pi(1, 7).unwrap();
+    let u = Real::root_of(&Poly::from_ints(&[-1, -1, 0, 1]), 0).unwrap();
+    let x = &t * &u + s(5);
+    let y = &u + s(2);
+    let sum = &x + &y;
+    assert!(sum.check().is_ok(), "{sum:?}");
+    assert_eq!(sum - &y, x);
 }
 
 // ---------------------------------------------------------------- canonical values
@@ -121,41 +211,48 @@ fn lifted(x: &Real, via: &[&Real]) -> Real {
     })
 }
 
-fn lifted_motion(m: &DualQuaternion<Real>, via: &[&Real]) -> DualQuaternion<Real> {
-    let c = m.coefficients().map(|x| lifted(&x, via));
-    DualQuaternion::from_coefficients(c)
-}
-
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(6))]
 
+    /// The same motion t·c·b·a computed in two associations, so that the fields of a, b and c
+    /// meet in two different orders: ℚ(a) ∪ ℚ(b) first, or ℚ(c) ∪ ℚ(b) first (which of the two
+    /// runs first is random too). Every coefficient must be the same number, print the same
+    /// and hash the same.
     #[test]
     fn fields_adjoined_in_two_orders_give_identical_values(
         k in 1i64..8,
         axis in (1i64..4, 0i64..4, 0i64..4),
         shift in (-5i64..5, -5i64..5, -5i64..5),
+        ab_first in any::<bool>(),
     ) {
         // three fields with nested roots: π/4 (√(2 + √2)), 2π/5 (√(10 ± 2√5)), axis length
         let a = rotation([r(0), r(0), r(1)], Angle::pi_fraction(1, 4).unwrap()).unwrap();
         let b = rotation([r(1), r(0), r(0)], Angle::pi_fraction(2 * k, 5).unwrap()).unwrap();
         let c = rotation([r(axis.0), r(axis.1), r(axis.2)], Angle::pi_fraction(1, 3).unwrap()).unwrap();
         let t = translation([r(shift.0), r(shift.1), r(shift.2)]);
-        let m = compose(&compose(&compose(&a, &b), &c), &t);
-        // the same motion with every coefficient first lifted through the fields of a, b, c in
-        // two different orders
-        let (fa, fb, fc) = (&a.real.w, &b.real.w, &c.real.x);
-        let m1 = lifted_motion(&m, &[fa, fb, fc]);
-        let m2 = lifted_motion(&m, &[fc, fb, fa]);
-        for ((x, y), z) in m1.coefficient_refs().iter().zip(m2.coefficient_refs()).zip(m.coefficient_refs()) {
+        // t·(c·(b·a)): a meets b first
+        let order_ab = || compose(&compose(&compose(&a, &b), &c), &t);
+        // ((t·c)·b)·a: c meets b first
+        let order_cb = || compose(&a, &compose(&b, &compose(&c, &t)));
+        let (m1, m2) = if ab_first {
+            let m1 = order_ab();
+            (m1, order_cb())
+        } else {
+            let m2 = order_cb();
+            (order_ab(), m2)
+        };
+        for (x, y) in m1.coefficient_refs().iter().zip(m2.coefficient_refs()) {
             prop_assert_eq!(*x, y);
-            prop_assert_eq!(*x, z);
+            prop_assert_eq!(plain(*x), plain(y));
             prop_assert_eq!(hash(x), hash(y));
-            prop_assert_eq!(hash(x), hash(z));
         }
         let p = [q(1, 2), r(-3), r(2)];
         let p1 = transform_point(&m1, p.clone()).unwrap();
         let p2 = transform_point(&m2, p).unwrap();
-        prop_assert_eq!(p1, p2);
+        for (x, y) in p1.iter().zip(&p2) {
+            prop_assert_eq!(x, y);
+            prop_assert_eq!(plain(x), plain(y));
+        }
     }
 }
 

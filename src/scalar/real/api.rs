@@ -125,7 +125,20 @@ impl Real {
     /// `Ok(())` for a valid value, the error an invalid one carries otherwise (the result of an
     /// infallible operator that could not be carried out, for example past the [`Limits`]).
     ///
+    /// Construction is checked like every operation: an integer or rational (`Real::from`)
+    /// longer than [`Limits::max_coefficient_bits`] is already the invalid value.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::scalar::Real;
+    /// use num_bigint::BigInt;
+    /// assert!(Real::sqrt_of(2).check().is_ok());
+    /// let e = Real::from(BigInt::from(1) << 2_000_000u32).check().unwrap_err();
+    /// assert!(e.to_string().contains("needs 2000001 bits, past the limit of 1048576 coefficient bits"), "{e}");
+    /// ```
+    ///
     /// [`Limits`]: super::Limits
+    /// [`Limits::max_coefficient_bits`]: super::Limits::max_coefficient_bits
     pub fn check(&self) -> Result<()> {
         match &self.repr {
             Repr::Invalid(e) => Err((**e).clone()),

@@ -7,7 +7,9 @@ use std::sync::atomic::{AtomicU64, Ordering};
 ///
 /// A field whose degree over ℚ would pass `max_degree`, or a value with a numerator or
 /// denominator longer than `max_coefficient_bits`, is refused with
-/// [`Error::LimitExceeded`](crate::Error::LimitExceeded), naming the value that needed it.
+/// [`Error::LimitExceeded`](crate::Error::LimitExceeded), naming the value that needed it —
+/// also when the value is made (`Real::from` of a longer integer or rational is the invalid
+/// value carrying that error).
 ///
 /// The process-wide setting is read with [`Limits::current`] and changed with [`Limits::set`];
 /// [`Limits::with`] overrides it for one computation on the current thread.

@@ -47,7 +47,10 @@
 //!   value (its generators and those their radicands need). Rationals use primes: √12 = 2√3,
 //!   √6 = √2·√3.
 //! * Equality is exact across fields; [`Hash`] agrees with it (reduced rational, or the exact
-//!   `floor(x·2⁶⁴)` from `approx`); sign, `to_f64`, decimals come from `approx`.
+//!   `floor(x·2⁶⁴)` from `approx`); sign, `to_f64`, decimals come from `approx`. Values whose
+//!   fields cannot be combined are compared by `compare`: enclosures, then the minimal
+//!   polynomial ([`Real::minimal_polynomial`], `minpoly`) and which of its real roots each is.
+//!   `Ord` is total: invalid values sort after all numbers, by their errors.
 //! * [`Limits`] bound the field degree and the coefficient size; infallible operators that hit
 //!   them return an invalid value ([`Real::check`]) that propagates.
 //! * User number fields: [`Real::root_of`] (irreducible polynomials; reducible ones are refused
@@ -74,10 +77,12 @@ mod api;
 mod approx;
 mod arith;
 mod coeffs;
+mod compare;
 mod describe;
 mod elem;
 mod interval;
 mod limits;
+mod minpoly;
 mod ops;
 mod root;
 mod sqrt;

@@ -406,36 +406,45 @@ impl One for Real {
     }
 }
 
+// Construction checks the coefficient-size limit like every operation: a rational past
+// `Limits::max_coefficient_bits` is the invalid value carrying `LimitExceeded`.
 impl From<Rational> for Real {
     fn from(r: Rational) -> Self {
         let (n, d) = r.into_raw();
-        Real::raw(Tower::rationals(), Coeffs::one(n), d)
+        checked(Tower::rationals(), Coeffs::one(n), d, "a rational")
     }
 }
 
 impl From<&Rational> for Real {
     fn from(r: &Rational) -> Self {
-        Real::raw(
+        checked(
             Tower::rationals(),
-            vec![r.numer().clone()],
+            Coeffs::one(r.numer().clone()),
             r.denom().clone(),
+            "a rational",
         )
     }
 }
 
 impl From<i64> for Real {
     fn from(n: i64) -> Self {
-        Real::raw(
+        checked(
             Tower::rationals(),
             Coeffs::one(BigInt::from(n)),
             BigInt::one(),
+            "an integer",
         )
     }
 }
 
 impl From<BigInt> for Real {
     fn from(n: BigInt) -> Self {
-        Real::raw(Tower::rationals(), Coeffs::one(n), BigInt::one())
+        checked(
+            Tower::rationals(),
+            Coeffs::one(n),
+            BigInt::one(),
+            "an integer",
+        )
     }
 }
 

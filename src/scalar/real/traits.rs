@@ -15,10 +15,14 @@ use std::sync::Arc;
 // ---------------------------------------------------------------- equality and hashing
 
 impl PartialEq for Real {
-    /// Exact equality of the numbers, whatever fields they are stored in. Invalid values are
-    /// equal only to invalid values with the same error. Values whose fields cannot be combined
-    /// (a compositum past the [`Limits`](super::Limits), or two user polynomials whose common
-    /// field could not be built) are equal only when both are the same rational.
+    /// Exact equality of the numbers, whatever fields they are stored in.
+    ///
+    /// Values of fields that combine are compared in the compositum. Values whose fields
+    /// cannot be combined (a compositum past the [`Limits`](super::Limits), or two user
+    /// polynomials whose common field could not be built) are compared through their minimal
+    /// polynomials ([`Real::minimal_polynomial`]) and which real root of it each one is, after a
+    /// cheap test of their enclosures. Invalid values are equal only to invalid values with the
+    /// same error.
     fn eq(&self, other: &Self) -> bool {
         let eq_parts = |na: &[BigInt], da: &BigInt, nb: &[BigInt], db: &BigInt| {
             if da == db {
@@ -36,11 +40,8 @@ impl PartialEq for Real {
                 Ok(Aligned::Scalar(_, n, d, q, qd, _)) => {
                     n[1..].iter().all(Zero::is_zero) && &n[0] * qd == q * d
                 }
-                // fields that cannot be combined: equal only when both values are rational
-                Err(_) => match (self.to_rational(), other.to_rational()) {
-                    (Some(a), Some(b)) => a == b,
-                    _ => false,
-                },
+                // fields that cannot be combined
+                Err(_) => super::compare::equal_unaligned(self, other),
             },
         }
     }
@@ -78,10 +79,44 @@ impl PartialOrd for Real {
 }
 
 impl Ord for Real {
-    /// The exact order of the real numbers (invalid values compare as equal to everything —
-    /// check values first with [`Real::check`]).
+    /// The exact order of the real numbers, a total order consistent with `==` (and so with
+    /// [`Hash`]).
+    ///
+    /// Values of fields that combine are ordered by the exact sign of their difference; values
+    /// whose fields cannot be combined by enclosures refined until they separate, once `==` has
+    /// found them different.
+    ///
+    /// **Invalid values** sort after every valid value, and among themselves by the text of
+    /// their errors (then by the errors' structure); an invalid value is `Equal` only to an
+    /// invalid value with the same error. So sorting never mixes them into the numbers, and
+    /// [`Real::check`] tells them apart.
     fn cmp(&self, other: &Self) -> Ordering {
-        (self - other).sign()
+        match (&self.repr, &other.repr) {
+            (Repr::Invalid(a), Repr::Invalid(b)) => {
+                if a == b {
+                    Ordering::Equal
+                } else {
+                    a.to_string()
+                        .cmp(&b.to_string())
+                        .then_with(|| format!("{a:?}").cmp(&format!("{b:?}")))
+                }
+            }
+            (Repr::Invalid(_), Repr::Value { .. }) => Ordering::Greater,
+            (Repr::Value { .. }, Repr::Invalid(_)) => Ordering::Less,
+            (Repr::Value { .. }, Repr::Value { .. }) => {
+                // the fast path: the sign of the difference in the compositum
+                let difference = self - other;
+                if let Ok(s) = super::approx::sign(&difference) {
+                    return s;
+                }
+                // the fields cannot be combined (or the difference passes the limits)
+                if self == other {
+                    Ordering::Equal
+                } else {
+                    super::compare::order_distinct(self, other)
+                }
+            }
+        }
     }
 }
 

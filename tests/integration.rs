@@ -8,6 +8,7 @@ mod paper;
 mod real;
 mod real_canonical;
 mod real_derivation;
+mod real_order;
 mod render;
 mod support;
 mod trig;

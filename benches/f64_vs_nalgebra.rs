@@ -7,6 +7,15 @@
 //! an axis, then a translation) and points, built once in nalgebra and copied coefficient by
 //! coefficient into ours; one iteration runs the operation over the whole batch, so the times
 //! are per `BATCH` operations (criterion also prints the per-element throughput).
+//!
+//! Before criterion's estimates, each operation is also compared **interleaved**
+//! (`support/interleave.rs`): rounds that time a batch of nalgebra and a batch of ours back to
+//! back under the same load, printing the median ratio ours / nalgebra and the ratio of the
+//! fastest rounds. On a shared machine criterion's two separate measurements can differ by more
+//! than the gap being measured; the interleaved ratios are the ones to quote.
+
+#[path = "support/interleave.rs"]
+mod interleave;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use exactdq::DualQuaternion;
@@ -83,33 +92,70 @@ fn check(inp: &Inputs) {
     }
 }
 
+/// One batch of products, ours.
+fn products_ours(a: &[DualQuaternion<f64>]) -> Vec<DualQuaternion<f64>> {
+    (0..BATCH).map(|n| &a[n] * &a[(n + 1) % BATCH]).collect()
+}
+
+/// One batch of products, nalgebra's.
+fn products_theirs(a: &[UnitDualQuaternion<f64>]) -> Vec<UnitDualQuaternion<f64>> {
+    (0..BATCH).map(|n| a[n] * a[(n + 1) % BATCH]).collect()
+}
+
+/// One batch of moved points, ours.
+fn points_ours(m: &[DualQuaternion<f64>], p: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    (0..BATCH)
+        .map(|n| transform_point(&m[n], p[n]).expect("f64 never refuses"))
+        .collect()
+}
+
+/// One batch of moved points, nalgebra's.
+fn points_theirs(m: &[UnitDualQuaternion<f64>], p: &[Point3<f64>]) -> Vec<Point3<f64>> {
+    (0..BATCH).map(|n| m[n].transform_point(&p[n])).collect()
+}
+
 fn bench(c: &mut Criterion) {
     let inp = inputs();
     check(&inp);
+
+    interleave::interleaved(
+        "f64/product",
+        "exactdq/nalgebra",
+        2000,
+        || {
+            black_box(products_theirs(black_box(&inp.theirs)));
+        },
+        || {
+            black_box(products_ours(black_box(&inp.ours)));
+        },
+    );
+    interleave::interleaved(
+        "f64/transform_point",
+        "exactdq/nalgebra",
+        2000,
+        || {
+            black_box(points_theirs(
+                black_box(&inp.theirs),
+                black_box(&inp.points_theirs),
+            ));
+        },
+        || {
+            black_box(points_ours(
+                black_box(&inp.ours),
+                black_box(&inp.points_ours),
+            ));
+        },
+    );
 
     let mut g = c.benchmark_group("f64/product");
     g.throughput(Throughput::Elements(BATCH as u64))
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(3));
     g.bench_function("exactdq", |b| {
-        b.iter(|| {
-            let a = black_box(&inp.ours);
-            let mut out = Vec::with_capacity(BATCH);
-            for n in 0..BATCH {
-                out.push(&a[n] * &a[(n + 1) % BATCH]);
-            }
-            out
-        })
+        b.iter(|| products_ours(black_box(&inp.ours)))
     });
     g.bench_function("nalgebra", |b| {
-        b.iter(|| {
-            let a = black_box(&inp.theirs);
-            let mut out = Vec::with_capacity(BATCH);
-            for n in 0..BATCH {
-                out.push(a[n] * a[(n + 1) % BATCH]);
-            }
-            out
-        })
+        b.iter(|| products_theirs(black_box(&inp.theirs)))
     });
     g.finish();
 
@@ -118,24 +164,10 @@ fn bench(c: &mut Criterion) {
         .warm_up_time(Duration::from_millis(500))
         .measurement_time(Duration::from_secs(3));
     g.bench_function("exactdq", |b| {
-        b.iter(|| {
-            let (m, p) = (black_box(&inp.ours), black_box(&inp.points_ours));
-            let mut out = Vec::with_capacity(BATCH);
-            for n in 0..BATCH {
-                out.push(transform_point(&m[n], p[n]).expect("f64 never refuses"));
-            }
-            out
-        })
+        b.iter(|| points_ours(black_box(&inp.ours), black_box(&inp.points_ours)))
     });
     g.bench_function("nalgebra", |b| {
-        b.iter(|| {
-            let (m, p) = (black_box(&inp.theirs), black_box(&inp.points_theirs));
-            let mut out = Vec::with_capacity(BATCH);
-            for n in 0..BATCH {
-                out.push(m[n].transform_point(&p[n]));
-            }
-            out
-        })
+        b.iter(|| points_theirs(black_box(&inp.theirs), black_box(&inp.points_theirs)))
     });
     g.finish();
 }

@@ -15,6 +15,8 @@
 //!
 //! BENCHMARKS.md has the numbers and the comparison with a build of the `main` branch.
 
+#[path = "support/interleave.rs"]
+mod interleave;
 #[path = "../tests/support/workload.rs"]
 mod workload;
 
@@ -24,6 +26,7 @@ use exactdq::geometry::{
     translation,
 };
 use exactdq::{DualQuaternion, Error, Field, Q3, Quaternion, Ring, Sqrt, Trig, rational};
+use interleave::interleaved;
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -170,61 +173,6 @@ fn chain<T: Trig + Sqrt>(w: &workload::Workload, baseline: bool) -> [T; 3] {
     }
 }
 
-/// A load-robust A/B comparison: `rounds` rounds, each timing `iters` calls of `baseline` and
-/// of `untraced` back to back (in alternating order), and the median of the per-round ratios
-/// untraced / baseline. On a shared machine the load drifts between criterion's two separate
-/// measurements; within a round both see the same load. Printed to stderr.
-fn interleaved(name: &str, iters: u32, mut baseline: impl FnMut(), mut untraced: impl FnMut()) {
-    use std::time::Instant;
-    let time = |f: &mut dyn FnMut()| {
-        let start = Instant::now();
-        for _ in 0..iters {
-            f();
-        }
-        start.elapsed().as_secs_f64()
-    };
-    // warm up
-    time(&mut baseline);
-    time(&mut untraced);
-    let rounds = 61;
-    let mut ratios = Vec::with_capacity(rounds);
-    let (mut tb, mut tu) = (Vec::new(), Vec::new());
-    for round in 0..rounds {
-        let (b, u) = if round % 2 == 0 {
-            let b = time(&mut baseline);
-            (b, time(&mut untraced))
-        } else {
-            let u = time(&mut untraced);
-            (time(&mut baseline), u)
-        };
-        ratios.push(u / b);
-        tb.push(b);
-        tu.push(u);
-    }
-    let median = |v: &mut Vec<f64>| {
-        v.sort_by(f64::total_cmp);
-        v[v.len() / 2]
-    };
-    let (q1, q3) = {
-        let mut r = ratios.clone();
-        r.sort_by(f64::total_cmp);
-        (r[r.len() / 4], r[3 * r.len() / 4])
-    };
-    let per = |t: f64| t / f64::from(iters) * 1e9;
-    let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
-    eprintln!(
-        "interleaved {name}: untraced/baseline median of round ratios {:.4} (quartiles {:.4}..{:.4}), ratio of the fastest rounds {:.4}; per call: baseline {:.1} ns (fastest {:.1}), untraced {:.1} ns (fastest {:.1})",
-        median(&mut ratios),
-        q1,
-        q3,
-        min(&tu) / min(&tb),
-        per(median(&mut tb)),
-        per(min(&tb)),
-        per(median(&mut tu)),
-        per(min(&tu)),
-    );
-}
-
 fn group<'a>(
     c: &'a mut Criterion,
     name: &str,
@@ -250,6 +198,7 @@ fn bench_example(c: &mut Criterion) {
     assert_eq!(example_baseline(&axis, &shift, &p), expected);
     interleaved(
         "q3/example-1",
+        "untraced/baseline",
         200,
         || {
             black_box(example_baseline(
@@ -288,6 +237,7 @@ fn bench_chain(c: &mut Criterion) {
     assert!(chain::<Q3>(&w, true) == expected.point);
     interleaved(
         "q3/chain-100",
+        "untraced/baseline",
         4,
         || {
             black_box(chain::<Q3>(black_box(&w), true));
@@ -317,6 +267,7 @@ fn bench_f64(c: &mut Criterion) {
     );
     interleaved(
         "f64/sandwich",
+        "untraced/baseline",
         20_000,
         || {
             black_box(baseline_point_coords(&baseline_transform(
@@ -333,6 +284,7 @@ fn bench_f64(c: &mut Criterion) {
     );
     interleaved(
         "f64/transform_point",
+        "untraced/baseline",
         50_000,
         || {
             black_box(baseline_transform_point(black_box(&alpha), black_box(p)).ok());

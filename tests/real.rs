@@ -166,11 +166,13 @@ proptest! {
 
     /// Values over two different bottoms: cyclotomic with cyclotomic (ℚ(2cos(2π/126)) holds
     /// cos(π/7) and cos(π/9); ℚ(2cos(2π/28)) holds cos(π/7) and sin(π/7)), cyclotomic with
-    /// radicals, radicals with the user cubic. (A cyclotomic and a user bottom in three fields
-    /// are `cyclotomic_and_user_bottoms_in_three_fields`, ignored: a known bug.)
+    /// radicals, radicals with the user cubic, and cyclotomic with the user cubic (ℚ(γ) of
+    /// degree 9 for cos(π/7) or cos(π/9) and the plastic number; `c` lies in ℚ(γ), `a` and `b`
+    /// in its two recorded subfields). Larger cyclotomic fields are left out: a degree-54
+    /// compositum of ℚ(2cos(2π/126)) and a cubic takes minutes in a debug build.
     #[test]
     fn field_laws_across_bottoms(
-        pair in prop::sample::select(vec![(0usize, 2usize), (1, 0), (1, 3), (2, 3), (3, 4)]),
+        pair in prop::sample::select(vec![(0usize, 2usize), (1, 0), (1, 3), (2, 3), (3, 4), (0, 4), (4, 2)]),
         x in shape(),
         y in shape(),
         z in shape(),
@@ -188,18 +190,121 @@ proptest! {
 }
 
 /// The compositum of a cyclotomic and a user bottom is a primitive element γ of degree 9; a
-/// value over γ and one over the user bottom alone do not combine: `poly::compositum` of γ's
-/// polynomial and x³ − x − 1 (a subfield) fails its own check, an internal error.
+/// value over γ then meets one over the user bottom alone, and one over the cyclotomic bottom,
+/// inside ℚ(γ) itself (γ records both), printed in γ's own basis.
 #[test]
-#[ignore = "known bug in union/poly::compositum: a primitive element with one of its own subfields"]
 fn cyclotomic_and_user_bottoms_in_three_fields() {
     let t = Real::cos_pi(1, 7).unwrap();
     let u = Real::root_of(&Poly::from_ints(&[-1, -1, 0, 1]), 0).unwrap();
     let x = &t * &u + s(5);
+    assert_eq!(x.degree(), 18);
     let y = &u + s(2);
     let sum = &x + &y;
     assert!(sum.check().is_ok(), "{sum:?}");
-    assert_eq!(sum - &y, x);
+    // ℚ(γ)(√2, √5): the bottom stays γ
+    assert_eq!(sum.degree(), 36);
+    let back = &sum - &y;
+    assert_eq!(back, x);
+    assert_eq!(plain(&back), plain(&x));
+    // and the cyclotomic part, either way round, and in a product
+    let w = &t + s(3);
+    let all = &w + &sum;
+    assert!(all.check().is_ok(), "{all:?}");
+    assert_eq!(all.degree(), 72);
+    assert_eq!(plain(&(&all - &w - &y)), plain(&x));
+    assert_eq!(&y * &x - &x * &u, s(2) * &x);
+    assert_eq!((&t * &u) * (&t * &u), &t * &t * &u * &u);
+}
+
+/// A user root × a user root: two different cubics meet in a degree-9 primitive element, and
+/// a value over either cubic alone then meets it there.
+#[test]
+fn two_user_cubics_and_their_compositum() {
+    let rho = Real::root_of(&Poly::from_ints(&[-1, -1, 0, 1]), 0).unwrap();
+    let sigma = Real::root_of(&Poly::from_ints(&[1, -4, 0, 1]), 1).unwrap();
+    let x = &rho * &sigma + r(1);
+    assert_eq!(x.degree(), 9);
+    for (y, other) in [(&rho + s(2), &sigma), (&sigma - s(3), &rho)] {
+        let sum = &x + &y;
+        assert!(sum.check().is_ok(), "{sum:?}");
+        assert_eq!(sum.degree(), 18);
+        assert_eq!(plain(&(&sum - &y)), plain(&x));
+        assert_eq!((&sum - &y) * other.clone(), &x * other);
+        // the other order
+        let sum2 = &y + &x;
+        assert_eq!(sum2, sum);
+    }
+    // a cubic's own equation holds in the compositum
+    let c = &x - r(1) + &rho;
+    let rho_in_c = &c - &rho * &sigma;
+    assert_eq!(rho_in_c.degree(), 9);
+    assert_eq!(&rho_in_c * &rho_in_c * &rho_in_c - &rho_in_c - r(1), r(0));
+}
+
+/// Cyclotomic × cyclotomic × user in three steps: ℚ(θ_7) and ℚ(θ_21) meet in ℚ(θ_21), that
+/// meets the plastic number in a primitive element γ of degree 18, and values over ℚ(θ_7)
+/// (inside the recorded ℚ(θ_21)), ℚ(θ_21) and the cubic then all meet γ in ℚ(γ).
+#[test]
+fn two_cyclotomic_bottoms_and_a_user_bottom_in_three_steps() {
+    let rho = Real::root_of(&Poly::from_ints(&[-1, -1, 0, 1]), 0).unwrap();
+    let c7 = Real::cos_pi(2, 7).unwrap();
+    let c21 = Real::cos_pi(2, 21).unwrap();
+    let a = &c7 + &c21;
+    assert_eq!((c7.degree(), c21.degree(), a.degree()), (3, 6, 6));
+    let g = &a * &rho;
+    assert_eq!(g.degree(), 18);
+    for v in [&c7 + s(2), &c21 - s(2), &rho * &rho + s(2)] {
+        let sum = &g + &v;
+        assert!(sum.check().is_ok(), "{sum:?}");
+        assert_eq!(sum.degree(), 36);
+        assert_eq!(plain(&(&sum - &v)), plain(&g));
+        assert_eq!(&sum - &g, v);
+    }
+    // 2cos(2π/7) = (2cos(2π/21))³ − 3·2cos(2π/21), across the fields
+    let t21 = &c21 * r(2);
+    assert_eq!(&t21 * &t21 * &t21 - r(3) * &t21, &c7 * r(2));
+}
+
+/// A root nothing recorded: w = 2cos(6π/7) given as a root of Ψ_7 = x³ + x² − 2x − 1 (a user
+/// bottom, another generator of ℚ(θ_7)) meets ℚ(ρ + k·θ_7) inside it — the primitive element of
+/// the two is no bigger, so w is solved for in γ exactly.
+#[test]
+fn an_unrecorded_subfield_is_found_inside_a_compositum() {
+    let rho = Real::root_of(&Poly::from_ints(&[-1, -1, 0, 1]), 0).unwrap();
+    let c7 = Real::cos_pi(2, 7).unwrap();
+    let w = Real::root_of(&Poly::from_ints(&[-1, -2, 1, 1]), 0).unwrap();
+    assert_eq!(w, Real::cos_pi(6, 7).unwrap() * r(2));
+    // the same field as ℚ(θ_7): they meet there, the cyclotomic bottom kept
+    assert_eq!((&w + &c7).field_description(), c7.field_description());
+    let h = &rho * &c7 + r(2);
+    assert_eq!(h.degree(), 9);
+    let sum = &h + &w;
+    assert!(sum.check().is_ok(), "{sum:?}");
+    assert_eq!(sum.degree(), 9);
+    assert_eq!(plain(&(&sum - &w)), plain(&h));
+    assert_eq!(&w * &w * &w + &w * &w - r(2) * &w - r(1), r(0));
+}
+
+/// The large case the property test leaves out: cos(π/7)·cos(π/9) lives in ℚ(2cos(2π/126)) of
+/// degree 18, whose compositum with the plastic number has degree 54 (minutes in a debug build;
+/// run with `cargo test --release --test integration -- --ignored degree_54`).
+#[test]
+#[ignore = "slow: a degree-54 primitive element"]
+fn degree_54_compositum_of_a_cyclotomic_field_and_a_cubic() {
+    let t = Real::cos_pi(1, 7).unwrap() * Real::cos_pi(1, 9).unwrap();
+    let u = Real::root_of(&Poly::from_ints(&[-1, -1, 0, 1]), 0).unwrap();
+    let start = std::time::Instant::now();
+    let x = &t * &u;
+    eprintln!("degree {}: {:?}", x.degree(), start.elapsed());
+    assert_eq!(x.degree(), 54);
+    // both parts meet it in ℚ(γ), and so does ℚ(2cos(2π/14)) ⊂ ℚ(2cos(2π/126))
+    let c = Real::cos_pi(1, 7).unwrap();
+    for v in [&t + r(1), &u + r(1), c.clone()] {
+        let sum = &x + &v;
+        assert_eq!(sum.degree(), 54);
+        assert_eq!(&sum - &v, x);
+    }
+    eprintln!("total: {:?}", start.elapsed());
 }
 
 // ---------------------------------------------------------------- canonical values

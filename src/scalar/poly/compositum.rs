@@ -39,8 +39,8 @@ fn isolates(p: &Poly, iv: &RootInterval) -> bool {
 /// A primitive element of ℚ(α, β) for the real roots α of `f` in `root_f` and β of `g` in
 /// `root_g` (`f`, `g` irreducible over ℚ).
 ///
-/// Finds the first `k` in `1, −1, 2, −2, …` for which `R(x) = Res_y(f(y), g(x − k y))` is
-/// square-free, so that `γ = α + kβ` generates ℚ(α, β); its minimal polynomial is the irreducible
+/// Finds the first `k` in `1, −1, 2, −2, …` for which `R(x) = Res_y(g(y), f(x − k y))` (whose
+/// roots are the `αᵢ + kβⱼ`) is square-free, so that `γ = α + kβ` generates ℚ(α, β); its minimal polynomial is the irreducible
 /// factor of `R` with a root in the enclosure of `α + kβ` (refined until it meets only one root
 /// of `R`). Then β = Q(γ)/R′(γ) from the rational univariate representation (`Q` from traces in
 /// ℚ\[a, b\]/(f(a), g(b))), and `α = γ − kβ`; both are checked (`f(α) = g(β) = 0` in ℚ(γ)).
@@ -124,7 +124,10 @@ pub fn compositum(
     })
 }
 
-/// `R(x) = ∏ᵢ g(x − k αᵢ)` over the roots of the monic `f`, monic of degree `deg f · deg g`.
+/// `R(x) = Res_y(g(y), f(x − k y)) = ∏ⱼ f(x − k βⱼ)` over the roots `βⱼ` of the monic `g`:
+/// monic of degree `deg f · deg g`, with the roots `αᵢ + k βⱼ` (the `γ = α + kβ` that `finish`
+/// encloses and expresses). The roles of `f` and `g` matter for `k ≠ 1`: `∏ᵢ g(x − k αᵢ)` has
+/// the roots `βⱼ + k αᵢ` instead.
 fn shifted_resultant(f: &Poly, g: &Poly, k: i64) -> Poly {
     let d = f.degree().unwrap_or(0) * g.degree().unwrap_or(0);
     let kq = BigRational::from_integer(BigInt::from(k));
@@ -134,7 +137,7 @@ fn shifted_resultant(f: &Poly, g: &Poly, k: i64) -> Poly {
                 BigRational::from_integer(BigInt::from(x0)),
                 -kq.clone(),
             ]);
-            norm(f, &g.compose(&lin))
+            norm(g, &f.compose(&lin))
         })
         .collect();
     interpolate(&values)
@@ -385,6 +388,16 @@ mod tests {
         // Same field twice.
         let c = check(&c7, 2, &c7, 1);
         assert_eq!(c.poly.degree(), Some(3));
+        // ℚ(√2) ⊂ ℚ(√2 + √3): k = ±1 repeat roots (√2 + (√3 − √2) = −√2 + (√3 + √2)), so
+        // γ = α + kβ needs k = 2, where R's roots must be the αᵢ + kβⱼ, not the βⱼ + kαᵢ
+        let s2s3 = Poly::from_ints(&[1, 0, -10, 0, 1]);
+        for (fi, gi) in [(1, 3), (0, 3), (1, 0), (0, 1)] {
+            let c = check(&s2, fi, &s2s3, gi);
+            assert_eq!(c.poly.degree(), Some(4));
+            assert!(c.k.abs() >= 2, "k = {}", c.k);
+            let c = check(&s2s3, gi, &s2, fi);
+            assert_eq!(c.poly.degree(), Some(4));
+        }
         // A rational "root".
         let lin = Poly::from_ints(&[-3, 2]);
         let c = check(&lin, 0, &s2, 0);

@@ -38,8 +38,10 @@
 //!   work in place. Inverses `1/(a + bg) = (a − bg)/(a² − b²r)` down to the extended Euclidean
 //!   algorithm at the bottom.
 //! * Compositum (`union`): values of two fields are mapped into their compositum, built once
-//!   per pair of towers and cached: bottoms equal, one absent, both cyclotomic (lcm), or a
-//!   primitive element (the `poly` module's `compositum`); generators re-adjoined in canonical
+//!   per pair of towers and cached: bottoms equal, one absent, both cyclotomic (lcm), one a
+//!   subfield of the other (`subfield`: a primitive element's bottom records the bottoms it was
+//!   built from, with their exact embeddings), or a primitive element (the `poly` module's
+//!   `compositum`); generators re-adjoined in canonical
 //!   order (primes ascending, then nested), each tested for membership first.
 //! * Square roots (`sqrt`): [`Real::sqrt`] denests by the recursion over the top generator
 //!   (complete: a root in the field is always found), otherwise denests through a simpler
@@ -86,6 +88,7 @@ mod minpoly;
 mod ops;
 mod root;
 mod sqrt;
+mod subfield;
 mod tower;
 mod traits;
 mod trig;
@@ -167,12 +170,34 @@ pub enum BottomKind {
 }
 
 /// What the primitive element γ of a compositum ℚ(θ_a, θ_b) is made of: γ = θ_a + k·θ_b, for
-/// the generators of the two bottoms it combines (`None` for a user's own root).
+/// the generators of the two bottoms it combines (`None` for a user's own root), and the
+/// bottoms known to lie in ℚ(γ) with their exact embeddings ([`Subfields`]).
 ///
 /// It describes the field and does not identify it (the minimal polynomial and the root index
 /// do), so any two compare equal: equal fields stay equal whatever they were built from.
 #[derive(Clone, Debug, Default)]
-pub struct Origin(pub(crate) Option<Arc<(BottomKind, BottomKind, i64)>>);
+pub struct Origin(
+    pub(crate) Option<Arc<(BottomKind, BottomKind, i64)>>,
+    pub(crate) Subfields,
+);
+
+/// The bottoms a compositum's bottom ℚ(γ) was built from — both parts and, transitively,
+/// everything they were known to contain — each with θ_part as a polynomial in γ.
+///
+/// A value over one of them meets a value over ℚ(γ) inside ℚ(γ) itself, by this embedding
+/// (`subfield::known_image`), instead of through a new primitive element of ℚ(γ) and its own
+/// subfield.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Subfields(pub(crate) Arc<Vec<Subfield>>);
+
+/// One bottom contained in a compositum's bottom ℚ(γ).
+#[derive(Clone, Debug)]
+pub(crate) struct Subfield {
+    /// The contained bottom ℚ(θ).
+    pub(crate) bottom: Bottom,
+    /// θ = `image`(γ), of degree below `[ℚ(γ) : ℚ]`.
+    pub(crate) image: Poly,
+}
 
 impl PartialEq for Origin {
     fn eq(&self, _: &Origin) -> bool {

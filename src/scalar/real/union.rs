@@ -1,19 +1,21 @@
 //! The compositum of two towers, cached per pair, and the embeddings of both into it.
 //!
-//! Bottoms must agree: equal, one absent, or both cyclotomic (then ℚ(θ_L), L = lcm, with
-//! θ_N = D_{L/N}(θ_L)). The quadratic generators of both are then re-adjoined in canonical order
-//! (primes ascending, then nested ones, those of the first tower first) with the square-root
-//! membership test: a generator whose root already lies in the field built so far is not
-//! adjoined but expressed.
+//! Bottoms: equal, one absent, or both cyclotomic (then ℚ(θ_L), L = lcm, with
+//! θ_N = D_{L/N}(θ_L)); one a known subfield of the other (the `subfield` module: a compositum's
+//! bottom records the bottoms it was built from) — the bigger bottom itself; otherwise a
+//! primitive element of the two (the `poly` module's `compositum`, operands in a fixed order),
+//! unless that shows one inside the other after all. The quadratic generators of both are then
+//! re-adjoined in canonical order (primes ascending, then nested ones, those of the first tower
+//! first) with the square-root membership test: a generator whose root already lies in the
+//! field built so far is not adjoined but expressed.
 
 use super::elem::El;
-use super::{Bottom, BottomKind, QuadGen, QuadKind, Tower};
+use super::{Bottom, BottomKind, QuadGen, QuadKind, Tower, subfield};
 use crate::error::{Error, Result};
 use crate::scalar::cyclotomic::{RealCyclotomic, embed_theta};
 use crate::scalar::poly::{Poly, RootInterval, compositum, real_root_intervals};
 use num_bigint::BigInt;
 use num_integer::Integer;
-use num_rational::BigRational;
 use num_traits::{One, Zero};
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
@@ -197,9 +199,33 @@ fn merge_bottoms(a: &Tower, b: &Tower) -> Result<(Option<Bottom>, BottomImage, B
                     }),
                 }
             }
-            _ => primitive_element(a, b, x, y),
+            // a field and one of its known subfields meet in the field itself
+            _ => {
+                if let Some(p) = subfield::known_image(x, y) {
+                    return Ok((Some(x.clone()), ident(x), Some(poly_el(&p, degree(x)))));
+                }
+                if let Some(p) = subfield::known_image(y, x) {
+                    return Ok((Some(y.clone()), Some(poly_el(&p, degree(y))), ident(y)));
+                }
+                // γ = θ_x + k·θ_y does not depend on which operand came first
+                if subfield::order_key(y) < subfield::order_key(x) {
+                    let (bottom, ib, ia) = primitive_element(b, a, y, x)?;
+                    return Ok((bottom, ia, ib));
+                }
+                primitive_element(a, b, x, y)
+            }
         },
     }
+}
+
+fn degree(b: &Bottom) -> usize {
+    b.minpoly.len() - 1
+}
+
+/// `p(θ)` (degree below `d`) as an element of the bottom ℚ(θ) of degree `d`.
+fn poly_el(p: &Poly, d: usize) -> El {
+    let (num, den) = subfield::int_image(p, d);
+    El { num, den }
 }
 
 /// ℚ(θ_a, θ_b) = ℚ(γ) for two different bottoms, from the `poly` module's primitive element.
@@ -214,6 +240,25 @@ fn primitive_element(
     let rf = RootInterval::new(x.interval.0.clone(), x.interval.1.clone());
     let rg = RootInterval::new(y.interval.0.clone(), y.interval.1.clone());
     let c = compositum(&f, &rf, &g, &rg)?;
+    // one inside the other after all (nothing recorded it): keep the bigger bottom
+    // (of two equal fields, a cyclotomic bottom is kept: its generator has a name, cos(2π/M))
+    let (dx, dy) = (degree(x), degree(y));
+    let cyclotomic = |b: &Bottom| matches!(b.kind, BottomKind::Cyclotomic(_));
+    if dx > dy || (dx == dy && !cyclotomic(y)) {
+        if let Some(p) = subfield::contained(dx, &c.poly, &c.alpha, &c.beta)? {
+            return Ok((
+                Some(x.clone()),
+                Some(El::unit(1, dx)),
+                Some(poly_el(&p, dx)),
+            ));
+        }
+    } else if let Some(p) = subfield::contained(dy, &c.poly, &c.beta, &c.alpha)? {
+        return Ok((
+            Some(y.clone()),
+            Some(poly_el(&p, dy)),
+            Some(El::unit(1, dy)),
+        ));
+    }
     let (_, ints) = c.poly.primitive_ints();
     let monic_integral = ints.last().is_some_and(One::is_one);
     let index = real_root_intervals(&c.poly)
@@ -231,28 +276,24 @@ fn primitive_element(
         });
     };
     let d = ints.len() - 1;
+    let h = Poly::from_bigints(&ints);
+    // γ = θ_a + k·θ_b, and everything ℚ(γ) is now known to contain
+    let parts = Some(Arc::new((x.kind.clone(), y.kind.clone(), c.k)));
+    let subfields = subfield::of_compositum(x, &c.alpha, y, &c.beta, &h);
     let bottom = Bottom {
         kind: BottomKind::Root {
-            poly: Poly::from_bigints(&ints),
+            poly: h,
             index,
-            // γ = θ_a + k·θ_b
-            origin: super::Origin(Some(Arc::new((x.kind.clone(), y.kind.clone(), c.k)))),
+            origin: super::Origin(parts, subfields),
         },
         minpoly: ints,
         interval: (c.root.lo.clone(), c.root.hi.clone()),
     };
-    let image = |p: &Poly| {
-        let coeffs: Vec<BigRational> = (0..d).map(|i| p.coeff(i)).collect();
-        let l = coeffs.iter().fold(BigInt::one(), |l, c| l.lcm(c.denom()));
-        El {
-            num: coeffs
-                .iter()
-                .map(|c| c.numer() * (&l / c.denom()))
-                .collect(),
-            den: l,
-        }
-    };
-    Ok((Some(bottom), Some(image(&c.alpha)), Some(image(&c.beta))))
+    Ok((
+        Some(bottom),
+        Some(poly_el(&c.alpha, d)),
+        Some(poly_el(&c.beta, d)),
+    ))
 }
 
 /// The bottom ℚ(θ_L) for θ_L = 2cos(2π/L), the largest real root of Ψ_L.

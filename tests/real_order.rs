@@ -264,10 +264,10 @@ fn construction_checks_the_coefficient_limit() {
         panic!("{e}");
     };
     assert_eq!(needed, "2000001 bits");
-    assert_eq!(limit, "1048576 coefficient bits");
+    assert_eq!(limit, "Limits::max_coefficient_bits = 1048576");
     assert_eq!(
         e.to_string(),
-        "an integer in ℚ needs 2000001 bits, past the limit of 1048576 coefficient bits; raise \
+        "an integer in ℚ needs 2000001 bits, past the limit Limits::max_coefficient_bits = 1048576; raise \
          it with Limits::set (or Limits::with for one computation), or keep the computation in \
          a smaller field"
     );

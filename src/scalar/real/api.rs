@@ -134,7 +134,7 @@ impl Real {
     /// use num_bigint::BigInt;
     /// assert!(Real::sqrt_of(2).check().is_ok());
     /// let e = Real::from(BigInt::from(1) << 2_000_000u32).check().unwrap_err();
-    /// assert!(e.to_string().contains("needs 2000001 bits, past the limit of 1048576 coefficient bits"), "{e}");
+    /// assert!(e.to_string().contains("needs 2000001 bits, past the limit Limits::max_coefficient_bits = 1048576"), "{e}");
     /// ```
     ///
     /// [`Limits`]: super::Limits

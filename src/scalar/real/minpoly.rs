@@ -96,7 +96,7 @@ pub(super) fn minimal_polynomial_of(
     let too_big = |needed: String| Error::LimitExceeded {
         value: format!("the minimal polynomial of {}", what()),
         field: tower.field_description(),
-        limit: format!("{cap} coefficient bits"),
+        limit: crate::error::coefficient_limit(cap),
         needed,
     };
     let mut powers = Powers::new(tower, num);

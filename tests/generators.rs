@@ -8,6 +8,7 @@
 //! evaluated with the definitions' values, is the step's `f64`; KaTeX and pdflatex accept it all.
 //! A derivation of one field still says plain `c`.
 
+use crate::real_derivation::{array, field, number, string};
 use crate::validators::check::{
     fragments_of_report, json_latex_fields, katex_check_named, pdflatex_compile,
 };
@@ -207,39 +208,6 @@ fn every_output_names_each_generator_apart_and_defines_it() {
         let o = RenderOptions { layout, ..opts };
         let t = d.to_text(&o);
         assert!(!has_bare(&t, "c") && t.contains("c₃"), "{layout:?}:\n{t}");
-    }
-}
-
-/// The value under `key` of a JSON object.
-fn field<'j>(j: &'j Json, key: &str) -> &'j Json {
-    let Json::Object(pairs) = j else {
-        panic!("not an object: {j:?}")
-    };
-    pairs
-        .iter()
-        .find(|(k, _)| k == key)
-        .map(|(_, v)| v)
-        .unwrap_or_else(|| panic!("no {key:?} in {j:?}"))
-}
-
-fn number(j: &Json) -> f64 {
-    match j {
-        Json::Number(n) => n.parse().unwrap_or_else(|e| panic!("{n}: {e}")),
-        other => panic!("not a number: {other:?}"),
-    }
-}
-
-fn string(j: &Json) -> &str {
-    match j {
-        Json::String(s) => s,
-        other => panic!("not a string: {other:?}"),
-    }
-}
-
-fn array(j: &Json) -> &[Json] {
-    match j {
-        Json::Array(items) => items,
-        other => panic!("not an array: {other:?}"),
     }
 }
 

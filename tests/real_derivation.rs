@@ -19,6 +19,7 @@ use exactdq::render::{RenderOptions, Report, definitions_text, plain};
 use exactdq::scalar::Real;
 use exactdq::trace::{Derivation, Label, Names, NoTrace, Operation, Step, Trace, Value};
 use exactdq::{Q3, Sqrt, ToF64, Trig, rational};
+pub(crate) use json_access::{array, field, number, string};
 
 /// The computation, once, over any scalar: X = (4, 2, 2) rotated by π/4 about (1, 1, 1), then by
 /// 2π/7 about (1, 2, 2); X̃.
@@ -167,39 +168,6 @@ fn katex_accepts_every_fragment_and_pdflatex_the_document() {
     pdflatex_compile(&report.to_document(&RenderOptions::default()));
 }
 
-/// The value under `key` of a JSON object.
-fn field<'j>(j: &'j Json, key: &str) -> &'j Json {
-    let Json::Object(pairs) = j else {
-        panic!("not an object: {j:?}")
-    };
-    pairs
-        .iter()
-        .find(|(k, _)| k == key)
-        .map(|(_, v)| v)
-        .unwrap_or_else(|| panic!("no {key:?} in {j:?}"))
-}
-
-fn number(j: &Json) -> f64 {
-    match j {
-        Json::Number(n) => n.parse().unwrap_or_else(|e| panic!("{n}: {e}")),
-        other => panic!("not a number: {other:?}"),
-    }
-}
-
-fn string(j: &Json) -> &str {
-    match j {
-        Json::String(s) => s,
-        other => panic!("not a string: {other:?}"),
-    }
-}
-
-fn array(j: &Json) -> &[Json] {
-    match j {
-        Json::Array(items) => items,
-        other => panic!("not an array: {other:?}"),
-    }
-}
-
 #[test]
 fn the_json_parses_and_its_numbers_are_the_exact_values_rounded() {
     let report = real_report();
@@ -268,4 +236,42 @@ fn the_derivation_is_pinned_as_text_and_latex() {
     let opts = RenderOptions::default();
     assert_golden("real-two-rotations.plain.txt", &report.to_text(&opts));
     assert_golden("real-two-rotations.latex.txt", &report.to_latex(&opts));
+}
+
+/// Accessors for the parsed JSON of a derivation (shared with the other derivation tests).
+pub(crate) mod json_access {
+    use crate::workloads::workload::Json;
+
+    /// The value under `key` of a JSON object.
+    pub(crate) fn field<'j>(j: &'j Json, key: &str) -> &'j Json {
+        let Json::Object(pairs) = j else {
+            panic!("not an object: {j:?}")
+        };
+        pairs
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v)
+            .unwrap_or_else(|| panic!("no {key:?} in {j:?}"))
+    }
+
+    pub(crate) fn number(j: &Json) -> f64 {
+        match j {
+            Json::Number(n) => n.parse().unwrap_or_else(|e| panic!("{n}: {e}")),
+            other => panic!("not a number: {other:?}"),
+        }
+    }
+
+    pub(crate) fn string(j: &Json) -> &str {
+        match j {
+            Json::String(s) => s,
+            other => panic!("not a string: {other:?}"),
+        }
+    }
+
+    pub(crate) fn array(j: &Json) -> &[Json] {
+        match j {
+            Json::Array(items) => items,
+            other => panic!("not an array: {other:?}"),
+        }
+    }
 }

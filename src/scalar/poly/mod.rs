@@ -46,6 +46,8 @@ mod tests;
 
 pub use compositum::{Compositum, compositum};
 pub use factor::{factor, factor_with_limits, is_irreducible};
+pub(crate) use modp::Zp;
+pub(crate) use modres::large_primes;
 pub use roots::{
     RootInterval, cauchy_bound, count_real_roots, real_root_intervals, refine, sign_at,
 };

@@ -1,7 +1,8 @@
 //! Polynomials over the prime field 𝔽ₚ (`u64` coefficients, `p < 2³¹`), and their factorisation:
 //! distinct-degree, then Cantor–Zassenhaus equal-degree splitting (odd `p`).
 
-use num_bigint::BigUint;
+use num_bigint::{BigInt, BigUint};
+use num_integer::Integer;
 
 /// A dense polynomial over 𝔽ₚ, lowest degree first, no trailing zeros.
 pub(crate) type Fp = Vec<u64>;
@@ -36,6 +37,11 @@ fn trim(a: &mut Fp) {
 }
 
 impl Zp {
+    /// `x mod p`, in `0..p`.
+    pub(crate) fn reduce(self, x: &BigInt) -> u64 {
+        let r = x.mod_floor(&BigInt::from(self.p));
+        u64::try_from(r).unwrap_or(0)
+    }
     pub(crate) fn mul(self, a: u64, b: u64) -> u64 {
         a * b % self.p
     }

@@ -51,7 +51,7 @@ fn large_primes_uncached() -> impl Iterator<Item = u64> {
 const CACHED: usize = 512;
 
 /// Primes just below 2³¹, descending: the first [`CACHED`] from a process-wide cache.
-fn large_primes() -> impl Iterator<Item = u64> {
+pub(crate) fn large_primes() -> impl Iterator<Item = u64> {
     static CACHE: OnceLock<Vec<u64>> = OnceLock::new();
     let cache = CACHE.get_or_init(|| large_primes_uncached().take(CACHED).collect());
     let last = cache.last().copied().unwrap_or(1 << 31);

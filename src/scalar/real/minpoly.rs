@@ -27,7 +27,7 @@
 
 use super::{Limits, Real, Tower};
 use crate::error::{Error, Result};
-use crate::scalar::poly::Poly;
+use crate::scalar::poly::{Poly, Zp, large_primes};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_rational::BigRational;
@@ -105,8 +105,8 @@ pub(super) fn minimal_polynomial_of(
     let mut modulus = BigInt::one();
     let mut residues: Vec<BigInt> = Vec::new();
     let mut previous: Option<Vec<BigRational>> = None;
-    for p in primes() {
-        let zp = ModP(p);
+    for p in large_primes() {
+        let zp = Zp { p };
         let d_mod_p = zp.reduce(den);
         if d_mod_p == 0 {
             continue;
@@ -224,7 +224,7 @@ impl<'a> Powers<'a> {
 /// as `c_0, …, c_d` (`c_d = 1`), or `Err` with the bit length of a power that passes the limit.
 /// (`None` cannot happen: `n + 1` vectors of length `n` are dependent.)
 fn relation_mod(
-    zp: ModP,
+    zp: Zp,
     n: usize,
     powers: &mut Powers<'_>,
 ) -> std::result::Result<Option<Vec<u64>>, u64> {
@@ -260,80 +260,8 @@ fn relation_mod(
     Ok(None)
 }
 
-/// Arithmetic modulo a prime `p < 2³¹` (products fit in a `u64`).
-#[derive(Clone, Copy)]
-struct ModP(u64);
-
-impl ModP {
-    fn reduce(self, x: &BigInt) -> u64 {
-        let r = x.mod_floor(&BigInt::from(self.0));
-        u64::try_from(r).unwrap_or(0)
-    }
-    fn mul(self, a: u64, b: u64) -> u64 {
-        a * b % self.0
-    }
-    fn sub(self, a: u64, b: u64) -> u64 {
-        if a >= b { a - b } else { a + self.0 - b }
-    }
-    fn pow(self, mut a: u64, mut e: u64) -> u64 {
-        let mut r = 1;
-        while e > 0 {
-            if e & 1 == 1 {
-                r = self.mul(r, a);
-            }
-            a = self.mul(a, a);
-            e >>= 1;
-        }
-        r
-    }
-    /// `a⁻¹` for `a ≢ 0` (Fermat).
-    fn inv(self, a: u64) -> u64 {
-        self.pow(a, self.0 - 2)
-    }
-}
-
-/// Whether `n < 2³²` is prime (deterministic Miller–Rabin, bases 2, 7, 61).
-fn is_prime(n: u64) -> bool {
-    if n < 2 {
-        return false;
-    }
-    for q in [2u64, 3, 5, 7, 11, 13, 61] {
-        if n % q == 0 {
-            return n == q;
-        }
-    }
-    let (mut d, mut s) = (n - 1, 0);
-    while d % 2 == 0 {
-        d /= 2;
-        s += 1;
-    }
-    let zp = ModP(n);
-    'bases: for a in [2u64, 7, 61] {
-        let mut x = zp.pow(a, d);
-        if x == 1 || x == n - 1 {
-            continue;
-        }
-        for _ in 1..s {
-            x = zp.mul(x, x);
-            if x == n - 1 {
-                continue 'bases;
-            }
-        }
-        return false;
-    }
-    true
-}
-
-/// The primes below 2³¹, descending (about 50 million of them: far more than any limit needs).
-fn primes() -> impl Iterator<Item = u64> {
-    ((1u64 << 30) + 1..(1u64 << 31))
-        .rev()
-        .step_by(2)
-        .filter(|&n| is_prime(n))
-}
-
 /// Garner's step: `residues ≡ old (mod modulus)` and `≡ rel (mod p)` afterwards.
-fn crt(residues: &mut [BigInt], modulus: &BigInt, rel: &[u64], zp: ModP) {
+fn crt(residues: &mut [BigInt], modulus: &BigInt, rel: &[u64], zp: Zp) {
     let minv = zp.inv(zp.reduce(modulus));
     for (v, &r) in residues.iter_mut().zip(rel) {
         let t = zp.mul(zp.sub(r, zp.reduce(v)), minv);
@@ -457,14 +385,6 @@ mod tests {
             rational_reconstruction(&v, &m),
             Some(BigRational::new(1.into(), 1000.into()))
         );
-    }
-
-    #[test]
-    fn primes_are_prime() {
-        let first: Vec<u64> = primes().take(3).collect();
-        assert_eq!(first, [2_147_483_647, 2_147_483_629, 2_147_483_587]);
-        assert!(!is_prime(2_147_483_649)); // 3·715827883
-        assert!(is_prime(61) && is_prime(2) && !is_prime(1) && !is_prime(91));
     }
 
     #[test]

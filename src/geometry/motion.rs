@@ -1,6 +1,6 @@
 //! Translations, composition, rotation about an axis through a point, and moving points.
 
-use super::{Angle, Vector3, check_all, names, rotation, rotation_with};
+use super::{Angle, Vector3, check_all, names, rotation_with};
 use crate::algebra::{Conjugate, DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
 use crate::formula::{Accent, Formula, Symbol};
@@ -197,20 +197,7 @@ pub fn rotation_about<T: Trig + Sqrt>(
     angle: Angle,
     p: Vector3<T>,
 ) -> Result<DualQuaternion<T>> {
-    let r = rotation(u.clone(), angle)?;
-    let back = translation(p.clone().map(|c| -c));
-    let there = translation(p.clone());
-    let m = &(&there * &r) * &back;
-    check_all(m.coefficient_refs()).map_err(|e| {
-        super::in_context(e, || {
-            format!(
-                "rotation by {angle} about {} through {}",
-                super::vector_text(&u),
-                super::vector_text(&p)
-            )
-        })
-    })?;
-    Ok(m)
+    rotation_about_with(u, angle, p, &names::ROTATION_ABOUT, &mut NoTrace)
 }
 
 /// [`rotation_about`], recording the steps (`names`: the result from u, φ and p): the rotation
@@ -243,48 +230,64 @@ pub fn rotation_about_with<T: Trig + Sqrt>(
     names: &Names<3>,
     trace: &mut impl Trace<T>,
 ) -> Result<DualQuaternion<T>> {
-    if !trace.enabled() {
-        return rotation_about(u, angle, p);
-    }
     let [l_u, l_phi, l_p] = &names.inputs;
-    let l_r = Label::sub(names::ALPHA, names::SUB_R);
-    let l_there = Label::sub(names::ALPHA, names::SUB_P);
-    let l_back = Label::sub(names::ALPHA, names::SUB_MINUS_P);
-    // the same products as rotation_about, each recorded
-    let r = rotation_with(
-        u,
-        angle,
-        &Names::new(l_r.clone(), [l_u.clone(), l_phi.clone()]),
-        trace,
-    )?;
+    // the labels of the steps inside, made only when they are recorded
+    let inner = trace.enabled().then(|| {
+        let l_r = Label::sub(names::ALPHA, names::SUB_R);
+        let l_there = Label::sub(names::ALPHA, names::SUB_P);
+        (
+            Names::new(l_r, [l_u.clone(), l_phi.clone()]),
+            Names::new(l_there, [l_p.clone()]),
+            Label::sub(names::ALPHA, names::SUB_MINUS_P),
+        )
+    });
+    let (r_names, there_names) = match &inner {
+        Some((r, there, _)) => (r, there),
+        None => (&names::ROTATION, &names::TRANSLATION),
+    };
+    let context = {
+        let (u, p) = (u.clone(), p.clone());
+        move |e| {
+            super::in_context(e, || {
+                format!(
+                    "rotation by {angle} about {} through {}",
+                    super::vector_text(&u),
+                    super::vector_text(&p)
+                )
+            })
+        }
+    };
+    let r = rotation_with(u, angle, r_names, trace)?;
     let back = translation(p.clone().map(|c| -c));
-    let there = translation_with(p, &Names::new(l_there.clone(), [l_p.clone()]), trace);
-    trace.step(|| {
-        let minus_half = |n| Formula::frac(l_p.component(n), Formula::int(2)).negate();
-        let rule = translation_rule(minus_half);
-        Step::new(
-            l_back.clone(),
-            Operation::Translation,
-            Value::DualQuaternion(back.clone()),
-        )
-        .with_rule(rule)
-        .with_inputs([l_p.clone()])
-    });
+    let there = translation_with(p, there_names, trace);
     let m = &(&there * &r) * &back;
-    check_all(m.coefficient_refs())?;
-    trace.step(|| {
-        Step::new(
-            names.out.clone(),
-            Operation::Composition,
-            Value::DualQuaternion(m.clone()),
-        )
-        .with_rule(Formula::dot([
-            l_there.formula(),
-            l_r.formula(),
-            l_back.formula(),
-        ]))
-        .with_inputs([l_back.clone(), l_r.clone(), l_there.clone()])
-    });
+    check_all(m.coefficient_refs()).map_err(context)?;
+    if let Some((r_names, there_names, l_back)) = &inner {
+        let (l_r, l_there) = (&r_names.out, &there_names.out);
+        trace.step(|| {
+            let minus_half = |n| Formula::frac(l_p.component(n), Formula::int(2)).negate();
+            Step::new(
+                l_back.clone(),
+                Operation::Translation,
+                Value::DualQuaternion(back.clone()),
+            )
+            .with_rule(translation_rule(minus_half))
+            .with_inputs([l_p.clone()])
+        });
+        trace.step(|| {
+            Step::new(
+                names.out.clone(),
+                Operation::Composition,
+                Value::DualQuaternion(m.clone()),
+            )
+            .with_rule(Formula::dot([
+                l_there.formula(),
+                l_r.formula(),
+                l_back.formula(),
+            ]))
+            .with_inputs([l_back.clone(), l_r.clone(), l_there.clone()])
+        });
+    }
     Ok(m)
 }
 
@@ -470,7 +473,7 @@ fn translation_rule(t: impl Fn(u8) -> Formula) -> Formula {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{point, point_coords};
+    use crate::geometry::{point, point_coords, rotation};
     use crate::scalar::{Q3, rational};
 
     #[test]

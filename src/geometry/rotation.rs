@@ -99,32 +99,13 @@ pub fn rotation_with<T: Trig + Sqrt>(
     let (c, s) = T::try_cos_sin_pi(half.numer(), half.denom()).map_err(context)?;
     check_all([&c, &s]).map_err(context)?;
     let [axis, phi] = &names.inputs;
-    let mut normalised = false;
-    let unit = if trace.enabled() {
-        let unit = normalize_axis(u.clone()).map_err(context)?;
-        normalised = unit != u;
-        if normalised {
-            trace.step(|| {
-                Step::new(
-                    axis.with_accent(Accent::Hat),
-                    Operation::AxisNormalisation,
-                    Value::Vector(unit.clone()),
-                )
-                .with_inputs([axis.clone()])
-            });
-        }
-        unit
-    } else {
-        normalize_axis(u.clone()).map_err(context)?
-    };
+    let (unit, axis_used) = unit_axis(u.clone(), axis, trace).map_err(context)?;
     let alpha = from_unit_axis(unit, c, s);
     check_all(alpha.coefficient_refs()).map_err(context)?;
+    let Some(axis_used) = axis_used else {
+        return Ok(alpha);
+    };
     trace.step(|| {
-        let axis_used = if normalised {
-            axis.with_accent(Accent::Hat)
-        } else {
-            axis.clone()
-        };
         let half_phi = || Formula::frac(phi.formula(), Formula::int(2));
         let trig = |latex, plain| Formula::call(Symbol::from_static(latex, plain), half_phi());
         let rule = rotation_rule(trig(r"\cos", "cos"), trig(r"\sin", "sin"), &axis_used);
@@ -162,30 +143,7 @@ pub fn rotation_with<T: Trig + Sqrt>(
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 pub fn rotation_cos_sin_half<T: Sqrt>(u: Vector3<T>, c: T, s: T) -> Result<DualQuaternion<T>> {
-    check_all([&c, &s])?;
-    if T::is_exact() && !(c.clone() * &c + &(s.clone() * &s)).is_one() {
-        return Err(Error::NotUnit {
-            value: format!(
-                "the half-angle cosine and sine ({}, {}), whose squares do not add up to 1,",
-                c.describe(),
-                s.describe()
-            ),
-        });
-    }
-    let context = |e| {
-        in_context(e, || {
-            format!(
-                "rotation with the half-angle cosine and sine ({}, {}) about {}",
-                c.describe(),
-                s.describe(),
-                vector_text(&u)
-            )
-        })
-    };
-    let unit = normalize_axis(u.clone()).map_err(context)?;
-    let r = from_unit_axis(unit, c.clone(), s.clone());
-    check_all(r.coefficient_refs()).map_err(context)?;
-    Ok(r)
+    rotation_cos_sin_half_with(u, c, s, &names::ROTATION_COS_SIN_HALF, &mut NoTrace)
 }
 
 /// [`rotation_cos_sin_half`], recording the steps (`names`: α_r from u and the half-angle's
@@ -220,47 +178,69 @@ pub fn rotation_cos_sin_half_with<T: Sqrt>(
     names: &Names<3>,
     trace: &mut impl Trace<T>,
 ) -> Result<DualQuaternion<T>> {
-    if !trace.enabled() {
-        return rotation_cos_sin_half(u, c, s);
+    check_all([&c, &s])?;
+    if T::is_exact() && !(c.clone() * &c + &(s.clone() * &s)).is_one() {
+        return Err(Error::NotUnit {
+            value: format!(
+                "the half-angle cosine and sine ({}, {}), whose squares do not add up to 1,",
+                c.describe(),
+                s.describe()
+            ),
+        });
     }
-    // the value, and every check, from the untraced function
-    let alpha = rotation_cos_sin_half(u.clone(), c, s)?;
+    let context = |e| {
+        in_context(e, || {
+            format!(
+                "rotation with the half-angle cosine and sine ({}, {}) about {}",
+                c.describe(),
+                s.describe(),
+                vector_text(&u)
+            )
+        })
+    };
     let [axis, l_c, l_s] = &names.inputs;
-    let axis_used = traced_unit_axis(u, axis, trace)?;
-    trace.step(|| {
-        let rule = rotation_rule(l_c.formula(), l_s.formula(), &axis_used);
-        Step::new(
-            names.out.clone(),
-            Operation::Rotation,
-            Value::DualQuaternion(alpha.clone()),
-        )
-        .with_rule(rule)
-        .with_inputs([axis_used.clone(), l_c.clone(), l_s.clone()])
-    });
+    let (unit, axis_used) = unit_axis(u.clone(), axis, trace).map_err(context)?;
+    let alpha = from_unit_axis(unit, c.clone(), s.clone());
+    check_all(alpha.coefficient_refs()).map_err(context)?;
+    if let Some(axis_used) = axis_used {
+        trace.step(|| {
+            let rule = rotation_rule(l_c.formula(), l_s.formula(), &axis_used);
+            Step::new(
+                names.out.clone(),
+                Operation::Rotation,
+                Value::DualQuaternion(alpha.clone()),
+            )
+            .with_rule(rule)
+            .with_inputs([axis_used, l_c.clone(), l_s.clone()])
+        });
+    }
     Ok(alpha)
 }
 
-/// Records the axis scaled to unit length, `û`, when `u` is not a unit vector; returns the
-/// label of the axis the rotation uses (`û`, or `axis` itself).
-fn traced_unit_axis<T: Sqrt>(
+/// The axis `u` scaled to unit length. When traced, also the label of the axis the rotation
+/// uses: `û`, recorded as a step, when `u` was not a unit vector, or `axis` itself.
+fn unit_axis<T: Sqrt>(
     u: Vector3<T>,
     axis: &Label,
     trace: &mut impl Trace<T>,
-) -> Result<Label> {
+) -> Result<(Vector3<T>, Option<Label>)> {
+    if !trace.enabled() {
+        return Ok((normalize_axis(u)?, None));
+    }
     let unit = normalize_axis(u.clone())?;
     if unit == u {
-        return Ok(axis.clone());
+        return Ok((unit, Some(axis.clone())));
     }
     let hat = axis.with_accent(Accent::Hat);
     trace.step(|| {
         Step::new(
             hat.clone(),
             Operation::AxisNormalisation,
-            Value::Vector(unit),
+            Value::Vector(unit.clone()),
         )
         .with_inputs([axis.clone()])
     });
-    Ok(hat)
+    Ok((unit, Some(hat)))
 }
 
 fn from_unit_axis<T: Ring>(u: Vector3<T>, c: T, s: T) -> DualQuaternion<T> {

@@ -1,0 +1,34 @@
+//! The language layer: an exact expression language in two syntaxes (a plain one and the
+//! LaTeX that books print), its evaluator, and exact verification of derivations.
+//!
+//! - [`parse_file`] reads a file: plain statements (`let`, `claim`, `print`, `accent`) and
+//!   book lines (LaTeX in `$…$`, `$$…$$`, `\[…\]`, or bare lines);
+//!   [`parse_expression`] reads one plain expression (`exactdq eval`).
+//! - [`evaluate`] runs a program over any scalar (exactly over [`Real`](crate::Real), or in
+//!   `f64` to cross-check), recording a derivation when asked, and checks every claim.
+//! - Errors are [`LangError`]s with a span, rendered with the line and a caret.
+
+mod ast;
+mod error;
+mod latex;
+mod limits;
+mod names;
+mod plain;
+mod source;
+mod span;
+
+pub use ast::{ConjugateKind, Constant, Expr, ExprKind, MulOp, Program, Stmt, StmtKind};
+pub use error::{ErrorKind, LangError, suggest};
+pub use limits::LanguageLimits;
+pub use names::{Name, greek};
+pub use source::parse_file;
+pub use span::{Span, line_col, line_of, snippet};
+
+/// One plain-syntax expression (what `exactdq eval` reads), e.g. `rotation((1, 1, 1), 2*pi/3)`.
+///
+/// # Errors
+/// A [`LangError`] with the span of the first problem.
+pub fn parse_expression(source: &str, limits: &LanguageLimits) -> Result<Expr, LangError> {
+    limits.check_input(source)?;
+    plain::parse_expression(source, Span::new(0, source.len()), limits)
+}

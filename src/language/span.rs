@@ -1,0 +1,141 @@
+//! Where things are in the source: byte spans, their lines and columns, and the caret
+//! snippet an error prints under the offending text.
+
+use std::fmt::Write as _;
+
+/// A half-open range of byte offsets `start..end` into the source text.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Span {
+    /// The first byte.
+    pub start: usize,
+    /// One past the last byte.
+    pub end: usize,
+}
+
+impl Span {
+    /// The span `start..end`.
+    #[must_use]
+    pub const fn new(start: usize, end: usize) -> Self {
+        Span { start, end }
+    }
+
+    /// The smallest span covering both `self` and `other`.
+    #[must_use]
+    pub fn to(self, other: Span) -> Span {
+        Span::new(self.start.min(other.start), self.end.max(other.end))
+    }
+
+    /// The text of the span in `source` (empty when the span is not inside it).
+    #[must_use]
+    pub fn text(self, source: &str) -> &str {
+        source.get(self.start..self.end).unwrap_or("")
+    }
+}
+
+/// The 1-based line and column (in characters) of the byte offset `at` in `source`.
+#[must_use]
+pub fn line_col(source: &str, at: usize) -> (usize, usize) {
+    let at = floor_char_boundary(source, at.min(source.len()));
+    let before = &source[..at];
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let col = source[line_start..at].chars().count() + 1;
+    (line, col)
+}
+
+fn floor_char_boundary(s: &str, mut at: usize) -> usize {
+    while at > 0 && !s.is_char_boundary(at) {
+        at -= 1;
+    }
+    at
+}
+
+/// The line of `source` holding the byte `at`, as (1-based number, text, byte offset of its
+/// start).
+#[must_use]
+pub fn line_of(source: &str, at: usize) -> (usize, &str, usize) {
+    let at = floor_char_boundary(source, at.min(source.len()));
+    let start = source[..at].rfind('\n').map_or(0, |i| i + 1);
+    let end = source[at..].find('\n').map_or(source.len(), |i| at + i);
+    let number = source[..start].matches('\n').count() + 1;
+    (number, source[start..end].trim_end_matches('\r'), start)
+}
+
+/// The source line of `span` with carets under it, rustc-style:
+///
+/// ```text
+///   --> paper.tex:3:9
+///    |
+///  3 | let a = rotatoin((1, 2, 2), pi/3)
+///    |         ^^^^^^^^
+/// ```
+///
+/// A span that runs past its first line is underlined to the end of that line. Long lines are
+/// cut around the span so the caret stays on screen.
+#[must_use]
+pub fn snippet(file: &str, source: &str, span: Span) -> String {
+    let (number, text, line_start) = line_of(source, span.start);
+    let (_, col) = line_col(source, span.start);
+    let start_in_line =
+        floor_char_boundary(text, span.start.saturating_sub(line_start).min(text.len()));
+    let end_in_line = span
+        .end
+        .saturating_sub(line_start)
+        .clamp(start_in_line, text.len());
+    let end_in_line = floor_char_boundary(text, end_in_line);
+    // cut long lines: keep at most 60 characters before the span and 60 after
+    let chars: Vec<(usize, char)> = text.char_indices().collect();
+    let first = chars
+        .iter()
+        .position(|&(i, _)| i >= start_in_line)
+        .unwrap_or(chars.len());
+    let last = chars
+        .iter()
+        .position(|&(i, _)| i >= end_in_line)
+        .unwrap_or(chars.len());
+    let from = first.saturating_sub(60);
+    let to = (last + 60).min(chars.len());
+    let shown: String = chars[from..to].iter().map(|&(_, c)| c).collect();
+    let prefix = if from > 0 { "…" } else { "" };
+    let suffix = if to < chars.len() { "…" } else { "" };
+    let lead = first - from + prefix.chars().count();
+    let width = (last - first).max(1);
+    let gutter = number.to_string().len();
+    let mut out = String::new();
+    let _ = writeln!(out, "{:gutter$}--> {file}:{number}:{col}", "");
+    let _ = writeln!(out, "{:gutter$} |", "");
+    let _ = writeln!(out, "{number} | {prefix}{shown}{suffix}");
+    let _ = write!(out, "{:gutter$} | {:lead$}{}", "", "", "^".repeat(width));
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lines_and_columns_count_characters() {
+        let src = "let a = 1\nlet φ = rotatoin(x)\n";
+        let at = src.find("rotatoin").unwrap();
+        assert_eq!(line_col(src, at), (2, 9));
+        assert_eq!(line_of(src, at).1, "let φ = rotatoin(x)");
+    }
+
+    #[test]
+    fn the_snippet_underlines_the_span() {
+        let src = "let a = 1\nlet b = rotatoin(x)\n";
+        let at = src.find("rotatoin").unwrap();
+        let s = snippet("f.dq", src, Span::new(at, at + 8));
+        assert_eq!(
+            s,
+            " --> f.dq:2:9\n  |\n2 | let b = rotatoin(x)\n  |         ^^^^^^^^"
+        );
+    }
+
+    #[test]
+    fn an_empty_span_at_the_end_gets_one_caret() {
+        let src = "let a = (1, 2";
+        let s = snippet("f", src, Span::new(src.len(), src.len()));
+        assert!(s.ends_with("             ^"), "{s}");
+    }
+}

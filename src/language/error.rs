@@ -62,7 +62,7 @@ pub struct LangError {
     /// How to fix it (`did you mean `rotation`?`).
     pub suggestion: Option<String>,
     /// The library error behind a [`ErrorKind::Math`] or [`ErrorKind::Limit`] error.
-    pub source: Option<crate::Error>,
+    pub source: Option<Box<crate::Error>>,
 }
 
 impl LangError {
@@ -96,7 +96,7 @@ impl LangError {
             ErrorKind::Math
         };
         let mut err = LangError::new(kind, span, e.to_string());
-        err.source = Some(e);
+        err.source = Some(Box::new(e));
         err
     }
 
@@ -190,8 +190,8 @@ fn distance(a: &[char], b: &[char]) -> usize {
     for (i, row) in d.iter_mut().enumerate() {
         row[0] = i;
     }
-    for j in 0..=m {
-        d[0][j] = j;
+    for (j, cell) in d[0].iter_mut().enumerate() {
+        *cell = j;
     }
     for i in 1..=n {
         for j in 1..=m {

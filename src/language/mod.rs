@@ -9,20 +9,32 @@
 //! - Errors are [`LangError`]s with a span, rendered with the line and a caret.
 
 mod ast;
+mod builtins;
 mod error;
+mod eval;
 mod latex;
 mod limits;
 mod names;
 mod plain;
+mod report;
+mod rule;
+mod show;
 mod source;
 mod span;
+mod value;
 
 pub use ast::{ConjugateKind, Constant, Expr, ExprKind, MulOp, Program, Stmt, StmtKind};
+pub use builtins::Builtin;
 pub use error::{ErrorKind, LangError, suggest};
+pub use eval::{ClaimResult, Difference, Entry, EvalOptions, Evaluation, Verdict, evaluate};
 pub use limits::LanguageLimits;
 pub use names::{Name, greek};
+pub use report::{F64Check, Format, claims_text, steps_text, to_json, values_latex, values_text};
+pub use rule::expr_formula;
+pub use show::{angle_plain, exact_strings, latex_closed, plain_closed, value_latex, value_plain};
 pub use source::parse_file;
 pub use span::{Span, line_col, line_of, snippet};
+pub use value::{LangScalar, Value};
 
 /// One plain-syntax expression (what `exactdq eval` reads), e.g. `rotation((1, 1, 1), 2*pi/3)`.
 ///

@@ -161,6 +161,8 @@ pub enum Operation {
     ReadBack,
     /// A point moved by a motion directly (without the two products of the sandwich).
     TransformPoint,
+    /// An expression evaluated as written (a `let` or a book line of the language).
+    Evaluated,
 }
 
 impl Operation {
@@ -185,6 +187,7 @@ impl Operation {
             Operation::Normalisation => "normalisation",
             Operation::ReadBack => "read_back",
             Operation::TransformPoint => "transform_point",
+            Operation::Evaluated => "evaluated",
         }
     }
 
@@ -211,6 +214,7 @@ impl Operation {
             Operation::Normalisation => "unit dual quaternion α / ‖α‖",
             Operation::ReadBack => "the point read back from the εi, εj, εk coefficients",
             Operation::TransformPoint => "the point moved by the motion",
+            Operation::Evaluated => "the expression evaluated as written",
         }
     }
 }

@@ -1,0 +1,601 @@
+//! The built-in functions: their names (with aliases), what they take, and how they run, traced
+//! or not, through the geometry layer.
+
+use super::error::{ErrorKind, LangError};
+use super::limits::LanguageLimits;
+use super::span::Span;
+use super::value::{LangScalar, Value, angle_parts, at};
+use crate::algebra::{Conjugate, DualQuaternion};
+use crate::geometry::{self, Angle, names as default_names};
+use crate::trace::{Derivation, Label, Names, NoTrace, Operation, Step, Trace};
+
+/// A built-in function.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Builtin {
+    /// `sqrt(x)`.
+    Sqrt,
+    /// `cos(angle)`.
+    Cos,
+    /// `sin(angle)`.
+    Sin,
+    /// `point(v)` → 1 + ε(xi + yj + zk).
+    Point,
+    /// `coords(q)` → the vector of a point dual quaternion.
+    Coords,
+    /// `rotation(axis, angle)`, `rotation(axis, angle, through)`.
+    Rotation,
+    /// `translation(v)`.
+    Translation,
+    /// `transform(q, p)`: the image of the point `p`.
+    Transform,
+    /// `conj1(q)`: first kind, r̄ + εd̄.
+    Conj1,
+    /// `conj2(q)`: second kind, r − εd.
+    Conj2,
+    /// `conj3(q)`: third kind, r̄ − εd̄.
+    Conj3,
+    /// `norm(q)`: q·conj1(q).
+    Norm,
+    /// `inv(q)`.
+    Inv,
+    /// `real(q)`.
+    Real,
+    /// `dual(q)`.
+    Dual,
+    /// `matrix(q)`: the 4×4 homogeneous matrix.
+    Matrix,
+    /// `dot(u, v)`.
+    Dot,
+    /// `cross(u, v)`.
+    Cross,
+}
+
+/// (name, builtin, signature, what it does); aliases follow the main names.
+pub(crate) const TABLE: &[(&str, Builtin, &str, &str)] = &[
+    (
+        "sqrt",
+        Builtin::Sqrt,
+        "sqrt(x)",
+        "the square root of a number x ≥ 0, exact (adjoins √ when needed)",
+    ),
+    (
+        "cos",
+        Builtin::Cos,
+        "cos(angle)",
+        "the cosine of a rational multiple of π, exact",
+    ),
+    (
+        "sin",
+        Builtin::Sin,
+        "sin(angle)",
+        "the sine of a rational multiple of π, exact",
+    ),
+    (
+        "point",
+        Builtin::Point,
+        "point(v)",
+        "the point v as the dual quaternion 1 + ε(xi + yj + zk)",
+    ),
+    (
+        "coords",
+        Builtin::Coords,
+        "coords(q)",
+        "the vector (x, y, z) of a point dual quaternion",
+    ),
+    (
+        "rotation",
+        Builtin::Rotation,
+        "rotation(axis, angle[, through])",
+        "the rotation by angle about axis (normalised exactly), through the origin or the point through",
+    ),
+    (
+        "translation",
+        Builtin::Translation,
+        "translation(v)",
+        "the translation by v: 1 + ε(v/2)",
+    ),
+    (
+        "transform",
+        Builtin::Transform,
+        "transform(q, p)",
+        "the image of the point p (a vector, or a point dual quaternion) under q: q ξ conj3(q)",
+    ),
+    (
+        "conj1",
+        Builtin::Conj1,
+        "conj1(q)",
+        "the conjugate of the first kind r̄ + εd̄ (quaternion conjugate)",
+    ),
+    (
+        "conj2",
+        Builtin::Conj2,
+        "conj2(q)",
+        "the conjugate of the second kind r − εd (dual-number conjugate)",
+    ),
+    (
+        "conj3",
+        Builtin::Conj3,
+        "conj3(q)",
+        "the conjugate of the third kind r̄ − εd̄ (both; the one points move by)",
+    ),
+    (
+        "norm",
+        Builtin::Norm,
+        "norm(q)",
+        "q·conj1(q): a dual number for a dual quaternion, a number for a quaternion",
+    ),
+    (
+        "inv",
+        Builtin::Inv,
+        "inv(q)",
+        "the inverse of a number, dual number, quaternion or dual quaternion",
+    ),
+    (
+        "real",
+        Builtin::Real,
+        "real(q)",
+        "the real part r of r + εd (of a dual number a + bε: a)",
+    ),
+    (
+        "dual",
+        Builtin::Dual,
+        "dual(q)",
+        "the dual part d of r + εd (of a dual number a + bε: b)",
+    ),
+    (
+        "matrix",
+        Builtin::Matrix,
+        "matrix(q)",
+        "the 4×4 homogeneous matrix of a unit dual quaternion (acting on column vectors)",
+    ),
+    (
+        "dot",
+        Builtin::Dot,
+        "dot(u, v)",
+        "the dot product of two vectors",
+    ),
+    (
+        "cross",
+        Builtin::Cross,
+        "cross(u, v)",
+        "the cross product of two vectors",
+    ),
+    // aliases
+    (
+        "rotate",
+        Builtin::Rotation,
+        "rotate(axis, angle[, through])",
+        "= rotation",
+    ),
+    (
+        "translate",
+        Builtin::Translation,
+        "translate(v)",
+        "= translation",
+    ),
+    ("inverse", Builtin::Inv, "inverse(q)", "= inv"),
+    (
+        "conj_quaternion",
+        Builtin::Conj1,
+        "conj_quaternion(q)",
+        "= conj1",
+    ),
+    ("conj_dual", Builtin::Conj2, "conj_dual(q)", "= conj2"),
+    (
+        "conj_combined",
+        Builtin::Conj3,
+        "conj_combined(q)",
+        "= conj3",
+    ),
+];
+
+/// The builtins whose own rule a derivation shows when a `let` calls them.
+pub(crate) const TRACED: &[Builtin] = &[
+    Builtin::Point,
+    Builtin::Coords,
+    Builtin::Rotation,
+    Builtin::Translation,
+    Builtin::Transform,
+    Builtin::Conj1,
+    Builtin::Conj2,
+    Builtin::Conj3,
+    Builtin::Inv,
+];
+
+/// The builtin called `name` (or an alias).
+pub(crate) fn find(name: &str) -> Option<Builtin> {
+    TABLE.iter().find(|(n, ..)| *n == name).map(|(_, b, ..)| *b)
+}
+
+/// Every function name, aliases included.
+pub(crate) fn names() -> impl Iterator<Item = &'static str> {
+    TABLE.iter().map(|(n, ..)| *n)
+}
+
+fn signature(b: Builtin) -> &'static str {
+    TABLE
+        .iter()
+        .find(|(_, x, ..)| *x == b)
+        .map_or("", |(_, _, s, _)| *s)
+}
+
+fn arity_error(b: Builtin, span: Span, got: usize) -> LangError {
+    LangError::new(
+        ErrorKind::Type,
+        span,
+        format!(
+            "{} takes {}; it was given {got} argument{}",
+            signature(b),
+            arity_words(b),
+            if got == 1 { "" } else { "s" }
+        ),
+    )
+    .with_expected(signature(b).to_string())
+}
+
+fn arity_words(b: Builtin) -> &'static str {
+    match b {
+        Builtin::Rotation => "2 or 3 arguments",
+        Builtin::Transform | Builtin::Dot | Builtin::Cross => "2 arguments",
+        _ => "1 argument",
+    }
+}
+
+fn arity_ok(b: Builtin, n: usize) -> bool {
+    match b {
+        Builtin::Rotation => n == 2 || n == 3,
+        Builtin::Transform | Builtin::Dot | Builtin::Cross => n == 2,
+        _ => n == 1,
+    }
+}
+
+fn want_vector<T: LangScalar>(v: &Value<T>, what: &str, span: Span) -> Result<[T; 3], LangError> {
+    match v {
+        Value::Vector(x) => Ok(x.clone()),
+        other => Err(LangError::new(
+            ErrorKind::Type,
+            span,
+            format!(
+                "{what} must be a vector (x, y, z), not {}",
+                other.kind_words()
+            ),
+        )),
+    }
+}
+
+fn want_motion<T: LangScalar>(
+    v: &Value<T>,
+    what: &str,
+    span: Span,
+) -> Result<DualQuaternion<T>, LangError> {
+    v.to_dual_quaternion().ok_or_else(|| {
+        LangError::new(
+            ErrorKind::Type,
+            span,
+            format!(
+                "{what} must be a dual quaternion (or a quaternion or number), not {}",
+                v.kind_words()
+            ),
+        )
+    })
+}
+
+fn want_angle<T: LangScalar>(v: &Value<T>, span: Span) -> Result<Angle, LangError> {
+    let r = match v {
+        Value::Angle(r) => r.clone(),
+        Value::Scalar(_, Some(r)) if num_traits::Zero::is_zero(r) => r.clone(),
+        other => {
+            let what = match other {
+                Value::Scalar(..) => "a number that is not a rational multiple of π".to_string(),
+                o => o.kind_words().to_string(),
+            };
+            return Err(LangError::new(
+                ErrorKind::Type,
+                span,
+                format!("the angle must be a rational multiple of π; this is {what}"),
+            )
+            .with_suggestion("write angles with pi: pi/3, 2*pi/5, 23*pi/180 (degrees)"));
+        }
+    };
+    let (p, q) = at(span, angle_parts(&r))?;
+    Angle::pi_fraction(p, q).map_err(|e| LangError::from_math(span, e))
+}
+
+/// The names a traced call records: the `let`'s label for the result, each input's own name
+/// or the function's default label (recorded as given data).
+struct Labels<'a> {
+    given: &'a [Option<Label>],
+    out: Label,
+}
+
+fn names_for<const N: usize, T: LangScalar>(
+    defaults: &Names<N>,
+    labels: Option<&Labels<'_>>,
+    args: &[Value<T>],
+    trace: &mut impl Trace<T>,
+) -> Names<N> {
+    let Some(l) = labels else {
+        return defaults.clone();
+    };
+    let mut inputs = defaults.inputs.clone();
+    for (i, slot) in inputs.iter_mut().enumerate() {
+        match l.given.get(i).cloned().flatten() {
+            Some(label) => *slot = label,
+            None => {
+                if let Some(v) = args.get(i).and_then(Value::to_trace) {
+                    let label = slot.clone();
+                    trace.step(|| Step::new(label, Operation::Given, v));
+                }
+            }
+        }
+    }
+    Names::new(l.out.clone(), inputs)
+}
+
+/// Runs `b` on `args` (untraced).
+pub(crate) fn call<T: LangScalar>(
+    b: Builtin,
+    name_span: Span,
+    span: Span,
+    args: &[Value<T>],
+    _limits: &LanguageLimits,
+) -> Result<Value<T>, LangError> {
+    apply(b, name_span, span, args, None, &mut NoTrace)
+}
+
+/// Runs `b` on `args`, recording its steps under `out` in `derivation` (when there is one).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn call_traced<T: LangScalar>(
+    b: Builtin,
+    name_span: Span,
+    span: Span,
+    args: &[Value<T>],
+    labels: &[Option<Label>],
+    out: Label,
+    derivation: Option<&mut Derivation<T>>,
+    _limits: &LanguageLimits,
+) -> Result<Value<T>, LangError> {
+    let l = Labels { given: labels, out };
+    match derivation {
+        Some(d) => apply(b, name_span, span, args, Some(&l), d),
+        None => apply(b, name_span, span, args, Some(&l), &mut NoTrace),
+    }
+}
+
+fn apply<T: LangScalar>(
+    b: Builtin,
+    name_span: Span,
+    span: Span,
+    args: &[Value<T>],
+    labels: Option<&Labels<'_>>,
+    trace: &mut impl Trace<T>,
+) -> Result<Value<T>, LangError> {
+    if !arity_ok(b, args.len()) {
+        return Err(arity_error(b, name_span, args.len()));
+    }
+    let math = |e: crate::Error| LangError::from_math(span, e);
+    let a0 = &args[0];
+    Ok(match b {
+        Builtin::Sqrt => at(span, a0.sqrt())?,
+        Builtin::Cos => at(span, a0.cos_sin())?.0,
+        Builtin::Sin => at(span, a0.cos_sin())?.1,
+        Builtin::Point => {
+            let v = want_vector(a0, "point's argument", span)?;
+            let names = names_for(&default_names::POINT, labels, args, trace);
+            Value::DualQuaternion(geometry::point_with(v, &names, trace))
+        }
+        Builtin::Coords => {
+            let q = want_motion(a0, "coords' argument", span)?;
+            if !geometry::is_point(&q) {
+                return Err(LangError::new(
+                    ErrorKind::Type,
+                    span,
+                    "coords takes a point 1 + ε(xi + yj + zk): its real part must be 1 and its \
+                     ε part a pure quaternion",
+                )
+                .with_suggestion(
+                    "move a point with transform(q, p), which gives the vector directly",
+                ));
+            }
+            let names = names_for(&default_names::READ_BACK, labels, args, trace);
+            Value::Vector(geometry::point_coords_with(&q, &names, trace))
+        }
+        Builtin::Rotation => {
+            let axis = want_vector(a0, "the rotation axis", span)?;
+            let angle = want_angle(&args[1], span)?;
+            if let Some(p) = args.get(2) {
+                let p = want_vector(p, "the point the axis goes through", span)?;
+                let names = names_for(&default_names::ROTATION_ABOUT, labels, args, trace);
+                Value::DualQuaternion(
+                    geometry::rotation_about_with(axis, angle, p, &names, trace).map_err(math)?,
+                )
+            } else {
+                let names = names_for(&default_names::ROTATION, labels, args, trace);
+                Value::DualQuaternion(
+                    geometry::rotation_with(axis, angle, &names, trace).map_err(math)?,
+                )
+            }
+        }
+        Builtin::Translation => {
+            let v = want_vector(a0, "the translation", span)?;
+            let names = names_for(&default_names::TRANSLATION, labels, args, trace);
+            Value::DualQuaternion(geometry::translation_with(v, &names, trace))
+        }
+        Builtin::Transform => {
+            let q = want_motion(a0, "the motion", span)?;
+            match &args[1] {
+                Value::Vector(p) => {
+                    let names = names_for(&default_names::TRANSFORM_POINT, labels, args, trace);
+                    Value::Vector(
+                        geometry::transform_point_with(&q, p.clone(), &names, trace)
+                            .map_err(math)?,
+                    )
+                }
+                other => {
+                    let xi = want_motion(other, "the point", span)?;
+                    if !geometry::is_point(&xi) {
+                        return Err(LangError::new(
+                            ErrorKind::Type,
+                            span,
+                            "transform's second argument must be a point: a vector (x, y, z) or point((x, y, z))",
+                        ));
+                    }
+                    let names = names_for(&default_names::TRANSFORM, labels, args, trace);
+                    Value::DualQuaternion(geometry::transform_with(&q, &xi, &names, trace))
+                }
+            }
+        }
+        Builtin::Conj1 | Builtin::Conj2 | Builtin::Conj3 => {
+            let kind = match b {
+                Builtin::Conj1 => Conjugate::Quaternion,
+                Builtin::Conj2 => Conjugate::Dual,
+                _ => Conjugate::Combined,
+            };
+            match a0 {
+                Value::DualQuaternion(q) => {
+                    let names = names_for(&default_names::CONJUGATE, labels, args, trace);
+                    Value::DualQuaternion(geometry::conjugate_with(kind, q, &names, trace))
+                }
+                Value::Quaternion(q) => Value::Quaternion(if kind == Conjugate::Dual {
+                    q.clone()
+                } else {
+                    q.conjugate()
+                }),
+                Value::Dual(d) => Value::Dual(if kind == Conjugate::Quaternion {
+                    d.clone()
+                } else {
+                    d.conjugate()
+                }),
+                Value::Scalar(..) => a0.clone(),
+                other => {
+                    return Err(LangError::new(
+                        ErrorKind::Type,
+                        span,
+                        format!("{} has no conjugate", other.kind_words()),
+                    ));
+                }
+            }
+        }
+        Builtin::Norm => match a0 {
+            Value::DualQuaternion(q) => Value::Dual(q.norm()),
+            Value::Quaternion(q) => Value::Scalar(q.norm_squared(), None),
+            Value::Dual(d) => Value::Dual(d * d),
+            Value::Scalar(..) => at(span, a0.mul(a0))?,
+            other => {
+                return Err(LangError::new(
+                    ErrorKind::Type,
+                    span,
+                    format!("norm takes a dual quaternion, not {}", other.kind_words()),
+                ));
+            }
+        },
+        Builtin::Inv => match a0 {
+            Value::DualQuaternion(q) => {
+                let names = names_for(&default_names::INVERSE, labels, args, trace);
+                Value::DualQuaternion(geometry::inverse_with(q, &names, trace).map_err(math)?)
+            }
+            other => at(span, other.inv())?,
+        },
+        Builtin::Real | Builtin::Dual => {
+            let real = b == Builtin::Real;
+            match a0 {
+                Value::DualQuaternion(q) => {
+                    Value::Quaternion(if real { q.real.clone() } else { q.dual.clone() })
+                }
+                Value::Dual(d) => {
+                    Value::Scalar(if real { d.real.clone() } else { d.dual.clone() }, None)
+                }
+                Value::Quaternion(_) | Value::Scalar(..) => {
+                    if real {
+                        a0.clone()
+                    } else {
+                        Value::rational(crate::rational(0, 1))
+                    }
+                }
+                other => {
+                    return Err(LangError::new(
+                        ErrorKind::Type,
+                        span,
+                        format!("{} has no real and dual parts", other.kind_words()),
+                    ));
+                }
+            }
+        }
+        Builtin::Matrix => {
+            let q = want_motion(a0, "matrix's argument", span)?;
+            let m = homogeneous_matrix(&q).map_err(math)?;
+            Value::Matrix {
+                rows: 4,
+                cols: 4,
+                entries: m.into_iter().flatten().collect(),
+            }
+        }
+        Builtin::Dot | Builtin::Cross => {
+            let u = want_vector(a0, "the first argument", span)?;
+            let v = want_vector(&args[1], "the second argument", span)?;
+            let m = |a: &T, b: &T| a.mul_ref(b);
+            if b == Builtin::Dot {
+                Value::Scalar(m(&u[0], &v[0]) + &m(&u[1], &v[1]) + &m(&u[2], &v[2]), None)
+            } else {
+                Value::Vector([
+                    m(&u[1], &v[2]) - &m(&u[2], &v[1]),
+                    m(&u[2], &v[0]) - &m(&u[0], &v[2]),
+                    m(&u[0], &v[1]) - &m(&u[1], &v[0]),
+                ])
+            }
+        }
+    })
+}
+
+/// The 4×4 homogeneous matrix of a unit dual quaternion.
+fn homogeneous_matrix<T: LangScalar>(q: &DualQuaternion<T>) -> crate::Result<[[T; 4]; 4]> {
+    if T::is_exact() && !q.is_unit() {
+        return Err(crate::Error::NotUnit {
+            value: format!(
+                "{} (its norm q·conj1(q) is {}, not 1; matrix needs a unit dual quaternion, \
+                 which every rotation, translation and product of them is)",
+                plain_dq(q),
+                crate::render::plain(&q.norm())
+            ),
+        });
+    }
+    let r = &q.real;
+    let (w, x, y, z) = (&r.w, &r.x, &r.y, &r.z);
+    let two = T::from_i64(2);
+    let m = |a: &T, b: &T| a.mul_ref(b);
+    let one = T::one();
+    let rot = [
+        [
+            one.clone() - &(m(y, y) + &m(z, z)).mul_ref(&two),
+            (m(x, y) - &m(w, z)).mul_ref(&two),
+            (m(x, z) + &m(w, y)).mul_ref(&two),
+        ],
+        [
+            (m(x, y) + &m(w, z)).mul_ref(&two),
+            one.clone() - &(m(x, x) + &m(z, z)).mul_ref(&two),
+            (m(y, z) - &m(w, x)).mul_ref(&two),
+        ],
+        [
+            (m(x, z) - &m(w, y)).mul_ref(&two),
+            (m(y, z) + &m(w, x)).mul_ref(&two),
+            one.clone() - &(m(x, x) + &m(y, y)).mul_ref(&two),
+        ],
+    ];
+    let t = (&q.dual * &r.conjugate()).vector().map(|c| c.mul_ref(&two));
+    let [r0, r1, r2] = rot;
+    let [t0, t1, t2] = t;
+    let row = |r: [T; 3], t: T| {
+        let [a, b, c] = r;
+        [a, b, c, t]
+    };
+    Ok([
+        row(r0, t0),
+        row(r1, t1),
+        row(r2, t2),
+        [T::zero(), T::zero(), T::zero(), one],
+    ])
+}
+
+fn plain_dq<T: LangScalar>(q: &DualQuaternion<T>) -> String {
+    crate::render::plain(q)
+}

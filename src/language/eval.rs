@@ -1,0 +1,713 @@
+//! The evaluator: runs a [`Program`] over any scalar, binds names, checks claims exactly, and
+//! records a derivation when asked.
+
+use std::collections::HashMap;
+
+use num_traits::ToPrimitive;
+
+use super::ast::{ConjugateKind, Constant, Expr, ExprKind, MulOp, Program, Stmt, StmtKind};
+use super::builtins::{self, Builtin};
+use super::error::{ErrorKind, LangError, suggest};
+use super::limits::LanguageLimits;
+use super::names::Name;
+use super::rule::expr_formula;
+use super::show::plain_closed;
+use super::span::Span;
+use super::value::{LangScalar, Value, at};
+use crate::algebra::{Conjugate, Dual, Quaternion};
+use crate::formula::Accent;
+use crate::render::plain;
+use crate::trace::{Derivation, Label, Operation, Step};
+
+/// How to evaluate.
+#[derive(Clone, Debug, Default)]
+pub struct EvalOptions {
+    /// Record the derivation (`--steps`).
+    pub trace: bool,
+    /// The input limits (exponents, nesting).
+    pub limits: LanguageLimits,
+}
+
+/// A value the program produced: one per `let` (one per name taken apart), `print` and book
+/// definition, in order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Entry<T> {
+    /// The name bound, or `None` for `print`.
+    pub name: Option<Name>,
+    /// The value.
+    pub value: Value<T>,
+    /// The line of the statement.
+    pub line: usize,
+    /// The statement.
+    pub span: Span,
+}
+
+/// One component that differs in a failed claim.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Difference {
+    /// The component (`εi`, `x`, `(1,2)`, `value`).
+    pub component: String,
+    /// The value it should have: the chain's reference part (its first part, or the
+    /// definition), in plain syntax.
+    pub expected: String,
+    /// The value this part has, in plain syntax.
+    pub found: String,
+}
+
+/// The verdict on one claim.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    /// The two sides are exactly equal.
+    Holds,
+    /// They differ in these components.
+    Fails(Vec<Difference>),
+    /// The part uses names nobody bound (listed), so it was not evaluated.
+    NotChecked(Vec<String>),
+}
+
+impl Verdict {
+    /// `holds`, `fails` or `not checked`, as JSON names it.
+    #[must_use]
+    pub fn id(&self) -> &'static str {
+        match self {
+            Verdict::Holds => "holds",
+            Verdict::Fails(_) => "fails",
+            Verdict::NotChecked(_) => "not checked",
+        }
+    }
+}
+
+/// One claim: a part of a chain compared with the chain's reference part.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ClaimResult {
+    /// The line the part is on.
+    pub line: usize,
+    /// The whole chain (or `claim` statement).
+    pub chain: Span,
+    /// The part checked.
+    pub part: Span,
+    /// The part compared with (the chain's first part or the part that defined its name).
+    pub reference: Span,
+    /// The part's index in the chain, from 0.
+    pub index: usize,
+    /// How many parts the chain has.
+    pub parts: usize,
+    /// The verdict.
+    pub verdict: Verdict,
+}
+
+/// Everything a run produced.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Evaluation<T> {
+    /// The values, in order.
+    pub entries: Vec<Entry<T>>,
+    /// The claims, in order.
+    pub claims: Vec<ClaimResult>,
+    /// The derivation (empty unless [`EvalOptions::trace`]).
+    pub derivation: Derivation<T>,
+    /// How many book expressions without `=` there were (evaluated, nothing to check).
+    pub expressions: usize,
+}
+
+impl<T> Evaluation<T> {
+    /// Whether every checked claim holds.
+    #[must_use]
+    pub fn all_hold(&self) -> bool {
+        self.claims
+            .iter()
+            .all(|c| !matches!(c.verdict, Verdict::Fails(_)))
+    }
+}
+
+/// Evaluates `program` (read from `source`, for spans) over the scalar `T`.
+///
+/// # Errors
+/// The first input error: an unknown name in a plain statement, a wrong argument, a math
+/// error (a zero axis, a division by zero, a square root past the limits).
+///
+/// # Examples
+/// ```
+/// use exactdq::language::{evaluate, parse_file, EvalOptions, LanguageLimits, Verdict};
+/// use exactdq::Real;
+/// let src = "let a = rotation((0, 0, 1), pi/2)\nclaim coords(a * point((1, 0, 0)) * conj3(a)) = (0, 1, 0)\n";
+/// let program = parse_file(src, &LanguageLimits::default())?;
+/// let run = evaluate::<Real>(src, &program, &EvalOptions::default())?;
+/// assert_eq!(run.claims[0].verdict, Verdict::Holds);
+/// # Ok::<(), exactdq::language::LangError>(())
+/// ```
+pub fn evaluate<T: LangScalar>(
+    source: &str,
+    program: &Program,
+    options: &EvalOptions,
+) -> Result<Evaluation<T>, LangError> {
+    let mut ev = Evaluator {
+        source,
+        env: HashMap::new(),
+        accents: HashMap::from([
+            (Accent::Bar, ConjugateKind::First),
+            (Accent::Hat, ConjugateKind::Second),
+            (Accent::Tilde, ConjugateKind::Third),
+        ]),
+        derivation: options.trace.then(Derivation::new),
+        limits: &options.limits,
+        out: Evaluation {
+            entries: Vec::new(),
+            claims: Vec::new(),
+            derivation: Derivation::new(),
+            expressions: 0,
+        },
+    };
+    for stmt in &program.stmts {
+        ev.statement(stmt)?;
+    }
+    let mut out = ev.out;
+    out.derivation = ev.derivation.unwrap_or_default();
+    Ok(out)
+}
+
+struct Evaluator<'a, T> {
+    source: &'a str,
+    env: HashMap<Name, Value<T>>,
+    accents: HashMap<Accent, ConjugateKind>,
+    derivation: Option<Derivation<T>>,
+    limits: &'a LanguageLimits,
+    out: Evaluation<T>,
+}
+
+/// The conjugate kind of the library.
+fn conjugate(kind: ConjugateKind) -> Conjugate {
+    match kind {
+        ConjugateKind::First => Conjugate::Quaternion,
+        ConjugateKind::Second => Conjugate::Dual,
+        ConjugateKind::Third => Conjugate::Combined,
+    }
+}
+
+/// `value` under the conjugate `kind`, when it has one (vectors, angles and matrices do not).
+fn conjugate_value<T: LangScalar>(kind: ConjugateKind, value: &Value<T>) -> Option<Value<T>> {
+    Some(match value {
+        Value::Scalar(..) => value.clone(),
+        Value::Dual(d) => match kind {
+            ConjugateKind::First => value.clone(),
+            _ => Value::Dual(Dual::new(d.real.clone(), -d.dual.clone())),
+        },
+        Value::Quaternion(q) => match kind {
+            ConjugateKind::Second => value.clone(),
+            _ => Value::Quaternion(q.conjugate()),
+        },
+        Value::DualQuaternion(q) => Value::DualQuaternion(q.conjugate(conjugate(kind))),
+        _ => return None,
+    })
+}
+
+impl<T: LangScalar> Evaluator<'_, T> {
+    fn statement(&mut self, stmt: &Stmt) -> Result<(), LangError> {
+        match &stmt.kind {
+            StmtKind::Accent { accent, kind } => {
+                self.accents.insert(*accent, *kind);
+                Ok(())
+            }
+            StmtKind::Let { names, value } => {
+                self.require_bound(value)?;
+                let label = (names.len() == 1).then(|| names[0].label());
+                let v = self.top(value, label)?;
+                self.bind(names, v, stmt, value.span)
+            }
+            StmtKind::Print(e) => {
+                self.require_bound(e)?;
+                let v = self.eval(e, 0)?;
+                self.out.entries.push(Entry {
+                    name: None,
+                    value: v,
+                    line: stmt.line,
+                    span: stmt.span,
+                });
+                Ok(())
+            }
+            StmtKind::Claim(parts) => {
+                for p in parts {
+                    self.require_bound(p)?;
+                }
+                let values = parts
+                    .iter()
+                    .map(|p| self.eval(p, 0).map(Some))
+                    .collect::<Result<Vec<_>, _>>()?;
+                self.compare_parts(stmt, parts, &values, &vec![Vec::new(); parts.len()], 0)
+            }
+            StmtKind::Chain(parts) => self.chain(stmt, parts),
+            StmtKind::Expr(e) => {
+                if self.unbound(e).is_empty() {
+                    self.eval(e, 0)?;
+                }
+                self.out.expressions += 1;
+                Ok(())
+            }
+        }
+    }
+
+    /// Binds `names` to `v` (taking a vector or quaternion apart when there are several).
+    fn bind(
+        &mut self,
+        names: &[Name],
+        v: Value<T>,
+        stmt: &Stmt,
+        span: Span,
+    ) -> Result<(), LangError> {
+        if names.len() == 1 {
+            self.env.insert(names[0].clone(), v.clone());
+            self.out.entries.push(Entry {
+                name: Some(names[0].clone()),
+                value: v,
+                line: stmt.line,
+                span: stmt.span,
+            });
+            return Ok(());
+        }
+        let parts: Vec<Value<T>> = match &v {
+            Value::Vector(_) | Value::Quaternion(_) | Value::DualQuaternion(_) | Value::Dual(_) => {
+                v.coefficients()
+                    .into_iter()
+                    .map(|c| Value::Scalar(c.clone(), None))
+                    .collect()
+            }
+            _ => Vec::new(),
+        };
+        if parts.len() != names.len() {
+            return Err(LangError::new(
+                ErrorKind::Type,
+                span,
+                format!(
+                    "cannot take {} apart into {} names (it has {} components)",
+                    v.kind_words(),
+                    names.len(),
+                    v.coefficients().len()
+                ),
+            ));
+        }
+        for (n, p) in names.iter().zip(parts) {
+            let p = match p {
+                Value::Scalar(x, _) => {
+                    let r = x.exact_rational();
+                    Value::Scalar(x, r)
+                }
+                other => other,
+            };
+            if let Some(d) = self.derivation.as_mut() {
+                if let Some(tv) = Value::to_trace(&p) {
+                    d.given(n.label(), tv);
+                }
+            }
+            self.env.insert(n.clone(), p.clone());
+            self.out.entries.push(Entry {
+                name: Some(n.clone()),
+                value: p,
+                line: stmt.line,
+                span: stmt.span,
+            });
+        }
+        Ok(())
+    }
+
+    /// A book chain: a definition of its first part when that is a name not yet bound, and a
+    /// claim for every other `=`.
+    fn chain(&mut self, stmt: &Stmt, parts: &[Expr]) -> Result<(), LangError> {
+        let defines = match &parts[0].kind {
+            ExprKind::Name(n) if !self.is_bound(n) => Some(n.clone()),
+            _ => None,
+        };
+        let mut values: Vec<Option<Value<T>>> = Vec::with_capacity(parts.len());
+        let mut missing: Vec<Vec<String>> = Vec::with_capacity(parts.len());
+        for (idx, p) in parts.iter().enumerate() {
+            if idx == 0 && defines.is_some() {
+                values.push(None);
+                missing.push(Vec::new());
+                continue;
+            }
+            let unbound = self.unbound(p);
+            if unbound.is_empty() {
+                let label = match (&defines, values.iter().any(Option::is_some)) {
+                    (Some(n), false) => Some(n.label()),
+                    _ => None,
+                };
+                let v = if label.is_some() {
+                    self.top(p, label)?
+                } else {
+                    self.eval(p, 0)?
+                };
+                values.push(Some(v));
+                missing.push(Vec::new());
+            } else {
+                values.push(None);
+                missing.push(unbound.into_iter().map(|(n, _)| n.to_string()).collect());
+            }
+        }
+        let Some(name) = defines else {
+            let reference = values.iter().position(Option::is_some).unwrap_or(0);
+            return self.compare_parts(stmt, parts, &values, &missing, reference);
+        };
+        let Some(def) = values.iter().position(Option::is_some) else {
+            // nothing could be evaluated: every part is not checked, the name stays unbound
+            return self.compare_parts(stmt, parts, &values, &missing, 0);
+        };
+        let v = values[def]
+            .clone()
+            .unwrap_or_else(|| Value::rational(crate::rational(0, 1)));
+        self.env.insert(name.clone(), v.clone());
+        self.out.entries.push(Entry {
+            name: Some(name),
+            value: v,
+            line: stmt.line,
+            span: stmt.span,
+        });
+        self.compare_parts(stmt, parts, &values, &missing, def)
+    }
+
+    /// Records a claim for every part other than `reference` (and a definition's name).
+    fn compare_parts(
+        &mut self,
+        stmt: &Stmt,
+        parts: &[Expr],
+        values: &[Option<Value<T>>],
+        missing: &[Vec<String>],
+        reference: usize,
+    ) -> Result<(), LangError> {
+        let reference_value = values.get(reference).cloned().flatten();
+        for (idx, part) in parts.iter().enumerate() {
+            if idx == reference {
+                continue;
+            }
+            let verdict = match (&values[idx], &reference_value) {
+                (Some(v), Some(r)) => {
+                    let diffs = at(part.span, r.differences(v))?;
+                    if diffs.is_empty() {
+                        Verdict::Holds
+                    } else {
+                        Verdict::Fails(
+                            diffs
+                                .into_iter()
+                                .map(|(component, e, f)| Difference {
+                                    component,
+                                    expected: plain_closed(&e),
+                                    found: plain_closed(&f),
+                                })
+                                .collect(),
+                        )
+                    }
+                }
+                (None, _) if !missing[idx].is_empty() => Verdict::NotChecked(missing[idx].clone()),
+                (None, _) => continue, // the name a definition defines
+                (Some(_), None) => Verdict::NotChecked(missing[reference].clone()),
+            };
+            let (line, _) = super::span::line_col(self.source, part.span.start);
+            self.out.claims.push(ClaimResult {
+                line,
+                chain: stmt.span,
+                part: part.span,
+                reference: parts[reference].span,
+                index: idx,
+                parts: parts.len(),
+                verdict,
+            });
+        }
+        Ok(())
+    }
+
+    /// Whether `name` has a value: bound itself, or an accent over a bound quaternion-like
+    /// value.
+    fn is_bound(&self, name: &Name) -> bool {
+        if self.env.contains_key(name) {
+            return true;
+        }
+        name.accent.is_some()
+            && self.env.get(&name.unaccented()).is_some_and(|v| {
+                matches!(
+                    v,
+                    Value::Scalar(..)
+                        | Value::Dual(_)
+                        | Value::Quaternion(_)
+                        | Value::DualQuaternion(_)
+                )
+            })
+    }
+
+    /// The names in `e` nobody bound, each once, with where they are.
+    fn unbound(&self, e: &Expr) -> Vec<(Name, Span)> {
+        let mut out: Vec<(Name, Span)> = Vec::new();
+        let mut stack = vec![e];
+        while let Some(e) = stack.pop() {
+            match &e.kind {
+                ExprKind::Name(n) => {
+                    if !self.is_bound(n) && !out.iter().any(|(m, _)| m == n) {
+                        out.push((n.clone(), e.span));
+                    }
+                }
+                ExprKind::Number(_) | ExprKind::Constant(_) => {}
+                ExprKind::Neg(x) => stack.push(x),
+                ExprKind::Sum(a, rest) => {
+                    stack.push(a);
+                    stack.extend(rest.iter().map(|(_, x)| x));
+                }
+                ExprKind::Product(a, rest) => {
+                    stack.push(a);
+                    stack.extend(rest.iter().map(|(_, x)| x));
+                }
+                ExprKind::Pow(a, b) => {
+                    stack.push(a);
+                    stack.push(b);
+                }
+                ExprKind::Call { args, .. } | ExprKind::Tuple(args) => stack.extend(args.iter()),
+            }
+        }
+        out.sort_by_key(|(_, s)| s.start);
+        out
+    }
+
+    /// An error unless every name in `e` is bound (plain statements).
+    fn require_bound(&self, e: &Expr) -> Result<(), LangError> {
+        let Some((name, span)) = self.unbound(e).into_iter().next() else {
+            return Ok(());
+        };
+        let bound: Vec<String> = self.env.keys().map(Name::plain).collect();
+        let mut err = LangError::new(ErrorKind::Name, span, format!("`{name}` is not bound"))
+            .with_expected(
+                "a name bound by `let` or a definition, a constant (i, j, k, e, pi) or a number",
+            );
+        let candidates = bound
+            .iter()
+            .map(String::as_str)
+            .chain(["i", "j", "k", "e", "eps", "pi"]);
+        if let Some(s) = suggest(&name.plain(), candidates) {
+            err = err.with_suggestion(format!("did you mean `{s}`?"));
+        } else if name.accent.is_some() && self.env.contains_key(&name.unaccented()) {
+            err = err.with_suggestion(format!(
+                "`{}` is {}, which has no conjugate; bind `{name}` with `let`",
+                name.unaccented(),
+                self.env
+                    .get(&name.unaccented())
+                    .map_or("a value", Value::kind_words)
+            ));
+        } else {
+            err = err.with_suggestion(format!("bind it first: `let {} = …`", name.plain()));
+        }
+        Err(err)
+    }
+
+    fn lookup(&self, name: &Name, span: Span) -> Result<Value<T>, LangError> {
+        if let Some(v) = self.env.get(name) {
+            return Ok(v.clone());
+        }
+        if let (Some(accent), Some(v)) = (name.accent, self.env.get(&name.unaccented())) {
+            let kind = self
+                .accents
+                .get(&accent)
+                .copied()
+                .unwrap_or(ConjugateKind::Third);
+            if let Some(c) = conjugate_value(kind, v) {
+                return Ok(c);
+            }
+        }
+        self.require_bound(&Expr::new(ExprKind::Name(name.clone()), span))?;
+        Err(LangError::new(
+            ErrorKind::Name,
+            span,
+            format!("`{name}` is not bound"),
+        ))
+    }
+
+    /// Evaluates a `let` or definition right-hand side, recording its step when tracing under
+    /// `label`.
+    fn top(&mut self, e: &Expr, label: Option<Label>) -> Result<Value<T>, LangError> {
+        let (Some(label), true) = (label, self.derivation.is_some()) else {
+            return self.eval(e, 0);
+        };
+        if let ExprKind::Call {
+            name,
+            name_span,
+            args,
+        } = &e.kind
+        {
+            if let Some(b) = builtins::find(name) {
+                if b.traced() {
+                    let values = args
+                        .iter()
+                        .map(|a| self.eval(a, 1))
+                        .collect::<Result<Vec<_>, _>>()?;
+                    let labels: Vec<Option<Label>> = args
+                        .iter()
+                        .map(|a| match &a.kind {
+                            ExprKind::Name(n) => Some(n.label()),
+                            _ => None,
+                        })
+                        .collect();
+                    let d = self.derivation.as_mut();
+                    return builtins::call_traced(
+                        b,
+                        *name_span,
+                        e.span,
+                        &values,
+                        &labels,
+                        label,
+                        d,
+                        self.limits,
+                    );
+                }
+            }
+        }
+        let v = self.eval(e, 0)?;
+        if let (Some(d), Some(tv)) = (self.derivation.as_mut(), Value::to_trace(&v)) {
+            let rule = expr_formula(e);
+            let mut step = Step::new(label, Operation::Evaluated, tv);
+            let shown = crate::render::value_formula(&step.value, crate::render::Layout::default());
+            if plain(&rule) != plain(&shown) {
+                step = step.with_rule(rule);
+            } else {
+                step.operation = Operation::Given;
+            }
+            d.push(step);
+        }
+        Ok(v)
+    }
+
+    fn eval(&self, e: &Expr, depth: usize) -> Result<Value<T>, LangError> {
+        self.limits.check_depth(depth, e.span)?;
+        let v = match &e.kind {
+            ExprKind::Number(r) => Value::rational(r.clone()),
+            ExprKind::Constant(c) => match c {
+                Constant::I => Value::Quaternion(Quaternion::i()),
+                Constant::J => Value::Quaternion(Quaternion::j()),
+                Constant::K => Value::Quaternion(Quaternion::k()),
+                Constant::Eps => Value::Dual(Dual::epsilon()),
+                Constant::Pi => Value::Angle(crate::rational(1, 1)),
+            },
+            ExprKind::Name(n) => self.lookup(n, e.span)?,
+            ExprKind::Neg(x) => self.eval(x, depth + 1)?.neg(),
+            ExprKind::Sum(first, rest) => {
+                let mut acc = self.eval(first, depth + 1)?;
+                for (minus, t) in rest {
+                    let v = self.eval(t, depth + 1)?;
+                    acc = at(t.span, if *minus { acc.sub(&v) } else { acc.add(&v) })?;
+                    at(e.span, acc.check())?;
+                }
+                acc
+            }
+            ExprKind::Product(first, rest) => {
+                let mut acc = self.eval(first, depth + 1)?;
+                for (op, f) in rest {
+                    let v = self.eval(f, depth + 1)?;
+                    acc = at(
+                        f.span,
+                        match op {
+                            MulOp::Mul | MulOp::Implicit => acc.mul(&v),
+                            MulOp::Div => acc.div(&v),
+                        },
+                    )?;
+                    at(e.span, acc.check())?;
+                }
+                acc
+            }
+            ExprKind::Pow(b, x) => {
+                let base = self.eval(b, depth + 1)?;
+                let ex = self.eval(x, depth + 1)?;
+                let n = self.exponent(&ex, x.span)?;
+                at(e.span, base.pow(n))?
+            }
+            ExprKind::Call {
+                name,
+                name_span,
+                args,
+            } => {
+                let Some(b) = builtins::find(name) else {
+                    return Err(unknown_function(name, *name_span));
+                };
+                let values = args
+                    .iter()
+                    .map(|a| self.eval(a, depth + 1))
+                    .collect::<Result<Vec<_>, _>>()?;
+                builtins::call(b, *name_span, e.span, &values, self.limits)?
+            }
+            ExprKind::Tuple(items) => {
+                if items.len() != 3 {
+                    return Err(LangError::new(
+                        ErrorKind::Type,
+                        e.span,
+                        format!("a vector has 3 components, this has {}", items.len()),
+                    )
+                    .with_expected("(x, y, z)"));
+                }
+                let mut c = Vec::with_capacity(3);
+                for it in items {
+                    match self.eval(it, depth + 1)? {
+                        Value::Scalar(x, _) => c.push(x),
+                        other => {
+                            return Err(LangError::new(
+                                ErrorKind::Type,
+                                it.span,
+                                format!(
+                                    "a vector's components are numbers, this is {}",
+                                    other.kind_words()
+                                ),
+                            ));
+                        }
+                    }
+                }
+                let [x, y, z]: [T; 3] = c.try_into().map_err(|_| {
+                    LangError::new(ErrorKind::Type, e.span, "a vector has 3 components")
+                })?;
+                Value::Vector([x, y, z])
+            }
+        };
+        at(e.span, v.check())?;
+        Ok(v)
+    }
+
+    /// An integer exponent within the limits.
+    fn exponent(&self, ex: &Value<T>, span: Span) -> Result<i64, LangError> {
+        let Some(r) = ex.as_rational() else {
+            return Err(LangError::new(
+                ErrorKind::Type,
+                span,
+                format!("exponents are integers; this is {}", ex.kind_words()),
+            ));
+        };
+        if !r.is_integer() {
+            return Err(LangError::new(
+                ErrorKind::Type,
+                span,
+                format!("the exponent {r} is not an integer"),
+            )
+            .with_suggestion("only integer powers are exact here; for a square root use sqrt(x)"));
+        }
+        let max = i64::from(self.limits.max_exponent);
+        match r.to_integer().to_i64() {
+            Some(n) if n.abs() <= max => Ok(n),
+            _ => Err(LangError::new(
+                ErrorKind::Limit,
+                span,
+                format!("the exponent {r} is past the limit LanguageLimits::max_exponent = {max}"),
+            )),
+        }
+    }
+}
+
+fn unknown_function(name: &str, span: Span) -> LangError {
+    let mut err = LangError::new(
+        ErrorKind::Name,
+        span,
+        format!("there is no function `{name}`"),
+    )
+    .with_expected(format!(
+        "one of {}",
+        builtins::names().collect::<Vec<_>>().join(", ")
+    ));
+    if let Some(s) = suggest(name, builtins::names()) {
+        err = err.with_suggestion(format!("did you mean `{s}`?"));
+    }
+    err
+}
+
+impl Builtin {
+    /// Whether a derivation shows this function's own rule (rotation, translation, …).
+    fn traced(self) -> bool {
+        builtins::TRACED.contains(&self)
+    }
+}

@@ -1,0 +1,362 @@
+//! What `exactdq run`, `eval`, `verify` and `transform` print: values, claims, the derivation
+//! and the `f64` cross-check, as plain text, LaTeX or JSON.
+
+use std::fmt::Write as _;
+
+use super::eval::{ClaimResult, Entry, Evaluation, Verdict};
+use super::show::{exact_strings, value_latex, value_plain};
+use super::span::Span;
+use super::value::LangScalar;
+use crate::render::{Json, RenderOptions};
+
+/// The output format.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Format {
+    /// Plain syntax that reads back in (the default).
+    #[default]
+    Text,
+    /// LaTeX: an `align*` block.
+    Latex,
+    /// JSON (see the README's schema).
+    Json,
+}
+
+/// The largest absolute error of each value's `f64` run, in the order of the entries; `None`
+/// for the whole check when the `f64` run failed or produced different values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct F64Check {
+    /// Per entry: the largest absolute error over its coefficients.
+    pub errors: Vec<f64>,
+    /// Why the check could not be made, when it could not.
+    pub failure: Option<String>,
+}
+
+impl F64Check {
+    /// Compares the exact run with the `f64` run of the same program.
+    #[must_use]
+    pub fn compare<T: LangScalar>(
+        exact: &Evaluation<T>,
+        float: Result<&Evaluation<f64>, String>,
+    ) -> F64Check {
+        let float = match float {
+            Ok(f) => f,
+            Err(e) => {
+                return F64Check {
+                    errors: Vec::new(),
+                    failure: Some(format!("the f64 run failed: {e}")),
+                };
+            }
+        };
+        if float.entries.len() != exact.entries.len() {
+            return F64Check {
+                errors: Vec::new(),
+                failure: Some(format!(
+                    "the f64 run produced {} values, the exact run {}",
+                    float.entries.len(),
+                    exact.entries.len()
+                )),
+            };
+        }
+        let mut errors = Vec::with_capacity(exact.entries.len());
+        for (e, f) in exact.entries.iter().zip(&float.entries) {
+            let (ec, fc) = (e.value.coefficients(), f.value.coefficients());
+            if ec.len() != fc.len() || e.value.kind() != f.value.kind() {
+                return F64Check {
+                    errors: Vec::new(),
+                    failure: Some("the f64 run produced values of other kinds".into()),
+                };
+            }
+            let err = ec
+                .iter()
+                .zip(&fc)
+                .map(|(x, y)| (x.to_f64() - **y).abs())
+                .fold(0.0_f64, |m, d| if d.is_nan() || d > m { d } else { m });
+            errors.push(err);
+        }
+        F64Check {
+            errors,
+            failure: None,
+        }
+    }
+
+    /// The largest error over all values.
+    #[must_use]
+    pub fn max(&self) -> f64 {
+        self.errors
+            .iter()
+            .copied()
+            .fold(0.0, |m, d| if d.is_nan() || d > m { d } else { m })
+    }
+}
+
+/// The source text of `span`, on one line and cut to `max` characters.
+fn excerpt(source: &str, span: Span, max: usize) -> String {
+    let t: String = span
+        .text(source)
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
+    if t.chars().count() <= max {
+        t
+    } else {
+        let cut: String = t.chars().take(max.saturating_sub(1)).collect();
+        format!("{cut}…")
+    }
+}
+
+fn entry_name(e: &Entry<impl LangScalar>) -> Option<String> {
+    e.name.as_ref().map(ToString::to_string)
+}
+
+/// The values as plain text: `name = value`, one per line (and the `f64` errors).
+#[must_use]
+pub fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64Check>) -> String {
+    let mut out = String::new();
+    for (idx, e) in run.entries.iter().enumerate() {
+        let v = value_plain(&e.value);
+        match entry_name(e) {
+            Some(n) => {
+                let _ = write!(out, "{n} = {v}");
+            }
+            None => out.push_str(&v),
+        }
+        if let Some(err) = check.and_then(|c| c.errors.get(idx)) {
+            let _ = write!(out, "    # f64: largest |error| {err:.3e}");
+        }
+        out.push('\n');
+    }
+    if let Some(c) = check {
+        match &c.failure {
+            Some(f) => {
+                let _ = writeln!(out, "# f64 check: {f}");
+            }
+            None => {
+                let _ = writeln!(
+                    out,
+                    "# f64 check: largest absolute error {:.3e} over {} values",
+                    c.max(),
+                    c.errors.len()
+                );
+            }
+        }
+    }
+    out
+}
+
+/// The values as one LaTeX `align*` block.
+#[must_use]
+pub fn values_latex<T: LangScalar>(run: &Evaluation<T>) -> String {
+    let mut rows = Vec::new();
+    for e in &run.entries {
+        let v = value_latex(&e.value);
+        rows.push(match &e.name {
+            Some(n) => format!("{} &= {v}", crate::render::latex(&n.label().formula())),
+            None => format!("&{v}"),
+        });
+    }
+    format!(
+        "\\begin{{align*}}\n{}\n\\end{{align*}}\n",
+        rows.join(" \\\\\n")
+    )
+}
+
+/// One value as JSON: `{"name", "kind", "exact", "f64"}` (matrices with `"shape"`).
+fn value_json<T: LangScalar>(e: &Entry<T>, error: Option<f64>) -> Json {
+    let exact = exact_strings(&e.value);
+    let float: Vec<Json> = match &e.value {
+        super::value::Value::Angle(r) => {
+            let (p, q) = (r.numer(), r.denom());
+            let f = num_traits::ToPrimitive::to_i64(p)
+                .zip(num_traits::ToPrimitive::to_i64(q))
+                .map_or(f64::NAN, |(p, q)| crate::scalar::pi_fraction_to_f64(p, q));
+            vec![Json::Number(f)]
+        }
+        v => v
+            .coefficients()
+            .iter()
+            .map(|c| Json::Number(c.to_f64()))
+            .collect(),
+    };
+    let mut pairs: Vec<(&str, Json)> = vec![
+        (
+            "name",
+            e.name
+                .as_ref()
+                .map_or(Json::Null, |n| Json::Str(n.to_string())),
+        ),
+        ("line", Json::Int(i64::try_from(e.line).unwrap_or(i64::MAX))),
+        ("kind", Json::str(e.value.kind())),
+        (
+            "exact",
+            Json::Array(exact.into_iter().map(Json::Str).collect()),
+        ),
+        ("f64", Json::Array(float)),
+    ];
+    if let super::value::Value::Matrix { rows, cols, .. } = &e.value {
+        pairs.push((
+            "shape",
+            Json::Array(vec![
+                Json::Int(i64::try_from(*rows).unwrap_or(0)),
+                Json::Int(i64::try_from(*cols).unwrap_or(0)),
+            ]),
+        ));
+    }
+    if let Some(err) = error {
+        pairs.push(("f64_error", Json::Number(err)));
+    }
+    Json::object(pairs)
+}
+
+/// One claim as JSON.
+fn claim_json(source: &str, c: &ClaimResult) -> Json {
+    let mut pairs: Vec<(&str, Json)> = vec![
+        ("line", Json::Int(i64::try_from(c.line).unwrap_or(i64::MAX))),
+        ("text", Json::Str(excerpt(source, c.part, 2000))),
+        (
+            "compared_with",
+            Json::Str(excerpt(source, c.reference, 2000)),
+        ),
+        ("part", Json::Int(i64::try_from(c.index + 1).unwrap_or(0))),
+        ("parts", Json::Int(i64::try_from(c.parts).unwrap_or(0))),
+        ("verdict", Json::str(c.verdict.id())),
+    ];
+    match &c.verdict {
+        Verdict::Fails(diffs) => pairs.push((
+            "differences",
+            Json::Array(
+                diffs
+                    .iter()
+                    .map(|d| {
+                        Json::object([
+                            ("component", Json::Str(d.component.clone())),
+                            ("expected", Json::Str(d.expected.clone())),
+                            ("found", Json::Str(d.found.clone())),
+                        ])
+                    })
+                    .collect(),
+            ),
+        )),
+        Verdict::NotChecked(names) => {
+            pairs.push((
+                "unbound",
+                Json::Array(names.iter().cloned().map(Json::Str).collect()),
+            ));
+        }
+        Verdict::Holds => {}
+    }
+    Json::object(pairs)
+}
+
+/// The whole run as JSON: `{"values": [...], "claims": [...]}`, plus `"steps"` and
+/// `"definitions"` with a derivation and `"f64_check"` with a cross-check.
+#[must_use]
+pub fn to_json<T: LangScalar>(
+    source: &str,
+    run: &Evaluation<T>,
+    steps: bool,
+    check: Option<&F64Check>,
+) -> String {
+    let values = run
+        .entries
+        .iter()
+        .enumerate()
+        .map(|(i, e)| value_json(e, check.and_then(|c| c.errors.get(i).copied())))
+        .collect();
+    let mut pairs: Vec<(&str, Json)> = vec![
+        ("values", Json::Array(values)),
+        (
+            "claims",
+            Json::Array(run.claims.iter().map(|c| claim_json(source, c)).collect()),
+        ),
+    ];
+    if steps {
+        pairs.push(("steps", run.derivation.to_json_steps()));
+        pairs.push(("definitions", run.derivation.to_json_definitions()));
+    }
+    if let Some(c) = check {
+        pairs.push((
+            "f64_check",
+            Json::object([
+                (
+                    "max_error",
+                    c.failure
+                        .as_ref()
+                        .map_or(Json::Number(c.max()), |_| Json::Null),
+                ),
+                (
+                    "failure",
+                    c.failure
+                        .as_ref()
+                        .map_or(Json::Null, |f| Json::Str(f.clone())),
+                ),
+            ]),
+        ));
+    }
+    let mut s = Json::object(pairs).to_pretty();
+    s.push('\n');
+    s
+}
+
+/// The derivation as text or LaTeX (empty when nothing was recorded).
+#[must_use]
+pub fn steps_text<T: LangScalar>(run: &Evaluation<T>, format: Format) -> String {
+    if run.derivation.is_empty() {
+        return String::new();
+    }
+    let opts = RenderOptions::default();
+    match format {
+        Format::Latex => run.derivation.to_align(&opts),
+        _ => run.derivation.to_text(&opts),
+    }
+}
+
+/// The verdicts of `verify` as text: one line per claim, ✓ / ✗ / ?, the differing components
+/// under a ✗, and a summary line.
+#[must_use]
+pub fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) -> String {
+    let mut out = String::new();
+    let (mut holds, mut fails, mut unchecked) = (0, 0, 0);
+    for c in &run.claims {
+        let part = excerpt(source, c.part, 70);
+        let of = format!("part {} of {}", c.index + 1, c.parts);
+        match &c.verdict {
+            Verdict::Holds => {
+                holds += 1;
+                let _ = writeln!(out, "✓ {file}:{}: {part}  ({of})", c.line);
+            }
+            Verdict::Fails(diffs) => {
+                fails += 1;
+                let _ = writeln!(
+                    out,
+                    "✗ {file}:{}: {part}  ({of}) is not equal to {}",
+                    c.line,
+                    excerpt(source, c.reference, 40)
+                );
+                for d in diffs {
+                    let _ = writeln!(
+                        out,
+                        "    {}: expected {}, found {}",
+                        d.component, d.expected, d.found
+                    );
+                }
+            }
+            Verdict::NotChecked(names) => {
+                unchecked += 1;
+                let _ = writeln!(
+                    out,
+                    "? {file}:{}: {part}  ({of}) not checked: it uses {}, which nobody bound",
+                    c.line,
+                    names.join(", ")
+                );
+            }
+        }
+    }
+    let total = run.claims.len();
+    let _ = writeln!(
+        out,
+        "{total} claim{}: {holds} hold, {fails} fail{}, {unchecked} not checked",
+        if total == 1 { "" } else { "s" },
+        if fails == 1 { "s" } else { "" }
+    );
+    out
+}

@@ -120,11 +120,15 @@ fn the_example_reads_flags_as_the_binary_does() {
     assert_eq!((code, stderr.as_str()), (0, ""));
     assert!(
         stdout.starts_with(
-            "exactdq: exact dual quaternions\n\nUsage:\n  cargo run --release --example paper -- [paper]"
+            "exactdq: exact dual quaternions\n\nUsage:\n  cargo run --release --example paper -- verify FILE"
         ),
         "{stdout}"
     );
     assert!(stdout.contains("--json"), "{stdout}");
+    assert!(
+        stdout.contains("\n  cargo run --release --example paper -- [paper] [--latex"),
+        "{stdout}"
+    );
     let (code, stdout, _) = example(&["-V"]);
     assert_eq!(
         (code, stdout),
@@ -137,7 +141,7 @@ fn help_and_version() {
     let (code, stdout, _) = exactdq(&["--help"]);
     assert_eq!(code, 0);
     assert!(
-        stdout.starts_with("exactdq: exact dual quaternions\n\nUsage:\n  exactdq [paper]"),
+        stdout.starts_with("exactdq: exact dual quaternions\n\nUsage:\n  exactdq verify FILE"),
         "{stdout}"
     );
     let (code, stdout, _) = exactdq(&["--version"]);

@@ -14,4 +14,5 @@ mod support;
 mod trig;
 mod twins;
 mod validators;
+mod verify;
 mod workloads;

@@ -1,0 +1,181 @@
+//! `exactdq verify` on the paper's Example 1, through the real binary: every line verifies
+//! with `\hat` bound to the conjugate the paper used, the mislabel shows with the dual-number
+//! conjugate, and a changed coefficient is found.
+
+use std::io::Write as _;
+use std::process::{Command, Stdio};
+
+const EXAMPLE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/paper-example-1.tex");
+
+/// Runs the binary with `args`, `stdin` on standard input.
+pub(crate) fn exactdq_with_input(args: &[&str], stdin: &str) -> (i32, String, String) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_exactdq"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run the exactdq binary");
+    if let Some(mut input) = child.stdin.take() {
+        input.write_all(stdin.as_bytes()).expect("write stdin");
+    }
+    let out = child.wait_with_output().expect("wait for exactdq");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn example() -> String {
+    std::fs::read_to_string(EXAMPLE).expect("read the example")
+}
+
+/// The verdict lines (✓, ✗, ?) of a text report, each with its line number and part.
+fn verdicts(stdout: &str) -> Vec<(char, usize, String)> {
+    stdout
+        .lines()
+        .filter_map(|l| {
+            let mark = l.chars().next()?;
+            if !"✓✗?".contains(mark) {
+                return None;
+            }
+            let rest = l.split_once(':')?.1;
+            let (line, tail) = rest.split_once(':')?;
+            let part = tail.split("(part ").nth(1)?.split(')').next()?.to_string();
+            Some((mark, line.trim().parse().ok()?, part))
+        })
+        .collect()
+}
+
+fn line_of(source: &str, needle: &str) -> usize {
+    source
+        .lines()
+        .position(|l| l.contains(needle))
+        .map(|i| i + 1)
+        .unwrap_or_else(|| panic!("`{needle}` not in the example"))
+}
+
+#[test]
+fn every_line_of_the_paper_verifies() {
+    let (code, stdout, stderr) = exactdq_with_input(&["verify", EXAMPLE], "");
+    assert_eq!((code, stderr.as_str()), (0, ""), "{stdout}");
+    let v = verdicts(&stdout);
+    let src = example();
+    // every claim holds, except the ξ̃ components nobody bound
+    for (mark, line, part) in &v {
+        assert!(
+            *mark == '✓'
+                || (*mark == '?'
+                    && src
+                        .lines()
+                        .nth(line - 1)
+                        .unwrap()
+                        .contains(r"\tilde{\Xi}_1")),
+            "{mark} {line} {part}\n{stdout}"
+        );
+    }
+    // the lines the issue names: α_r, ᾱ_r, α_t, α̂_t, α, α̃, ξ̃ and X̃ each have a checked claim
+    for needle in [
+        r"$$\alpha_r =",
+        r"$$\bar{\alpha}_r",
+        r"$$\alpha_t =",
+        r"$$\hat{\alpha}_t",
+        r"\alpha &= \alpha_t",
+        r"$$\tilde{\alpha} =",
+        r"\tilde{\xi} &=",
+        r"$\tilde{X} = [",
+    ] {
+        let line = line_of(&src, needle);
+        assert!(
+            v.iter()
+                .any(|(m, l, _)| *m == '✓' && *l >= line && *l < line + 2),
+            "no ✓ for {needle} (line {line})\n{stdout}"
+        );
+    }
+    let not_checked: Vec<_> = v.iter().filter(|(m, ..)| *m == '?').collect();
+    assert_eq!(not_checked.len(), 1, "{stdout}");
+    assert!(
+        stdout.contains(r"\tilde{\Xi}_1"),
+        "the unbound names are listed\n{stdout}"
+    );
+    assert!(
+        stdout.lines().last().unwrap().contains("0 fail"),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn the_dual_number_conjugate_finds_the_papers_mislabel() {
+    let src = example().replace(r"accent \hat = conj3", r"accent \hat = conj2");
+    let (code, stdout, stderr) = exactdq_with_input(&["verify", "-"], &src);
+    assert_eq!((code, stderr.as_str()), (1, ""), "{stdout}");
+    let failed: Vec<(usize, String)> = verdicts(&stdout)
+        .into_iter()
+        .filter(|(m, ..)| *m == '✗')
+        .map(|(_, l, p)| (l, p))
+        .collect();
+    let hat = line_of(&src, r"$$\hat{\alpha}_t");
+    let tilde = line_of(&src, r"$$\tilde{\alpha} =");
+    assert_eq!(
+        failed,
+        [
+            (hat, "part 2 of 3".to_string()),
+            (hat, "part 3 of 3".to_string()),
+            (tilde, "part 2 of 3".to_string())
+        ],
+        "{stdout}"
+    );
+    // the α̂_t line: the dual-number conjugate 1 + 3/2 εi + εj + 1/2 εk against the paper's value
+    assert!(stdout.contains("    εi: expected 3/2, found -3/2\n    εj: expected 1, found -1\n    εk: expected 1/2, found -1/2\n"), "{stdout}");
+    // the α̃ chain's middle: only the dual part differs
+    let block = stdout.split(&format!("-:{tilde}:")).nth(1).unwrap();
+    let comps: Vec<&str> = block
+        .lines()
+        .skip(1)
+        .take_while(|l| l.starts_with("    "))
+        .map(|l| l.trim().split(':').next().unwrap())
+        .collect();
+    assert_eq!(comps, ["ε", "εi", "εj", "εk"], "{stdout}");
+}
+
+#[test]
+fn a_changed_coefficient_is_found() {
+    // α's ε coefficient 3/4 becomes 5/4 in the paper's α line
+    let src = example();
+    let line = line_of(&src, r"\alpha &= \alpha_t");
+    let changed: String = src
+        .lines()
+        .enumerate()
+        .map(|(i, l)| {
+            if i + 1 == line {
+                l.replacen(r"\frac{3}{4}\varepsilon", r"\frac{5}{4}\varepsilon", 1)
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert_ne!(changed, src);
+    let (code, stdout, _) = exactdq_with_input(&["verify", "-"], &changed);
+    assert_eq!(code, 1, "{stdout}");
+    let failed: Vec<_> = verdicts(&stdout)
+        .into_iter()
+        .filter(|(m, ..)| *m == '✗')
+        .collect();
+    assert_eq!(failed.len(), 1, "{stdout}");
+    assert!(
+        stdout.contains("    ε: expected 3/4, found 5/4\n"),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn the_json_report_lists_every_claim() {
+    let (code, stdout, _) = exactdq_with_input(&["verify", EXAMPLE, "--format", "json"], "");
+    assert_eq!(code, 0);
+    assert!(stdout.starts_with("{\n  \"values\": ["), "{stdout}");
+    assert!(stdout.contains("\"verdict\": \"holds\""));
+    assert!(stdout.contains("\"verdict\": \"not checked\""));
+    assert!(!stdout.contains("\"verdict\": \"fails\""));
+}

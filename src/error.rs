@@ -75,6 +75,23 @@ pub enum Error {
         /// The value, written out.
         value: String,
     },
+    /// A matrix given as a rigid motion is not one: its last row is not (0, 0, 0, 1), or its
+    /// 3×3 block is not orthogonal, or has determinant −1 (a reflection).
+    NotRigid {
+        /// The matrix, written out (abbreviated when long).
+        matrix: String,
+        /// Which check failed, with the offending entry, and what a rigid motion needs.
+        reason: String,
+    },
+    /// A line or plane that cannot be made: a zero direction or normal, a moment not
+    /// orthogonal to the direction.
+    Degenerate {
+        /// What was asked for, with its inputs (`"the line through (1, 2, 3) with direction
+        /// (0, 0, 0)"`).
+        what: String,
+        /// What is wrong and what to do, as the rest of a sentence that starts with `what`.
+        reason: String,
+    },
     /// A field or a value grew past the configured [`Limits`](crate::scalar::Limits) (or past
     /// a fixed bound of this version).
     LimitExceeded {
@@ -223,6 +240,10 @@ impl fmt::Display for Error {
                 f,
                 "{value} is not a unit (its norm is not 1); normalise it first"
             ),
+            Error::NotRigid { matrix, reason } => {
+                write!(f, "the matrix {matrix} is not a rigid motion: {reason}")
+            }
+            Error::Degenerate { what, reason } => write!(f, "{what} {reason}"),
             Error::LimitExceeded {
                 value,
                 field,

@@ -4,6 +4,7 @@ mod errors;
 mod generators;
 mod json_names;
 mod laws;
+mod matrices_lines;
 mod paper;
 mod real;
 mod real_canonical;

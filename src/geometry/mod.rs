@@ -9,7 +9,11 @@
 //! | "first a, then b" | b · a | [`compose`] |
 //! | moving a point | ξ' = α ξ α̃ (α̃ the combined conjugate) | [`transform`], [`transform_point`] |
 //! | the three conjugates | ᾱ, α̂, α̃ | [`conjugate`] |
-//! | inverse, unit | ᾱ (α ᾱ)⁻¹, α / ‖α‖ | [`inverse`], [`normalize`] |
+//! | inverse, unit | ᾱ (α ᾱ)⁻¹, α / ‖α‖ | [`inverse`], [`normalize`], [`normalize_f64`] |
+//! | the 4×4 matrix [[R, t], [0, 1]], and back | R from r, t = 2 d r̄ | [`to_matrix`], [`from_matrix`], [`rotation_matrix`], [`rotor_from_matrix`] |
+//! | Plücker line (d, m = p × d) | the dual vector d + ε m, moved by α (d + εm) ᾱ | [`Line`], [`transform_line`], [`distance_squared_to_line`], [`common_perpendicular`] |
+//! | plane n · x = offset | n' = R n, offset' = offset + n' · t | [`Plane`], [`transform_plane`] |
+//! | q and −q, the inverse motion | one motion | [`same_motion`], [`canonical_sign`], [`inverse_transform_point`] |
 //!
 //! # Traced variants
 //! Each algorithm is written once, as `*_with(…, names, trace)`: it reports every value it
@@ -23,22 +27,38 @@
 //! that does not contain them answers with a typed error that says what is needed.
 
 mod angle;
+mod line;
+mod matrix;
 mod motion;
 pub mod names;
+mod plane;
 mod point;
+mod renormalize;
 mod rotation;
+mod same;
 mod unit;
+mod vec3;
 
 pub use angle::Angle;
+pub use line::{
+    CommonPerpendicular, Line, common_perpendicular, distance_squared_to_line, distance_to_line,
+    transform_line, transform_line_with,
+};
+pub use matrix::{
+    Matrix3, Matrix4, from_matrix, rotation_matrix, rotor_from_matrix, to_matrix, to_matrix_with,
+};
 pub use motion::{
     compose, compose_with, conjugate, conjugate_accent, conjugate_with, product, product_with,
     rotation_about, rotation_about_with, sandwich_with, transform, transform_point,
     transform_point_with, transform_with, translation, translation_with,
 };
+pub use plane::{Plane, transform_plane, transform_plane_with};
 pub use point::{is_point, point, point_coords, point_coords_with, point_with};
+pub use renormalize::normalize_f64;
 pub use rotation::{
     normalize_axis, rotation, rotation_cos_sin_half, rotation_cos_sin_half_with, rotation_with,
 };
+pub use same::{canonical_sign, inverse_transform_point, same_motion, same_motion_within};
 pub use unit::{inverse, inverse_with, normalize, normalize_with};
 
 /// The error of the first invalid coefficient (see [`Ring::check`](crate::Ring::check)): every
@@ -60,6 +80,43 @@ pub(crate) fn in_context(e: crate::Error, what: impl FnOnce() -> String) -> crat
         Error::ZeroAxis | Error::NotUnit { .. } | Error::Context { .. } => e,
         e => e.context(what()),
     }
+}
+
+/// `Ok` for a unit dual quaternion; for an exact scalar otherwise [`Error::NotUnit`]
+/// saying which of the two conditions failed: r r̄ = 1, or
+/// r d̄ + d r̄ = 0 (the dual part orthogonal to the real part). `f64` is not checked (a rounded
+/// motion is seldom exactly a unit; [`normalize_f64`] makes one as near as `f64` can).
+pub(crate) fn require_unit<T: crate::Ring>(alpha: &crate::DualQuaternion<T>) -> crate::Result<()> {
+    check_all(alpha.coefficient_refs())?;
+    if !T::is_exact() {
+        return Ok(());
+    }
+    let motion = || {
+        let c = alpha.coefficient_refs().map(|c| c.describe());
+        format!("the motion ({})", c.join(", "))
+    };
+    let norm = alpha.real.norm_squared();
+    if !norm.is_one() {
+        return Err(crate::Error::NotUnit {
+            value: format!(
+                "{}, whose real part r has r r̄ = {} (not 1),",
+                motion(),
+                norm.describe()
+            ),
+        });
+    }
+    let cross_terms = alpha.real.dot(&alpha.dual).double();
+    if !cross_terms.is_zero() {
+        return Err(crate::Error::NotUnit {
+            value: format!(
+                "{}, whose dual part d is not orthogonal to its real part r \
+                 (r d̄ + d r̄ = {}, not 0),",
+                motion(),
+                cross_terms.describe()
+            ),
+        });
+    }
+    Ok(())
 }
 
 /// `(1, 2, 3)`: a vector in messages.

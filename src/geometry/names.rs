@@ -44,6 +44,16 @@ pub const SUB_1: Symbol = Symbol::from_static("1", "1");
 pub const SUB_2: Symbol = Symbol::from_static("2", "2");
 /// The subscript u (unit).
 pub const SUB_U: Symbol = Symbol::from_static("u", "u");
+/// H, a homogeneous 4×4 matrix.
+pub const H: Symbol = Symbol::from_static("H", "H");
+/// R, a 3×3 rotation matrix.
+pub const R: Symbol = Symbol::from_static("R", "R");
+/// t, the translation of a motion.
+pub const VECTOR_T: Symbol = Symbol::from_static("t", "t");
+/// L, a Plücker line.
+pub const L: Symbol = Symbol::from_static("L", "L");
+/// Π, a plane.
+pub const PLANE: Symbol = Symbol::spelled(r"\Pi", "Pi", "Π");
 /// α⁻¹.
 pub const ALPHA_INV: Symbol = Symbol::spelled(r"\alpha^{-1}", "alpha_inv", "α⁻¹");
 
@@ -89,3 +99,14 @@ pub static ROTATION_COS_SIN_HALF: Names<3> =
 /// α_r (the rotation about the axis through the origin), α_p and α_{−p} (the translations by p
 /// and −p).
 pub static ROTATION_ABOUT: Names<3> = Names::new(l(ALPHA), [l(U), l(PHI), l(P)]);
+/// `to_matrix`: H from α; the steps inside are named R (the rotation matrix) and t (the
+/// translation).
+pub static TO_MATRIX: Names<1> = Names::new(l(H), [l(ALPHA)]);
+/// `transform_line`: L̃ from α and L.
+pub static TRANSFORM_LINE: Names<2> =
+    Names::new(Label::accented(Accent::Tilde, L, None), [l(ALPHA), l(L)]);
+/// `transform_plane`: Π̃ from α and Π.
+pub static TRANSFORM_PLANE: Names<2> = Names::new(
+    Label::accented(Accent::Tilde, PLANE, None),
+    [l(ALPHA), l(PLANE)],
+);

@@ -66,6 +66,23 @@ pub fn value_formula<T: ToFormula>(value: &Value<T>, layout: Layout) -> Formula 
         Value::DualQuaternion(dq) => dual_quaternion_formula(dq, layout),
         Value::Vector(v) => Formula::tuple(Delim::Round, v.iter().map(ToFormula::to_formula)),
         Value::Point(p) => Formula::tuple(Delim::Square, p.iter().map(ToFormula::to_formula)),
+        Value::Line { direction, moment } => Formula::tuple(
+            Delim::Round,
+            [direction, moment]
+                .map(|v| Formula::tuple(Delim::Round, v.iter().map(ToFormula::to_formula))),
+        ),
+        Value::Plane { normal, offset } => Formula::tuple(
+            Delim::Round,
+            [
+                Formula::tuple(Delim::Round, normal.iter().map(ToFormula::to_formula)),
+                offset.to_formula(),
+            ],
+        ),
+        Value::Matrix(rows) => Formula::tuple(
+            Delim::Square,
+            rows.iter()
+                .map(|row| Formula::tuple(Delim::Square, row.iter().map(ToFormula::to_formula))),
+        ),
         Value::Angle { numer, denom } => angle_formula(*numer, *denom),
     }
 }
@@ -86,6 +103,17 @@ fn named_value<'a, T: ToFormula>(
         }
         Value::Vector(v) => Value::Vector(v.each_ref().map(n)),
         Value::Point(v) => Value::Point(v.each_ref().map(n)),
+        Value::Line { direction, moment } => Value::Line {
+            direction: direction.each_ref().map(n),
+            moment: moment.each_ref().map(n),
+        },
+        Value::Plane { normal, offset } => Value::Plane {
+            normal: normal.each_ref().map(n),
+            offset: n(offset),
+        },
+        Value::Matrix(rows) => {
+            Value::Matrix(rows.iter().map(|row| row.iter().map(n).collect()).collect())
+        }
         Value::Angle { numer, denom } => Value::Angle {
             numer: *numer,
             denom: *denom,

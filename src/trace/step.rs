@@ -87,6 +87,23 @@ pub enum Value<T> {
     Vector([T; 3]),
     /// A point `[x, y, z]`.
     Point([T; 3]),
+    /// A Plücker line: its direction `d` and its moment `m = p × d` (`p` any point on it).
+    Line {
+        /// The direction `d`.
+        direction: [T; 3],
+        /// The moment `m = p × d`.
+        moment: [T; 3],
+    },
+    /// A plane `n · x = offset`.
+    Plane {
+        /// The normal `n`.
+        normal: [T; 3],
+        /// The offset: `n · x` for every point `x` of the plane.
+        offset: T,
+    },
+    /// A matrix, row by row (every row has the same length): a 3×3 rotation matrix, a 4×4
+    /// homogeneous matrix.
+    Matrix(Vec<Vec<T>>),
     /// The exact angle `numer·π/denom`.
     Angle {
         /// The numerator `p` of `p·π/q`.
@@ -98,7 +115,8 @@ pub enum Value<T> {
 
 impl<T> Value<T> {
     /// References to the scalar coefficients in their canonical order (a dual quaternion's
-    /// `[1, i, j, k, ε, εi, εj, εk]`); empty for an angle.
+    /// `[1, i, j, k, ε, εi, εj, εk]`; a line's direction then moment, a plane's normal then
+    /// offset, a matrix's entries row by row); empty for an angle.
     #[must_use]
     pub fn coefficients(&self) -> Vec<&T> {
         match self {
@@ -107,12 +125,15 @@ impl<T> Value<T> {
             Value::Quaternion(q) => q.coefficient_refs().to_vec(),
             Value::DualQuaternion(dq) => dq.coefficient_refs().to_vec(),
             Value::Vector(v) | Value::Point(v) => v.iter().collect(),
+            Value::Line { direction, moment } => direction.iter().chain(moment).collect(),
+            Value::Plane { normal, offset } => normal.iter().chain([offset]).collect(),
+            Value::Matrix(rows) => rows.iter().flatten().collect(),
             Value::Angle { .. } => Vec::new(),
         }
     }
 
     /// The kind of value, as JSON names it: `scalar`, `dual`, `quaternion`, `dual_quaternion`,
-    /// `vector`, `point`, `angle`.
+    /// `vector`, `point`, `line`, `plane`, `matrix`, `angle`.
     #[must_use]
     pub fn kind(&self) -> &'static str {
         match self {
@@ -122,6 +143,9 @@ impl<T> Value<T> {
             Value::DualQuaternion(_) => "dual_quaternion",
             Value::Vector(_) => "vector",
             Value::Point(_) => "point",
+            Value::Line { .. } => "line",
+            Value::Plane { .. } => "plane",
+            Value::Matrix(_) => "matrix",
             Value::Angle { .. } => "angle",
         }
     }
@@ -161,6 +185,16 @@ pub enum Operation {
     ReadBack,
     /// A point moved by a motion directly (without the two products of the sandwich).
     TransformPoint,
+    /// The 3×3 rotation matrix of a motion's real part.
+    RotationMatrix,
+    /// The translation t = 2 d r̄ of a unit motion r + εd.
+    MotionTranslation,
+    /// The 4×4 homogeneous matrix [[R, t], [0, 1]] of a motion.
+    HomogeneousMatrix,
+    /// A Plücker line moved by a motion.
+    TransformLine,
+    /// A plane moved by a motion.
+    TransformPlane,
 }
 
 impl Operation {
@@ -185,6 +219,11 @@ impl Operation {
             Operation::Normalisation => "normalisation",
             Operation::ReadBack => "read_back",
             Operation::TransformPoint => "transform_point",
+            Operation::RotationMatrix => "rotation_matrix",
+            Operation::MotionTranslation => "motion_translation",
+            Operation::HomogeneousMatrix => "homogeneous_matrix",
+            Operation::TransformLine => "transform_line",
+            Operation::TransformPlane => "transform_plane",
         }
     }
 
@@ -211,6 +250,13 @@ impl Operation {
             Operation::Normalisation => "unit dual quaternion α / ‖α‖",
             Operation::ReadBack => "the point read back from the εi, εj, εk coefficients",
             Operation::TransformPoint => "the point moved by the motion",
+            Operation::RotationMatrix => "rotation matrix of the real part r",
+            Operation::MotionTranslation => "translation t = 2 d r̄ of the motion r + εd",
+            Operation::HomogeneousMatrix => "homogeneous matrix [[R, t], [0, 1]]",
+            Operation::TransformLine => {
+                "the line moved: d' = R d, m' = R m + t × d' (the sandwich α (d + εm) ᾱ)"
+            }
+            Operation::TransformPlane => "the plane moved: n' = R n, offset' = offset + n'·t",
         }
     }
 }

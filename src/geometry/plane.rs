@@ -1,0 +1,207 @@
+//! Planes n · x = offset, moved by a motion exactly.
+
+use super::matrix::rotation_and_translation;
+use super::vec3::{dot, is_zero, mat_vec, normalized};
+use super::{Vector3, check_all, names, vector_text};
+use crate::algebra::DualQuaternion;
+use crate::error::{Error, Result};
+use crate::scalar::Ring;
+use crate::trace::{Names, NoTrace, Operation, Step, Trace, Value};
+
+/// The plane of the points x with `normal · x = offset` (`normal` ≠ 0).
+///
+/// Kept as given, not scaled to a unit normal: `(2n, 2·offset)` is the same plane as
+/// `(n, offset)` but a different value ([`Plane::is_same_plane`] compares planes).
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::Plane;
+/// use exactdq::rational;
+/// let z = |n| rational(n, 1);
+/// let p = Plane::through([z(1), z(2), z(3)], [z(0), z(0), z(2)])?; // z = 3
+/// assert_eq!(p.offset, z(6));
+/// assert!(p.contains(&[z(-7), z(5), z(3)]));
+/// assert!(Plane::new([z(0), z(0), z(0)], z(1)).is_err());
+/// # Ok::<(), exactdq::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct Plane<T> {
+    /// The normal n (not necessarily a unit vector).
+    pub normal: Vector3<T>,
+    /// The offset: n · x for every point x of the plane.
+    pub offset: T,
+}
+
+/// `Ok` when the normal of the plane is not zero (and every coefficient usable); `what`
+/// describes the plane for the message.
+fn require_normal<T: Ring>(normal: &Vector3<T>, what: impl FnOnce() -> String) -> Result<()> {
+    check_all(normal)?;
+    if is_zero(normal) {
+        return Err(Error::Degenerate {
+            what: what(),
+            reason: "has no normal: its normal is the zero vector; give a non-zero normal"
+                .to_owned(),
+        });
+    }
+    Ok(())
+}
+
+impl<T: Ring> Plane<T> {
+    /// The plane `normal · x = offset`.
+    ///
+    /// # Errors
+    /// [`Error::Degenerate`] when the normal is the zero vector.
+    pub fn new(normal: Vector3<T>, offset: T) -> Result<Plane<T>> {
+        offset.check()?;
+        require_normal(&normal, || {
+            format!(
+                "the plane with normal {} and offset {}",
+                vector_text(&normal),
+                offset.describe()
+            )
+        })?;
+        Ok(Plane { normal, offset })
+    }
+
+    /// The plane through `point` with the normal `normal`: offset = normal · point.
+    ///
+    /// # Errors
+    /// [`Error::Degenerate`] when the normal is the zero vector.
+    pub fn through(point: Vector3<T>, normal: Vector3<T>) -> Result<Plane<T>> {
+        check_all(&point)?;
+        require_normal(&normal, || {
+            format!(
+                "the plane through {} with normal {}",
+                vector_text(&point),
+                vector_text(&normal)
+            )
+        })?;
+        let offset = dot(&normal, &point);
+        offset.check()?;
+        Ok(Plane { normal, offset })
+    }
+
+    /// Whether `point` lies on the plane: normal · point = offset (exactly, for exact scalars).
+    #[must_use]
+    pub fn contains(&self, point: &Vector3<T>) -> bool {
+        dot(&self.normal, point) == self.offset
+    }
+
+    /// Whether `other` is the same plane (either orientation of the normal): its coordinates
+    /// (n, offset) are a non-zero multiple of this one's.
+    #[must_use]
+    pub fn is_same_plane(&self, other: &Plane<T>) -> bool {
+        // (n₁, o₁) ∥ (n₂, o₂) as 4-vectors: every 2×2 minor vanishes
+        let a: Vec<&T> = self.normal.iter().chain([&self.offset]).collect();
+        let b: Vec<&T> = other.normal.iter().chain([&other.offset]).collect();
+        (0..4).all(|i| (i + 1..4).all(|j| a[i].mul_ref(b[j]) == a[j].mul_ref(b[i])))
+    }
+}
+
+/// The plane `plane` moved by the unit dual quaternion `alpha` (rotation R, translation t):
+/// n' = R n and offset' = offset + n' · t, exactly, so a point on the plane moves to a point on
+/// the moved plane.
+///
+/// # Errors
+/// [`Error::NotUnit`] when, for an exact scalar, `alpha` is not a unit (as
+/// [`to_matrix`](super::to_matrix)); [`Error::Degenerate`] for a zero normal.
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::{transform_plane, translation, Plane};
+/// use exactdq::rational;
+/// let z = |n| rational(n, 1);
+/// let floor = Plane::new([z(0), z(0), z(1)], z(0))?; // z = 0
+/// let up = translation([z(5), z(0), z(2)]);
+/// assert_eq!(transform_plane(&up, &floor)?, Plane::new([z(0), z(0), z(1)], z(2))?);
+/// # Ok::<(), exactdq::Error>(())
+/// ```
+#[inline]
+pub fn transform_plane<T: Ring>(alpha: &DualQuaternion<T>, plane: &Plane<T>) -> Result<Plane<T>> {
+    transform_plane_with(alpha, plane, &names::TRANSFORM_PLANE, &mut NoTrace)
+}
+
+/// [`transform_plane`], recording the moved plane `Π̃ = (n', offset')` (`names`: Π̃ from
+/// `[α, Π]`).
+///
+/// # Errors
+/// As [`transform_plane`].
+pub fn transform_plane_with<T: Ring>(
+    alpha: &DualQuaternion<T>,
+    plane: &Plane<T>,
+    names: &Names<2>,
+    trace: &mut impl Trace<T>,
+) -> Result<Plane<T>> {
+    plane.offset.check()?;
+    require_normal(&plane.normal, || {
+        format!(
+            "the plane with normal {} and offset {}",
+            vector_text(&plane.normal),
+            plane.offset.describe()
+        )
+    })?;
+    let (r, t) = rotation_and_translation(alpha)?;
+    let normal = normalized(mat_vec(&r, &plane.normal));
+    let offset = plane.offset.clone() + &dot(&normal, &t);
+    check_all(normal.iter().chain([&offset]))?;
+    let out = Plane { normal, offset };
+    trace.step(|| {
+        Step::new(
+            names.out.clone(),
+            Operation::TransformPlane,
+            Value::Plane {
+                normal: out.normal.clone(),
+                offset: out.offset.clone(),
+            },
+        )
+        .with_inputs(names.inputs.clone())
+    });
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{rotation_cos_sin_half, transform_point, translation};
+    use crate::scalar::{Rational, rational};
+
+    fn v(c: [i64; 3]) -> Vector3<Rational> {
+        c.map(|n| rational(n, 1))
+    }
+
+    #[test]
+    fn points_on_the_plane_stay_on_it() {
+        let turn = rotation_cos_sin_half(v([1, 2, 2]), rational(5, 13), rational(12, 13)).unwrap();
+        let m = &translation(v([3, -1, 4])) * &turn;
+        let plane = Plane::through(v([1, 1, 1]), v([2, -3, 1])).unwrap();
+        let moved = transform_plane(&m, &plane).unwrap();
+        // three points of the plane: 2x − 3y + z = 0
+        for p in [v([1, 1, 1]), v([3, 2, 0]), v([0, 1, 3])] {
+            assert!(plane.contains(&p));
+            assert!(moved.contains(&transform_point(&m, p).unwrap()));
+        }
+        assert!(!moved.contains(&transform_point(&m, v([1, 1, 2])).unwrap()));
+        let scaled = Plane::new(
+            plane.normal.clone().map(|c| c * rational(-2, 1)),
+            rational(0, 1),
+        );
+        assert!(plane.is_same_plane(&scaled.unwrap()));
+        assert!(!plane.is_same_plane(&Plane::new(plane.normal.clone(), rational(1, 1)).unwrap()));
+    }
+
+    #[test]
+    fn a_zero_normal_is_a_typed_error() {
+        let e = Plane::through(v([1, 2, 3]), v([0, 0, 0])).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "the plane through (1, 2, 3) with normal (0, 0, 0) has no normal: its normal is \
+             the zero vector; give a non-zero normal"
+        );
+        let bad = Plane {
+            normal: v([0, 0, 0]),
+            offset: rational(1, 1),
+        };
+        let e = transform_plane(&translation(v([1, 0, 0])), &bad).unwrap_err();
+        assert!(matches!(e, Error::Degenerate { .. }));
+    }
+}

@@ -200,6 +200,7 @@ pub(crate) const TRACED: &[Builtin] = &[
     Builtin::Conj2,
     Builtin::Conj3,
     Builtin::Inv,
+    Builtin::Matrix,
 ];
 
 /// The builtin called `name` (or an alias).
@@ -523,7 +524,8 @@ fn apply<T: LangScalar>(
         }
         Builtin::Matrix => {
             let q = want_motion(a0, "matrix's argument", span)?;
-            let m = homogeneous_matrix(&q).map_err(math)?;
+            let names = names_for(&default_names::TO_MATRIX, labels, args, trace);
+            let m = geometry::to_matrix_with(&q, &names, trace).map_err(math)?;
             Value::Matrix {
                 rows: 4,
                 cols: 4,
@@ -545,57 +547,4 @@ fn apply<T: LangScalar>(
             }
         }
     })
-}
-
-/// The 4×4 homogeneous matrix of a unit dual quaternion.
-fn homogeneous_matrix<T: LangScalar>(q: &DualQuaternion<T>) -> crate::Result<[[T; 4]; 4]> {
-    if T::is_exact() && !q.is_unit() {
-        return Err(crate::Error::NotUnit {
-            value: format!(
-                "{} (its norm q·conj1(q) is {}, not 1; matrix needs a unit dual quaternion, \
-                 which every rotation, translation and product of them is)",
-                plain_dq(q),
-                crate::render::plain(&q.norm())
-            ),
-        });
-    }
-    let r = &q.real;
-    let (w, x, y, z) = (&r.w, &r.x, &r.y, &r.z);
-    let two = T::from_i64(2);
-    let m = |a: &T, b: &T| a.mul_ref(b);
-    let one = T::one();
-    let rot = [
-        [
-            one.clone() - &(m(y, y) + &m(z, z)).mul_ref(&two),
-            (m(x, y) - &m(w, z)).mul_ref(&two),
-            (m(x, z) + &m(w, y)).mul_ref(&two),
-        ],
-        [
-            (m(x, y) + &m(w, z)).mul_ref(&two),
-            one.clone() - &(m(x, x) + &m(z, z)).mul_ref(&two),
-            (m(y, z) - &m(w, x)).mul_ref(&two),
-        ],
-        [
-            (m(x, z) - &m(w, y)).mul_ref(&two),
-            (m(y, z) + &m(w, x)).mul_ref(&two),
-            one.clone() - &(m(x, x) + &m(y, y)).mul_ref(&two),
-        ],
-    ];
-    let t = (&q.dual * &r.conjugate()).vector().map(|c| c.mul_ref(&two));
-    let [r0, r1, r2] = rot;
-    let [t0, t1, t2] = t;
-    let row = |r: [T; 3], t: T| {
-        let [a, b, c] = r;
-        [a, b, c, t]
-    };
-    Ok([
-        row(r0, t0),
-        row(r1, t1),
-        row(r2, t2),
-        [T::zero(), T::zero(), T::zero(), one],
-    ])
-}
-
-fn plain_dq<T: LangScalar>(q: &DualQuaternion<T>) -> String {
-    crate::render::plain(q)
 }

@@ -158,7 +158,7 @@ impl<T: LangScalar> Value<T> {
         }
     }
 
-    /// The value as a derivation value (matrices have none yet).
+    /// The value as a derivation value (`None` for an angle past 64 bits).
     #[must_use]
     pub fn to_trace(&self) -> Option<crate::trace::Value<T>> {
         use crate::trace::Value as V;
@@ -172,7 +172,9 @@ impl<T: LangScalar> Value<T> {
             Value::Vector(x) => V::Vector(x.clone()),
             Value::Quaternion(q) => V::Quaternion(q.clone()),
             Value::DualQuaternion(q) => V::DualQuaternion(q.clone()),
-            Value::Matrix { .. } => return None,
+            Value::Matrix { cols, entries, .. } => {
+                V::Matrix(entries.chunks((*cols).max(1)).map(<[T]>::to_vec).collect())
+            }
         })
     }
 

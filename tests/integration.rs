@@ -3,6 +3,7 @@ mod derivation;
 mod errors;
 mod generators;
 mod json_names;
+mod latex_reader;
 mod laws;
 mod paper;
 mod real;

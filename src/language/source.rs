@@ -1,15 +1,573 @@
-//! A file: plain statements and book lines. (Being written.)
+//! A file: plain statements and math, in order.
+//!
+//! # How a file is split
+//!
+//! - Outside math, a line whose first word is `let`, `claim`, `print` or `accent` is a plain
+//!   statement (the plain syntax). Blank lines, and lines starting with `#` or `%`, are
+//!   skipped.
+//! - Math is delimited by `$…$`, `$$…$$`, `\[…\]`, `\(…\)` or an environment
+//!   `\begin{equation}…\end{equation}` (also `equation*`, `align`, `align*`, `gather`,
+//!   `gather*`, `multline`, `multline*`); it may span lines, and its inside is read by the
+//!   LaTeX reader (see the `latex` module: chains, rows, what is read). `\$` is a dollar sign,
+//!   not a delimiter; outside math a `%` starts a comment to the end of the line.
+//! - **Prose**: when the file holds any math delimiter, all other text outside the math is
+//!   prose and is ignored, so a page of a paper can be pasted as it is.
+//! - **Book lines**: when the file holds no delimiter at all, every other non-blank line is a
+//!   book line: one containing a backslash is read as LaTeX math, any other by the plain
+//!   reader (which reads a bare `A = B` as a chain).
+//! - A delimiter never closed is an error at the opener; so is a closer that closes nothing.
+//!   The input size and the number of statements are bounded by [`LanguageLimits`].
 
 use super::ast::Program;
-use super::error::LangError;
+use super::error::{ErrorKind, LangError};
 use super::limits::LanguageLimits;
+use super::span::Span;
+use super::{latex, plain};
 
-/// Reads a whole file.
+/// Reads a whole file: its plain statements and the book statements of its math, in order.
+///
+/// # Examples
+/// ```
+/// use exactdq::language::{LanguageLimits, StmtKind, parse_file};
+/// let src = "Let us consider the point $X = [4, 2, 2]$.\n\
+///            $$\\alpha_r = \\cos \\frac{\\varphi}{2} + \\sin \\frac{\\varphi}{2} u_1 i.$$\n";
+/// let program = parse_file(src, &LanguageLimits::default()).unwrap();
+/// assert_eq!(program.stmts.len(), 2);
+/// let StmtKind::Chain(parts) = &program.stmts[1].kind else { panic!() };
+/// assert_eq!(parts.len(), 2);
+/// assert_eq!(parts[0].span.text(src), r"\alpha_r");
+/// assert_eq!(program.stmts[1].line, 2);
+/// ```
 ///
 /// # Errors
-/// The first [`LangError`].
+/// The first [`LangError`]: a delimiter not closed, a statement the plain reader or the
+/// LaTeX reader rejects, or a limit passed.
 pub fn parse_file(source: &str, limits: &LanguageLimits) -> Result<Program, LangError> {
     limits.check_input(source)?;
-    let _ = (super::plain::parse_statement, super::latex::parse_math);
-    Ok(Program::default())
+    let mut stmts = Vec::new();
+    for seg in segments(source)? {
+        match seg.kind {
+            SegmentKind::Plain => {
+                stmts.push(plain::parse_statement(source, seg.span, seg.line, limits)?);
+            }
+            SegmentKind::Math => {
+                stmts.extend(latex::parse_math(source, seg.span, seg.line, limits)?);
+            }
+        }
+        if let Some(past) = stmts.get(limits.max_statements) {
+            return Err(LangError::new(
+                ErrorKind::Limit,
+                past.span,
+                format!(
+                    "the file has more than LanguageLimits::max_statements = {} statements",
+                    limits.max_statements
+                ),
+            )
+            .with_suggestion("split the file"));
+        }
+    }
+    Ok(Program { stmts })
+}
+
+/// What a [`Segment`] holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum SegmentKind {
+    /// A plain statement line.
+    Plain,
+    /// LaTeX math (delimiters removed).
+    Math,
+}
+
+/// A piece of a file for one of the readers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Segment {
+    /// Which reader reads it.
+    pub(crate) kind: SegmentKind,
+    /// The text (for math, the inside of the delimiters).
+    pub(crate) span: Span,
+    /// The line its text starts on.
+    pub(crate) line: usize,
+}
+
+const KEYWORDS: &[&str] = &["let", "claim", "print", "accent"];
+
+const MATH_ENVIRONMENTS: &[&str] = &[
+    "equation",
+    "equation*",
+    "align",
+    "align*",
+    "gather",
+    "gather*",
+    "multline",
+    "multline*",
+];
+
+/// The plain statements and math segments of `source`, in order (see the module docs).
+///
+/// # Errors
+/// A delimiter that is never closed (at the opener), or a closer that closes nothing.
+pub(crate) fn segments(source: &str) -> Result<Vec<Segment>, LangError> {
+    let (segs, delimited) = delimited_segments(source)?;
+    if delimited {
+        return Ok(segs);
+    }
+    Ok(lines(source)
+        .filter_map(|(span, line)| {
+            let text = span.text(source);
+            let kind = match classify(text) {
+                Line::Skip => return None,
+                Line::Plain => SegmentKind::Plain,
+                Line::Other if text.contains('\\') => SegmentKind::Math,
+                Line::Other => SegmentKind::Plain,
+            };
+            Some(Segment { kind, span, line })
+        })
+        .collect())
+}
+
+enum Line {
+    Skip,
+    Plain,
+    Other,
+}
+
+fn classify(trimmed: &str) -> Line {
+    if trimmed.is_empty() || trimmed.starts_with('#') || trimmed.starts_with('%') {
+        return Line::Skip;
+    }
+    let word_end = trimmed
+        .find(|c: char| !c.is_ascii_alphabetic())
+        .unwrap_or(trimmed.len());
+    let (word, rest) = trimmed.split_at(word_end);
+    let ends = rest.is_empty() || rest.starts_with(char::is_whitespace) || rest.starts_with('(');
+    if ends && KEYWORDS.contains(&word) {
+        Line::Plain
+    } else {
+        Line::Other
+    }
+}
+
+/// Every line as (span trimmed of whitespace, 1-based number).
+fn lines(source: &str) -> impl Iterator<Item = (Span, usize)> + '_ {
+    let mut start = 0;
+    source.split('\n').enumerate().map(move |(n, raw)| {
+        let lead = raw.len() - raw.trim_start().len();
+        let span = Span::new(start + lead, start + raw.trim_end().len().max(lead));
+        start += raw.len() + 1;
+        (span, n + 1)
+    })
+}
+
+/// How an open piece of math ends.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Closer {
+    Dollar,
+    DoubleDollar,
+    Bracket,
+    Paren,
+    Env(&'static str),
+}
+
+impl Closer {
+    fn spelling(self) -> String {
+        match self {
+            Closer::Dollar => "`$`".into(),
+            Closer::DoubleDollar => "`$$`".into(),
+            Closer::Bracket => "`\\]`".into(),
+            Closer::Paren => "`\\)`".into(),
+            Closer::Env(e) => format!("`\\end{{{e}}}`"),
+        }
+    }
+}
+
+struct Open {
+    closer: Closer,
+    opener: Span,
+    content: usize,
+    line: usize,
+}
+
+/// The segments of a file read with delimiters, and whether it has any.
+fn delimited_segments(source: &str) -> Result<(Vec<Segment>, bool), LangError> {
+    let mut segs = Vec::new();
+    let mut any = false;
+    let mut open: Option<Open> = None;
+    for (span, line) in lines(source) {
+        let text = span.text(source);
+        if open.is_none() {
+            match classify(text) {
+                Line::Skip => continue,
+                Line::Plain => {
+                    segs.push(Segment {
+                        kind: SegmentKind::Plain,
+                        span,
+                        line,
+                    });
+                    continue;
+                }
+                Line::Other => {}
+            }
+        }
+        let bytes = text.as_bytes();
+        let mut i = 0;
+        while let Some(&b) = bytes.get(i) {
+            let at = span.start + i;
+            let next = bytes.get(i + 1).copied();
+            match (b, &open) {
+                (b'%', _) => break,
+                (b'\\', _) if matches!(next, Some(b'$' | b'\\' | b'%')) => i += 2,
+                (b'\\', None) if matches!(next, Some(b'[' | b'(')) => {
+                    let closer = if next == Some(b'[') {
+                        Closer::Bracket
+                    } else {
+                        Closer::Paren
+                    };
+                    open = Some(Open {
+                        closer,
+                        opener: Span::new(at, at + 2),
+                        content: at + 2,
+                        line,
+                    });
+                    any = true;
+                    i += 2;
+                }
+                (b'\\', Some(o))
+                    if (next == Some(b']') && o.closer == Closer::Bracket)
+                        || (next == Some(b')') && o.closer == Closer::Paren) =>
+                {
+                    segs.push(close(o, at));
+                    open = None;
+                    i += 2;
+                }
+                (b'\\', None) if matches!(next, Some(b']' | b')')) => {
+                    return Err(closes_nothing(Span::new(at, at + 2)));
+                }
+                (b'\\', _) => {
+                    let (env, len) = environment(&text[i..]);
+                    match (env, &open) {
+                        (Some((true, e)), None) => {
+                            open = Some(Open {
+                                closer: Closer::Env(e),
+                                opener: Span::new(at, at + len),
+                                content: at + len,
+                                line,
+                            });
+                            any = true;
+                        }
+                        (Some((false, e)), Some(o)) if o.closer == Closer::Env(e) => {
+                            segs.push(close(o, at));
+                            open = None;
+                        }
+                        (Some((false, _)), None) => {
+                            return Err(closes_nothing(Span::new(at, at + len)));
+                        }
+                        _ => {}
+                    }
+                    i += len.max(1);
+                }
+                (b'$', None) => {
+                    let double = next == Some(b'$');
+                    let len = 1 + usize::from(double);
+                    open = Some(Open {
+                        closer: if double {
+                            Closer::DoubleDollar
+                        } else {
+                            Closer::Dollar
+                        },
+                        opener: Span::new(at, at + len),
+                        content: at + len,
+                        line,
+                    });
+                    any = true;
+                    i += len;
+                }
+                (b'$', Some(o)) if o.closer == Closer::Dollar => {
+                    segs.push(close(o, at));
+                    open = None;
+                    i += 1;
+                }
+                (b'$', Some(o)) if o.closer == Closer::DoubleDollar => {
+                    if next != Some(b'$') {
+                        return Err(LangError::syntax(
+                            Span::new(at, at + 1),
+                            "a single `$` inside `$$…$$`",
+                            "`$$` to end the display math",
+                        ));
+                    }
+                    segs.push(close(o, at));
+                    open = None;
+                    i += 2;
+                }
+                _ => i += 1,
+            }
+        }
+    }
+    if let Some(o) = open {
+        return Err(LangError::syntax(
+            o.opener,
+            format!("this {} is never closed", o.opener.text(source)),
+            o.closer.spelling(),
+        ));
+    }
+    Ok((segs, any))
+}
+
+fn close(o: &Open, at: usize) -> Segment {
+    Segment {
+        kind: SegmentKind::Math,
+        span: Span::new(o.content, at),
+        line: o.line,
+    }
+}
+
+fn closes_nothing(span: Span) -> LangError {
+    LangError::syntax(
+        span,
+        "this closes math that was never opened",
+        "an opener before it",
+    )
+}
+
+/// At a backslash: `\begin{env}` / `\end{env}` of a math environment as (is begin, env) and
+/// the length of the command; otherwise the length of the command name.
+fn environment(text: &str) -> (Option<(bool, &'static str)>, usize) {
+    let name_len = text
+        .get(1..)
+        .unwrap_or("")
+        .find(|c: char| !c.is_ascii_alphabetic())
+        .map_or(text.len(), |n| n + 1);
+    let name = text.get(1..name_len).unwrap_or("");
+    let begin = match name {
+        "begin" => true,
+        "end" => false,
+        _ => return (None, name_len.max(1)),
+    };
+    let rest = text.get(name_len..).unwrap_or("");
+    let spaces = rest.len() - rest.trim_start().len();
+    let Some(arg) = rest.trim_start().strip_prefix('{') else {
+        return (None, name_len);
+    };
+    // environment names are short: look no further, so that no line costs quadratic time
+    let Some(close) = arg.bytes().take(32).position(|b| b == b'}') else {
+        return (None, name_len);
+    };
+    match MATH_ENVIRONMENTS
+        .iter()
+        .find(|e| **e == arg.get(..close).unwrap_or("").trim())
+    {
+        Some(e) => (Some((begin, e)), name_len + spaces + close + 2),
+        None => (None, name_len),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+
+    use super::*;
+
+    /// Each segment as `P<line>:text` or `M<line>:text` (without the line unless `lines`).
+    fn shown(src: &str, lines: bool) -> Vec<String> {
+        segments(src)
+            .unwrap_or_else(|e| panic!("{}", e.render("t", src)))
+            .iter()
+            .map(|s| {
+                let kind = if s.kind == SegmentKind::Plain {
+                    "P"
+                } else {
+                    "M"
+                };
+                let line = if lines {
+                    s.line.to_string()
+                } else {
+                    String::new()
+                };
+                format!("{kind}{line}:{}", s.span.text(src))
+            })
+            .collect()
+    }
+
+    fn split(src: &str) -> Vec<String> {
+        shown(src, true)
+    }
+
+    fn texts(src: &str) -> Vec<String> {
+        shown(src, false)
+    }
+
+    fn err(src: &str) -> LangError {
+        segments(src).expect_err(src)
+    }
+
+    #[test]
+    fn prose_around_math_is_ignored() {
+        let src = r"The transformed point \tilde{X} has coordinates $[\tilde{\Xi}_2, \tilde{\Xi}_3]$, i.e. $\tilde{X} = [1, 2]$.";
+        assert_eq!(
+            texts(src),
+            [r"M:[\tilde{\Xi}_2, \tilde{\Xi}_3]", r"M:\tilde{X} = [1, 2]"]
+        );
+    }
+
+    #[test]
+    fn delimiters() {
+        let src = "a $x$ b $$y$$ c \\[z\\] d \\(w\\)\n\\begin{equation} u \\end{equation}\n\\begin{align*}\nv &= 1 \\\\\n&= 1\n\\end{align*}";
+        assert_eq!(
+            split(src),
+            [
+                "M1:x",
+                "M1:y",
+                "M1:z",
+                "M1:w",
+                "M2: u ",
+                "M3:\nv &= 1 \\\\\n&= 1\n",
+            ]
+        );
+        // `\$` is a dollar sign; `$a$$b$` is two inline maths
+        assert_eq!(texts(r"costs \$5: $a$$b$"), ["M:a", "M:b"]);
+        // a `%` comment hides a `$`, inside math too
+        assert_eq!(
+            texts("% $ not math\ntext % $ neither\n$x % $\n$"),
+            ["M:x % $\n"]
+        );
+        // `\begin{aligned}` is not a delimiter, and `\end{aligned}` does not close `$$`
+        assert_eq!(
+            texts(r"$$\begin{aligned} a \end{aligned}$$"),
+            [r"M:\begin{aligned} a \end{aligned}"]
+        );
+    }
+
+    #[test]
+    fn plain_statements_among_prose() {
+        let src = "# a $ comment\nlet a = 1\nSome prose, then $x = a$.\n  claim a = 1  \nprint(a)\nletter $y$\naccent \\hat = conj3";
+        assert_eq!(
+            split(src),
+            [
+                "P2:let a = 1",
+                "M3:x = a",
+                "P4:claim a = 1",
+                "P5:print(a)",
+                "M6:y",
+                "P7:accent \\hat = conj3",
+            ]
+        );
+    }
+
+    #[test]
+    fn book_lines_without_delimiters() {
+        let src = "let a = 1\r\n\\alpha = \\frac12\n\nb = 2\n# c\n% d\n   ";
+        assert_eq!(
+            split(src),
+            ["P1:let a = 1", "M2:\\alpha = \\frac12", "P4:b = 2",]
+        );
+    }
+
+    #[test]
+    fn unclosed_and_stray_delimiters() {
+        for (src, opener, expected) in [
+            ("text $x", "$", "`$`"),
+            ("$$ x $", "$", "`$$` to end the display math"),
+            ("a\n\\begin{align*} x", r"\begin{align*}", r"`\end{align*}`"),
+            ("\\[ x", r"\[", r"`\]`"),
+            ("x \\] y", r"\]", "an opener before it"),
+            ("\\end{equation}", r"\end{equation}", "an opener before it"),
+        ] {
+            let e = err(src);
+            assert_eq!(e.span.text(src), opener, "{src}");
+            assert_eq!(e.expected.as_deref(), Some(expected), "{src}");
+        }
+    }
+
+    #[test]
+    fn the_statement_limit() {
+        let limits = LanguageLimits {
+            max_statements: 2,
+            ..LanguageLimits::default()
+        };
+        let src = "$a$ and $b$, $c$";
+        let e = parse_file(src, &limits).expect_err("three statements");
+        assert_eq!(e.kind, ErrorKind::Limit);
+        assert_eq!(e.span.text(src), "c");
+        assert_eq!(parse_file("$a$ $b$", &limits).map(|p| p.stmts.len()), Ok(2));
+        let big = LanguageLimits {
+            max_input_bytes: 3,
+            ..LanguageLimits::default()
+        };
+        assert_eq!(
+            parse_file("$ab$", &big).map_err(|e| e.kind),
+            Err(ErrorKind::Limit)
+        );
+    }
+
+    #[test]
+    fn long_inputs_take_linear_time() {
+        let started = std::time::Instant::now();
+        for src in [
+            r"\begin{".repeat(100_000),
+            r"\\[".repeat(100_000),
+            "$x$".repeat(100_000),
+        ] {
+            let _ = segments(&src);
+        }
+        let many = "$x$ ".repeat(20_000);
+        let e = parse_file(&many, &LanguageLimits::default()).expect_err("too many");
+        assert_eq!(e.kind, ErrorKind::Limit);
+        assert!(started.elapsed().as_secs() < 10, "{:?}", started.elapsed());
+    }
+
+    const PIECES: &[&str] = &[
+        "$",
+        "$$",
+        r"\[",
+        r"\]",
+        r"\(",
+        r"\)",
+        r"\$",
+        r"\\",
+        r"\begin{equation}",
+        r"\end{equation}",
+        r"\begin{align*}",
+        r"\end{align*}",
+        r"\begin{aligned}",
+        r"\end",
+        r"\begin{",
+        "%",
+        r"\%",
+        "\n",
+        "\r\n",
+        " ",
+        "let ",
+        "claim",
+        "# ",
+        "x",
+        "é",
+        "=",
+        "\\",
+        "{",
+        "}",
+        "α",
+    ];
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(500))]
+
+        #[test]
+        fn segments_never_panic(ix in prop::collection::vec(0..PIECES.len(), 0..40)) {
+            let src: String = ix.into_iter().filter_map(|i| PIECES.get(i).copied()).collect();
+            match segments(&src) {
+                Ok(segs) => {
+                    let mut last = 0;
+                    for s in segs {
+                        prop_assert!(last <= s.span.start && s.span.start <= s.span.end);
+                        prop_assert!(s.span.end <= src.len());
+                        prop_assert!(src.is_char_boundary(s.span.start));
+                        prop_assert!(src.is_char_boundary(s.span.end));
+                        last = s.span.end;
+                    }
+                }
+                Err(e) => {
+                    prop_assert!(e.span.start <= e.span.end && e.span.end <= src.len());
+                }
+            }
+        }
+    }
 }

@@ -1,0 +1,693 @@
+//! The LaTeX parser: the tokens of one part of a chain (between two top-level `=`) to an
+//! [`Expr`]. Every recursion passes a depth and goes through `atom`, which checks it against
+//! [`LanguageLimits::max_depth`]; the functions on the recursive path keep their frames small
+//! (errors boxed, rare work in separate functions), so that the deepest input the limit
+//! allows fits a 2 MiB thread stack in a debug build.
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Pow};
+
+use super::super::ast::{Constant, Expr, ExprKind, MulOp};
+use super::super::error::{ErrorKind, LangError};
+use super::super::limits::LanguageLimits;
+use super::super::names::Name;
+use super::super::span::Span;
+use super::lexer::{Tok, Token};
+use crate::formula::Accent;
+
+/// The expression in `toks` (all of them); `end` is where "expected more" errors point.
+pub(super) fn parse_part(
+    src: &str,
+    toks: &[Token],
+    end: usize,
+    limits: &LanguageLimits,
+) -> Result<Expr, LangError> {
+    let mut p = Parser {
+        src,
+        toks,
+        pos: 0,
+        end,
+        limits,
+    };
+    let e = p.sum(0).map_err(|e| *e)?;
+    match p.toks.get(p.pos) {
+        None => Ok(e),
+        Some(t) => Err(p.unexpected(*t, "an operator or the end of the expression")),
+    }
+}
+
+/// Errors are boxed inside the parser: it recurses, and small results keep its frames small.
+type PResult<T> = Result<T, Box<LangError>>;
+
+fn fail<T>(e: LangError) -> PResult<T> {
+    Err(Box::new(e))
+}
+
+struct Parser<'a> {
+    src: &'a str,
+    toks: &'a [Token],
+    pos: usize,
+    end: usize,
+    limits: &'a LanguageLimits,
+}
+
+fn expr(kind: ExprKind, span: Span) -> Expr {
+    Expr::new(kind, span)
+}
+
+impl Parser<'_> {
+    fn peek(&self) -> Option<Tok> {
+        self.toks.get(self.pos).map(|t| t.tok)
+    }
+
+    fn peek_at(&self, n: usize) -> Option<Tok> {
+        self.toks.get(self.pos + n).map(|t| t.tok)
+    }
+
+    /// The span of the current token, or an empty span where the part ends.
+    fn here(&self) -> Span {
+        self.toks
+            .get(self.pos)
+            .map_or(Span::new(self.end, self.end), |t| t.span)
+    }
+
+    fn bump(&mut self) -> Option<Token> {
+        let t = self.toks.get(self.pos).copied();
+        self.pos += usize::from(t.is_some());
+        t
+    }
+
+    /// The span of the token just consumed.
+    fn last_span(&self) -> Span {
+        self.pos
+            .checked_sub(1)
+            .and_then(|i| self.toks.get(i))
+            .map_or(Span::new(self.end, self.end), |t| t.span)
+    }
+
+    fn unexpected(&self, t: Token, expected: &str) -> LangError {
+        match t.tok {
+            Tok::Eq => LangError::syntax(
+                t.span,
+                "an `=` inside brackets or braces cannot be checked",
+                expected,
+            )
+            .with_suggestion("claims are `=` at the top level of the math: `A = B = C`"),
+            _ => LangError::syntax(
+                t.span,
+                format!("unexpected `{}`", t.span.text(self.src)),
+                expected,
+            ),
+        }
+    }
+
+    /// An error at the current token (or the end): `expected` was wanted.
+    fn wanted(&self, expected: &str) -> LangError {
+        match self.toks.get(self.pos) {
+            Some(t) => self.unexpected(*t, expected),
+            None => LangError::syntax(self.here(), "the math ends too early", expected),
+        }
+    }
+
+    fn expect(&mut self, tok: Tok, opener: Span, expected: &str) -> PResult<Span> {
+        if self.peek() == Some(tok) {
+            return Ok(self.bump().map_or(opener, |t| t.span));
+        }
+        fail(self.wanted(expected))
+    }
+
+    fn starts_factor(&self) -> bool {
+        match self.peek() {
+            Some(
+                Tok::Digit(_)
+                | Tok::Letter(_)
+                | Tok::Greek(_)
+                | Tok::Const(_)
+                | Tok::LParen
+                | Tok::LBrack
+                | Tok::LBrace
+                | Tok::Cmd(_),
+            ) => true,
+            Some(Tok::Period) => matches!(self.peek_at(1), Some(Tok::Digit(_))),
+            _ => false,
+        }
+    }
+
+    /// Terms joined by `+` and `-`, each under its own signs.
+    fn sum(&mut self, depth: usize) -> PResult<Expr> {
+        let mut terms: Vec<(bool, Expr)> = Vec::new();
+        let mut minus = false;
+        loop {
+            let signs = self.signs(true);
+            let e = self.product(depth + signs.len())?;
+            terms.push((minus, negate(e, &signs)));
+            match self.peek() {
+                Some(Tok::Plus) => minus = false,
+                Some(Tok::Minus) => minus = true,
+                _ => break,
+            }
+            self.bump();
+        }
+        join(terms, ExprKind::Sum)
+    }
+
+    /// Factors joined by `\cdot`, `/` or juxtaposition; after an explicit operator a factor
+    /// may carry minus signs (`a \cdot -b`).
+    fn product(&mut self, depth: usize) -> PResult<Expr> {
+        let mut factors: Vec<(MulOp, Expr)> = Vec::new();
+        let mut op = MulOp::Implicit;
+        loop {
+            let signs = if op == MulOp::Implicit {
+                Vec::new()
+            } else {
+                self.signs(false)
+            };
+            let d = depth + signs.len();
+            let f = self.atom(d)?;
+            let f = self.superscript(f, d)?;
+            factors.push((op, negate(f, &signs)));
+            op = match self.peek() {
+                Some(Tok::Mul) => MulOp::Mul,
+                Some(Tok::Slash) => MulOp::Div,
+                _ if self.starts_factor() => {
+                    op = MulOp::Implicit;
+                    continue;
+                }
+                _ => break,
+            };
+            self.bump();
+        }
+        join(factors, ExprKind::Product)
+    }
+
+    /// The minus signs before a term (`+` and empty `{}` too when `term`, as in `{}+ x`).
+    fn signs(&mut self, term: bool) -> Vec<Span> {
+        let mut minuses = Vec::new();
+        loop {
+            match (self.peek(), self.peek_at(1)) {
+                (Some(Tok::Minus), _) => minuses.push(self.here()),
+                (Some(Tok::Plus), _) if term => {}
+                (Some(Tok::LBrace), Some(Tok::RBrace)) if term => {
+                    self.bump();
+                }
+                _ => return minuses,
+            }
+            self.bump();
+        }
+    }
+
+    fn power(&mut self, depth: usize) -> PResult<Expr> {
+        let base = self.atom(depth)?;
+        self.superscript(base, depth)
+    }
+
+    /// `base^exp`, if a `^` follows.
+    fn superscript(&mut self, base: Expr, depth: usize) -> PResult<Expr> {
+        match self.peek() {
+            Some(Tok::Caret) => {
+                self.bump();
+                let exp = self.exponent(depth + 1)?;
+                if self.peek() == Some(Tok::Caret) {
+                    return fail(
+                        LangError::syntax(self.here(), "a double superscript", "one `^` per base")
+                            .with_suggestion("put the inner power in braces: `{x^2}^3`"),
+                    );
+                }
+                let span = base.span.to(exp.span);
+                Ok(expr(ExprKind::Pow(Box::new(base), Box::new(exp)), span))
+            }
+            Some(Tok::Underscore) => fail(LangError::syntax(
+                self.here(),
+                "only a name takes a subscript here",
+                "a name before `_`",
+            )),
+            _ => Ok(base),
+        }
+    }
+
+    fn exponent(&mut self, depth: usize) -> PResult<Expr> {
+        match self.peek() {
+            Some(Tok::LBrace) => self.braced(depth),
+            Some(Tok::Digit(_) | Tok::Letter(_) | Tok::Greek(_) | Tok::Const(_)) => self.single(),
+            Some(Tok::Minus) => fail(
+                LangError::syntax(
+                    self.here(),
+                    "a negative exponent needs braces",
+                    "a digit, a letter or a braced exponent",
+                )
+                .with_suggestion("write `x^{-1}`"),
+            ),
+            _ => fail(self.wanted("a digit, a letter or a braced exponent `{…}`")),
+        }
+    }
+
+    /// A one-token argument (`\frac12`, `x^2`, `\sqrt3`, `\frac\pi2`), or a braced group.
+    fn argument(&mut self, depth: usize) -> PResult<Expr> {
+        match self.peek() {
+            Some(Tok::LBrace) => self.braced(depth),
+            Some(Tok::Digit(_) | Tok::Letter(_) | Tok::Greek(_) | Tok::Const(_)) => self.single(),
+            _ => fail(self.wanted("a braced argument `{…}` or a single digit or letter")),
+        }
+    }
+
+    /// One digit, letter (no subscript), Greek letter or constant.
+    fn single(&mut self) -> PResult<Expr> {
+        let Some(t) = self.bump() else {
+            return fail(self.wanted("a digit or a letter"));
+        };
+        Ok(match t.tok {
+            Tok::Digit(d) => expr(
+                ExprKind::Number(BigRational::from_integer(d.into())),
+                t.span,
+            ),
+            Tok::Letter(c) => letter(c, None, t.span),
+            Tok::Greek(g) => expr(ExprKind::Name(Name::new(g, None, None)), t.span),
+            Tok::Const(c) => expr(ExprKind::Constant(c), t.span),
+            _ => return fail(self.unexpected(t, "a digit or a letter")),
+        })
+    }
+
+    /// One atom; the one place that checks the depth (every recursion passes here).
+    fn atom(&mut self, depth: usize) -> PResult<Expr> {
+        self.deep(depth)?;
+        match self.peek() {
+            Some(Tok::LParen | Tok::LBrack) => self.bracket(depth + 1),
+            Some(Tok::LBrace) => self.braced(depth + 1),
+            Some(Tok::Cmd(name)) => self.command(name, depth + 1),
+            _ => self.leaf(),
+        }
+    }
+
+    #[inline(never)]
+    fn deep(&self, depth: usize) -> PResult<()> {
+        Ok(self.limits.check_depth(depth, self.here())?)
+    }
+
+    /// A number, a name or a constant.
+    #[inline(never)]
+    fn leaf(&mut self) -> PResult<Expr> {
+        let Some(t) = self.toks.get(self.pos).copied() else {
+            return fail(self.wanted("an expression"));
+        };
+        match t.tok {
+            Tok::Digit(_) | Tok::Period if self.starts_factor() => self.number(),
+            Tok::Letter(_) | Tok::Greek(_) => {
+                self.bump();
+                let sub = self.subscript()?;
+                let span = t.span.to(self.last_span());
+                Ok(match t.tok {
+                    Tok::Letter(c) => letter(c, sub.as_deref(), span),
+                    Tok::Greek(g) => expr(ExprKind::Name(Name::new(g, sub.as_deref(), None)), span),
+                    _ => return fail(self.unexpected(t, "a name")),
+                })
+            }
+            Tok::Const(c) => {
+                self.bump();
+                if self.peek() == Some(Tok::Underscore) {
+                    return fail(LangError::syntax(
+                        self.here(),
+                        "the constants ε and π take no subscript",
+                        "an operator",
+                    ));
+                }
+                Ok(expr(ExprKind::Constant(c), t.span))
+            }
+            _ => fail(self.unexpected(t, "an expression")),
+        }
+    }
+
+    /// Digits, optionally `.` and digits: an exact rational.
+    fn number(&mut self) -> PResult<Expr> {
+        let start = self.here();
+        let mut digits = String::new();
+        let mut frac = 0usize;
+        let mut seen_point = false;
+        loop {
+            match (self.peek(), self.peek_at(1)) {
+                (Some(Tok::Digit(d)), _) => {
+                    digits.push(char::from(b'0' + d));
+                    frac += usize::from(seen_point);
+                }
+                (Some(Tok::Period), Some(Tok::Digit(_))) if !seen_point => seen_point = true,
+                _ => break,
+            }
+            self.bump();
+        }
+        let span = start.to(self.last_span());
+        if digits.len() > self.limits.max_digits {
+            return fail(LangError::new(
+                ErrorKind::Limit,
+                span,
+                format!(
+                    "the number has {} digits, past the limit LanguageLimits::max_digits = {}",
+                    digits.len(),
+                    self.limits.max_digits
+                ),
+            ));
+        }
+        let n = BigInt::parse_bytes(digits.as_bytes(), 10).unwrap_or_default();
+        let d = Pow::pow(BigInt::from(10u8), frac);
+        let value = if d.is_one() {
+            BigRational::from_integer(n)
+        } else {
+            BigRational::new(n, d)
+        };
+        Ok(expr(ExprKind::Number(value), span))
+    }
+
+    /// `_x`, `_1`, `_\alpha`, `_{12}`, `_{t,1}`: the subscript as [`Name::new`] reads it.
+    fn subscript(&mut self) -> PResult<Option<String>> {
+        if self.peek() != Some(Tok::Underscore) {
+            return Ok(None);
+        }
+        self.bump();
+        let what = "a subscript of letters, digits and Greek letters";
+        let mut sub = String::new();
+        let braced = self.peek() == Some(Tok::LBrace);
+        if braced {
+            self.bump();
+        }
+        loop {
+            let Some(t) = self.bump() else {
+                return fail(self.wanted(what));
+            };
+            match t.tok {
+                Tok::Digit(d) => sub.push(char::from(b'0' + d)),
+                Tok::Letter(c) => sub.push(c),
+                Tok::Greek(g) => sub.push_str(g),
+                Tok::Comma if braced && !sub.is_empty() => sub.push(','),
+                Tok::RBrace if braced && !sub.is_empty() => break,
+                _ => return fail(self.unexpected(t, what)),
+            }
+            if !braced {
+                break;
+            }
+        }
+        if self.peek() == Some(Tok::Underscore) {
+            return fail(
+                LangError::syntax(self.here(), "a double subscript", "one `_` per name")
+                    .with_suggestion("write the subscripts together in braces: `x_{12}`"),
+            );
+        }
+        Ok(Some(sub))
+    }
+
+    /// `( … )` or `[ … ]`: a group, or a [`ExprKind::Tuple`] when it holds commas.
+    fn bracket(&mut self, depth: usize) -> PResult<Expr> {
+        let Some(open) = self.bump() else {
+            return fail(self.wanted("`(`"));
+        };
+        let (close, what) = if open.tok == Tok::LBrack {
+            (Tok::RBrack, "`,` or `]`")
+        } else {
+            (Tok::RParen, "`,` or `)`")
+        };
+        let mut items = vec![self.sum(depth)?];
+        while self.peek() == Some(Tok::Comma) {
+            self.bump();
+            items.push(self.sum(depth)?);
+        }
+        let end = self.expect(close, open.span, what)?;
+        let span = open.span.to(end);
+        if items.len() == 1
+            && let Some(mut e) = items.pop()
+        {
+            e.span = span;
+            return Ok(e);
+        }
+        Ok(expr(ExprKind::Tuple(items), span))
+    }
+
+    /// `{ … }`: a group.
+    fn braced(&mut self, depth: usize) -> PResult<Expr> {
+        let open = self.here();
+        self.expect(Tok::LBrace, open, "`{`")?;
+        if self.peek() == Some(Tok::RBrace) {
+            return Err(self.brace_error(open));
+        }
+        let mut e = self.sum(depth)?;
+        if self.peek() == Some(Tok::Comma) {
+            return Err(self.brace_error(open));
+        }
+        let end = self.expect(Tok::RBrace, open, "`}`")?;
+        e.span = open.to(end);
+        Ok(e)
+    }
+
+    /// An empty `{}`, or a comma inside braces.
+    #[cold]
+    #[inline(never)]
+    fn brace_error(&self, open: Span) -> Box<LangError> {
+        Box::new(if self.peek() == Some(Tok::RBrace) {
+            LangError::syntax(
+                open.to(self.here()),
+                "an empty group `{}`",
+                "an expression inside the braces",
+            )
+        } else {
+            LangError::syntax(self.here(), "a comma inside `{ }`", "`}`")
+                .with_suggestion("write a vector in `( )` or `[ ]`: `(1, 2, 3)`")
+        })
+    }
+
+    /// A command: each kind in its own function, so that this frame, on every recursion
+    /// through a command, stays small.
+    fn command(&mut self, name: &'static str, depth: usize) -> PResult<Expr> {
+        let cs = self.here();
+        self.bump();
+        match name {
+            "frac" | "dfrac" | "tfrac" | "cfrac" => self.fraction(cs, depth),
+            "sqrt" => self.root(cs, depth),
+            "cos" | "sin" => self.trig(name, cs, depth),
+            "bar" | "overline" => self.accented(Accent::Bar, cs),
+            "hat" | "widehat" => self.accented(Accent::Hat, cs),
+            "tilde" | "widetilde" => self.accented(Accent::Tilde, cs),
+            "mathrm" | "operatorname" => self.word(cs, depth),
+            _ => self.decorated(cs, depth),
+        }
+    }
+
+    /// `\frac{a}{b}`: a/b.
+    fn fraction(&mut self, cs: Span, depth: usize) -> PResult<Expr> {
+        let num = self.argument(depth)?;
+        let den = self.argument(depth)?;
+        let span = cs.to(self.last_span());
+        Ok(expr(
+            ExprKind::Product(Box::new(num), vec![(MulOp::Div, den)]),
+            span,
+        ))
+    }
+
+    /// `\sqrt{x}`; `\sqrt[n]{x}` is an error.
+    fn root(&mut self, cs: Span, depth: usize) -> PResult<Expr> {
+        if self.peek() == Some(Tok::LBrack) {
+            let close = self
+                .toks
+                .get(self.pos..)
+                .unwrap_or(&[])
+                .iter()
+                .find(|t| t.tok == Tok::RBrack)
+                .map_or(self.here(), |t| t.span);
+            return fail(
+                LangError::syntax(
+                    self.here().to(close),
+                    "only square roots can be taken",
+                    "`\\sqrt{…}`",
+                )
+                .with_suggestion("write `\\sqrt{…}` without the `[n]`"),
+            );
+        }
+        let x = self.argument(depth)?;
+        Ok(call("sqrt", cs, vec![x]))
+    }
+
+    /// `\vec`, `\mathbf`, `\boldsymbol`, `\bm`, `\mathit`: the decoration is dropped.
+    fn decorated(&mut self, cs: Span, depth: usize) -> PResult<Expr> {
+        let mut e = self.argument(depth)?;
+        if let ExprKind::Name(n) = &e.kind
+            && n.sub.is_none()
+            && let Some(sub) = self.subscript()?
+        {
+            e.kind = ExprKind::Name(Name::new(&n.base, Some(&sub), n.accent));
+        }
+        e.span = cs.to(self.last_span());
+        Ok(e)
+    }
+
+    /// `\cos x`, `\sin \frac{\varphi}{2}`, `\sin^2 x`, `\sin(x)`: the argument is the next atom.
+    fn trig(&mut self, name: &'static str, cs: Span, depth: usize) -> PResult<Expr> {
+        let exp = if self.peek() == Some(Tok::Caret) {
+            self.bump();
+            Some(self.exponent(depth)?)
+        } else {
+            None
+        };
+        if !self.starts_factor() {
+            return fail(self.wanted(&format!(
+                "the argument of `\\{name}`, such as `\\frac{{\\varphi}}{{2}}` or `(x)`"
+            )));
+        }
+        let arg = match self.peek() {
+            Some(Tok::LParen | Tok::LBrack) => self.bracket(depth + 1)?,
+            _ => self.power(depth)?,
+        };
+        let c = call(name, cs, vec![arg]);
+        Ok(match exp {
+            None => c,
+            Some(exp) => {
+                let span = c.span.to(exp.span);
+                expr(ExprKind::Pow(Box::new(c), Box::new(exp)), span)
+            }
+        })
+    }
+
+    /// `\hat{x}`, `\bar\alpha`, `\tilde{\alpha}_r`, `\tilde{\alpha_r}`.
+    fn accented(&mut self, accent: Accent, cs: Span) -> PResult<Expr> {
+        let what = "one name under the accent, such as `\\hat{\\alpha}_t`";
+        let braced = self.peek() == Some(Tok::LBrace);
+        if braced {
+            self.bump();
+        }
+        let base = match self.peek() {
+            Some(Tok::Letter(c)) => c.to_string(),
+            Some(Tok::Greek(g)) => g.to_string(),
+            _ => return fail(self.wanted(what)),
+        };
+        self.bump();
+        let mut sub = None;
+        if braced {
+            sub = self.subscript()?;
+            self.expect(Tok::RBrace, cs, "`}`")?;
+        }
+        if let Some(outer) = self.subscript()? {
+            if sub.is_some() {
+                return fail(LangError::syntax(
+                    self.last_span(),
+                    "a double subscript",
+                    "one `_` per name",
+                ));
+            }
+            sub = Some(outer);
+        }
+        let span = cs.to(self.last_span());
+        Ok(expr(
+            ExprKind::Name(Name::new(&base, sub.as_deref(), Some(accent))),
+            span,
+        ))
+    }
+
+    /// `\mathrm{rot}`, `\operatorname{rotation}`: a multi-letter name, a call when `(` follows.
+    fn word(&mut self, cs: Span, depth: usize) -> PResult<Expr> {
+        let what = "a word of letters and digits, such as `\\mathrm{rot}`";
+        self.expect(Tok::LBrace, cs, "`{` after the command")?;
+        let mut word = String::new();
+        let mut word_span: Option<Span> = None;
+        loop {
+            let Some(t) = self.bump() else {
+                return fail(self.wanted(what));
+            };
+            match t.tok {
+                Tok::Letter(c) => word.push(c),
+                Tok::Digit(d) if !word.is_empty() => word.push(char::from(b'0' + d)),
+                Tok::RBrace if !word.is_empty() => break,
+                _ => return fail(self.unexpected(t, what)),
+            }
+            word_span = Some(word_span.map_or(t.span, |s| s.to(t.span)));
+        }
+        let word_span = word_span.unwrap_or(cs);
+        let sub = self.subscript()?;
+        let span = cs.to(self.last_span());
+        let mut letters = word.chars();
+        if let (Some(c), None) = (letters.next(), letters.next()) {
+            return Ok(letter(c, sub.as_deref(), span));
+        }
+        if sub.is_none() && self.peek() == Some(Tok::LParen) {
+            let open = self.here();
+            self.bump();
+            let mut args = Vec::new();
+            if self.peek() != Some(Tok::RParen) {
+                args.push(self.sum(depth)?);
+                while self.peek() == Some(Tok::Comma) {
+                    self.bump();
+                    args.push(self.sum(depth)?);
+                }
+            }
+            let end = self.expect(Tok::RParen, open, "`,` or `)`")?;
+            return Ok(expr(
+                ExprKind::Call {
+                    name: word,
+                    name_span: word_span,
+                    args,
+                },
+                cs.to(end),
+            ));
+        }
+        Ok(expr(
+            ExprKind::Name(Name::new(&word, sub.as_deref(), None)),
+            span,
+        ))
+    }
+}
+
+/// A Latin letter: `i`, `j`, `k`, `e` without a subscript are constants, others names.
+fn letter(c: char, sub: Option<&str>, span: Span) -> Expr {
+    let constant = match (c, sub) {
+        ('i', None) => Some(Constant::I),
+        ('j', None) => Some(Constant::J),
+        ('k', None) => Some(Constant::K),
+        ('e', None) => Some(Constant::Eps),
+        _ => None,
+    };
+    match constant {
+        Some(k) => expr(ExprKind::Constant(k), span),
+        None => expr(
+            ExprKind::Name(Name::new(c.encode_utf8(&mut [0; 4]), sub, None)),
+            span,
+        ),
+    }
+}
+
+/// A flat sum or product from its items (the first item's operator is ignored).
+fn join<Op>(
+    items: Vec<(Op, Expr)>,
+    make: fn(Box<Expr>, Vec<(Op, Expr)>) -> ExprKind,
+) -> PResult<Expr> {
+    let mut items = items.into_iter();
+    let Some((_, first)) = items.next() else {
+        return fail(LangError::syntax(
+            Span::default(),
+            "an empty expression",
+            "an expression",
+        ));
+    };
+    let rest: Vec<(Op, Expr)> = items.collect();
+    Ok(match rest.last() {
+        None => first,
+        Some((_, last)) => {
+            let span = first.span.to(last.span);
+            expr(make(Box::new(first), rest), span)
+        }
+    })
+}
+
+fn call(name: &str, name_span: Span, args: Vec<Expr>) -> Expr {
+    let span = args.iter().fold(name_span, |s, a| s.to(a.span));
+    expr(
+        ExprKind::Call {
+            name: name.to_string(),
+            name_span,
+            args,
+        },
+        span,
+    )
+}
+
+/// `e` under the minus signs at `minuses` (outermost first).
+fn negate(mut e: Expr, minuses: &[Span]) -> Expr {
+    for m in minuses.iter().rev() {
+        let span = m.to(e.span);
+        e = expr(ExprKind::Neg(Box::new(e)), span);
+    }
+    e
+}

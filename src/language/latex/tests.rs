@@ -1,0 +1,526 @@
+use proptest::prelude::*;
+
+use super::super::ast::{Constant, Expr, ExprKind, MulOp, Stmt, StmtKind};
+use super::super::error::{ErrorKind, LangError};
+use super::super::limits::LanguageLimits;
+use super::super::names::Name;
+use super::super::span::Span;
+use super::parse_math;
+use crate::formula::Accent;
+
+fn read(src: &str) -> Result<Vec<Stmt>, LangError> {
+    parse_math(src, Span::new(0, src.len()), 1, &LanguageLimits::default())
+}
+
+fn stmts(src: &str) -> Vec<Stmt> {
+    read(src).unwrap_or_else(|e| panic!("{src:?}: {}", e.render("t", src)))
+}
+
+fn err(src: &str) -> LangError {
+    match read(src) {
+        Ok(s) => panic!("{src:?} parsed: {s:?}"),
+        Err(e) => e,
+    }
+}
+
+/// An expression written back compactly: `(a b)` implicit, `(a*b)`, `(a/b)`, `(a + b - c)`.
+fn show(e: &Expr) -> String {
+    match &e.kind {
+        ExprKind::Number(n) => n.to_string(),
+        ExprKind::Constant(c) => match c {
+            Constant::I => "i",
+            Constant::J => "j",
+            Constant::K => "k",
+            Constant::Eps => "eps",
+            Constant::Pi => "pi",
+        }
+        .into(),
+        ExprKind::Name(n) => n.to_string(),
+        ExprKind::Neg(x) => format!("-{}", show(x)),
+        ExprKind::Sum(first, rest) => {
+            let mut s = format!("({}", show(first));
+            for (minus, t) in rest {
+                s.push_str(if *minus { " - " } else { " + " });
+                s.push_str(&show(t));
+            }
+            s + ")"
+        }
+        ExprKind::Product(first, rest) => {
+            let mut s = format!("({}", show(first));
+            for (op, f) in rest {
+                s.push_str(match op {
+                    MulOp::Mul => "*",
+                    MulOp::Div => "/",
+                    MulOp::Implicit => " ",
+                });
+                s.push_str(&show(f));
+            }
+            s + ")"
+        }
+        ExprKind::Pow(b, x) => format!("{}^{}", show(b), show(x)),
+        ExprKind::Call { name, args, .. } => {
+            let args: Vec<String> = args.iter().map(show).collect();
+            format!("{name}({})", args.join(", "))
+        }
+        ExprKind::Tuple(items) => {
+            let items: Vec<String> = items.iter().map(show).collect();
+            format!("[{}]", items.join(", "))
+        }
+    }
+}
+
+/// Each statement as `chain: a = b = c` or `expr: a`.
+fn shown(src: &str) -> Vec<String> {
+    stmts(src)
+        .iter()
+        .map(|s| match &s.kind {
+            StmtKind::Chain(parts) => {
+                let parts: Vec<String> = parts.iter().map(show).collect();
+                format!("chain: {}", parts.join(" = "))
+            }
+            StmtKind::Expr(e) => format!("expr: {}", show(e)),
+            other => format!("{other:?}"),
+        })
+        .collect()
+}
+
+/// The error for `src` says it expected something containing `needle`.
+fn expects(src: &str, needle: &str) {
+    let e = err(src);
+    let expected = e.expected.clone().unwrap_or_default();
+    assert!(expected.contains(needle), "{src}: {e:?}");
+}
+
+/// Each `(src, shown)`: `src` reads as the one statement `shown`.
+fn reads(cases: &[(&str, &str)]) {
+    for (src, want) in cases {
+        assert_eq!(one(src), *want, "{src}");
+    }
+}
+
+fn one(src: &str) -> String {
+    let s = shown(src);
+    assert_eq!(s.len(), 1, "{src:?}: {s:?}");
+    s[0].clone()
+}
+
+#[test]
+fn implicit_products() {
+    reads(&[
+        (r"3\sqrt{3}", "expr: (3 sqrt(3))"),
+        (r"\frac{1}{3}\varepsilon i", "expr: ((1/3) eps i)"),
+        ("ij", "expr: (i j)"),
+        ("-ji", "expr: -(j i)"),
+        (r"2 \cdot x \times y * z / w", "expr: (2*x*y*z/w)"),
+        (r"a \cdot -b", "expr: (a*-b)"),
+        (r"x_1\varepsilon i", "expr: (x_1 eps i)"),
+    ]);
+}
+
+#[test]
+fn fractions_roots_and_powers() {
+    reads(&[
+        (
+            r"\frac12 + \dfrac{a}{b} - \tfrac\pi3",
+            "expr: ((1/2) + (a/b) - (pi/3))",
+        ),
+        (r"\frac{\sqrt{3}}{2}", "expr: (sqrt(3)/2)"),
+        (r"\sqrt3", "expr: sqrt(3)"),
+        (r"x^2 + \alpha^{-1}", "expr: (x^2 + alpha^-1)"),
+        // as in LaTeX, a one-token exponent is one digit
+        ("x^23", "expr: (x^2 3)"),
+        ("0.5 + 12.25", "expr: (1/2 + 49/4)"),
+        ("−1", "expr: -1"),
+    ]);
+}
+
+#[test]
+fn sin_and_cos_take_the_next_atom() {
+    reads(&[
+        (
+            r"\sin \frac{\varphi}{2} u_1 i",
+            "expr: (sin((phi/2)) u_1 i)",
+        ),
+        (r"\cos \varphi", "expr: cos(phi)"),
+        (r"\sin^2 x", "expr: sin(x)^2"),
+        (r"\sin(x)", "expr: sin(x)"),
+        (r"\sin\left(x + y\right)^2", "expr: sin((x + y))^2"),
+        (r"\sin x^2", "expr: sin(x^2)"),
+        (r"\sin x y", "expr: (sin(x) y)"),
+        (r"2\cos\sqrt{2}", "expr: (2 cos(sqrt(2)))"),
+        (r"\sin{\frac{\pi}{4}}", "expr: sin((pi/4))"),
+    ]);
+    expects(r"\sin + x", "argument");
+}
+
+#[test]
+fn names_accents_and_decorations() {
+    let name = |src: &str| match &stmts(src)[0].kind {
+        StmtKind::Expr(Expr {
+            kind: ExprKind::Name(n),
+            ..
+        }) => n.clone(),
+        other => panic!("{src}: {other:?}"),
+    };
+    let alpha_r = Name::new("alpha", Some("r"), Some(Accent::Tilde));
+    assert_eq!(name(r"\tilde{\alpha}_r"), alpha_r);
+    assert_eq!(name(r"\tilde{\alpha_r}"), alpha_r);
+    assert_eq!(name(r"\widetilde{\alpha}_{r}"), alpha_r);
+    assert_eq!(name(r"\alpha_{t}"), Name::from_plain("alpha_t"));
+    assert_eq!(name(r"u_{12}"), Name::from_plain("u_12"));
+    assert_eq!(name(r"\varphi"), Name::from_plain("phi"));
+    assert_eq!(name(r"\Xi_2").base, "Xi");
+    assert_eq!(name(r"\bar x"), Name::new("x", None, Some(Accent::Bar)));
+    assert_eq!(name(r"\overline{x}").accent, Some(Accent::Bar));
+    assert_eq!(name(r"\widehat{\alpha}_t").accent, Some(Accent::Hat));
+    assert_eq!(name(r"\vec{u}"), Name::from_plain("u"));
+    assert_eq!(name(r"\mathbf{u}_1"), Name::from_plain("u_1"));
+    assert_eq!(name(r"\boldsymbol{\xi}"), Name::from_plain("xi"));
+    assert_eq!(
+        name(r"\operatorname{rotation}"),
+        Name::from_plain("rotation")
+    );
+    assert_eq!(name(r"\mathrm{rot}_x"), Name::from_plain("rot_x"));
+    assert_eq!(name("e_1"), Name::from_plain("e_1"));
+    assert_eq!(
+        one(r"e + \mathrm{i} + \epsilon + π + ε"),
+        "expr: (eps + i + eps + pi + eps)"
+    );
+    expects(r"\hat{2}", "one name");
+}
+
+#[test]
+fn named_calls() {
+    let src = r"\mathrm{rot}(\vec{u}, \frac{\pi}{3}) + \operatorname{f} \left( x \right)";
+    assert_eq!(one(src), "expr: (rot(u, (pi/3)) + (f x))");
+    let s = stmts(src);
+    let StmtKind::Expr(Expr {
+        kind: ExprKind::Sum(first, _),
+        ..
+    }) = &s[0].kind
+    else {
+        panic!("{s:?}")
+    };
+    let ExprKind::Call { name_span, .. } = &first.kind else {
+        panic!("{first:?}")
+    };
+    assert_eq!(name_span.text(src), "rot");
+    assert_eq!(
+        first.span.text(src),
+        r"\mathrm{rot}(\vec{u}, \frac{\pi}{3})"
+    );
+}
+
+#[test]
+fn tuples_and_groups() {
+    assert_eq!(one("X = [4, 2, 2]"), "chain: X = [4, 2, 2]");
+    assert_eq!(
+        one(r"\vec{u} = (\frac13, \frac23, \frac23)"),
+        "chain: u = [(1/3), (2/3), (2/3)]"
+    );
+    assert_eq!(
+        one(r"\left(\frac{1}{6} + \bigl(-1\bigr) \varepsilon \right) i"),
+        "expr: (((1/6) + (-1 eps)) i)"
+    );
+    assert_eq!(one("{a + b} c"), "expr: ((a + b) c)");
+    assert_eq!(one("{}+ x"), "expr: x");
+    let e = err("{1, 2}");
+    assert!(e.message.contains("comma"), "{e:?}");
+}
+
+#[test]
+fn layout_is_ignored() {
+    let src = "\\begin{aligned} a &= b \\, c \\label{eq:1} \\\\\n &= \\quad d % a comment = e\n \\end{aligned}";
+    assert_eq!(shown(src), ["chain: a = (b c) = d"]);
+    assert_eq!(
+        one(r"\begin{equation*} x = 1 \tag{3}\nonumber \end{equation*}"),
+        "chain: x = 1"
+    );
+    assert_eq!(one(r"a\;b\:c\!d\ e~f \qquad g"), "expr: (a b c d eps f g)");
+    assert_eq!(one(r"\displaystyle a \\[4pt]"), "expr: a");
+}
+
+#[test]
+fn chains_and_rows() {
+    assert_eq!(
+        shown("i^2 = j^2 = k^2 = -1, ij = k = -ji;"),
+        ["chain: i^2 = j^2 = k^2 = -1", "chain: (i j) = k = -(j i)"]
+    );
+    assert_eq!(
+        shown(r"a &= b \\ c &= d."),
+        ["chain: a = b", "chain: c = d"]
+    );
+    assert_eq!(shown(r"a &= b + \\ &\quad c"), ["chain: a = (b + c)"]);
+    assert_eq!(shown(r"a &= b \\ &- c"), ["chain: a = (b - c)"]);
+    assert_eq!(shown(r"a = \\ b"), ["chain: a = b"]);
+    assert_eq!(
+        shown(r"a &= b, \\ c &= d"),
+        ["chain: a = b", "chain: c = d"]
+    );
+    assert_eq!(
+        shown(r"a = b \quad\text{and}\quad c = d"),
+        ["chain: a = b", "chain: c = d"]
+    );
+    assert_eq!(
+        shown(r"x = 1 \mbox{so} y = 2"),
+        ["chain: x = 1", "chain: y = 2"]
+    );
+}
+
+#[test]
+fn the_collapsed_row_gives_one_chain() {
+    let src = r"\begin{aligned} \alpha &= \alpha_t \cdot \alpha_r = \\ &= \frac{\sqrt{3}}{2} \end{aligned}";
+    assert_eq!(
+        shown(src),
+        ["chain: alpha = (alpha_t*alpha_r) = (sqrt(3)/2)"]
+    );
+}
+
+#[test]
+fn spans_and_lines() {
+    let src = "$$a = b + c,\n\\\\ d = \\frac12.$$";
+    let inner = Span::new(2, src.len() - 2);
+    let s = parse_math(src, inner, 7, &LanguageLimits::default()).unwrap();
+    assert_eq!(s.len(), 2);
+    assert_eq!(s[0].span.text(src), "a = b + c");
+    assert_eq!(s[0].line, 7);
+    assert_eq!(s[1].span.text(src), r"d = \frac12");
+    assert_eq!(s[1].line, 8);
+    let StmtKind::Chain(parts) = &s[1].kind else {
+        panic!()
+    };
+    assert_eq!(parts[1].span.text(src), r"\frac12");
+    let StmtKind::Chain(parts) = &s[0].kind else {
+        panic!()
+    };
+    assert_eq!(parts[1].span.text(src), "b + c");
+}
+
+#[test]
+fn relations_are_not_claims() {
+    for src in [
+        r"a \ne b",
+        "a < b",
+        r"a \le b",
+        r"a \approx b",
+        "a ≠ b",
+        r"x \in X",
+    ] {
+        let e = err(src);
+        assert_eq!(e.message, "only = claims can be checked", "{src}");
+        assert_eq!(e.expected.as_deref(), Some("`=`"));
+    }
+}
+
+#[test]
+fn unknown_and_unsupported_commands() {
+    let src = r"x = \alpah + 1";
+    let e = err(src);
+    assert_eq!(e.kind, ErrorKind::Name);
+    assert_eq!(e.span.text(src), r"\alpah");
+    assert_eq!(e.suggestion.as_deref(), Some("did you mean `\\alpha`?"));
+    assert_eq!(
+        err(r"\farc12").suggestion.as_deref(),
+        Some("did you mean `\\frac`?")
+    );
+    let e = err(r"\tan x");
+    assert!(e.message.contains("\\tan"), "{e:?}");
+    let src = r"\sqrt[3]{x}";
+    let e = err(src);
+    assert_eq!(e.message, "only square roots can be taken");
+    assert_eq!(e.span.text(src), "[3]");
+    assert!(
+        err(r"\begin{pmatrix} 1 \end{pmatrix}")
+            .message
+            .contains("pmatrix")
+    );
+    assert!(err(r"\mathbb{R}").message.contains("set"));
+    assert!(err("x^2^3").message.contains("double superscript"));
+    assert!(
+        err("x^-1")
+            .suggestion
+            .unwrap_or_default()
+            .contains("x^{-1}")
+    );
+    assert!(err("a = b . c").message.contains('.'));
+    assert!(err("a ? b").message.contains('?'));
+}
+
+#[test]
+fn empty_parts_are_errors() {
+    assert_eq!(err("a = = b").message, "nothing between two `=`");
+    assert_eq!(err("= b").message, "nothing before `=`");
+    assert_eq!(err("a =").message, "nothing after `=`");
+    let src = "(a = b)";
+    assert_eq!(err(src).span.text(src), "=");
+}
+
+#[test]
+fn unbalanced_brackets_point_at_the_opener() {
+    let src = r"a + \frac{1}{2 + (x";
+    let e = err(src);
+    assert_eq!(e.span.start, src.find('(').unwrap());
+    assert_eq!(e.expected.as_deref(), Some("`)`"));
+    let src = "{a + (b}";
+    let e = err(src);
+    assert_eq!(e.span.start, 5);
+    assert!(e.message.contains("closed by `}`"), "{e:?}");
+    let src = "a)";
+    assert_eq!(err(src).span.text(src), ")");
+    let src = r"\text{unclosed";
+    assert_eq!(err(src).span.text(src), "{");
+}
+
+#[test]
+fn limits() {
+    let deep = "{".repeat(100_000);
+    assert_eq!(err(&deep).kind, ErrorKind::Limit);
+    let sines = format!("{}x", r"\sin ".repeat(5000));
+    assert_eq!(err(&sines).kind, ErrorKind::Limit);
+    let minus = format!("{}x", "-".repeat(5000));
+    assert_eq!(err(&minus).kind, ErrorKind::Limit);
+    let digits = "9".repeat(2001);
+    assert_eq!(err(&digits).kind, ErrorKind::Limit);
+    assert_eq!(one(&"9".repeat(2000)).len(), 2006);
+    // the limit itself is fine: 200 nested groups
+    let nested = format!("{}x{}", "{".repeat(199), "}".repeat(199));
+    assert_eq!(one(&nested), "expr: x");
+    let nested = format!("{}x{}", r"\left(".repeat(190), r"\right)".repeat(190));
+    assert_eq!(one(&nested), "expr: x");
+}
+
+#[test]
+fn empty_math_has_no_statements() {
+    assert!(stmts("").is_empty());
+    assert!(stmts(r" \begin{aligned} \end{aligned} % nothing").is_empty());
+    assert!(stmts(".").is_empty());
+}
+
+const PIECES: &[&str] = &[
+    r"\frac",
+    r"\sqrt",
+    r"\sin",
+    r"\cos",
+    r"\tilde",
+    r"\hat",
+    r"\mathrm",
+    r"\vec",
+    r"\alpha",
+    r"\varepsilon",
+    r"\left(",
+    r"\right)",
+    r"\bigl[",
+    r"\text{a}",
+    r"\begin{aligned}",
+    r"\end{aligned}",
+    r"\\",
+    r"\,",
+    r"\label{x}",
+    r"\foo",
+    r"\\[2pt]",
+    r"\[",
+    r"\]",
+    "\\",
+    "{",
+    "}",
+    "(",
+    ")",
+    "[",
+    "]",
+    "&",
+    "$",
+    "$$",
+    "=",
+    "+",
+    "-",
+    "−",
+    "^",
+    "_",
+    ",",
+    ";",
+    ".",
+    "1",
+    "2",
+    "0.5",
+    "x",
+    "i",
+    "e",
+    "X",
+    "é",
+    "α",
+    "%",
+    "\n",
+    " ",
+    "#",
+    "let ",
+    "<",
+    "*",
+    "/",
+];
+
+fn junk() -> impl Strategy<Value = String> {
+    prop::collection::vec(0..PIECES.len(), 0..40).prop_map(|ix| {
+        ix.into_iter()
+            .filter_map(|i| PIECES.get(i).copied())
+            .collect()
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    #[test]
+    fn parse_math_never_panics(body in junk(), prefix in "[a $]{0,3}") {
+        let src = format!("{prefix}{body}$");
+        let span = Span::new(prefix.len(), prefix.len() + body.len());
+        match parse_math(&src, span, 1, &LanguageLimits::default()) {
+            Ok(stmts) => for s in stmts {
+                prop_assert!(span.start <= s.span.start && s.span.end <= span.end);
+            },
+            Err(e) => {
+                prop_assert!(span.start <= e.span.start && e.span.start <= e.span.end);
+                prop_assert!(e.span.end <= span.end, "{e:?} outside {span:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn long_inputs_take_linear_time() {
+    let started = std::time::Instant::now();
+    for src in [
+        r"\\[".repeat(50_000),
+        r"\text{".repeat(50_000),
+        r"\frac12 + ".repeat(20_000) + "1",
+        "x".repeat(200_000),
+    ] {
+        let _ = read(&src);
+    }
+    assert!(started.elapsed().as_secs() < 10, "{:?}", started.elapsed());
+}
+
+#[test]
+fn every_construct_nests_to_the_limit_without_overflowing() {
+    let n = LanguageLimits::default().max_depth - 1;
+    for (open, close) in [
+        (r"\frac{", "}{2}"),
+        (r"\sqrt{", "}"),
+        (r"\sin ", ""),
+        (r"\cos\left(", r"\right)"),
+        ("x^{", "}"),
+        (r"\mathbf{", "}"),
+        (r"\mathrm{rot}(", ")"),
+        ("[1, ", "]"),
+        ("-", ""),
+    ] {
+        let src = format!("{}x{}", open.repeat(n), close.repeat(n));
+        match read(&src) {
+            Ok(s) => assert_eq!(s.len(), 1, "{open}"),
+            Err(e) => assert_eq!(e.kind, ErrorKind::Limit, "{open}: {e:?}"),
+        }
+        let deeper = format!("{}x{}", open.repeat(3 * n), close.repeat(3 * n));
+        assert_eq!(err(&deeper).kind, ErrorKind::Limit, "{open}");
+    }
+    let signs = format!(r"2 \cdot {}x", "-".repeat(1000));
+    assert_eq!(err(&signs).kind, ErrorKind::Limit);
+}

@@ -60,6 +60,12 @@ pub fn greek(spelling: &str) -> Option<&'static str> {
         .map(|(name, _, _)| *name)
 }
 
+/// The LaTeX commands of the Greek letters the readers know (`\alpha`, …, `\varkappa`), for
+/// "did you mean" suggestions.
+pub(crate) fn greek_commands() -> impl Iterator<Item = &'static str> {
+    GREEK.iter().map(|(_, latex, _)| *latex)
+}
+
 /// A name in canonical form: a base (`alpha`, `X`, `u`), an optional subscript (`r`, `1`,
 /// `t`) and an optional accent.
 ///

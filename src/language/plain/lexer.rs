@@ -1,0 +1,636 @@
+//! The plain syntax's tokens, read one at a time from a span of the source: numbers,
+//! identifiers, LaTeX-style names (`\hat{\alpha}_t`), operators and brackets. Byte offsets
+//! are into the whole source; every error's span lies inside the span being read.
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::Pow;
+
+use crate::formula::Accent;
+use crate::language::ast::Constant;
+use crate::language::error::{ErrorKind, LangError, suggest};
+use crate::language::limits::LanguageLimits;
+use crate::language::names::{Name, greek, greek_commands};
+use crate::language::span::Span;
+
+/// What a token is; its text is `span.text(source)`.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) enum Tok {
+    /// A number literal `12` or `0.25` (digits checked against the limit).
+    Number,
+    /// A plain identifier `x`, `alpha_r`, `ξ̃` (possibly a constant or a keyword).
+    Ident,
+    /// A LaTeX-style name `\alpha_r`, `\hat{\xi}_t`, `\vec{u}`.
+    Latex(Box<Name>),
+    /// `\pi`, `\varepsilon`, `\epsilon`.
+    LatexConstant(Constant),
+    /// An accent command without an argument (`\hat`), as `accent \hat = conj3` spells it.
+    BareAccent(Accent),
+    Plus,
+    Minus,
+    Star,
+    Slash,
+    Caret,
+    LParen,
+    RParen,
+    LBracket,
+    RBracket,
+    Comma,
+    Eq,
+    /// The end of the span (an empty span there).
+    End,
+}
+
+/// A token and where it is.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) struct Token {
+    pub tok: Tok,
+    pub span: Span,
+}
+
+/// A reader of tokens from `source[pos..end]`.
+pub(super) struct Lexer<'a> {
+    src: &'a str,
+    pos: usize,
+    end: usize,
+    limits: &'a LanguageLimits,
+}
+
+/// The constants' plain spellings.
+pub(super) fn constant_of(ident: &str) -> Option<Constant> {
+    Some(match ident {
+        "i" => Constant::I,
+        "j" => Constant::J,
+        "k" => Constant::K,
+        "e" | "eps" | "ε" => Constant::Eps,
+        "pi" | "π" => Constant::Pi,
+        _ => return None,
+    })
+}
+
+/// The exact value of a checked number literal (`0.25` → 1/4).
+pub(super) fn number_value(text: &str) -> Option<BigRational> {
+    let (int, frac) = text.split_once('.').unwrap_or((text, ""));
+    let digits = format!("{int}{frac}");
+    let numer = BigInt::parse_bytes(digits.as_bytes(), 10)?;
+    let denom = Pow::pow(BigInt::from(10u8), frac.len());
+    Some(BigRational::new(numer, denom))
+}
+
+fn accent_command(cmd: &str) -> Option<Accent> {
+    match cmd {
+        "bar" | "overline" => Some(Accent::Bar),
+        "hat" | "widehat" => Some(Accent::Hat),
+        "tilde" | "widetilde" => Some(Accent::Tilde),
+        _ => None,
+    }
+}
+
+/// Decorations dropped from a name: `\vec{u}` is `u`.
+fn decoration_command(cmd: &str) -> bool {
+    matches!(cmd, "vec" | "mathbf" | "boldsymbol" | "bm")
+}
+
+const COMBINING_ACCENTS: std::ops::RangeInclusive<char> = '\u{0300}'..='\u{036F}';
+
+fn ident_start(c: char) -> bool {
+    c == '_' || c.is_alphabetic()
+}
+
+fn ident_continue(c: char) -> bool {
+    c == '_' || c.is_alphanumeric() || COMBINING_ACCENTS.contains(&c)
+}
+
+impl<'a> Lexer<'a> {
+    /// A lexer over `source[span]` (a span out of range or off a character boundary is
+    /// narrowed to the nearest boundaries inside the source).
+    pub(super) fn new(src: &'a str, span: Span, limits: &'a LanguageLimits) -> Self {
+        let floor = |mut at: usize| {
+            at = at.min(src.len());
+            while at > 0 && !src.is_char_boundary(at) {
+                at -= 1;
+            }
+            at
+        };
+        let end = floor(span.end);
+        let pos = floor(span.start).min(end);
+        Lexer {
+            src,
+            pos,
+            end,
+            limits,
+        }
+    }
+
+    fn char_at(&self, at: usize) -> Option<char> {
+        self.src.get(at..self.end)?.chars().next()
+    }
+
+    fn peek(&self) -> Option<char> {
+        self.char_at(self.pos)
+    }
+
+    /// The character after the one at `self.pos`.
+    fn peek2(&self) -> Option<char> {
+        let c = self.peek()?;
+        self.char_at(self.pos + c.len_utf8())
+    }
+
+    fn bump(&mut self) -> Option<char> {
+        let c = self.peek()?;
+        self.pos += c.len_utf8();
+        Some(c)
+    }
+
+    fn eat_while(&mut self, f: impl Fn(char) -> bool) {
+        while self.peek().is_some_and(&f) {
+            self.bump();
+        }
+    }
+
+    /// The span of the character at `at` (empty at the end).
+    fn char_span(&self, at: usize) -> Span {
+        Span::new(at, at + self.char_at(at).map_or(0, char::len_utf8))
+    }
+
+    fn skip_blanks(&mut self) {
+        loop {
+            match self.peek() {
+                Some(c) if c.is_whitespace() => {
+                    self.bump();
+                }
+                Some('#') => self.eat_while(|c| c != '\n'),
+                _ => return,
+            }
+        }
+    }
+
+    fn skip_spaces(&mut self) {
+        self.eat_while(|c| c == ' ' || c == '\t');
+    }
+
+    /// The next token; [`Tok::End`] (again and again) at the end.
+    pub(super) fn next_token(&mut self) -> Result<Token, LangError> {
+        self.skip_blanks();
+        let start = self.pos;
+        let Some(c) = self.bump() else {
+            return Ok(Token {
+                tok: Tok::End,
+                span: Span::new(self.end, self.end),
+            });
+        };
+        let tok = match c {
+            '0'..='9' => return self.number(start),
+            '.' if self.peek().is_some_and(|d| d.is_ascii_digit()) => {
+                self.eat_while(|d| d.is_ascii_digit());
+                let span = Span::new(start, self.pos);
+                let text = span.text(self.src);
+                return Err(LangError::syntax(
+                    span,
+                    format!("the number `{text}` starts with a decimal point"),
+                    "a digit before the `.`",
+                )
+                .with_suggestion(format!("write 0{text}")));
+            }
+            '+' => Tok::Plus,
+            '-' | '\u{2212}' => Tok::Minus,
+            '*' if self.peek() == Some('*') => {
+                return Err(self.doubled(start, "^", "use ^ for powers: x^2"));
+            }
+            '*' | '·' | '×' => Tok::Star,
+            '/' => Tok::Slash,
+            '^' => Tok::Caret,
+            '(' => Tok::LParen,
+            ')' => Tok::RParen,
+            '[' => Tok::LBracket,
+            ']' => Tok::RBracket,
+            ',' => Tok::Comma,
+            '=' if self.peek() == Some('=') => {
+                let help = "use a single = (claim a = b checks an equation)";
+                return Err(self.doubled(start, "=", help));
+            }
+            '=' => Tok::Eq,
+            '\\' => return self.latex(start),
+            c if ident_start(c) => {
+                self.eat_while(ident_continue);
+                let ident = Span::new(start, self.pos).text(self.src);
+                if ident.ends_with('_') && self.peek() == Some('{') {
+                    let base = ident.trim_end_matches('_');
+                    return Err(LangError::syntax(
+                        Span::new(start, self.pos + 1),
+                        format!("a plain name takes no braces: `{ident}{{`"),
+                        "a letter or a digit after `_`",
+                    )
+                    .with_suggestion(format!(
+                        "write {base}_r: a plain name's subscript follows `_` without braces"
+                    )));
+                }
+                Tok::Ident
+            }
+            c => return Err(self.unexpected_char(start, c)),
+        };
+        Ok(Token {
+            tok,
+            span: Span::new(start, self.pos),
+        })
+    }
+
+    /// The error for a doubled operator (`**`, `==`) starting at `start`; takes the second.
+    fn doubled(&mut self, start: usize, expected: &str, help: &str) -> LangError {
+        self.bump();
+        let span = Span::new(start, self.pos);
+        let text = span.text(self.src);
+        LangError::syntax(span, format!("`{text}` is not an operator"), expected)
+            .with_suggestion(help)
+    }
+
+    fn unexpected_char(&self, start: usize, c: char) -> LangError {
+        let span = Span::new(start, start + c.len_utf8());
+        let err = LangError::syntax(
+            span,
+            format!("unexpected character `{}`", c.escape_debug()),
+            "an expression or an operator",
+        );
+        match c {
+            '{' | '}' => err.with_suggestion("braces belong in LaTeX; in plain syntax use ( and )"),
+            ';' => err.with_suggestion("write one statement per line"),
+            '²' => err.with_suggestion("write ^2 for a square"),
+            '³' => err.with_suggestion("write ^3 for a cube"),
+            '$' => err.with_suggestion("LaTeX math belongs in book lines, not in plain statements"),
+            _ => err,
+        }
+    }
+
+    /// Digits, optionally `.` and more digits; no exponent.
+    fn number(&mut self, start: usize) -> Result<Token, LangError> {
+        self.eat_while(|d| d.is_ascii_digit());
+        if self.peek() == Some('.') {
+            if self.peek2().is_some_and(|d| d.is_ascii_digit()) {
+                self.bump();
+                self.eat_while(|d| d.is_ascii_digit());
+            } else {
+                let int = Span::new(start, self.pos).text(self.src).to_string();
+                self.bump();
+                return Err(LangError::syntax(
+                    Span::new(start, self.pos),
+                    format!("the number `{int}.` has no digits after the decimal point"),
+                    "a digit after the `.`",
+                )
+                .with_suggestion(format!("write {int} or {int}.0")));
+            }
+        }
+        let span = Span::new(start, self.pos);
+        let text = span.text(self.src);
+        if self.peek() == Some('.') && text.contains('.') {
+            return Err(LangError::syntax(
+                Span::new(start, self.pos + 1),
+                format!("the number `{text}` has a second decimal point"),
+                "an operator",
+            ));
+        }
+        if matches!(self.peek(), Some('e' | 'E')) {
+            let mark = self.pos;
+            self.bump();
+            if matches!(self.peek(), Some('+' | '-')) {
+                self.bump();
+            }
+            if self.peek().is_some_and(|d| d.is_ascii_digit()) {
+                let exp_start = mark + 1;
+                self.eat_while(|d| d.is_ascii_digit());
+                let exp = Span::new(exp_start, self.pos).text(self.src);
+                let exp = exp.trim_start_matches('+');
+                return Err(LangError::syntax(
+                    Span::new(start, self.pos),
+                    "there is no scientific notation in the plain syntax",
+                    "an exact number",
+                )
+                .with_suggestion(format!("write {text}*10^{exp}")));
+            }
+            self.pos = mark;
+        }
+        let digits = text.bytes().filter(u8::is_ascii_digit).count();
+        if digits > self.limits.max_digits {
+            return Err(LangError::new(
+                ErrorKind::Limit,
+                span,
+                format!(
+                    "the number has {digits} digits, past the limit \
+                     LanguageLimits::max_digits = {}",
+                    self.limits.max_digits
+                ),
+            )
+            .with_suggestion("write it as a product or power of smaller numbers"));
+        }
+        Ok(Token {
+            tok: Tok::Number,
+            span,
+        })
+    }
+
+    /// The ASCII letters of a command after the `\` at `start`.
+    fn command(&mut self, start: usize) -> Result<&'a str, LangError> {
+        let from = self.pos;
+        self.eat_while(|c| c.is_ascii_alphabetic());
+        let cmd = self.src.get(from..self.pos).unwrap_or("");
+        if cmd.is_empty() {
+            let next = self.char_span(self.pos);
+            return Err(LangError::syntax(
+                Span::new(start, next.end),
+                "a `\\` must begin a LaTeX name such as \\alpha",
+                "a LaTeX name",
+            ));
+        }
+        Ok(cmd)
+    }
+
+    /// A LaTeX-style name or constant from the `\` at `start`.
+    fn latex(&mut self, start: usize) -> Result<Token, LangError> {
+        let cmd = self.command(start)?;
+        let cmd_span = Span::new(start, self.pos);
+        let name = if let Some(accent) = accent_command(cmd) {
+            self.skip_spaces();
+            if self.peek() != Some('{') {
+                return Ok(Token {
+                    tok: Tok::BareAccent(accent),
+                    span: cmd_span,
+                });
+            }
+            let (base, sub) = self.braced_name(cmd, true)?;
+            self.name_with(base, sub, Some(accent), start)?
+        } else if decoration_command(cmd) {
+            self.skip_spaces();
+            if self.peek() != Some('{') {
+                return Err(LangError::syntax(
+                    self.char_span(self.pos),
+                    format!("`\\{cmd}` needs its name in braces"),
+                    "{",
+                )
+                .with_suggestion(format!("write \\{cmd}{{u}}")));
+            }
+            let (base, sub) = self.braced_name(cmd, false)?;
+            self.name_with(base, sub, None, start)?
+        } else {
+            let constant = match cmd {
+                "pi" => Some(Constant::Pi),
+                "varepsilon" | "epsilon" => Some(Constant::Eps),
+                _ => None,
+            };
+            if constant.is_none() && greek(&format!("\\{cmd}")).is_none() {
+                return Err(unknown_command(cmd, cmd_span));
+            }
+            let sub = self.subscript()?;
+            match (constant, sub) {
+                (Some(c), None) => {
+                    return Ok(Token {
+                        tok: Tok::LatexConstant(c),
+                        span: cmd_span,
+                    });
+                }
+                (_, sub) => Name::new(&format!("\\{cmd}"), sub.as_deref(), None),
+            }
+        };
+        Ok(Token {
+            tok: Tok::Latex(Box::new(name)),
+            span: Span::new(start, self.pos),
+        })
+    }
+
+    /// The name `base` with the subscript `inner` (from inside braces) or one written after
+    /// them, not both.
+    fn name_with(
+        &mut self,
+        base: String,
+        inner: Option<String>,
+        accent: Option<Accent>,
+        start: usize,
+    ) -> Result<Name, LangError> {
+        let sub_start = self.pos;
+        let outer = self.subscript()?;
+        let sub = match (inner, outer) {
+            (Some(_), Some(_)) => {
+                return Err(LangError::syntax(
+                    Span::new(sub_start, self.pos),
+                    "a second subscript on the same name",
+                    "one subscript",
+                )
+                .with_suggestion(format!(
+                    "write the subscript once: {}",
+                    Span::new(start, sub_start).text(self.src)
+                )));
+            }
+            (a, b) => a.or(b),
+        };
+        Ok(Name::new(&base, sub.as_deref(), accent))
+    }
+
+    /// `{ name [_sub] }` after `\cmd` (the `{` is next); `decorated` allows a `\vec{…}`
+    /// inside (as in `\hat{\vec{u}}`).
+    fn braced_name(
+        &mut self,
+        cmd: &str,
+        decorated: bool,
+    ) -> Result<(String, Option<String>), LangError> {
+        let open = self.pos;
+        self.bump();
+        self.skip_spaces();
+        let inner_start = self.pos;
+        let expected = || {
+            LangError::syntax(
+                Span::new(inner_start, inner_start),
+                format!("expected a name inside `\\{cmd}{{…}}`"),
+                "a name",
+            )
+        };
+        let (base, mut sub) = match self.peek() {
+            Some('\\') => {
+                self.bump();
+                let inner = self.command(inner_start)?;
+                let inner_span = Span::new(inner_start, self.pos);
+                if decorated && decoration_command(inner) {
+                    self.skip_spaces();
+                    if self.peek() != Some('{') {
+                        return Err(expected().with_suggestion(format!("write \\{inner}{{u}}")));
+                    }
+                    self.braced_name(inner, false)?
+                } else if greek(&format!("\\{inner}")).is_some() {
+                    (format!("\\{inner}"), None)
+                } else {
+                    return Err(LangError::syntax(
+                        inner_span,
+                        format!("`\\{inner}` is not a name that can go inside `\\{cmd}{{…}}`"),
+                        "a letter or a Greek letter",
+                    ));
+                }
+            }
+            Some(c) if c.is_alphabetic() => {
+                self.eat_while(|c| c.is_alphanumeric());
+                (
+                    Span::new(inner_start, self.pos).text(self.src).to_string(),
+                    None,
+                )
+            }
+            _ => return Err(expected()),
+        };
+        if sub.is_none() {
+            sub = self.subscript()?;
+        }
+        self.skip_spaces();
+        if self.peek() == Some('}') {
+            self.bump();
+            return Ok((base, sub));
+        }
+        if self.peek().is_none() {
+            return Err(LangError::syntax(
+                Span::new(open, open + 1),
+                "this `{` is not closed",
+                "}",
+            ));
+        }
+        Err(LangError::syntax(
+            self.char_span(self.pos),
+            format!("expected `}}` to close `\\{cmd}{{…}}`"),
+            "}",
+        ))
+    }
+
+    /// An optional subscript: `_x`, `_1`, `_\alpha`, `_{t}`, `_{12}`, `_{\alpha,1}`.
+    fn subscript(&mut self) -> Result<Option<String>, LangError> {
+        if self.peek() != Some('_') {
+            return Ok(None);
+        }
+        let under = self.pos;
+        self.bump();
+        let at = self.pos;
+        match self.peek() {
+            Some('{') => {
+                self.bump();
+                self.eat_while(|c| c != '}');
+                if self.peek().is_none() {
+                    return Err(LangError::syntax(
+                        Span::new(at, at + 1),
+                        "this `{` is not closed",
+                        "}",
+                    ));
+                }
+                let inner = Span::new(at + 1, self.pos);
+                self.bump();
+                check_subscript(self.src, inner)?;
+                Ok(Some(inner.text(self.src).to_string()))
+            }
+            Some('\\') => {
+                self.bump();
+                let cmd = self.command(at)?;
+                if greek(&format!("\\{cmd}")).is_none() {
+                    return Err(LangError::syntax(
+                        Span::new(at, self.pos),
+                        format!("`\\{cmd}` cannot be a subscript"),
+                        "a letter, a digit or a Greek letter",
+                    ));
+                }
+                Ok(Some(format!("\\{cmd}")))
+            }
+            Some(c) if c.is_alphanumeric() => {
+                self.bump();
+                if self.peek().is_some_and(char::is_alphanumeric) {
+                    self.eat_while(char::is_alphanumeric);
+                    let run = Span::new(at, self.pos).text(self.src);
+                    return Err(LangError::syntax(
+                        Span::new(under, self.pos),
+                        format!("LaTeX puts only the first character of `_{run}` in the subscript"),
+                        "one character, or braces",
+                    )
+                    .with_suggestion(format!("write _{{{run}}}")));
+                }
+                Ok(Some(c.to_string()))
+            }
+            _ => Err(LangError::syntax(
+                Span::new(under, self.char_span(at).end),
+                "expected a subscript after `_`",
+                "a subscript",
+            )
+            .with_suggestion("write x_1 or x_{12}")),
+        }
+    }
+}
+
+/// A braced subscript holds letters, digits, Greek commands, commas and spaces.
+fn check_subscript(src: &str, inner: Span) -> Result<(), LangError> {
+    let text = inner.text(src);
+    if text.trim().is_empty() {
+        return Err(LangError::syntax(
+            Span::new(inner.start.saturating_sub(1), inner.end + 1),
+            "an empty subscript",
+            "a subscript",
+        ));
+    }
+    let mut chars = text.char_indices().peekable();
+    while let Some((i, c)) = chars.next() {
+        let at = inner.start + i;
+        if c == '\\' {
+            let rest = text.get(i + 1..).unwrap_or("");
+            let cmd_len = rest
+                .find(|c: char| !c.is_ascii_alphabetic())
+                .unwrap_or(rest.len());
+            let cmd = text.get(i..i + 1 + cmd_len).unwrap_or("\\");
+            if greek(cmd).is_none() {
+                return Err(LangError::syntax(
+                    Span::new(at, at + cmd.len().max(1)),
+                    format!("`{cmd}` cannot be part of a subscript"),
+                    "letters, digits or Greek letters",
+                ));
+            }
+            for _ in 0..cmd_len {
+                chars.next();
+            }
+        } else if !(c.is_alphanumeric() || c == ',' || c == ' ' || c == '\t') {
+            return Err(LangError::syntax(
+                Span::new(at, at + c.len_utf8()),
+                format!("`{}` cannot be part of a subscript", c.escape_debug()),
+                "letters, digits or Greek letters",
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The error for a LaTeX command that is not a name, with what to write instead.
+fn unknown_command(cmd: &str, span: Span) -> LangError {
+    let book = "LaTeX commands belong in book lines; in plain syntax";
+    let help = match cmd {
+        "frac" | "dfrac" | "tfrac" => format!("{book} write a/b"),
+        "sqrt" => format!("{book} write sqrt(x)"),
+        "cdot" | "times" | "ast" => format!("{book} write *"),
+        "left" | "right" | "big" | "Big" | "bigl" | "bigr" => format!("{book} write ( and )"),
+        "sin" | "cos" | "tan" | "exp" | "ln" | "log" | "arcsin" | "arccos" | "arctan" => {
+            format!("{book} write {cmd}(x)")
+        }
+        _ => {
+            let known = greek_commands().chain([
+                r"\pi",
+                r"\varepsilon",
+                r"\epsilon",
+                r"\bar",
+                r"\hat",
+                r"\tilde",
+                r"\overline",
+                r"\widehat",
+                r"\widetilde",
+                r"\vec",
+                r"\mathbf",
+                r"\boldsymbol",
+            ]);
+            match suggest(&format!("\\{cmd}"), known) {
+                Some(s) => format!("did you mean `{s}`?"),
+                None => format!(
+                    "{book} only names are written in LaTeX (\\alpha_r, \\hat{{\\xi}}, \\vec{{u}})"
+                ),
+            }
+        }
+    };
+    LangError::syntax(
+        span,
+        format!("`\\{cmd}` is not part of the plain syntax"),
+        "a name, a number or an operator",
+    )
+    .with_suggestion(help)
+}

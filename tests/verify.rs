@@ -40,10 +40,10 @@ fn verdicts(stdout: &str) -> Vec<(char, usize, String)> {
             if !"✓✗?".contains(mark) {
                 return None;
             }
-            let rest = l.split_once(':')?.1;
-            let (line, tail) = rest.split_once(':')?;
-            let part = tail.split("(part ").nth(1)?.split(')').next()?.to_string();
-            Some((mark, line.trim().parse().ok()?, part))
+            let (at, tail) = l.split_once("  ")?;
+            let line = at.rsplit(':').next()?.parse().ok()?;
+            let part = tail.split("[part ").nth(1)?.split(']').next()?.to_string();
+            Some((mark, line, format!("part {part}")))
         })
         .collect()
 }
@@ -127,9 +127,9 @@ fn the_dual_number_conjugate_finds_the_papers_mislabel() {
         "{stdout}"
     );
     // the α̂_t line: the dual-number conjugate 1 + 3/2 εi + εj + 1/2 εk against the paper's value
-    assert!(stdout.contains("    εi: expected 3/2, found -3/2\n    εj: expected 1, found -1\n    εk: expected 1/2, found -1/2\n"), "{stdout}");
+    assert!(stdout.contains("    εi: expected 3/2, computed -3/2\n    εj: expected 1, computed -1\n    εk: expected 1/2, computed -1/2\n"), "{stdout}");
     // the α̃ chain's middle: only the dual part differs
-    let block = stdout.split(&format!("-:{tilde}:")).nth(1).unwrap();
+    let block = stdout.split(&format!("-:{tilde}  ")).nth(1).unwrap();
     let comps: Vec<&str> = block
         .lines()
         .skip(1)
@@ -165,7 +165,7 @@ fn a_changed_coefficient_is_found() {
         .collect();
     assert_eq!(failed.len(), 1, "{stdout}");
     assert!(
-        stdout.contains("    ε: expected 3/4, found 5/4\n"),
+        stdout.contains("    ε: expected 3/4, computed 5/4\n"),
         "{stdout}"
     );
 }

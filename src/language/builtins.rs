@@ -2,12 +2,13 @@
 //! or not, through the geometry layer.
 
 use super::error::{ErrorKind, LangError};
-use super::limits::LanguageLimits;
+use super::rule::evaluated_step;
 use super::span::Span;
 use super::value::{LangScalar, Value, angle_parts, at};
 use crate::algebra::{Conjugate, DualQuaternion};
+use crate::formula::Formula;
 use crate::geometry::{self, Angle, names as default_names};
-use crate::trace::{Derivation, Label, Names, NoTrace, Operation, Step, Trace};
+use crate::trace::{Derivation, Label, Names, NoTrace, Trace};
 
 /// A built-in function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -302,10 +303,11 @@ fn want_angle<T: LangScalar>(v: &Value<T>, span: Span) -> Result<Angle, LangErro
     Angle::pi_fraction(p, q).map_err(|e| LangError::from_math(span, e))
 }
 
-/// The names a traced call records: the `let`'s label for the result, each input's own name
-/// or the function's default label (recorded as given data).
+/// The names a traced call records: the `let`'s label for the result; for each input its own
+/// name (`Ok`), or the formula of the expression it was given as (`Err`), recorded as a step
+/// under the function's default label for that input.
 struct Labels<'a> {
-    given: &'a [Option<Label>],
+    given: &'a [Result<Label, Formula>],
     out: Label,
 }
 
@@ -320,14 +322,15 @@ fn names_for<const N: usize, T: LangScalar>(
     };
     let mut inputs = defaults.inputs.clone();
     for (i, slot) in inputs.iter_mut().enumerate() {
-        match l.given.get(i).cloned().flatten() {
-            Some(label) => *slot = label,
-            None => {
+        match l.given.get(i) {
+            Some(Ok(label)) => *slot = label.clone(),
+            Some(Err(rule)) => {
                 if let Some(v) = args.get(i).and_then(Value::to_trace) {
                     let label = slot.clone();
-                    trace.step(|| Step::new(label, Operation::Given, v));
+                    trace.step(|| evaluated_step(label, rule.clone(), v));
                 }
             }
+            None => {}
         }
     }
     Names::new(l.out.clone(), inputs)
@@ -339,7 +342,6 @@ pub(crate) fn call<T: LangScalar>(
     name_span: Span,
     span: Span,
     args: &[Value<T>],
-    _limits: &LanguageLimits,
 ) -> Result<Value<T>, LangError> {
     apply(b, name_span, span, args, None, &mut NoTrace)
 }
@@ -351,10 +353,9 @@ pub(crate) fn call_traced<T: LangScalar>(
     name_span: Span,
     span: Span,
     args: &[Value<T>],
-    labels: &[Option<Label>],
+    labels: &[Result<Label, Formula>],
     out: Label,
     derivation: Option<&mut Derivation<T>>,
-    _limits: &LanguageLimits,
 ) -> Result<Value<T>, LangError> {
     let l = Labels { given: labels, out };
     match derivation {

@@ -10,13 +10,12 @@ use super::builtins::{self, Builtin};
 use super::error::{ErrorKind, LangError, suggest};
 use super::limits::LanguageLimits;
 use super::names::Name;
-use super::rule::expr_formula;
+use super::rule::{evaluated_step, expr_formula};
 use super::show::plain_closed;
 use super::span::Span;
 use super::value::{LangScalar, Value, at};
 use crate::algebra::{Conjugate, Dual, Quaternion};
-use crate::formula::Accent;
-use crate::render::plain;
+use crate::formula::{Accent, Formula};
 use crate::trace::{Derivation, Label, Operation, Step};
 
 /// How to evaluate.
@@ -51,7 +50,7 @@ pub struct Difference {
     /// definition), in plain syntax.
     pub expected: String,
     /// The value this part has, in plain syntax.
-    pub found: String,
+    pub computed: String,
 }
 
 /// The verdict on one claim.
@@ -342,6 +341,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
             }
         }
         let Some(name) = defines else {
+            self.record_conjugate(&parts[0], values.first().cloned().flatten());
             let reference = values.iter().position(Option::is_some).unwrap_or(0);
             return self.compare_parts(stmt, parts, &values, &missing, reference);
         };
@@ -359,7 +359,46 @@ impl<T: LangScalar> Evaluator<'_, T> {
             line: stmt.line,
             span: stmt.span,
         });
-        self.compare_parts(stmt, parts, &values, &missing, def)
+        self.compare_parts(stmt, parts, &values, &missing, def)?;
+        // the claims read `name = part`: point them at the name the definition bound
+        let first = parts[0].span;
+        let n = self.out.claims.len();
+        for c in self
+            .out
+            .claims
+            .iter_mut()
+            .rev()
+            .take_while(|c| c.chain == stmt.span)
+            .take(n)
+        {
+            c.reference = first;
+        }
+        Ok(())
+    }
+
+    /// When the chain starts with an accented name read as a conjugate (`\hat{\alpha}_t`),
+    /// records the step that computes it, so a derivation shows the value the claims are
+    /// checked against.
+    fn record_conjugate(&mut self, first: &Expr, value: Option<Value<T>>) {
+        let (ExprKind::Name(n), Some(v)) = (&first.kind, value) else {
+            return;
+        };
+        let Some(accent) = n.accent else {
+            return;
+        };
+        if self.env.contains_key(n) {
+            return;
+        }
+        let kind = self
+            .accents
+            .get(&accent)
+            .copied()
+            .unwrap_or(ConjugateKind::Third);
+        if let (Some(d), Some(tv)) = (self.derivation.as_mut(), v.to_trace()) {
+            let step = Step::new(n.label(), Operation::Conjugate(conjugate(kind)), tv)
+                .with_inputs([n.unaccented().label()]);
+            d.push(step);
+        }
     }
 
     /// Records a claim for every part other than `reference` (and a definition's name).
@@ -388,7 +427,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                                 .map(|(component, e, f)| Difference {
                                     component,
                                     expected: plain_closed(&e),
-                                    found: plain_closed(&f),
+                                    computed: plain_closed(&f),
                                 })
                                 .collect(),
                         )
@@ -532,38 +571,23 @@ impl<T: LangScalar> Evaluator<'_, T> {
                         .iter()
                         .map(|a| self.eval(a, 1))
                         .collect::<Result<Vec<_>, _>>()?;
-                    let labels: Vec<Option<Label>> = args
+                    let labels: Vec<Result<Label, Formula>> = args
                         .iter()
                         .map(|a| match &a.kind {
-                            ExprKind::Name(n) => Some(n.label()),
-                            _ => None,
+                            ExprKind::Name(n) => Ok(n.label()),
+                            _ => Err(expr_formula(a)),
                         })
                         .collect();
                     let d = self.derivation.as_mut();
                     return builtins::call_traced(
-                        b,
-                        *name_span,
-                        e.span,
-                        &values,
-                        &labels,
-                        label,
-                        d,
-                        self.limits,
+                        b, *name_span, e.span, &values, &labels, label, d,
                     );
                 }
             }
         }
         let v = self.eval(e, 0)?;
         if let (Some(d), Some(tv)) = (self.derivation.as_mut(), Value::to_trace(&v)) {
-            let rule = expr_formula(e);
-            let mut step = Step::new(label, Operation::Evaluated, tv);
-            let shown = crate::render::value_formula(&step.value, crate::render::Layout::default());
-            if plain(&rule) != plain(&shown) {
-                step = step.with_rule(rule);
-            } else {
-                step.operation = Operation::Given;
-            }
-            d.push(step);
+            d.push(evaluated_step(label, expr_formula(e), tv));
         }
         Ok(v)
     }
@@ -623,7 +647,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     .iter()
                     .map(|a| self.eval(a, depth + 1))
                     .collect::<Result<Vec<_>, _>>()?;
-                builtins::call(b, *name_span, e.span, &values, self.limits)?
+                builtins::call(b, *name_span, e.span, &values)?
             }
             ExprKind::Tuple(items) => {
                 if items.len() != 3 {

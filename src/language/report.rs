@@ -230,7 +230,7 @@ fn claim_json(source: &str, c: &ClaimResult) -> Json {
                         Json::object([
                             ("component", Json::Str(d.component.clone())),
                             ("expected", Json::Str(d.expected.clone())),
-                            ("found", Json::Str(d.found.clone())),
+                            ("computed", Json::Str(d.computed.clone())),
                         ])
                     })
                     .collect(),
@@ -310,33 +310,40 @@ pub fn steps_text<T: LangScalar>(run: &Evaluation<T>, format: Format) -> String 
     }
 }
 
-/// The verdicts of `verify` as text: one line per claim, ✓ / ✗ / ?, the differing components
-/// under a ✗, and a summary line.
+/// The verdicts of `verify` as text: one line per claim — ✓, ✗ or ?, the file and line, the
+/// claim `reference = part` (cut to fit a line) and which part of its chain it is — the
+/// differing components under a ✗ (expected: the value of the chain's reference part;
+/// computed: this part's), and a summary line.
 #[must_use]
 pub fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) -> String {
     let mut out = String::new();
     let (mut holds, mut fails, mut unchecked) = (0, 0, 0);
     for c in &run.claims {
-        let part = excerpt(source, c.part, 70);
-        let of = format!("part {} of {}", c.index + 1, c.parts);
+        let claim = format!(
+            "{} {} {}",
+            excerpt(source, c.reference, 30),
+            if matches!(c.verdict, Verdict::Fails(_)) {
+                "≠"
+            } else {
+                "="
+            },
+            excerpt(source, c.part, 60)
+        );
+        let at = format!("{file}:{}", c.line);
+        let of = format!("[part {} of {}]", c.index + 1, c.parts);
         match &c.verdict {
             Verdict::Holds => {
                 holds += 1;
-                let _ = writeln!(out, "✓ {file}:{}: {part}  ({of})", c.line);
+                let _ = writeln!(out, "✓ {at}  {claim}  {of}");
             }
             Verdict::Fails(diffs) => {
                 fails += 1;
-                let _ = writeln!(
-                    out,
-                    "✗ {file}:{}: {part}  ({of}) is not equal to {}",
-                    c.line,
-                    excerpt(source, c.reference, 40)
-                );
+                let _ = writeln!(out, "✗ {at}  {claim}  {of}");
                 for d in diffs {
                     let _ = writeln!(
                         out,
-                        "    {}: expected {}, found {}",
-                        d.component, d.expected, d.found
+                        "    {}: expected {}, computed {}",
+                        d.component, d.expected, d.computed
                     );
                 }
             }
@@ -344,8 +351,7 @@ pub fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) 
                 unchecked += 1;
                 let _ = writeln!(
                     out,
-                    "? {file}:{}: {part}  ({of}) not checked: it uses {}, which nobody bound",
-                    c.line,
+                    "? {at}  {claim}  {of}  not checked: it uses {}, which nobody bound",
                     names.join(", ")
                 );
             }
@@ -354,8 +360,9 @@ pub fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) 
     let total = run.claims.len();
     let _ = writeln!(
         out,
-        "{total} claim{}: {holds} hold, {fails} fail{}, {unchecked} not checked",
+        "{total} claim{}: {holds} hold{}, {fails} fail{}, {unchecked} not checked",
         if total == 1 { "" } else { "s" },
+        if holds == 1 { "s" } else { "" },
         if fails == 1 { "s" } else { "" }
     );
     out

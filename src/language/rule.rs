@@ -4,7 +4,9 @@
 use num_traits::One;
 
 use super::ast::{Constant, Expr, ExprKind, MulOp};
-use crate::formula::{Delim, Formula, Symbol};
+use crate::formula::{Delim, Formula, Symbol, ToFormula};
+use crate::render::{Layout, plain, value_formula};
+use crate::trace::{Label, Operation, Step, Value};
 
 const PI: Symbol = Symbol::spelled(r"\pi", "pi", "π");
 const COS: Symbol = Symbol::from_static(r"\cos", "cos");
@@ -86,5 +88,20 @@ pub fn expr_formula(e: &Expr) -> Formula {
             }
         }
         ExprKind::Tuple(items) => Formula::tuple(Delim::Round, items.iter().map(expr_formula)),
+    }
+}
+
+/// The derivation step `label = rule = value`, or `label = value` (given data) when the rule
+/// reads the same as the value (`u = (1/3, 2/3, 2/3)`).
+pub(crate) fn evaluated_step<T: ToFormula>(
+    label: Label,
+    rule: Formula,
+    value: Value<T>,
+) -> Step<T> {
+    let shown = value_formula(&value, Layout::default());
+    if plain(&rule) == plain(&shown) {
+        Step::new(label, Operation::Given, value)
+    } else {
+        Step::new(label, Operation::Evaluated, value).with_rule(rule)
     }
 }

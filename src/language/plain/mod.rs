@@ -61,7 +61,6 @@
 
 // `LangError` is 192 bytes; whether to box it is the language layer's decision (error.rs),
 // and every reader returns it, so the lint is silenced here rather than worked around.
-#![allow(clippy::result_large_err)]
 
 #[cfg(test)]
 mod fuzz;

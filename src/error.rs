@@ -75,6 +75,27 @@ pub enum Error {
         /// The value, written out.
         value: String,
     },
+    /// A Plücker moment that is not perpendicular to its line's direction (a moment is
+    /// p × u for a point p of the line, so m · u = 0).
+    InvalidMoment {
+        /// The direction u, written out.
+        direction: String,
+        /// The moment m, written out.
+        moment: String,
+        /// Their dot product m · u, which is not zero.
+        dot: String,
+    },
+    /// An exact power qᵗ that exactdq cannot compute: the exponent is not an integer and the
+    /// motion's angle is not a rational multiple of π, so cos and sin of t·θ/2 do not come from
+    /// [`Trig`](crate::Trig).
+    NoExactPower {
+        /// The motion, written out.
+        motion: String,
+        /// The exponent t.
+        exponent: String,
+        /// Why, and what to do instead.
+        reason: String,
+    },
     /// A field or a value grew past the configured [`Limits`](crate::scalar::Limits) (or past
     /// a fixed bound of this version).
     LimitExceeded {
@@ -222,6 +243,25 @@ impl fmt::Display for Error {
             Error::NotUnit { value } => write!(
                 f,
                 "{value} is not a unit (its norm is not 1); normalise it first"
+            ),
+            Error::InvalidMoment {
+                direction,
+                moment,
+                dot,
+            } => write!(
+                f,
+                "the moment {moment} is not perpendicular to the direction {direction} (their dot \
+                 product is {dot}, not 0): a Plücker moment is p × u for a point p of the line; \
+                 give that, or give a point of the line instead"
+            ),
+            Error::NoExactPower {
+                motion,
+                exponent,
+                reason,
+            } => write!(
+                f,
+                "qᵗ for t = {exponent} and the motion q = {motion} cannot be computed exactly: \
+                 {reason}"
             ),
             Error::LimitExceeded {
                 value,

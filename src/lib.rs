@@ -13,6 +13,7 @@ pub mod error;
 mod escape;
 pub mod formula;
 pub mod geometry;
+pub mod interop;
 pub mod language;
 pub mod paper;
 pub mod render;

@@ -4,12 +4,15 @@ mod errors;
 mod generators;
 mod json_names;
 mod laws;
+#[cfg(feature = "nalgebra")]
+mod nalgebra_interop;
 mod paper;
 mod real;
 mod real_canonical;
 mod real_derivation;
 mod real_order;
 mod render;
+mod screws_powers;
 mod support;
 mod trig;
 mod twins;

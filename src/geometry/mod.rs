@@ -10,6 +10,10 @@
 //! | moving a point | ξ' = α ξ α̃ (α̃ the combined conjugate) | [`transform`], [`transform_point`] |
 //! | the three conjugates | ᾱ, α̂, α̃ | [`conjugate`] |
 //! | inverse, unit | ᾱ (α ᾱ)⁻¹, α / ‖α‖ | [`inverse`], [`normalize`] |
+//! | screw by φ and h about the line û + εm | cos(Θ/2) + sin(Θ/2)(û + εm), Θ = φ + εh | [`screw`], [`screw_from_moment`] |
+//! | the screw of a motion (Chasles) | direction, moment, point, angle, displacement, pitch | [`screw_params`] |
+//! | powers | qⁿ exactly, qᵗ exactly for angles p·π/q | [`pow_int`], [`pow_rational`] |
+//! | logarithm, exponential, interpolation (`f64`) | log q = (Θ/2)(û + εm), exp, qᵗ, a(a⁻¹b)ᵗ | [`log`], [`exp`], [`pow_f64`], [`sclerp`] |
 //!
 //! # Traced variants
 //! Each algorithm is written once, as `*_with(…, names, trace)`: it reports every value it
@@ -23,22 +27,30 @@
 //! that does not contain them answers with a typed error that says what is needed.
 
 mod angle;
+mod chasles;
+mod interpolate;
 mod motion;
 pub mod names;
 mod point;
+mod power;
 mod rotation;
+mod screw;
 mod unit;
 
 pub use angle::Angle;
+pub use chasles::{MAX_PI_DENOMINATOR, Pitch, ScrewKind, ScrewParams, screw_params};
+pub use interpolate::{UNIT_TOLERANCE, exp, is_unit_f64, log, pow_f64, sclerp};
 pub use motion::{
     compose, compose_with, conjugate, conjugate_accent, conjugate_with, product, product_with,
     rotation_about, rotation_about_with, sandwich_with, transform, transform_point,
     transform_point_with, transform_with, translation, translation_with,
 };
 pub use point::{is_point, point, point_coords, point_coords_with, point_with};
+pub use power::{MAX_EXACT_EXPONENT, pow_int, pow_int_with, pow_rational, pow_rational_with};
 pub use rotation::{
     normalize_axis, rotation, rotation_cos_sin_half, rotation_cos_sin_half_with, rotation_with,
 };
+pub use screw::{screw, screw_from_moment, screw_from_moment_with, screw_with};
 pub use unit::{inverse, inverse_with, normalize, normalize_with};
 
 /// The error of the first invalid coefficient (see [`Ring::check`](crate::Ring::check)): every
@@ -57,7 +69,11 @@ pub(crate) fn check_all<'a, T: crate::Ring + 'a>(
 pub(crate) fn in_context(e: crate::Error, what: impl FnOnce() -> String) -> crate::Error {
     use crate::Error;
     match e {
-        Error::ZeroAxis | Error::NotUnit { .. } | Error::Context { .. } => e,
+        Error::ZeroAxis
+        | Error::NotUnit { .. }
+        | Error::InvalidMoment { .. }
+        | Error::NoExactPower { .. }
+        | Error::Context { .. } => e,
         e => e.context(what()),
     }
 }

@@ -89,3 +89,21 @@ pub static ROTATION_COS_SIN_HALF: Names<3> =
 /// α_r (the rotation about the axis through the origin), α_p and α_{−p} (the translations by p
 /// and −p).
 pub static ROTATION_ABOUT: Names<3> = Names::new(l(ALPHA), [l(U), l(PHI), l(P)]);
+
+/// h, a displacement along a screw axis.
+pub const H: Symbol = Symbol::from_static("h", "h");
+/// m, a Plücker moment.
+pub const MOMENT: Symbol = Symbol::from_static("m", "m");
+/// αⁿ, an integer power.
+pub const ALPHA_POW_N: Symbol = Symbol::spelled(r"\alpha^{n}", "alpha_pow_n", "αⁿ");
+/// αᵗ, a rational power.
+pub const ALPHA_POW_T: Symbol = Symbol::spelled(r"\alpha^{t}", "alpha_pow_t", "αᵗ");
+
+/// `screw`: α from the direction u, the point p on the axis, the angle φ and the displacement h.
+pub static SCREW: Names<4> = Names::new(l(ALPHA), [l(U), l(P), l(PHI), l(H)]);
+/// `screw_from_moment`: α from the direction u, the moment m, the angle φ and the displacement h.
+pub static SCREW_FROM_MOMENT: Names<4> = Names::new(l(ALPHA), [l(U), l(MOMENT), l(PHI), l(H)]);
+/// `pow_int`: αⁿ from α.
+pub static POW_INT: Names<1> = Names::new(l(ALPHA_POW_N), [l(ALPHA)]);
+/// `pow_rational`: αᵗ from α.
+pub static POW_RATIONAL: Names<1> = Names::new(l(ALPHA_POW_T), [l(ALPHA)]);

@@ -161,6 +161,10 @@ pub enum Operation {
     ReadBack,
     /// A point moved by a motion directly (without the two products of the sandwich).
     TransformPoint,
+    /// A screw motion cos(Θ/2) + sin(Θ/2)(û + εm), Θ = φ + εh.
+    Screw,
+    /// A power qⁿ or qᵗ of a motion.
+    Power,
 }
 
 impl Operation {
@@ -185,6 +189,8 @@ impl Operation {
             Operation::Normalisation => "normalisation",
             Operation::ReadBack => "read_back",
             Operation::TransformPoint => "transform_point",
+            Operation::Screw => "screw",
+            Operation::Power => "power",
         }
     }
 
@@ -211,6 +217,8 @@ impl Operation {
             Operation::Normalisation => "unit dual quaternion α / ‖α‖",
             Operation::ReadBack => "the point read back from the εi, εj, εk coefficients",
             Operation::TransformPoint => "the point moved by the motion",
+            Operation::Screw => "screw motion cos(Θ/2) + sin(Θ/2)(û + εm), Θ = φ + εh",
+            Operation::Power => "power of a motion",
         }
     }
 }

@@ -6,12 +6,15 @@ mod json_names;
 mod latex_reader;
 mod laws;
 mod matrices_lines;
+#[cfg(feature = "nalgebra")]
+mod nalgebra_interop;
 mod paper;
 mod real;
 mod real_canonical;
 mod real_derivation;
 mod real_order;
 mod render;
+mod screws_powers;
 mod support;
 mod trig;
 mod twins;

@@ -14,6 +14,10 @@
 //! | Plücker line (d, m = p × d) | the dual vector d + ε m, moved by α (d + εm) ᾱ | [`Line`], [`transform_line`], [`distance_squared_to_line`], [`common_perpendicular`] |
 //! | plane n · x = offset | n' = R n, offset' = offset + n' · t | [`Plane`], [`transform_plane`] |
 //! | q and −q, the inverse motion | one motion | [`same_motion`], [`canonical_sign`], [`inverse_transform_point`] |
+//! | screw by φ and h about the line û + εm | cos(Θ/2) + sin(Θ/2)(û + εm), Θ = φ + εh | [`screw`], [`screw_from_moment`] |
+//! | the screw of a motion (Chasles) | direction, moment, point, angle, displacement, pitch | [`screw_params`] |
+//! | powers | qⁿ exactly, qᵗ exactly for angles p·π/q | [`pow_int`], [`pow_rational`] |
+//! | logarithm, exponential, interpolation (`f64`) | log q = (Θ/2)(û + εm), exp, qᵗ, a(a⁻¹b)ᵗ | [`log`], [`exp`], [`pow_f64`], [`sclerp`] |
 //!
 //! # Traced variants
 //! Each algorithm is written once, as `*_with(…, names, trace)`: it reports every value it
@@ -27,19 +31,25 @@
 //! that does not contain them answers with a typed error that says what is needed.
 
 mod angle;
+mod chasles;
+mod interpolate;
 mod line;
 mod matrix;
 mod motion;
 pub mod names;
 mod plane;
 mod point;
+mod power;
 mod renormalize;
 mod rotation;
 mod same;
+mod screw;
 mod unit;
 mod vec3;
 
 pub use angle::Angle;
+pub use chasles::{MAX_PI_DENOMINATOR, Pitch, ScrewKind, ScrewParams, screw_params};
+pub use interpolate::{UNIT_TOLERANCE, exp, is_unit_f64, log, pow_f64, sclerp};
 pub use line::{
     CommonPerpendicular, Line, common_perpendicular, distance_squared_to_line, distance_to_line,
     transform_line, transform_line_with,
@@ -54,11 +64,13 @@ pub use motion::{
 };
 pub use plane::{Plane, transform_plane, transform_plane_with};
 pub use point::{is_point, point, point_coords, point_coords_with, point_with};
+pub use power::{MAX_EXACT_EXPONENT, pow_int, pow_int_with, pow_rational, pow_rational_with};
 pub use renormalize::normalize_f64;
 pub use rotation::{
     normalize_axis, rotation, rotation_cos_sin_half, rotation_cos_sin_half_with, rotation_with,
 };
 pub use same::{canonical_sign, inverse_transform_point, same_motion, same_motion_within};
+pub use screw::{screw, screw_from_moment, screw_from_moment_with, screw_with};
 pub use unit::{inverse, inverse_with, normalize, normalize_with};
 
 /// The error of the first invalid coefficient (see [`Ring::check`](crate::Ring::check)): every
@@ -77,7 +89,11 @@ pub(crate) fn check_all<'a, T: crate::Ring + 'a>(
 pub(crate) fn in_context(e: crate::Error, what: impl FnOnce() -> String) -> crate::Error {
     use crate::Error;
     match e {
-        Error::ZeroAxis | Error::NotUnit { .. } | Error::Context { .. } => e,
+        Error::ZeroAxis
+        | Error::NotUnit { .. }
+        | Error::InvalidMoment { .. }
+        | Error::NoExactPower { .. }
+        | Error::Context { .. } => e,
         e => e.context(what()),
     }
 }

@@ -110,3 +110,22 @@ pub static TRANSFORM_PLANE: Names<2> = Names::new(
     Label::accented(Accent::Tilde, PLANE, None),
     [l(ALPHA), l(PLANE)],
 );
+
+/// h, a displacement along a screw axis.
+pub const H_DISPLACEMENT: Symbol = Symbol::from_static("h", "h");
+/// m, a Plücker moment.
+pub const MOMENT: Symbol = Symbol::from_static("m", "m");
+/// αⁿ, an integer power.
+pub const ALPHA_POW_N: Symbol = Symbol::spelled(r"\alpha^{n}", "alpha_pow_n", "αⁿ");
+/// αᵗ, a rational power.
+pub const ALPHA_POW_T: Symbol = Symbol::spelled(r"\alpha^{t}", "alpha_pow_t", "αᵗ");
+
+/// `screw`: α from the direction u, the point p on the axis, the angle φ and the displacement h.
+pub static SCREW: Names<4> = Names::new(l(ALPHA), [l(U), l(P), l(PHI), l(H_DISPLACEMENT)]);
+/// `screw_from_moment`: α from the direction u, the moment m, the angle φ and the displacement h.
+pub static SCREW_FROM_MOMENT: Names<4> =
+    Names::new(l(ALPHA), [l(U), l(MOMENT), l(PHI), l(H_DISPLACEMENT)]);
+/// `pow_int`: αⁿ from α.
+pub static POW_INT: Names<1> = Names::new(l(ALPHA_POW_N), [l(ALPHA)]);
+/// `pow_rational`: αᵗ from α.
+pub static POW_RATIONAL: Names<1> = Names::new(l(ALPHA_POW_T), [l(ALPHA)]);

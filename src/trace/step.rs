@@ -197,6 +197,10 @@ pub enum Operation {
     TransformLine,
     /// A plane moved by a motion.
     TransformPlane,
+    /// A screw motion cos(Θ/2) + sin(Θ/2)(û + εm), Θ = φ + εh.
+    Screw,
+    /// A power qⁿ or qᵗ of a motion.
+    Power,
 }
 
 impl Operation {
@@ -227,6 +231,8 @@ impl Operation {
             Operation::HomogeneousMatrix => "homogeneous_matrix",
             Operation::TransformLine => "transform_line",
             Operation::TransformPlane => "transform_plane",
+            Operation::Screw => "screw",
+            Operation::Power => "power",
         }
     }
 
@@ -261,6 +267,8 @@ impl Operation {
                 "the line moved: d' = R d, m' = R m + t × d' (the sandwich α (d + εm) ᾱ)"
             }
             Operation::TransformPlane => "the plane moved: n' = R n, offset' = offset + n'·t",
+            Operation::Screw => "screw motion cos(Θ/2) + sin(Θ/2)(û + εm), Θ = φ + εh",
+            Operation::Power => "power of a motion",
         }
     }
 }

@@ -9,6 +9,7 @@ mod matrices_lines;
 #[cfg(feature = "nalgebra")]
 mod nalgebra_interop;
 mod paper;
+mod readme;
 mod real;
 mod real_canonical;
 mod real_derivation;

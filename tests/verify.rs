@@ -179,3 +179,26 @@ fn the_json_report_lists_every_claim() {
     assert!(stdout.contains("\"verdict\": \"not checked\""));
     assert!(!stdout.contains("\"verdict\": \"fails\""));
 }
+
+/// The README's copy of the main job's output is the real output: every line it shows (apart
+/// from the `…` that stands for the lines it leaves out) is a line the command prints, in order.
+#[test]
+fn the_readme_shows_the_real_output() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let after = readme
+        .split("it is — and then one verdict per claim:\n\n```text\n")
+        .nth(1)
+        .expect("the README shows the main job's output");
+    let shown = after.split("```").next().unwrap();
+    let (code, stdout, _) =
+        exactdq_with_input(&["verify", "examples/paper-example-1.tex", "--steps"], "");
+    assert_eq!(code, 0);
+    let mut real = stdout.lines();
+    for line in shown.lines().filter(|l| *l != "…") {
+        assert!(
+            real.any(|r| r == line),
+            "the README shows a line the main job does not print (in this order):\n{line}\n---\n{stdout}"
+        );
+    }
+}

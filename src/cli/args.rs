@@ -61,6 +61,19 @@ fn parse_format(v: &str) -> Result<Format, String> {
     }
 }
 
+/// A positive whole number for `option`.
+fn parse_count<N: std::str::FromStr + PartialOrd + From<u8>>(
+    v: &str,
+    option: &str,
+) -> Result<N, String> {
+    match v.parse::<N>() {
+        Ok(n) if n >= N::from(1) => Ok(n),
+        _ => Err(format!(
+            "`{option}` needs a positive whole number, not `{v}`"
+        )),
+    }
+}
+
 /// `--name=value` or `--name value`: the value, consuming the next argument when needed.
 fn value_of<'a>(
     arg: &'a str,
@@ -92,6 +105,14 @@ fn parse_language(sub: &str, args: &[String], _program: &Program) -> Result<Comm
         }
         if a == "--check-f64" {
             options.check_f64 = true;
+            continue;
+        }
+        if let Some(v) = value_of(a, "--max-degree", &mut it)? {
+            options.max_degree = Some(parse_count(v, "--max-degree")?);
+            continue;
+        }
+        if let Some(v) = value_of(a, "--max-bits", &mut it)? {
+            options.max_bits = Some(parse_count(v, "--max-bits")?);
             continue;
         }
         if let Some(v) = value_of(a, "--format", &mut it)? {

@@ -62,9 +62,37 @@ fn evaluate_all(
     Ok((exact, check))
 }
 
+/// A field-limit error, with how to raise the limit from the command line.
+fn with_cli_advice(e: LangError) -> LangError {
+    if e.suggestion.is_some() {
+        return e;
+    }
+    if e.message.contains("Limits::max_degree") {
+        let current = crate::Limits::current().max_degree;
+        return e.with_suggestion(format!(
+            "raise the limit from the command line with --max-degree N (now {current})"
+        ));
+    }
+    if e.message.contains("Limits::max_coefficient_bits") {
+        let current = crate::Limits::current().max_coefficient_bits;
+        return e.with_suggestion(format!(
+            "raise the limit from the command line with --max-bits N (now {current})"
+        ));
+    }
+    e
+}
+
 /// Runs a language command.
 pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
     let limits = LanguageLimits::default();
+    let mut field = crate::Limits::current();
+    if let Some(d) = options.max_degree {
+        field.max_degree = d;
+    }
+    if let Some(b) = options.max_bits {
+        field.max_coefficient_bits = b;
+    }
+    crate::Limits::set(field);
     let (file, source, program) = match sub {
         Subcommand::Verify(f) | Subcommand::Run(f) => {
             let source = match read(f) {
@@ -107,7 +135,7 @@ pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
     };
     let (run, check) = match evaluate_all(&source, &program, options) {
         Ok(r) => r,
-        Err(e) => return input_error(format!("{}\n", e.render(&file, &source))),
+        Err(e) => return input_error(format!("{}\n", with_cli_advice(e).render(&file, &source))),
     };
     let status = if run.all_hold() { 0 } else { 1 };
     let steps = if options.steps {

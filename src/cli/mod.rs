@@ -57,6 +57,11 @@ pub struct Options {
     pub steps: bool,
     /// `--check-f64`: re-run in `f64` and report the largest error per value.
     pub check_f64: bool,
+    /// `--max-degree N`: the largest field degree ([`Limits::max_degree`](crate::Limits)).
+    pub max_degree: Option<usize>,
+    /// `--max-bits N`: the largest coefficient size in bits
+    /// ([`Limits::max_coefficient_bits`](crate::Limits)).
+    pub max_bits: Option<u64>,
 }
 
 /// The arguments of `transform`: the point and the motions in the order given.
@@ -125,6 +130,8 @@ Options (verify, run, eval, transform):
   --format text|latex|json   plain syntax (default), LaTeX, or JSON (see the README)
   --steps                    print the derivation, step by step
   --check-f64                re-run in f64 and report the largest absolute error per value
+  --max-degree N             allow number fields up to degree N (default 128)
+  --max-bits N               allow coefficients up to N bits (default 1048576)
 
 Options (paper):
   --latex   the derivation as one LaTeX align* block (the default)

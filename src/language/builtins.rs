@@ -2,6 +2,7 @@
 //! or not, through the geometry layer.
 
 use super::error::{ErrorKind, LangError};
+use super::limits::LanguageLimits;
 use super::rule::evaluated_step;
 use super::span::Span;
 use super::value::{LangScalar, Value, angle_parts, at};
@@ -49,6 +50,26 @@ pub enum Builtin {
     Dot,
     /// `cross(u, v)`.
     Cross,
+    /// `screw(axis, angle, displacement[, through])`.
+    Screw,
+    /// `screw_params(q)`: the Chasles decomposition as a record.
+    ScrewParams,
+    /// `line(point, direction)`.
+    Line,
+    /// `plucker(direction, moment)`.
+    Plucker,
+    /// `transform_line(q, l)`.
+    TransformLine,
+    /// `plane(normal, offset)`.
+    Plane,
+    /// `transform_plane(q, p)`.
+    TransformPlane,
+    /// `from_matrix(M)`.
+    FromMatrix,
+    /// `pow(q, t)`.
+    Pow,
+    /// `sclerp(a, b, t)`.
+    Sclerp,
 }
 
 /// (name, builtin, signature, what it does); aliases follow the main names.
@@ -161,6 +182,66 @@ pub(crate) const TABLE: &[(&str, Builtin, &str, &str)] = &[
         "cross(u, v)",
         "the cross product of two vectors",
     ),
+    (
+        "screw",
+        Builtin::Screw,
+        "screw(axis, angle, displacement[, through])",
+        "the screw motion: a rotation by angle about the axis (through the origin or the point through) and a displacement along it",
+    ),
+    (
+        "screw_params",
+        Builtin::ScrewParams,
+        "screw_params(q)",
+        "the Chasles decomposition of a unit dual quaternion: the record {direction, moment, point, angle, displacement, pitch}",
+    ),
+    (
+        "line",
+        Builtin::Line,
+        "line(point, direction)",
+        "the Plücker line through point along direction (direction, then moment = point × direction)",
+    ),
+    (
+        "plucker",
+        Builtin::Plucker,
+        "plucker(direction, moment)",
+        "the Plücker line with this direction and moment (moment · direction must be 0)",
+    ),
+    (
+        "transform_line",
+        Builtin::TransformLine,
+        "transform_line(q, l)",
+        "the line l moved by q",
+    ),
+    (
+        "plane",
+        Builtin::Plane,
+        "plane(normal, offset)",
+        "the plane normal · x = offset",
+    ),
+    (
+        "transform_plane",
+        Builtin::TransformPlane,
+        "transform_plane(q, p)",
+        "the plane p moved by q",
+    ),
+    (
+        "from_matrix",
+        Builtin::FromMatrix,
+        "from_matrix(M)",
+        "the unit dual quaternion of a 4×4 rigid-motion matrix (or the unit quaternion of a 3×3 rotation matrix), checked exactly",
+    ),
+    (
+        "pow",
+        Builtin::Pow,
+        "pow(q, t)",
+        "qᵗ: exact for integer t, and for rational t when q's angle is a rational multiple of π",
+    ),
+    (
+        "sclerp",
+        Builtin::Sclerp,
+        "sclerp(a, b, t)",
+        "screw-linear interpolation a(a⁻¹b)ᵗ: exact when algebraic, otherwise an f64 approximation",
+    ),
     // aliases
     (
         "rotate",
@@ -202,6 +283,10 @@ pub(crate) const TRACED: &[Builtin] = &[
     Builtin::Conj3,
     Builtin::Inv,
     Builtin::Matrix,
+    Builtin::Screw,
+    Builtin::TransformLine,
+    Builtin::TransformPlane,
+    Builtin::Pow,
 ];
 
 /// The builtin called `name` (or an alias).
@@ -238,7 +323,17 @@ fn arity_error(b: Builtin, span: Span, got: usize) -> LangError {
 fn arity_words(b: Builtin) -> &'static str {
     match b {
         Builtin::Rotation => "2 or 3 arguments",
-        Builtin::Transform | Builtin::Dot | Builtin::Cross => "2 arguments",
+        Builtin::Transform
+        | Builtin::Dot
+        | Builtin::Cross
+        | Builtin::Line
+        | Builtin::Plucker
+        | Builtin::TransformLine
+        | Builtin::Plane
+        | Builtin::TransformPlane
+        | Builtin::Pow => "2 arguments",
+        Builtin::Screw => "3 or 4 arguments",
+        Builtin::Sclerp => "3 arguments",
         _ => "1 argument",
     }
 }
@@ -246,12 +341,26 @@ fn arity_words(b: Builtin) -> &'static str {
 fn arity_ok(b: Builtin, n: usize) -> bool {
     match b {
         Builtin::Rotation => n == 2 || n == 3,
-        Builtin::Transform | Builtin::Dot | Builtin::Cross => n == 2,
+        Builtin::Transform
+        | Builtin::Dot
+        | Builtin::Cross
+        | Builtin::Line
+        | Builtin::Plucker
+        | Builtin::TransformLine
+        | Builtin::Plane
+        | Builtin::TransformPlane
+        | Builtin::Pow => n == 2,
+        Builtin::Screw => n == 3 || n == 4,
+        Builtin::Sclerp => n == 3,
         _ => n == 1,
     }
 }
 
-fn want_vector<T: LangScalar>(v: &Value<T>, what: &str, span: Span) -> Result<[T; 3], LangError> {
+pub(super) fn want_vector<T: LangScalar>(
+    v: &Value<T>,
+    what: &str,
+    span: Span,
+) -> Result<[T; 3], LangError> {
     match v {
         Value::Vector(x) => Ok(x.clone()),
         other => Err(LangError::new(
@@ -265,7 +374,7 @@ fn want_vector<T: LangScalar>(v: &Value<T>, what: &str, span: Span) -> Result<[T
     }
 }
 
-fn want_motion<T: LangScalar>(
+pub(super) fn want_motion<T: LangScalar>(
     v: &Value<T>,
     what: &str,
     span: Span,
@@ -282,7 +391,7 @@ fn want_motion<T: LangScalar>(
     })
 }
 
-fn want_angle<T: LangScalar>(v: &Value<T>, span: Span) -> Result<Angle, LangError> {
+pub(super) fn want_angle<T: LangScalar>(v: &Value<T>, span: Span) -> Result<Angle, LangError> {
     let r = match v {
         Value::Angle(r) => r.clone(),
         Value::Scalar(_, Some(r)) if num_traits::Zero::is_zero(r) => r.clone(),
@@ -306,12 +415,32 @@ fn want_angle<T: LangScalar>(v: &Value<T>, span: Span) -> Result<Angle, LangErro
 /// The names a traced call records: the `let`'s label for the result; for each input its own
 /// name (`Ok`), or the formula of the expression it was given as (`Err`), recorded as a step
 /// under the function's default label for that input.
-struct Labels<'a> {
-    given: &'a [Result<Label, Formula>],
+pub(super) struct Labels<'a> {
+    given: std::borrow::Cow<'a, [Result<Label, Formula>]>,
     out: Label,
 }
 
-fn names_for<const N: usize, T: LangScalar>(
+impl Labels<'_> {
+    /// The same labels with the inputs taken in the order `order` (indices into the call's
+    /// arguments), for a geometry function whose parameters come in another order.
+    pub(super) fn reordered(&self, order: &[usize]) -> Labels<'static> {
+        let given = order
+            .iter()
+            .map(|&i| {
+                self.given
+                    .get(i)
+                    .cloned()
+                    .unwrap_or_else(|| Err(Formula::zero()))
+            })
+            .collect::<Vec<_>>();
+        Labels {
+            given: std::borrow::Cow::Owned(given),
+            out: self.out.clone(),
+        }
+    }
+}
+
+pub(super) fn names_for<const N: usize, T: LangScalar>(
     defaults: &Names<N>,
     labels: Option<&Labels<'_>>,
     args: &[Value<T>],
@@ -357,7 +486,10 @@ pub(crate) fn call_traced<T: LangScalar>(
     out: Label,
     derivation: Option<&mut Derivation<T>>,
 ) -> Result<Value<T>, LangError> {
-    let l = Labels { given: labels, out };
+    let l = Labels {
+        given: std::borrow::Cow::Borrowed(labels),
+        out,
+    };
     match derivation {
         Some(d) => apply(b, name_span, span, args, Some(&l), d),
         None => apply(b, name_span, span, args, Some(&l), &mut NoTrace),
@@ -533,6 +665,36 @@ fn apply<T: LangScalar>(
                 entries: m.into_iter().flatten().collect(),
             }
         }
+        Builtin::Screw => super::motion::screw(args, span, labels, trace)?,
+        Builtin::ScrewParams => super::motion::screw_params(args, span)?,
+        Builtin::Line => super::motion::line(args, span, false)?,
+        Builtin::Plucker => super::motion::line(args, span, true)?,
+        Builtin::Plane => super::motion::plane(args, span)?,
+        Builtin::TransformLine | Builtin::TransformPlane => {
+            let v = super::motion::transform_figure(args, span, labels, trace)?;
+            let want_line = b == Builtin::TransformLine;
+            if want_line != matches!(v, Value::Line { .. }) {
+                return Err(LangError::new(
+                    ErrorKind::Type,
+                    span,
+                    if want_line {
+                        "transform_line moves a line; for a plane use transform_plane"
+                    } else {
+                        "transform_plane moves a plane; for a line use transform_line"
+                    },
+                ));
+            }
+            v
+        }
+        Builtin::FromMatrix => super::motion::from_matrix(args, span)?,
+        Builtin::Pow => super::motion::pow(
+            args,
+            span,
+            labels,
+            trace,
+            LanguageLimits::default().max_exponent,
+        )?,
+        Builtin::Sclerp => super::motion::sclerp(args, span)?,
         Builtin::Dot | Builtin::Cross => {
             let u = want_vector(a0, "the first argument", span)?;
             let v = want_vector(&args[1], "the second argument", span)?;

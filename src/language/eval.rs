@@ -417,20 +417,11 @@ impl<T: LangScalar> Evaluator<'_, T> {
             }
             let verdict = match (&values[idx], &reference_value) {
                 (Some(v), Some(r)) => {
-                    let diffs = at(part.span, r.differences(v))?;
+                    let diffs = at(part.span, claim_differences(r, v))?;
                     if diffs.is_empty() {
                         Verdict::Holds
                     } else {
-                        Verdict::Fails(
-                            diffs
-                                .into_iter()
-                                .map(|(component, e, f)| Difference {
-                                    component,
-                                    expected: plain_closed(&e),
-                                    computed: plain_closed(&f),
-                                })
-                                .collect(),
-                        )
+                        Verdict::Fails(diffs)
                     }
                 }
                 (None, _) if !missing[idx].is_empty() => Verdict::NotChecked(missing[idx].clone()),
@@ -650,34 +641,11 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 builtins::call(b, *name_span, e.span, &values)?
             }
             ExprKind::Tuple(items) => {
-                if items.len() != 3 {
-                    return Err(LangError::new(
-                        ErrorKind::Type,
-                        e.span,
-                        format!("a vector has 3 components, this has {}", items.len()),
-                    )
-                    .with_expected("(x, y, z)"));
-                }
-                let mut c = Vec::with_capacity(3);
-                for it in items {
-                    match self.eval(it, depth + 1)? {
-                        Value::Scalar(x, _) => c.push(x),
-                        other => {
-                            return Err(LangError::new(
-                                ErrorKind::Type,
-                                it.span,
-                                format!(
-                                    "a vector's components are numbers, this is {}",
-                                    other.kind_words()
-                                ),
-                            ));
-                        }
-                    }
-                }
-                let [x, y, z]: [T; 3] = c.try_into().map_err(|_| {
-                    LangError::new(ErrorKind::Type, e.span, "a vector has 3 components")
-                })?;
-                Value::Vector([x, y, z])
+                let values = items
+                    .iter()
+                    .map(|it| self.eval(it, depth + 1))
+                    .collect::<Result<Vec<_>, _>>()?;
+                tuple_value(values, items, e.span)?
             }
         };
         at(e.span, v.check())?;
@@ -711,6 +679,131 @@ impl<T: LangScalar> Evaluator<'_, T> {
             )),
         }
     }
+}
+
+/// The components that differ between the reference `r` and the part `v`, in plain syntax.
+fn claim_differences<T: LangScalar>(
+    r: &Value<T>,
+    v: &Value<T>,
+) -> super::value::OpResult<Vec<Difference>> {
+    let diff = |component: String, expected: String, computed: String| Difference {
+        component,
+        expected,
+        computed,
+    };
+    match (r, v) {
+        (Value::Approx(_), _) | (_, Value::Approx(_)) => Err((
+            ErrorKind::Type,
+            "an f64 approximation (from sclerp) cannot be checked exactly; compare exact values"
+                .into(),
+        )),
+        (Value::Expression { plain: a, .. }, Value::Expression { plain: b, .. }) => Ok(if a == b {
+            Vec::new()
+        } else {
+            vec![diff("value".into(), a.clone(), b.clone())]
+        }),
+        (Value::Record(a), Value::Record(b)) => {
+            if a.len() != b.len() || a.iter().zip(b).any(|((x, _), (y, _))| x != y) {
+                return Err((
+                    ErrorKind::Type,
+                    "cannot compare records with different fields".into(),
+                ));
+            }
+            let mut out = Vec::new();
+            for ((name, x), (_, y)) in a.iter().zip(b) {
+                for d in claim_differences(x, y)? {
+                    out.push(diff(
+                        format!("{name} {}", d.component),
+                        d.expected,
+                        d.computed,
+                    ));
+                }
+            }
+            Ok(out)
+        }
+        _ => Ok(r
+            .differences(v)?
+            .into_iter()
+            .map(|(component, e, f)| diff(component, plain_closed(&e), plain_closed(&f)))
+            .collect()),
+    }
+}
+
+/// A bracketed list's value: three numbers are a vector; rows of equal length (vectors or
+/// lists of numbers) are a matrix; a list of numbers of another length is a one-row matrix.
+fn tuple_value<T: LangScalar>(
+    values: Vec<Value<T>>,
+    items: &[Expr],
+    span: Span,
+) -> Result<Value<T>, LangError> {
+    let all_scalars = values.iter().all(|v| matches!(v, Value::Scalar(..)));
+    if all_scalars {
+        let n = values.len();
+        let entries: Vec<T> = values
+            .into_iter()
+            .filter_map(|v| match v {
+                Value::Scalar(x, _) => Some(x),
+                _ => None,
+            })
+            .collect();
+        if n == 3 {
+            if let Ok([x, y, z]) = <[T; 3]>::try_from(entries) {
+                return Ok(Value::Vector([x, y, z]));
+            }
+            return Err(LangError::new(
+                ErrorKind::Type,
+                span,
+                "a vector has 3 components",
+            ));
+        }
+        return Ok(Value::Matrix {
+            rows: 1,
+            cols: n,
+            entries,
+        });
+    }
+    let mut cols = None;
+    let mut entries = Vec::new();
+    for (v, item) in values.into_iter().zip(items) {
+        let row: Vec<T> = match v {
+            Value::Vector(c) => c.to_vec(),
+            Value::Matrix {
+                rows: 1, entries, ..
+            } => entries,
+            other => {
+                return Err(LangError::new(
+                    ErrorKind::Type,
+                    item.span,
+                    format!(
+                        "a vector's components are numbers and a matrix's rows are lists of numbers; this is {}",
+                        other.kind_words()
+                    ),
+                )
+                .with_expected("(x, y, z), or rows [[a, b], [c, d]]"));
+            }
+        };
+        match cols {
+            None => cols = Some(row.len()),
+            Some(c) if c != row.len() => {
+                return Err(LangError::new(
+                    ErrorKind::Type,
+                    item.span,
+                    format!(
+                        "this row has {} entries, the first row {c}; a matrix's rows have one length",
+                        row.len()
+                    ),
+                ));
+            }
+            Some(_) => {}
+        }
+        entries.extend(row);
+    }
+    let cols = cols.unwrap_or(0);
+    Ok(Value::Matrix {
+        rows: items.len(),
+        cols,
+        entries,
+    })
 }
 
 fn unknown_function(name: &str, span: Span) -> LangError {

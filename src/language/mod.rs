@@ -14,6 +14,7 @@ mod error;
 mod eval;
 mod latex;
 mod limits;
+mod motion;
 mod names;
 mod plain;
 mod report;

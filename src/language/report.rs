@@ -59,7 +59,7 @@ impl F64Check {
         }
         let mut errors = Vec::with_capacity(exact.entries.len());
         for (e, f) in exact.entries.iter().zip(&float.entries) {
-            let (ec, fc) = (e.value.coefficients(), f.value.coefficients());
+            let (ec, fc) = (e.value.f64_coefficients(), f.value.f64_coefficients());
             if ec.len() != fc.len() || e.value.kind() != f.value.kind() {
                 return F64Check {
                     errors: Vec::new(),
@@ -69,7 +69,7 @@ impl F64Check {
             let err = ec
                 .iter()
                 .zip(&fc)
-                .map(|(x, y)| (x.to_f64() - **y).abs())
+                .map(|(x, y)| (x - y).abs())
                 .fold(0.0_f64, |m, d| if d.is_nan() || d > m { d } else { m });
             errors.push(err);
         }
@@ -162,21 +162,6 @@ pub fn values_latex<T: LangScalar>(run: &Evaluation<T>) -> String {
 
 /// One value as JSON: `{"name", "kind", "exact", "f64"}` (matrices with `"shape"`).
 fn value_json<T: LangScalar>(e: &Entry<T>, error: Option<f64>) -> Json {
-    let exact = exact_strings(&e.value);
-    let float: Vec<Json> = match &e.value {
-        super::value::Value::Angle(r) => {
-            let (p, q) = (r.numer(), r.denom());
-            let f = num_traits::ToPrimitive::to_i64(p)
-                .zip(num_traits::ToPrimitive::to_i64(q))
-                .map_or(f64::NAN, |(p, q)| crate::scalar::pi_fraction_to_f64(p, q));
-            vec![Json::Number(f)]
-        }
-        v => v
-            .coefficients()
-            .iter()
-            .map(|c| Json::Number(c.to_f64()))
-            .collect(),
-    };
     let mut pairs: Vec<(&str, Json)> = vec![
         (
             "name",
@@ -185,14 +170,57 @@ fn value_json<T: LangScalar>(e: &Entry<T>, error: Option<f64>) -> Json {
                 .map_or(Json::Null, |n| Json::Str(n.to_string())),
         ),
         ("line", Json::Int(i64::try_from(e.line).unwrap_or(i64::MAX))),
-        ("kind", Json::str(e.value.kind())),
-        (
-            "exact",
-            Json::Array(exact.into_iter().map(Json::Str).collect()),
-        ),
-        ("f64", Json::Array(float)),
     ];
-    if let super::value::Value::Matrix { rows, cols, .. } = &e.value {
+    pairs.extend(value_fields(&e.value));
+    if let Some(err) = error {
+        pairs.push(("f64_error", Json::Number(err)));
+    }
+    Json::object(pairs)
+}
+
+/// A value's own keys: `kind`, then `exact` and `f64` (and `shape` for a matrix), or, for a
+/// record, `fields` (each field a value object); an `f64` approximation has `"exact": null`
+/// and `"approximate": true`.
+fn value_fields<T: LangScalar>(v: &super::value::Value<T>) -> Vec<(&'static str, Json)> {
+    use super::value::Value;
+    let mut pairs: Vec<(&'static str, Json)> = vec![("kind", Json::str(v.kind()))];
+    match v {
+        Value::Record(fields) => {
+            let object = Json::Object(
+                fields
+                    .iter()
+                    .map(|(n, f)| (n.clone(), Json::object(value_fields(f))))
+                    .collect(),
+            );
+            pairs.push(("fields", object));
+            return pairs;
+        }
+        Value::Approx(inner) => {
+            pairs.push(("exact", Json::Null));
+            pairs.push(("approximate", Json::Bool(true)));
+            pairs.push((
+                "f64",
+                Json::Array(
+                    inner
+                        .f64_coefficients()
+                        .into_iter()
+                        .map(Json::Number)
+                        .collect(),
+                ),
+            ));
+            return pairs;
+        }
+        _ => {}
+    }
+    pairs.push((
+        "exact",
+        Json::Array(exact_strings(v).into_iter().map(Json::Str).collect()),
+    ));
+    pairs.push((
+        "f64",
+        Json::Array(v.f64_coefficients().into_iter().map(Json::Number).collect()),
+    ));
+    if let Value::Matrix { rows, cols, .. } = v {
         pairs.push((
             "shape",
             Json::Array(vec![
@@ -201,10 +229,7 @@ fn value_json<T: LangScalar>(e: &Entry<T>, error: Option<f64>) -> Json {
             ]),
         ));
     }
-    if let Some(err) = error {
-        pairs.push(("f64_error", Json::Number(err)));
-    }
-    Json::object(pairs)
+    pairs
 }
 
 /// One claim as JSON.

@@ -56,6 +56,9 @@ pub fn latex_closed<X: ToFormula + ?Sized>(x: &X) -> String {
 pub fn exact_strings<T: super::value::LangScalar>(v: &Value<T>) -> Vec<String> {
     match v {
         Value::Angle(r) => vec![angle_plain(r)],
+        Value::Expression { plain, .. } => vec![plain.clone()],
+        Value::Record(fields) => fields.iter().flat_map(|(_, v)| exact_strings(v)).collect(),
+        Value::Approx(_) => Vec::new(),
         _ => v
             .coefficients()
             .into_iter()
@@ -118,7 +121,47 @@ pub fn value_plain<T: super::value::LangScalar>(v: &Value<T>) -> String {
                 .collect();
             format!("[{}]", rows.join(", "))
         }
+        Value::Line { direction, moment } => {
+            format!(
+                "plucker({}, {})",
+                vector_plain(direction),
+                vector_plain(moment)
+            )
+        }
+        Value::Plane { normal, offset } => {
+            format!("plane({}, {})", vector_plain(normal), plain_closed(offset))
+        }
+        Value::Record(fields) => format!(
+            "{{{}}}",
+            fields
+                .iter()
+                .map(|(n, v)| format!("{n}: {}", value_plain(v)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        Value::Expression { plain, .. } => plain.clone(),
+        Value::Approx(v) => value_plain(v.as_ref()),
     }
+}
+
+fn vector_plain<T: ToFormula>(c: &[T; 3]) -> String {
+    format!(
+        "({})",
+        c.iter()
+            .map(|x| plain_closed(x))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
+}
+
+fn vector_latex<T: ToFormula>(c: &[T; 3]) -> String {
+    format!(
+        r"\left({}\right)",
+        c.iter()
+            .map(|x| latex_closed(x))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
 }
 
 /// The whole value in LaTeX (the paper's layout for dual quaternions), generators through
@@ -159,6 +202,30 @@ pub fn value_latex<T: super::value::LangScalar>(v: &Value<T>) -> String {
                 .collect();
             format!(r"\begin{{pmatrix}} {} \end{{pmatrix}}", rows.join(r" \\ "))
         }
+        Value::Line { direction, moment } => {
+            format!(
+                r"\left({}, {}\right)",
+                vector_latex(direction),
+                vector_latex(moment)
+            )
+        }
+        Value::Plane { normal, offset } => {
+            format!(
+                r"\left({}, {}\right)",
+                vector_latex(normal),
+                latex_closed(offset)
+            )
+        }
+        Value::Record(fields) => format!(
+            r"\left\{{{}\right\}}",
+            fields
+                .iter()
+                .map(|(n, v)| format!(r"\text{{{}}} = {}", n.replace('_', r"\_"), value_latex(v)))
+                .collect::<Vec<_>>()
+                .join(r",\ ")
+        ),
+        Value::Expression { latex, .. } => latex.clone(),
+        Value::Approx(v) => value_latex(v.as_ref()),
     }
 }
 

@@ -30,6 +30,35 @@ pub enum Value<T> {
     Quaternion(Quaternion<T>),
     /// A dual quaternion `r + εd`.
     DualQuaternion(DualQuaternion<T>),
+    /// A Plücker line: direction d and moment m = p × d.
+    Line {
+        /// The direction.
+        direction: [T; 3],
+        /// The moment.
+        moment: [T; 3],
+    },
+    /// A plane n · x = offset.
+    Plane {
+        /// The normal n.
+        normal: [T; 3],
+        /// The offset.
+        offset: T,
+    },
+    /// A record of named values (`screw_params(q)`).
+    Record(Vec<(String, Value<T>)>),
+    /// An exact value written as a closed form that is not a field element (`acos(1/3)`,
+    /// `-9/pi`, `oo`): printed, never computed with.
+    Expression {
+        /// Plain syntax (SymPy's `sympify` reads it).
+        plain: String,
+        /// LaTeX.
+        latex: String,
+        /// Its value, rounded to `f64`.
+        approx: f64,
+    },
+    /// A value computed in `f64` where no exact value is algebraic (`sclerp`): printed with
+    /// its `f64` coefficients, never computed with exactly.
+    Approx(Box<Value<f64>>),
     /// A matrix, row-major.
     Matrix {
         /// The number of rows.
@@ -70,11 +99,19 @@ pub trait LangScalar:
     /// The exact rational this value is, when it is one and the scalar is exact (`None` for
     /// `f64`).
     fn exact_rational(&self) -> Option<Rational>;
+
+    /// `x` as this scalar when the scalar is `f64` (`None` for exact scalars: an `f64` result
+    /// never silently becomes an exact value).
+    fn from_f64(x: f64) -> Option<Self>;
 }
 
 impl LangScalar for crate::Real {
     fn exact_rational(&self) -> Option<Rational> {
         self.to_rational()
+    }
+
+    fn from_f64(_: f64) -> Option<Self> {
+        None
     }
 }
 
@@ -82,11 +119,19 @@ impl LangScalar for Rational {
     fn exact_rational(&self) -> Option<Rational> {
         Some(self.clone())
     }
+
+    fn from_f64(_: f64) -> Option<Self> {
+        None
+    }
 }
 
 impl LangScalar for f64 {
     fn exact_rational(&self) -> Option<Rational> {
         None
+    }
+
+    fn from_f64(x: f64) -> Option<Self> {
+        Some(x)
     }
 }
 
@@ -109,6 +154,11 @@ impl<T: LangScalar> Value<T> {
             Value::Quaternion(_) => "quaternion",
             Value::DualQuaternion(_) => "dual_quaternion",
             Value::Matrix { .. } => "matrix",
+            Value::Line { .. } => "line",
+            Value::Plane { .. } => "plane",
+            Value::Record(_) => "record",
+            Value::Expression { .. } => "expression",
+            Value::Approx(v) => v.kind(),
         }
     }
 
@@ -123,6 +173,11 @@ impl<T: LangScalar> Value<T> {
             Value::Quaternion(_) => "a quaternion",
             Value::DualQuaternion(_) => "a dual quaternion",
             Value::Matrix { .. } => "a matrix",
+            Value::Line { .. } => "a line",
+            Value::Plane { .. } => "a plane",
+            Value::Record(_) => "a record",
+            Value::Expression { .. } => "a closed-form expression",
+            Value::Approx(_) => "an f64 approximation",
         }
     }
 
@@ -138,6 +193,27 @@ impl<T: LangScalar> Value<T> {
             Value::Quaternion(q) => q.coefficient_refs().to_vec(),
             Value::DualQuaternion(q) => q.coefficient_refs().to_vec(),
             Value::Matrix { entries, .. } => entries.iter().collect(),
+            Value::Line { direction, moment } => direction.iter().chain(moment).collect(),
+            Value::Plane { normal, offset } => normal.iter().chain([offset]).collect(),
+            Value::Record(fields) => fields.iter().flat_map(|(_, v)| v.coefficients()).collect(),
+            Value::Expression { .. } | Value::Approx(_) => Vec::new(),
+        }
+    }
+
+    /// The coefficients as `f64` (correctly rounded; an [`Value::Approx`] its own, an
+    /// [`Value::Expression`] its approximation), in the order of
+    /// [`coefficients`](Self::coefficients).
+    #[must_use]
+    pub fn f64_coefficients(&self) -> Vec<f64> {
+        match self {
+            Value::Approx(v) => v.f64_coefficients(),
+            Value::Expression { approx, .. } => vec![*approx],
+            Value::Record(fields) => fields
+                .iter()
+                .flat_map(|(_, v)| v.f64_coefficients())
+                .collect(),
+            Value::Angle(r) => vec![angle_f64(r)],
+            v => v.coefficients().iter().map(|c| c.to_f64()).collect(),
         }
     }
 
@@ -155,6 +231,24 @@ impl<T: LangScalar> Value<T> {
             Value::Matrix { rows, cols, .. } => (0..*rows)
                 .flat_map(|r| (0..*cols).map(move |c| format!("({},{})", r + 1, c + 1)))
                 .collect(),
+            Value::Line { .. } => s(&[
+                "direction x",
+                "direction y",
+                "direction z",
+                "moment x",
+                "moment y",
+                "moment z",
+            ]),
+            Value::Plane { .. } => s(&["normal x", "normal y", "normal z", "offset"]),
+            Value::Record(fields) => fields
+                .iter()
+                .flat_map(|(n, v)| {
+                    v.component_names()
+                        .into_iter()
+                        .map(move |c| format!("{n} {c}"))
+                })
+                .collect(),
+            Value::Expression { .. } | Value::Approx(_) => s(&["value"]),
         }
     }
 
@@ -175,6 +269,15 @@ impl<T: LangScalar> Value<T> {
             Value::Matrix { cols, entries, .. } => {
                 V::Matrix(entries.chunks((*cols).max(1)).map(<[T]>::to_vec).collect())
             }
+            Value::Line { direction, moment } => V::Line {
+                direction: direction.clone(),
+                moment: moment.clone(),
+            },
+            Value::Plane { normal, offset } => V::Plane {
+                normal: normal.clone(),
+                offset: offset.clone(),
+            },
+            Value::Record(_) | Value::Expression { .. } | Value::Approx(_) => return None,
         })
     }
 
@@ -284,6 +387,28 @@ impl<T: LangScalar> Value<T> {
                 cols: *cols,
                 entries: entries.iter().map(|x| -x.clone()).collect(),
             },
+            // a line with its direction reversed is the same line; a plane likewise
+            Value::Line { direction, moment } => Value::Line {
+                direction: direction.clone().map(|x| -x),
+                moment: moment.clone().map(|x| -x),
+            },
+            Value::Plane { normal, offset } => Value::Plane {
+                normal: normal.clone().map(|x| -x),
+                offset: -offset.clone(),
+            },
+            Value::Record(fields) => {
+                Value::Record(fields.iter().map(|(n, v)| (n.clone(), v.neg())).collect())
+            }
+            Value::Expression {
+                plain,
+                latex,
+                approx,
+            } => Value::Expression {
+                plain: format!("-({plain})"),
+                latex: format!("-\\left({latex}\\right)"),
+                approx: -approx,
+            },
+            Value::Approx(v) => Value::Approx(Box::new(v.neg())),
         }
     }
 
@@ -611,7 +736,9 @@ impl<T: LangScalar> Value<T> {
                     ))
                 };
             }
-            (Value::Vector(_), Value::Vector(_)) => (self.clone(), other.clone()),
+            (Value::Vector(_), Value::Vector(_))
+            | (Value::Line { .. }, Value::Line { .. })
+            | (Value::Plane { .. }, Value::Plane { .. }) => (self.clone(), other.clone()),
             (
                 Value::Matrix { rows, cols, .. },
                 Value::Matrix {
@@ -644,6 +771,14 @@ impl<T: LangScalar> Value<T> {
             .filter(|((x, y), _)| x != y)
             .map(|((x, y), n)| (n, x.clone(), y.clone()))
             .collect())
+    }
+}
+
+/// r·π in `f64`, correctly rounded (NaN past 64 bits).
+fn angle_f64(r: &Rational) -> f64 {
+    match (r.numer().to_i64(), r.denom().to_i64()) {
+        (Some(p), Some(q)) => crate::scalar::pi_fraction_to_f64(p, q),
+        _ => f64::NAN,
     }
 }
 

@@ -21,6 +21,8 @@ use std::fmt::Write as _;
 pub enum Json {
     /// `null`.
     Null,
+    /// `true` or `false`.
+    Bool(bool),
     /// A number; NaN and the infinities are written as `null`.
     Number(f64),
     /// An integer.
@@ -74,6 +76,7 @@ impl Json {
         let pad = |n: usize| "  ".repeat(n);
         match self {
             Json::Null => out.push_str("null"),
+            Json::Bool(b) => out.push_str(if *b { "true" } else { "false" }),
             Json::Number(x) if x.is_finite() => {
                 let _ = write!(out, "{x:?}");
             }

@@ -3,6 +3,7 @@ mod derivation;
 mod errors;
 mod generators;
 mod json_names;
+mod language_motion;
 mod latex_reader;
 mod laws;
 mod matrices_lines;

@@ -109,6 +109,7 @@ pub enum Command {
 #[must_use]
 pub fn usage(program: &Program) -> String {
     let run = program.invocation;
+    let functions = crate::language::function_names().join(", ");
     format!(
         "\
 exactdq: exact dual quaternions
@@ -138,6 +139,8 @@ Options (paper):
   --plain   plain Unicode text, one line per step
   --json    JSON, one object per step (exact values in SymPy-readable syntax, and f64)
   --tex     a standalone LaTeX document (article + amsmath) for pdflatex
+
+Functions of the language: {functions}
 
 FILE may be - for standard input. Exit status: 0 success (every claim holds), 1 a claim
 fails, 2 an input error (usage, unreadable file, parse or evaluation error).

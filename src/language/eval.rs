@@ -813,8 +813,9 @@ fn unknown_function(name: &str, span: Span) -> LangError {
         format!("there is no function `{name}`"),
     )
     .with_expected(format!(
-        "one of {}",
-        builtins::names().collect::<Vec<_>>().join(", ")
+        "a built-in function ({} of them: {}, …; `exactdq --help` and the README list all)",
+        builtins::names().count(),
+        builtins::names().take(8).collect::<Vec<_>>().join(", ")
     ));
     if let Some(s) = suggest(name, builtins::names()) {
         err = err.with_suggestion(format!("did you mean `{s}`?"));

@@ -37,6 +37,12 @@ pub use source::parse_file;
 pub use span::{Span, line_col, line_of, snippet};
 pub use value::{LangScalar, Value};
 
+/// The names of the built-in functions, aliases last (`sqrt`, `cos`, …, `rotation`, …).
+#[must_use]
+pub fn function_names() -> Vec<&'static str> {
+    builtins::names().collect()
+}
+
 /// One plain-syntax expression (what `exactdq eval` reads), e.g. `rotation((1, 1, 1), 2*pi/3)`.
 ///
 /// # Errors

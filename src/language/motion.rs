@@ -125,11 +125,14 @@ pub(super) fn line<T: LangScalar>(
         )
     };
     let l = if plucker {
-        Line::new(a, b)
+        Line::new(a, b).map_err(math(span)).map_err(|e| {
+            e.with_suggestion(
+                "use line(point, direction), which computes the moment point × direction",
+            )
+        })?
     } else {
-        Line::through(a, b)
-    }
-    .map_err(math(span))?;
+        Line::through(a, b).map_err(math(span))?
+    };
     Ok(Value::Line {
         direction: l.direction,
         moment: l.moment,

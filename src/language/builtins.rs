@@ -294,6 +294,28 @@ pub(crate) fn find(name: &str) -> Option<Builtin> {
     TABLE.iter().find(|(n, ..)| *n == name).map(|(_, b, ..)| *b)
 }
 
+/// The label a traced call of `b` with `n` arguments gives its result when nothing names it
+/// (α_r for a rotation, α_t for a translation, ξ̃ for a moved point).
+pub(crate) fn default_out(b: Builtin, n: usize) -> Label {
+    use default_names as d;
+    match b {
+        Builtin::Point => d::POINT.out.clone(),
+        Builtin::Coords => d::READ_BACK.out.clone(),
+        Builtin::Rotation if n == 3 => d::ROTATION_ABOUT.out.clone(),
+        Builtin::Rotation => d::ROTATION.out.clone(),
+        Builtin::Translation => d::TRANSLATION.out.clone(),
+        Builtin::Transform => d::TRANSFORM_POINT.out.clone(),
+        Builtin::Conj1 | Builtin::Conj2 | Builtin::Conj3 => d::CONJUGATE.out.clone(),
+        Builtin::Inv => d::INVERSE.out.clone(),
+        Builtin::Matrix => d::TO_MATRIX.out.clone(),
+        Builtin::Screw => d::SCREW.out.clone(),
+        Builtin::TransformLine => d::TRANSFORM_LINE.out.clone(),
+        Builtin::TransformPlane => d::TRANSFORM_PLANE.out.clone(),
+        Builtin::Pow => d::POW_INT.out.clone(),
+        _ => Label::user("value"),
+    }
+}
+
 /// Every function name, aliases included.
 pub(crate) fn names() -> impl Iterator<Item = &'static str> {
     TABLE.iter().map(|(n, ..)| *n)

@@ -214,7 +214,14 @@ impl<T: LangScalar> Evaluator<'_, T> {
             }
             StmtKind::Print(e) => {
                 self.require_bound(e)?;
-                let v = self.eval(e, 0)?;
+                // traced under the function's own name (α_r for a rotation), or `value`
+                let label = match &e.kind {
+                    ExprKind::Call { name, args, .. } => builtins::find(name)
+                        .filter(|b| b.traced())
+                        .map(|b| builtins::default_out(b, args.len())),
+                    _ => None,
+                };
+                let v = self.top(e, Some(label.unwrap_or_else(|| Label::user("value"))))?;
                 self.out.entries.push(Entry {
                     name: None,
                     value: v,

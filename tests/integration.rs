@@ -1,8 +1,12 @@
 mod cli;
+mod cli_language;
 mod derivation;
 mod errors;
+mod fuzz_language;
 mod generators;
 mod json_names;
+mod language;
+mod language_limits;
 mod latex_reader;
 mod laws;
 mod matrices_lines;

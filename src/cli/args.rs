@@ -86,6 +86,11 @@ fn parse_language(sub: &str, args: &[String], _program: &Program) -> Result<Comm
         if a == "-h" || a == "--help" {
             return Ok(Command::Help);
         }
+        if a == "--" {
+            // the end of the options: `exactdq eval -- --1`
+            positional.extend(it.by_ref().cloned());
+            break;
+        }
         if a == "--steps" {
             options.steps = true;
             continue;

@@ -44,6 +44,9 @@ fn read(file: &str) -> Result<String, String> {
     })
 }
 
+/// How long one evaluation may take ([`EvalOptions::time_limit`]): no input hangs the tool.
+const TIME_LIMIT: std::time::Duration = std::time::Duration::from_secs(10);
+
 /// Evaluates exactly (tracing when asked) and, with `--check-f64`, again in `f64`.
 fn evaluate_all(
     source: &str,
@@ -53,10 +56,15 @@ fn evaluate_all(
     let eval_options = EvalOptions {
         trace: options.steps,
         limits: LanguageLimits::default(),
+        time_limit: Some(TIME_LIMIT),
     };
     let exact = evaluate::<Real>(source, program, &eval_options)?;
     let check = options.check_f64.then(|| {
-        let float = evaluate::<f64>(source, program, &EvalOptions::default());
+        let f64_options = EvalOptions {
+            time_limit: Some(TIME_LIMIT),
+            ..EvalOptions::default()
+        };
+        let float = evaluate::<f64>(source, program, &f64_options);
         F64Check::compare(&exact, float.as_ref().map_err(ToString::to_string))
     });
     Ok((exact, check))
@@ -107,7 +115,13 @@ pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
     };
     let (run, check) = match evaluate_all(&source, &program, options) {
         Ok(r) => r,
-        Err(e) => return input_error(format!("{}\n", e.render(&file, &source))),
+        Err(e) => {
+            let mut shown = e.render(&file, &source);
+            if let Subcommand::Transform(t) = sub {
+                shown.push_str(&motion_note(t, &source, &e));
+            }
+            return input_error(format!("{shown}\n"));
+        }
     };
     let status = if run.all_hold() { 0 } else { 1 };
     let steps = if options.steps {
@@ -145,11 +159,10 @@ pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
             out
         }
         (Format::Latex, _) => {
-            if options.steps {
-                steps
-            } else {
-                values_latex(&run)
-            }
+            // the derivation (when one was recorded), then the values
+            let mut out = with_blank(steps);
+            out.push_str(&values_latex(&run));
+            out
         }
         (Format::Text, _) => {
             let mut out = with_blank(steps);
@@ -164,6 +177,23 @@ pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
         stdout,
         stderr: String::new(),
         status,
+    }
+}
+
+/// For an error in the program `transform` made: which argument the line came from (line
+/// 1 is the point, line n + 1 the n-th motion).
+fn motion_note(t: &TransformArgs, source: &str, e: &LangError) -> String {
+    let (line, _) = crate::language::line_col(source, e.span.start);
+    match line.checked_sub(2).and_then(|n| t.motions.get(n)) {
+        Some((rotate, spec)) => format!(
+            "\n  = note: from `--{} {spec}`",
+            if *rotate { "rotate" } else { "translate" }
+        ),
+        None if line == 1 => format!(
+            "\n  = note: from `--point {}`",
+            t.point.as_deref().unwrap_or_default()
+        ),
+        None => String::new(),
     }
 }
 

@@ -132,8 +132,9 @@ Options (paper):
   --json    JSON, one object per step (exact values in SymPy-readable syntax, and f64)
   --tex     a standalone LaTeX document (article + amsmath) for pdflatex
 
-FILE may be - for standard input. Exit status: 0 success (every claim holds), 1 a claim
-fails, 2 an input error (usage, unreadable file, parse or evaluation error).
+FILE may be - for standard input, and -- ends the options (exactdq eval -- --1).
+Exit status: 0 success (every claim holds), 1 a claim fails, 2 an input error (usage,
+unreadable file, parse or evaluation error).
 "
     )
 }

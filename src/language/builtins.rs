@@ -204,6 +204,24 @@ pub(crate) const TRACED: &[Builtin] = &[
     Builtin::Matrix,
 ];
 
+/// The label a derivation gives the value of `b` called with `args` arguments when no name is
+/// bound to it (`print rotation(…)`, `exactdq eval`): the geometry layer's default (α_r for a
+/// rotation); `None` for a builtin whose rule a derivation does not show.
+pub(crate) fn default_label(b: Builtin, args: usize) -> Option<Label> {
+    Some(match b {
+        Builtin::Point => default_names::POINT.out.clone(),
+        Builtin::Coords => default_names::READ_BACK.out.clone(),
+        Builtin::Rotation if args == 3 => default_names::ROTATION_ABOUT.out.clone(),
+        Builtin::Rotation => default_names::ROTATION.out.clone(),
+        Builtin::Translation => default_names::TRANSLATION.out.clone(),
+        Builtin::Transform => default_names::TRANSFORM_POINT.out.clone(),
+        Builtin::Conj1 | Builtin::Conj2 | Builtin::Conj3 => default_names::CONJUGATE.out.clone(),
+        Builtin::Inv => default_names::INVERSE.out.clone(),
+        Builtin::Matrix => default_names::TO_MATRIX.out.clone(),
+        _ => return None,
+    })
+}
+
 /// The builtin called `name` (or an alias).
 pub(crate) fn find(name: &str) -> Option<Builtin> {
     TABLE.iter().find(|(n, ..)| *n == name).map(|(_, b, ..)| *b)

@@ -3,9 +3,7 @@
 
 use std::collections::HashMap;
 
-use num_traits::ToPrimitive;
-
-use super::ast::{ConjugateKind, Constant, Expr, ExprKind, MulOp, Program, Stmt, StmtKind};
+use super::ast::{ConjugateKind, Expr, ExprKind, Program, Stmt, StmtKind};
 use super::builtins::{self, Builtin};
 use super::error::{ErrorKind, LangError, suggest};
 use super::limits::LanguageLimits;
@@ -14,7 +12,7 @@ use super::rule::{evaluated_step, expr_formula};
 use super::show::plain_closed;
 use super::span::Span;
 use super::value::{LangScalar, Value, at};
-use crate::algebra::{Conjugate, Dual, Quaternion};
+use crate::algebra::{Conjugate, Dual};
 use crate::formula::{Accent, Formula};
 use crate::trace::{Derivation, Label, Operation, Step};
 
@@ -25,6 +23,11 @@ pub struct EvalOptions {
     pub trace: bool,
     /// The input limits (exponents, nesting).
     pub limits: LanguageLimits,
+    /// How long the evaluation may take (`None`: no bound, the default). The clock is read
+    /// between operations, so a single long operation (an inverse in a field of degree 100
+    /// takes seconds) can overrun it by its own length; past it, a [`ErrorKind::Limit`]
+    /// error at the expression being evaluated. `exactdq` sets 10 s.
+    pub time_limit: Option<std::time::Duration>,
 }
 
 /// A value the program produced: one per `let` (one per name taken apart), `print` and book
@@ -149,6 +152,9 @@ pub fn evaluate<T: LangScalar>(
         ]),
         derivation: options.trace.then(Derivation::new),
         limits: &options.limits,
+        deadline: options
+            .time_limit
+            .and_then(|t| Some((std::time::Instant::now().checked_add(t)?, t))),
         out: Evaluation {
             entries: Vec::new(),
             claims: Vec::new(),
@@ -164,12 +170,16 @@ pub fn evaluate<T: LangScalar>(
     Ok(out)
 }
 
+mod walk;
+
 struct Evaluator<'a, T> {
     source: &'a str,
     env: HashMap<Name, Value<T>>,
     accents: HashMap<Accent, ConjugateKind>,
     derivation: Option<Derivation<T>>,
     limits: &'a LanguageLimits,
+    /// When the time runs out, and the time limit.
+    deadline: Option<(std::time::Instant, std::time::Duration)>,
     out: Evaluation<T>,
 }
 
@@ -201,6 +211,7 @@ fn conjugate_value<T: LangScalar>(kind: ConjugateKind, value: &Value<T>) -> Opti
 
 impl<T: LangScalar> Evaluator<'_, T> {
     fn statement(&mut self, stmt: &Stmt) -> Result<(), LangError> {
+        self.check_time(stmt.span)?;
         match &stmt.kind {
             StmtKind::Accent { accent, kind } => {
                 self.accents.insert(*accent, *kind);
@@ -214,7 +225,14 @@ impl<T: LangScalar> Evaluator<'_, T> {
             }
             StmtKind::Print(e) => {
                 self.require_bound(e)?;
-                let v = self.eval(e, 0)?;
+                // traced under the function's own label: `exactdq eval "rotation(…)" --steps`
+                let label = match &e.kind {
+                    ExprKind::Call { name, args, .. } => {
+                        builtins::find(name).and_then(|b| builtins::default_label(b, args.len()))
+                    }
+                    _ => None,
+                };
+                let v = self.top(e, label)?;
                 self.out.entries.push(Entry {
                     name: None,
                     value: v,
@@ -591,142 +609,6 @@ impl<T: LangScalar> Evaluator<'_, T> {
         }
         Ok(v)
     }
-
-    fn eval(&self, e: &Expr, depth: usize) -> Result<Value<T>, LangError> {
-        self.limits.check_depth(depth, e.span)?;
-        let v = match &e.kind {
-            ExprKind::Number(r) => Value::rational(r.clone()),
-            ExprKind::Constant(c) => match c {
-                Constant::I => Value::Quaternion(Quaternion::i()),
-                Constant::J => Value::Quaternion(Quaternion::j()),
-                Constant::K => Value::Quaternion(Quaternion::k()),
-                Constant::Eps => Value::Dual(Dual::epsilon()),
-                Constant::Pi => Value::Angle(crate::rational(1, 1)),
-            },
-            ExprKind::Name(n) => self.lookup(n, e.span)?,
-            ExprKind::Neg(x) => self.eval(x, depth + 1)?.neg(),
-            ExprKind::Sum(first, rest) => {
-                let mut acc = self.eval(first, depth + 1)?;
-                for (minus, t) in rest {
-                    let v = self.eval(t, depth + 1)?;
-                    acc = at(t.span, if *minus { acc.sub(&v) } else { acc.add(&v) })?;
-                    at(e.span, acc.check())?;
-                }
-                acc
-            }
-            ExprKind::Product(first, rest) => {
-                let mut acc = self.eval(first, depth + 1)?;
-                for (op, f) in rest {
-                    let v = self.eval(f, depth + 1)?;
-                    acc = at(
-                        f.span,
-                        match op {
-                            MulOp::Mul | MulOp::Implicit => acc.mul(&v),
-                            MulOp::Div => acc.div(&v),
-                        },
-                    )?;
-                    at(e.span, acc.check())?;
-                }
-                acc
-            }
-            ExprKind::Pow(b, x) => {
-                let base = self.eval(b, depth + 1)?;
-                let ex = self.eval(x, depth + 1)?;
-                let n = self.exponent(&ex, x.span)?;
-                at(e.span, base.pow(n))?
-            }
-            ExprKind::Call {
-                name,
-                name_span,
-                args,
-            } => {
-                let Some(b) = builtins::find(name) else {
-                    return Err(unknown_function(name, *name_span));
-                };
-                let values = args
-                    .iter()
-                    .map(|a| self.eval(a, depth + 1))
-                    .collect::<Result<Vec<_>, _>>()?;
-                builtins::call(b, *name_span, e.span, &values)?
-            }
-            ExprKind::Tuple(items) => {
-                if items.len() != 3 {
-                    return Err(LangError::new(
-                        ErrorKind::Type,
-                        e.span,
-                        format!("a vector has 3 components, this has {}", items.len()),
-                    )
-                    .with_expected("(x, y, z)"));
-                }
-                let mut c = Vec::with_capacity(3);
-                for it in items {
-                    match self.eval(it, depth + 1)? {
-                        Value::Scalar(x, _) => c.push(x),
-                        other => {
-                            return Err(LangError::new(
-                                ErrorKind::Type,
-                                it.span,
-                                format!(
-                                    "a vector's components are numbers, this is {}",
-                                    other.kind_words()
-                                ),
-                            ));
-                        }
-                    }
-                }
-                let [x, y, z]: [T; 3] = c.try_into().map_err(|_| {
-                    LangError::new(ErrorKind::Type, e.span, "a vector has 3 components")
-                })?;
-                Value::Vector([x, y, z])
-            }
-        };
-        at(e.span, v.check())?;
-        Ok(v)
-    }
-
-    /// An integer exponent within the limits.
-    fn exponent(&self, ex: &Value<T>, span: Span) -> Result<i64, LangError> {
-        let Some(r) = ex.as_rational() else {
-            return Err(LangError::new(
-                ErrorKind::Type,
-                span,
-                format!("exponents are integers; this is {}", ex.kind_words()),
-            ));
-        };
-        if !r.is_integer() {
-            return Err(LangError::new(
-                ErrorKind::Type,
-                span,
-                format!("the exponent {r} is not an integer"),
-            )
-            .with_suggestion("only integer powers are exact here; for a square root use sqrt(x)"));
-        }
-        let max = i64::from(self.limits.max_exponent);
-        match r.to_integer().to_i64() {
-            Some(n) if n.abs() <= max => Ok(n),
-            _ => Err(LangError::new(
-                ErrorKind::Limit,
-                span,
-                format!("the exponent {r} is past the limit LanguageLimits::max_exponent = {max}"),
-            )),
-        }
-    }
-}
-
-fn unknown_function(name: &str, span: Span) -> LangError {
-    let mut err = LangError::new(
-        ErrorKind::Name,
-        span,
-        format!("there is no function `{name}`"),
-    )
-    .with_expected(format!(
-        "one of {}",
-        builtins::names().collect::<Vec<_>>().join(", ")
-    ));
-    if let Some(s) = suggest(name, builtins::names()) {
-        err = err.with_suggestion(format!("did you mean `{s}`?"));
-    }
-    err
 }
 
 impl Builtin {

@@ -5,15 +5,16 @@
 //! also in `f64`), so that angles (`2*pi/5`) and integer exponents are decided the same way in
 //! the exact run and in the `f64` cross-check.
 
-use std::cmp::Ordering;
-
-use num_bigint::BigInt;
-use num_traits::{One, Signed as _, ToPrimitive, Zero};
+use num_traits::{One, ToPrimitive, Zero};
 
 use super::error::{ErrorKind, LangError};
 use super::span::Span;
 use crate::algebra::{Dual, DualQuaternion, Quaternion};
 use crate::scalar::{Rational, Sqrt, Trig};
+
+mod shadow;
+
+use shadow::{angle, rational_cos_sin, rational_sqrt, shadow_add, shadow_mul};
 
 /// A value of the language over the scalar `T`.
 #[derive(Clone, Debug, PartialEq)]
@@ -290,7 +291,7 @@ impl<T: LangScalar> Value<T> {
     /// `self + rhs`.
     pub(crate) fn add(&self, rhs: &Self) -> OpResult<Value<T>> {
         match (self, rhs) {
-            (Value::Angle(a), Value::Angle(b)) => Ok(Value::Angle(a + b)),
+            (Value::Angle(a), Value::Angle(b)) => angle(shadow_add(a, b)),
             (Value::Angle(a), other) | (other, Value::Angle(a)) => {
                 if other.as_rational().is_some_and(Zero::is_zero) {
                     Ok(Value::Angle(a.clone()))
@@ -331,7 +332,7 @@ impl<T: LangScalar> Value<T> {
                 };
                 Ok(match (a, b) {
                     (Value::Scalar(x, r), Value::Scalar(y, s)) => {
-                        let rs = r.zip(s).map(|(r, s)| r + s);
+                        let rs = r.zip(s).and_then(|(r, s)| shadow_add(&r, &s));
                         Value::Scalar(x + &y, rs)
                     }
                     (Value::Dual(x), Value::Dual(y)) => Value::Dual(x + y),
@@ -359,7 +360,7 @@ impl<T: LangScalar> Value<T> {
                      use π only in angles (rational multiples of π such as 2*pi/5)",
                 ),
                 _ => match other.as_rational() {
-                    Some(r) => Ok(Value::Angle(a * r)),
+                    Some(r) => angle(shadow_mul(a, r)),
                     None if matches!(other, Value::Scalar(..)) => type_err(
                         "an angle times an irrational number is not a rational multiple of π; \
                          exactdq's exact angles are rational multiples of π such as 23*pi/180",
@@ -439,7 +440,7 @@ impl<T: LangScalar> Value<T> {
                 };
                 Ok(match (a, b) {
                     (Value::Scalar(x, r), Value::Scalar(y, s)) => {
-                        let rs = r.zip(s).map(|(r, s)| r * s);
+                        let rs = r.zip(s).and_then(|(r, s)| shadow_mul(&r, &s));
                         Value::Scalar(x.mul_ref(&y), rs)
                     }
                     (Value::Dual(x), Value::Dual(y)) => Value::Dual(&x * &y),
@@ -657,16 +658,6 @@ fn zip3<T: Clone>(a: &[T; 3], b: &[T; 3], f: impl Fn(&T, &T) -> T) -> [T; 3] {
     [f(&a[0], &b[0]), f(&a[1], &b[1]), f(&a[2], &b[2])]
 }
 
-/// The exact rational square root of `r`, when it is one.
-fn rational_sqrt(r: &Rational) -> Option<Rational> {
-    if r.is_negative() {
-        return None;
-    }
-    let (n, d) = (r.numer(), r.denom());
-    let (sn, sd) = (n.sqrt(), d.sqrt());
-    (&sn * &sn == *n && &sd * &sd == *d).then(|| Rational::new(sn, sd))
-}
-
 /// `(p, q)` of the angle `r·π` as `i64`s.
 pub(crate) fn angle_parts(r: &Rational) -> OpResult<(i64, i64)> {
     match (r.numer().to_i64(), r.denom().to_i64()) {
@@ -679,45 +670,6 @@ pub(crate) fn angle_parts(r: &Rational) -> OpResult<(i64, i64)> {
             ),
         )),
     }
-}
-
-/// cos(rπ) and sin(rπ) as rationals when they are (Niven: only 0, ±1/2, ±1).
-fn rational_cos_sin(r: &Rational) -> (Option<Rational>, Option<Rational>) {
-    let two = BigInt::from(2);
-    // r mod 2, in [0, 2)
-    let t = r - Rational::from_integer(
-        (r / Rational::from_integer(two.clone()))
-            .floor()
-            .to_integer()
-            * &two,
-    );
-    let six = Rational::from_integer(BigInt::from(6));
-    let k = &t * &six; // cos rational iff 6t ∈ ℤ and 2t·3 … check the table
-    let half = |n: i64| Some(Rational::new(BigInt::from(n), BigInt::from(2)));
-    let cos_of = |sixths: i64| -> Option<Rational> {
-        // cos(sixths·π/6) for sixths in 0..12
-        match sixths {
-            0 => half(2),
-            2 => half(1),
-            3 => half(0),
-            4 => half(-1),
-            6 => half(-2),
-            8 => half(-1),
-            9 => half(0),
-            10 => half(1),
-            _ => None,
-        }
-    };
-    if !k.is_integer() {
-        return (None, None);
-    }
-    let Some(sixths) = k.to_integer().to_i64() else {
-        return (None, None);
-    };
-    // sin(x) = cos(x − π/2): subtract 3 sixths
-    let sin_sixths = (sixths - 3).rem_euclid(12);
-    let _ = Ordering::Equal;
-    (cos_of(sixths), cos_of(sin_sixths))
 }
 
 #[cfg(test)]

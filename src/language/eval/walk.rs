@@ -1,0 +1,338 @@
+//! The evaluator's walk over an expression: a work list of its own instead of recursion, so
+//! that no input the readers accept can overflow the thread's stack.
+
+use num_traits::ToPrimitive;
+
+use super::Evaluator;
+use crate::algebra::{Dual, Quaternion};
+use crate::language::ast::{Constant, Expr, ExprKind, MulOp};
+use crate::language::builtins::{self, Builtin};
+use crate::language::error::{ErrorKind, LangError, suggest};
+use crate::language::span::Span;
+use crate::language::value::{LangScalar, Value, at};
+
+impl<T: LangScalar> Evaluator<'_, T> {
+    /// Evaluates `e` (at nesting `depth`) with a work list of its own instead of recursion, so
+    /// that the deepest input the readers accept cannot overflow the thread's stack (a frame
+    /// of a recursive evaluator holds several values of up to 900 bytes; a debug build ran out
+    /// of a 2 MiB stack at 35 nested `-(`). The work runs in the order a recursive evaluator
+    /// would: the same values are computed and the same first error is reported.
+    pub(super) fn eval(&self, e: &Expr, depth: usize) -> Result<Value<T>, LangError> {
+        let mut tasks = vec![Task::Visit(e, depth)];
+        let mut values: Vec<Value<T>> = Vec::new();
+        let missing = || LangError::new(ErrorKind::Type, e.span, "the evaluator lost a value");
+        while let Some(task) = tasks.pop() {
+            match task {
+                Task::Visit(e, depth) => {
+                    self.limits.check_depth(depth, e.span)?;
+                    self.check_time(e.span)?;
+                    self.visit(e, depth + 1, &mut tasks, &mut values)?;
+                }
+                Task::Combine(e, idx) => {
+                    let v = values.pop().ok_or_else(missing)?;
+                    let acc = values.pop().ok_or_else(missing)?;
+                    let acc = match &e.kind {
+                        ExprKind::Sum(_, rest) => {
+                            let (minus, t) = rest.get(idx).ok_or_else(missing)?;
+                            at(t.span, if *minus { acc.sub(&v) } else { acc.add(&v) })?
+                        }
+                        ExprKind::Product(_, rest) => {
+                            let (op, f) = rest.get(idx).ok_or_else(missing)?;
+                            at(
+                                f.span,
+                                match op {
+                                    MulOp::Mul | MulOp::Implicit => acc.mul(&v),
+                                    MulOp::Div => acc.div(&v),
+                                },
+                            )?
+                        }
+                        _ => return Err(missing()),
+                    };
+                    at(e.span, acc.check())?;
+                    values.push(acc);
+                }
+                Task::Neg => {
+                    let v = values.pop().ok_or_else(missing)?;
+                    values.push(v.neg());
+                }
+                Task::Pow(e) => {
+                    let ExprKind::Pow(_, x) = &e.kind else {
+                        return Err(missing());
+                    };
+                    let ex = values.pop().ok_or_else(missing)?;
+                    let base = values.pop().ok_or_else(missing)?;
+                    let n = self.exponent(&ex, x.span)?;
+                    values.push(at(e.span, base.pow(n))?);
+                }
+                Task::Call(e, b) => {
+                    let ExprKind::Call {
+                        name_span, args, ..
+                    } = &e.kind
+                    else {
+                        return Err(missing());
+                    };
+                    let start = values.len().checked_sub(args.len()).ok_or_else(missing)?;
+                    let given = values.split_off(start);
+                    values.push(builtins::call(b, *name_span, e.span, &given)?);
+                }
+                Task::Item(it) => match values.last() {
+                    Some(Value::Scalar(..)) => {}
+                    Some(other) => {
+                        return Err(LangError::new(
+                            ErrorKind::Type,
+                            it.span,
+                            format!(
+                                "a vector's components are numbers, this is {}",
+                                other.kind_words()
+                            ),
+                        ));
+                    }
+                    None => return Err(missing()),
+                },
+                Task::Tuple(e) => {
+                    let start = values.len().checked_sub(3).ok_or_else(missing)?;
+                    let mut c = Vec::with_capacity(3);
+                    for v in values.split_off(start) {
+                        if let Value::Scalar(x, _) = v {
+                            c.push(x);
+                        }
+                    }
+                    let [x, y, z]: [T; 3] = c.try_into().map_err(|_| {
+                        LangError::new(ErrorKind::Type, e.span, "a vector has 3 components")
+                    })?;
+                    values.push(Value::Vector([x, y, z]));
+                }
+                Task::Matrix(rows, cols) => {
+                    let start = values.len().checked_sub(rows * cols).ok_or_else(missing)?;
+                    let mut entries = Vec::with_capacity(rows * cols);
+                    for v in values.split_off(start) {
+                        if let Value::Scalar(x, _) = v {
+                            entries.push(x);
+                        }
+                    }
+                    if entries.len() != rows * cols {
+                        return Err(missing());
+                    }
+                    values.push(Value::Matrix {
+                        rows,
+                        cols,
+                        entries,
+                    });
+                }
+                Task::Check(e) => {
+                    at(e.span, values.last().ok_or_else(missing)?.check())?;
+                }
+            }
+        }
+        match (values.pop(), values.is_empty()) {
+            (Some(v), true) => Ok(v),
+            _ => Err(missing()),
+        }
+    }
+
+    /// One node: a leaf's value is pushed; an inner node pushes the work that evaluates its
+    /// children (at `depth`) and combines them.
+    fn visit<'e>(
+        &self,
+        e: &'e Expr,
+        depth: usize,
+        tasks: &mut Vec<Task<'e>>,
+        values: &mut Vec<Value<T>>,
+    ) -> Result<(), LangError> {
+        let leaf = match &e.kind {
+            ExprKind::Number(r) => Value::rational(r.clone()),
+            ExprKind::Constant(c) => match c {
+                Constant::I => Value::Quaternion(Quaternion::i()),
+                Constant::J => Value::Quaternion(Quaternion::j()),
+                Constant::K => Value::Quaternion(Quaternion::k()),
+                Constant::Eps => Value::Dual(Dual::epsilon()),
+                Constant::Pi => Value::Angle(crate::rational(1, 1)),
+            },
+            ExprKind::Name(n) => self.lookup(n, e.span)?,
+            kind => {
+                // pushed in reverse: the last pushed runs first
+                tasks.push(Task::Check(e));
+                match kind {
+                    ExprKind::Neg(x) => {
+                        tasks.push(Task::Neg);
+                        tasks.push(Task::Visit(x, depth));
+                    }
+                    ExprKind::Sum(first, rest) => {
+                        for (idx, (_, t)) in rest.iter().enumerate().rev() {
+                            tasks.push(Task::Combine(e, idx));
+                            tasks.push(Task::Visit(t, depth));
+                        }
+                        tasks.push(Task::Visit(first, depth));
+                    }
+                    ExprKind::Product(first, rest) => {
+                        for (idx, (_, f)) in rest.iter().enumerate().rev() {
+                            tasks.push(Task::Combine(e, idx));
+                            tasks.push(Task::Visit(f, depth));
+                        }
+                        tasks.push(Task::Visit(first, depth));
+                    }
+                    ExprKind::Pow(b, x) => {
+                        tasks.push(Task::Pow(e));
+                        tasks.push(Task::Visit(x, depth));
+                        tasks.push(Task::Visit(b, depth));
+                    }
+                    ExprKind::Call {
+                        name,
+                        name_span,
+                        args,
+                    } => {
+                        let Some(b) = builtins::find(name) else {
+                            return Err(unknown_function(name, *name_span));
+                        };
+                        tasks.push(Task::Call(e, b));
+                        tasks.extend(args.iter().rev().map(|a| Task::Visit(a, depth)));
+                    }
+                    ExprKind::Tuple(rows) if matrix_shape(rows).is_some() => {
+                        let (r, c) = matrix_shape(rows).unwrap_or_default();
+                        tasks.push(Task::Matrix(r, c));
+                        for row in rows.iter().rev() {
+                            if let ExprKind::Tuple(entries) = &row.kind {
+                                for it in entries.iter().rev() {
+                                    tasks.push(Task::Item(it));
+                                    tasks.push(Task::Visit(it, depth + 1));
+                                }
+                            }
+                        }
+                    }
+                    ExprKind::Tuple(items) => {
+                        if items.iter().any(|it| matches!(it.kind, ExprKind::Tuple(_))) {
+                            return Err(LangError::new(
+                                ErrorKind::Type,
+                                e.span,
+                                "a matrix is written by rows of the same number of entries",
+                            )
+                            .with_expected("[[a, b], [c, d]]"));
+                        }
+                        if items.len() != 3 {
+                            return Err(LangError::new(
+                                ErrorKind::Type,
+                                e.span,
+                                format!("a vector has 3 components, this has {}", items.len()),
+                            )
+                            .with_expected("(x, y, z)"));
+                        }
+                        tasks.push(Task::Tuple(e));
+                        for it in items.iter().rev() {
+                            tasks.push(Task::Item(it));
+                            tasks.push(Task::Visit(it, depth));
+                        }
+                    }
+                    ExprKind::Number(_) | ExprKind::Constant(_) | ExprKind::Name(_) => {}
+                }
+                return Ok(());
+            }
+        };
+        at(e.span, leaf.check())?;
+        values.push(leaf);
+        Ok(())
+    }
+
+    /// An error at `span` once the time limit has passed.
+    pub(super) fn check_time(&self, span: Span) -> Result<(), LangError> {
+        match self.deadline {
+            Some((deadline, limit)) if std::time::Instant::now() > deadline => Err(LangError::new(
+                ErrorKind::Limit,
+                span,
+                format!(
+                    "the evaluation has taken more than {} s, past the limit \
+                     EvalOptions::time_limit, before this",
+                    limit.as_secs_f64()
+                ),
+            )
+            .with_suggestion(
+                "keep the computation in smaller fields (fewer square roots, angles with \
+                 smaller denominators) or split it into several files",
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    /// An integer exponent within the limits.
+    fn exponent(&self, ex: &Value<T>, span: Span) -> Result<i64, LangError> {
+        let Some(r) = ex.as_rational() else {
+            return Err(LangError::new(
+                ErrorKind::Type,
+                span,
+                format!("exponents are integers; this is {}", ex.kind_words()),
+            ));
+        };
+        if !r.is_integer() {
+            return Err(LangError::new(
+                ErrorKind::Type,
+                span,
+                format!("the exponent {r} is not an integer"),
+            )
+            .with_suggestion("only integer powers are exact here; for a square root use sqrt(x)"));
+        }
+        let max = i64::from(self.limits.max_exponent);
+        match r.to_integer().to_i64() {
+            Some(n) if n.abs() <= max => Ok(n),
+            _ => Err(LangError::new(
+                ErrorKind::Limit,
+                span,
+                format!("the exponent {r} is past the limit LanguageLimits::max_exponent = {max}"),
+            )),
+        }
+    }
+}
+
+/// One piece of the evaluator's work list (see `Evaluator::eval`).
+enum Task<'e> {
+    /// Evaluate this node at this depth, pushing its value.
+    Visit(&'e Expr, usize),
+    /// Pop a term or factor and the value so far, combine them with the `idx`-th operator of
+    /// this sum or product, and push the result.
+    Combine(&'e Expr, usize),
+    /// Negate the top value.
+    Neg,
+    /// Pop the exponent and the base of this power and push the power.
+    Pow(&'e Expr),
+    /// Pop this call's arguments and push the builtin's value.
+    Call(&'e Expr, Builtin),
+    /// The top value, this vector component, must be a number.
+    Item(&'e Expr),
+    /// Pop three numbers and push this vector.
+    Tuple(&'e Expr),
+    /// Pop rows × columns numbers and push this matrix.
+    Matrix(usize, usize),
+    /// The top value, this node's, must be usable (within the field limits).
+    Check(&'e Expr),
+}
+
+/// `(rows, columns)` when `rows` is a matrix literal `[[a, b], [c, d]]` (how matrices print):
+/// at least one row, every row a bracket of the same number of entries. A vector's components
+/// are numbers, so a bracket of brackets is never a vector.
+fn matrix_shape(rows: &[Expr]) -> Option<(usize, usize)> {
+    let mut cols = None;
+    for row in rows {
+        let ExprKind::Tuple(entries) = &row.kind else {
+            return None;
+        };
+        if entries.is_empty() || cols.is_some_and(|c| c != entries.len()) {
+            return None;
+        }
+        cols = Some(entries.len());
+    }
+    Some((rows.len(), cols?))
+}
+
+fn unknown_function(name: &str, span: Span) -> LangError {
+    let mut err = LangError::new(
+        ErrorKind::Name,
+        span,
+        format!("there is no function `{name}`"),
+    )
+    .with_expected(format!(
+        "one of {}",
+        builtins::names().collect::<Vec<_>>().join(", ")
+    ));
+    if let Some(s) = suggest(name, builtins::names()) {
+        err = err.with_suggestion(format!("did you mean `{s}`?"));
+    }
+    err
+}

@@ -1,0 +1,181 @@
+//! The language's limits through its library API: oversized input of every kind stops with a
+//! limit error quickly, the evaluator does not overflow a small stack on the deepest input the
+//! readers accept, and a time limit stops a long evaluation.
+
+use std::time::Instant;
+
+use crate::language::error;
+use exactdq::Real;
+use exactdq::language::{ErrorKind, EvalOptions, LangError, LanguageLimits, evaluate, parse_file};
+
+/// `src`'s error, which must be a limit error, within two seconds.
+fn limit_error(src: &str) -> LangError {
+    let start = Instant::now();
+    let e = error(src);
+    let took = start.elapsed();
+    assert_eq!(e.kind, ErrorKind::Limit, "{e}");
+    let bound = crate::cli_language::time_bound();
+    assert!(took < bound, "{took:?} for {}", &src[..src.len().min(60)]);
+    e
+}
+
+#[test]
+fn oversized_inputs_stop_with_a_limit_error() {
+    let big = format!("print {}\n", "1 + ".repeat(300_000));
+    assert!(limit_error(&big).message.contains("max_input_bytes"));
+    let digits = format!("print {}\n", "7".repeat(100_000));
+    assert!(limit_error(&digits).message.contains("max_digits"));
+    for nest in [
+        format!("print {}1{}\n", "-(".repeat(10_000), ")".repeat(10_000)),
+        format!("print {}1{}\n", "sqrt(".repeat(10_000), ")".repeat(10_000)),
+        format!("print {}1\n", "2^".repeat(10_000)),
+        format!("print {}1\n", "-".repeat(10_000)),
+        format!(
+            "$$ {}1{} $$\n",
+            r"\frac{".repeat(5_000),
+            "}{2}".repeat(5_000)
+        ),
+        format!("$$ {}1{} $$\n", r"\sqrt{".repeat(5_000), "}".repeat(5_000)),
+        format!(
+            "$$ {}1{} $$\n",
+            r"\left(".repeat(5_000),
+            r"\right)".repeat(5_000)
+        ),
+    ] {
+        assert!(
+            limit_error(&nest).message.contains("max_depth"),
+            "{}",
+            &nest[..40]
+        );
+    }
+    assert!(
+        limit_error("print 2^100000\n")
+            .message
+            .contains("max_exponent")
+    );
+    assert!(
+        limit_error("print 2^-100000\n")
+            .message
+            .contains("max_exponent")
+    );
+    assert!(
+        limit_error("print (10^1000)^1000\n")
+            .message
+            .contains("max_coefficient_bits")
+    );
+    let e = limit_error("print rotation((1, 2, 3), 23*pi/180)\n");
+    assert!(e.message.contains("degree 192"), "{e}");
+    assert!(
+        limit_error("print cos(2*pi/257)\n")
+            .message
+            .contains("max_degree")
+    );
+    let squares: String = std::iter::once("let a = 3\n".to_string())
+        .chain((0..40).map(|_| "let a = a*a\n".to_string()))
+        .collect();
+    assert!(
+        limit_error(&squares)
+            .message
+            .contains("max_coefficient_bits")
+    );
+    let statements = "print 1\n".repeat(10_001);
+    assert_eq!(limit_error(&statements).kind, ErrorKind::Limit);
+}
+
+#[test]
+fn a_power_that_is_not_an_integer_is_refused() {
+    let e = error("let x = 2\nprint x^(1/2)\n");
+    assert_eq!(
+        (e.kind, e.span.text("let x = 2\nprint x^(1/2)\n")),
+        (ErrorKind::Type, "(1/2)")
+    );
+    assert!(e.suggestion.unwrap().contains("sqrt"));
+}
+
+/// The deepest input each reader accepts is evaluated (or refused with an error) on a 2 MiB
+/// thread, exactly and in `f64`, tracing and not: the evaluator does not overflow the stack.
+#[test]
+fn the_evaluator_survives_the_deepest_accepted_input_on_a_small_stack() {
+    let limits = LanguageLimits::default();
+    let mut accepted = Vec::new();
+    let shapes: [(&str, &str, &str); 8] = [
+        ("-(", "1", ")"),
+        ("sqrt(", "4", ")"),
+        ("(", "1", ")"),
+        ("(1 + ", "1", ")"),
+        ("2*(", "i", ")"),
+        ("inv(", "2", ")"),
+        ("conj3(", "1 + e*i", ")"),
+        ("(-", "1", ")^1"),
+    ];
+    for (open, inner, close) in shapes {
+        // the deepest nesting parse_file accepts
+        let mut best = None;
+        for n in (1..=limits.max_depth + 2).rev() {
+            let src = format!("let a = {}{inner}{}\n", open.repeat(n), close.repeat(n));
+            if parse_file(&src, &limits).is_ok() {
+                best = Some(src);
+                break;
+            }
+        }
+        accepted.push(best.unwrap_or_else(|| panic!("no depth of {open} parses")));
+    }
+    for latex in [r"\frac{1}{", r"\sqrt{", r"\left(", r"-\left("] {
+        let close = if latex.contains("left") {
+            r"\right)"
+        } else {
+            "}"
+        };
+        let close = if latex == r"\frac{1}{" { "}" } else { close };
+        for n in (1..=limits.max_depth + 2).rev() {
+            let src = format!("$$ x = {}2{} $$\n", latex.repeat(n), close.repeat(n));
+            if parse_file(&src, &limits).is_ok() {
+                accepted.push(src);
+                break;
+            }
+        }
+    }
+    let handle = std::thread::Builder::new()
+        .stack_size(2 << 20)
+        .spawn(move || {
+            for src in &accepted {
+                let program = parse_file(src, &LanguageLimits::default()).unwrap();
+                for trace in [false, true] {
+                    let opts = EvalOptions {
+                        trace,
+                        limits: LanguageLimits::default(),
+                        time_limit: None,
+                    };
+                    let _ = evaluate::<Real>(src, &program, &opts);
+                    let _ = evaluate::<f64>(src, &program, &opts);
+                }
+            }
+            accepted.len()
+        })
+        .unwrap();
+    assert_eq!(
+        handle
+            .join()
+            .expect("the evaluator overflowed a 2 MiB stack"),
+        12
+    );
+}
+
+#[test]
+fn a_time_limit_stops_a_long_evaluation() {
+    let src = "let a = cos(2*pi/7)\nlet a = inv(a + 1/3)\n".repeat(200);
+    let program = parse_file(&src, &LanguageLimits::default()).unwrap();
+    let opts = EvalOptions {
+        time_limit: Some(std::time::Duration::from_micros(1)),
+        ..EvalOptions::default()
+    };
+    let start = Instant::now();
+    let e = evaluate::<Real>(&src, &program, &opts).unwrap_err();
+    assert!(start.elapsed() < crate::cli_language::time_bound());
+    assert_eq!(e.kind, ErrorKind::Limit, "{e}");
+    assert!(e.message.contains("EvalOptions::time_limit"), "{e}");
+    // without one, the same program runs to its end
+    let short = "let a = cos(2*pi/7)\nlet a = inv(a + 1/3)\n";
+    let program = parse_file(short, &LanguageLimits::default()).unwrap();
+    assert!(evaluate::<Real>(short, &program, &EvalOptions::default()).is_ok());
+}

@@ -142,8 +142,9 @@ Options (paper):
 
 Functions of the language: {functions}
 
-FILE may be - for standard input. Exit status: 0 success (every claim holds), 1 a claim
-fails, 2 an input error (usage, unreadable file, parse or evaluation error).
+FILE may be - for standard input, and -- ends the options (exactdq eval -- --1).
+Exit status: 0 success (every claim holds), 1 a claim fails, 2 an input error (usage,
+unreadable file, parse or evaluation error).
 "
     )
 }

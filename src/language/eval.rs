@@ -3,9 +3,7 @@
 
 use std::collections::HashMap;
 
-use num_traits::ToPrimitive;
-
-use super::ast::{ConjugateKind, Constant, Expr, ExprKind, MulOp, Program, Stmt, StmtKind};
+use super::ast::{ConjugateKind, Expr, ExprKind, Program, Stmt, StmtKind};
 use super::builtins::{self, Builtin};
 use super::error::{ErrorKind, LangError, suggest};
 use super::limits::LanguageLimits;
@@ -14,7 +12,7 @@ use super::rule::{evaluated_step, expr_formula};
 use super::show::plain_closed;
 use super::span::Span;
 use super::value::{LangScalar, Value, at};
-use crate::algebra::{Conjugate, Dual, Quaternion};
+use crate::algebra::{Conjugate, Dual};
 use crate::formula::{Accent, Formula};
 use crate::trace::{Derivation, Label, Operation, Step};
 
@@ -25,6 +23,11 @@ pub struct EvalOptions {
     pub trace: bool,
     /// The input limits (exponents, nesting).
     pub limits: LanguageLimits,
+    /// How long the evaluation may take (`None`: no bound, the default). The clock is read
+    /// between operations, so a single long operation (an inverse in a field of degree 100
+    /// takes seconds) can overrun it by its own length; past it, a [`ErrorKind::Limit`]
+    /// error at the expression being evaluated. `exactdq` sets 10 s.
+    pub time_limit: Option<std::time::Duration>,
 }
 
 /// A value the program produced: one per `let` (one per name taken apart), `print` and book
@@ -149,6 +152,9 @@ pub fn evaluate<T: LangScalar>(
         ]),
         derivation: options.trace.then(Derivation::new),
         limits: &options.limits,
+        deadline: options
+            .time_limit
+            .and_then(|t| Some((std::time::Instant::now().checked_add(t)?, t))),
         out: Evaluation {
             entries: Vec::new(),
             claims: Vec::new(),
@@ -164,12 +170,16 @@ pub fn evaluate<T: LangScalar>(
     Ok(out)
 }
 
+mod walk;
+
 struct Evaluator<'a, T> {
     source: &'a str,
     env: HashMap<Name, Value<T>>,
     accents: HashMap<Accent, ConjugateKind>,
     derivation: Option<Derivation<T>>,
     limits: &'a LanguageLimits,
+    /// When the time runs out, and the time limit.
+    deadline: Option<(std::time::Instant, std::time::Duration)>,
     out: Evaluation<T>,
 }
 
@@ -201,6 +211,7 @@ fn conjugate_value<T: LangScalar>(kind: ConjugateKind, value: &Value<T>) -> Opti
 
 impl<T: LangScalar> Evaluator<'_, T> {
     fn statement(&mut self, stmt: &Stmt) -> Result<(), LangError> {
+        self.check_time(stmt.span)?;
         match &stmt.kind {
             StmtKind::Accent { accent, kind } => {
                 self.accents.insert(*accent, *kind);
@@ -589,103 +600,6 @@ impl<T: LangScalar> Evaluator<'_, T> {
         }
         Ok(v)
     }
-
-    fn eval(&self, e: &Expr, depth: usize) -> Result<Value<T>, LangError> {
-        self.limits.check_depth(depth, e.span)?;
-        let v = match &e.kind {
-            ExprKind::Number(r) => Value::rational(r.clone()),
-            ExprKind::Constant(c) => match c {
-                Constant::I => Value::Quaternion(Quaternion::i()),
-                Constant::J => Value::Quaternion(Quaternion::j()),
-                Constant::K => Value::Quaternion(Quaternion::k()),
-                Constant::Eps => Value::Dual(Dual::epsilon()),
-                Constant::Pi => Value::Angle(crate::rational(1, 1)),
-            },
-            ExprKind::Name(n) => self.lookup(n, e.span)?,
-            ExprKind::Neg(x) => self.eval(x, depth + 1)?.neg(),
-            ExprKind::Sum(first, rest) => {
-                let mut acc = self.eval(first, depth + 1)?;
-                for (minus, t) in rest {
-                    let v = self.eval(t, depth + 1)?;
-                    acc = at(t.span, if *minus { acc.sub(&v) } else { acc.add(&v) })?;
-                    at(e.span, acc.check())?;
-                }
-                acc
-            }
-            ExprKind::Product(first, rest) => {
-                let mut acc = self.eval(first, depth + 1)?;
-                for (op, f) in rest {
-                    let v = self.eval(f, depth + 1)?;
-                    acc = at(
-                        f.span,
-                        match op {
-                            MulOp::Mul | MulOp::Implicit => acc.mul(&v),
-                            MulOp::Div => acc.div(&v),
-                        },
-                    )?;
-                    at(e.span, acc.check())?;
-                }
-                acc
-            }
-            ExprKind::Pow(b, x) => {
-                let base = self.eval(b, depth + 1)?;
-                let ex = self.eval(x, depth + 1)?;
-                let n = self.exponent(&ex, x.span)?;
-                at(e.span, base.pow(n))?
-            }
-            ExprKind::Call {
-                name,
-                name_span,
-                args,
-            } => {
-                let Some(b) = builtins::find(name) else {
-                    return Err(unknown_function(name, *name_span));
-                };
-                let values = args
-                    .iter()
-                    .map(|a| self.eval(a, depth + 1))
-                    .collect::<Result<Vec<_>, _>>()?;
-                builtins::call(b, *name_span, e.span, &values)?
-            }
-            ExprKind::Tuple(items) => {
-                let values = items
-                    .iter()
-                    .map(|it| self.eval(it, depth + 1))
-                    .collect::<Result<Vec<_>, _>>()?;
-                tuple_value(values, items, e.span)?
-            }
-        };
-        at(e.span, v.check())?;
-        Ok(v)
-    }
-
-    /// An integer exponent within the limits.
-    fn exponent(&self, ex: &Value<T>, span: Span) -> Result<i64, LangError> {
-        let Some(r) = ex.as_rational() else {
-            return Err(LangError::new(
-                ErrorKind::Type,
-                span,
-                format!("exponents are integers; this is {}", ex.kind_words()),
-            ));
-        };
-        if !r.is_integer() {
-            return Err(LangError::new(
-                ErrorKind::Type,
-                span,
-                format!("the exponent {r} is not an integer"),
-            )
-            .with_suggestion("only integer powers are exact here; for a square root use sqrt(x)"));
-        }
-        let max = i64::from(self.limits.max_exponent);
-        match r.to_integer().to_i64() {
-            Some(n) if n.abs() <= max => Ok(n),
-            _ => Err(LangError::new(
-                ErrorKind::Limit,
-                span,
-                format!("the exponent {r} is past the limit LanguageLimits::max_exponent = {max}"),
-            )),
-        }
-    }
 }
 
 /// The components that differ between the reference `r` and the part `v`, in plain syntax.
@@ -734,100 +648,6 @@ fn claim_differences<T: LangScalar>(
             .map(|(component, e, f)| diff(component, plain_closed(&e), plain_closed(&f)))
             .collect()),
     }
-}
-
-/// A bracketed list's value: three numbers are a vector; rows of equal length (vectors or
-/// lists of numbers) are a matrix; a list of numbers of another length is a one-row matrix.
-fn tuple_value<T: LangScalar>(
-    values: Vec<Value<T>>,
-    items: &[Expr],
-    span: Span,
-) -> Result<Value<T>, LangError> {
-    let all_scalars = values.iter().all(|v| matches!(v, Value::Scalar(..)));
-    if all_scalars {
-        let n = values.len();
-        let entries: Vec<T> = values
-            .into_iter()
-            .filter_map(|v| match v {
-                Value::Scalar(x, _) => Some(x),
-                _ => None,
-            })
-            .collect();
-        if n == 3 {
-            if let Ok([x, y, z]) = <[T; 3]>::try_from(entries) {
-                return Ok(Value::Vector([x, y, z]));
-            }
-            return Err(LangError::new(
-                ErrorKind::Type,
-                span,
-                "a vector has 3 components",
-            ));
-        }
-        return Ok(Value::Matrix {
-            rows: 1,
-            cols: n,
-            entries,
-        });
-    }
-    let mut cols = None;
-    let mut entries = Vec::new();
-    for (v, item) in values.into_iter().zip(items) {
-        let row: Vec<T> = match v {
-            Value::Vector(c) => c.to_vec(),
-            Value::Matrix {
-                rows: 1, entries, ..
-            } => entries,
-            other => {
-                return Err(LangError::new(
-                    ErrorKind::Type,
-                    item.span,
-                    format!(
-                        "a vector's components are numbers and a matrix's rows are lists of numbers; this is {}",
-                        other.kind_words()
-                    ),
-                )
-                .with_expected("(x, y, z), or rows [[a, b], [c, d]]"));
-            }
-        };
-        match cols {
-            None => cols = Some(row.len()),
-            Some(c) if c != row.len() => {
-                return Err(LangError::new(
-                    ErrorKind::Type,
-                    item.span,
-                    format!(
-                        "this row has {} entries, the first row {c}; a matrix's rows have one length",
-                        row.len()
-                    ),
-                ));
-            }
-            Some(_) => {}
-        }
-        entries.extend(row);
-    }
-    let cols = cols.unwrap_or(0);
-    Ok(Value::Matrix {
-        rows: items.len(),
-        cols,
-        entries,
-    })
-}
-
-fn unknown_function(name: &str, span: Span) -> LangError {
-    let mut err = LangError::new(
-        ErrorKind::Name,
-        span,
-        format!("there is no function `{name}`"),
-    )
-    .with_expected(format!(
-        "a built-in function ({} of them: {}, …; `exactdq --help` and the README list all)",
-        builtins::names().count(),
-        builtins::names().take(8).collect::<Vec<_>>().join(", ")
-    ));
-    if let Some(s) = suggest(name, builtins::names()) {
-        err = err.with_suggestion(format!("did you mean `{s}`?"));
-    }
-    err
 }
 
 impl Builtin {

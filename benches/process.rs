@@ -6,7 +6,8 @@
 //! PEER_PYTHON=/path/to/python cargo bench --bench process   # the Python that has SymPy
 //! ```
 //!
-//! The peer is `benches/peers/paper_transform.py` (SymPy `Quaternion` with exact `sqrt`
+//! `exactdq verify examples/paper-example-1.tex` (the main job without `--steps`) is timed the
+//! same way. The peer is `benches/peers/paper_transform.py` (SymPy `Quaternion` with exact `sqrt`
 //! expressions, the usual way); `python -c pass` is timed too, as the floor any Python tool
 //! pays. A peer whose Python lacks SymPy is skipped with a message.
 
@@ -44,7 +45,21 @@ fn bench(c: &mut Criterion) {
     g.bench_function("exactdq-transform", |b| {
         b.iter(|| run(Command::new(exactdq).args(ARGS)));
     });
-    let python = std::env::var("PEER_PYTHON").unwrap_or_else(|_| "python3".into());
+    // the main job: read the paper's Example 1, evaluate and check its 18 claims
+    let example = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/paper-example-1.tex");
+    g.bench_function("exactdq-verify-example-1", |b| {
+        b.iter(|| run(Command::new(exactdq).args(["verify", example])));
+    });
+    // the interpreter itself, not a launcher script in front of it (pyenv's shims cost ~100 ms)
+    let launcher = std::env::var("PEER_PYTHON").unwrap_or_else(|_| "python3".into());
+    let python = Command::new(&launcher)
+        .args(["-c", "import sys; print(sys.executable)"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+        .filter(|p| !p.is_empty())
+        .unwrap_or(launcher);
     let script = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/benches/peers/paper_transform.py"

@@ -612,24 +612,13 @@ fn apply<T: LangScalar>(
                     let names = names_for(&default_names::CONJUGATE, labels, args, trace);
                     Value::DualQuaternion(geometry::conjugate_with(kind, q, &names, trace))
                 }
-                Value::Quaternion(q) => Value::Quaternion(if kind == Conjugate::Dual {
-                    q.clone()
-                } else {
-                    q.conjugate()
-                }),
-                Value::Dual(d) => Value::Dual(if kind == Conjugate::Quaternion {
-                    d.clone()
-                } else {
-                    d.conjugate()
-                }),
-                Value::Scalar(..) => a0.clone(),
-                other => {
-                    return Err(LangError::new(
+                other => other.conjugate(kind).ok_or_else(|| {
+                    LangError::new(
                         ErrorKind::Type,
                         span,
                         format!("{} has no conjugate", other.kind_words()),
-                    ));
-                }
+                    )
+                })?,
             }
         }
         Builtin::Norm => match a0 {

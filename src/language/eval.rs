@@ -12,7 +12,7 @@ use super::rule::{evaluated_step, expr_formula};
 use super::show::plain_closed;
 use super::span::Span;
 use super::value::{LangScalar, Value, at};
-use crate::algebra::{Conjugate, Dual};
+use crate::algebra::Conjugate;
 use crate::formula::{Accent, Formula};
 use crate::trace::{Derivation, Label, Operation, Step};
 
@@ -190,23 +190,6 @@ fn conjugate(kind: ConjugateKind) -> Conjugate {
         ConjugateKind::Second => Conjugate::Dual,
         ConjugateKind::Third => Conjugate::Combined,
     }
-}
-
-/// `value` under the conjugate `kind`, when it has one (vectors, angles and matrices do not).
-fn conjugate_value<T: LangScalar>(kind: ConjugateKind, value: &Value<T>) -> Option<Value<T>> {
-    Some(match value {
-        Value::Scalar(..) => value.clone(),
-        Value::Dual(d) => match kind {
-            ConjugateKind::First => value.clone(),
-            _ => Value::Dual(Dual::new(d.real.clone(), -d.dual.clone())),
-        },
-        Value::Quaternion(q) => match kind {
-            ConjugateKind::Second => value.clone(),
-            _ => Value::Quaternion(q.conjugate()),
-        },
-        Value::DualQuaternion(q) => Value::DualQuaternion(q.conjugate(conjugate(kind))),
-        _ => return None,
-    })
 }
 
 impl<T: LangScalar> Evaluator<'_, T> {
@@ -550,7 +533,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 .get(&accent)
                 .copied()
                 .unwrap_or(ConjugateKind::Third);
-            if let Some(c) = conjugate_value(kind, v) {
+            if let Some(c) = v.conjugate(conjugate(kind)) {
                 return Ok(c);
             }
         }

@@ -171,14 +171,20 @@ pub fn value_latex<T: super::value::LangScalar>(v: &Value<T>) -> String {
     match v {
         Value::Scalar(x, _) => latex_closed(x),
         Value::Angle(r) => {
-            let (n, d) = (r.numer(), r.denom());
-            latex(&Formula::frac(
-                Formula::product([
-                    Formula::int(n.clone()),
-                    Formula::sym(Symbol::new(r"\pi", "pi")),
-                ]),
-                Formula::int(d.clone()),
-            ))
+            use num_traits::Signed as _;
+            let (n, d) = (r.numer().abs(), r.denom().clone());
+            let pi = Formula::sym(Symbol::new(r"\pi", "pi"));
+            let top = if num_traits::One::is_one(&n) {
+                pi
+            } else {
+                Formula::product([Formula::int(n), pi])
+            };
+            let f = if num_traits::One::is_one(&d) {
+                top
+            } else {
+                Formula::frac(top, Formula::int(d))
+            };
+            latex(&if r.is_negative() { f.negate() } else { f })
         }
         Value::Vector(c) => format!(
             r"\left({}\right)",

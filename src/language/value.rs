@@ -253,6 +253,27 @@ impl<T: LangScalar> Value<T> {
         }
     }
 
+    /// The value under the conjugate `kind`, when it has one (vectors, angles, matrices, lines
+    /// and records do not): for a dual quaternion the three kinds of DESIGN.md §1; a quaternion
+    /// is r + ε0 and a dual number a + bε a real quaternion each, so the kinds act on them alike.
+    #[must_use]
+    pub fn conjugate(&self, kind: crate::algebra::Conjugate) -> Option<Value<T>> {
+        use crate::algebra::Conjugate as C;
+        Some(match self {
+            Value::Scalar(..) => self.clone(),
+            Value::Dual(d) => match kind {
+                C::Quaternion => self.clone(),
+                _ => Value::Dual(d.conjugate()),
+            },
+            Value::Quaternion(q) => match kind {
+                C::Dual => self.clone(),
+                _ => Value::Quaternion(q.conjugate()),
+            },
+            Value::DualQuaternion(q) => Value::DualQuaternion(q.conjugate(kind)),
+            _ => return None,
+        })
+    }
+
     /// The value as a derivation value (`None` for an angle past 64 bits).
     #[must_use]
     pub fn to_trace(&self) -> Option<crate::trace::Value<T>> {

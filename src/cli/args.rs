@@ -150,7 +150,7 @@ fn parse_language(sub: &str, args: &[String], _program: &Program) -> Result<Comm
             [x] => Ok(x.clone()),
             [] => Err(format!("`{sub}` needs {what}")),
             [_, extra, ..] => Err(format!(
-                "unexpected argument `{extra}` (`{sub}` takes one {what})"
+                "unexpected argument `{extra}` (`{sub}` takes one argument: {what})"
             )),
         }
     };

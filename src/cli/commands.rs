@@ -152,7 +152,13 @@ pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
             return input_error(format!("{shown}\n"));
         }
     };
-    let status = if run.all_hold() { 0 } else { 1 };
+    let status = if run.input_errors() > 0 {
+        2
+    } else if run.all_hold() {
+        0
+    } else {
+        1
+    };
     let steps = if options.steps {
         steps_text(&run, options.format)
     } else {
@@ -188,9 +194,12 @@ pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
             out
         }
         (Format::Latex, _) => {
-            // the derivation (when one was recorded), then the values
+            // the derivation (when one was recorded), then the values, then the cross-check
             let mut out = with_blank(steps);
             out.push_str(&values_latex(&run));
+            if let Some(c) = &check {
+                out.push_str(&format!("% {}", check_line(c)));
+            }
             out
         }
         (Format::Text, _) => {

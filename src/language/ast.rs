@@ -123,6 +123,9 @@ pub enum StmtKind {
     Chain(Vec<Expr>),
     /// A book expression without `=`: evaluated when it can be, never a claim.
     Expr(Expr),
+    /// Book math that could not be read: reported in place (as a part not checked, an input
+    /// error) so that the rest of the file is still read and checked.
+    Unreadable(Box<super::error::LangError>),
 }
 
 /// A statement with its span and the 1-based line it starts on.

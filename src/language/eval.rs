@@ -11,7 +11,7 @@ use super::names::Name;
 use super::rule::{evaluated_step, expr_formula};
 use super::show::plain_closed;
 use super::span::Span;
-use super::value::{LangScalar, Value, at};
+use super::value::{LangScalar, Value};
 use crate::algebra::Conjugate;
 use crate::formula::{Accent, Formula};
 use crate::trace::{Derivation, Label, Operation, Step};
@@ -49,10 +49,10 @@ pub struct Entry<T> {
 pub struct Difference {
     /// The component (`εi`, `x`, `(1,2)`, `value`).
     pub component: String,
-    /// The value it should have: the chain's reference part (its first part, or the
-    /// definition), in plain syntax.
+    /// The value this part has, as written (what the text claims), in plain syntax.
     pub expected: String,
-    /// The value this part has, in plain syntax.
+    /// The value of the part it is compared with (the chain's first part, or the name a
+    /// definition bound), in plain syntax.
     pub computed: String,
 }
 
@@ -65,6 +65,10 @@ pub enum Verdict {
     Fails(Vec<Difference>),
     /// The part uses names nobody bound (listed), so it was not evaluated.
     NotChecked(Vec<String>),
+    /// The book line could not be read, or this part could not be evaluated or compared (the
+    /// message says why): an input error, reported in place so the rest of the file is still
+    /// checked.
+    Error(String),
 }
 
 impl Verdict {
@@ -74,7 +78,7 @@ impl Verdict {
         match self {
             Verdict::Holds => "holds",
             Verdict::Fails(_) => "fails",
-            Verdict::NotChecked(_) => "not checked",
+            Verdict::NotChecked(_) | Verdict::Error(_) => "not checked",
         }
     }
 }
@@ -112,6 +116,16 @@ pub struct Evaluation<T> {
 }
 
 impl<T> Evaluation<T> {
+    /// How many book lines or parts could not be read, evaluated or compared
+    /// ([`Verdict::Error`]).
+    #[must_use]
+    pub fn input_errors(&self) -> usize {
+        self.claims
+            .iter()
+            .filter(|c| matches!(c.verdict, Verdict::Error(_)))
+            .count()
+    }
+
     /// Whether every checked claim holds.
     #[must_use]
     pub fn all_hold(&self) -> bool {
@@ -144,7 +158,11 @@ pub fn evaluate<T: LangScalar>(
 ) -> Result<Evaluation<T>, LangError> {
     let mut ev = Evaluator {
         source,
-        env: HashMap::new(),
+        // `deg` is the angle π/180, so degrees are exact angles: `60*deg`, `cos(23*deg)`
+        env: HashMap::from([(
+            Name::from_plain("deg"),
+            Value::Angle(crate::rational(1, 180)),
+        )]),
         accents: HashMap::from([
             (Accent::Bar, ConjugateKind::First),
             (Accent::Hat, ConjugateKind::Second),
@@ -232,14 +250,27 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     .iter()
                     .map(|p| self.eval(p, 0).map(Some))
                     .collect::<Result<Vec<_>, _>>()?;
-                self.compare_parts(stmt, parts, &values, &vec![Vec::new(); parts.len()], 0)
+                self.compare_parts(
+                    stmt,
+                    parts,
+                    &values,
+                    &vec![Vec::new(); parts.len()],
+                    &vec![None; parts.len()],
+                    0,
+                )
             }
             StmtKind::Chain(parts) => self.chain(stmt, parts),
             StmtKind::Expr(e) => {
                 if self.unbound(e).is_empty() {
-                    self.eval(e, 0)?;
+                    if let Err(err) = self.eval(e, 0) {
+                        self.book_error(stmt, e.span, &err);
+                    }
                 }
                 self.out.expressions += 1;
+                Ok(())
+            }
+            StmtKind::Unreadable(err) => {
+                self.book_error(stmt, stmt.span, err);
                 Ok(())
             }
         }
@@ -308,6 +339,30 @@ impl<T: LangScalar> Evaluator<'_, T> {
         Ok(())
     }
 
+    /// Records an error met reading or evaluating the book text at `span` as a claim that was
+    /// not checked, so the rest of the file is still checked.
+    fn book_error(&mut self, stmt: &Stmt, span: Span, err: &LangError) {
+        let (line, _) = super::span::line_col(self.source, span.start);
+        let mut message = format!("{}: {}", err.kind.title(), err.message);
+        if let Some(x) = &err.expected {
+            message.push_str(&format!("; expected {x}"));
+        }
+        if let Some(h) = &err.suggestion {
+            message.push_str(&format!("; {h}"));
+        }
+        let (err_line, err_col) = super::span::line_col(self.source, err.span.start);
+        message.push_str(&format!(" (at {err_line}:{err_col})"));
+        self.out.claims.push(ClaimResult {
+            line,
+            chain: stmt.span,
+            part: span,
+            reference: span,
+            index: 0,
+            parts: 1,
+            verdict: Verdict::Error(message),
+        });
+    }
+
     /// A book chain: a definition of its first part when that is a name not yet bound, and a
     /// claim for every other `=`.
     fn chain(&mut self, stmt: &Stmt, parts: &[Expr]) -> Result<(), LangError> {
@@ -317,6 +372,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
         };
         let mut values: Vec<Option<Value<T>>> = Vec::with_capacity(parts.len());
         let mut missing: Vec<Vec<String>> = Vec::with_capacity(parts.len());
+        let mut errors: Vec<Option<LangError>> = vec![None; parts.len()];
         for (idx, p) in parts.iter().enumerate() {
             if idx == 0 && defines.is_some() {
                 values.push(None);
@@ -330,11 +386,19 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     _ => None,
                 };
                 let v = if label.is_some() {
-                    self.top(p, label)?
+                    self.top(p, label)
                 } else {
-                    self.eval(p, 0)?
+                    self.eval(p, 0)
                 };
-                values.push(Some(v));
+                match v {
+                    Ok(v) => values.push(Some(v)),
+                    // a limit stops the run; any other error is this part's, reported in place
+                    Err(e) if e.kind == ErrorKind::Limit => return Err(e),
+                    Err(e) => {
+                        values.push(None);
+                        errors[idx] = Some(e);
+                    }
+                }
                 missing.push(Vec::new());
             } else {
                 values.push(None);
@@ -344,11 +408,11 @@ impl<T: LangScalar> Evaluator<'_, T> {
         let Some(name) = defines else {
             self.record_conjugate(&parts[0], values.first().cloned().flatten());
             let reference = values.iter().position(Option::is_some).unwrap_or(0);
-            return self.compare_parts(stmt, parts, &values, &missing, reference);
+            return self.compare_parts(stmt, parts, &values, &missing, &errors, reference);
         };
         let Some(def) = values.iter().position(Option::is_some) else {
             // nothing could be evaluated: every part is not checked, the name stays unbound
-            return self.compare_parts(stmt, parts, &values, &missing, 0);
+            return self.compare_parts(stmt, parts, &values, &missing, &errors, 0);
         };
         let v = values[def]
             .clone()
@@ -360,7 +424,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
             line: stmt.line,
             span: stmt.span,
         });
-        self.compare_parts(stmt, parts, &values, &missing, def)?;
+        self.compare_parts(stmt, parts, &values, &missing, &errors, def)?;
         // the claims read `name = part`: point them at the name the definition bound
         let first = parts[0].span;
         let n = self.out.claims.len();
@@ -409,25 +473,39 @@ impl<T: LangScalar> Evaluator<'_, T> {
         parts: &[Expr],
         values: &[Option<Value<T>>],
         missing: &[Vec<String>],
+        errors: &[Option<LangError>],
         reference: usize,
     ) -> Result<(), LangError> {
         let reference_value = values.get(reference).cloned().flatten();
+        let error_text = |e: &LangError| {
+            let (l, c) = super::span::line_col(self.source, e.span.start);
+            let mut m = format!("{}: {} (at {l}:{c})", e.kind.title(), e.message);
+            if let Some(h) = &e.suggestion {
+                m.push_str(&format!("; {h}"));
+            }
+            m
+        };
         for (idx, part) in parts.iter().enumerate() {
             if idx == reference {
                 continue;
             }
             let verdict = match (&values[idx], &reference_value) {
-                (Some(v), Some(r)) => {
-                    let diffs = at(part.span, claim_differences(r, v))?;
-                    if diffs.is_empty() {
-                        Verdict::Holds
-                    } else {
-                        Verdict::Fails(diffs)
+                (Some(v), Some(r)) => match claim_differences(r, v) {
+                    Ok(diffs) if diffs.is_empty() => Verdict::Holds,
+                    Ok(diffs) => Verdict::Fails(diffs),
+                    Err((kind, message)) => {
+                        Verdict::Error(error_text(&LangError::new(kind, part.span, message)))
                     }
+                },
+                (None, _) if errors.get(idx).is_some_and(Option::is_some) => {
+                    Verdict::Error(errors[idx].as_ref().map(error_text).unwrap_or_default())
                 }
                 (None, _) if !missing[idx].is_empty() => Verdict::NotChecked(missing[idx].clone()),
                 (None, _) => continue, // the name a definition defines
-                (Some(_), None) => Verdict::NotChecked(missing[reference].clone()),
+                (Some(_), None) => match errors.get(reference).and_then(Option::as_ref) {
+                    Some(e) => Verdict::Error(error_text(e)),
+                    None => Verdict::NotChecked(missing[reference].clone()),
+                },
             };
             let (line, _) = super::span::line_col(self.source, part.span.start);
             self.out.claims.push(ClaimResult {
@@ -604,7 +682,7 @@ fn claim_differences<T: LangScalar>(
         (Value::Expression { plain: a, .. }, Value::Expression { plain: b, .. }) => Ok(if a == b {
             Vec::new()
         } else {
-            vec![diff("value".into(), a.clone(), b.clone())]
+            vec![diff("value".into(), b.clone(), a.clone())]
         }),
         (Value::Record(a), Value::Record(b)) => {
             if a.len() != b.len() || a.iter().zip(b).any(|((x, _), (y, _))| x != y) {
@@ -628,7 +706,7 @@ fn claim_differences<T: LangScalar>(
         _ => Ok(r
             .differences(v)?
             .into_iter()
-            .map(|(component, e, f)| diff(component, plain_closed(&e), plain_closed(&f)))
+            .map(|(component, e, f)| diff(component, plain_closed(&f), plain_closed(&e)))
             .collect()),
     }
 }

@@ -58,7 +58,7 @@ impl F64Check {
             };
         }
         let mut errors = Vec::with_capacity(exact.entries.len());
-        for (e, f) in exact.entries.iter().zip(&float.entries) {
+        for (n, (e, f)) in exact.entries.iter().zip(&float.entries).enumerate() {
             let (ec, fc) = (e.value.f64_coefficients(), f.value.f64_coefficients());
             if ec.len() != fc.len() || e.value.kind() != f.value.kind() {
                 return F64Check {
@@ -66,11 +66,32 @@ impl F64Check {
                     failure: Some("the f64 run produced values of other kinds".into()),
                 };
             }
-            let err = ec
-                .iter()
-                .zip(&fc)
-                .map(|(x, y)| (x - y).abs())
-                .fold(0.0_f64, |m, d| if d.is_nan() || d > m { d } else { m });
+            // equal values (infinities too: a pitch ∞) are no error; a value beyond f64's range
+            // is a reason the check cannot be made, said as such, never a NaN
+            let mut err = 0.0_f64;
+            // an infinite coefficient is a closed form's ∞ (a record's pitch) or an overflow
+            let symbolic = matches!(e.value.kind(), "record" | "expression");
+            for (x, y) in ec.iter().zip(&fc) {
+                if x == y && (x.is_finite() || symbolic) {
+                    continue;
+                }
+                if !x.is_finite() || !y.is_finite() {
+                    let what = e
+                        .name
+                        .as_ref()
+                        .map_or_else(|| format!("value {}", n + 1), |m| format!("`{m}`"));
+                    let why = if x.is_finite() {
+                        format!("the f64 run gave {y} where the exact value is {x}")
+                    } else {
+                        format!("the exact value is beyond the range of f64 (it rounds to {x})")
+                    };
+                    return F64Check {
+                        errors: Vec::new(),
+                        failure: Some(format!("{what}: {why}")),
+                    };
+                }
+                err = err.max((x - y).abs());
+            }
             errors.push(err);
         }
         F64Check {
@@ -267,6 +288,7 @@ fn claim_json(source: &str, c: &ClaimResult) -> Json {
                 Json::Array(names.iter().cloned().map(Json::Str).collect()),
             ));
         }
+        Verdict::Error(message) => pairs.push(("error", Json::Str(message.clone()))),
         Verdict::Holds => {}
     }
     Json::object(pairs)
@@ -335,25 +357,33 @@ pub fn steps_text<T: LangScalar>(run: &Evaluation<T>, format: Format) -> String 
     }
 }
 
-/// The verdicts of `verify` as text: one line per claim — ✓, ✗ or ?, the file and line, the
-/// claim `reference = part` (cut to fit a line) and which part of its chain it is — the
-/// differing components under a ✗ (expected: the value of the chain's reference part;
-/// computed: this part's), and a summary line.
+/// The verdicts of `verify` as text: one line per claim — ✓ (holds), ✗ (fails), ? (not
+/// checked: unbound names) or ! (could not be read or evaluated: an input error, the file
+/// still checked around it) — with the file and line, the claim `reference = part` (cut to fit
+/// a line) and which part of its chain it is; under a ✗ each differing component, expected (the
+/// value of this part, as written) and computed (the value of the part it is compared with);
+/// and a summary line.
 #[must_use]
 pub fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) -> String {
     let mut out = String::new();
-    let (mut holds, mut fails, mut unchecked) = (0, 0, 0);
+    let (mut holds, mut fails, mut unchecked, mut errors) = (0, 0, 0, 0);
     for c in &run.claims {
-        let claim = format!(
-            "{} {} {}",
-            excerpt(source, c.reference, 30),
-            if matches!(c.verdict, Verdict::Fails(_)) {
-                "≠"
-            } else {
-                "="
-            },
-            excerpt(source, c.part, 60)
-        );
+        let reference = excerpt(source, c.reference, 30);
+        let relation = if matches!(c.verdict, Verdict::Fails(_)) {
+            "≠"
+        } else {
+            "="
+        };
+        // in the chain's own order (a part before the reference it is compared with comes first)
+        let claim = if c.part.start < c.reference.start {
+            format!(
+                "{} {relation} {}",
+                excerpt(source, c.part, 60),
+                excerpt(source, c.reference, 30)
+            )
+        } else {
+            format!("{reference} {relation} {}", excerpt(source, c.part, 60))
+        };
         let at = format!("{file}:{}", c.line);
         let of = format!("[part {} of {}]", c.index + 1, c.parts);
         match &c.verdict {
@@ -367,7 +397,7 @@ pub fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) 
                 for d in diffs {
                     let _ = writeln!(
                         out,
-                        "    {}: expected {}, computed {}",
+                        "    {}: expected {} (this part), computed {} ({reference})",
                         d.component, d.expected, d.computed
                     );
                 }
@@ -380,15 +410,28 @@ pub fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) 
                     names.join(", ")
                 );
             }
+            Verdict::Error(message) => {
+                errors += 1;
+                let text = excerpt(source, c.part, 60);
+                let _ = writeln!(out, "! {at}  {text}  {of}  not checked: {message}");
+            }
         }
     }
     let total = run.claims.len();
-    let _ = writeln!(
+    let _ = write!(
         out,
         "{total} claim{}: {holds} hold{}, {fails} fail{}, {unchecked} not checked",
         if total == 1 { "" } else { "s" },
         if holds == 1 { "s" } else { "" },
         if fails == 1 { "s" } else { "" }
     );
+    if errors > 0 {
+        let _ = write!(
+            out,
+            ", {errors} not read or not evaluated (input error{})",
+            if errors == 1 { "" } else { "s" }
+        );
+    }
+    out.push('\n');
     out
 }

@@ -16,7 +16,7 @@ fn closed_formula<X: ToFormula + ?Sized>(x: &X) -> Formula {
         .filter_map(|d| match d.value.as_ref()? {
             Formula::Equals(sides) if sides.len() == 2 => {
                 let rhs = &sides[1];
-                Some((d.symbol.clone(), Symbol::new(latex(rhs), plain(rhs))))
+                Some((d.symbol.clone(), closed_symbol(rhs)))
             }
             _ => None,
         })
@@ -26,6 +26,19 @@ fn closed_formula<X: ToFormula + ?Sized>(x: &X) -> Formula {
     } else {
         f.substitute(&pairs)
     }
+}
+
+/// A generator's closed form as one symbol: plain as it is (`cos(2*pi/7)`, a call, so `^2`
+/// after it is its power); LaTeX with the argument in brackets (`\cos\left(\frac{2\pi}{7}\right)`),
+/// so that a power after it reads as the power of the cosine, not of its argument.
+fn closed_symbol(rhs: &Formula) -> Symbol {
+    let tex = match rhs {
+        Formula::Call { name, arg } => {
+            format!(r"{}\left({}\right)", name.latex(), latex(arg.as_ref()))
+        }
+        other => format!(r"\left({}\right)", latex(other)),
+    };
+    Symbol::new(tex, plain(rhs))
 }
 
 /// The scalar `x` in self-contained plain syntax.
@@ -140,7 +153,8 @@ pub fn value_plain<T: super::value::LangScalar>(v: &Value<T>) -> String {
                 .join(", ")
         ),
         Value::Expression { plain, .. } => plain.clone(),
-        Value::Approx(v) => value_plain(v.as_ref()),
+        // never mistaken for an exact value: `≈` does not read back in
+        Value::Approx(v) => format!("≈ {}", value_plain(v.as_ref())),
     }
 }
 
@@ -231,7 +245,7 @@ pub fn value_latex<T: super::value::LangScalar>(v: &Value<T>) -> String {
                 .join(r",\ ")
         ),
         Value::Expression { latex, .. } => latex.clone(),
-        Value::Approx(v) => value_latex(v.as_ref()),
+        Value::Approx(v) => format!(r"\approx {}", value_latex(v.as_ref())),
     }
 }
 

@@ -18,7 +18,7 @@
 //! - A delimiter never closed is an error at the opener; so is a closer that closes nothing.
 //!   The input size and the number of statements are bounded by [`LanguageLimits`].
 
-use super::ast::Program;
+use super::ast::{Program, Stmt, StmtKind};
 use super::error::{ErrorKind, LangError};
 use super::limits::LanguageLimits;
 use super::span::Span;
@@ -50,9 +50,16 @@ pub fn parse_file(source: &str, limits: &LanguageLimits) -> Result<Program, Lang
             SegmentKind::Plain => {
                 stmts.push(plain::parse_statement(source, seg.span, seg.line, limits)?);
             }
-            SegmentKind::Math => {
-                stmts.extend(latex::parse_math(source, seg.span, seg.line, limits)?);
-            }
+            SegmentKind::Math => match latex::parse_math(source, seg.span, seg.line, limits) {
+                Ok(more) => stmts.extend(more),
+                // a limit stops reading; any other error is this math's, reported in place
+                Err(e) if e.kind == ErrorKind::Limit => return Err(e),
+                Err(e) => stmts.push(Stmt {
+                    kind: StmtKind::Unreadable(Box::new(e)),
+                    span: seg.span,
+                    line: seg.line,
+                }),
+            },
         }
         if let Some(past) = stmts.get(limits.max_statements) {
             return Err(LangError::new(

@@ -98,14 +98,23 @@ pub fn snippet(file: &str, source: &str, span: Span) -> String {
     let shown: String = chars[from..to].iter().map(|&(_, c)| c).collect();
     let prefix = if from > 0 { "…" } else { "" };
     let suffix = if to < chars.len() { "…" } else { "" };
-    let lead = first - from + prefix.chars().count();
+    // the caret line copies the tabs of the text before the span, so the carets line up
+    let lead: String = prefix
+        .chars()
+        .map(|_| ' ')
+        .chain(
+            chars[from..first]
+                .iter()
+                .map(|&(_, c)| if c == '\t' { '\t' } else { ' ' }),
+        )
+        .collect();
     let width = (last - first).max(1);
     let gutter = number.to_string().len();
     let mut out = String::new();
     let _ = writeln!(out, "{:gutter$}--> {file}:{number}:{col}", "");
     let _ = writeln!(out, "{:gutter$} |", "");
     let _ = writeln!(out, "{number} | {prefix}{shown}{suffix}");
-    let _ = write!(out, "{:gutter$} | {:lead$}{}", "", "", "^".repeat(width));
+    let _ = write!(out, "{:gutter$} | {lead}{}", "", "^".repeat(width));
     out
 }
 
@@ -130,6 +139,14 @@ mod tests {
             s,
             " --> f.dq:2:9\n  |\n2 | let b = rotatoin(x)\n  |         ^^^^^^^^"
         );
+    }
+
+    #[test]
+    fn carets_line_up_after_tabs() {
+        let src = "let a\t=\tfoo(1)";
+        let at = src.find("foo").unwrap();
+        let s = snippet("f", src, Span::new(at, at + 3));
+        assert!(s.ends_with("\n  |      \t \t^^^"), "{s:?}");
     }
 
     #[test]

@@ -140,7 +140,7 @@ fn stmt_exprs(s: &Stmt) -> Vec<&Expr> {
             vec![value]
         }
         StmtKind::Claim(parts) | StmtKind::Chain(parts) => parts.iter().collect(),
-        StmtKind::Accent { .. } => vec![],
+        StmtKind::Accent { .. } | StmtKind::Unreadable(_) => vec![],
     }
 }
 

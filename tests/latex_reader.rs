@@ -159,3 +159,37 @@ fn the_page_of_example_1_pastes_as_it_is() {
     let last: Vec<&str> = p.stmts[14..].iter().map(|s| s.span.text(page)).collect();
     assert_eq!(last, [r"\vec{v} = (0, 0, 0)", r"\varphi = 0"]);
 }
+
+/// `src` evaluated exactly.
+fn run(src: &str) -> exactdq::language::Evaluation<exactdq::Real> {
+    let program = read(src);
+    exactdq::language::evaluate(src, &program, &exactdq::language::EvalOptions::default())
+        .unwrap_or_else(|e| panic!("{}", e.render("audit.tex", src)))
+}
+
+/// The verdicts of the claims of `src`, evaluated exactly.
+fn verdicts(src: &str) -> Vec<exactdq::language::Verdict> {
+    run(src).claims.into_iter().map(|c| c.verdict).collect()
+}
+
+#[test]
+fn the_audit_claims_verify() {
+    use exactdq::language::Verdict::{Fails, Holds};
+    let src = r"$\cos 60^\circ = \frac12$, $\sin 90^{\circ} = 1$, $\cos 180° = -1$.
+Let $\theta = \frac{\pi}{6}$, $\theta_1 = \pi$; then $\cos 2\theta = \frac{1}{2}$, $\sin 2\theta_1 = 0$.";
+    let v = verdicts(src);
+    assert_eq!(v.len(), 5, "{v:?}");
+    assert!(v.iter().all(|v| *v == Holds), "{v:?}");
+    // two equations in one align row: three chains, and a wrong sum is found
+    let src = r"$$\begin{align*} c &= 1 & d &= 2 \\ c + d &= 4 \end{align*}$$";
+    let p = read(src);
+    let texts: Vec<&str> = p.stmts.iter().map(|s| s.span.text(src)).collect();
+    assert_eq!(texts, ["c &= 1", "d &= 2", "c + d &= 4"]);
+    let v = verdicts(src);
+    assert_eq!(v.len(), 1, "{v:?}");
+    assert!(matches!(v[0], Fails(_)), "{v:?}");
+    // a sized delimiter is part of the claim's text
+    let src = r"$$\big( 1 + 2 \big) = 3$$";
+    let text = exactdq::language::claims_text("audit.tex", src, &run(src));
+    assert!(text.contains(r"\big( 1 + 2 \big)"), "{text}");
+}

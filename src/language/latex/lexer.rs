@@ -40,6 +40,11 @@ pub(super) enum Tok {
     RowSep,
     /// `\text{…}`, `\mbox{…}`, `\intertext{…}`: words between chains.
     TextBreak,
+    /// The 2nd, 4th, … `&` of a row of `align`, `align*` or `aligned`: it separates two
+    /// equations set side by side.
+    ColSep,
+    /// `^\circ`, `^{\circ}`, `°`: the degree sign.
+    Degree,
 }
 
 /// A token and where it is.
@@ -81,20 +86,12 @@ const IGNORED: &[&str] = &[
     "notag",
     "displaystyle",
     "textstyle",
-    "left",
-    "right",
-    "big",
-    "Big",
-    "bigg",
-    "Bigg",
-    "bigl",
-    "bigr",
-    "Bigl",
-    "Bigr",
-    "biggl",
-    "biggr",
-    "Biggl",
-    "Biggr",
+];
+
+/// `\left`, `\right` and the size commands: dropped, the delimiter after them kept.
+const SIZES: &[&str] = &[
+    "left", "right", "big", "Big", "bigg", "Bigg", "bigl", "bigr", "Bigl", "Bigr", "biggl",
+    "biggr", "Biggl", "Biggr",
 ];
 
 /// Commands that take one braced argument which is dropped with them.
@@ -124,6 +121,10 @@ const ENVIRONMENTS: &[&str] = &[
     "multline",
     "multline*",
 ];
+
+/// Environments whose rows hold several equations, `&` alternating between alignment points
+/// and equation columns.
+const ALIGNING: &[&str] = &["aligned", "align", "align*"];
 
 /// Relations other than `=`.
 const RELATIONS: &[&str] = &[
@@ -177,6 +178,7 @@ fn known_commands() -> impl Iterator<Item = &'static str> {
     STRUCTURAL
         .iter()
         .chain(IGNORED)
+        .chain(SIZES)
         .chain(IGNORED_WITH_ARG)
         .chain(TEXT)
         .chain(OTHERS)
@@ -199,6 +201,7 @@ pub(super) fn lex(source: &str, span: Span) -> Result<Vec<Token>, LangError> {
         pos: span.start,
         end: span.end.min(source.len()),
         out: Vec::new(),
+        envs: Vec::new(),
     };
     if span.start > lx.end || !source.is_char_boundary(span.start) {
         return Err(LangError::syntax(
@@ -216,6 +219,9 @@ struct Lexer<'a> {
     pos: usize,
     end: usize,
     out: Vec<Token>,
+    /// The open environments, innermost last: whether it is aligning, and the `&` of its row
+    /// so far.
+    envs: Vec<(bool, usize)>,
 }
 
 impl Lexer<'_> {
@@ -235,7 +241,17 @@ impl Lexer<'_> {
             let start = self.pos;
             self.pos += c.len_utf8();
             let tok = match c {
-                c if c.is_whitespace() || c == '~' || c == '&' => continue,
+                c if c.is_whitespace() || c == '~' => continue,
+                '&' => match self.envs.last_mut() {
+                    Some((true, amps)) => {
+                        *amps += 1;
+                        if *amps % 2 == 1 {
+                            continue;
+                        }
+                        Tok::ColSep
+                    }
+                    _ => continue,
+                },
                 '%' => {
                     self.skip_comment();
                     continue;
@@ -252,7 +268,9 @@ impl Lexer<'_> {
                 ')' => Tok::RParen,
                 '[' => Tok::LBrack,
                 ']' => Tok::RBrack,
+                '^' if self.degree_sign() => Tok::Degree,
                 '^' => Tok::Caret,
+                '°' => Tok::Degree,
                 '_' => Tok::Underscore,
                 '+' => Tok::Plus,
                 '-' | '−' => Tok::Minus,
@@ -304,6 +322,9 @@ impl Lexer<'_> {
                 ',' | ';' | ':' | '!' | ' ' | '\t' | '\n' | '\r' | '>' => Ok(None),
                 '\\' => {
                     self.skip_row_options();
+                    if let Some((_, amps)) = self.envs.last_mut() {
+                        *amps = 0;
+                    }
                     Ok(Some(Tok::RowSep))
                 }
                 '{' | '}' => Err(LangError::syntax(
@@ -328,13 +349,10 @@ impl Lexer<'_> {
         if let Some(s) = STRUCTURAL.iter().find(|s| **s == name) {
             return Ok(Some(Tok::Cmd(s)));
         }
+        if SIZES.contains(&name) {
+            return Ok(self.sized_delimiter());
+        }
         if IGNORED.contains(&name) {
-            if matches!(name, "left" | "right") {
-                self.skip_spaces();
-                if self.peek() == Some('.') {
-                    self.pos += 1; // `\left.` / `\right.`: an invisible delimiter
-                }
-            }
             return Ok(None);
         }
         if IGNORED_WITH_ARG.contains(&name) {
@@ -355,7 +373,14 @@ impl Lexer<'_> {
             "cdot" | "times" | "ast" => return Ok(Some(Tok::Mul)),
             "begin" | "end" => {
                 let (arg, arg_span) = self.braced_argument(here)?;
-                if ENVIRONMENTS.contains(&arg.trim()) {
+                let env = arg.trim();
+                if ENVIRONMENTS.contains(&env) {
+                    let aligning = ALIGNING.contains(&env);
+                    if name == "begin" {
+                        self.envs.push((aligning, 0));
+                    } else {
+                        self.envs.pop();
+                    }
                     return Ok(None);
                 }
                 return Err(LangError::syntax(
@@ -371,6 +396,53 @@ impl Lexer<'_> {
             return Ok(Some(Tok::Greek(g)));
         }
         Err(unknown_command(name, here))
+    }
+
+    /// After a size command (`\big`, `\left`, …): the delimiter it sizes, as one token with
+    /// it (so that spans begin at the command), or nothing for `.` and other delimiters.
+    fn sized_delimiter(&mut self) -> Option<Tok> {
+        let before = self.pos;
+        self.skip_spaces();
+        let tok = match self.peek() {
+            Some('(') => Tok::LParen,
+            Some(')') => Tok::RParen,
+            Some('[') => Tok::LBrack,
+            Some(']') => Tok::RBrack,
+            Some('.') => {
+                self.pos += 1; // `\left.` / `\right.`: an invisible delimiter
+                return None;
+            }
+            _ => {
+                self.pos = before;
+                return None;
+            }
+        };
+        self.pos += 1;
+        Some(tok)
+    }
+
+    /// After a `^`: whether `\circ` or `{\circ}` follows (then consumed: the degree sign).
+    fn degree_sign(&mut self) -> bool {
+        let rest = self.src.get(self.pos..self.end).unwrap_or("");
+        let after_circ = |s: &str| {
+            s.trim_start()
+                .strip_prefix("\\circ")
+                .filter(|r| !r.starts_with(|c: char| c.is_ascii_alphabetic()))
+                .map(str::len)
+        };
+        let left = after_circ(rest).or_else(|| {
+            let inner = rest.trim_start().strip_prefix('{')?;
+            let r = inner.len() - after_circ(inner)?;
+            let tail = inner.get(r..)?.trim_start().strip_prefix('}')?;
+            Some(tail.len())
+        });
+        match left {
+            Some(left) => {
+                self.pos = self.end - left;
+                true
+            }
+            None => false,
+        }
     }
 
     fn skip_spaces(&mut self) {
@@ -478,9 +550,48 @@ fn unknown_command(name: &str, here: Span) -> LangError {
         return LangError::syntax(here, "an ellipsis cannot be computed", "an expression")
             .with_suggestion("write every term out");
     }
-    let mut e = LangError::new(ErrorKind::Name, here, format!("unknown command `\\{name}`"));
-    if let Some(s) = suggest(name, known_commands()) {
-        e = e.with_suggestion(format!("did you mean `\\{s}`?"));
+    if name == "circ" {
+        return LangError::new(
+            ErrorKind::Name,
+            here,
+            "`\\circ` is read only as the degree sign, in `90^\\circ`",
+        )
+        .with_suggestion(
+            "write an angle in degrees as `90^\\circ`, or in radians as `\\frac{\\pi}{2}`",
+        );
     }
-    e
+    let e = LangError::new(ErrorKind::Name, here, format!("unknown command `\\{name}`"));
+    match typo_of(name) {
+        Some(s) => e.with_suggestion(format!("did you mean `\\{s}`?")),
+        None => e.with_suggestion(
+            "the math knows Greek letters (`\\alpha`, `\\varphi`, …), `\\frac`, `\\sqrt`, \
+             `\\cos`, `\\sin`, `\\cdot`, `\\times`, accents (`\\hat`, `\\bar`, `\\tilde`), \
+             `\\vec`, `\\mathbf`, `\\mathrm`, `\\varepsilon`, `\\pi` and layout commands",
+        ),
+    }
+}
+
+/// The known command that `name` is a plausible typo of: one with the same first letter, at
+/// most one edit away for a name of up to five letters (farther ones are other words, as
+/// `\\ell` is not `\\end`).
+fn typo_of(name: &str) -> Option<String> {
+    let first = name.chars().next()?;
+    let candidates = known_commands().filter(|c| c.starts_with(first));
+    let s = suggest(name, candidates)?;
+    (name.chars().count() > 5 || one_edit_apart(name, &s)).then_some(s)
+}
+
+/// Whether `a` becomes `b` by one insertion, deletion, substitution or swap of neighbours.
+fn one_edit_apart(a: &str, b: &str) -> bool {
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    let prefix = a.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    let (a, b) = (
+        a.get(prefix..).unwrap_or(&[]),
+        b.get(prefix..).unwrap_or(&[]),
+    );
+    let same_after = |i: usize, j: usize| a.get(i..) == b.get(j..);
+    same_after(1, 1)
+        || same_after(1, 0)
+        || same_after(0, 1)
+        || (matches!((a, b), ([x, y, ..], [p, q, ..]) if x == q && y == p) && same_after(2, 2))
 }

@@ -14,13 +14,15 @@
 //!   letters `i`, `j`, `k` (quaternion units). A letter with a subscript is a name (`e_1`).
 //! - **Names**: every Latin letter is its own symbol (`ij` is i·j, `ab` is a·b); Greek
 //!   commands and characters (`\alpha`, `α`, `\Xi`, `\varphi`, `\phi`, …); each with an
-//!   optional subscript of letters, digits, Greek letters and commas (`\alpha_r`,
-//!   `\alpha_{t}`, `x_1`, `u_{12}`, `\Xi_{\alpha,1}`). A multi-letter name is written
+//!   optional subscript of letters, digits, Greek letters, commas and upright words
+//!   (`\alpha_r`, `\alpha_{t}`, `x_1`, `u_{12}`, `\Xi_{\alpha,1}`, `q_{\mathrm{r}}` is q
+//!   with subscript r; `\mathbf{…}` and the other decorations there too). A multi-letter name is written
 //!   `\mathrm{rot}` or `\operatorname{rotation}` (letters and digits); followed by `(` it is a
 //!   call `\mathrm{rot}(u, \varphi)`. `\mathrm{x}` of one letter is that letter.
 //! - **Accents** on names: `\bar`, `\overline` (bar); `\hat`, `\widehat` (hat); `\tilde`,
 //!   `\widetilde` (tilde); braced or on one token (`\hat\alpha`); `\tilde{\alpha}_r` and
-//!   `\tilde{\alpha_r}` are the same name.
+//!   `\tilde{\alpha_r}` are the same name; a decoration under the accent is dropped
+//!   (`\hat{\mathbf{u}}` is u under a hat).
 //! - **Decorations** dropped: `\vec{u}`, `\mathbf{u}`, `\boldsymbol{u}`, `\bm{u}`,
 //!   `\mathit{u}` are `u` (a subscript after them attaches to the name: `\vec{u}_1`); their
 //!   argument is read as a group, so `\mathbf{i}` is the unit i and `\mathit{rot}` is
@@ -39,10 +41,17 @@
 //!   another function; with its exponent (`\sin x^2` is sin(x²)), except that after a
 //!   bracketed argument the exponent is the call's (`\sin(x)^2` is (sin x)²). So
 //!   `\sin \frac{\varphi}{2} u_1 i` is sin(φ/2)·u₁·i, `\cos\varphi` is cos φ, and
-//!   `\sin^2 x` is (sin x)². `\tan`, `\log`, `\exp` and the other functions are errors.
+//!   `\sin^2 x` is (sin x)². A number followed by a name (a Latin or Greek letter with
+//!   its subscript, not the units `i`, `j`, `k`, `e` or `\varepsilon`) is one argument, as
+//!   textbooks mean it: `\cos 2\theta` is cos(2θ), `\sin 2x_1` is sin(2x₁), but `\cos 2` is
+//!   cos 2 and `\sin 2 i` is (sin 2)·i. `\tan`, `\log`, `\exp` and the other functions are
+//!   errors.
+//! - **Degrees**: `90^\circ`, `90^{\circ}`, `90°` are 90·(1/180)·π, so
+//!   `\cos 60^\circ = \frac12` holds; `\circ` anywhere else is an error.
 //! - **Groups**: `( … )`, `[ … ]`, `{ … }`; sized with `\left( … \right)`, `\left[ …
 //!   \right]`, `\bigl( … \bigr)`, `\Big(`, `\bigg(`, `\Bigg(` and their `l`/`r` forms (the
-//!   size commands are dropped; `\left.` and `\right.` too). Commas inside `( )` or `[ ]`
+//!   size commands are dropped, but a group's span begins at them, so a claim's text shows
+//!   `\big( 1 + 2 \big)`; `\left.` and `\right.` are dropped too). Commas inside `( )` or `[ ]`
 //!   make a vector ([`ExprKind::Tuple`](super::ExprKind::Tuple)): `[4, 2, 2]`,
 //!   `(\frac13, \frac23, \frac23)`; one item in brackets is just that item. A comma inside
 //!   `{ }` is an error. An empty `{}` at the start of a term (`{}+ x`) is dropped.
@@ -50,7 +59,7 @@
 //! # Layout that is ignored
 //!
 //! Spaces; `\,` `\;` `\:` `\>` `\!` `\ ` `~` `\quad` `\qquad`; `\displaystyle`,
-//! `\textstyle`; `&`; the markers `\begin{…}` and `\end{…}` of `aligned`, `align`, `align*`,
+//! `\textstyle`; `&` (except between equations of an align row, see below); the markers `\begin{…}` and `\end{…}` of `aligned`, `align`, `align*`,
 //! `equation`, `equation*`, `gather`, `gather*`, `gathered`, `split`, `multline`,
 //! `multline*` (other environments are errors); `\label{…}`, `\tag{…}`, `\tag*{…}`,
 //! `\nonumber`, `\notag`; `%` comments to the end of the line (`\%` is not a comment); `\\*`
@@ -65,6 +74,10 @@
 //!   of a row ending in `=` continued by a row starting with `&=` is collapsed:
 //!   `\alpha &= \alpha_t \cdot \alpha_r = \\ &= …` is one chain of three parts.
 //!   A `\\` inside brackets (a bracket spanning rows) continues the chain.
+//! - In `align`, `align*` and `aligned`, the `&` of a row alternate: the 1st, 3rd, … are
+//!   alignment points (ignored), the 2nd, 4th, … separate equations set side by side, so
+//!   `c &= 1 & d &= 2 \\ c + d &= 3` is three chains. Elsewhere (`split`, plain math) every
+//!   `&` is ignored. An `&` between equations inside brackets is an error.
 //! - A top-level `,` or `;` separates chains: `i^2 = j^2 = k^2 = -1, ij = k = -ji` is two.
 //! - `\text{…}`, `\mbox{…}`, `\textrm{…}`, `\textnormal{…}`, `\textit{…}` and `\intertext{…}`
 //!   separate chains (`a = b \quad\text{and}\quad c = d` is two); their words are not read.
@@ -75,8 +88,10 @@
 //! # Errors
 //!
 //! Relations other than `=` (`\ne`, `\neq`, `<`, `>`, `\le`, `\leq`, `\ge`, `\approx`,
-//! `\in`, `\to`, …) say that only `=` claims can be checked. Unknown commands get a
-//! suggestion from the known ones; `\tan`, `\log`, `\exp`, … say which functions there are;
+//! `\in`, `\to`, …) say that only `=` claims can be checked. An unknown command is
+//! suggested a known one only when it looks like a typo of it (the same first letter, and
+//! one edit away for a name of up to five letters: `\alpah`, `\farc`); otherwise the error
+//! lists the kinds of commands there are (`\ell` is not taken for `\end`); `\tan`, `\log`, `\exp`, … say which functions there are;
 //! sets (`\mathbb{R}`, `\{ \}`), ellipses (`\dots`), other environments (`pmatrix`) and
 //! characters outside the list above are errors too; unbalanced brackets and braces point at the opener;
 //! nesting deeper than [`LanguageLimits::max_depth`] and numbers longer than
@@ -239,7 +254,15 @@ fn split_statements(toks: &[Token]) -> Result<Vec<Vec<Token>>, LangError> {
                         .with_suggestion("put the words outside the brackets"),
                 );
             }
-            Tok::TextBreak | Tok::Comma | Tok::Semicolon if depth == 0 => {
+            Tok::ColSep if depth > 0 => {
+                return Err(LangError::syntax(
+                    t.span,
+                    "an `&` between two equations inside brackets or braces",
+                    "the closing bracket before the next equation",
+                )
+                .with_suggestion("an align row is `a &= b & c &= d`: close brackets before `&`"));
+            }
+            Tok::TextBreak | Tok::ColSep | Tok::Comma | Tok::Semicolon if depth == 0 => {
                 drop_trailing(&mut cur);
                 if !cur.is_empty() {
                     out.push(std::mem::take(&mut cur));
@@ -247,7 +270,10 @@ fn split_statements(toks: &[Token]) -> Result<Vec<Vec<Token>>, LangError> {
                 continue;
             }
             Tok::Period if depth == 0 && !matches!(next, Some(Tok::Digit(_))) => {
-                if matches!(next, None | Some(Tok::RowSep | Tok::TextBreak)) {
+                if matches!(
+                    next,
+                    None | Some(Tok::RowSep | Tok::TextBreak | Tok::ColSep)
+                ) {
                     continue;
                 }
                 return Err(LangError::syntax(

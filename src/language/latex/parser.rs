@@ -15,6 +15,9 @@ use super::super::names::Name;
 use super::super::span::Span;
 use super::lexer::{Tok, Token};
 use crate::formula::Accent;
+use names::{is_decoration, letter};
+
+mod names;
 
 /// The expression in `toks` (all of them); `end` is where "expected more" errors point.
 pub(super) fn parse_part(
@@ -208,7 +211,7 @@ impl Parser<'_> {
             Some(Tok::Caret) => {
                 self.bump();
                 let exp = self.exponent(depth + 1)?;
-                if self.peek() == Some(Tok::Caret) {
+                if matches!(self.peek(), Some(Tok::Caret | Tok::Degree)) {
                     return fail(
                         LangError::syntax(self.here(), "a double superscript", "one `^` per base")
                             .with_suggestion("put the inner power in braces: `{x^2}^3`"),
@@ -216,6 +219,11 @@ impl Parser<'_> {
                 }
                 let span = base.span.to(exp.span);
                 Ok(expr(ExprKind::Pow(Box::new(base), Box::new(exp)), span))
+            }
+            Some(Tok::Degree) => {
+                let deg = self.here();
+                self.bump();
+                Ok(degrees(base, deg))
             }
             Some(Tok::Underscore) => fail(LangError::syntax(
                 self.here(),
@@ -356,43 +364,6 @@ impl Parser<'_> {
         Ok(expr(ExprKind::Number(value), span))
     }
 
-    /// `_x`, `_1`, `_\alpha`, `_{12}`, `_{t,1}`: the subscript as [`Name::new`] reads it.
-    fn subscript(&mut self) -> PResult<Option<String>> {
-        if self.peek() != Some(Tok::Underscore) {
-            return Ok(None);
-        }
-        self.bump();
-        let what = "a subscript of letters, digits and Greek letters";
-        let mut sub = String::new();
-        let braced = self.peek() == Some(Tok::LBrace);
-        if braced {
-            self.bump();
-        }
-        loop {
-            let Some(t) = self.bump() else {
-                return fail(self.wanted(what));
-            };
-            match t.tok {
-                Tok::Digit(d) => sub.push(char::from(b'0' + d)),
-                Tok::Letter(c) => sub.push(c),
-                Tok::Greek(g) => sub.push_str(g),
-                Tok::Comma if braced && !sub.is_empty() => sub.push(','),
-                Tok::RBrace if braced && !sub.is_empty() => break,
-                _ => return fail(self.unexpected(t, what)),
-            }
-            if !braced {
-                break;
-            }
-        }
-        if self.peek() == Some(Tok::Underscore) {
-            return fail(
-                LangError::syntax(self.here(), "a double subscript", "one `_` per name")
-                    .with_suggestion("write the subscripts together in braces: `x_{12}`"),
-            );
-        }
-        Ok(Some(sub))
-    }
-
     /// `( … )` or `[ … ]`: a group, or a [`ExprKind::Tuple`] when it holds commas.
     fn bracket(&mut self, depth: usize) -> PResult<Expr> {
         let Some(open) = self.bump() else {
@@ -464,7 +435,14 @@ impl Parser<'_> {
             "hat" | "widehat" => self.accented(Accent::Hat, cs),
             "tilde" | "widetilde" => self.accented(Accent::Tilde, cs),
             "mathrm" | "operatorname" => self.word(cs, depth),
-            _ => self.decorated(cs, depth),
+            c if is_decoration(c) => self.decorated(cs, depth),
+            _ => fail(self.unexpected(
+                Token {
+                    tok: Tok::Cmd(name),
+                    span: cs,
+                },
+                "an expression",
+            )),
         }
     }
 
@@ -502,19 +480,6 @@ impl Parser<'_> {
         Ok(call("sqrt", cs, vec![x]))
     }
 
-    /// `\vec`, `\mathbf`, `\boldsymbol`, `\bm`, `\mathit`: the decoration is dropped.
-    fn decorated(&mut self, cs: Span, depth: usize) -> PResult<Expr> {
-        let mut e = self.argument(depth)?;
-        if let ExprKind::Name(n) = &e.kind
-            && n.sub.is_none()
-            && let Some(sub) = self.subscript()?
-        {
-            e.kind = ExprKind::Name(Name::new(&n.base, Some(&sub), n.accent));
-        }
-        e.span = cs.to(self.last_span());
-        Ok(e)
-    }
-
     /// `\cos x`, `\sin \frac{\varphi}{2}`, `\sin^2 x`, `\sin(x)`: the argument is the next atom.
     fn trig(&mut self, name: &'static str, cs: Span, depth: usize) -> PResult<Expr> {
         let exp = if self.peek() == Some(Tok::Caret) {
@@ -530,6 +495,15 @@ impl Parser<'_> {
         }
         let arg = match self.peek() {
             Some(Tok::LParen | Tok::LBrack) => self.bracket(depth + 1)?,
+            _ if self.number_then_name() => {
+                let n = self.number()?;
+                let x = self.power(depth)?;
+                let span = n.span.to(x.span);
+                expr(
+                    ExprKind::Product(Box::new(n), vec![(MulOp::Implicit, x)]),
+                    span,
+                )
+            }
             _ => self.power(depth)?,
         };
         let c = call(name, cs, vec![arg]);
@@ -542,109 +516,32 @@ impl Parser<'_> {
         })
     }
 
-    /// `\hat{x}`, `\bar\alpha`, `\tilde{\alpha}_r`, `\tilde{\alpha_r}`.
-    fn accented(&mut self, accent: Accent, cs: Span) -> PResult<Expr> {
-        let what = "one name under the accent, such as `\\hat{\\alpha}_t`";
-        let braced = self.peek() == Some(Tok::LBrace);
-        if braced {
-            self.bump();
-        }
-        let base = match self.peek() {
-            Some(Tok::Letter(c)) => c.to_string(),
-            Some(Tok::Greek(g)) => g.to_string(),
-            _ => return fail(self.wanted(what)),
-        };
-        self.bump();
-        let mut sub = None;
-        if braced {
-            sub = self.subscript()?;
-            self.expect(Tok::RBrace, cs, "`}`")?;
-        }
-        if let Some(outer) = self.subscript()? {
-            if sub.is_some() {
-                return fail(LangError::syntax(
-                    self.last_span(),
-                    "a double subscript",
-                    "one `_` per name",
-                ));
-            }
-            sub = Some(outer);
-        }
-        let span = cs.to(self.last_span());
-        Ok(expr(
-            ExprKind::Name(Name::new(&base, sub.as_deref(), Some(accent))),
-            span,
-        ))
-    }
-
-    /// `\mathrm{rot}`, `\operatorname{rotation}`: a multi-letter name, a call when `(` follows.
-    fn word(&mut self, cs: Span, depth: usize) -> PResult<Expr> {
-        let what = "a word of letters and digits, such as `\\mathrm{rot}`";
-        self.expect(Tok::LBrace, cs, "`{` after the command")?;
-        let mut word = String::new();
-        let mut word_span: Option<Span> = None;
-        loop {
-            let Some(t) = self.bump() else {
-                return fail(self.wanted(what));
-            };
-            match t.tok {
-                Tok::Letter(c) => word.push(c),
-                Tok::Digit(d) if !word.is_empty() => word.push(char::from(b'0' + d)),
-                Tok::RBrace if !word.is_empty() => break,
-                _ => return fail(self.unexpected(t, what)),
-            }
-            word_span = Some(word_span.map_or(t.span, |s| s.to(t.span)));
-        }
-        let word_span = word_span.unwrap_or(cs);
-        let sub = self.subscript()?;
-        let span = cs.to(self.last_span());
-        let mut letters = word.chars();
-        if let (Some(c), None) = (letters.next(), letters.next()) {
-            return Ok(letter(c, sub.as_deref(), span));
-        }
-        if sub.is_none() && self.peek() == Some(Tok::LParen) {
-            let open = self.here();
-            self.bump();
-            let mut args = Vec::new();
-            if self.peek() != Some(Tok::RParen) {
-                args.push(self.sum(depth)?);
-                while self.peek() == Some(Tok::Comma) {
-                    self.bump();
-                    args.push(self.sum(depth)?);
+    /// Whether a number follows, then a name (a Latin or Greek letter, not a unit `i`, `j`,
+    /// `k` or `e` without subscript): `\cos 2\theta` is cos(2θ), as books mean it.
+    fn number_then_name(&self) -> bool {
+        let rest = self.toks.get(self.pos..).unwrap_or(&[]);
+        let mut point = false;
+        let len = rest
+            .iter()
+            .zip(rest.iter().skip(1).map(Some).chain([None]))
+            .take_while(|(t, next)| match t.tok {
+                Tok::Digit(_) => true,
+                Tok::Period if !point && matches!(next.map(|n| n.tok), Some(Tok::Digit(_))) => {
+                    point = true;
+                    true
                 }
+                _ => false,
+            })
+            .count();
+        let after = |n: usize| rest.get(len + n).map(|t| t.tok);
+        len > 0
+            && match after(0) {
+                Some(Tok::Greek(_)) => true,
+                Some(Tok::Letter(c)) => {
+                    !matches!(c, 'i' | 'j' | 'k' | 'e') || after(1) == Some(Tok::Underscore)
+                }
+                _ => false,
             }
-            let end = self.expect(Tok::RParen, open, "`,` or `)`")?;
-            return Ok(expr(
-                ExprKind::Call {
-                    name: word,
-                    name_span: word_span,
-                    args,
-                },
-                cs.to(end),
-            ));
-        }
-        Ok(expr(
-            ExprKind::Name(Name::new(&word, sub.as_deref(), None)),
-            span,
-        ))
-    }
-}
-
-/// A Latin letter: `i`, `j`, `k`, `e` without a subscript are constants, others names.
-fn letter(c: char, sub: Option<&str>, span: Span) -> Expr {
-    let constant = match (c, sub) {
-        ('i', None) => Some(Constant::I),
-        ('j', None) => Some(Constant::J),
-        ('k', None) => Some(Constant::K),
-        ('e', None) => Some(Constant::Eps),
-        _ => None,
-    };
-    match constant {
-        Some(k) => expr(ExprKind::Constant(k), span),
-        None => expr(
-            ExprKind::Name(Name::new(c.encode_utf8(&mut [0; 4]), sub, None)),
-            span,
-        ),
     }
 }
 
@@ -669,6 +566,22 @@ fn join<Op>(
             expr(make(Box::new(first), rest), span)
         }
     })
+}
+
+/// `base` degrees, at the degree sign `deg`: base · 1/180 · π.
+fn degrees(base: Expr, deg: Span) -> Expr {
+    let span = base.span.to(deg);
+    let per_degree = BigRational::new(BigInt::one(), BigInt::from(180u8));
+    expr(
+        ExprKind::Product(
+            Box::new(base),
+            vec![
+                (MulOp::Mul, expr(ExprKind::Number(per_degree), deg)),
+                (MulOp::Mul, expr(ExprKind::Constant(Constant::Pi), deg)),
+            ],
+        ),
+        span,
+    )
 }
 
 fn call(name: &str, name_span: Span, args: Vec<Expr>) -> Expr {

@@ -98,6 +98,17 @@ fn reads(cases: &[(&str, &str)]) {
     }
 }
 
+/// The name that `src` is.
+fn name(src: &str) -> Name {
+    match &stmts(src)[0].kind {
+        StmtKind::Expr(Expr {
+            kind: ExprKind::Name(n),
+            ..
+        }) => n.clone(),
+        other => panic!("{src}: {other:?}"),
+    }
+}
+
 fn one(src: &str) -> String {
     let s = shown(src);
     assert_eq!(s.len(), 1, "{src:?}: {s:?}");
@@ -155,13 +166,6 @@ fn sin_and_cos_take_the_next_atom() {
 
 #[test]
 fn names_accents_and_decorations() {
-    let name = |src: &str| match &stmts(src)[0].kind {
-        StmtKind::Expr(Expr {
-            kind: ExprKind::Name(n),
-            ..
-        }) => n.clone(),
-        other => panic!("{src}: {other:?}"),
-    };
     let alpha_r = Name::new("alpha", Some("r"), Some(Accent::Tilde));
     assert_eq!(name(r"\tilde{\alpha}_r"), alpha_r);
     assert_eq!(name(r"\tilde{\alpha_r}"), alpha_r);
@@ -396,6 +400,159 @@ fn empty_math_has_no_statements() {
     assert!(stmts(".").is_empty());
 }
 
+#[test]
+fn two_equations_in_one_align_row() {
+    let three = ["chain: c = 1", "chain: d = 2", "chain: (c + d) = 4"];
+    for env in ["align*", "align", "aligned"] {
+        let src = format!(r"\begin{{{env}}} c &= 1 & d &= 2 \\ c + d &= 4 \end{{{env}}}");
+        assert_eq!(shown(&src), three, "{env}");
+    }
+    // the count restarts on every row; a row starting with `&=` still continues
+    assert_eq!(
+        shown(r"\begin{aligned} a &= 1 & b &= 2 \\ &= 2 & c &= 3 \end{aligned}"),
+        ["chain: a = 1", "chain: b = 2 = 2", "chain: c = 3"]
+    );
+    assert_eq!(
+        shown(r"\begin{equation} \begin{aligned} a &= 1 & b &= 2. \end{aligned} \end{equation}"),
+        ["chain: a = 1", "chain: b = 2"]
+    );
+    // other environments and bare math keep `&` as layout
+    assert_eq!(
+        shown(r"\begin{split} a &= b & c \end{split}"),
+        ["chain: a = (b c)"]
+    );
+    assert_eq!(shown(r"a &= b & c"), ["chain: a = (b c)"]);
+    // statement spans leave the `&` out
+    let src = r"\begin{align*} c &= 1 & d &= 2 \end{align*}";
+    let s = stmts(src);
+    assert_eq!(s[1].span.text(src), "d &= 2");
+    let e = err(r"\begin{align} a &= (1 & b) \end{align}");
+    assert!(e.message.contains("inside brackets"), "{e:?}");
+}
+
+#[test]
+fn a_number_and_a_name_are_one_trig_argument() {
+    reads(&[
+        (r"\cos 2\theta", "expr: cos((2 theta))"),
+        (r"\sin 2x y", "expr: (sin((2 x)) y)"),
+        (r"\cos 2\theta_1", "expr: cos((2 theta_1))"),
+        (r"\sin^2 2\theta", "expr: sin((2 theta))^2"),
+        (r"\sin 0.5\varphi", "expr: sin((1/2 phi))"),
+        (r"\cos 2 i_1", "expr: cos((2 i_1))"),
+        (r"\cos 2", "expr: cos(2)"),
+        (r"\sin 2 i", "expr: (sin(2) i)"),
+        (r"\sin 2 e", "expr: (sin(2) eps)"),
+        (r"\sin 2 \varepsilon", "expr: (sin(2) eps)"),
+        (r"\cos 2 j k", "expr: (cos(2) j k)"),
+        (r"\cos 12^2 x", "expr: (cos(12^2) x)"),
+        (
+            r"\sin \frac{\varphi}{2} u_1 i",
+            "expr: (sin((phi/2)) u_1 i)",
+        ),
+    ]);
+    let src = r"\cos 2\theta + 1";
+    let StmtKind::Expr(Expr {
+        kind: ExprKind::Sum(first, _),
+        ..
+    }) = &stmts(src)[0].kind
+    else {
+        panic!()
+    };
+    assert_eq!(first.span.text(src), r"\cos 2\theta");
+}
+
+#[test]
+fn degrees_are_a_multiple_of_pi() {
+    reads(&[
+        (r"90^\circ", "expr: (90*1/180*pi)"),
+        (r"90^{\circ}", "expr: (90*1/180*pi)"),
+        (r"90^ { \circ }", "expr: (90*1/180*pi)"),
+        ("90°", "expr: (90*1/180*pi)"),
+        (r"\cos 60^\circ", "expr: cos((60*1/180*pi))"),
+        (r"\frac{1}{2}^\circ x", "expr: (((1/2)*1/180*pi) x)"),
+    ]);
+    let src = r"\sin 30^\circ";
+    let StmtKind::Expr(e) = &stmts(src)[0].kind else {
+        panic!()
+    };
+    let ExprKind::Call { args, .. } = &e.kind else {
+        panic!("{e:?}")
+    };
+    assert_eq!(args[0].span.text(src), r"30^\circ");
+    assert!(err(r"x^2^\circ").message.contains("double superscript"));
+    let e = err(r"f \circ g");
+    assert!(e.message.contains("degree"), "{e:?}");
+    // `\circle` is another command, not a degree sign
+    assert!(err(r"x^\circle").message.contains("circle"));
+}
+
+#[test]
+fn decorations_under_accents_and_words_in_subscripts() {
+    let hat_u = Name::new("u", None, Some(Accent::Hat));
+    assert_eq!(name(r"\hat{\mathbf{u}}"), hat_u);
+    assert_eq!(name(r"\hat{\vec u}"), hat_u);
+    let hat_u1 = Name::new("u", Some("1"), Some(Accent::Hat));
+    assert_eq!(name(r"\hat{\mathbf{u}}_1"), hat_u1);
+    assert_eq!(name(r"\hat{\mathbf{u}_1}"), hat_u1);
+    assert_eq!(name(r"\hat{\boldsymbol{u}_1}"), hat_u1);
+    assert_eq!(
+        name(r"\tilde{\boldsymbol{\xi}}"),
+        Name::new("xi", None, Some(Accent::Tilde))
+    );
+    assert_eq!(name(r"q_{\mathrm{r}}"), Name::from_plain("q_r"));
+    assert_eq!(name(r"q_\mathrm{r}"), Name::from_plain("q_r"));
+    assert_eq!(
+        name(r"\alpha_{\mathrm{rot}}"),
+        Name::from_plain("alpha_rot")
+    );
+    assert_eq!(name(r"q_{\mathrm{r}1}"), Name::from_plain("q_r1"));
+    assert!(err(r"q_{\mathrm{}}").expected.is_some());
+    expects(r"\hat{\mathbf{2}}", "one name");
+}
+
+#[test]
+fn suggestions_are_plausible_typos_only() {
+    let suggestion = |src: &str| err(src).suggestion.unwrap_or_default();
+    for (typo, meant) in [
+        (r"\alpah", r"\alpha"),
+        (r"\farc12", r"\frac"),
+        (r"\sqr{2}", r"\sqrt"),
+        (r"\thetta", r"\theta"),
+        (r"\vraphi", r"\varphi"),
+    ] {
+        assert_eq!(
+            suggestion(typo),
+            format!("did you mean `{meant}`?"),
+            "{typo}"
+        );
+    }
+    for far in [r"\ell", r"\nabla", r"\partial", r"\ohm"] {
+        let s = suggestion(far);
+        assert!(!s.contains("did you mean"), "{far}: {s}");
+        assert!(s.contains(r"\frac") && s.contains("Greek"), "{far}: {s}");
+    }
+    assert!(!suggestion(r"\circ").contains("cfrac"));
+}
+
+#[test]
+fn sized_delimiters_are_in_the_spans() {
+    let src = r"\big( 1 + 2 \big) = \Bigl[3\Bigr] = \left( 3 \right)";
+    let s = stmts(src);
+    let StmtKind::Chain(parts) = &s[0].kind else {
+        panic!("{s:?}")
+    };
+    let texts: Vec<&str> = parts.iter().map(|p| p.span.text(src)).collect();
+    assert_eq!(
+        texts,
+        [r"\big( 1 + 2 \big)", r"\Bigl[3\Bigr]", r"\left( 3 \right)"]
+    );
+    assert_eq!(s[0].span.text(src), src);
+    let src = r"1 + \left( x";
+    assert_eq!(err(src).span.text(src), r"\left(");
+    assert_eq!(one(r"\left. x \right."), "expr: x");
+    assert_eq!(one(r"\big x"), "expr: x");
+}
+
 const PIECES: &[&str] = &[
     r"\frac",
     r"\sqrt",
@@ -410,6 +567,11 @@ const PIECES: &[&str] = &[
     r"\left(",
     r"\right)",
     r"\bigl[",
+    r"^\circ",
+    "°",
+    r"\begin{align}",
+    r"\mathbf{u}",
+    r"\mathrm{r}",
     r"\text{a}",
     r"\begin{aligned}",
     r"\end{aligned}",

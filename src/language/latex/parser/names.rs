@@ -1,0 +1,230 @@
+//! The names of the LaTeX parser: letters and Greek letters with subscripts, accents,
+//! decorations (dropped) and upright words (`\mathrm{rot}`, calls when `(` follows).
+
+use super::super::super::ast::{Constant, Expr, ExprKind};
+use super::super::super::error::LangError;
+use super::super::super::names::Name;
+use super::super::super::span::Span;
+use super::super::lexer::Tok;
+use super::{PResult, Parser, expr, fail};
+use crate::formula::Accent;
+
+impl Parser<'_> {
+    /// `_x`, `_1`, `_\alpha`, `_{12}`, `_{t,1}`: the subscript as [`Name::new`] reads it.
+    pub(super) fn subscript(&mut self) -> PResult<Option<String>> {
+        if self.peek() != Some(Tok::Underscore) {
+            return Ok(None);
+        }
+        self.bump();
+        let what = "a subscript of letters, digits and Greek letters";
+        let mut sub = String::new();
+        let braced = self.peek() == Some(Tok::LBrace);
+        if braced {
+            self.bump();
+        }
+        loop {
+            let Some(t) = self.bump() else {
+                return fail(self.wanted(what));
+            };
+            match t.tok {
+                tok if push_symbol(&mut sub, tok) => {}
+                Tok::Cmd(c) if c == "mathrm" || c == "operatorname" || is_decoration(c) => {
+                    self.sub_word(&mut sub, what)?;
+                }
+                Tok::Comma if braced && !sub.is_empty() => sub.push(','),
+                Tok::RBrace if braced && !sub.is_empty() => break,
+                _ => return fail(self.unexpected(t, what)),
+            }
+            if !braced {
+                break;
+            }
+        }
+        if self.peek() == Some(Tok::Underscore) {
+            return fail(
+                LangError::syntax(self.here(), "a double subscript", "one `_` per name")
+                    .with_suggestion("write the subscripts together in braces: `x_{12}`"),
+            );
+        }
+        Ok(Some(sub))
+    }
+
+    /// The braced word of a `\mathrm{…}` (or `\mathbf{…}`, …) in a subscript, added to `sub`.
+    #[inline(never)]
+    pub(super) fn sub_word(&mut self, sub: &mut String, what: &str) -> PResult<()> {
+        let open = self.here();
+        self.expect(Tok::LBrace, open, "`{` after the command")?;
+        let start = sub.len();
+        loop {
+            let Some(t) = self.bump() else {
+                return fail(self.wanted(what));
+            };
+            match t.tok {
+                tok if push_symbol(sub, tok) => {}
+                Tok::RBrace if sub.len() > start => return Ok(()),
+                _ => return fail(self.unexpected(t, what)),
+            }
+        }
+    }
+
+    /// `\vec`, `\mathbf`, `\boldsymbol`, `\bm`, `\mathit`: the decoration is dropped.
+    pub(super) fn decorated(&mut self, cs: Span, depth: usize) -> PResult<Expr> {
+        let mut e = self.argument(depth)?;
+        if let ExprKind::Name(n) = &e.kind
+            && n.sub.is_none()
+            && let Some(sub) = self.subscript()?
+        {
+            e.kind = ExprKind::Name(Name::new(&n.base, Some(&sub), n.accent));
+        }
+        e.span = cs.to(self.last_span());
+        Ok(e)
+    }
+
+    /// `\hat{x}`, `\bar\alpha`, `\tilde{\alpha}_r`, `\tilde{\alpha_r}`.
+    pub(super) fn accented(&mut self, accent: Accent, cs: Span) -> PResult<Expr> {
+        let what = "one name under the accent, such as `\\hat{\\alpha}_t`";
+        let braced = self.peek() == Some(Tok::LBrace);
+        if braced {
+            self.bump();
+        }
+        let (base, mut sub) =
+            if braced && matches!(self.peek(), Some(Tok::Cmd(c)) if is_decoration(c)) {
+                self.decorated_letter(what)?
+            } else {
+                (self.one_letter(what)?, None)
+            };
+        if braced {
+            if sub.is_none() {
+                sub = self.subscript()?;
+            }
+            self.expect(Tok::RBrace, cs, "`}`")?;
+        }
+        if let Some(outer) = self.subscript()? {
+            if sub.is_some() {
+                return fail(LangError::syntax(
+                    self.last_span(),
+                    "a double subscript",
+                    "one `_` per name",
+                ));
+            }
+            sub = Some(outer);
+        }
+        let span = cs.to(self.last_span());
+        Ok(expr(
+            ExprKind::Name(Name::new(&base, sub.as_deref(), Some(accent))),
+            span,
+        ))
+    }
+
+    /// A Latin or Greek letter, for an accent.
+    pub(super) fn one_letter(&mut self, what: &str) -> PResult<String> {
+        let base = match self.peek() {
+            Some(Tok::Letter(c)) => c.to_string(),
+            Some(Tok::Greek(g)) => g.to_string(),
+            _ => return fail(self.wanted(what)),
+        };
+        self.bump();
+        Ok(base)
+    }
+
+    /// `\mathbf{u}`, `\vec u`, `\boldsymbol{\xi_1}` under an accent: the letter and its
+    /// subscript (the decoration is dropped).
+    #[inline(never)]
+    pub(super) fn decorated_letter(&mut self, what: &str) -> PResult<(String, Option<String>)> {
+        self.bump();
+        if self.peek() != Some(Tok::LBrace) {
+            return Ok((self.one_letter(what)?, None));
+        }
+        let open = self.here();
+        self.bump();
+        let base = self.one_letter(what)?;
+        let sub = self.subscript()?;
+        self.expect(Tok::RBrace, open, "`}`")?;
+        Ok((base, sub))
+    }
+
+    /// `\mathrm{rot}`, `\operatorname{rotation}`: a multi-letter name, a call when `(` follows.
+    pub(super) fn word(&mut self, cs: Span, depth: usize) -> PResult<Expr> {
+        let what = "a word of letters and digits, such as `\\mathrm{rot}`";
+        self.expect(Tok::LBrace, cs, "`{` after the command")?;
+        let mut word = String::new();
+        let mut word_span: Option<Span> = None;
+        loop {
+            let Some(t) = self.bump() else {
+                return fail(self.wanted(what));
+            };
+            match t.tok {
+                Tok::Letter(c) => word.push(c),
+                Tok::Digit(d) if !word.is_empty() => word.push(char::from(b'0' + d)),
+                Tok::RBrace if !word.is_empty() => break,
+                _ => return fail(self.unexpected(t, what)),
+            }
+            word_span = Some(word_span.map_or(t.span, |s| s.to(t.span)));
+        }
+        let word_span = word_span.unwrap_or(cs);
+        let sub = self.subscript()?;
+        let span = cs.to(self.last_span());
+        let mut letters = word.chars();
+        if let (Some(c), None) = (letters.next(), letters.next()) {
+            return Ok(letter(c, sub.as_deref(), span));
+        }
+        if sub.is_none() && self.peek() == Some(Tok::LParen) {
+            let open = self.here();
+            self.bump();
+            let mut args = Vec::new();
+            if self.peek() != Some(Tok::RParen) {
+                args.push(self.sum(depth)?);
+                while self.peek() == Some(Tok::Comma) {
+                    self.bump();
+                    args.push(self.sum(depth)?);
+                }
+            }
+            let end = self.expect(Tok::RParen, open, "`,` or `)`")?;
+            return Ok(expr(
+                ExprKind::Call {
+                    name: word,
+                    name_span: word_span,
+                    args,
+                },
+                cs.to(end),
+            ));
+        }
+        Ok(expr(
+            ExprKind::Name(Name::new(&word, sub.as_deref(), None)),
+            span,
+        ))
+    }
+}
+
+/// Adds a digit, a Latin or a Greek letter to the subscript `sub`; `false` for other tokens.
+fn push_symbol(sub: &mut String, tok: Tok) -> bool {
+    match tok {
+        Tok::Digit(d) => sub.push(char::from(b'0' + d)),
+        Tok::Letter(c) => sub.push(c),
+        Tok::Greek(g) => sub.push_str(g),
+        _ => return false,
+    }
+    true
+}
+
+/// The commands whose decoration is dropped (`\vec`, `\mathbf`, …).
+pub(super) fn is_decoration(cmd: &str) -> bool {
+    matches!(cmd, "vec" | "mathbf" | "boldsymbol" | "bm" | "mathit")
+}
+
+/// A Latin letter: `i`, `j`, `k`, `e` without a subscript are constants, others names.
+pub(super) fn letter(c: char, sub: Option<&str>, span: Span) -> Expr {
+    let constant = match (c, sub) {
+        ('i', None) => Some(Constant::I),
+        ('j', None) => Some(Constant::J),
+        ('k', None) => Some(Constant::K),
+        ('e', None) => Some(Constant::Eps),
+        _ => None,
+    };
+    match constant {
+        Some(k) => expr(ExprKind::Constant(k), span),
+        None => expr(
+            ExprKind::Name(Name::new(c.encode_utf8(&mut [0; 4]), sub, None)),
+            span,
+        ),
+    }
+}

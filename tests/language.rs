@@ -466,7 +466,7 @@ fn values_built_two_ways_are_exactly_equal() {
                 d.computed.as_str()
             ))
             .collect::<Vec<_>>(),
-        [("k", "sqrt(2)/2", "-sqrt(2)/2")]
+        [("k", "-sqrt(2)/2", "sqrt(2)/2")]
     );
 }
 

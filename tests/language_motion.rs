@@ -131,12 +131,12 @@ fn sclerp_where_no_exact_value_is_algebraic_is_an_f64_approximation() {
         "{out}"
     );
     // and it is never claimed exactly
-    let (code, _, err) = exactdq_with_input(
+    let (code, out, _) = exactdq_with_input(
         &["run", "-"],
         "let s = sclerp(1, rotation((1, 0, 0), pi/2) * rotation((0, 1, 0), pi/3), 1/2)\nclaim s = s\n",
     );
     assert_eq!(code, 2);
-    assert!(err.contains("cannot be checked exactly"), "{err}");
+    assert!(out.contains("≈ ") && out.contains("cannot be checked exactly"), "{out}");
 }
 
 #[test]

@@ -2,7 +2,8 @@
 //! the chains and parts a reader of the paper sees.
 
 use exactdq::language::{
-    Constant, ErrorKind, ExprKind, LanguageLimits, MulOp, Name, Program, StmtKind, parse_file,
+    Constant, ErrorKind, ExprKind, LangError, LanguageLimits, MulOp, Name, Program, StmtKind,
+    parse_file,
 };
 
 const EXAMPLE_1: &str = include_str!("fixtures/paper-example-1-lines.tex");
@@ -136,12 +137,24 @@ fn the_quaternion_rules_are_two_chains() {
 #[test]
 fn errors_point_at_the_problem() {
     let limits = LanguageLimits::default();
+    // math that cannot be read is kept, in place, as an unreadable statement (verify reports
+    // it and goes on); its error points at the problem
+    let unreadable = |src: &str| -> LangError {
+        let p = parse_file(src, &limits).unwrap();
+        match p.stmts.into_iter().find_map(|s| match s.kind {
+            StmtKind::Unreadable(e) => Some(*e),
+            _ => None,
+        }) {
+            Some(e) => e,
+            None => panic!("no unreadable statement in {src:?}"),
+        }
+    };
     let src = "Prose first.\n$$x \\ne y$$";
-    let e = parse_file(src, &limits).unwrap_err();
+    let e = unreadable(src);
     assert_eq!(e.message, "only = claims can be checked");
     assert_eq!(e.span.text(src), r"\ne");
     let src = "$$ \\alpah = 1 $$";
-    let e = parse_file(src, &limits).unwrap_err();
+    let e = unreadable(src);
     assert_eq!(e.kind, ErrorKind::Name);
     assert!(e.render("f.tex", src).contains("did you mean `\\alpha`?"));
     let src = "Text $$ x = 1";

@@ -127,7 +127,7 @@ fn the_dual_number_conjugate_finds_the_papers_mislabel() {
         "{stdout}"
     );
     // the α̂_t line: the dual-number conjugate 1 + 3/2 εi + εj + 1/2 εk against the paper's value
-    assert!(stdout.contains("    εi: expected 3/2, computed -3/2\n    εj: expected 1, computed -1\n    εk: expected 1/2, computed -1/2\n"), "{stdout}");
+    assert!(stdout.contains("    εi: expected -3/2 (this part), computed 3/2 (\\hat{\\alpha}_t)\n    εj: expected -1 (this part), computed 1 (\\hat{\\alpha}_t)\n    εk: expected -1/2 (this part), computed 1/2 (\\hat{\\alpha}_t)\n"), "{stdout}");
     // the α̃ chain's middle: only the dual part differs
     let block = stdout.split(&format!("-:{tilde}  ")).nth(1).unwrap();
     let comps: Vec<&str> = block
@@ -165,7 +165,7 @@ fn a_changed_coefficient_is_found() {
         .collect();
     assert_eq!(failed.len(), 1, "{stdout}");
     assert!(
-        stdout.contains("    ε: expected 3/4, computed 5/4\n"),
+        stdout.contains("    ε: expected 5/4 (this part), computed 3/4 (\\alpha)\n"),
         "{stdout}"
     );
 }

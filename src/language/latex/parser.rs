@@ -536,7 +536,8 @@ impl Parser<'_> {
         let after = |n: usize| rest.get(len + n).map(|t| t.tok);
         len > 0
             && match after(0) {
-                Some(Tok::Greek(_)) => true,
+                // `\cos 2\theta` and `\sin 2\pi` are cos(2θ) and sin(2π)
+                Some(Tok::Greek(_) | Tok::Const(Constant::Pi)) => true,
                 Some(Tok::Letter(c)) => {
                     !matches!(c, 'i' | 'j' | 'k' | 'e') || after(1) == Some(Tok::Underscore)
                 }

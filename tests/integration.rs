@@ -1,5 +1,6 @@
 mod cli;
 mod cli_language;
+mod cli_statements;
 mod derivation;
 mod errors;
 mod fuzz_language;

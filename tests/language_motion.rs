@@ -136,7 +136,10 @@ fn sclerp_where_no_exact_value_is_algebraic_is_an_f64_approximation() {
         "let s = sclerp(1, rotation((1, 0, 0), pi/2) * rotation((0, 1, 0), pi/3), 1/2)\nclaim s = s\n",
     );
     assert_eq!(code, 2);
-    assert!(out.contains("≈ ") && out.contains("cannot be checked exactly"), "{out}");
+    assert!(
+        out.contains("≈ ") && out.contains("cannot be checked exactly"),
+        "{out}"
+    );
 }
 
 #[test]

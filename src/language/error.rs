@@ -120,11 +120,14 @@ impl LangError {
     pub fn render(&self, file: &str, source: &str) -> String {
         let mut out = format!("{}: {}\n", self.kind.title(), self.message);
         out.push_str(&snippet(file, source, self.span));
+        // the notes' `=` stands under the gutter's `|`, however wide the line number
+        let (line, _) = super::span::line_col(source, self.span.start);
+        let pad = " ".repeat(line.to_string().len() + 1);
         if let Some(e) = &self.expected {
-            out.push_str(&format!("\n  = expected {e}"));
+            out.push_str(&format!("\n{pad}= expected {e}"));
         }
         if let Some(s) = &self.suggestion {
-            out.push_str(&format!("\n  = help: {s}"));
+            out.push_str(&format!("\n{pad}= help: {s}"));
         }
         out
     }

@@ -108,13 +108,15 @@ pub fn snippet(file: &str, source: &str, span: Span) -> String {
                 .map(|&(_, c)| if c == '\t' { '\t' } else { ' ' }),
         )
         .collect();
+    // a very long span (a 2000-digit number) is underlined for 80 characters, then `…`
     let width = (last - first).max(1);
+    let (width, more) = if width > 80 { (80, "…") } else { (width, "") };
     let gutter = number.to_string().len();
     let mut out = String::new();
     let _ = writeln!(out, "{:gutter$}--> {file}:{number}:{col}", "");
     let _ = writeln!(out, "{:gutter$} |", "");
     let _ = writeln!(out, "{number} | {prefix}{shown}{suffix}");
-    let _ = write!(out, "{:gutter$} | {lead}{}", "", "^".repeat(width));
+    let _ = write!(out, "{:gutter$} | {lead}{}{more}", "", "^".repeat(width));
     out
 }
 

@@ -207,3 +207,192 @@ fn screw_steps_appear_in_derivations() {
     );
     assert!(out.contains("\np = q² = "), "{out}");
 }
+
+/// The `--steps` text of `src` (run through the binary), which must succeed.
+fn steps_text(src: &str) -> String {
+    let (code, out, err) = exactdq_with_input(&["run", "-", "--steps"], src);
+    assert_eq!((code, err.as_str()), (0, ""), "{src}");
+    out
+}
+
+#[test]
+fn screw_params_is_a_step_with_a_record_value() {
+    let out =
+        steps_text("let q = screw((0, 0, 1), pi/3, 5/2, (1, 0, 0))\nlet s = screw_params(q)\n");
+    // the moment (1, 0, 0) × (0, 0, 1) = (0, −1, 0); pitch (5/2)/(π/3) = 15/(2π)
+    assert!(
+        out.contains(
+            "\ns = screw_params(q) = (direction = (0, 0, 1), moment = (0, −1, 0), \
+             point = (1, 0, 0), angle = π/3, displacement = 5/2, pitch = 15/(2*pi))\n"
+        ),
+        "{out}"
+    );
+    // a print is labelled σ, and an angle that is no multiple of π is its arccos
+    let out =
+        steps_text("print screw_params(rotation((1, 0, 0), pi/2) * rotation((0, 1, 0), pi/3))\n");
+    assert!(out.contains("σ = screw_params("), "{out}");
+    assert!(out.contains("angle = acos(-1/4)"), "{out}");
+}
+
+#[test]
+fn record_steps_in_latex_and_json() {
+    let src = "print screw_params(screw((0, 0, 1), pi/2, 3, (1, 0, 0)))\n";
+    let (code, out, _) = exactdq_with_input(&["run", "-", "--steps", "--format", "latex"], src);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains(r"\sigma &= \operatorname{screw\_params}"),
+        "{out}"
+    );
+    assert!(out.contains(r"\mathrm{pitch} = \frac{6}{\pi}"), "{out}");
+    let (code, out, _) = exactdq_with_input(&["run", "-", "--steps", "--format", "json"], src);
+    assert_eq!(code, 0);
+    for needle in [
+        "\"operation\": \"chasles\",",
+        "\"kind\": \"record\",\n      \"exact\": [\"0\", \"0\", \"1\", \"0\", \"-1\", \"0\", \"1\", \"0\", \"0\", \"pi/2\", \"3\", \"6/pi\"],",
+        "\"name\": \"pitch\",\n          \"kind\": \"formula\",\n          \"count\": 1",
+        "\"name\": \"direction\",\n          \"kind\": \"vector\",\n          \"count\": 3",
+    ] {
+        assert!(out.contains(needle), "{needle}\n---\n{out}");
+    }
+}
+
+#[test]
+fn lines_planes_matrices_and_sclerp_record_their_own_steps() {
+    let (code, out, _) = exactdq_with_input(
+        &["run", "-", "--steps", "--format", "json"],
+        "let p = (1, 1, 0)\nlet u = (0, 0, 2)\nlet l = line(p, u)\nlet l2 = plucker(u, (2, -2, 0))\n\
+         let n = (0, 0, 1)\nlet e1 = plane(n, 2)\nlet q = translation((1, 2, 3))\n\
+         let a = from_matrix(matrix(q))\nlet r = from_matrix([[0, -1, 0], [1, 0, 0], [0, 0, 1]])\n\
+         let s = sclerp(1, rotation((0, 0, 1), pi/2), 1/2)\n",
+    );
+    assert_eq!(code, 0);
+    assert!(!out.contains("\"operation\": \"evaluated\",\n      \"description\": \"the expression evaluated as written\",\n      \"kind\": \"line\""), "{out}");
+    for op in ["line", "plane", "from_matrix", "sclerp"] {
+        assert!(
+            out.contains(&format!("\"operation\": \"{op}\",")),
+            "{op}\n{out}"
+        );
+    }
+    let text = steps_text(
+        "let p = (1, 1, 0)\nlet u = (0, 0, 2)\nlet l = line(p, u)\nlet n = (0, 0, 1)\nlet e1 = plane(n, 2)\n\
+         let q = translation((1, 2, 3))\nlet f = transform_plane(q, e1)\nlet a = from_matrix(matrix(q))\n\
+         let s = sclerp(1, rotation((0, 0, 1), pi/2), 1/2)\n",
+    );
+    for needle in [
+        "\nl = (u, cross(p, u)) = ((0, 0, 2), (2, −2, 0))\n",
+        "\ne1 = ((0, 0, 1), 2)\n",
+        // the plane n·x = 2 moved up by 3: n·x = 5, by the sandwich of n − ε·offset
+        "\nf = q·e1·q̃ = ((0, 0, 1), 5)\n",
+        "\na = from_matrix(H) = 1 + 1/2εi + εj + 3/2εk\n",
+        "\nδ = α^(−1)·β = √2/2 + √2/2 k\n",
+        // half of a quarter turn: cos(π/8) = √(2 + √2)/2
+        "\nδᵗ = δ^(1/2) = √(2 + √2)/2 + √(2 − √2)/2 k\n",
+        "\ns = α·δᵗ = √(2 + √2)/2 + √(2 − √2)/2 k\n",
+    ] {
+        assert!(text.contains(needle), "{needle}\n---\n{text}");
+    }
+}
+
+#[test]
+fn a_rational_power_is_labelled_alpha_to_the_t() {
+    let out = steps_text(
+        "print pow(rotation((0, 0, 1), pi/2), 1/3)\nprint pow(rotation((0, 0, 1), pi/2), 3)\n",
+    );
+    assert!(out.contains("\nαᵗ = α^(1/3) = "), "{out}");
+    assert!(out.contains("\nαⁿ = α³ = "), "{out}");
+}
+
+#[test]
+fn sclerp_falls_back_to_f64_past_the_limits_and_checks_units_for_every_t() {
+    // (π/2)·37/100 needs cos(37π/400), past the degree limit: an f64 approximation, not an error
+    let (code, out, err) = exactdq_with_input(
+        &["run", "-"],
+        "print sclerp(1, rotation((0, 0, 1), pi/2), 0.37)\n",
+    );
+    assert_eq!((code, err.as_str()), (0, ""), "{out}");
+    let angle = 0.37 * std::f64::consts::FRAC_PI_4;
+    let want = format!("{} + {}*k", angle.cos(), angle.sin());
+    let got: Vec<f64> = out
+        .trim()
+        .trim_end_matches("*k")
+        .split(" + ")
+        .map(|x| x.parse().unwrap_or(f64::NAN))
+        .collect();
+    assert!(
+        (got[0] - angle.cos()).abs() < 1e-12 && (got[1] - angle.sin()).abs() < 1e-12,
+        "{out} vs {want}"
+    );
+    for src in [
+        "print sclerp(2, 1, 0)",
+        "print sclerp(2, 1, 1)",
+        "print sclerp(1, 2, 1)",
+        "print sclerp(1, 2, 0)",
+        "print sclerp(1, 2, 1/2)",
+    ] {
+        let (code, _, err) = exactdq_with_input(&["run", "-"], &format!("{src}\n"));
+        assert_eq!(code, 2, "{src}");
+        assert!(err.contains("is not a unit"), "{src}\n{err}");
+    }
+}
+
+#[test]
+fn the_pitch_is_always_a_closed_form() {
+    let r = run(
+        "print screw_params(screw((0, 0, 1), pi/3, 5/2))\nprint screw_params(rotation((0, 0, 1), pi/3))\n",
+    );
+    let pitch = |i: usize| match &r.entries[i].value {
+        Value::Record(f) => f[5].1.clone(),
+        other => panic!("{other:?}"),
+    };
+    assert!(
+        matches!(pitch(0), Value::Expression { ref plain, ref latex, .. } if plain == "15/(2*pi)" && latex == r"\frac{15}{2\pi}"),
+        "{:?}",
+        pitch(0)
+    );
+    assert!(
+        matches!(pitch(1), Value::Expression { ref plain, approx, .. } if plain == "0" && approx == 0.0),
+        "{:?}",
+        pitch(1)
+    );
+}
+
+#[test]
+fn irrational_and_unrecognised_exponents_say_why() {
+    let (code, _, err) = exactdq_with_input(
+        &["run", "-"],
+        "print pow(rotation((0, 0, 1), pi/2), sqrt(2))\n",
+    );
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("irrational") && err.contains("not algebraic"),
+        "{err}"
+    );
+    assert!(err.contains("f64"), "{err}");
+    let (code, _, err) = exactdq_with_input(
+        &["run", "-"],
+        "print pow(rotation((1, 0, 0), pi/2) * rotation((0, 1, 0), pi/3), 1/2)\n",
+    );
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("exactdq computes qᵗ exactly only when t is an integer or the angle θ of q is a rational multiple of π"),
+        "{err}"
+    );
+}
+
+#[test]
+fn sclerp_ends_at_its_endpoints_and_its_steps_multiply_out() {
+    // b = −rotation: a⁻¹b has a negative scalar part, yet t = 1 gives b itself, and t = 0 a
+    all_hold(
+        "let a = rotation((0, 0, 1), pi/3)\nlet b = -rotation((0, 0, 1), pi/2)\n\
+         claim sclerp(a, b, 1) = b\nclaim sclerp(a, b, 0) = a\n\
+         claim sclerp(a, b, 1/2) = sclerp(a, -b, 1/2)\n\
+         claim sclerp(a, b, 1/2) = rotation((0, 0, 1), 5*pi/12)\n",
+    );
+    let out = steps_text(
+        "let a = rotation((0, 0, 1), pi/3)\nlet b = -rotation((0, 0, 1), pi/2)\nlet s = sclerp(a, b, 1)\n",
+    );
+    // δ is a⁻¹b itself (not −a⁻¹b, the shorter path), so that a·δᵗ is b as shown
+    assert!(out.contains("\nδ = a^(−1)·b = −√2/4 − √6/4 + "), "{out}");
+    assert!(out.contains("\nδᵗ = δ¹ = −√2/4 − √6/4 + "), "{out}");
+    assert!(out.contains("\ns = a·δᵗ = −√2/2 − √2/2 k\n"), "{out}");
+}

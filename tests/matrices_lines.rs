@@ -369,7 +369,7 @@ fn traced_twins_agree_and_render() {
         latex[3]
     );
     assert!(
-        latex[4].starts_with(r"\tilde{\Pi} = \left(\left("),
+        latex[4].starts_with(r"\tilde{\Pi} = \alpha \cdot \Pi \cdot \tilde{\alpha} = \left(\left("),
         "{}",
         latex[4]
     );
@@ -394,7 +394,7 @@ fn traced_twins_agree_and_render() {
 // ---------------------------------------------------------------- generic over the scalar
 
 /// The same computation over any exact scalar with square roots and trig: the round trip.
-fn round_trip<T: Trig + Sqrt + Signed>() -> bool {
+fn round_trip<T: Trig + Sqrt + Signed + ToF64>() -> bool {
     let z = |n| T::from_i64(n);
     let m = &translation([z(1), z(0), z(-2)])
         * &rotation([z(0), z(3), z(4)], Angle::pi_fraction(2, 3).unwrap()).unwrap();
@@ -467,4 +467,36 @@ fn a_document_of_the_matrix_line_and_plane_steps_compiles_without_overfull_boxes
     let opts = RenderOptions::default();
     crate::validators::check::katex_check(&report.latex_fragments(&opts));
     crate::validators::check::pdflatex_compile(&report.to_document(&opts));
+}
+
+// ---------------------------------------------------------------- f64 inputs that are not units
+
+#[test]
+fn f64_matrices_and_lines_refuse_non_units_and_nan() {
+    let line = exactdq::geometry::Line::through([0.0, 0.0, 0.0], [1.0, 0.0, 0.0]).unwrap();
+    let quarter = rotation([0.0, 0.0, 1.0], Angle::pi_fraction(1, 2).unwrap()).unwrap();
+    let mut skew = quarter.clone();
+    skew.dual.w = 0.5; // r·d ≠ 0
+    let mut nan = quarter.clone();
+    nan.dual.y = f64::NAN;
+    for bad in [quarter.scale(&1.01), skew, nan] {
+        assert!(
+            matches!(to_matrix(&bad), Err(Error::NotUnit { .. })),
+            "{bad:?}"
+        );
+        assert!(
+            matches!(
+                exactdq::geometry::transform_line(&bad, &line),
+                Err(Error::NotUnit { .. })
+            ),
+            "{bad:?}"
+        );
+    }
+    // a rounding error is no reason to refuse
+    let near = quarter.scale(&(1.0 + 1e-13));
+    assert!(to_matrix(&near).is_ok());
+    let moved = exactdq::geometry::transform_line(&near, &line).unwrap();
+    assert!((moved.direction[1] - 1.0).abs() < 1e-12);
+    let e = to_matrix(&quarter.scale(&1.01)).unwrap_err().to_string();
+    assert!(e.contains("tolerance"), "{e}");
 }

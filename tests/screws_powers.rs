@@ -424,3 +424,64 @@ fn the_traced_screws_and_powers_record_valid_latex() {
     let block = d.to_align(&exactdq::render::RenderOptions::default());
     crate::validators::check::katex_check(&[block]);
 }
+
+/// A record value with a closed-form field renders as `(name = value, …)` in text and LaTeX,
+/// and flattens field by field in the step JSON (with a `fields` list saying which is which).
+#[test]
+fn record_and_closed_form_values_render_in_every_output() {
+    use exactdq::formula::{Formula, Symbol};
+    use exactdq::render::RenderOptions;
+    use exactdq::trace::{Label, Step, Value};
+    let pitch = Formula::frac(
+        Formula::int(15),
+        Formula::product([
+            Formula::int(2),
+            Formula::sym(Symbol::spelled(r"\pi", "pi", "π")),
+        ]),
+    );
+    let record = Value::Record(vec![
+        ("direction".to_string(), Value::Vector(v([0, 0, 1]))),
+        ("displacement".to_string(), Value::Scalar(q(5, 2))),
+        (
+            "pitch".to_string(),
+            Value::Formula(pitch, 15.0 / (2.0 * std::f64::consts::PI)),
+        ),
+    ]);
+    assert_eq!(record.kind(), "record");
+    assert_eq!(record.coefficients().len(), 4); // the vector and the scalar
+    let mut d = Derivation::new();
+    d.push(Step::new(Label::user("s"), Operation::Chasles, record));
+    let text = d.to_text(&RenderOptions::default());
+    assert_eq!(
+        text.trim_end(),
+        "s = (direction = (0, 0, 1), displacement = 5/2, pitch = 15/(2π))"
+    );
+    let latex = d.latex_fragments();
+    assert_eq!(
+        latex[0],
+        r"s = \left(\mathrm{direction} = \left(0, 0, 1\right), \mathrm{displacement} = \frac{5}{2}, \mathrm{pitch} = \frac{15}{2\pi}\right)"
+    );
+    let json = d.to_json();
+    for needle in [
+        r#""operation": "chasles""#,
+        r#""exact": ["0", "0", "1", "5/2", "15/(2*pi)"]"#,
+        r#""f64": [0.0, 0.0, 1.0, 2.5, 2.3873241463784303]"#,
+        "\"name\": \"pitch\",\n          \"kind\": \"formula\",\n          \"count\": 1",
+    ] {
+        assert!(json.contains(needle), "{needle}\n---\n{json}");
+    }
+}
+
+#[test]
+fn f64_screw_params_refuses_non_units_and_nan() {
+    let turn = rotation_cos_sin_half([0.0, 0.0, 1.0], 0.6, 0.8).unwrap();
+    assert!(screw_params(&turn).is_ok());
+    let mut off = turn.clone();
+    off.dual.w = 1e-6; // r·d = 6e-7, beyond the tolerance 1e-9
+    let mut nan = turn.clone();
+    nan.real.w = f64::NAN;
+    for bad in [turn.scale(&1.001), off, nan] {
+        let e = screw_params(&bad).unwrap_err();
+        assert!(matches!(e, Error::NotUnit { .. }), "{e}");
+    }
+}

@@ -94,10 +94,16 @@ impl<T: ToFormula> ToFormula for Pitch<T> {
     }
 }
 
-/// `x / s`, the sign outside: `-\frac{9}{\pi}`.
+/// `x / s`, the sign outside: `-\frac{9}{\pi}`; a fraction's denominator takes `s` as a
+/// factor: `\frac{15}{2\pi}` (plain `15/(2*pi)`), not `\frac{\frac{15}{2}}{\pi}`.
 fn over(x: Formula, s: Symbol) -> Formula {
     let (negative, magnitude) = x.into_sign();
-    let f = Formula::frac(magnitude, Formula::sym(s));
+    let f = match magnitude {
+        Formula::Frac { num, den } => {
+            Formula::frac(*num, Formula::product([*den, Formula::sym(s)]))
+        }
+        m => Formula::frac(m, Formula::sym(s)),
+    };
     if negative { f.negate() } else { f }
 }
 
@@ -147,7 +153,8 @@ impl<T: ToF64> ScrewParams<T> {
 /// length for a pure translation.
 ///
 /// # Errors
-/// [`Error::NotUnit`] for a non-unit `q` in an exact field (for `f64` no check is made); the
+/// [`Error::NotUnit`] for a non-unit `q` (in `f64`: beyond
+/// [`UNIT_TOLERANCE`](super::UNIT_TOLERANCE), or not finite); the
 /// scalar's errors (a square root not in the field, a limit passed) inside [`Error::Context`].
 ///
 /// # Examples
@@ -180,6 +187,7 @@ pub fn screw_params<T: Sqrt + Trig + Signed + ToF64>(
     if T::is_exact() && !q.is_unit() {
         return Err(not_unit(q));
     }
+    super::interpolate::require_unit_approx(q)?;
     let context = |e| {
         in_context(e, || {
             format!("the Chasles decomposition of {}", motion_text(q))
@@ -504,6 +512,49 @@ mod tests {
         );
         assert_eq!(s.pitch, Pitch::OverAngle { displacement: r(2) });
         assert!((s.pitch_f64() - 2.0 / (2.0 * 0.8f64.atan2(0.6))).abs() < 1e-15);
+    }
+
+    #[test]
+    fn f64_inputs_must_be_units_within_the_tolerance() {
+        let unit = |q: &DualQuaternion<f64>| screw_params(q).map(|s| s.kind);
+        let r =
+            crate::geometry::rotation([0.0, 0.0, 1.0], Angle::pi_fraction(1, 3).unwrap()).unwrap();
+        assert_eq!(unit(&r).unwrap(), ScrewKind::Rotation);
+        // |r|² − 1 = 0.21
+        let big = r.scale(&1.1);
+        assert!(matches!(unit(&big), Err(Error::NotUnit { .. })));
+        // r·d ≠ 0: the dual part not orthogonal to the real part
+        let mut skew = r.clone();
+        skew.dual.w = 0.25;
+        assert!(matches!(unit(&skew), Err(Error::NotUnit { .. })));
+        let mut nan = r.clone();
+        nan.real.x = f64::NAN;
+        assert!(matches!(unit(&nan), Err(Error::NotUnit { .. })));
+        // within the tolerance it is accepted
+        assert!(unit(&r.scale(&(1.0 + 1e-12))).is_ok());
+    }
+
+    #[test]
+    fn the_pitch_puts_pi_in_the_denominator() {
+        use crate::render::{latex, plain};
+        let q = screw(
+            [r(0), r(0), r(1)],
+            [r(0), r(0), r(0)],
+            Angle::pi_fraction(1, 3).unwrap(),
+            Real::rational(5, 2),
+        )
+        .unwrap();
+        let s = screw_params(&q).unwrap();
+        assert_eq!(plain(&s.pitch), "15/(2*pi)");
+        assert_eq!(latex(&s.pitch), r"\frac{15}{2\pi}");
+        let back = screw(
+            [r(0), r(0), r(1)],
+            [r(0), r(0), r(0)],
+            Angle::pi_fraction(1, 3).unwrap(),
+            Real::rational(-5, 2),
+        )
+        .unwrap();
+        assert_eq!(plain(&screw_params(&back).unwrap().pitch), "-15/(2*pi)");
     }
 
     #[test]

@@ -10,6 +10,7 @@
 use super::chasles::{canonical, motion_text};
 use crate::algebra::{DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
+use crate::scalar::{Ring, ToF64};
 
 /// How far from a unit an `f64` dual quaternion may be for [`log`], [`pow_f64`] and
 /// [`sclerp`]: |r·r − 1| ≤ 10⁻⁹ and |r·d| ≤ 10⁻⁹ · max(1, |d|).
@@ -35,6 +36,17 @@ fn check_unit(q: &DualQuaternion<f64>) -> Result<()> {
             ),
         })
     }
+}
+
+/// For an `f64` scalar, [`Error::NotUnit`] when `q` is not a unit within [`UNIT_TOLERANCE`] or
+/// not finite (a NaN); for an exact scalar `Ok` (exact callers check r r̄ = 1 exactly).
+pub(crate) fn require_unit_approx<T: Ring + ToF64>(q: &DualQuaternion<T>) -> Result<()> {
+    if T::is_exact() {
+        return Ok(());
+    }
+    check_unit(&DualQuaternion::from_coefficients(
+        q.coefficient_refs().map(ToF64::to_f64),
+    ))
 }
 
 /// The principal logarithm of the unit dual quaternion `q`: the pure dual quaternion

@@ -8,7 +8,7 @@ use super::{Vector3, check_all, names, vector_text};
 use crate::algebra::{DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
 use crate::formula::{Accent, Formula};
-use crate::scalar::{Field, Ring, Sqrt};
+use crate::scalar::{Field, Ring, Sqrt, ToF64};
 use crate::trace::{Names, NoTrace, Operation, Step, Trace, Value};
 
 /// A line in Plücker coordinates: its `direction` d and its `moment` m = p × d for any point
@@ -188,7 +188,10 @@ impl<T: Field> Line<T> {
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 #[inline]
-pub fn transform_line<T: Ring>(alpha: &DualQuaternion<T>, line: &Line<T>) -> Result<Line<T>> {
+pub fn transform_line<T: Ring + ToF64>(
+    alpha: &DualQuaternion<T>,
+    line: &Line<T>,
+) -> Result<Line<T>> {
     transform_line_with(alpha, line, &names::TRANSFORM_LINE, &mut NoTrace)
 }
 
@@ -197,7 +200,7 @@ pub fn transform_line<T: Ring>(alpha: &DualQuaternion<T>, line: &Line<T>) -> Res
 ///
 /// # Errors
 /// As [`transform_line`].
-pub fn transform_line_with<T: Ring>(
+pub fn transform_line_with<T: Ring + ToF64>(
     alpha: &DualQuaternion<T>,
     line: &Line<T>,
     names: &Names<2>,

@@ -8,7 +8,7 @@ use super::vec3::normalized;
 use super::{Vector3, check_all, names, require_unit};
 use crate::algebra::{DualQuaternion, Quaternion};
 use crate::error::{Error, Result};
-use crate::scalar::{Ring, Signed, Sqrt, rational};
+use crate::scalar::{Ring, Signed, Sqrt, ToF64, rational};
 use crate::trace::{Label, Names, NoTrace, Operation, Step, Trace, Value};
 use std::cmp::Ordering;
 
@@ -56,10 +56,11 @@ fn translation_of<T: Ring>(alpha: &DualQuaternion<T>) -> Vector3<T> {
 ///
 /// # Errors
 /// As [`to_matrix`].
-pub(crate) fn rotation_and_translation<T: Ring>(
+pub(crate) fn rotation_and_translation<T: Ring + ToF64>(
     alpha: &DualQuaternion<T>,
 ) -> Result<(Matrix3<T>, Vector3<T>)> {
     require_unit(alpha)?;
+    super::interpolate::require_unit_approx(alpha)?;
     let (r, t) = (rotation_of(&alpha.real), translation_of(alpha));
     check_all(r.iter().flatten().chain(&t))?;
     Ok((r, t))
@@ -137,7 +138,7 @@ pub fn rotation_matrix<T: Ring>(q: &Quaternion<T>) -> Result<Matrix3<T>> {
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 #[inline]
-pub fn to_matrix<T: Ring>(alpha: &DualQuaternion<T>) -> Result<Matrix4<T>> {
+pub fn to_matrix<T: Ring + ToF64>(alpha: &DualQuaternion<T>) -> Result<Matrix4<T>> {
     to_matrix_with(alpha, &names::TO_MATRIX, &mut NoTrace)
 }
 
@@ -160,7 +161,7 @@ pub fn to_matrix<T: Ring>(alpha: &DualQuaternion<T>) -> Result<Matrix4<T>> {
 /// assert_eq!(d.latex_fragments()[1], r"t = \left(2, 0, 0\right)");
 /// # Ok::<(), exactdq::Error>(())
 /// ```
-pub fn to_matrix_with<T: Ring>(
+pub fn to_matrix_with<T: Ring + ToF64>(
     alpha: &DualQuaternion<T>,
     names: &Names<1>,
     trace: &mut impl Trace<T>,

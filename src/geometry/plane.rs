@@ -5,7 +5,8 @@ use super::vec3::{dot, is_zero, mat_vec, normalized};
 use super::{Vector3, check_all, names, vector_text};
 use crate::algebra::DualQuaternion;
 use crate::error::{Error, Result};
-use crate::scalar::Ring;
+use crate::formula::{Accent, Formula};
+use crate::scalar::{Ring, ToF64};
 use crate::trace::{Names, NoTrace, Operation, Step, Trace, Value};
 
 /// The plane of the points x with `normal · x = offset` (`normal` ≠ 0).
@@ -117,16 +118,20 @@ impl<T: Ring> Plane<T> {
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 #[inline]
-pub fn transform_plane<T: Ring>(alpha: &DualQuaternion<T>, plane: &Plane<T>) -> Result<Plane<T>> {
+pub fn transform_plane<T: Ring + ToF64>(
+    alpha: &DualQuaternion<T>,
+    plane: &Plane<T>,
+) -> Result<Plane<T>> {
     transform_plane_with(alpha, plane, &names::TRANSFORM_PLANE, &mut NoTrace)
 }
 
-/// [`transform_plane`], recording the moved plane `Π̃ = (n', offset')` (`names`: Π̃ from
-/// `[α, Π]`).
+/// [`transform_plane`], recording the moved plane `Π̃ = α · Π · α̃ = (n', offset')` (`names`:
+/// Π̃ from `[α, Π]`): the plane as the dual quaternion Π = n − ε·offset moves by the same
+/// sandwich as a point, with the combined conjugate α̃.
 ///
 /// # Errors
 /// As [`transform_plane`].
-pub fn transform_plane_with<T: Ring>(
+pub fn transform_plane_with<T: Ring + ToF64>(
     alpha: &DualQuaternion<T>,
     plane: &Plane<T>,
     names: &Names<2>,
@@ -146,6 +151,12 @@ pub fn transform_plane_with<T: Ring>(
     check_all(normal.iter().chain([&offset]))?;
     let out = Plane { normal, offset };
     trace.step(|| {
+        let [l_alpha, l_plane] = &names.inputs;
+        let rule = Formula::dot([
+            l_alpha.formula(),
+            l_plane.formula(),
+            l_alpha.with_accent(Accent::Tilde).formula(),
+        ]);
         Step::new(
             names.out.clone(),
             Operation::TransformPlane,
@@ -154,6 +165,7 @@ pub fn transform_plane_with<T: Ring>(
                 offset: out.offset.clone(),
             },
         )
+        .with_rule(rule)
         .with_inputs(names.inputs.clone())
     });
     Ok(out)
@@ -187,6 +199,45 @@ mod tests {
         );
         assert!(plane.is_same_plane(&scaled.unwrap()));
         assert!(!plane.is_same_plane(&Plane::new(plane.normal.clone(), rational(1, 1)).unwrap()));
+    }
+
+    #[test]
+    fn the_rule_is_the_sandwich_of_n_minus_eps_offset() {
+        // the rule the derivation shows, α · (n − ε·offset) · α̃, gives the plane computed
+        let turn = rotation_cos_sin_half(v([2, -1, 2]), rational(3, 5), rational(4, 5)).unwrap();
+        let m = &translation(v([3, -1, 4])) * &turn;
+        let plane = Plane::new(v([1, -2, 2]), rational(7, 1)).unwrap();
+        let as_dq = |p: &Plane<Rational>| {
+            let [x, y, z] = p.normal.clone();
+            DualQuaternion::new(
+                crate::algebra::Quaternion::new(rational(0, 1), x, y, z),
+                crate::algebra::Quaternion::from_scalar(-p.offset.clone()),
+            )
+        };
+        let sandwich = &(&m * &as_dq(&plane)) * &m.conjugate_combined();
+        let mut d = crate::trace::Derivation::new();
+        let moved = transform_plane_with(&m, &plane, &names::TRANSFORM_PLANE, &mut d).unwrap();
+        assert_eq!(sandwich, as_dq(&moved));
+        let text = d.to_text(&crate::render::RenderOptions::default());
+        assert!(text.starts_with("Π̃ = α·Π·α̃ = (("), "{text}");
+    }
+
+    #[test]
+    fn f64_motions_must_be_units() {
+        let plane = Plane::new([0.0, 0.0, 1.0], 1.0).unwrap();
+        let two = DualQuaternion::<f64>::identity().scale(&2.0);
+        assert!(matches!(
+            transform_plane(&two, &plane),
+            Err(Error::NotUnit { .. })
+        ));
+        let mut nan = DualQuaternion::<f64>::identity();
+        nan.dual.x = f64::NAN;
+        assert!(matches!(
+            transform_plane(&nan, &plane),
+            Err(Error::NotUnit { .. })
+        ));
+        let near = DualQuaternion::<f64>::identity().scale(&(1.0 + 1e-12));
+        assert!(transform_plane(&near, &plane).is_ok());
     }
 
     #[test]

@@ -158,11 +158,12 @@ fn principal_power<T: Trig + Signed + ToF64>(
             motion: motion_text(&q),
             exponent: t.to_string(),
             reason: format!(
-                "its angle θ (cos θ = {}) is not a rational multiple of π with a denominator up \
-                 to {}, so cos(t·θ/2) and sin(t·θ/2) are not known exactly; use an integer \
-                 exponent (pow_int) or the f64 power (pow_f64)",
+                "exactdq computes qᵗ exactly only when t is an integer or the angle θ of q is \
+                 a rational multiple of π (with a denominator up to {}), and the angle of this \
+                 motion (cos θ = {}) is not one; use an integer exponent (pow_int) or the f64 \
+                 power (pow_f64)",
+                super::MAX_PI_DENOMINATOR,
                 (half.cos.mul_ref(&half.cos) - &half.sin_squared).describe(),
-                super::MAX_PI_DENOMINATOR
             ),
         });
     };
@@ -308,9 +309,12 @@ mod tests {
         let e = pow_rational(&q, &rational(1, 2)).unwrap_err();
         assert!(matches!(e.root(), Error::NoExactPower { .. }), "{e}");
         assert!(
-            e.to_string().contains("not a rational multiple of π"),
+            e.to_string().contains(
+                "only when t is an integer or the angle θ of q is a rational multiple of π"
+            ),
             "{e}"
         );
+        assert!(!e.to_string().contains("not known exactly"), "{e}");
         let two = DualQuaternion::identity().scale(&r(2));
         assert!(matches!(
             pow_rational(&two, &rational(1, 2)),

@@ -287,6 +287,12 @@ pub(crate) const TRACED: &[Builtin] = &[
     Builtin::TransformLine,
     Builtin::TransformPlane,
     Builtin::Pow,
+    Builtin::ScrewParams,
+    Builtin::Line,
+    Builtin::Plucker,
+    Builtin::Plane,
+    Builtin::FromMatrix,
+    Builtin::Sclerp,
 ];
 
 /// The builtin called `name` (or an alias).
@@ -312,6 +318,12 @@ pub(crate) fn default_out(b: Builtin, n: usize) -> Label {
         Builtin::TransformLine => d::TRANSFORM_LINE.out.clone(),
         Builtin::TransformPlane => d::TRANSFORM_PLANE.out.clone(),
         Builtin::Pow => d::POW_INT.out.clone(),
+        Builtin::ScrewParams => super::motion::SCREW_PARAMS.out.clone(),
+        Builtin::Line => super::motion::LINE.out.clone(),
+        Builtin::Plucker => super::motion::PLUCKER.out.clone(),
+        Builtin::Plane => super::motion::PLANE.out.clone(),
+        Builtin::FromMatrix => super::motion::FROM_MATRIX.out.clone(),
+        Builtin::Sclerp => super::motion::SCLERP.out.clone(),
         _ => Label::user("value"),
     }
 }
@@ -677,10 +689,10 @@ fn apply<T: LangScalar>(
             }
         }
         Builtin::Screw => super::motion::screw(args, span, labels, trace)?,
-        Builtin::ScrewParams => super::motion::screw_params(args, span)?,
-        Builtin::Line => super::motion::line(args, span, false)?,
-        Builtin::Plucker => super::motion::line(args, span, true)?,
-        Builtin::Plane => super::motion::plane(args, span)?,
+        Builtin::ScrewParams => super::motion::screw_params(args, span, labels, trace)?,
+        Builtin::Line => super::motion::line(args, span, false, labels, trace)?,
+        Builtin::Plucker => super::motion::line(args, span, true, labels, trace)?,
+        Builtin::Plane => super::motion::plane(args, span, labels, trace)?,
         Builtin::TransformLine | Builtin::TransformPlane => {
             let v = super::motion::transform_figure(args, span, labels, trace)?;
             let want_line = b == Builtin::TransformLine;
@@ -697,7 +709,7 @@ fn apply<T: LangScalar>(
             }
             v
         }
-        Builtin::FromMatrix => super::motion::from_matrix(args, span)?,
+        Builtin::FromMatrix => super::motion::from_matrix(args, span, labels, trace)?,
         Builtin::Pow => super::motion::pow(
             args,
             span,
@@ -705,7 +717,7 @@ fn apply<T: LangScalar>(
             trace,
             LanguageLimits::default().max_exponent,
         )?,
-        Builtin::Sclerp => super::motion::sclerp(args, span)?,
+        Builtin::Sclerp => super::motion::sclerp(args, span, labels, trace)?,
         Builtin::Dot | Builtin::Cross => {
             let u = want_vector(a0, "the first argument", span)?;
             let v = want_vector(&args[1], "the second argument", span)?;

@@ -9,8 +9,84 @@ use super::show::plain_closed;
 use super::span::Span;
 use super::value::{LangScalar, Value};
 use crate::algebra::DualQuaternion;
+use crate::formula::{Formula, Symbol, ToFormula};
 use crate::geometry::{self, Line, Pitch, Plane, names as default_names};
-use crate::trace::Trace;
+use crate::scalar::Rational;
+use crate::trace::{Label, Names, Operation, Step, Trace};
+
+/// σ, the Chasles decomposition (the screw) of a motion.
+const SIGMA: Symbol = Symbol::spelled(r"\sigma", "sigma", "σ");
+/// δ, the relative motion a⁻¹b of a ScLERP.
+const DELTA: Symbol = Symbol::spelled(r"\delta", "delta", "δ");
+/// δᵗ, its power.
+const DELTA_POW_T: Symbol = Symbol::spelled(r"\delta^{t}", "delta_pow_t", "δᵗ");
+/// d, a line's direction.
+const D: Symbol = Symbol::from_static("d", "d");
+/// n, a plane's normal.
+const NORMAL: Symbol = Symbol::from_static("n", "n");
+/// c, a plane's offset.
+const OFFSET: Symbol = Symbol::from_static("c", "c");
+
+/// `screw_params`: σ from α.
+pub(crate) static SCREW_PARAMS: Names<1> =
+    Names::new(Label::new(SIGMA), [Label::new(default_names::ALPHA)]);
+/// `line`: L from the point p and the direction d.
+pub(crate) static LINE: Names<2> = Names::new(
+    Label::new(default_names::L),
+    [Label::new(default_names::P), Label::new(D)],
+);
+/// `plucker`: L from the direction d and the moment m.
+pub(crate) static PLUCKER: Names<2> = Names::new(
+    Label::new(default_names::L),
+    [Label::new(D), Label::new(default_names::MOMENT)],
+);
+/// `plane`: Π from the normal n and the offset c.
+pub(crate) static PLANE: Names<2> = Names::new(
+    Label::new(default_names::PLANE),
+    [Label::new(NORMAL), Label::new(OFFSET)],
+);
+/// `from_matrix`: α from H (or R).
+pub(crate) static FROM_MATRIX: Names<1> = Names::new(
+    Label::new(default_names::ALPHA),
+    [Label::new(default_names::H)],
+);
+/// `sclerp`: γ from α, β (and t).
+pub(crate) static SCLERP: Names<2> = Names::new(
+    Label::new(default_names::GAMMA),
+    [
+        Label::new(default_names::ALPHA),
+        Label::new(default_names::BETA),
+    ],
+);
+
+/// `name(args)` as a formula: `\operatorname{screw\_params}\left(\alpha\right)`.
+fn call_formula(latex: &'static str, plain: &'static str, args: Vec<Formula>) -> Formula {
+    let arg = match <[Formula; 1]>::try_from(args) {
+        Ok([one]) => one,
+        Err(many) => Formula::tuple(crate::formula::Delim::Round, many),
+    };
+    Formula::call(Symbol::spelled(latex, plain, plain), arg)
+}
+
+/// Records `out = name(input) = value` for a one-input builtin (when `value` has a derivation
+/// form).
+fn record_call<T: LangScalar>(
+    trace: &mut impl Trace<T>,
+    names: &Names<1>,
+    operation: Operation,
+    (latex, plain): (&'static str, &'static str),
+    value: &Value<T>,
+) {
+    let Some(v) = value.to_trace() else {
+        return;
+    };
+    let [input] = &names.inputs;
+    trace.step(|| {
+        Step::new(names.out.clone(), operation, v)
+            .with_rule(call_formula(latex, plain, vec![input.formula()]))
+            .with_inputs([input.clone()])
+    });
+}
 
 fn math(span: Span) -> impl Fn(crate::Error) -> LangError {
     move |e| LangError::from_math(span, e)
@@ -59,8 +135,11 @@ pub(super) fn screw<T: LangScalar>(
 pub(super) fn screw_params<T: LangScalar>(
     args: &[Value<T>],
     span: Span,
+    labels: Option<&Labels<'_>>,
+    trace: &mut impl Trace<T>,
 ) -> Result<Value<T>, LangError> {
     let q = want_motion(&args[0], "screw_params' argument", span)?;
+    let names = names_for(&SCREW_PARAMS, labels, args, trace);
     let s = geometry::screw_params(&q).map_err(math(span))?;
     let angle = match s.angle {
         Some(a) => Value::Angle(crate::rational(a.numer(), a.denom())),
@@ -71,17 +150,19 @@ pub(super) fn screw_params<T: LangScalar>(
         },
     };
     let h = s.displacement.clone();
+    // the pitch is always a closed form (`0`, `oo`, `6/pi`, `(2)/acos(-7/25)`), not a number
+    // to compute with: h/θ is not in the field unless h = 0
     let pitch = match &s.pitch {
-        Pitch::Zero => Value::rational(crate::rational(0, 1)),
+        // SymPy's infinity
         Pitch::Infinite => Value::Expression {
             plain: "oo".into(),
             latex: r"\infty".into(),
             approx: f64::INFINITY,
         },
-        Pitch::OverPi { numer } => Value::Expression {
+        Pitch::Zero | Pitch::OverPi { .. } => Value::Expression {
             plain: plain_closed(&s.pitch),
             latex: super::show::latex_closed(&s.pitch),
-            approx: numer.to_f64() / std::f64::consts::PI,
+            approx: s.pitch_f64(),
         },
         Pitch::OverAngle { displacement } => Value::Expression {
             plain: format!(
@@ -94,17 +175,20 @@ pub(super) fn screw_params<T: LangScalar>(
                 super::show::latex_closed(displacement),
                 super::show::latex_closed(&s.cos)
             ),
-            approx: displacement.to_f64() / s.angle_f64(),
+            approx: s.pitch_f64(),
         },
     };
-    Ok(Value::Record(vec![
+    let out = Value::Record(vec![
         ("direction".into(), Value::Vector(s.direction)),
         ("moment".into(), Value::Vector(s.moment)),
         ("point".into(), Value::Vector(s.point)),
         ("angle".into(), angle),
         ("displacement".into(), Value::Scalar(h, None)),
         ("pitch".into(), pitch),
-    ]))
+    ]);
+    let spelled = (r"\operatorname{screw\_params}", "screw_params");
+    record_call(trace, &names, Operation::Chasles, spelled, &out);
+    Ok(out)
 }
 
 /// `line(point, direction)` and `plucker(direction, moment)`.
@@ -112,6 +196,8 @@ pub(super) fn line<T: LangScalar>(
     args: &[Value<T>],
     span: Span,
     plucker: bool,
+    labels: Option<&Labels<'_>>,
+    trace: &mut impl Trace<T>,
 ) -> Result<Value<T>, LangError> {
     let (a, b) = if plucker {
         (
@@ -124,6 +210,7 @@ pub(super) fn line<T: LangScalar>(
             want_vector(&args[1], "the direction", span)?,
         )
     };
+    let names = names_for(if plucker { &PLUCKER } else { &LINE }, labels, args, trace);
     let l = if plucker {
         Line::new(a, b).map_err(math(span)).map_err(|e| {
             e.with_suggestion(
@@ -133,6 +220,32 @@ pub(super) fn line<T: LangScalar>(
     } else {
         Line::through(a, b).map_err(math(span))?
     };
+    trace.step(|| {
+        let [first, second] = &names.inputs;
+        let step = Step::new(
+            names.out.clone(),
+            Operation::Line,
+            crate::trace::Value::Line {
+                direction: l.direction.clone(),
+                moment: l.moment.clone(),
+            },
+        )
+        .with_inputs(names.inputs.clone());
+        if plucker {
+            step
+        } else {
+            // L = (d, p × d)
+            let moment = call_formula(
+                r"\operatorname{cross}",
+                "cross",
+                vec![first.formula(), second.formula()],
+            );
+            step.with_rule(Formula::tuple(
+                crate::formula::Delim::Round,
+                [second.formula(), moment],
+            ))
+        }
+    });
     Ok(Value::Line {
         direction: l.direction,
         moment: l.moment,
@@ -140,10 +253,27 @@ pub(super) fn line<T: LangScalar>(
 }
 
 /// `plane(normal, offset)`: n · x = offset.
-pub(super) fn plane<T: LangScalar>(args: &[Value<T>], span: Span) -> Result<Value<T>, LangError> {
+pub(super) fn plane<T: LangScalar>(
+    args: &[Value<T>],
+    span: Span,
+    labels: Option<&Labels<'_>>,
+    trace: &mut impl Trace<T>,
+) -> Result<Value<T>, LangError> {
     let n = want_vector(&args[0], "the normal", span)?;
     let d = want_scalar(&args[1], "the offset", span)?;
+    let names = names_for(&PLANE, labels, args, trace);
     let p = Plane::new(n, d).map_err(math(span))?;
+    trace.step(|| {
+        Step::new(
+            names.out.clone(),
+            Operation::Plane,
+            crate::trace::Value::Plane {
+                normal: p.normal.clone(),
+                offset: p.offset.clone(),
+            },
+        )
+        .with_inputs(names.inputs.clone())
+    });
     Ok(Value::Plane {
         normal: p.normal,
         offset: p.offset,
@@ -202,6 +332,8 @@ pub(super) fn transform_figure<T: LangScalar>(
 pub(super) fn from_matrix<T: LangScalar>(
     args: &[Value<T>],
     span: Span,
+    labels: Option<&Labels<'_>>,
+    trace: &mut impl Trace<T>,
 ) -> Result<Value<T>, LangError> {
     let Value::Matrix {
         rows,
@@ -219,25 +351,31 @@ pub(super) fn from_matrix<T: LangScalar>(
         ));
     };
     let at = |r: usize, c: usize| entries[r * cols + c].clone();
-    match (rows, cols) {
+    let out = match (rows, cols) {
         (4, 4) => {
             let m: [[T; 4]; 4] = std::array::from_fn(|r| std::array::from_fn(|c| at(r, c)));
-            Ok(Value::DualQuaternion(
-                geometry::from_matrix(&m).map_err(math(span))?,
-            ))
+            Value::DualQuaternion(geometry::from_matrix(&m).map_err(math(span))?)
         }
         (3, 3) => {
             let m: [[T; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|c| at(r, c)));
-            Ok(Value::Quaternion(
-                geometry::rotor_from_matrix(&m).map_err(math(span))?,
-            ))
+            Value::Quaternion(geometry::rotor_from_matrix(&m).map_err(math(span))?)
         }
-        _ => Err(LangError::new(
-            ErrorKind::Type,
-            span,
-            format!("from_matrix takes a 4×4 or a 3×3 matrix, not {rows}×{cols}"),
-        )),
+        _ => {
+            return Err(LangError::new(
+                ErrorKind::Type,
+                span,
+                format!("from_matrix takes a 4×4 or a 3×3 matrix, not {rows}×{cols}"),
+            ));
+        }
+    };
+    let mut defaults = FROM_MATRIX.clone();
+    if *rows == 3 {
+        defaults.inputs = [Label::new(default_names::R)];
     }
+    let names = names_for(&defaults, labels, args, trace);
+    let spelled = (r"\operatorname{from\_matrix}", "from_matrix");
+    record_call(trace, &names, Operation::FromMatrix, spelled, &out);
+    Ok(out)
 }
 
 /// `pow(q, t)`: an integer power exactly, a rational power exactly when the angle is a rational
@@ -250,15 +388,39 @@ pub(super) fn pow<T: LangScalar>(
     max_exponent: u32,
 ) -> Result<Value<T>, LangError> {
     let q = want_motion(&args[0], "pow's first argument", span)?;
-    let Some(t) = args[1].as_rational().cloned() else {
-        return Err(LangError::new(
-            ErrorKind::Type,
-            span,
-            format!(
-                "the exponent must be a rational number, not {}",
-                args[1].kind_words()
-            ),
-        ));
+    let t = match &args[1] {
+        Value::Scalar(_, Some(t)) => t.clone(),
+        Value::Scalar(x, None) if !T::is_exact() => {
+            // the f64 run: any real exponent
+            let r = geometry::pow_f64(&to_f64(&q), x.to_f64()).map_err(math(span))?;
+            return from_f64(&r, span).map(Value::DualQuaternion);
+        }
+        Value::Scalar(x, None) => {
+            return Err(LangError::new(
+                ErrorKind::Math,
+                span,
+                format!(
+                    "the exponent t ≈ {} is irrational, and for an irrational t the power qᵗ of a \
+                     motion that rotates is not algebraic (its angle t·θ is not a rational \
+                     multiple of π), so it has no exact value",
+                    x.to_f64()
+                ),
+            )
+            .with_suggestion(
+                "use a rational exponent, or sclerp(1, q, t), which gives qᵗ as an f64 \
+                 approximation",
+            ));
+        }
+        other => {
+            return Err(LangError::new(
+                ErrorKind::Type,
+                span,
+                format!(
+                    "the exponent must be a rational number, not {}",
+                    other.kind_words()
+                ),
+            ));
+        }
     };
     let names_int = |trace: &mut _| names_for(&default_names::POW_INT, labels, args, trace);
     if t.is_integer() {
@@ -282,15 +444,26 @@ pub(super) fn pow<T: LangScalar>(
         let r = geometry::pow_f64(&f, t64).map_err(math(span))?;
         return from_f64(&r, span).map(Value::DualQuaternion);
     }
-    let names = names_for(&default_names::POW_RATIONAL, labels, args, trace);
+    let mut names = names_for(&default_names::POW_RATIONAL, labels, args, trace);
+    // a print of `pow(q, 1/3)` is labelled by the integer power's default, αⁿ: here it is αᵗ
+    if names.out == default_names::POW_INT.out {
+        names.out = default_names::POW_RATIONAL.out.clone();
+    }
     Ok(Value::DualQuaternion(
         geometry::pow_rational_with(&q, &t, &names, trace).map_err(math(span))?,
     ))
 }
 
 /// `sclerp(a, b, t)`: exact when the result is algebraic (a·(a⁻¹b)ᵗ with the angle of a⁻¹b a
-/// rational multiple of π and t rational), otherwise the `f64` ScLERP as an approximation.
-pub(super) fn sclerp<T: LangScalar>(args: &[Value<T>], span: Span) -> Result<Value<T>, LangError> {
+/// rational multiple of π and t rational), otherwise the `f64` ScLERP as an approximation (also
+/// when the exact value would pass a field limit). a and b must be unit dual quaternions, for
+/// every t.
+pub(super) fn sclerp<T: LangScalar>(
+    args: &[Value<T>],
+    span: Span,
+    labels: Option<&Labels<'_>>,
+    trace: &mut impl Trace<T>,
+) -> Result<Value<T>, LangError> {
     let a = want_motion(&args[0], "sclerp's first argument", span)?;
     let b = want_motion(&args[1], "sclerp's second argument", span)?;
     let t = match &args[2] {
@@ -307,18 +480,25 @@ pub(super) fn sclerp<T: LangScalar>(args: &[Value<T>], span: Span) -> Result<Val
         }
     };
     if T::is_exact() {
+        for (q, which) in [(&a, "first"), (&b, "second")] {
+            if !q.is_unit() {
+                let c: Vec<String> = q.coefficient_refs().iter().map(|c| c.describe()).collect();
+                return Err(LangError::from_math(
+                    span,
+                    crate::Error::NotUnit {
+                        value: format!("sclerp's {which} argument ({})", c.join(", ")),
+                    },
+                ));
+            }
+        }
         if let Some(r) = &t.1 {
-            let difference = &a.conjugate_quaternion() * &b;
-            let exact = if r.is_zero() {
-                Ok(a.clone())
-            } else if r.is_one() {
-                Ok(b.clone())
-            } else {
-                geometry::pow_rational(&shortest(&difference), r).map(|p| &a * &p)
-            };
-            match exact {
+            match exact_sclerp(&a, &b, r, args, labels, trace) {
                 Ok(v) => return Ok(Value::DualQuaternion(v)),
-                Err(crate::Error::NoExactPower { .. }) => {}
+                Err(e)
+                    if matches!(
+                        e.root(),
+                        crate::Error::NoExactPower { .. } | crate::Error::LimitExceeded { .. }
+                    ) => {}
                 Err(e) => return Err(LangError::from_math(span, e)),
             }
         }
@@ -328,6 +508,63 @@ pub(super) fn sclerp<T: LangScalar>(args: &[Value<T>], span: Span) -> Result<Val
         return Ok(Value::Approx(Box::new(Value::DualQuaternion(r))));
     }
     from_f64(&r, span).map(Value::DualQuaternion)
+}
+
+/// a·(a⁻¹b)ᵗ exactly, recording δ = a⁻¹b, δᵗ and the result (a and b units).
+fn exact_sclerp<T: LangScalar>(
+    a: &DualQuaternion<T>,
+    b: &DualQuaternion<T>,
+    t: &Rational,
+    args: &[Value<T>],
+    labels: Option<&Labels<'_>>,
+    trace: &mut impl Trace<T>,
+) -> crate::Result<DualQuaternion<T>> {
+    // the shorter path (δ or −δ, the same motion) for 0 < t < 1; at t = 1 δ itself, so that
+    // a·δ is b exactly (a⁻¹ = ā for a unit a)
+    let raw = &a.conjugate_quaternion() * b;
+    let delta = if t.is_one() { raw } else { shortest(&raw) };
+    let power = if t.is_zero() {
+        DualQuaternion::identity()
+    } else if t.is_one() {
+        delta.clone()
+    } else {
+        geometry::pow_rational(&delta, t)?
+    };
+    let out = a * &power;
+    if trace.enabled() {
+        let names = names_for(&SCLERP, labels, &args[..2], trace);
+        let [la, lb] = &names.inputs;
+        let (l_delta, l_power) = (Label::new(DELTA), Label::new(DELTA_POW_T));
+        trace.step(|| {
+            let rule = Formula::dot([Formula::pow(la.formula(), Formula::int(-1)), lb.formula()]);
+            Step::new(
+                l_delta.clone(),
+                Operation::Product,
+                crate::trace::Value::DualQuaternion(delta.clone()),
+            )
+            .with_rule(rule)
+            .with_inputs([la.clone(), lb.clone()])
+        });
+        trace.step(|| {
+            Step::new(
+                l_power.clone(),
+                Operation::Power,
+                crate::trace::Value::DualQuaternion(power.clone()),
+            )
+            .with_rule(Formula::pow(l_delta.formula(), t.to_formula()))
+            .with_inputs([l_delta.clone()])
+        });
+        trace.step(|| {
+            Step::new(
+                names.out.clone(),
+                Operation::Sclerp,
+                crate::trace::Value::DualQuaternion(out.clone()),
+            )
+            .with_rule(Formula::dot([la.formula(), l_power.formula()]))
+            .with_inputs([la.clone(), l_power.clone()])
+        });
+    }
+    Ok(out)
 }
 
 /// Of ±d, the one whose real part has a non-negative scalar part (the shorter path).

@@ -274,7 +274,8 @@ impl<T: LangScalar> Value<T> {
         })
     }
 
-    /// The value as a derivation value (`None` for an angle past 64 bits).
+    /// The value as a derivation value (a closed form as a [`Formula`](crate::trace::Value::Formula),
+    /// a record field by field; `None` for an angle past 64 bits and an `f64` approximation).
     #[must_use]
     pub fn to_trace(&self) -> Option<crate::trace::Value<T>> {
         use crate::trace::Value as V;
@@ -299,7 +300,24 @@ impl<T: LangScalar> Value<T> {
                 normal: normal.clone(),
                 offset: offset.clone(),
             },
-            Value::Record(_) | Value::Expression { .. } | Value::Approx(_) => return None,
+            Value::Record(fields) => V::Record(
+                fields
+                    .iter()
+                    .filter_map(|(name, v)| Some((name.clone(), v.to_trace()?)))
+                    .collect(),
+            ),
+            Value::Expression {
+                plain,
+                latex,
+                approx,
+            } => V::Formula(
+                crate::formula::Formula::sym(crate::formula::Symbol::new(
+                    latex.clone(),
+                    plain.clone(),
+                )),
+                *approx,
+            ),
+            Value::Approx(_) => return None,
         })
     }
 

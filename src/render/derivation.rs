@@ -84,6 +84,13 @@ pub fn value_formula<T: ToFormula>(value: &Value<T>, layout: Layout) -> Formula 
                 .map(|row| Formula::tuple(Delim::Square, row.iter().map(ToFormula::to_formula))),
         ),
         Value::Angle { numer, denom } => angle_formula(*numer, *denom),
+        Value::Record(fields) => Formula::tuple(
+            Delim::Round,
+            fields.iter().map(|(name, v)| {
+                Formula::equals([Formula::sym(Symbol::user(name)), value_formula(v, layout)])
+            }),
+        ),
+        Value::Formula(f, _) => f.clone(),
     }
 }
 
@@ -118,6 +125,13 @@ fn named_value<'a, T: ToFormula>(
             numer: *numer,
             denom: *denom,
         },
+        Value::Record(fields) => Value::Record(
+            fields
+                .iter()
+                .map(|(name, v)| (name.clone(), named_value(v, names)))
+                .collect(),
+        ),
+        Value::Formula(f, x) => Value::Formula(f.clone(), *x),
     }
 }
 

@@ -124,30 +124,69 @@ impl Json {
 }
 
 /// The exact value as plain-syntax strings (each coefficient's generator under its name in
-/// `names`) and as `f64` numbers, coefficient by coefficient.
+/// `names`) and as `f64` numbers, coefficient by coefficient; a record's fields one after the
+/// other, an angle or a closed form as one entry.
 fn value_json<T: ToFormula + ToF64>(value: &Value<T>, names: &GeneratorNames) -> (Json, Json) {
-    if let Value::Angle { numer, denom } = value {
-        let exact = plain(&angle_formula(*numer, *denom));
-        let float = crate::scalar::pi_fraction_to_f64(*numer, *denom);
-        return (
-            Json::Array(vec![Json::Str(exact)]),
-            Json::Array(vec![Json::Number(float)]),
-        );
+    let (mut exact, mut float) = (Vec::new(), Vec::new());
+    push_value_json(value, names, &mut exact, &mut float);
+    (Json::Array(exact), Json::Array(float))
+}
+
+fn push_value_json<T: ToFormula + ToF64>(
+    value: &Value<T>,
+    names: &GeneratorNames,
+    exact: &mut Vec<Json>,
+    float: &mut Vec<Json>,
+) {
+    match value {
+        Value::Angle { numer, denom } => {
+            exact.push(Json::Str(plain(&angle_formula(*numer, *denom))));
+            float.push(Json::Number(crate::scalar::pi_fraction_to_f64(
+                *numer, *denom,
+            )));
+        }
+        Value::Formula(f, x) => {
+            exact.push(Json::Str(plain(f)));
+            float.push(Json::Number(*x));
+        }
+        Value::Record(fields) => {
+            for (_, v) in fields {
+                push_value_json(v, names, exact, float);
+            }
+        }
+        other => {
+            for c in other.coefficients() {
+                exact.push(Json::Str(plain(&names.formula_of(c))));
+                float.push(Json::Number(c.to_f64()));
+            }
+        }
     }
-    let coefficients = value.coefficients();
-    (
-        Json::Array(
-            coefficients
-                .iter()
-                .map(|c| Json::Str(plain(&names.formula_of(*c))))
-                .collect(),
-        ),
-        Json::Array(
-            coefficients
-                .iter()
-                .map(|c| Json::Number(c.to_f64()))
-                .collect(),
-        ),
+}
+
+/// The number of entries `value` takes in a step's `exact` and `f64` arrays.
+fn entry_count<T>(value: &Value<T>) -> usize {
+    match value {
+        Value::Angle { .. } | Value::Formula(..) => 1,
+        Value::Record(fields) => fields.iter().map(|(_, v)| entry_count(v)).sum(),
+        other => other.coefficients().len(),
+    }
+}
+
+/// A record's fields as JSON: `[{"name", "kind", "count"}, …]`, `count` the number of entries
+/// the field takes in the step's `exact` and `f64` arrays.
+fn fields_json<T>(fields: &[(String, Value<T>)]) -> Json {
+    Json::Array(
+        fields
+            .iter()
+            .map(|(name, v)| {
+                let count = entry_count(v);
+                Json::object([
+                    ("name", Json::str(name.clone())),
+                    ("kind", Json::str(v.kind())),
+                    ("count", Json::Int(i64::try_from(count).unwrap_or(i64::MAX))),
+                ])
+            })
+            .collect(),
     )
 }
 
@@ -175,7 +214,7 @@ fn step_json<T: ToFormula + ToF64>(
         Some(i) => Json::Int(i64::try_from(*i).unwrap_or(i64::MAX)),
         None => Json::Null,
     };
-    Json::object([
+    let mut object = Json::object([
         ("index", Json::Int(i64::try_from(index).unwrap_or(i64::MAX))),
         (
             "name",
@@ -203,7 +242,12 @@ fn step_json<T: ToFormula + ToF64>(
                 .as_ref()
                 .map_or(Json::Null, |n| Json::Str(note_text(n))),
         ),
-    ])
+    ]);
+    // a record says which entries of `exact` and `f64` are which field
+    if let (Value::Record(fields), Json::Object(pairs)) = (&step.value, &mut object) {
+        pairs.push(("fields".to_owned(), fields_json(fields)));
+    }
+    object
 }
 
 /// A formula in its three spellings, `{"latex", "text", "plain"}`.

@@ -111,12 +111,19 @@ pub enum Value<T> {
         /// The denominator `q > 0` of `p·π/q`.
         denom: i64,
     },
+    /// A record of named values (the Chasles decomposition of a motion: its direction,
+    /// moment, point, angle, displacement and pitch), shown `(name = value, …)`.
+    Record(Vec<(String, Value<T>)>),
+    /// An exact value written as a closed form that is not a field element (`acos(1/3)`,
+    /// `6/pi`, `∞`), with its value rounded to `f64`.
+    Formula(Formula, f64),
 }
 
 impl<T> Value<T> {
     /// References to the scalar coefficients in their canonical order (a dual quaternion's
     /// `[1, i, j, k, ε, εi, εj, εk]`; a line's direction then moment, a plane's normal then
-    /// offset, a matrix's entries row by row); empty for an angle.
+    /// offset, a matrix's entries row by row, a record's fields' coefficients in order); empty
+    /// for an angle and a closed form.
     #[must_use]
     pub fn coefficients(&self) -> Vec<&T> {
         match self {
@@ -128,12 +135,13 @@ impl<T> Value<T> {
             Value::Line { direction, moment } => direction.iter().chain(moment).collect(),
             Value::Plane { normal, offset } => normal.iter().chain([offset]).collect(),
             Value::Matrix(rows) => rows.iter().flatten().collect(),
-            Value::Angle { .. } => Vec::new(),
+            Value::Record(fields) => fields.iter().flat_map(|(_, v)| v.coefficients()).collect(),
+            Value::Angle { .. } | Value::Formula(..) => Vec::new(),
         }
     }
 
     /// The kind of value, as JSON names it: `scalar`, `dual`, `quaternion`, `dual_quaternion`,
-    /// `vector`, `point`, `line`, `plane`, `matrix`, `angle`.
+    /// `vector`, `point`, `line`, `plane`, `matrix`, `angle`, `record`, `formula`.
     #[must_use]
     pub fn kind(&self) -> &'static str {
         match self {
@@ -147,6 +155,8 @@ impl<T> Value<T> {
             Value::Plane { .. } => "plane",
             Value::Matrix(_) => "matrix",
             Value::Angle { .. } => "angle",
+            Value::Record(_) => "record",
+            Value::Formula(..) => "formula",
         }
     }
 }
@@ -201,6 +211,16 @@ pub enum Operation {
     Screw,
     /// A power qⁿ or qᵗ of a motion.
     Power,
+    /// The Chasles decomposition of a motion: its screw axis, angle, displacement and pitch.
+    Chasles,
+    /// A motion read from its homogeneous (or rotation) matrix.
+    FromMatrix,
+    /// A Plücker line from a point and a direction, or from a direction and a moment.
+    Line,
+    /// A plane n · x = offset.
+    Plane,
+    /// The screw-linear interpolation a (a⁻¹b)ᵗ.
+    Sclerp,
 }
 
 impl Operation {
@@ -233,6 +253,11 @@ impl Operation {
             Operation::TransformPlane => "transform_plane",
             Operation::Screw => "screw",
             Operation::Power => "power",
+            Operation::Chasles => "chasles",
+            Operation::FromMatrix => "from_matrix",
+            Operation::Line => "line",
+            Operation::Plane => "plane",
+            Operation::Sclerp => "sclerp",
         }
     }
 
@@ -266,9 +291,18 @@ impl Operation {
             Operation::TransformLine => {
                 "the line moved: d' = R d, m' = R m + t × d' (the sandwich α (d + εm) ᾱ)"
             }
-            Operation::TransformPlane => "the plane moved: n' = R n, offset' = offset + n'·t",
+            Operation::TransformPlane => {
+                "the plane moved: n' = R n, offset' = offset + n'·t (the sandwich α (n − ε·offset) α̃)"
+            }
             Operation::Screw => "screw motion cos(Θ/2) + sin(Θ/2)(û + εm), Θ = φ + εh",
             Operation::Power => "power of a motion",
+            Operation::Chasles => {
+                "Chasles decomposition: screw axis (direction, moment, point), angle, displacement and pitch"
+            }
+            Operation::FromMatrix => "the motion of a homogeneous matrix [[R, t], [0, 1]]",
+            Operation::Line => "Plücker line: direction d and moment m = p × d",
+            Operation::Plane => "plane n · x = offset",
+            Operation::Sclerp => "screw-linear interpolation a (a⁻¹b)ᵗ",
         }
     }
 }

@@ -315,8 +315,12 @@ fn sclerp_falls_back_to_f64_past_the_limits_and_checks_units_for_every_t() {
     assert_eq!((code, err.as_str()), (0, ""), "{out}");
     let angle = 0.37 * std::f64::consts::FRAC_PI_4;
     let want = format!("{} + {}*k", angle.cos(), angle.sin());
-    let got: Vec<f64> = out
+    // an approximation is marked `≈`, so it never reads back as an exact value
+    let approx = out
         .trim()
+        .strip_prefix("≈ ")
+        .unwrap_or_else(|| panic!("not marked: {out}"));
+    let got: Vec<f64> = approx
         .trim_end_matches("*k")
         .split(" + ")
         .map(|x| x.parse().unwrap_or(f64::NAN))

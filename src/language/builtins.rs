@@ -354,9 +354,10 @@ fn arity_error(b: Builtin, span: Span, got: usize) -> LangError {
     .with_expected(signature(b).to_string())
 }
 
-fn arity_words(b: Builtin) -> &'static str {
+/// How many arguments `b` takes: (fewest, most).
+fn arity(b: Builtin) -> (usize, usize) {
     match b {
-        Builtin::Rotation => "2 or 3 arguments",
+        Builtin::Rotation => (2, 3),
         Builtin::Transform
         | Builtin::Dot
         | Builtin::Cross
@@ -365,29 +366,24 @@ fn arity_words(b: Builtin) -> &'static str {
         | Builtin::TransformLine
         | Builtin::Plane
         | Builtin::TransformPlane
-        | Builtin::Pow => "2 arguments",
-        Builtin::Screw => "3 or 4 arguments",
-        Builtin::Sclerp => "3 arguments",
-        _ => "1 argument",
+        | Builtin::Pow => (2, 2),
+        Builtin::Screw => (3, 4),
+        Builtin::Sclerp => (3, 3),
+        _ => (1, 1),
+    }
+}
+
+fn arity_words(b: Builtin) -> String {
+    match arity(b) {
+        (1, 1) => "1 argument".into(),
+        (m, n) if m == n => format!("{m} arguments"),
+        (m, n) => format!("{m} or {n} arguments"),
     }
 }
 
 fn arity_ok(b: Builtin, n: usize) -> bool {
-    match b {
-        Builtin::Rotation => n == 2 || n == 3,
-        Builtin::Transform
-        | Builtin::Dot
-        | Builtin::Cross
-        | Builtin::Line
-        | Builtin::Plucker
-        | Builtin::TransformLine
-        | Builtin::Plane
-        | Builtin::TransformPlane
-        | Builtin::Pow => n == 2,
-        Builtin::Screw => n == 3 || n == 4,
-        Builtin::Sclerp => n == 3,
-        _ => n == 1,
-    }
+    let (lo, hi) = arity(b);
+    (lo..=hi).contains(&n)
 }
 
 pub(super) fn want_vector<T: LangScalar>(

@@ -202,3 +202,46 @@ fn the_readme_shows_the_real_output() {
         );
     }
 }
+
+/// A whole page pastes: the preamble, a line of the paper's introduction exactdq cannot read
+/// (a set), and Example 1 through Remark 4. The set is listed with `!` and the error, every
+/// other claim is still checked (Remark 1's v = (0, 0, 0) and Remark 2's φ = 0 are about other
+/// motions, so they fail against this preamble's v and φ), and the exit status is 2.
+#[test]
+fn a_whole_page_is_checked_around_what_cannot_be_read() {
+    let preamble: String = example()
+        .lines()
+        .take_while(|l| !l.starts_with("EXAMPLE 1."))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let page = include_str!("fixtures/paper-example-1-page.md");
+    let intro = "are dual numbers (over \\mathbb{R}).\n\n$$\\mathbb{D} = \\{\\mathbf{x} = x + X\\varepsilon; x, X \\in \\mathbb{R}, \\varepsilon^2 = 0\\}$$\n\n";
+    let (code, stdout, stderr) =
+        exactdq_with_input(&["verify", "-"], &format!("{preamble}{intro}{page}"));
+    assert_eq!((code, stderr.as_str()), (2, ""), "{stdout}");
+    let marks: Vec<char> = stdout
+        .lines()
+        .filter_map(|l| l.chars().next())
+        .filter(|c| "✓✗?!".contains(*c))
+        .collect();
+    assert_eq!(marks.iter().filter(|c| **c == '!').count(), 1, "{stdout}");
+    assert_eq!(marks.iter().filter(|c| **c == '✗').count(), 2, "{stdout}");
+    assert!(
+        marks.iter().filter(|c| **c == '✓').count() >= 17,
+        "{stdout}"
+    );
+    assert!(stdout.contains("`\\mathbb` names a set"), "{stdout}");
+    assert!(
+        stdout.contains("\\varphi ≠ 0")
+            && stdout.contains("value: expected 0 (this part), computed pi/3 (\\varphi)"),
+        "{stdout}"
+    );
+    assert!(
+        stdout
+            .lines()
+            .last()
+            .unwrap()
+            .ends_with("1 not read or not evaluated (input error)"),
+        "{stdout}"
+    );
+}

@@ -679,6 +679,22 @@ fn claim_differences<T: LangScalar>(
             "an f64 approximation (from sclerp) cannot be checked exactly; compare exact values"
                 .into(),
         )),
+        // π is transcendental: an angle r·π equals a number only when both are 0
+        (Value::Angle(_), Value::Scalar(..)) | (Value::Scalar(..), Value::Angle(_)) => {
+            let zero = |x: &Value<T>| match x {
+                Value::Angle(a) => num_traits::Zero::is_zero(a),
+                other => other.as_rational().is_some_and(num_traits::Zero::is_zero),
+            };
+            Ok(if zero(r) && zero(v) {
+                Vec::new()
+            } else {
+                vec![diff(
+                    "value".into(),
+                    super::show::value_plain(v),
+                    super::show::value_plain(r),
+                )]
+            })
+        }
         (Value::Expression { plain: a, .. }, Value::Expression { plain: b, .. }) => Ok(if a == b {
             Vec::new()
         } else {

@@ -523,8 +523,17 @@ fn nesting_deeper_than_two_hundred_is_refused() {
         )
     };
     assert_eq!(verify(&latex(200)).0, 0);
-    // the caret is under the whole `\left(` that opens the 201st level
-    limit_error(&["verify", "-"], &latex(201), first, &caret_at(62, 6));
+    // in a book line the limit is reported in place, marked `!`, and verify exits 2 at the end
+    let (code, out) = verify(&latex(201));
+    assert_eq!(code, 2, "{out}");
+    assert!(
+        out.starts_with("! -:1  ")
+            && out.contains(
+                "not checked: limit exceeded: brackets, calls and powers nest 201 deep here"
+            ),
+        "{}",
+        &out[..out.len().min(300)]
+    );
 }
 
 #[test]

@@ -19,6 +19,24 @@ fn limit_error(src: &str) -> LangError {
     e
 }
 
+/// The limit error of book math in `src`: reported in place (verify goes on around it), as the
+/// statement the math became, within two seconds.
+fn book_limit_error(src: &str) -> LangError {
+    let start = Instant::now();
+    let p = parse_file(src, &LanguageLimits::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert!(start.elapsed() < crate::cli_language::time_bound());
+    let e = p
+        .stmts
+        .into_iter()
+        .find_map(|s| match s.kind {
+            exactdq::language::StmtKind::Unreadable(e) => Some(*e),
+            _ => None,
+        })
+        .unwrap_or_else(|| panic!("no unreadable math in {}", &src[..src.len().min(60)]));
+    assert_eq!(e.kind, ErrorKind::Limit, "{e}");
+    e
+}
+
 #[test]
 fn oversized_inputs_stop_with_a_limit_error() {
     let big = format!("print {}\n", "1 + ".repeat(300_000));
@@ -42,11 +60,12 @@ fn oversized_inputs_stop_with_a_limit_error() {
             r"\right)".repeat(5_000)
         ),
     ] {
-        assert!(
-            limit_error(&nest).message.contains("max_depth"),
-            "{}",
-            &nest[..40]
-        );
+        let e = if nest.starts_with("$$") {
+            book_limit_error(&nest)
+        } else {
+            limit_error(&nest)
+        };
+        assert!(e.message.contains("max_depth"), "{}", &nest[..40]);
     }
     assert!(
         limit_error("print 2^100000\n")

@@ -403,3 +403,18 @@ fn sclerp_ends_at_its_endpoints_and_its_steps_multiply_out() {
     assert!(out.contains("\nδᵗ = δ¹ = −√2/4 − √6/4 + "), "{out}");
     assert!(out.contains("\ns = a·δᵗ = −√2/2 − √2/2 k\n"), "{out}");
 }
+
+/// The default labels of a builtin's inputs given as expressions are numbered apart from the
+/// names the program bound, so a step never shadows a user's `p` or `h`.
+#[test]
+fn input_labels_never_shadow_the_users_names() {
+    let (code, out, _) = exactdq_with_input(
+        &["run", "-", "--steps"],
+        "let p = 5\nlet h = 7\nlet s = screw((0, 0, 1), pi/2, 3, (1, 0, 0))\n",
+    );
+    assert_eq!(code, 0);
+    assert!(
+        out.starts_with("p = 5\nh = 7\nu = (0, 0, 1)\np_1 = (1, 0, 0)\nφ = π/2\nh_1 = 3\n"),
+        "{out}"
+    );
+}

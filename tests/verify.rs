@@ -245,3 +245,25 @@ fn a_whole_page_is_checked_around_what_cannot_be_read() {
         "{stdout}"
     );
 }
+
+/// Two equations in one row of an `align` environment used as a delimiter, and a book line past
+/// the field limits: the row defines both names, the limit is reported in place, and every
+/// other claim is still checked.
+#[test]
+fn align_rows_and_limits_in_book_lines() {
+    let src = "\\begin{align}\na &= 1 & b &= 2\n\\end{align}\n$a = 1$, $b = 2$\n\n$1 + 1 = 3$\n\n$\\cos\\frac{\\pi}{1009} = 1$\n\n$2 = 2$\n";
+    let (code, out, err) = exactdq_with_input(&["verify", "-"], src);
+    assert_eq!((code, err.as_str()), (2, ""), "{out}");
+    let marks: String = out
+        .lines()
+        .filter_map(|l| l.chars().next())
+        .filter(|c| "✓✗?!".contains(*c))
+        .collect();
+    assert_eq!(marks, "✓✓✗!✓", "{out}");
+    assert!(
+        out.contains(
+            "! -:8  \\cos\\frac{\\pi}{1009}  [part 1 of 2]  not checked: limit exceeded: "
+        ),
+        "{out}"
+    );
+}

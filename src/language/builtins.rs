@@ -448,12 +448,15 @@ pub(super) fn want_angle<T: LangScalar>(v: &Value<T>, span: Span) -> Result<Angl
 pub(super) struct Labels<'a> {
     given: std::borrow::Cow<'a, [Result<Label, Formula>]>,
     out: Label,
+    /// The identifiers of the names the program has bound: a default label for an input is
+    /// numbered apart from them (`p_1` when the user has a `p`), so a step never shadows one.
+    taken: &'a [String],
 }
 
-impl Labels<'_> {
+impl<'a> Labels<'a> {
     /// The same labels with the inputs taken in the order `order` (indices into the call's
     /// arguments), for a geometry function whose parameters come in another order.
-    pub(super) fn reordered(&self, order: &[usize]) -> Labels<'static> {
+    pub(super) fn reordered(&self, order: &[usize]) -> Labels<'a> {
         let given = order
             .iter()
             .map(|&i| {
@@ -466,7 +469,21 @@ impl Labels<'_> {
         Labels {
             given: std::borrow::Cow::Owned(given),
             out: self.out.clone(),
+            taken: self.taken,
         }
+    }
+
+    /// `label`, or when a name the program bound has its identifier, the first of `label_1`,
+    /// `label_2`, … that none has.
+    fn fresh(&self, label: &Label) -> Label {
+        let id = label.id();
+        if !self.taken.contains(&id) {
+            return label.clone();
+        }
+        (1..)
+            .map(|k| super::names::Name::from_plain(&format!("{id}_{k}")).label())
+            .find(|l| !self.taken.contains(&l.id()))
+            .unwrap_or_else(|| label.clone())
     }
 }
 
@@ -484,6 +501,7 @@ pub(super) fn names_for<const N: usize, T: LangScalar>(
         match l.given.get(i) {
             Some(Ok(label)) => *slot = label.clone(),
             Some(Err(rule)) => {
+                *slot = l.fresh(slot);
                 if let Some(v) = args.get(i).and_then(Value::to_trace) {
                     let label = slot.clone();
                     trace.step(|| evaluated_step(label, rule.clone(), v));
@@ -514,11 +532,13 @@ pub(crate) fn call_traced<T: LangScalar>(
     args: &[Value<T>],
     labels: &[Result<Label, Formula>],
     out: Label,
+    taken: &[String],
     derivation: Option<&mut Derivation<T>>,
 ) -> Result<Value<T>, LangError> {
     let l = Labels {
         given: std::borrow::Cow::Borrowed(labels),
         out,
+        taken,
     };
     match derivation {
         Some(d) => apply(b, name_span, span, args, Some(&l), d),

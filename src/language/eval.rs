@@ -392,8 +392,9 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 };
                 match v {
                     Ok(v) => values.push(Some(v)),
-                    // a limit stops the run; any other error is this part's, reported in place
-                    Err(e) if e.kind == ErrorKind::Limit => return Err(e),
+                    // the time limit stops the run; any other error, a field limit too, is this
+                    // part's, reported in place
+                    Err(e) if e.message.contains("EvalOptions::time_limit") => return Err(e),
                     Err(e) => {
                         values.push(None);
                         errors[idx] = Some(e);
@@ -648,9 +649,10 @@ impl<T: LangScalar> Evaluator<'_, T> {
                             _ => Err(expr_formula(a)),
                         })
                         .collect();
+                    let taken: Vec<String> = self.env.keys().map(|n| n.label().id()).collect();
                     let d = self.derivation.as_mut();
                     return builtins::call_traced(
-                        b, *name_span, e.span, &values, &labels, label, d,
+                        b, *name_span, e.span, &values, &labels, label, &taken, d,
                     );
                 }
             }

@@ -52,8 +52,7 @@ pub fn parse_file(source: &str, limits: &LanguageLimits) -> Result<Program, Lang
             }
             SegmentKind::Math => match latex::parse_math(source, seg.span, seg.line, limits) {
                 Ok(more) => stmts.extend(more),
-                // a limit stops reading; any other error is this math's, reported in place
-                Err(e) if e.kind == ErrorKind::Limit => return Err(e),
+                // an error, a limit too, is this math's: reported in place, the rest still read
                 Err(e) => stmts.push(Stmt {
                     kind: StmtKind::Unreadable(Box::new(e)),
                     span: seg.span,
@@ -262,7 +261,17 @@ fn delimited_segments(source: &str) -> Result<(Vec<Segment>, bool), LangError> {
                             any = true;
                         }
                         (Some((false, e)), Some(o)) if o.closer == Closer::Env(e) => {
-                            segs.push(close(o, at));
+                            // an aligning environment keeps its markers, so the LaTeX reader
+                            // knows its `&` columns (the 2nd, 4th, … separate equations)
+                            if matches!(e, "align" | "align*") {
+                                segs.push(Segment {
+                                    kind: SegmentKind::Math,
+                                    span: Span::new(o.opener.start, at + len),
+                                    line: o.line,
+                                });
+                            } else {
+                                segs.push(close(o, at));
+                            }
                             open = None;
                         }
                         (Some((false, _)), None) => {

@@ -435,7 +435,8 @@ mod tests {
                 "M1:z",
                 "M1:w",
                 "M2: u ",
-                "M3:\nv &= 1 \\\\\n&= 1\n",
+                // an aligning environment keeps its markers: the reader needs its `&` columns
+                "M3:\\begin{align*}\nv &= 1 \\\\\n&= 1\n\\end{align*}",
             ]
         );
         // `\$` is a dollar sign; `$a$$b$` is two inline maths

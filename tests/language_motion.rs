@@ -418,3 +418,20 @@ fn input_labels_never_shadow_the_users_names() {
         "{out}"
     );
 }
+
+/// An f64 ScLERP (no exact value is algebraic for t = √2) is a step of the derivation too,
+/// shown as the approximation it is.
+#[test]
+fn an_f64_sclerp_is_a_step_marked_as_an_approximation() {
+    let (code, out, _) = exactdq_with_input(
+        &["run", "-", "--steps"],
+        "let x = sclerp(1, rotation((1, 0, 0), pi/3), sqrt(2))\n",
+    );
+    assert_eq!(code, 0);
+    assert!(
+        out.contains(
+            "\nx = sclerp(α, β, 1.4142135623730951) = ≈ 0.7381444851051175 + 0.6746426603090713*i\n"
+        ),
+        "{out}"
+    );
+}

@@ -505,7 +505,30 @@ pub(super) fn sclerp<T: LangScalar>(
     }
     let r = geometry::sclerp(&to_f64(&a), &to_f64(&b), t.0).map_err(math(span))?;
     if T::is_exact() {
-        return Ok(Value::Approx(Box::new(Value::DualQuaternion(r))));
+        let v = Value::Approx(Box::new(Value::DualQuaternion(r)));
+        // the derivation shows the approximation as what it is, `γ ≈ …`
+        if trace.enabled() {
+            if let Some(tv) = v.to_trace() {
+                let names = names_for(&SCLERP, labels, &args[..2], trace);
+                let [la, lb] = names.inputs.clone();
+                trace.step(|| {
+                    Step::new(names.out.clone(), Operation::Sclerp, tv)
+                        .with_rule(Formula::call(
+                            crate::formula::Symbol::new(r"\operatorname{sclerp}", "sclerp"),
+                            Formula::tuple(
+                                crate::formula::Delim::Round,
+                                [
+                                    la.formula(),
+                                    lb.formula(),
+                                    Formula::Decimal(format!("{}", t.0)),
+                                ],
+                            ),
+                        ))
+                        .with_inputs([la, lb])
+                });
+            }
+        }
+        return Ok(v);
     }
     from_f64(&r, span).map(Value::DualQuaternion)
 }

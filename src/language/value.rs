@@ -317,7 +317,14 @@ impl<T: LangScalar> Value<T> {
                 )),
                 *approx,
             ),
-            Value::Approx(_) => return None,
+            // an f64 approximation is shown as what it is, `≈ …`, never as an exact value
+            Value::Approx(v) => V::Formula(
+                crate::formula::Formula::sym(crate::formula::Symbol::new(
+                    super::show::value_latex(self),
+                    super::show::value_plain(self),
+                )),
+                v.f64_coefficients().first().copied().unwrap_or(f64::NAN),
+            ),
         })
     }
 

@@ -1,5 +1,5 @@
-//! Exact benchmarks on ℚ(√3): the paper's Example 1 end to end, and the shared motion chains
-//! (`../shared/bench/workloads/chain-{10,100,1000}.json`) composed and applied.
+//! Exact benchmarks on ℚ(√3): the paper's Example 1 end to end, and the benchmark motion chains
+//! (`tests/fixtures/workloads/chain-{10,100,1000}.json`) composed and applied.
 //!
 //!     cargo bench --bench exact
 //!
@@ -8,7 +8,7 @@
 //! - `apply`: the point moved by M ξ M̃ (`transform_point`, which also checks that M is a unit);
 //! - `build+compose+apply`: from the parsed workload (rationals) to the moved point;
 //! - `load+build+compose+apply`: from the file on disk (read, parse, build, compose, move the
-//!   point), like the Python peers' `total` (`../shared/bench/peers/bench_exact.py`).
+//!   point), like the Python peers' `total`.
 //!
 //! Every result is checked against `*.expected.json` (exact `==`) before it is timed.
 

@@ -2,8 +2,8 @@
 //!
 //!     cargo bench --bench real
 //!
-//! - `real/chain-{100,1000}`: the shared ℚ(√3) motion chains
-//!   (`../shared/bench/workloads/chain-*.json`) on `Real` and on the dedicated `Q3` **in the same
+//! - `real/chain-{100,1000}`: the benchmark ℚ(√3) motion chains
+//!   (`tests/fixtures/workloads/chain-*.json`) on `Real` and on the dedicated `Q3` **in the same
 //!   run**, stage by stage (`build`, `compose`, `apply`, `build+compose+apply`, as in
 //!   `benches/exact.rs`). The target is `Real` at most 1.5× `Q3`.
 //! - `real/mixed-100`: rotations by π/2, π/3, π/4 about (1, 1, 0), (1, 1, 1), (1, 2, 2), taken in

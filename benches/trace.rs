@@ -8,7 +8,7 @@
 //! Workloads, each checked for equal results before it is timed:
 //! - `q3/example-1`: the paper's Example 1 end to end on ℚ(√3): rotation, translation,
 //!   composition, the sandwich α ξ α̃, the point read back;
-//! - `q3/chain-100`: the shared chain of 100 motions (`../shared/bench/workloads/`) built,
+//! - `q3/chain-100`: the benchmark chain of 100 motions (`tests/fixtures/workloads/`) built,
 //!   composed and applied to its point (`transform_point`);
 //! - `f64/sandwich` and `f64/transform_point`: one point moved by one motion in `f64`, where a
 //!   per-call overhead would show most.

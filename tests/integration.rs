@@ -21,6 +21,7 @@ mod real_canonical;
 mod real_derivation;
 mod real_order;
 mod render;
+mod repository;
 mod screws_powers;
 mod support;
 mod trig;

@@ -156,7 +156,7 @@ fn the_same_generic_function_in_f64_agrees() {
     assert!(report.agrees_within(1e-12), "{report}");
     let report = cross_check(&exact.alpha, &float.alpha);
     assert!(report.agrees_within(1e-12), "{report}");
-    // the exact result, rounded, is the agreed float answer of ../shared/bench (example)
+    // the exact result, rounded, is the agreed float answer of the `example` workload (tests/fixtures/workloads)
     assert_eq!(report.exact.len(), 8);
     assert_eq!(
         cross_check(&exact.x_tilde, &[0.0; 3]).exact,

@@ -1,4 +1,4 @@
-//! The shared benchmark workloads (`../shared/bench/workloads/`) computed on ℚ(√3) equal the
+//! The benchmark workloads (`tests/fixtures/workloads/`) computed on ℚ(√3) equal the
 //! answers the reference routes agreed on, exactly; the same algorithm on `f64` agrees with the
 //! exact result converted to `f64` up to rounding.
 

@@ -19,7 +19,7 @@ number field K = QQ.algebraic_field(sqrt(2), sqrt(3), sqrt(2 + sqrt(2))) it must
 field route's point and composite (`==` on field elements); the field route's own point is
 checked by |p'|^2 == 14 and N(M) == 1 in K, and against a 50-digit mpmath run and the f64 run.
 
-    PY=$(bash ../shared/bench/peers/setup.sh)
+    PY=$(bash benches/peers/setup.sh)
     $PY benches/peers/mixed_chain.py                      # all routes, repeat 3, timeout 600 s
     $PY benches/peers/mixed_chain.py --list
     $PY benches/peers/mixed_chain.py --route field --repeat 3

@@ -1,16 +1,12 @@
-//! Loader for the shared benchmark workloads (`dq-motion-chain/1`) and their expected answers.
+//! Loader for the benchmark workloads (`dq-motion-chain/1`) and their expected answers.
 //!
-//! The workloads live beside the repository, in `../shared/bench/workloads/` (see
-//! `../shared/bench/README.md`): `<name>.json` is a chain of motions and a point,
-//! `<name>.expected.json` the exact composite and moved point that the reference routes agreed on,
-//! each coefficient as `[rational part, coefficient of √3]`.
+//! The workloads are data in the repository, in `tests/fixtures/workloads/` (its README says
+//! what they are and where they come from): `<name>.json` is a chain of motions and a point,
+//! `<name>.expected.json` the exact composite and moved point that 15 independent reference
+//! routes agreed on, each coefficient as `[rational part, coefficient of √3]`.
 //!
-//! Shared by the integration tests and the benches:
-//!
-//! ```ignore
-//! #[path = "../tests/support/workload.rs"]
-//! mod workload;
-//! ```
+//! Shared by the integration tests and the benches, which include it with a `#[path]`
+//! attribute naming `tests/support/workload.rs` relative to their own folder.
 //!
 //! No JSON crate: a small recursive-descent parser reads the (regular) files into a [`Json`]
 //! tree, and every malformed input comes back as an `Err(String)` that names the file and the
@@ -23,9 +19,6 @@ use std::path::PathBuf;
 
 /// The `format` tag the workload files carry.
 pub const FORMAT: &str = "dq-motion-chain/1";
-
-/// The environment variable that, when set, overrides where the workloads are looked for.
-pub const DIR_VARIABLE: &str = "EXACTDQ_WORKLOADS";
 
 /// One motion of a chain.
 #[derive(Clone, Debug, PartialEq)]
@@ -63,26 +56,13 @@ pub struct Expected {
 
 // ---------------------------------------------------------------- locating and loading
 
-/// The folder the workloads are read from: `$EXACTDQ_WORKLOADS` when set, otherwise
-/// `<crate>/../shared/bench/workloads`.
+/// The folder the workloads are read from: `tests/fixtures/workloads` in the crate.
 pub fn dir() -> PathBuf {
-    match std::env::var_os(DIR_VARIABLE) {
-        Some(d) if !d.is_empty() => PathBuf::from(d),
-        _ => PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/bench/workloads"),
-    }
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/workloads")
 }
 
 fn read(file: &str) -> Result<String, String> {
-    let folder = dir();
-    if !folder.is_dir() {
-        return Err(format!(
-            "the shared workloads folder {} does not exist: check out `shared/` beside the \
-             repository (so that ../shared/bench/workloads/ holds the *.json files), or set \
-             {DIR_VARIABLE} to that folder",
-            folder.display()
-        ));
-    }
-    let path = folder.join(file);
+    let path = dir().join(file);
     std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))
 }
 

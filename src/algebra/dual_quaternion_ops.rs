@@ -43,7 +43,10 @@ forward_binop!([T: Ring] DualQuaternion<T>, DualQuaternion<T>, Sub, sub, SubAssi
 /// The dual quaternion product (composition of motions: `α_t * α_r` rotates, then translates).
 ///
 /// The three quaternion products are Hamilton products; the eight result coefficients get one
-/// [`Ring::normalize_many`] hint together. For exact `T` a zero dual part skips its products.
+/// [`Ring::normalize_many`] hint together. For exact `T` a zero dual part skips its products,
+/// the dual part's two products are summed as one ([`Ring::sum_of_products`]), and a scalar
+/// may compute the whole product its own way ([`Ring::dual_quaternion_product`]: `Q3` and
+/// `Real` in ℚ(√p) sum and reduce in machine words).
 ///
 /// # Examples
 /// ```
@@ -68,6 +71,12 @@ impl<'b, T: Ring> Mul<&'b DualQuaternion<T>> for &DualQuaternion<T> {
     fn mul(self, rhs: &'b DualQuaternion<T>) -> DualQuaternion<T> {
         let (r1, d1) = (&self.real, &self.dual);
         let (r2, d2) = (&rhs.real, &rhs.dual);
+        if let Some(c) = T::dual_quaternion_product(
+            [&r1.w, &r1.x, &r1.y, &r1.z, &d1.w, &d1.x, &d1.y, &d1.z],
+            [&r2.w, &r2.x, &r2.y, &r2.z, &d2.w, &d2.x, &d2.y, &d2.z],
+        ) {
+            return DualQuaternion::from_coefficients(c);
+        }
         let real = r1.mul_raw(r2);
         // Exact zeros (pure rotations) skip their products; f64 always computes them, so that
         // NaN, infinities and signed zeros propagate as IEEE arithmetic says.
@@ -76,6 +85,7 @@ impl<'b, T: Ring> Mul<&'b DualQuaternion<T>> for &DualQuaternion<T> {
             (true, true) => Quaternion::zero(),
             (true, false) => r1.mul_raw(d2),
             (false, true) => d1.mul_raw(r2),
+            (false, false) if skip => Quaternion::mul_add_raw(r1, d2, d1, r2),
             (false, false) => r1.mul_raw(d2).add_owned(&d1.mul_raw(r2)),
         };
         DualQuaternion::new(real, dual).normalized()

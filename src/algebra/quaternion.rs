@@ -244,11 +244,78 @@ impl<T: Ring> Quaternion<T> {
     /// once at the end.
     pub(crate) fn mul_raw(&self, rhs: &Self) -> Self {
         let (a, b) = (self, rhs);
-        let m = T::mul_ref;
-        let w = m(&a.w, &b.w) - m(&a.x, &b.x) - m(&a.y, &b.y) - m(&a.z, &b.z);
-        let x = m(&a.w, &b.x) + m(&a.x, &b.w) + m(&a.y, &b.z) - m(&a.z, &b.y);
-        let y = m(&a.w, &b.y) - m(&a.x, &b.z) + m(&a.y, &b.w) + m(&a.z, &b.x);
-        let z = m(&a.w, &b.z) + m(&a.x, &b.y) - m(&a.y, &b.x) + m(&a.z, &b.w);
+        let s = T::sum_of_products;
+        let w = s(&[
+            (&a.w, &b.w, false),
+            (&a.x, &b.x, true),
+            (&a.y, &b.y, true),
+            (&a.z, &b.z, true),
+        ]);
+        let x = s(&[
+            (&a.w, &b.x, false),
+            (&a.x, &b.w, false),
+            (&a.y, &b.z, false),
+            (&a.z, &b.y, true),
+        ]);
+        let y = s(&[
+            (&a.w, &b.y, false),
+            (&a.x, &b.z, true),
+            (&a.y, &b.w, false),
+            (&a.z, &b.x, false),
+        ]);
+        let z = s(&[
+            (&a.w, &b.z, false),
+            (&a.x, &b.y, false),
+            (&a.y, &b.x, true),
+            (&a.z, &b.w, false),
+        ]);
+        Quaternion::new(w, x, y, z)
+    }
+
+    /// `a·b + c·d` as one sum of products per coefficient (the dual part of a dual-quaternion
+    /// product), for exact scalars: equal to `a.mul_raw(b).add_owned(&c.mul_raw(d))`.
+    pub(crate) fn mul_add_raw(a: &Self, b: &Self, c: &Self, d: &Self) -> Self {
+        let s = T::sum_of_products;
+        let w = s(&[
+            (&a.w, &b.w, false),
+            (&a.x, &b.x, true),
+            (&a.y, &b.y, true),
+            (&a.z, &b.z, true),
+            (&c.w, &d.w, false),
+            (&c.x, &d.x, true),
+            (&c.y, &d.y, true),
+            (&c.z, &d.z, true),
+        ]);
+        let x = s(&[
+            (&a.w, &b.x, false),
+            (&a.x, &b.w, false),
+            (&a.y, &b.z, false),
+            (&a.z, &b.y, true),
+            (&c.w, &d.x, false),
+            (&c.x, &d.w, false),
+            (&c.y, &d.z, false),
+            (&c.z, &d.y, true),
+        ]);
+        let y = s(&[
+            (&a.w, &b.y, false),
+            (&a.x, &b.z, true),
+            (&a.y, &b.w, false),
+            (&a.z, &b.x, false),
+            (&c.w, &d.y, false),
+            (&c.x, &d.z, true),
+            (&c.y, &d.w, false),
+            (&c.z, &d.x, false),
+        ]);
+        let z = s(&[
+            (&a.w, &b.z, false),
+            (&a.x, &b.y, false),
+            (&a.y, &b.x, true),
+            (&a.z, &b.w, false),
+            (&c.w, &d.z, false),
+            (&c.x, &d.y, false),
+            (&c.y, &d.x, true),
+            (&c.z, &d.w, false),
+        ]);
         Quaternion::new(w, x, y, z)
     }
 

@@ -601,6 +601,10 @@ impl<T: LangScalar> Value<T> {
                     entries: out,
                 })
             }
+            // the common case of a chain: no promotion, so no copies of the operands
+            (Value::DualQuaternion(x), Value::DualQuaternion(y)) => {
+                Ok(Value::DualQuaternion(x * y))
+            }
             _ => {
                 let Some((a, b)) = Value::promoted_pair(self, rhs) else {
                     return type_err(format!(
@@ -635,6 +639,13 @@ impl<T: LangScalar> Value<T> {
                     });
                 }
                 Ok(Value::rational(a / b))
+            }
+            // a fraction of rationals (every `p/q` written in a script): the quotient at once,
+            // the same value as the product by the inverse below, without computing it in `T`
+            (Value::Scalar(_, Some(p)), Value::Scalar(_, Some(q)))
+                if !q.is_zero() && shadow::fits_product(p, q) =>
+            {
+                Ok(Value::rational(p / q))
             }
             (_, Value::Scalar(..) | Value::Dual(_)) => {
                 let inv = rhs.inv()?;

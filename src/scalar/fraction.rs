@@ -32,8 +32,8 @@ fn is_zero_value<T: CommonDenominator>(v: &T) -> bool {
 ///
 /// While the denominator fits in a machine word the result is in lowest terms (a gcd in
 /// machine words). Beyond that, a full gcd of big integers would dominate the cost of a chain
-/// of products, so only common factors made of primes below 100 are cancelled, which takes two
-/// remainders by a machine word per number.
+/// of products, so only common factors made of primes below 100 are cancelled, using only
+/// remainders by machine words (no allocation).
 pub(crate) fn normalize_group<T: CommonDenominator>(values: &mut [T]) {
     let Some(common) = share_denominator(values) else {
         return;
@@ -129,10 +129,13 @@ pub(crate) fn cancel_word_gcd<T: CommonDenominator>(values: &mut [T], common: u6
     }
 }
 
-/// The products of the primes below 100, in two machine words.
-const SMALL_PRIME_PRODUCTS: [u64; 2] = [
-    2 * 3 * 5 * 7 * 11 * 13 * 17 * 19 * 23 * 29 * 31 * 37 * 41 * 43 * 47,
-    53 * 59 * 61 * 67 * 71 * 73 * 79 * 83 * 89 * 97,
+/// The products of the primes below 100, in four numbers below 2³² (so that a remainder by one
+/// takes machine-word divisions only, see [`rem_u64`]).
+pub(crate) const SMALL_PRIME_PRODUCTS: [u64; 4] = [
+    2 * 3 * 5 * 7 * 11 * 13 * 17 * 19 * 23,
+    29 * 31 * 37 * 41 * 43 * 47,
+    53 * 59 * 61 * 67 * 71,
+    73 * 79 * 83 * 89 * 97,
 ];
 
 /// Cancels every common factor of the shared denominator and all numerators that is made of
@@ -168,13 +171,68 @@ pub(crate) fn cancel_small_primes<T: CommonDenominator>(values: &mut [T]) {
     }
 }
 
-/// `|n| mod m` for a machine-word modulus, digit by digit from the top (no allocation).
+/// `|n| mod m` for a machine-word modulus, digit by digit from the top (no allocation). A
+/// modulus below 2³² (every one [`cancel_small_primes`] uses) takes no division at all
+/// ([`HalfWordModulus`]); a larger one 128-bit remainders.
 pub(crate) fn rem_u64(n: &BigInt, m: u64) -> u64 {
+    if let Some(hm) = HalfWordModulus::new(m) {
+        return hm.rem_digits(n.magnitude().iter_u64_digits());
+    }
     let m = u128::from(m);
     n.magnitude()
         .iter_u64_digits()
         .rev()
         .fold(0u128, |r, digit| ((r << 64) | u128::from(digit)) % m) as u64
+}
+
+/// A modulus `0 < m < 2³²` with its reciprocal `⌊(2⁶⁴ − 1)/m⌋`: remainders of 64-bit numbers by
+/// two multiplications and a correction (Barrett), instead of a division, which costs ten times
+/// more on common processors.
+#[derive(Clone, Copy)]
+pub(crate) struct HalfWordModulus {
+    m: u64,
+    reciprocal: u64,
+}
+
+impl HalfWordModulus {
+    /// `None` for 0 and for moduli of 2³² and above.
+    pub(crate) fn new(m: u64) -> Option<Self> {
+        (m != 0 && m <= u64::from(u32::MAX)).then(|| HalfWordModulus {
+            m,
+            reciprocal: u64::MAX / m,
+        })
+    }
+
+    /// `x mod m`.
+    #[inline]
+    pub(crate) fn rem(self, x: u64) -> u64 {
+        // q ≤ ⌊x/m⌋ and ⌊x/m⌋ − q ≤ 2, so r < 3m
+        let q = ((u128::from(x) * u128::from(self.reciprocal)) >> 64) as u64;
+        let mut r = x - q * self.m;
+        while r >= self.m {
+            r -= self.m;
+        }
+        r
+    }
+
+    /// The remainder of the number whose 64-bit digits (least significant first) are `digits`.
+    #[inline]
+    pub(crate) fn rem_digits(self, digits: impl DoubleEndedIterator<Item = u64>) -> u64 {
+        digits.rev().fold(0u64, |r, digit| {
+            // r < m < 2³², so each step's number fits in 64 bits
+            let r = self.rem((r << 32) | (digit >> 32));
+            self.rem((r << 32) | (digit & 0xffff_ffff))
+        })
+    }
+}
+
+/// `*n /= g` for a `g` that divides `n` exactly: in place, without allocating, when `g` fits
+/// in 32 bits (num-bigint's division by a `u64` makes a big integer of it first).
+pub(crate) fn divide_exact_word(n: &mut BigInt, g: u64) {
+    match u32::try_from(g) {
+        Ok(g) => *n /= g,
+        Err(_) => *n /= g,
+    }
 }
 
 /// The gcd of two machine words.
@@ -183,4 +241,45 @@ pub(crate) fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
         (a, b) = (b, a % b);
     }
     a
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn remainders_by_words_agree_with_big_integer_remainders() {
+        let n: BigInt = (BigInt::from(3) << 1400) - BigInt::from(987_654_321_987_654_321_u64);
+        for m in [
+            1u64,
+            2,
+            3,
+            97,
+            SMALL_PRIME_PRODUCTS[0],
+            SMALL_PRIME_PRODUCTS[3],
+            u64::from(u32::MAX),
+            u64::from(u32::MAX) + 2,
+            u64::MAX,
+        ] {
+            let want = u64::try_from(&n % BigInt::from(m)).unwrap();
+            assert_eq!(rem_u64(&n, m), want, "m = {m}");
+            assert_eq!(rem_u64(&-n.clone(), m), want, "m = {m}, negative");
+        }
+        let hm = HalfWordModulus::new(u64::from(u32::MAX)).unwrap();
+        for x in [0, 1, u64::MAX, u64::MAX - 1, 1 << 63] {
+            assert_eq!(hm.rem(x), x % u64::from(u32::MAX));
+        }
+        assert!(HalfWordModulus::new(0).is_none());
+        assert!(HalfWordModulus::new(1 << 32).is_none());
+    }
+
+    #[test]
+    fn exact_division_by_words() {
+        let n: BigInt = BigInt::from(-7) * ((BigInt::from(1) << 300) + 5);
+        for g in [7u64, (1 << 40) * 7] {
+            let mut m = &n * BigInt::from(g) / 7;
+            divide_exact_word(&mut m, g);
+            assert_eq!(m * 7, n.clone(), "g = {g}");
+        }
+    }
 }

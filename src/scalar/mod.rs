@@ -24,6 +24,7 @@
 //! `0` and `1` are identities, `a + (−a) = 0`. Exact implementations satisfy them with `==`;
 //! `f64` up to rounding.
 
+mod accumulate;
 pub mod cyclotomic;
 mod float;
 mod fraction;
@@ -99,6 +100,23 @@ pub trait Ring:
         self.clone() * rhs
     }
 
+    /// `Σ ±(lhs · rhs)` over `terms`, a product subtracted when its flag is `true`: one
+    /// coefficient of a quaternion product. The default multiplies and adds in order (the first
+    /// product, then each next one added or subtracted), which is what `f64` relies on for its
+    /// results to the last bit; exact types override it to sum without intermediate values.
+    fn sum_of_products(terms: &[(&Self, &Self, bool)]) -> Self {
+        fold_products(terms)
+    }
+
+    /// The product of two dual quaternions given by their coefficients `[1, i, j, k, ε, εi,
+    /// εj, εk]`, already brought to the form [`Ring::normalize_many`] gives, when this scalar
+    /// has a faster way to it than the algebra's formula (products and sums one at a time, then
+    /// the hint); `None`, the default, lets the algebra compute it. An implementation returns
+    /// exactly the values of the formula.
+    fn dual_quaternion_product(_a: [&Self; 8], _b: [&Self; 8]) -> Option<[Self; 8]> {
+        None
+    }
+
     /// `Ok(())` for a usable value; the error an invalid value carries otherwise.
     ///
     /// Infallible operators (`+`, `×`) of a scalar whose fields grow at run time
@@ -113,6 +131,22 @@ pub trait Ring:
     fn double(&self) -> Self {
         self.clone() + self
     }
+}
+
+/// `Σ ±(lhs · rhs)` one product at a time, in order: the first product, then each next one
+/// added or subtracted ([`Ring::sum_of_products`]'s default).
+pub(crate) fn fold_products<T: Ring>(terms: &[(&T, &T, bool)]) -> T {
+    let mut it = terms.iter();
+    let Some(&(x, y, neg)) = it.next() else {
+        return T::zero();
+    };
+    let first = x.mul_ref(y);
+    let mut acc = if neg { -first } else { first };
+    for &(x, y, neg) in it {
+        let p = x.mul_ref(y);
+        acc = if neg { acc - p } else { acc + p };
+    }
+    acc
 }
 
 /// A ring in which every non-zero element has an inverse. Division is fallible: dividing by an

@@ -15,7 +15,8 @@
 //! run-time surprise; fields chosen at run time (and their composita) are the general scalar's
 //! job.
 
-use super::fraction::{CommonDenominator, normalize_group, reduce_group};
+use super::accumulate;
+use super::fraction::{CommonDenominator, divide_exact_word, normalize_group, reduce_group};
 use super::rational::Rational;
 use super::round::ratio_to_f64;
 use super::square_free::square_free_part;
@@ -393,6 +394,58 @@ impl<const D: i64> Ring for Quadratic<D> {
         self * rhs
     }
 
+    /// Sums the products into one buffer per numerator ([`Accumulator`]) when every left
+    /// operand carries one denominator and every right operand another (the coefficients of
+    /// two normalized quaternions), so no intermediate value is allocated; the denominator is
+    /// their product. Otherwise multiplies and adds one product at a time.
+    fn sum_of_products(terms: &[(&Self, &Self, bool)]) -> Self {
+        let Some(&(x0, y0, _)) = terms.first() else {
+            return Self::zero();
+        };
+        // (D > 1 for every value with a surd part; other D only hold rationals)
+        let shared = D > 0
+            && terms
+                .iter()
+                .all(|(x, y, _)| x.den == x0.den && y.den == y0.den);
+        if !shared {
+            return super::fold_products(terms);
+        }
+        let (a, b) = accumulate::quadratic_sum(
+            terms.len(),
+            |i| {
+                let (x, y, neg) = terms[i];
+                ([&x.a, &x.b], [&y.a, &y.b], neg)
+            },
+            D.unsigned_abs(),
+        );
+        let den = if x0.den.is_one() {
+            y0.den.clone()
+        } else if y0.den.is_one() {
+            x0.den.clone()
+        } else {
+            &x0.den * &y0.den
+        };
+        Quadratic::from_parts_unreduced(a, b, den)
+    }
+
+    /// With one denominator shared by each operand's eight coefficients (normalized dual
+    /// quaternions), the whole product is summed, reduced and divided in machine words
+    /// (`accumulate::dual_quaternion_product`); otherwise the algebra's formula.
+    fn dual_quaternion_product(a: [&Self; 8], b: [&Self; 8]) -> Option<[Self; 8]> {
+        let shared = |v: &[&Self; 8]| v.iter().all(|x| x.den == v[0].den);
+        if D <= 0 || !shared(&a) || !shared(&b) {
+            return None;
+        }
+        let (nums, den) = accumulate::dual_quaternion_product(
+            &a.map(|x| [&x.a, &x.b]),
+            &a[0].den,
+            &b.map(|y| [&y.a, &y.b]),
+            &b[0].den,
+            D.unsigned_abs(),
+        );
+        Some(nums.map(|[p, q]| Quadratic::from_parts_unreduced(p, q, den.clone())))
+    }
+
     /// `3 + 2·√2`, `-1/2·√3`.
     fn describe(&self) -> String {
         use crate::scalar::real::rational_text as text;
@@ -411,8 +464,8 @@ impl<const D: i64> Ring for Quadratic<D> {
     ///
     /// While the denominator fits in a machine word the result is in lowest terms (a gcd in
     /// machine words). Beyond that, a full gcd of big integers would dominate the cost of a chain
-    /// of products, so only common factors made of primes below 100 are cancelled, which takes
-    /// two remainders by a machine word per number. Values are exact and equal either way (`==` and `Hash` go by
+    /// of products, so only common factors made of primes below 100 are cancelled, using only
+    /// remainders by machine words. Values are exact and equal either way (`==` and `Hash` go by
     /// value); [`Quadratic::reduce`] always reaches lowest terms.
     fn normalize_many(values: &mut [Self]) {
         normalize_group(values);
@@ -437,9 +490,9 @@ impl<const D: i64> CommonDenominator for Quadratic<D> {
         self.den /= g;
     }
     fn divide_word(&mut self, g: u64) {
-        self.a /= g;
-        self.b /= g;
-        self.den /= g;
+        divide_exact_word(&mut self.a, g);
+        divide_exact_word(&mut self.b, g);
+        divide_exact_word(&mut self.den, g);
     }
     fn set_zero_den(&mut self, den: &BigInt) {
         self.den = den.clone();

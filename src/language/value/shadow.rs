@@ -21,6 +21,11 @@ fn shadow_bits(r: &Rational) -> u64 {
 }
 
 /// `a · b`, when it fits in [`SHADOW_BITS`]; integers without a gcd.
+/// Whether [`shadow_mul`] keeps the product of `a` and `b` (or of `a` and `1/b`).
+pub(super) fn fits_product(a: &Rational, b: &Rational) -> bool {
+    shadow_bits(a) + shadow_bits(b) <= SHADOW_BITS
+}
+
 pub(super) fn shadow_mul(a: &Rational, b: &Rational) -> Option<Rational> {
     if shadow_bits(a) + shadow_bits(b) > SHADOW_BITS {
         return None;

@@ -4,7 +4,9 @@ use super::ops::{Aligned, align};
 use super::union::union;
 use super::{Real, Repr, Tower};
 use crate::error::{Error, Result};
-use crate::scalar::fraction::{CommonDenominator, normalize_group, reduce_group};
+use crate::scalar::fraction::{
+    CommonDenominator, divide_exact_word, normalize_group, reduce_group,
+};
 use crate::scalar::{Field, Rational, Ring, Signed, Sqrt, ToF64};
 use num_bigint::BigInt;
 use num_traits::{One, Zero};
@@ -154,9 +156,9 @@ impl CommonDenominator for Real {
     fn divide_word(&mut self, g: u64) {
         if let Repr::Value { num, den, .. } = &mut self.repr {
             for c in num.iter_mut().filter(|c| !c.is_zero()) {
-                *c /= g;
+                divide_exact_word(c, g);
             }
-            *den /= g;
+            divide_exact_word(den, g);
         }
     }
     fn set_zero_den(&mut self, d: &BigInt) {
@@ -214,6 +216,17 @@ impl Ring for Real {
     }
     fn mul_ref(&self, rhs: &Self) -> Self {
         self * rhs
+    }
+    /// In ℚ and ℚ(√p), with the shared denominators of normalized quaternions, the products
+    /// are summed in place (no intermediate values); otherwise one product at a time.
+    fn sum_of_products(terms: &[(&Self, &Self, bool)]) -> Self {
+        super::ops::sum_of_products_quadratic(terms)
+            .unwrap_or_else(|| crate::scalar::fold_products(terms))
+    }
+    /// In ℚ and ℚ(√p), with one denominator per operand, the whole product is summed, reduced
+    /// and divided in machine words; otherwise the algebra's formula.
+    fn dual_quaternion_product(a: [&Self; 8], b: [&Self; 8]) -> Option<[Self; 8]> {
+        super::ops::dual_quaternion_product_quadratic(a, b)
     }
     fn describe(&self) -> String {
         self.describe_value()

@@ -1,0 +1,605 @@
+//! Sums of signed products of big integers, accumulated in place.
+//!
+//! A quaternion product's coefficient is a sum of four signed products (eight for the dual part
+//! of a dual-quaternion product). Computed with num-bigint's operators, every product and every
+//! partial sum is a new heap allocation; in a long chain one side is small (a motion) and the
+//! other large (the composite), so the allocations cost more than the arithmetic. An
+//! [`Accumulator`] instead adds each product straight into one buffer of 64-bit limbs, in two's
+//! complement modulo `2^(64·width)` (addition, subtraction and scaling are ring operations there,
+//! so the order and the signs of intermediate results do not matter), and the sum becomes a
+//! `BigInt` once, at the end. The width is chosen from the operands' sizes so that the true sum
+//! always fits; the result is then exact. The buffers are one per thread and reused, so a sum
+//! allocates only its result.
+
+use super::fraction;
+use num_bigint::{BigInt, BigUint, Sign};
+use num_traits::One;
+use std::cell::RefCell;
+
+/// A signed integer being summed, in two's complement over the limbs of a borrowed buffer.
+pub(crate) struct Accumulator<'s> {
+    limbs: &'s mut [u64],
+}
+
+/// The number of 64-bit limbs that hold, with a sign bit, any sum of `terms` products of
+/// integers of at most `bits_x` and `bits_y` bits, scaled by at most `scale_bits` bits.
+pub(crate) fn width_for(bits_x: u64, bits_y: u64, terms: usize, scale_bits: u64) -> usize {
+    let log_terms = u64::from(usize::BITS - terms.leading_zeros());
+    let bits = bits_x + bits_y + log_terms + scale_bits + 1;
+    usize::try_from(bits.div_ceil(64))
+        .unwrap_or(usize::MAX)
+        .max(1)
+}
+
+impl<'s> Accumulator<'s> {
+    /// Zero, over the limbs of `buffer` (which it clears).
+    pub(crate) fn over(buffer: &'s mut [u64]) -> Self {
+        buffer.fill(0);
+        Accumulator { limbs: buffer }
+    }
+
+    /// `self += x·y`, or `self −= x·y` when `subtract`.
+    pub(crate) fn add_product(&mut self, x: &BigInt, y: &BigInt, subtract: bool) {
+        let negative = match (x.sign(), y.sign()) {
+            (Sign::NoSign, _) | (_, Sign::NoSign) => return,
+            (sx, sy) => (sx == sy) == subtract,
+        };
+        let (xm, ym) = (x.magnitude(), y.magnitude());
+        // the shorter operand drives the outer loop
+        let (long, short) = if xm.bits() >= ym.bits() {
+            (xm, ym)
+        } else {
+            (ym, xm)
+        };
+        for (offset, d) in short.iter_u64_digits().enumerate() {
+            self.mac_digit(long, d, offset, negative);
+        }
+    }
+
+    /// `self ±= m·x·y` when one of `x`, `y` is a single limb whose product with `m` fits in
+    /// one (the usual case: a motion's small numbers); `false`, and nothing done, otherwise.
+    pub(crate) fn add_product_times(
+        &mut self,
+        x: &BigInt,
+        y: &BigInt,
+        m: u64,
+        subtract: bool,
+    ) -> bool {
+        let negative = match (x.sign(), y.sign()) {
+            (Sign::NoSign, _) | (_, Sign::NoSign) => return true,
+            (sx, sy) => (sx == sy) == subtract,
+        };
+        let (xm, ym) = (x.magnitude(), y.magnitude());
+        let (long, short) = if xm.bits() >= ym.bits() {
+            (xm, ym)
+        } else {
+            (ym, xm)
+        };
+        let mut digits = short.iter_u64_digits();
+        match (digits.next(), digits.next()) {
+            (Some(s), None) => match s.checked_mul(m) {
+                Some(sm) => {
+                    self.mac_digit(long, sm, 0, negative);
+                    true
+                }
+                None => false,
+            },
+            _ => false,
+        }
+    }
+
+    /// `self ±= long·d·2^(64·offset)` for one limb `d`.
+    fn mac_digit(&mut self, long: &BigUint, d: u64, offset: usize, negative: bool) {
+        if d == 0 {
+            return;
+        }
+        let acc = &mut self.limbs[offset..];
+        let d = u128::from(d);
+        let mut carry: u128 = 0;
+        let mut k = 0;
+        if negative {
+            // subtract the product limb by limb: borrow is 0 or 1, carry the product's high part
+            let mut borrow = false;
+            for x in long.iter_u64_digits() {
+                let p = u128::from(x) * d + carry;
+                carry = p >> 64;
+                let (r, b1) = acc[k].overflowing_sub(p as u64);
+                let (r, b2) = r.overflowing_sub(u64::from(borrow));
+                acc[k] = r;
+                borrow = b1 | b2;
+                k += 1;
+            }
+            let mut rest = carry + u128::from(borrow);
+            while rest != 0 && k < acc.len() {
+                let (r, b) = acc[k].overflowing_sub(rest as u64);
+                acc[k] = r;
+                rest = (rest >> 64) + u128::from(b);
+                k += 1;
+            }
+        } else {
+            for x in long.iter_u64_digits() {
+                let s = u128::from(x) * d + u128::from(acc[k]) + carry;
+                acc[k] = s as u64;
+                carry = s >> 64;
+                k += 1;
+            }
+            while carry != 0 && k < acc.len() {
+                let s = u128::from(acc[k]) + carry;
+                acc[k] = s as u64;
+                carry = s >> 64;
+                k += 1;
+            }
+        }
+    }
+
+    /// `self += other·m` for a machine integer `m ≥ 0`, modulo the width (the same for both).
+    pub(crate) fn add_scaled(&mut self, other: &Accumulator<'_>, m: u64) {
+        let m = u128::from(m);
+        let mut carry: u128 = 0;
+        for (a, &b) in self.limbs.iter_mut().zip(other.limbs.iter()) {
+            let s = u128::from(b) * m + u128::from(*a) + carry;
+            *a = s as u64;
+            carry = s >> 64;
+        }
+    }
+
+    /// Turns the sum into sign and magnitude in place: `(negative, number of limbs)`, the
+    /// magnitude being the limbs up to that number.
+    pub(crate) fn to_magnitude(&mut self) -> (bool, usize) {
+        let mag = &mut *self.limbs;
+        let negative = mag.last().is_some_and(|top| top >> 63 == 1);
+        if negative {
+            // two's complement: invert and add one
+            let mut carry = true;
+            for l in mag.iter_mut() {
+                let (r, c) = (!*l).overflowing_add(u64::from(carry));
+                *l = r;
+                carry = c;
+            }
+        }
+        let len = mag.iter().rposition(|&l| l != 0).map_or(0, |i| i + 1);
+        (negative, len)
+    }
+
+    /// The sum as a `BigInt`; `halves` is scratch space. (The limbs are left as
+    /// [`Self::to_magnitude`] leaves them.)
+    pub(crate) fn to_bigint(&mut self, halves: &mut Vec<u32>) -> BigInt {
+        let (negative, len) = self.to_magnitude();
+        from_magnitude(negative, &self.limbs[..len], halves)
+    }
+}
+
+/// The per-thread buffers of [`quadratic_sum`]: limbs, and 32-bit digits for the results.
+struct Scratch {
+    limbs: Vec<u64>,
+    halves: Vec<u32>,
+}
+
+thread_local! {
+    static SCRATCH: RefCell<Scratch> = const {
+        RefCell::new(Scratch {
+            limbs: Vec::new(),
+            halves: Vec::new(),
+        })
+    };
+}
+
+/// `Σ ±(x · y)` for `n` terms `x = x₀ + x₁g`, `y = y₀ + y₁g` with `g² = d` (a quadratic
+/// field's numerators, or `x₁ = y₁ = 0` for rationals): the two numerators
+/// `(Σ ±(x₀y₀ + d·x₁y₁), Σ ±(x₀y₁ + x₁y₀))`, each summed in one [`Accumulator`].
+/// `term(i)` gives `([x₀, x₁], [y₀, y₁], subtract)`.
+pub(crate) fn quadratic_sum<'a>(
+    n: usize,
+    term: impl Fn(usize) -> ([&'a BigInt; 2], [&'a BigInt; 2], bool),
+    d: u64,
+) -> (BigInt, BigInt) {
+    let (mut bx, mut by) = (0, 0);
+    for i in 0..n {
+        let (x, y, _) = term(i);
+        bx = bx.max(x[0].bits()).max(x[1].bits());
+        by = by.max(y[0].bits()).max(y[1].bits());
+    }
+    let d_bits = u64::from(u64::BITS - d.leading_zeros());
+    let width = width_for(bx, by, 2 * n, d_bits);
+    let sum = |scratch: &mut Scratch| {
+        scratch.limbs.resize(3 * width, 0);
+        let (a, rest) = scratch.limbs.split_at_mut(width);
+        let (ad, b) = rest.split_at_mut(width);
+        let (mut a, mut ad, mut b) = (
+            Accumulator::over(a),
+            Accumulator::over(ad),
+            Accumulator::over(b),
+        );
+        for i in 0..n {
+            let ([x0, x1], [y0, y1], neg) = term(i);
+            a.add_product(x0, y0, neg);
+            ad.add_product(x1, y1, neg);
+            b.add_product(x0, y1, neg);
+            b.add_product(x1, y0, neg);
+        }
+        a.add_scaled(&ad, d);
+        let halves = &mut scratch.halves;
+        (a.to_bigint(halves), b.to_bigint(halves))
+    };
+    SCRATCH.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut scratch) => sum(&mut scratch),
+        // never in practice (nothing here calls back into a sum); a fresh buffer is as exact
+        Err(_) => sum(&mut Scratch {
+            limbs: Vec::new(),
+            halves: Vec::new(),
+        }),
+    })
+}
+
+/// One coefficient's numerators `x₀ + x₁g` (see [`quadratic_sum`]).
+pub(crate) type Pair<'a> = [&'a BigInt; 2];
+
+/// The Hamilton product's terms: for each coefficient `w, x, y, z` of `p·q`, the four
+/// `(index into p, index into q, subtract)`.
+const HAMILTON: [[(usize, usize, bool); 4]; 4] = [
+    [(0, 0, false), (1, 1, true), (2, 2, true), (3, 3, true)],
+    [(0, 1, false), (1, 0, false), (2, 3, false), (3, 2, true)],
+    [(0, 2, false), (1, 3, true), (2, 0, false), (3, 1, false)],
+    [(0, 3, false), (1, 2, false), (2, 1, true), (3, 0, false)],
+];
+
+/// The product of two dual quaternions `(r₁ + εd₁)(r₂ + εd₂) = r₁r₂ + ε(r₁d₂ + d₁r₂)` over a
+/// field of degree ≤ 2 (`g² = d`; `d = 0` for ℚ), each given by its eight coefficients'
+/// numerators over one shared denominator (`da`, `db`): the eight numerator pairs of the product
+/// over one denominator, with the common factors cancelled that
+/// [`normalize_group`](super::fraction::normalize_group) cancels.
+///
+/// Everything happens in one buffer of limbs: the sixteen sums, the remainders that find the
+/// common factors and the exact divisions by them; big integers are made once, at the end.
+pub(crate) fn dual_quaternion_product(
+    a: &[Pair<'_>; 8],
+    da: &BigInt,
+    b: &[Pair<'_>; 8],
+    db: &BigInt,
+    d: u64,
+) -> ([[BigInt; 2]; 8], BigInt) {
+    let bits = |v: &[Pair<'_>; 8]| {
+        v.iter()
+            .map(|[x0, x1]| x0.bits().max(x1.bits()))
+            .max()
+            .unwrap_or(0)
+    };
+    let d_bits = u64::from(u64::BITS - d.leading_zeros());
+    let width = width_for(bits(a), bits(b), 16, d_bits);
+    let run = |scratch: &mut Scratch| {
+        scratch.limbs.resize(24 * width, 0);
+        let mut signs = [false; 16];
+        let mut lens = [0usize; 16];
+        for (c, chunk) in scratch.limbs.chunks_exact_mut(3 * width).enumerate() {
+            let (ra, rest) = chunk.split_at_mut(width);
+            let (rad, rb) = rest.split_at_mut(width);
+            let (mut sa, mut sad, mut sb) = (
+                Accumulator::over(ra),
+                Accumulator::over(rad),
+                Accumulator::over(rb),
+            );
+            // the real part from r₁r₂; the dual part from r₁d₂ and d₁r₂
+            let parts: &[(usize, usize)] = if c < 4 { &[(0, 0)] } else { &[(0, 4), (4, 0)] };
+            let mut scaled = false;
+            for &(pa, pb) in parts {
+                for &(i, j, neg) in &HAMILTON[c % 4] {
+                    let ([x0, x1], [y0, y1]) = (a[pa + i], b[pb + j]);
+                    sa.add_product(x0, y0, neg);
+                    // d·x₁y₁ straight into the first sum when d·(the short factor) is one limb
+                    if !sa.add_product_times(x1, y1, d, neg) {
+                        sad.add_product(x1, y1, neg);
+                        scaled = true;
+                    }
+                    sb.add_product(x0, y1, neg);
+                    sb.add_product(x1, y0, neg);
+                }
+            }
+            if scaled {
+                sa.add_scaled(&sad, d);
+            }
+            (signs[2 * c], lens[2 * c]) = sa.to_magnitude();
+            (signs[2 * c + 1], lens[2 * c + 1]) = sb.to_magnitude();
+        }
+        let mut den = if da.is_one() {
+            db.clone()
+        } else if db.is_one() {
+            da.clone()
+        } else {
+            da * db
+        };
+        let limbs = &mut scratch.limbs;
+        match u64::try_from(&den) {
+            Ok(1) => {}
+            Ok(small) => {
+                let g = gcd_with(small, limbs, &lens, width);
+                if g > 1 {
+                    divide_all(g, limbs, &mut lens, width, &mut den);
+                }
+            }
+            Err(_) => {
+                for modulus in fraction::SMALL_PRIME_PRODUCTS {
+                    loop {
+                        let g = fraction::gcd_u64(modulus, fraction::rem_u64(&den, modulus));
+                        let g = gcd_with(g, limbs, &lens, width);
+                        if g == 1 {
+                            break;
+                        }
+                        divide_all(g, limbs, &mut lens, width, &mut den);
+                    }
+                }
+            }
+        }
+        let halves = &mut scratch.halves;
+        let out: [[BigInt; 2]; 8] = std::array::from_fn(|c| {
+            std::array::from_fn(|h| {
+                let k = 2 * c + h;
+                let at = start(k, width);
+                from_magnitude(signs[k], &limbs[at..at + lens[k]], halves)
+            })
+        });
+        (out, den)
+    };
+    SCRATCH.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut scratch) => run(&mut scratch),
+        Err(_) => run(&mut Scratch {
+            limbs: Vec::new(),
+            halves: Vec::new(),
+        }),
+    })
+}
+
+/// Where numerator `k` (coefficient `k / 2`, part `k % 2`) of [`dual_quaternion_product`]
+/// starts in its buffer: each coefficient has three sums of `width` limbs (`x₀`-part,
+/// `d·x₁`-part, `x₁`-part), the first and the third being its two numerators.
+fn start(k: usize, width: usize) -> usize {
+    (k / 2) * 3 * width + if k % 2 == 0 { 0 } else { 2 * width }
+}
+
+/// `gcd(g, every non-zero numerator)`, stopping at 1.
+fn gcd_with(mut g: u64, limbs: &[u64], lens: &[usize; 16], width: usize) -> u64 {
+    for (k, &len) in lens.iter().enumerate() {
+        if g == 1 {
+            break;
+        }
+        if len > 0 {
+            let at = start(k, width);
+            g = fraction::gcd_u64(g, rem_limbs(&limbs[at..at + len], g));
+        }
+    }
+    g
+}
+
+/// Divides every numerator and the denominator by their common factor `g`.
+fn divide_all(g: u64, limbs: &mut [u64], lens: &mut [usize; 16], width: usize, den: &mut BigInt) {
+    for (k, len) in lens.iter_mut().enumerate() {
+        let at = start(k, width);
+        divide_exact_limbs(&mut limbs[at..at + *len], g);
+        while *len > 0 && limbs[at + *len - 1] == 0 {
+            *len -= 1;
+        }
+    }
+    fraction::divide_exact_word(den, g);
+}
+
+/// `n mod m` for a magnitude in limbs (least significant first), `m > 0`.
+fn rem_limbs(n: &[u64], m: u64) -> u64 {
+    if let Some(hm) = fraction::HalfWordModulus::new(m) {
+        return hm.rem_digits(n.iter().copied());
+    }
+    let m = u128::from(m);
+    n.iter()
+        .rev()
+        .fold(0u128, |r, &l| ((r << 64) | u128::from(l)) % m) as u64
+}
+
+/// `n /= g` in place for a magnitude in limbs that `g > 0` divides exactly: the power of two
+/// by a shift, the odd part by multiplying with its inverse modulo 2⁶⁴ from the lowest limb up
+/// (exact division needs no division instruction).
+fn divide_exact_limbs(n: &mut [u64], g: u64) {
+    let shift = g.trailing_zeros();
+    let odd = g >> shift;
+    if shift > 0 {
+        for i in 0..n.len() {
+            let high = n.get(i + 1).copied().unwrap_or(0);
+            n[i] = (n[i] >> shift) | (high << (64 - shift));
+        }
+    }
+    if odd > 1 {
+        // the inverse of `odd` modulo 2⁶⁴ by Newton's iteration (each step doubles the bits)
+        let mut inv = odd;
+        for _ in 0..5 {
+            inv = inv.wrapping_mul(2u64.wrapping_sub(odd.wrapping_mul(inv)));
+        }
+        let mut carry = 0u64;
+        for l in n.iter_mut() {
+            let (s, borrow) = l.overflowing_sub(carry);
+            let q = s.wrapping_mul(inv);
+            *l = q;
+            carry = ((u128::from(q) * u128::from(odd)) >> 64) as u64 + u64::from(borrow);
+        }
+    }
+}
+
+/// The `BigInt` of sign `negative` and magnitude `mag` (limbs, no high zero limbs).
+fn from_magnitude(negative: bool, mag: &[u64], halves: &mut Vec<u32>) -> BigInt {
+    let sign = match (mag.is_empty(), negative) {
+        (true, _) => return BigInt::ZERO,
+        (false, true) => Sign::Minus,
+        (false, false) => Sign::Plus,
+    };
+    let magnitude = if let [one] = *mag {
+        BigUint::from(one)
+    } else {
+        // num-bigint builds from 32-bit digits (one allocation, the result's)
+        halves.clear();
+        halves.extend(mag.iter().flat_map(|&l| [l as u32, (l >> 32) as u32]));
+        BigUint::from_slice(halves)
+    };
+    BigInt::from_biguint(sign, magnitude)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use num_traits::Zero;
+
+    fn big(s: &str) -> BigInt {
+        s.parse().unwrap()
+    }
+
+    fn values() -> Vec<BigInt> {
+        vec![
+            big("123456789012345678901234567890123"),
+            big("-98765432109876543210"),
+            big("18446744073709551615"),
+            big("-1"),
+            big("0"),
+            big("340282366920938463463374607431768211457"),
+            (BigInt::from(1) << 700u32) - BigInt::from(12345),
+            BigInt::from(1) - (BigInt::from(3) << 400u32),
+        ]
+    }
+
+    #[test]
+    fn signed_sums_of_products_are_exact() {
+        let xs = values();
+        let mut halves = Vec::new();
+        for (i, a) in xs.iter().enumerate() {
+            for (j, b) in xs.iter().enumerate() {
+                let c = &xs[(i + j) % xs.len()];
+                for subtract in [false, true] {
+                    let want = a * b + if subtract { -(b * c) } else { b * c } - a * a;
+                    let bits = a.bits().max(b.bits()).max(c.bits());
+                    let mut buffer = vec![7; width_for(bits, bits, 3, 0)];
+                    let mut acc = Accumulator::over(&mut buffer);
+                    acc.add_product(a, b, false);
+                    acc.add_product(b, c, subtract);
+                    acc.add_product(a, a, true);
+                    assert_eq!(acc.to_bigint(&mut halves), want, "{a} {b} {c}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn scaled_sums_and_zero() {
+        let a = big("-340282366920938463463374607431768211457");
+        let b = big("98765432109876543210");
+        let (mut s, mut t) = (vec![0; 5], vec![0; 5]);
+        let (mut acc, mut d) = (Accumulator::over(&mut s), Accumulator::over(&mut t));
+        acc.add_product(&a, &b, true);
+        d.add_product(&b, &b, false);
+        acc.add_scaled(&d, 3);
+        let mut halves = Vec::new();
+        assert_eq!(acc.to_bigint(&mut halves), -(&a * &b) + 3 * (&b * &b));
+        let mut u = vec![0; 3];
+        let mut z = Accumulator::over(&mut u);
+        z.add_product(&a, &BigInt::from(1), false);
+        z.add_product(&a, &BigInt::from(1), true);
+        assert!(z.to_bigint(&mut halves).is_zero());
+    }
+
+    #[test]
+    fn quadratic_sums_match_the_operators() {
+        let xs = values();
+        let n = xs.len();
+        for d in [0, 2, 3, 1_000_003] {
+            let term = |i: usize| {
+                (
+                    [&xs[i], &xs[(i + 1) % n]],
+                    [&xs[(i + 3) % n], &xs[(i + 5) % n]],
+                    i % 3 == 1,
+                )
+            };
+            let (mut a, mut b) = (BigInt::zero(), BigInt::zero());
+            for i in 0..n {
+                let ([x0, x1], [y0, y1], neg) = term(i);
+                let (pa, pb) = (x0 * y0 + x1 * y1 * d, x0 * y1 + x1 * y0);
+                if neg {
+                    a -= pa;
+                    b -= pb;
+                } else {
+                    a += pa;
+                    b += pb;
+                }
+            }
+            assert_eq!(quadratic_sum(n, term, d), (a, b), "d = {d}");
+        }
+    }
+
+    /// The reference: the product's sixteen numerators over `da·db` with the operators.
+    fn reference(a: &[[BigInt; 2]; 8], b: &[[BigInt; 2]; 8], d: u64) -> Vec<BigInt> {
+        let mut out = Vec::new();
+        for c in 0..8 {
+            let parts: &[(usize, usize)] = if c < 4 { &[(0, 0)] } else { &[(0, 4), (4, 0)] };
+            let (mut p, mut q) = (BigInt::zero(), BigInt::zero());
+            for &(pa, pb) in parts {
+                for &(i, j, neg) in &HAMILTON[c % 4] {
+                    let ([x0, x1], [y0, y1]) = (&a[pa + i], &b[pb + j]);
+                    let (s, t) = (x0 * y0 + x1 * y1 * d, x0 * y1 + x1 * y0);
+                    if neg {
+                        p -= s;
+                        q -= t;
+                    } else {
+                        p += s;
+                        q += t;
+                    }
+                }
+            }
+            out.extend([p, q]);
+        }
+        out
+    }
+
+    fn refs(v: &[[BigInt; 2]; 8]) -> [Pair<'_>; 8] {
+        std::array::from_fn(|c| [&v[c][0], &v[c][1]])
+    }
+
+    #[test]
+    fn dual_quaternion_products_are_the_formula_reduced() {
+        let xs = values();
+        let pick = |k: usize| -> [[BigInt; 2]; 8] {
+            std::array::from_fn(|c| [xs[(c + k) % 8].clone(), xs[(3 * c + k + 1) % 8].clone()])
+        };
+        let small = |k: i64| -> [[BigInt; 2]; 8] {
+            std::array::from_fn(|c| {
+                [
+                    BigInt::from(6 * (c as i64 - k)),
+                    BigInt::from(12 - 2 * c as i64),
+                ]
+            })
+        };
+        let dens = [
+            BigInt::from(1),
+            BigInt::from(6),
+            BigInt::from(2 * 3 * 7 * 97),
+            (BigInt::from(2 * 3 * 5) << 200u32) * 89,
+        ];
+        for d in [0, 3, 7] {
+            for (a, b) in [
+                (pick(0), pick(3)),
+                (small(2), small(5)),
+                (pick(1), small(1)),
+            ] {
+                for da in &dens {
+                    for db in &dens {
+                        let (nums, den) = dual_quaternion_product(&refs(&a), da, &refs(&b), db, d);
+                        let want = reference(&a, &b, d);
+                        let full = da * db;
+                        for (k, w) in want.iter().enumerate() {
+                            // the same value: nums[k]/den = want[k]/(da·db)
+                            assert_eq!(&nums[k / 2][k % 2] * &full, w * &den, "d = {d}, k = {k}");
+                        }
+                        if let Ok(small_den) = u64::try_from(&den) {
+                            // lowest terms while the denominator fits in a word
+                            let g = nums.iter().flatten().fold(BigInt::from(small_den), |g, n| {
+                                num_integer::Integer::gcd(&g, n)
+                            });
+                            assert_eq!(g, BigInt::from(1), "d = {d}: {den}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

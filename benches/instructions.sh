@@ -28,12 +28,16 @@ for n in 10 100 1000; do
   reps=$((n == 1000 ? 1 : 10))
   per_run "chain-$n-q3" "$reps"
   per_run "chain-$n-real" "$reps"
+  per_run "run-chain-$n-q3" "$reps"
+  per_run "run-chain-$n-real" "$reps"
 done
-# the generated scripts are written by `cargo bench --bench speed` (they live in target/tmp)
+# the generated scripts are written by `cargo bench --bench speed` (they live in target/tmp;
+# `cargo bench --bench speed -- none` writes and checks them without timing anything)
 for n in 10 100 1000; do
-  script=target/tmp/chain-$n.dq
-  if [ -f "$script" ]; then
-    echo "exactdq run chain-$n.dq --format json: $(count target/release/exactdq run "$script" --format json) instructions (whole process)"
-  fi
+  for script in target/tmp/chain-$n.dq target/tmp/chain-$n-expression.dq; do
+    if [ -f "$script" ]; then
+      echo "exactdq run $(basename "$script") --format json: $(count target/release/exactdq run "$script" --format json) instructions (whole process)"
+    fi
+  done
 done
 rm -rf "$out"

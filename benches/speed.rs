@@ -18,7 +18,8 @@
 //! exits, doing nothing else, for `valgrind --tool=callgrind`: the count for one run is
 //! `(Ir(N) − Ir(0)) / N`, which does not depend on the machine's load. `WHAT` is one of
 //! `product-q3`, `product-real`, `chain-{10,100,1000}-q3`, `chain-{10,100,1000}-real` (compose
-//! only). `benches/instructions.sh` runs them all.
+//! only), `run-chain-{10,100,1000}-{q3,real}` (load+build+compose+apply from the file).
+//! `benches/instructions.sh` runs them all.
 
 #[path = "../tests/support/workload.rs"]
 mod workload;
@@ -76,18 +77,36 @@ fn text(r: &Rational) -> String {
 /// on the left, as [`workload::compose_all`]), and the moved point.
 fn script(w: &workload::Workload) -> String {
     let mut s = String::new();
-    let vec3 = |v: &[Rational; 3]| format!("({}, {}, {})", text(&v[0]), text(&v[1]), text(&v[2]));
     for (i, m) in w.motions.iter().enumerate() {
-        let rhs = match m {
-            workload::Motion::Rotation { angle, axis } => {
-                format!("rotation({}, {}*pi/{})", vec3(axis), angle.0, angle.1)
-            }
-            workload::Motion::Translation(v) => format!("translation({})", vec3(v)),
-        };
-        s.push_str(&format!("let d{i} = {rhs}\n"));
+        s.push_str(&format!("let d{i} = {}\n", motion_text(m)));
     }
     s.push_str(&format!("print {}\n", product_and_point(w)));
     s
+}
+
+/// The workload as one `exactdq run` statement: `print transform(D999 * … * D0, (x, y, z))` with
+/// every motion written out in place (no `let`, so the JSON output has one entry).
+fn expression_script(w: &workload::Workload) -> String {
+    let factors: Vec<String> = w.motions.iter().rev().map(motion_text).collect();
+    let p = &w.point;
+    format!(
+        "print transform({}, ({}, {}, {}))\n",
+        factors.join(" * "),
+        text(&p[0]),
+        text(&p[1]),
+        text(&p[2])
+    )
+}
+
+/// One motion as the language writes it.
+fn motion_text(m: &workload::Motion) -> String {
+    let vec3 = |v: &[Rational; 3]| format!("({}, {}, {})", text(&v[0]), text(&v[1]), text(&v[2]));
+    match m {
+        workload::Motion::Rotation { angle, axis } => {
+            format!("rotation({}, {}*pi/{})", vec3(axis), angle.0, angle.1)
+        }
+        workload::Motion::Translation(v) => format!("translation({})", vec3(v)),
+    }
 }
 
 /// `transform(d999 * … * d0, (x, y, z))`: the composite (later motions on the left, as
@@ -107,11 +126,10 @@ fn product_and_point(w: &workload::Workload) -> String {
     )
 }
 
-/// The script for `w` followed by `extra`, written under the bench's scratch folder.
-fn script_file(w: &workload::Workload, extra: &str) -> PathBuf {
-    let tag = if extra.is_empty() { "" } else { "-check" };
+/// `text` written to `<name><tag>.dq` under the bench's scratch folder.
+fn script_file(w: &workload::Workload, tag: &str, text: &str) -> PathBuf {
     let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("{}{tag}.dq", w.name));
-    std::fs::write(&path, script(w) + extra).expect("write the chain script");
+    std::fs::write(&path, text).expect("write the chain script");
     path
 }
 
@@ -139,7 +157,8 @@ fn bench_chain(c: &mut Criterion, name: &str) {
 
     // the CLI: the same script with a claim that its point is the expected one
     let exactdq = env!("CARGO_BIN_EXE_exactdq");
-    let file = script_file(&w, "");
+    let file = script_file(&w, "", &script(&w));
+    let expr_file = script_file(&w, "-expression", &expression_script(&w));
     let want = expected
         .point
         .iter()
@@ -147,12 +166,25 @@ fn bench_chain(c: &mut Criterion, name: &str) {
         .collect::<Vec<_>>()
         .join(", ");
     let claim = format!("claim {} = ({want})\n", product_and_point(&w));
-    let check = script_file(&w, &claim);
+    let check = script_file(&w, "-check", &(script(&w) + &claim));
     let out = run(Command::new(exactdq).arg("run").arg(&check));
     assert!(
-        out.contains("1 claim: 1 holds") || out.contains("✓"),
+        out.contains("1 claim: 1 holds"),
         "{name}: the CLI's claim:\n{out}"
     );
+    // the expression prints the same point as the script with `let`s
+    let last = |o: String| o.lines().last().unwrap_or("").to_string();
+    assert_eq!(
+        last(run(Command::new(exactdq).arg("run").arg(&expr_file))),
+        last(run(Command::new(exactdq).arg("run").arg(&file))),
+        "{name}: expression and script"
+    );
+    let expr_json = [
+        "run",
+        expr_file.to_str().expect("a UTF-8 path"),
+        "--format",
+        "json",
+    ];
     let json = [
         "run",
         file.to_str().expect("a UTF-8 path"),
@@ -179,8 +211,17 @@ fn bench_chain(c: &mut Criterion, name: &str) {
             workload::run::<Q3>(&w).expect("runs")
         })
     });
+    g.bench_function("load+build+compose+apply/Real", |b| {
+        b.iter(|| {
+            let w = workload::load(black_box(name)).expect("loads");
+            workload::run::<Real>(&w).expect("runs")
+        })
+    });
     g.bench_function("exactdq-run", |b| {
         b.iter(|| run(Command::new(exactdq).args(json)))
+    });
+    g.bench_function("exactdq-run-expression", |b| {
+        b.iter(|| run(Command::new(exactdq).args(expr_json)))
     });
     g.finish();
 }
@@ -208,6 +249,21 @@ fn instructions(what: &str, n: usize) {
                 }
             }
             _ => panic!("unknown product {what}"),
+        }
+        return;
+    }
+    if let Some(rest) = what.strip_prefix("run-") {
+        // load+build+compose+apply from the file
+        let (name, scalar) = rest
+            .rsplit_once('-')
+            .expect("run-chain-N-q3 or run-chain-N-real");
+        for _ in 0..n {
+            let w = workload::load(name).unwrap_or_else(|e| panic!("{e}"));
+            match scalar {
+                "q3" => drop(black_box(workload::run::<Q3>(&w))),
+                "real" => drop(black_box(workload::run::<Real>(&w))),
+                _ => panic!("unknown scalar in {what}"),
+            }
         }
         return;
     }

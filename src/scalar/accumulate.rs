@@ -265,7 +265,11 @@ pub(crate) fn dual_quaternion_product(
             .unwrap_or(0)
     };
     let d_bits = u64::from(u64::BITS - d.leading_zeros());
-    let width = width_for(bits(a), bits(b), 16, d_bits);
+    let (bits_a, bits_b) = (bits(a), bits(b));
+    if let Some(done) = small_product(a, da, b, db, d, bits_a + bits_b + d_bits) {
+        return done;
+    }
+    let width = width_for(bits_a, bits_b, 16, d_bits);
     let run = |scratch: &mut Scratch| {
         scratch.limbs.resize(24 * width, 0);
         let mut signs = [false; 16];
@@ -346,6 +350,69 @@ pub(crate) fn dual_quaternion_product(
             halves: Vec::new(),
         }),
     })
+}
+
+/// [`dual_quaternion_product`] in machine words, for the everyday case of small values (the
+/// paper's motions): every numerator in an `i64`, the sums (`bits` bounds a product's size) in
+/// an `i128`, both denominators and their product in a `u64`, so the result is reduced to
+/// lowest terms with a gcd of machine words, as `normalize_group` does for such denominators.
+/// `None` when the values are larger.
+fn small_product(
+    a: &[Pair<'_>; 8],
+    da: &BigInt,
+    b: &[Pair<'_>; 8],
+    db: &BigInt,
+    d: u64,
+    bits: u64,
+) -> Option<([[BigInt; 2]; 8], BigInt)> {
+    // 16 products of at most `bits` bits and a sign fit in 127 bits
+    if bits > 121 {
+        return None;
+    }
+    let den = u64::try_from(da)
+        .ok()?
+        .checked_mul(u64::try_from(db).ok()?)?;
+    let word = |v: &[Pair<'_>; 8]| -> Option<[[i128; 2]; 8]> {
+        let mut out = [[0i128; 2]; 8];
+        for (o, [x0, x1]) in out.iter_mut().zip(v) {
+            *o = [
+                i64::try_from(*x0).ok()?.into(),
+                i64::try_from(*x1).ok()?.into(),
+            ];
+        }
+        Some(out)
+    };
+    let (a, b) = (word(a)?, word(b)?);
+    let d = i128::from(d);
+    let mut nums = [[0i128; 2]; 8];
+    for (c, num) in nums.iter_mut().enumerate() {
+        let parts: &[(usize, usize)] = if c < 4 { &[(0, 0)] } else { &[(0, 4), (4, 0)] };
+        for &(pa, pb) in parts {
+            for &(i, j, neg) in &HAMILTON[c % 4] {
+                let ([x0, x1], [y0, y1]) = (a[pa + i], b[pb + j]);
+                let (p, q) = (x0 * y0 + d * (x1 * y1), x0 * y1 + x1 * y0);
+                if neg {
+                    num[0] -= p;
+                    num[1] -= q;
+                } else {
+                    num[0] += p;
+                    num[1] += q;
+                }
+            }
+        }
+    }
+    let mut g = den;
+    for n in nums.iter().flatten() {
+        if g == 1 {
+            break;
+        }
+        if *n != 0 {
+            g = fraction::gcd_u64(g, (n.unsigned_abs() % u128::from(g)) as u64);
+        }
+    }
+    let g = i128::from(g);
+    let out = nums.map(|pair| pair.map(|n| BigInt::from(n / g)));
+    Some((out, BigInt::from(den / g as u64)))
 }
 
 /// Where numerator `k` (coefficient `k / 2`, part `k % 2`) of [`dual_quaternion_product`]

@@ -5,6 +5,7 @@ mod derivation;
 mod errors;
 mod fuzz_language;
 mod generators;
+mod install;
 mod json_names;
 mod language;
 mod language_limits;

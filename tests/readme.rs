@@ -4,7 +4,7 @@
 
 use crate::verify::exactdq_with_input;
 
-fn readme() -> String {
+pub(crate) fn readme() -> String {
     std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
         .expect("read README.md")
 }
@@ -31,10 +31,19 @@ fn words(line: &str) -> Vec<String> {
     out
 }
 
-#[test]
-fn every_shell_example_prints_what_the_readme_shows() {
+/// One `$ exactdq …` example of the README: the command line after `exactdq`, its words, and
+/// the lines the README shows after it.
+pub(crate) struct ShellExample {
+    pub(crate) command: String,
+    pub(crate) args: Vec<String>,
+    pub(crate) expected: String,
+}
+
+/// Every `$ exactdq …` line in the README's code blocks, with the output shown under it (up to
+/// the next `$ ` line or the end of the block).
+pub(crate) fn shell_examples() -> Vec<ShellExample> {
     let text = readme();
-    let mut checked = 0;
+    let mut out = Vec::new();
     for block in text.split("```").skip(1).step_by(2) {
         let lines: Vec<&str> = block.lines().skip(1).collect();
         let mut i = 0;
@@ -48,20 +57,36 @@ fn every_shell_example_prints_what_the_readme_shows() {
                 .take_while(|l| !l.starts_with("$ "))
                 .copied()
                 .collect();
-            let args = words(cmd);
-            let args: Vec<&str> = args.iter().map(String::as_str).collect();
-            let (_, stdout, stderr) = exactdq_with_input(&args, "");
-            let got = format!("{stdout}{stderr}");
-            assert_eq!(
-                got.trim_end(),
-                expected.join("\n").trim_end(),
-                "`exactdq {cmd}`"
-            );
-            checked += 1;
+            out.push(ShellExample {
+                command: cmd.to_owned(),
+                args: words(cmd),
+                expected: expected.join("\n").trim_end().to_owned(),
+            });
             i += 1 + expected.len();
         }
     }
-    assert!(checked >= 5, "only {checked} examples found");
+    out
+}
+
+#[test]
+fn every_shell_example_prints_what_the_readme_shows() {
+    let examples = shell_examples();
+    for example in &examples {
+        let args: Vec<&str> = example.args.iter().map(String::as_str).collect();
+        let (_, stdout, stderr) = exactdq_with_input(&args, "");
+        let got = format!("{stdout}{stderr}");
+        assert_eq!(
+            got.trim_end(),
+            example.expected,
+            "`exactdq {}`",
+            example.command
+        );
+    }
+    assert!(
+        examples.len() >= 5,
+        "only {} examples found",
+        examples.len()
+    );
 }
 
 #[test]

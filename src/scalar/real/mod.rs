@@ -171,7 +171,7 @@ pub enum BottomKind {
 
 /// What the primitive element γ of a compositum ℚ(θ_a, θ_b) is made of: γ = θ_a + k·θ_b, for
 /// the generators of the two bottoms it combines (`None` for a user's own root), and the
-/// bottoms known to lie in ℚ(γ) with their exact embeddings ([`Subfields`]).
+/// bottoms known to lie in ℚ(γ) with their exact embeddings (`Subfields`).
 ///
 /// It describes the field and does not identify it (the minimal polynomial and the root index
 /// do), so any two compare equal: equal fields stay equal whatever they were built from.

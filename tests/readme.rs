@@ -108,3 +108,85 @@ fn the_json_example_is_what_run_prints() {
     assert_eq!((code, stderr.as_str()), (0, ""));
     assert_eq!(stdout, json);
 }
+
+/// Checks a README output block against the real output: the block's lines are the real lines,
+/// in order and consecutive, except where a line `…` stands alone — it stands for one or more
+/// lines the README cut (at the start, between two shown lines, or at the end). A block with no
+/// `…` is the whole output.
+pub(crate) fn shown_with_cuts(shown: &str, real: &str) -> Result<(), String> {
+    let real: Vec<&str> = real.trim_end().lines().collect();
+    let shown: Vec<&str> = shown.trim_end().lines().collect();
+    // segments of consecutive shown lines, and whether a cut comes before each
+    let mut segments: Vec<(bool, Vec<&str>)> = vec![(false, Vec::new())];
+    for line in &shown {
+        if *line == "…" {
+            segments.push((true, Vec::new()));
+        } else if let Some(last) = segments.last_mut() {
+            last.1.push(line);
+        }
+    }
+    let cut_at_end = segments.last().is_some_and(|(_, s)| s.is_empty()) && segments.len() > 1;
+    let mut at = 0;
+    for (cut_before, lines) in &segments {
+        if lines.is_empty() {
+            continue;
+        }
+        let found = (at..=real.len().saturating_sub(lines.len()))
+            .find(|&i| real[i..i + lines.len()] == lines[..])
+            .ok_or_else(|| {
+                format!(
+                    "the README shows lines the output does not have here (from line {}):\n{}",
+                    at + 1,
+                    lines.join("\n")
+                )
+            })?;
+        if found > at && !cut_before {
+            return Err(format!(
+                "the README leaves out {} line(s) before `{}` without marking the cut with …",
+                found - at,
+                lines[0]
+            ));
+        }
+        if found == at && *cut_before && at > 0 {
+            return Err(format!(
+                "a … marks a cut before `{}` where nothing is cut",
+                lines[0]
+            ));
+        }
+        at = found + lines.len();
+    }
+    if at < real.len() && !cut_at_end {
+        return Err(format!(
+            "the README leaves out the last {} line(s) without a … (from `{}`)",
+            real.len() - at,
+            real[at]
+        ));
+    }
+    Ok(())
+}
+
+#[test]
+fn output_cuts_must_be_marked() {
+    let real = "a\nb\nc\nd";
+    assert_eq!(shown_with_cuts("a\nb\nc\nd", real), Ok(()));
+    assert_eq!(shown_with_cuts("a\n…\nd", real), Ok(()));
+    assert_eq!(shown_with_cuts("…\nc\nd", real), Ok(()));
+    assert_eq!(shown_with_cuts("a\nb\n…", real), Ok(()));
+    assert!(
+        shown_with_cuts("a\nd", real).is_err(),
+        "a silent cut in the middle"
+    );
+    assert!(
+        shown_with_cuts("c\nd", real).is_err(),
+        "a silent cut at the start"
+    );
+    assert!(
+        shown_with_cuts("a\nb", real).is_err(),
+        "a silent cut at the end"
+    );
+    assert!(
+        shown_with_cuts("a\nx\nd", real).is_err(),
+        "a line that is not there"
+    );
+    assert!(shown_with_cuts("b\na", real).is_err(), "out of order");
+}

@@ -194,12 +194,8 @@ fn the_readme_shows_the_real_output() {
     let (code, stdout, _) =
         exactdq_with_input(&["verify", "examples/paper-example-1.tex", "--steps"], "");
     assert_eq!(code, 0);
-    let mut real = stdout.lines();
-    for line in shown.lines().filter(|l| *l != "…") {
-        assert!(
-            real.any(|r| r == line),
-            "the README shows a line the main job does not print (in this order):\n{line}\n---\n{stdout}"
-        );
+    if let Err(e) = crate::readme::shown_with_cuts(shown, &stdout) {
+        panic!("{e}\n---\n{stdout}");
     }
 }
 

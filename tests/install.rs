@@ -159,7 +159,7 @@ fn a_crate_with_the_readme_dependency_runs_the_readme_code() {
     let here = root().display().to_string().replace('\\', "/");
     let manifest = format!(
         "[package]\nname = \"readme-dependent\"\nversion = \"0.0.0\"\nedition = \"2024\"\npublish = false\n\n[workspace]\n\n{}",
-        snippet.replace("\"../exactdq\"", &format!("\"{here}\""))
+        snippet.replace("\"/path/to/exactdq\"", &format!("\"{here}\""))
     );
     assert!(
         manifest.contains(&here),

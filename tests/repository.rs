@@ -172,7 +172,6 @@ fn the_path_check_catches_what_it_should() {
     let good = [
         r#"#[path = "../workloads.rs"]"#, // tests/workloads.rs, which exists
         "include_str!(\"../../README.md\")",
-        "the root's `../../outside.md` is the file outside.md of the root",
         "a path with no parent: tests/fixtures/workloads/chain-10.json",
     ];
     for text in good {

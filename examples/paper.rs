@@ -15,5 +15,5 @@
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    exactdq::cli::run(&exactdq::cli::PAPER_EXAMPLE, std::env::args().skip(1))
+    exactdq::cli::run(&exactdq::cli::PAPER_EXAMPLE, std::env::args_os().skip(1))
 }

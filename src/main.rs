@@ -14,5 +14,5 @@
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    exactdq::cli::run(&exactdq::cli::EXACTDQ, std::env::args().skip(1))
+    exactdq::cli::run(&exactdq::cli::EXACTDQ, std::env::args_os().skip(1))
 }

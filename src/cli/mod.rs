@@ -1,36 +1,48 @@
 //! The command line, shared by the `exactdq` binary (`src/main.rs`) and the paper's example
-//! (`cargo run --example paper`), so that both read the same flags the same way:
+//! (`cargo run --release --example paper --`), so that both read the same flags the same way.
+//! The grammar is clap's derive ([`command`] is the whole of it, [`parse`] reads arguments into
+//! a [`Command`]); `exactdq --help` and `exactdq COMMAND --help` print it:
 //!
 //! ```text
-//! exactdq verify FILE [--steps] [--format text|latex|json] [--check-f64]
-//! exactdq run FILE    [--steps] [--format text|latex|json] [--check-f64]
-//! exactdq eval EXPR   [--steps] [--format text|latex|json] [--check-f64]
+//! exactdq verify FILE [options]
+//! exactdq run FILE [options]
+//! exactdq eval EXPR [options]
 //! exactdq transform --point X,Y,Z [--rotate AXIS:ANGLE[@POINT]] [--translate V] … [options]
 //! exactdq [paper] [--latex | --plain | --json | --tex]
-//! exactdq --help | --version
+//! exactdq completions bash|zsh|fish|elvish|powershell
+//! exactdq help [COMMAND] | --help | --version
 //! ```
 //!
-//! Exit status: 0 on success (every claim holds), 1 when a claim fails (or the paper's
-//! computation fails), 2 on an input error — a usage error, a file that cannot be read, a
-//! parse or evaluation error — with a message on standard error that shows where and why.
+//! with the options `--format text|latex|json`, `--steps`, `--check-f64`, `--max-degree N`,
+//! `--max-bits N`.
+//!
+//! Exit status: 0 on success (every claim holds; help, version and completions too), 1 when a
+//! claim fails (or the paper's computation fails), 2 on an input error — a usage error, a file
+//! that cannot be read, a parse or evaluation error — with a message on standard error that
+//! shows where and why.
 //!
 //! This is the last layer: it uses [`language`](crate::language) and [`paper`](crate::paper),
 //! and nothing uses it.
 
 mod args;
 mod commands;
+mod help;
 
-pub use args::parse;
+pub use args::{command, parse};
 pub use commands::transform_program;
 
 use crate::language::Format;
 use crate::paper::{Notation, report};
+use clap_complete::Shell;
+use std::ffi::OsString;
 use std::process::ExitCode;
 
-/// What a program is called: `name` starts its messages, `invocation` is how a user runs it.
+/// What a program is called: `name` starts its own messages, `invocation` is how a user runs
+/// it (the usage lines and the help hints of clap's messages name it).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Program {
-    /// The name that starts every message (`exactdq: …`).
+    /// The name that starts the messages that are not clap's (`paper: …`); clap's usage
+    /// errors start with `error:`.
     pub name: &'static str,
     /// How it is run, as the usage text shows it (`exactdq`, `cargo run --example paper --`).
     pub invocation: &'static str,
@@ -67,7 +79,8 @@ pub struct Options {
 /// The arguments of `transform`: the point and the motions in the order given.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct TransformArgs {
-    /// `--point X,Y,Z`.
+    /// `--point X,Y,Z` (always there when [`parse`] made it: the option is required;
+    /// [`transform_program`] refuses `None`).
     pub point: Option<String>,
     /// Each `--rotate AXIS:ANGLE[@POINT]` (`true`) or `--translate V` (`false`), in order.
     pub motions: Vec<(bool, String)>,
@@ -93,74 +106,20 @@ pub enum Command {
     Paper(Notation),
     /// A language command with its options.
     Language(Subcommand, Options),
-    /// The usage text.
-    Help,
-    /// The version.
-    Version,
-}
-
-/// The usage text of `program`.
-///
-/// # Examples
-/// ```
-/// let text = exactdq::cli::usage(&exactdq::cli::EXACTDQ);
-/// assert!(text.starts_with("exactdq: exact dual quaternions\n\nUsage:\n  exactdq verify FILE"));
-/// ```
-#[must_use]
-pub fn usage(program: &Program) -> String {
-    let run = program.invocation;
-    let functions = crate::language::function_names().join(", ");
-    format!(
-        "\
-exactdq: exact dual quaternions
-
-Usage:
-  {run} verify FILE [options]
-      check every claim of FILE (plain statements and LaTeX lines) exactly: ✓ or ✗ per claim
-  {run} run FILE [options]
-      evaluate FILE and print every `let` and `print`
-  {run} eval EXPR [options]
-      evaluate one expression, e.g. \"rotation((1, 1, 1), 2*pi/3)\"
-  {run} transform --point X,Y,Z [--rotate AXIS:ANGLE[@POINT]] [--translate V] ... [options]
-      the exact image of the point under the motions, applied in the order given
-  {run} [paper] [--latex | --plain | --json | --tex]
-      the paper's Example 1, step by step, exactly
-  {run} --help | --version
-
-Options (verify, run, eval, transform):
-  --format text|latex|json   plain syntax (default), LaTeX, or JSON (see the README)
-  --steps                    print the derivation, step by step
-  --check-f64                re-run in f64 and report the largest absolute error per value
-  --max-degree N             allow number fields up to degree N (default 128)
-  --max-bits N               allow coefficients up to N bits (default 1048576)
-
-Options (paper):
-  --latex   the derivation as one LaTeX align* block (the default)
-  --plain   plain Unicode text, one line per step
-  --json    JSON, one object per step (exact values in SymPy-readable syntax, and f64)
-  --tex     a standalone LaTeX document (article + amsmath) for pdflatex
-
-Functions of the language: {functions}
-
-FILE may be - for standard input, and -- ends the options (exactdq eval -- --1).
-Exit status: 0 success (every claim holds), 1 a claim fails, 2 an input error (usage,
-unreadable file, parse or evaluation error).
-"
-    )
+    /// `completions SHELL`: a completion script for the shell, for the installed `exactdq`.
+    Completions(Shell),
 }
 
 /// Runs `program` with the arguments `args` (without the program name): prints what they ask
-/// for on standard output, or a message on standard error, and returns the exit status.
-pub fn run(program: &Program, args: impl IntoIterator<Item = String>) -> ExitCode {
-    match parse(program, args) {
-        Ok(Command::Help) => {
-            print!("{}", usage(program));
-            ExitCode::SUCCESS
-        }
-        Ok(Command::Version) => {
-            println!("exactdq {}", env!("CARGO_PKG_VERSION"));
-            ExitCode::SUCCESS
-        }
+/// for on standard output (help and version too), or a message on standard error, and returns
+/// the exit status. Arguments that are not UTF-8 are a usage error, not a panic.
+pub fn run<I, T>(program: &Program, args: I) -> ExitCode
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let argv: Vec<OsString> = args.into_iter().map(Into::into).collect();
+    match parse(program, argv.iter().cloned()) {
         Ok(Command::Paper(notation)) => match report(notation) {
             Ok(text) => {
                 print!("{text}");
@@ -179,9 +138,27 @@ pub fn run(program: &Program, args: impl IntoIterator<Item = String>) -> ExitCod
             }
             ExitCode::from(outcome.status)
         }
-        Err(message) => {
-            eprintln!("{}: {message}", program.name);
+        Ok(Command::Completions(shell)) => {
+            // for the installed binary, `exactdq`, whichever program prints it
+            let mut cmd = command(program);
+            let name = cmd.get_name().to_owned();
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut cmd, name, &mut script);
+            // into a buffer first: clap_complete panics when its writer fails (`| head`)
+            let _ = std::io::Write::write_all(&mut std::io::stdout(), &script);
+            ExitCode::SUCCESS
+        }
+        Err(e) if e.use_stderr() => {
+            let mut with_name = vec![OsString::from(program.name)];
+            with_name.extend(argv);
+            anstream::eprint!("{}", help::error_text(program, &with_name, &e));
             ExitCode::from(2)
+        }
+        Err(e) => {
+            // help and version, on standard output with status 0 (a closed pipe is not worth
+            // a second message)
+            let _ = e.print();
+            ExitCode::SUCCESS
         }
     }
 }

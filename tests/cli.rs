@@ -100,10 +100,11 @@ fn the_example_prints_the_same_derivation() {
 
 #[test]
 fn the_example_reads_flags_as_the_binary_does() {
-    for args in [
-        &["--bogus"][..],
-        &["--plain", "--bogus"][..],
-        &["paper", "x"][..],
+    const RUN: &str = "cargo run --release --example paper --";
+    for (args, usage, hint) in [
+        (&["--bogus"][..], "[OPTIONS] [COMMAND]", ""),
+        (&["--plain", "--bogus"][..], "--plain", ""),
+        (&["paper", "x"][..], "paper [OPTIONS]", " paper"),
     ] {
         let (code, stdout, stderr) = example(args);
         assert_eq!((code, stdout.as_str()), (2, ""), "{args:?}");
@@ -111,22 +112,39 @@ fn the_example_reads_flags_as_the_binary_does() {
         assert_eq!(
             stderr,
             format!(
-                "paper: unknown argument `{bad}`; run `cargo run --release --example paper -- --help` for what is accepted\n"
+                "error: unexpected argument '{bad}' found\n\nUsage: {RUN} {usage}\n\n\
+                 For more information, try '{RUN}{hint} --help'.\n"
             )
         );
-        assert_eq!(exactdq(args).0, 2, "{args:?}");
+        // the binary says the same, naming itself
+        let (code, _, binary) = exactdq(args);
+        assert_eq!(code, 2, "{args:?}");
+        assert_eq!(binary, stderr.replace(RUN, "exactdq"), "{args:?}");
     }
     let (code, stdout, stderr) = example(&["--help"]);
     assert_eq!((code, stderr.as_str()), (0, ""));
     assert!(
-        stdout.starts_with(
-            "exactdq: exact dual quaternions\n\nUsage:\n  cargo run --release --example paper -- verify FILE"
-        ),
+        stdout.starts_with(&format!(
+            "exactdq: exact dual quaternions — rigid motions in exact surds, step by step, \
+             cross-checked in f64\n\nUsage: {RUN} [OPTIONS] [COMMAND]\n"
+        )),
         "{stdout}"
     );
-    assert!(stdout.contains("--json"), "{stdout}");
+    assert!(stdout.contains("      --json "), "{stdout}");
     assert!(
-        stdout.contains("\n  cargo run --release --example paper -- [paper] [--latex"),
+        stdout.contains(&format!("`{RUN} --plain` is `{RUN} paper --plain`")),
+        "{stdout}"
+    );
+    let (code, stdout, _) = example(&["verify", "--help"]);
+    assert_eq!(code, 0);
+    assert!(
+        stdout.contains(&format!("Usage: {RUN} verify [OPTIONS] <FILE>")),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains(&format!(
+            "  {RUN} verify examples/paper-example-1.tex --steps"
+        )),
         "{stdout}"
     );
     let (code, stdout, _) = example(&["-V"]);
@@ -138,28 +156,41 @@ fn the_example_reads_flags_as_the_binary_does() {
 
 #[test]
 fn help_and_version() {
-    let (code, stdout, _) = exactdq(&["--help"]);
-    assert_eq!(code, 0);
-    assert!(
-        stdout.starts_with("exactdq: exact dual quaternions\n\nUsage:\n  exactdq verify FILE"),
-        "{stdout}"
-    );
-    let (code, stdout, _) = exactdq(&["--version"]);
-    assert_eq!(
-        (code, stdout),
-        (0, format!("exactdq {}\n", env!("CARGO_PKG_VERSION")))
-    );
+    for args in [&["--help"][..], &["-h"][..], &["help"][..]] {
+        let (code, stdout, stderr) = exactdq(args);
+        assert_eq!((code, stderr.as_str()), (0, ""), "{args:?}");
+        assert!(
+            stdout.starts_with(
+                "exactdq: exact dual quaternions — rigid motions in exact surds, step by step, \
+                 cross-checked in f64\n\nUsage: exactdq [OPTIONS] [COMMAND]\n\nCommands:\n  verify "
+            ),
+            "{stdout}"
+        );
+    }
+    for args in [&["--version"][..], &["-V"][..]] {
+        let (code, stdout, _) = exactdq(args);
+        assert_eq!(
+            (code, stdout),
+            (0, format!("exactdq {}\n", env!("CARGO_PKG_VERSION")))
+        );
+    }
 }
 
 #[test]
 fn a_usage_error_exits_2_and_says_why() {
-    for args in [&["--frobnicate"][..], &["--plain", "--frobnicate"][..]] {
+    for (args, usage) in [
+        (&["--frobnicate"][..], "[OPTIONS] [COMMAND]"),
+        (&["--plain", "--frobnicate"][..], "--plain"),
+    ] {
         let (code, stdout, stderr) = exactdq(args);
         assert_eq!(code, 2);
         assert_eq!(stdout, "");
         assert_eq!(
             stderr,
-            "exactdq: unknown argument `--frobnicate`; run `exactdq --help` for what is accepted\n"
+            format!(
+                "error: unexpected argument '--frobnicate' found\n\nUsage: exactdq {usage}\n\n\
+                 For more information, try 'exactdq --help'.\n"
+            )
         );
     }
 }

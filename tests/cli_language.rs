@@ -476,7 +476,7 @@ fn transform_refuses_bad_arguments() {
     let cases: &[(&[&str], &str)] = &[
         (
             &["--rotate", "1,0,0:pi"],
-            "exactdq: `transform` needs `--point X,Y,Z`; run `exactdq --help` for what is accepted\n",
+            "error: the following required arguments were not provided:\n  --point <X,Y,Z>\n\nUsage: exactdq transform --point <X,Y,Z> --rotate <AXIS:ANGLE[@POINT]>\n\nFor more information, try 'exactdq transform --help'.\n",
         ),
         (
             &["--point", "1,2"],
@@ -496,19 +496,19 @@ fn transform_refuses_bad_arguments() {
         ),
         (
             &["--point", "1,2,3", "--translate"],
-            "exactdq: `--translate` needs a value; run `exactdq --help` for what is accepted\n",
+            "error: a value is required for '--translate <V>' but none was supplied\n\nFor more information, try 'exactdq transform --help'.\n",
         ),
         (
             &["--point", "1,2,3", "--point", "1,2,3"],
-            "exactdq: `--point` is given twice; give one point; run `exactdq --help` for what is accepted\n",
+            "error: the argument '--point <X,Y,Z>' cannot be used multiple times\n\nUsage: exactdq transform [OPTIONS] --point <X,Y,Z>\n\nFor more information, try 'exactdq transform --help'.\n",
         ),
         (
             &["--point", "1,2,3", "--spin", "1"],
-            "exactdq: unknown option `--spin` for `transform`; run `exactdq --help` for what is accepted\n",
+            "error: unexpected argument '--spin' found\n\n  tip: a similar argument exists: '--point'\n\nUsage: exactdq transform --point <X,Y,Z>\n\nFor more information, try 'exactdq transform --help'.\n",
         ),
         (
             &["--point", "1,2,3", "--format", "yaml"],
-            "exactdq: unknown format `yaml` (expected text, latex or json); run `exactdq --help` for what is accepted\n",
+            "error: invalid value 'yaml' for '--format <text|latex|json>'\n  [possible values: text, latex, json]\n\nFor more information, try 'exactdq transform --help'.\n",
         ),
     ];
     for (args, message) in cases {

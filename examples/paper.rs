@@ -9,8 +9,9 @@
 //! cargo run --release --example paper -- --help      # the flags
 //! ```
 //!
-//! It reads its flags exactly as the `exactdq` binary does (`exactdq::cli`): an unknown flag is
-//! a usage error (exit status 2, with a message), `--help` prints the usage.
+//! It reads its flags exactly as the `exactdq` binary does (`exactdq::cli`, clap's grammar): an
+//! unknown flag is a usage error (exit status 2, with clap's message, whose usage line and help
+//! hint name `cargo run --release --example paper --`), `--help` prints the help.
 
 use std::process::ExitCode;
 

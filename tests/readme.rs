@@ -1,6 +1,7 @@
 //! The README's command examples are the real thing: every `$ exactdq …` line in its code
-//! blocks is run (through the real binary) and must print exactly the lines that follow it, and
-//! the JSON example is what `run --format json` prints for the file shown above it.
+//! blocks is run (through the real binary) and must print exactly the lines that follow it — a
+//! line that is `…` alone marks where the README cuts the output, and stands for one line or
+//! more — and the JSON example is what `run --format json` prints for the file shown above it.
 
 use crate::verify::exactdq_with_input;
 
@@ -31,6 +32,37 @@ fn words(line: &str) -> Vec<String> {
     out
 }
 
+/// The line that marks a cut in an output block.
+const CUT: &str = "…";
+
+/// Whether `got` is `want`, each [`CUT`] line of `want` standing for one or more lines of `got`.
+fn fits(got: &[&str], want: &[&str]) -> bool {
+    match want.iter().position(|l| *l == CUT) {
+        None => got == want,
+        Some(cut) => {
+            let (head, tail) = (&want[..cut], &want[cut + 1..]);
+            got.starts_with(head) && (cut + 1..=got.len()).any(|from| fits(&got[from..], tail))
+        }
+    }
+}
+
+#[test]
+fn a_cut_stands_for_one_line_or_more() {
+    let got = ["a", "b", "c", "d"];
+    assert!(fits(&got, &["a", "b", "c", "d"]));
+    assert!(fits(&got, &["a", CUT]));
+    assert!(fits(&got, &["a", CUT, "d"]));
+    assert!(fits(&got, &[CUT, "c", "d"]));
+    assert!(fits(&got, &["a", CUT, "c", CUT]));
+    assert!(
+        !fits(&got, &["a", "b", "c", "d", CUT]),
+        "a cut is at least one line"
+    );
+    assert!(!fits(&got, &["a", CUT, "b", "c", "d"]));
+    assert!(!fits(&got, &["a", CUT, "x"]));
+    assert!(!fits(&got, &["a", "b"]), "no cut, no shortening");
+}
+
 #[test]
 fn every_shell_example_prints_what_the_readme_shows() {
     let text = readme();
@@ -52,11 +84,13 @@ fn every_shell_example_prints_what_the_readme_shows() {
             let args: Vec<&str> = args.iter().map(String::as_str).collect();
             let (_, stdout, stderr) = exactdq_with_input(&args, "");
             let got = format!("{stdout}{stderr}");
-            assert_eq!(
-                got.trim_end(),
-                expected.join("\n").trim_end(),
-                "`exactdq {cmd}`"
-            );
+            let want = expected.join("\n");
+            let got_lines: Vec<&str> = got.trim_end().lines().collect();
+            let want_lines: Vec<&str> = want.trim_end().lines().collect();
+            if !fits(&got_lines, &want_lines) {
+                // the whole of both, to see where they part
+                assert_eq!(got.trim_end(), want.trim_end(), "`exactdq {cmd}`");
+            }
             checked += 1;
             i += 1 + expected.len();
         }

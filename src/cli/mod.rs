@@ -44,7 +44,7 @@ pub struct Program {
     /// The name that starts the messages that are not clap's (`paper: …`); clap's usage
     /// errors start with `error:`.
     pub name: &'static str,
-    /// How it is run, as the usage text shows it (`exactdq`, `cargo run --example paper --`).
+    /// How it is run, as the usage text shows it (`exactdq`, `cargo run --release --example paper --`).
     pub invocation: &'static str,
 }
 

@@ -1,6 +1,7 @@
 //! The README's command examples are the real thing: every `$ exactdq …` line in its code
-//! blocks is run (through the real binary) and must print exactly the lines that follow it, and
-//! the JSON example is what `run --format json` prints for the file shown above it.
+//! blocks is run (through the real binary) and must print exactly the lines that follow it —
+//! except where a line `…` alone marks lines the README cuts ([`shown_with_cuts`]) — and the
+//! JSON example is what `run --format json` prints for the file shown above it.
 
 use crate::verify::exactdq_with_input;
 
@@ -75,12 +76,14 @@ fn every_shell_example_prints_what_the_readme_shows() {
         let args: Vec<&str> = example.args.iter().map(String::as_str).collect();
         let (_, stdout, stderr) = exactdq_with_input(&args, "");
         let got = format!("{stdout}{stderr}");
-        assert_eq!(
-            got.trim_end(),
-            example.expected,
-            "`exactdq {}`",
-            example.command
-        );
+        if let Err(why) = shown_with_cuts(&example.expected, &got) {
+            panic!(
+                "`exactdq {}`: {why}\n--- the README shows\n{}\n--- it prints\n{}",
+                example.command,
+                example.expected,
+                got.trim_end()
+            );
+        }
     }
     assert!(
         examples.len() >= 5,

@@ -143,13 +143,13 @@ fn a_mistyped_command_gets_the_nearest_one() {
     assert_eq!((code, stdout.as_str()), (2, ""));
     assert_eq!(
         stderr,
-        "error: unrecognized subcommand 'verfy'\n\n  tip: a similar subcommand exists: 'verify'\n\n\
+        "error: unrecognized subcommand 'verfy'\n\n  help: did you mean `verify`?\n\n\
          Usage: exactdq [OPTIONS] [COMMAND]\n\nFor more information, try 'exactdq --help'.\n"
     );
     let (code, _, stderr) = exactdq(&["tranform", "--point", "1,2,3"]);
     assert_eq!(code, 2);
     assert!(
-        stderr.contains("tip: a similar subcommand exists: 'transform'"),
+        stderr.contains("help: did you mean `transform`?"),
         "{stderr}"
     );
 }
@@ -172,15 +172,15 @@ fn a_mistyped_option_gets_the_nearest_one() {
         assert_eq!(
             stderr,
             format!(
-                "error: unexpected argument '--stpes' found\n\n  tip: a similar argument exists: \
-                 '--steps'\n\nUsage: {usage}\n\nFor more information, try 'exactdq {sub} --help'.\n"
+                "error: unexpected argument '--stpes' found\n\n  help: did you mean \
+                 `--steps`?\n\nUsage: {usage}\n\nFor more information, try 'exactdq {sub} --help'.\n"
             )
         );
     }
     let (code, _, stderr) = exactdq(&["run", "f", "--check-f46"]);
     assert_eq!(code, 2);
     assert!(
-        stderr.contains("similar argument exists: '--check-f64'"),
+        stderr.contains("help: did you mean `--check-f64`?"),
         "{stderr}"
     );
 }

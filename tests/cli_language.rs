@@ -504,7 +504,7 @@ fn transform_refuses_bad_arguments() {
         ),
         (
             &["--point", "1,2,3", "--spin", "1"],
-            "error: unexpected argument '--spin' found\n\n  tip: a similar argument exists: '--point'\n\nUsage: exactdq transform --point <X,Y,Z>\n\nFor more information, try 'exactdq transform --help'.\n",
+            "error: unexpected argument '--spin' found\n\n  help: did you mean `--point`?\n\nUsage: exactdq transform --point <X,Y,Z>\n\nFor more information, try 'exactdq transform --help'.\n",
         ),
         (
             &["--point", "1,2,3", "--format", "yaml"],

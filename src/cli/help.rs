@@ -130,6 +130,7 @@ pub(super) fn error_text(program: &Program, argv: &[OsString], e: &clap::Error) 
         Some(sub) => format!("{} {sub} --help", program.invocation),
         None => format!("{} --help", program.invocation),
     };
+    let text = suggestions_as_the_language_words_them(&text);
     match text.rfind(HINT) {
         Some(at) => {
             let (body, hint) = text.split_at(at);
@@ -137,6 +138,50 @@ pub(super) fn error_text(program: &Program, argv: &[OsString], e: &clap::Error) 
         }
         None => text,
     }
+}
+
+/// clap's `tip: a similar subcommand exists: 'verify'` (or `argument`, `value`) becomes
+/// `help: did you mean `verify`?`, the words the language uses for a misspelt function name.
+fn suggestions_as_the_language_words_them(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for line in text.split_inclusive('\n') {
+        let plain = without_styles(line);
+        let suggested = ["subcommand", "argument", "value"].iter().find_map(|what| {
+            plain
+                .trim_start()
+                .strip_prefix(&format!("tip: a similar {what} exists: '"))
+                .and_then(|rest| rest.trim_end().strip_suffix('\''))
+        });
+        match suggested {
+            Some(name) => {
+                let indent = &plain[..plain.len() - plain.trim_start().len()];
+                out.push_str(&format!("{indent}help: did you mean `{name}`?"));
+                if line.ends_with('\n') {
+                    out.push('\n');
+                }
+            }
+            None => out.push_str(line),
+        }
+    }
+    out
+}
+
+/// `text` without ANSI style sequences (`ESC [ … m`).
+fn without_styles(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut chars = text.chars();
+    while let Some(c) = chars.next() {
+        if c == '\u{1b}' {
+            for d in chars.by_ref() {
+                if d.is_ascii_alphabetic() {
+                    break;
+                }
+            }
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 /// How clap's messages close (before the styled `--help`).
@@ -155,6 +200,19 @@ mod tests {
             .map(OsString::from)
             .collect();
         anstream::adapter::strip_str(&error_text(program, &argv, &e)).to_string()
+    }
+
+    #[test]
+    fn suggestions_read_as_the_language_words_them() {
+        let styled = "error: unrecognized subcommand 'verfy'\n\n  \u{1b}[32mtip:\u{1b}[0m a similar subcommand exists: '\u{1b}[32mverify\u{1b}[0m'\n\nUsage: x\n";
+        assert_eq!(
+            suggestions_as_the_language_words_them(styled),
+            "error: unrecognized subcommand 'verfy'\n\n  help: did you mean `verify`?\n\nUsage: x\n"
+        );
+        let m = message(&EXACTDQ, &["eval", "--stpes", "1"]);
+        assert!(m.contains("\n  help: did you mean `--steps`?\n"), "{m}");
+        assert!(!m.contains("tip:"), "{m}");
+        assert_eq!(without_styles("a\u{1b}[1;32mb\u{1b}[0mc"), "abc");
     }
 
     #[test]

@@ -1,5 +1,5 @@
 //! Escaping of user-supplied text for every output: LaTeX math (names and symbols), LaTeX text
-//! (titles and notes), plain-syntax identifiers and JSON strings.
+//! (titles and notes) and plain-syntax identifiers (`serde_json` escapes JSON strings).
 //!
 //! Nothing a user types can reach a LaTeX document as a command: every character that LaTeX
 //! interprets is spelled as itself (`\input{secrets.tex}` shows the backslash and the braces),
@@ -361,30 +361,6 @@ pub(crate) fn plain_identifier(name: &str) -> String {
     out
 }
 
-/// A JSON string literal, quotes included: `"`, `\` and every control character escaped
-/// (`\n`, `\t`, …, otherwise `\u00XX`); all other characters, Unicode included, as they are.
-pub(crate) fn json_string(s: &str) -> String {
-    let mut out = String::with_capacity(s.len() + 2);
-    out.push('"');
-    for c in s.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            '\r' => out.push_str("\\r"),
-            '\t' => out.push_str("\\t"),
-            '\u{8}' => out.push_str("\\b"),
-            '\u{C}' => out.push_str("\\f"),
-            c if (c as u32) < 0x20 || c == '\u{7F}' || c == '\u{2028}' || c == '\u{2029}' => {
-                out.push_str(&format!("\\u{:04x}", c as u32));
-            }
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -441,7 +417,7 @@ mod tests {
     }
 
     #[test]
-    fn identifiers_and_json() {
+    fn identifiers() {
         assert_eq!(plain_identifier("ξ̃ 2"), "xi_u0303_u00202");
         // different names stay different
         assert_eq!(plain_identifier("x^2"), "x_u005e2");
@@ -454,9 +430,5 @@ mod tests {
         assert_eq!(plain_identifier("a😀"), "a_U0001f600");
         assert_eq!(plain_identifier("2x"), "_2x");
         assert_eq!(plain_identifier(""), "_");
-        assert_eq!(
-            json_string("a\"b\\c\nd\u{1}é"),
-            "\"a\\\"b\\\\c\\nd\\u0001é\""
-        );
     }
 }

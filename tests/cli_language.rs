@@ -4,6 +4,8 @@
 
 use std::time::{Duration, Instant};
 
+use exactdq::render::json::{Run, Value, ValueBody, Verdict};
+
 use crate::validators::check::{fragments_of_report, katex_check};
 use crate::verify::exactdq_with_input;
 
@@ -31,42 +33,37 @@ fn eval(expr: &str) -> String {
     out.trim_end().to_string()
 }
 
-/// The `"exact"` arrays of a JSON output, in order (a small reader for this one field).
+/// A JSON output read back into the library's typed schema.
+fn read_run(json: &str) -> Run {
+    serde_json::from_str(json).unwrap_or_else(|e| panic!("{e}\n{json}"))
+}
+
+/// Each value's exact and f64 coefficients, in order (a record's fields one after another).
+fn coefficients(json: &str) -> Vec<(Vec<String>, Vec<f64>)> {
+    fn push(v: &Value, out: &mut Vec<(Vec<String>, Vec<f64>)>) {
+        match &v.body {
+            ValueBody::Record { fields } => fields.iter().for_each(|(_, f)| push(f, out)),
+            ValueBody::Coefficients { exact, float, .. } => out.push((
+                exact.clone().unwrap_or_default(),
+                float.iter().map(|x| x.unwrap_or(f64::NAN)).collect(),
+            )),
+        }
+    }
+    let mut out = Vec::new();
+    for v in read_run(json).values {
+        push(&v.value, &mut out);
+    }
+    out
+}
+
+/// The `"exact"` arrays of the values of a JSON output, in order.
 fn exact_arrays(json: &str) -> Vec<Vec<String>> {
-    json.lines()
-        .filter_map(|l| l.trim().strip_prefix("\"exact\": [")?.strip_suffix("],"))
-        .map(|inner| {
-            inner
-                .split("\", \"")
-                .map(|s| s.trim_matches('"').to_string())
-                .collect()
-        })
-        .collect()
+    coefficients(json).into_iter().map(|(e, _)| e).collect()
 }
 
-/// The values of a JSON array field (`"f64": [..]`), in order.
-fn number_arrays(json: &str, field: &str) -> Vec<Vec<f64>> {
-    let key = format!("\"{field}\": [");
-    json.lines()
-        .filter_map(|l| {
-            let t = l.trim().strip_prefix(&key)?;
-            Some(t.trim_end_matches(',').strip_suffix(']')?.to_string())
-        })
-        .map(|inner| {
-            inner
-                .split(", ")
-                .map(|x| x.parse().unwrap_or_else(|_| panic!("number {x}")))
-                .collect()
-        })
-        .collect()
-}
-
-fn field_values<'a>(json: &'a str, field: &str) -> Vec<&'a str> {
-    let key = format!("\"{field}\": ");
-    json.lines()
-        .filter_map(|l| l.trim().strip_prefix(key.as_str()))
-        .map(|v| v.trim_end_matches(','))
-        .collect()
+/// The `"f64"` arrays of the values of a JSON output, in order.
+fn number_arrays(json: &str) -> Vec<Vec<f64>> {
+    coefficients(json).into_iter().map(|(_, f)| f).collect()
 }
 
 // ---------------------------------------------------------------- formats
@@ -106,8 +103,26 @@ fn eval_prints_plain_latex_and_json() {
       "name": null,
       "line": 1,
       "kind": "dual_quaternion",
-      "exact": ["1/2", "1/2", "1/2", "1/2", "0", "0", "0", "0"],
-      "f64": [0.5, 0.5, 0.5, 0.5, 0.0, 0.0, 0.0, 0.0]
+      "exact": [
+        "1/2",
+        "1/2",
+        "1/2",
+        "1/2",
+        "0",
+        "0",
+        "0",
+        "0"
+      ],
+      "f64": [
+        0.5,
+        0.5,
+        0.5,
+        0.5,
+        0.0,
+        0.0,
+        0.0,
+        0.0
+      ]
     }
   ],
   "claims": []
@@ -156,24 +171,36 @@ fn json_has_one_entry_per_let_and_print_in_order() {
     let (code, out, err) = exactdq_with_input(&["run", "-", "--format", "json"], VALUES);
     assert_eq!((code, err.as_str()), (0, ""), "{out}");
     assert!(out.starts_with("{\n  \"values\": ["), "{out}");
+    let run = read_run(&out);
     assert_eq!(
-        field_values(&out, "name"),
+        run.values
+            .iter()
+            .map(|v| v.name.as_deref().unwrap_or("null"))
+            .collect::<Vec<_>>(),
+        ["s", "d", "v", "q", "a", "m", "phi", "null"]
+    );
+    assert_eq!(
+        run.values
+            .iter()
+            .map(|v| v.value.kind.as_str())
+            .collect::<Vec<_>>(),
         [
-            "\"s\"", "\"d\"", "\"v\"", "\"q\"", "\"a\"", "\"m\"", "\"phi\"", "null"
+            "scalar",
+            "dual",
+            "vector",
+            "quaternion",
+            "dual_quaternion",
+            "matrix",
+            "angle",
+            "scalar"
         ]
     );
     assert_eq!(
-        field_values(&out, "kind"),
-        [
-            "\"scalar\"",
-            "\"dual\"",
-            "\"vector\"",
-            "\"quaternion\"",
-            "\"dual_quaternion\"",
-            "\"matrix\"",
-            "\"angle\"",
-            "\"scalar\""
-        ]
+        run.values
+            .iter()
+            .map(|v| (v.line, v.f64_error))
+            .collect::<Vec<_>>(),
+        [1, 2, 3, 4, 5, 6, 7, 8].map(|l| (l, None))
     );
     let exact = exact_arrays(&out);
     assert_eq!(
@@ -187,15 +214,31 @@ fn json_has_one_entry_per_let_and_print_in_order() {
     assert_eq!(exact[5][..4], ["0", "-1", "0", "0"]); // row-major: the first row
     assert_eq!(exact[5][4..8], ["1", "0", "0", "0"]);
     assert_eq!(exact[6], ["2*pi/7"]);
-    assert_eq!(field_values(&out, "\"shape\"").len(), 0);
-    assert!(out.contains("\"shape\": [4, 4]"), "{out}");
-    let f = number_arrays(&out, "f64");
+    // only the matrix has a shape
+    let shapes: Vec<_> = run
+        .values
+        .iter()
+        .map(|v| match &v.value.body {
+            ValueBody::Coefficients { shape, .. } => *shape,
+            ValueBody::Record { .. } => None,
+        })
+        .collect();
+    assert_eq!(
+        shapes,
+        [None, None, None, None, None, Some([4, 4]), None, None]
+    );
+    assert!(
+        out.contains("\"shape\": [\n        4,\n        4\n      ]"),
+        "{out}"
+    );
+    let f = number_arrays(&out);
     assert_eq!(
         f.iter().map(Vec::len).collect::<Vec<_>>(),
         [1, 2, 3, 4, 8, 16, 1, 1]
     );
     assert!((f[6][0] - 2.0 * std::f64::consts::PI / 7.0).abs() < 1e-15);
-    assert!(out.contains("\"verdict\": \"holds\""), "{out}");
+    assert_eq!(run.claims.len(), 1);
+    assert_eq!(run.claims[0].verdict, Verdict::Holds);
     assert!(out.trim_end().ends_with("\"claims\": [\n    {\n      \"line\": 9,\n      \"text\": \"1\",\n      \"compared_with\": \"a * conj1(a)\",\n      \"part\": 2,\n      \"parts\": 2,\n      \"verdict\": \"holds\"\n    }\n  ]\n}"), "{out}");
 }
 
@@ -213,7 +256,7 @@ fn json_coefficients_are_in_the_documented_order() {
         [["1", "2", "3", "4", "5", "6", "7", "8"]]
     );
     assert_eq!(
-        number_arrays(&out, "f64"),
+        number_arrays(&out),
         [[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0]]
     );
     let (_, out, _) = exactdq(&["eval", "matrix(translation((1, 2, 3)))", "--format", "json"]);
@@ -231,9 +274,26 @@ fn a_failing_claim_in_json_lists_the_differing_components() {
     );
     assert_eq!(code, 1, "{out}");
     assert!(
-        out.contains("\"verdict\": \"fails\",\n      \"differences\": [\n        {\n          \"component\": \"k\",\n          \"expected\": \"-sqrt(2)/2\",\n          \"computed\": \"sqrt(2)/2\"\n        }\n      ]"),
+        out.contains("\"verdict\": \"fails\",\n      \"differences\": [\n        {\n          \"component\": \"k\",\n          \"as_written\": \"-sqrt(2)/2\",\n          \"computed\": \"sqrt(2)/2\"\n        }\n      ]"),
         "{out}"
     );
+    // the book's side is the value as written, never called "expected"
+    assert!(!out.contains("expected"), "{out}");
+    let claim = &read_run(&out).claims[0];
+    assert_eq!(claim.verdict, Verdict::Fails);
+    let d = &claim
+        .differences
+        .as_ref()
+        .unwrap_or_else(|| panic!("{out}"))[0];
+    assert_eq!(
+        (
+            d.component.as_str(),
+            d.as_written.as_str(),
+            d.computed.as_str()
+        ),
+        ("k", "-sqrt(2)/2", "sqrt(2)/2")
+    );
+    assert_eq!((claim.unbound.as_ref(), claim.error.as_ref()), (None, None));
 }
 
 /// Every exact string of a JSON output, read by SymPy, is the f64 beside it.
@@ -254,7 +314,7 @@ fn sympy_reads_every_exact_string() {
     );
     let (code, out, _) = exactdq_with_input(&["run", "-", "--format", "json"], &src);
     assert_eq!(code, 0, "{out}");
-    let (exact, float) = (exact_arrays(&out), number_arrays(&out, "f64"));
+    let (exact, float) = (exact_arrays(&out), number_arrays(&out));
     assert_eq!(exact.len(), float.len());
     let mut script = String::from("import sympy, math\nbad = []\n");
     let mut n = 0;
@@ -357,10 +417,8 @@ fn check_f64_reports_the_largest_error_per_value() {
     assert_eq!(per_value.len(), 8, "{out}");
     assert!(per_value.iter().all(|e| *e < 1e-12), "{out}");
     let (_, json, _) = exactdq_with_input(&["run", "-", "--check-f64", "--format", "json"], VALUES);
-    let errs: Vec<f64> = field_values(&json, "f64_error")
-        .iter()
-        .map(|x| x.parse().unwrap())
-        .collect();
+    let run = read_run(&json);
+    let errs: Vec<f64> = run.values.iter().filter_map(|v| v.f64_error).collect();
     assert_eq!(errs.len(), 8, "{json}");
     assert!(errs.iter().all(|e| *e < 1e-12), "{json}");
     assert!(
@@ -368,6 +426,13 @@ fn check_f64_reports_the_largest_error_per_value() {
         "{json}"
     );
     assert!(json.contains("\"failure\": null"), "{json}");
+    let check = run.f64_check.unwrap_or_else(|| panic!("{json}"));
+    assert_eq!(check.failure, None);
+    assert_eq!(
+        check.max_error,
+        Some(errs.iter().copied().fold(0.0, f64::max)),
+        "{json}"
+    );
     let (code, out, _) = exactdq(&["eval", "cos(2*pi/7)", "--check-f64"]);
     assert_eq!(code, 0);
     assert!(

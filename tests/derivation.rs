@@ -186,12 +186,56 @@ fn plain_text_reads_like_the_paper() {
 fn json_has_one_object_per_step_in_sympy_syntax() {
     let r = example_1_report().unwrap();
     let json = r.to_json();
+    let doc: exactdq::render::json::Document =
+        serde_json::from_str(&json).unwrap_or_else(|e| panic!("{e}\n{json}"));
+    assert_eq!(doc.steps.len(), r.derivation.len());
     assert_eq!(json.matches("\"index\": ").count(), r.derivation.len());
+    let step = |name: &str| {
+        doc.steps
+            .iter()
+            .find(|s| s.name == name)
+            .unwrap_or_else(|| panic!("no step {name}"))
+    };
     // α's eight coefficients, in the order [1, i, j, k, ε, εi, εj, εk]
-    assert!(json.contains(r#""exact": ["sqrt(3)/2", "1/6", "1/3", "1/3", "3/4", "-1/6 - 3*sqrt(3)/4", "5/12 - sqrt(3)/2", "-1/3 - sqrt(3)/4"]"#), "{json}");
-    assert!(json.contains(r#""f64": [0.8660254037844386, 0.16666666666666666, 0.3333333333333333, 0.3333333333333333, 0.75, -1.4657047723433247, -0.44935873711777197, -0.7663460352255527]"#), "{json}");
-    assert!(json.contains(r#""operation": "conjugate_combined""#));
-    assert!(json.contains(r#""exact": ["pi/3"]"#));
+    let alpha = step("alpha");
+    assert_eq!(
+        alpha.exact,
+        [
+            "sqrt(3)/2",
+            "1/6",
+            "1/3",
+            "1/3",
+            "3/4",
+            "-1/6 - 3*sqrt(3)/4",
+            "5/12 - sqrt(3)/2",
+            "-1/3 - sqrt(3)/4"
+        ]
+    );
+    assert_eq!(
+        alpha.float,
+        [
+            0.8660254037844386,
+            0.16666666666666666,
+            0.3333333333333333,
+            0.3333333333333333,
+            0.75,
+            -1.4657047723433247,
+            -0.44935873711777197,
+            -0.7663460352255527
+        ]
+        .map(Some)
+    );
+    assert!(
+        doc.steps
+            .iter()
+            .any(|s| s.operation == "conjugate_combined")
+    );
+    assert_eq!(step("phi").exact, ["pi/3"]);
+    let check = doc
+        .cross_check
+        .flatten()
+        .unwrap_or_else(|| panic!("{json}"));
+    assert_eq!(check.max_abs_error, 4.996003610813204e-16);
     assert!(
         json.contains(r#""max_abs_error": 4.996003610813204e-16"#),
         "{json}"

@@ -375,7 +375,16 @@ fn separate_scalars_of_two_fields_are_told_apart_and_one_field_keeps_plain_c() {
     assert!(text.contains("c₃") && !has_bare(&text, "c"), "{text}");
     assert_eq!(mixed.definitions().len(), 3);
     let json = mixed.to_json();
-    assert!(json.contains(r#""exact": ["c_1", "c_2", "#), "{json}");
+    let doc: exactdq::render::json::Document =
+        serde_json::from_str(&json).unwrap_or_else(|e| panic!("{e}\n{json}"));
+    assert_eq!(doc.steps[0].exact[..2], ["c_1", "c_2"], "{json}");
+    assert_eq!(
+        doc.definitions
+            .iter()
+            .map(|d| d.symbol.plain.as_str())
+            .collect::<Vec<_>>(),
+        ["c_1", "c_2", "c_3"]
+    );
     let latex = &mixed.latex_fragments()[0];
     assert!(latex.starts_with(r"v = \left(c_{1}, c_{2}, "), "{latex}");
     assert!(latex.contains("c_{3}") && !has_bare(latex, "c"), "{latex}");

@@ -6,6 +6,7 @@ mod errors;
 mod fuzz_language;
 mod generators;
 mod json_names;
+mod json_schema;
 mod language;
 mod language_limits;
 mod language_motion;

@@ -4,6 +4,7 @@
 
 use exactdq::Real;
 use exactdq::language::{EvalOptions, LanguageLimits, Value, Verdict, evaluate, parse_file};
+use exactdq::render::json as schema;
 
 use crate::verify::exactdq_with_input;
 
@@ -130,6 +131,18 @@ fn sclerp_where_no_exact_value_is_algebraic_is_an_f64_approximation() {
         ),
         "{out}"
     );
+    let run: schema::Run = serde_json::from_str(&out).unwrap_or_else(|e| panic!("{e}\n{out}"));
+    let schema::ValueBody::Coefficients {
+        exact: None,
+        approximate: true,
+        float,
+        ..
+    } = &run.values[0].value.body
+    else {
+        panic!("an approximation: {out}")
+    };
+    assert_eq!(float.len(), 8);
+    assert!(float.iter().all(Option::is_some), "{out}");
     // and it is never claimed exactly
     let (code, out, _) = exactdq_with_input(
         &["run", "-"],
@@ -149,14 +162,42 @@ fn the_json_forms_of_records_lines_and_planes() {
         "print screw_params(screw((0, 0, 1), pi/2, 3, (1, 0, 0)))\nprint line((0, 0, 0), (1, 0, 0))\nprint plane((0, 0, 1), 2)\n",
     );
     assert_eq!(code, 0);
-    for needle in [
-        "\"kind\": \"record\",\n      \"fields\": {\n        \"direction\": {\n          \"kind\": \"vector\",\n          \"exact\": [\"0\", \"0\", \"1\"],",
-        "\"pitch\": {\n          \"kind\": \"expression\",\n          \"exact\": [\"6/pi\"],",
-        "\"kind\": \"line\",\n      \"exact\": [\"1\", \"0\", \"0\", \"0\", \"0\", \"0\"],",
-        "\"kind\": \"plane\",\n      \"exact\": [\"0\", \"0\", \"1\", \"2\"],",
-    ] {
-        assert!(out.contains(needle), "{needle}\n---\n{out}");
-    }
+    let run: schema::Run = serde_json::from_str(&out).unwrap_or_else(|e| panic!("{e}\n{out}"));
+    // a value as `kind: exact, …`
+    let summary = |v: &schema::Value| match &v.body {
+        schema::ValueBody::Coefficients { exact, .. } => {
+            format!(
+                "{}: {}",
+                v.kind,
+                exact.as_deref().unwrap_or_default().join(", ")
+            )
+        }
+        schema::ValueBody::Record { .. } => format!("{}: …", v.kind),
+    };
+    let schema::ValueBody::Record { fields } = &run.values[0].value.body else {
+        panic!("a record: {out}")
+    };
+    // the record's fields in its own order, each a value with its kind
+    assert_eq!(
+        fields
+            .iter()
+            .map(|(name, v)| format!("{name} = {}", summary(v)))
+            .collect::<Vec<_>>(),
+        [
+            "direction = vector: 0, 0, 1",
+            "moment = vector: 0, -1, 0",
+            "point = vector: 1, 0, 0",
+            "angle = angle: pi/2",
+            "displacement = scalar: 3",
+            "pitch = expression: 6/pi",
+        ]
+    );
+    assert_eq!(summary(&run.values[1].value), "line: 1, 0, 0, 0, 0, 0");
+    assert_eq!(summary(&run.values[2].value), "plane: 0, 0, 1, 2");
+    assert!(
+        out.contains("\"kind\": \"record\",\n      \"fields\": {\n        \"direction\": {\n          \"kind\": \"vector\",\n          \"exact\": [\n"),
+        "{out}"
+    );
 }
 
 #[test]
@@ -249,14 +290,42 @@ fn record_steps_in_latex_and_json() {
     assert!(out.contains(r"\mathrm{pitch} = \frac{6}{\pi}"), "{out}");
     let (code, out, _) = exactdq_with_input(&["run", "-", "--steps", "--format", "json"], src);
     assert_eq!(code, 0);
-    for needle in [
-        "\"operation\": \"chasles\",",
-        "\"kind\": \"record\",\n      \"exact\": [\"0\", \"0\", \"1\", \"0\", \"-1\", \"0\", \"1\", \"0\", \"0\", \"pi/2\", \"3\", \"6/pi\"],",
-        "\"name\": \"pitch\",\n          \"kind\": \"formula\",\n          \"count\": 1",
-        "\"name\": \"direction\",\n          \"kind\": \"vector\",\n          \"count\": 3",
-    ] {
-        assert!(out.contains(needle), "{needle}\n---\n{out}");
-    }
+    let run: schema::Run = serde_json::from_str(&out).unwrap_or_else(|e| panic!("{e}\n{out}"));
+    let steps = run.steps.unwrap_or_else(|| panic!("--steps: {out}"));
+    let sigma = steps.last().unwrap_or_else(|| panic!("{out}"));
+    assert_eq!(
+        (sigma.operation.as_str(), sigma.kind.as_str()),
+        ("chasles", "record")
+    );
+    assert_eq!(
+        sigma.exact,
+        [
+            "0", "0", "1", "0", "-1", "0", "1", "0", "0", "pi/2", "3", "6/pi"
+        ]
+    );
+    let fields: Vec<(&str, &str, usize)> = sigma
+        .fields
+        .iter()
+        .flatten()
+        .map(|f| (f.name.as_str(), f.kind.as_str(), f.count))
+        .collect();
+    assert_eq!(
+        fields,
+        [
+            ("direction", "vector", 3),
+            ("moment", "vector", 3),
+            ("point", "vector", 3),
+            ("angle", "angle", 1),
+            ("displacement", "scalar", 1),
+            ("pitch", "formula", 1)
+        ]
+    );
+    assert!(
+        out.contains(
+            "\"name\": \"pitch\",\n          \"kind\": \"formula\",\n          \"count\": 1"
+        ),
+        "{out}"
+    );
 }
 
 #[test]

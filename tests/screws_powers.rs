@@ -462,14 +462,32 @@ fn record_and_closed_form_values_render_in_every_output() {
         r"s = \left(\mathrm{direction} = \left(0, 0, 1\right), \mathrm{displacement} = \frac{5}{2}, \mathrm{pitch} = \frac{15}{2\pi}\right)"
     );
     let json = d.to_json();
-    for needle in [
-        r#""operation": "chasles""#,
-        r#""exact": ["0", "0", "1", "5/2", "15/(2*pi)"]"#,
-        r#""f64": [0.0, 0.0, 1.0, 2.5, 2.3873241463784303]"#,
-        "\"name\": \"pitch\",\n          \"kind\": \"formula\",\n          \"count\": 1",
-    ] {
-        assert!(json.contains(needle), "{needle}\n---\n{json}");
-    }
+    let doc: exactdq::render::json::Document =
+        serde_json::from_str(&json).unwrap_or_else(|e| panic!("{e}\n{json}"));
+    let s = &doc.steps[0];
+    assert_eq!(s.operation, "chasles");
+    assert_eq!(s.exact, ["0", "0", "1", "5/2", "15/(2*pi)"]);
+    assert_eq!(s.float, [0.0, 0.0, 1.0, 2.5, 2.3873241463784303].map(Some));
+    let fields: Vec<(&str, &str, usize)> = s
+        .fields
+        .iter()
+        .flatten()
+        .map(|f| (f.name.as_str(), f.kind.as_str(), f.count))
+        .collect();
+    assert_eq!(
+        fields,
+        [
+            ("direction", "vector", 3),
+            ("displacement", "scalar", 1),
+            ("pitch", "formula", 1)
+        ]
+    );
+    assert!(
+        json.contains(
+            "\"name\": \"pitch\",\n          \"kind\": \"formula\",\n          \"count\": 1"
+        ),
+        "{json}"
+    );
 }
 
 #[test]

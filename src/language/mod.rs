@@ -30,7 +30,9 @@ pub use error::{ErrorKind, LangError, suggest};
 pub use eval::{ClaimResult, Difference, Entry, EvalOptions, Evaluation, Verdict, evaluate};
 pub use limits::LanguageLimits;
 pub use names::{Name, greek};
-pub use report::{F64Check, Format, claims_text, steps_text, to_json, values_latex, values_text};
+pub use report::{
+    F64Check, Format, claims_text, run_json, steps_text, to_json, values_latex, values_text,
+};
 pub use rule::expr_formula;
 pub use show::{angle_plain, exact_strings, latex_closed, plain_closed, value_latex, value_plain};
 pub use source::parse_file;

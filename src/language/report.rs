@@ -7,7 +7,7 @@ use super::eval::{ClaimResult, Entry, Evaluation, Verdict};
 use super::show::{exact_strings, value_latex, value_plain};
 use super::span::Span;
 use super::value::LangScalar;
-use crate::render::{Json, RenderOptions};
+use crate::render::{RenderOptions, json};
 
 /// The output format.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -181,121 +181,140 @@ pub fn values_latex<T: LangScalar>(run: &Evaluation<T>) -> String {
     )
 }
 
-/// One value as JSON: `{"name", "kind", "exact", "f64"}` (matrices with `"shape"`).
-fn value_json<T: LangScalar>(e: &Entry<T>, error: Option<f64>) -> Json {
-    let mut pairs: Vec<(&str, Json)> = vec![
-        (
-            "name",
-            e.name
-                .as_ref()
-                .map_or(Json::Null, |n| Json::Str(n.to_string())),
-        ),
-        ("line", Json::Int(i64::try_from(e.line).unwrap_or(i64::MAX))),
-    ];
-    pairs.extend(value_fields(&e.value));
-    if let Some(err) = error {
-        pairs.push(("f64_error", Json::Number(err)));
+/// One value of the run as the schema's object: its name, line and value (and the `f64`
+/// run's error).
+fn run_value<T: LangScalar>(e: &Entry<T>, error: Option<f64>) -> json::RunValue {
+    json::RunValue {
+        name: e.name.as_ref().map(ToString::to_string),
+        line: e.line,
+        value: json_value(&e.value),
+        f64_error: error,
     }
-    Json::object(pairs)
+}
+
+fn floats(coefficients: Vec<f64>) -> Vec<Option<f64>> {
+    coefficients
+        .into_iter()
+        .map(|x| x.is_finite().then_some(x))
+        .collect()
 }
 
 /// A value's own keys: `kind`, then `exact` and `f64` (and `shape` for a matrix), or, for a
 /// record, `fields` (each field a value object); an `f64` approximation has `"exact": null`
 /// and `"approximate": true`.
-fn value_fields<T: LangScalar>(v: &super::value::Value<T>) -> Vec<(&'static str, Json)> {
+fn json_value<T: LangScalar>(v: &super::value::Value<T>) -> json::Value {
     use super::value::Value;
-    let mut pairs: Vec<(&'static str, Json)> = vec![("kind", Json::str(v.kind()))];
-    match v {
-        Value::Record(fields) => {
-            let object = Json::Object(
-                fields
-                    .iter()
-                    .map(|(n, f)| (n.clone(), Json::object(value_fields(f))))
-                    .collect(),
-            );
-            pairs.push(("fields", object));
-            return pairs;
-        }
-        Value::Approx(inner) => {
-            pairs.push(("exact", Json::Null));
-            pairs.push(("approximate", Json::Bool(true)));
-            pairs.push((
-                "f64",
-                Json::Array(
-                    inner
-                        .f64_coefficients()
-                        .into_iter()
-                        .map(Json::Number)
-                        .collect(),
-                ),
-            ));
-            return pairs;
-        }
-        _ => {}
+    let body = match v {
+        Value::Record(fields) => json::ValueBody::Record {
+            fields: fields
+                .iter()
+                .map(|(n, f)| (n.clone(), json_value(f)))
+                .collect(),
+        },
+        Value::Approx(inner) => json::ValueBody::Coefficients {
+            exact: None,
+            approximate: true,
+            float: floats(inner.f64_coefficients()),
+            shape: None,
+        },
+        _ => json::ValueBody::Coefficients {
+            exact: Some(exact_strings(v)),
+            approximate: false,
+            float: floats(v.f64_coefficients()),
+            shape: match v {
+                Value::Matrix { rows, cols, .. } => Some([*rows, *cols]),
+                _ => None,
+            },
+        },
+    };
+    json::Value {
+        kind: v.kind().to_owned(),
+        body,
     }
-    pairs.push((
-        "exact",
-        Json::Array(exact_strings(v).into_iter().map(Json::Str).collect()),
-    ));
-    pairs.push((
-        "f64",
-        Json::Array(v.f64_coefficients().into_iter().map(Json::Number).collect()),
-    ));
-    if let Value::Matrix { rows, cols, .. } = v {
-        pairs.push((
-            "shape",
-            Json::Array(vec![
-                Json::Int(i64::try_from(*rows).unwrap_or(0)),
-                Json::Int(i64::try_from(*cols).unwrap_or(0)),
-            ]),
-        ));
-    }
-    pairs
 }
 
-/// One claim as JSON.
-fn claim_json(source: &str, c: &ClaimResult) -> Json {
-    let mut pairs: Vec<(&str, Json)> = vec![
-        ("line", Json::Int(i64::try_from(c.line).unwrap_or(i64::MAX))),
-        ("text", Json::Str(excerpt(source, c.part, 2000))),
-        (
-            "compared_with",
-            Json::Str(excerpt(source, c.reference, 2000)),
-        ),
-        ("part", Json::Int(i64::try_from(c.index + 1).unwrap_or(0))),
-        ("parts", Json::Int(i64::try_from(c.parts).unwrap_or(0))),
-        ("verdict", Json::str(c.verdict.id())),
-    ];
+/// One claim as the schema's object.
+fn json_claim(source: &str, c: &ClaimResult) -> json::Claim {
+    let mut claim = json::Claim {
+        line: c.line,
+        text: excerpt(source, c.part, 2000),
+        compared_with: excerpt(source, c.reference, 2000),
+        part: c.index + 1,
+        parts: c.parts,
+        verdict: match c.verdict {
+            Verdict::Holds => json::Verdict::Holds,
+            Verdict::Fails(_) => json::Verdict::Fails,
+            Verdict::NotChecked(_) | Verdict::Error(_) => json::Verdict::NotChecked,
+        },
+        differences: None,
+        unbound: None,
+        error: None,
+    };
     match &c.verdict {
-        Verdict::Fails(diffs) => pairs.push((
-            "differences",
-            Json::Array(
+        Verdict::Fails(diffs) => {
+            claim.differences = Some(
                 diffs
                     .iter()
-                    .map(|d| {
-                        Json::object([
-                            ("component", Json::Str(d.component.clone())),
-                            ("expected", Json::Str(d.expected.clone())),
-                            ("computed", Json::Str(d.computed.clone())),
-                        ])
+                    .map(|d| json::Difference {
+                        component: d.component.clone(),
+                        as_written: d.expected.clone(),
+                        computed: d.computed.clone(),
                     })
                     .collect(),
-            ),
-        )),
-        Verdict::NotChecked(names) => {
-            pairs.push((
-                "unbound",
-                Json::Array(names.iter().cloned().map(Json::Str).collect()),
-            ));
+            );
         }
-        Verdict::Error(message) => pairs.push(("error", Json::Str(message.clone()))),
+        Verdict::NotChecked(names) => claim.unbound = Some(names.clone()),
+        Verdict::Error(message) => claim.error = Some(message.clone()),
         Verdict::Holds => {}
     }
-    Json::object(pairs)
+    claim
 }
 
-/// The whole run as JSON: `{"values": [...], "claims": [...]}`, plus `"steps"` and
-/// `"definitions"` with a derivation and `"f64_check"` with a cross-check.
+/// The whole run in the schema's types ([`json::Run`]): the values and claims, plus the
+/// derivation's steps and definitions when `steps`, and the `f64` check when there is one.
+///
+/// # Examples
+/// ```
+/// use exactdq::language::{evaluate, parse_file, run_json};
+/// let source = "let x = sqrt(12)\nclaim x = 2*sqrt(3)\n";
+/// let program = parse_file(source, &Default::default())?;
+/// let run = evaluate::<exactdq::Real>(source, &program, &Default::default())?;
+/// let out = run_json(source, &run, false, None);
+/// assert_eq!(out.values[0].name.as_deref(), Some("x"));
+/// assert_eq!(out.claims[0].verdict, exactdq::render::json::Verdict::Holds);
+/// assert!(out.steps.is_none() && out.f64_check.is_none());
+/// # Ok::<(), exactdq::language::LangError>(())
+/// ```
+#[must_use]
+pub fn run_json<T: LangScalar>(
+    source: &str,
+    run: &Evaluation<T>,
+    steps: bool,
+    check: Option<&F64Check>,
+) -> json::Run {
+    json::Run {
+        values: run
+            .entries
+            .iter()
+            .enumerate()
+            .map(|(i, e)| run_value(e, check.and_then(|c| c.errors.get(i).copied())))
+            .collect(),
+        claims: run.claims.iter().map(|c| json_claim(source, c)).collect(),
+        steps: steps.then(|| run.derivation.json_steps()),
+        definitions: steps.then(|| run.derivation.json_definitions()),
+        f64_check: check.map(|c| json::F64CheckSummary {
+            max_error: match c.failure {
+                Some(_) => None,
+                None => Some(c.max()).filter(|x| x.is_finite()),
+            },
+            failure: c.failure.clone(),
+        }),
+    }
+}
+
+/// The whole run as JSON text: `{"values": [...], "claims": [...]}`, plus `"steps"` and
+/// `"definitions"` with a derivation and `"f64_check"` with a cross-check (see
+/// [`run_json`] and the README's schema).
 #[must_use]
 pub fn to_json<T: LangScalar>(
     source: &str,
@@ -303,45 +322,7 @@ pub fn to_json<T: LangScalar>(
     steps: bool,
     check: Option<&F64Check>,
 ) -> String {
-    let values = run
-        .entries
-        .iter()
-        .enumerate()
-        .map(|(i, e)| value_json(e, check.and_then(|c| c.errors.get(i).copied())))
-        .collect();
-    let mut pairs: Vec<(&str, Json)> = vec![
-        ("values", Json::Array(values)),
-        (
-            "claims",
-            Json::Array(run.claims.iter().map(|c| claim_json(source, c)).collect()),
-        ),
-    ];
-    if steps {
-        pairs.push(("steps", run.derivation.to_json_steps()));
-        pairs.push(("definitions", run.derivation.to_json_definitions()));
-    }
-    if let Some(c) = check {
-        pairs.push((
-            "f64_check",
-            Json::object([
-                (
-                    "max_error",
-                    c.failure
-                        .as_ref()
-                        .map_or(Json::Number(c.max()), |_| Json::Null),
-                ),
-                (
-                    "failure",
-                    c.failure
-                        .as_ref()
-                        .map_or(Json::Null, |f| Json::Str(f.clone())),
-                ),
-            ]),
-        ));
-    }
-    let mut s = Json::object(pairs).to_pretty();
-    s.push('\n');
-    s
+    run_json(source, run, steps, check).to_pretty()
 }
 
 /// The derivation as text or LaTeX (empty when nothing was recorded).

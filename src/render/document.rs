@@ -5,7 +5,7 @@ use super::derivation::{
     RenderOptions, align_rows, align_rows_of, block_options, definitions_latex, definitions_math,
     named_value_formula, note_latex, note_text, steps_definitions, value_definitions,
 };
-use super::json::Json;
+use super::json;
 use super::latex::latex_with;
 use super::text::text;
 use crate::algebra::Conjugate;
@@ -306,35 +306,33 @@ impl<T: ToFormula + ToF64> Report<T> {
         out
     }
 
+    /// The report as a JSON document: the derivation's steps and definitions with the title,
+    /// the summary and the cross-check (`null` when it has none).
+    #[must_use]
+    pub fn json_document(&self) -> json::Document {
+        let check = self
+            .cross_check
+            .as_ref()
+            .map(|(label, c)| json::CrossCheck {
+                name: label.id(),
+                exact_rounded: c.exact.iter().copied().map(json::finite).collect(),
+                f64_run: c.float.iter().copied().map(json::finite).collect(),
+                max_abs_error: c.max_abs_error,
+                worst_index: c.worst,
+            });
+        json::Document {
+            title: Some(one_line(&self.title)),
+            summary: Some(one_line(&self.summary)),
+            cross_check: Some(check),
+            ..self.derivation.json_document()
+        }
+    }
+
     /// JSON: `{"format", "version", "title", "summary", "steps": […], "definitions": […],
-    /// "cross_check"}` (see the README's schema).
+    /// "cross_check"}` (see the README's schema and [`json::Document`]).
     #[must_use]
     pub fn to_json(&self) -> String {
-        let check = match &self.cross_check {
-            None => Json::Null,
-            Some((label, c)) => {
-                let nums = |v: &[f64]| Json::Array(v.iter().map(|x| Json::Number(*x)).collect());
-                Json::object([
-                    ("name", Json::Str(label.id())),
-                    ("exact_rounded", nums(&c.exact)),
-                    ("f64_run", nums(&c.float)),
-                    ("max_abs_error", Json::Number(c.max_abs_error)),
-                    ("worst_index", Json::Int(c.worst as i64)),
-                ])
-            }
-        };
-        let mut s = Json::object([
-            ("format", Json::str("exactdq-derivation")),
-            ("version", Json::Int(1)),
-            ("title", Json::Str(one_line(&self.title))),
-            ("summary", Json::Str(one_line(&self.summary))),
-            ("steps", self.derivation.to_json_steps()),
-            ("definitions", self.derivation.to_json_definitions()),
-            ("cross_check", check),
-        ])
-        .to_pretty();
-        s.push('\n');
-        s
+        self.json_document().to_pretty()
     }
 
     /// Every piece of math the report's LaTeX outputs contain, for a validator: each step's

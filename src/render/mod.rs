@@ -11,7 +11,8 @@
 //! `latex_fragments`), one `align*` block (`to_align`), Unicode text (`to_text`) and JSON
 //! (`to_json`); a [`Report`] adds a title, a summary and the f64 cross-check, and renders as a
 //! standalone LaTeX document (`to_document`). [`RenderOptions`] picks the layout, the fractions
-//! and the line width.
+//! and the line width. The JSON is built from the typed schema in [`json`] and written by
+//! `serde_json`, so a program reads it back into the same types.
 //!
 //! ```
 //! use exactdq::render::{ToLatex, latex};
@@ -67,7 +68,7 @@
 mod breaking;
 mod derivation;
 mod document;
-mod json;
+pub mod json;
 mod latex;
 mod plain;
 mod real;
@@ -85,7 +86,6 @@ pub use derivation::{
     note_latex, note_text, step_formula, value_definitions, value_formula,
 };
 pub use document::Report;
-pub use json::{Json, definition_json};
 pub use latex::{Latex, ToLatex, latex, latex_with, write_latex, write_latex_with};
 pub use plain::{Plain, ToPlain, plain, write_plain};
 pub use real::definitions;

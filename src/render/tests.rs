@@ -475,15 +475,19 @@ mod derivations {
             "\\begin{align*}\nt &= 1 + \\varepsilon i \\\\\ns &= -\\frac{1}{2}\n\\end{align*}\n"
         );
         assert_eq!(d.to_text(&opts), "t = 1 + εi\n    note: a note\ns = −1/2\n");
+        let doc = d.json_document();
+        assert_eq!(doc.steps[0].exact, ["1", "0", "0", "0", "0", "1", "0", "0"]);
+        assert_eq!(doc.steps[0].note.as_deref(), Some("a note"));
+        assert_eq!(
+            (doc.steps[1].exact.as_slice(), doc.steps[1].float.as_slice()),
+            (&["-1/2".to_owned()][..], &[Some(-0.5)][..])
+        );
         let json = d.to_json();
         assert!(
-            json.contains("\"exact\": [\"1\", \"0\", \"0\", \"0\", \"0\", \"1\", \"0\", \"0\"]"),
+            json.contains(
+                "\"exact\": [\n        \"-1/2\"\n      ],\n      \"f64\": [\n        -0.5\n      ]"
+            ),
             "{json}"
         );
-        assert!(
-            json.contains("\"exact\": [\"-1/2\"],\n      \"f64\": [-0.5]"),
-            "{json}"
-        );
-        assert!(json.contains("\"note\": \"a note\""), "{json}");
     }
 }

@@ -192,11 +192,9 @@ fn run_value<T: LangScalar>(e: &Entry<T>, error: Option<f64>) -> json::RunValue 
     }
 }
 
+/// The coefficients as the schema's numbers: `None` (`null`) for one that is not finite.
 fn floats(coefficients: Vec<f64>) -> Vec<Option<f64>> {
-    coefficients
-        .into_iter()
-        .map(|x| x.is_finite().then_some(x))
-        .collect()
+    coefficients.into_iter().map(json::finite).collect()
 }
 
 /// A value's own keys: `kind`, then `exact` and `f64` (and `shape` for a matrix), or, for a
@@ -305,7 +303,7 @@ pub fn run_json<T: LangScalar>(
         f64_check: check.map(|c| json::F64CheckSummary {
             max_error: match c.failure {
                 Some(_) => None,
-                None => Some(c.max()).filter(|x| x.is_finite()),
+                None => json::finite(c.max()),
             },
             failure: c.failure.clone(),
         }),

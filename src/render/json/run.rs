@@ -113,7 +113,7 @@ pub enum ValueBody {
     },
 }
 
-#[allow(clippy::trivially_copy_pass_by_ref)] // serde's skip_serializing_if passes a reference
+/// Whether `b` is `false` (serde's `skip_serializing_if` passes a reference).
 fn is_false(b: &bool) -> bool {
     !*b
 }

@@ -8,6 +8,7 @@ mod fuzz_language;
 mod generators;
 mod install;
 mod json_names;
+mod json_schema;
 mod language;
 mod language_limits;
 mod language_motion;

@@ -563,7 +563,7 @@ fn exit_codes_of_verify_and_run() {
     assert_eq!(code, 1, "{out}");
     assert_eq!(
         out,
-        "a = 2\n✗ -:2  a ≠ 3  [part 2 of 2]\n    value: expected 3 (this part), computed 2 (a)\n1 claim: 0 hold, 1 fails, 0 not checked\n"
+        "a = 2\n✗ -:2  a ≠ 3  [part 2 of 2]\n    value: as written 3 (this part), computed 2 (a)\n1 claim: 0 hold, 1 fails, 0 not checked\n"
     );
     // a book line with names nobody bound is not checked, not an error
     assert_eq!(exactdq_with_input(&["verify", "-"], "$$ x = y $$\n").0, 0);

@@ -162,17 +162,17 @@ fn builtins_told_apart_fail_with_the_differing_components() {
         out,
         format!(
             "✗ -:1  conj1({q}) ≠ conj2({q})  [part 2 of 2]\n    \
-             i: expected 2 (this part), computed -2 (conj1({q}))\n    ε: expected -3 (this part), computed 3 (conj1({q}))\n\
+             i: as written 2 (this part), computed -2 (conj1({q}))\n    ε: as written -3 (this part), computed 3 (conj1({q}))\n\
              ✗ -:2  conj2({q}) ≠ conj3({q})  [part 2 of 2]\n    \
-             i: expected -2 (this part), computed 2 (conj2({q}))\n    εj: expected 4 (this part), computed -4 (conj2({q}))\n\
+             i: as written -2 (this part), computed 2 (conj2({q}))\n    εj: as written 4 (this part), computed -4 (conj2({q}))\n\
              ✗ -:3  real(1 + 2*e*i) ≠ dual(1 + 2*e*i)  [part 2 of 2]\n    \
-             1: expected 0 (this part), computed 1 (real(1 + 2*e*i))\n    i: expected 2 (this part), computed 0 (real(1 + 2*e*i))\n\
+             1: as written 0 (this part), computed 1 (real(1 + 2*e*i))\n    i: as written 2 (this part), computed 0 (real(1 + 2*e*i))\n\
              ✗ -:4  conj_dual((1 + 2*i + e*(3 + 4… ≠ conj1({q})  [part 2 of 2]\n    \
-             i: expected -2 (this part), computed 2 (conj_dual((1 + 2*i + e*(3 + 4…)\n    ε: expected 3 (this part), computed -3 (conj_dual((1 + 2*i + e*(3 + 4…)\n\
+             i: as written -2 (this part), computed 2 (conj_dual((1 + 2*i + e*(3 + 4…)\n    ε: as written 3 (this part), computed -3 (conj_dual((1 + 2*i + e*(3 + 4…)\n\
              ✗ -:5  norm(1 + i + e*j) ≠ 2 + e  [part 2 of 2]\n    \
-             ε: expected 1 (this part), computed 0 (norm(1 + i + e*j))\n\
+             ε: as written 1 (this part), computed 0 (norm(1 + i + e*j))\n\
              ✗ -:6  inv(2 + 3*e) ≠ 1/2 + 3/4*e  [part 2 of 2]\n    \
-             ε: expected 3/4 (this part), computed -3/4 (inv(2 + 3*e))\n\
+             ε: as written 3/4 (this part), computed -3/4 (inv(2 + 3*e))\n\
              6 claims: 0 hold, 6 fail, 0 not checked\n"
         )
     );
@@ -239,12 +239,12 @@ $$\sqrt{\frac{1}{4}} + \sqrt{2}\sqrt{2} = \frac{5}{2}$$
 ✓ -:4  \sqrt{12} = 2\sqrt{3}  [part 2 of 2]
 ✓ -:4  3\sqrt{3} \cdot \sqrt{3} = 9  [part 2 of 2]
 ✗ -:5  \frac{1}{2} ≠ \frac{1}{3}  [part 2 of 2]
-    value: expected 1/3 (this part), computed 1/2 (\frac{1}{2})
+    value: as written 1/3 (this part), computed 1/2 (\frac{1}{2})
 ✓ -:6  2 \cdot \left( 1 + \varepsilo… = 2  [part 2 of 2]
 ✓ -:7  \frac{1}{3}\varepsilon i = \frac{\varepsilon i}{3}  [part 2 of 3]
 ✗ -:7  \frac{1}{3}\varepsilon i ≠ \frac{1}{3}\epsilon j  [part 3 of 3]
-    εi: expected 0 (this part), computed 1/3 (\frac{1}{3}\varepsilon i)
-    εj: expected 1/3 (this part), computed 0 (\frac{1}{3}\varepsilon i)
+    εi: as written 0 (this part), computed 1/3 (\frac{1}{3}\varepsilon i)
+    εj: as written 1/3 (this part), computed 0 (\frac{1}{3}\varepsilon i)
 ✓ -:8  \sqrt{\frac{1}{4}} + \sqrt{2}… = \frac{5}{2}  [part 2 of 2]
 8 claims: 6 hold, 2 fail, 0 not checked
 "
@@ -273,7 +273,7 @@ $$\sin \frac{\varphi}{2} u_1 i = \frac{1}{3} i$$
 ✓ -:6  \sin \frac{\pi}{6} \frac{\var… = \frac{1}{6}  [part 2 of 2]
 ✓ -:7  \cos \frac{\varphi}{2} + \sin… = \frac{\sqrt{3}}{2} + \frac{1}{2} i  [part 2 of 2]
 ✗ -:8  \sin \frac{\varphi}{2} u_1 i ≠ \frac{1}{3} i  [part 2 of 2]
-    i: expected 1/3 (this part), computed 1/6 (\sin \frac{\varphi}{2} u_1 i)
+    i: as written 1/3 (this part), computed 1/6 (\sin \frac{\varphi}{2} u_1 i)
 6 claims: 5 hold, 1 fails, 0 not checked
 "
     );
@@ -297,7 +297,7 @@ $$\xi \alpha_r = 5 + 10i + 15j + 21k$$
 ✓ -:4  \xi = 5  [part 2 of 2]
 ✓ -:5  \alpha_{r} \cdot \alpha_t = \alpha_r + \alpha_r \varepsilon (i + j)  [part 2 of 2]
 ✗ -:6  \xi \alpha_r ≠ 5 + 10i + 15j + 21k  [part 2 of 2]
-    k: expected 21 (this part), computed 20 (\xi \alpha_r)
+    k: as written 21 (this part), computed 20 (\xi \alpha_r)
 5 claims: 4 hold, 1 fails, 0 not checked
 "
     );
@@ -325,8 +325,8 @@ $$\hat{q} = \bar{q}$$
 ✓ -:6  \tilde{\alpha}_r = 1 - 2i - 3j - 4k  [part 2 of 2]
 ✓ -:7  \bar{\alpha}_r = \tilde{\alpha}_r  [part 2 of 2]
 ✗ -:8  \hat{q} ≠ \bar{q}  [part 2 of 2]
-    i: expected -2 (this part), computed 2 (\hat{q})
-    ε: expected 3 (this part), computed -3 (\hat{q})
+    i: as written -2 (this part), computed 2 (\hat{q})
+    ε: as written 3 (this part), computed -3 (\hat{q})
 6 claims: 5 hold, 1 fails, 0 not checked
 "
     );
@@ -353,8 +353,8 @@ $$\tilde{q} = 1 - 2i - \varepsilon(3 - 4j)$$
 ✓ -:6  \hat{q} = 1 - 2i - \varepsilon(3 - 4j)  [part 2 of 2]
 ✓ -:7  \tilde{q} = 1 - 2i + \varepsilon(3 - 4j)  [part 2 of 2]
 ✗ -:8  \tilde{q} ≠ 1 - 2i - \varepsilon(3 - 4j)  [part 2 of 2]
-    ε: expected -3 (this part), computed 3 (\tilde{q})
-    εj: expected 4 (this part), computed -4 (\tilde{q})
+    ε: as written -3 (this part), computed 3 (\tilde{q})
+    εj: as written 4 (this part), computed -4 (\tilde{q})
 ✓ -:10  \tilde{q} = 1 - 2i - \varepsilon(3 - 4j)  [part 2 of 2]
 5 claims: 4 hold, 1 fails, 0 not checked
 "
@@ -381,18 +381,18 @@ $$\gamma \cdot \beta = 12$$
         out,
         r"✓ -:2  a = 1 + 1  [part 2 of 4]
 ✗ -:2  a ≠ 3  [part 3 of 4]
-    value: expected 3 (this part), computed 2 (a)
+    value: as written 3 (this part), computed 2 (a)
 ✓ -:2  a = \frac{4}{2}  [part 4 of 4]
 ✓ -:5  \beta = 2 + 2  [part 3 of 5]
 ✗ -:6  \beta ≠ 5  [part 4 of 5]
-    value: expected 5 (this part), computed 4 (\beta)
+    value: as written 5 (this part), computed 4 (\beta)
 ✓ -:7  \beta = 4  [part 5 of 5]
 ✓ -:9  [1, \frac{1}{2}, a] = [1, 0.5, 2]  [part 2 of 2]
 ✗ -:9  [1, 2, 3] ≠ [1, 2, 4]  [part 2 of 2]
-    z: expected 4 (this part), computed 3 ([1, 2, 3])
+    z: as written 4 (this part), computed 3 ([1, 2, 3])
 ✓ -:10  \gamma = 3  [part 3 of 4]
 ✗ -:10  \gamma ≠ 4  [part 4 of 4]
-    value: expected 4 (this part), computed 3 (\gamma)
+    value: as written 4 (this part), computed 3 (\gamma)
 ✓ -:11  \gamma \cdot \beta = 12  [part 2 of 2]
 11 claims: 7 hold, 4 fail, 0 not checked
 "

@@ -127,7 +127,7 @@ fn the_dual_number_conjugate_finds_the_papers_mislabel() {
         "{stdout}"
     );
     // the α̂_t line: the dual-number conjugate 1 + 3/2 εi + εj + 1/2 εk against the paper's value
-    assert!(stdout.contains("    εi: expected -3/2 (this part), computed 3/2 (\\hat{\\alpha}_t)\n    εj: expected -1 (this part), computed 1 (\\hat{\\alpha}_t)\n    εk: expected -1/2 (this part), computed 1/2 (\\hat{\\alpha}_t)\n"), "{stdout}");
+    assert!(stdout.contains("    εi: as written -3/2 (this part), computed 3/2 (\\hat{\\alpha}_t)\n    εj: as written -1 (this part), computed 1 (\\hat{\\alpha}_t)\n    εk: as written -1/2 (this part), computed 1/2 (\\hat{\\alpha}_t)\n"), "{stdout}");
     // the α̃ chain's middle: only the dual part differs
     let block = stdout.split(&format!("-:{tilde}  ")).nth(1).unwrap();
     let comps: Vec<&str> = block
@@ -165,7 +165,7 @@ fn a_changed_coefficient_is_found() {
         .collect();
     assert_eq!(failed.len(), 1, "{stdout}");
     assert!(
-        stdout.contains("    ε: expected 5/4 (this part), computed 3/4 (\\alpha)\n"),
+        stdout.contains("    ε: as written 5/4 (this part), computed 3/4 (\\alpha)\n"),
         "{stdout}"
     );
 }
@@ -203,6 +203,39 @@ fn the_readme_shows_the_real_output() {
     }
 }
 
+/// The README's report of the paper's mislabel is the real one: the ✗ lines of the output,
+/// each with every component that differs (as written, computed), and the summary line; the ✓
+/// and ? lines are left out (a `…` line, if the README adds one, stands for them).
+#[test]
+fn the_readme_shows_the_real_mislabel_report() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let command = "sed 's/accent \\\\hat = conj3/accent \\\\hat = conj2/' examples/paper-example-1.tex | cargo run --release -- verify -";
+    let after = readme
+        .split(&format!("{command}\n```\n```text\n"))
+        .nth(1)
+        .expect("the README shows the mislabel's report");
+    let shown: Vec<&str> = after
+        .split("```")
+        .next()
+        .unwrap()
+        .lines()
+        .filter(|l| *l != "…")
+        .collect();
+    let src = example().replace(r"accent \hat = conj3", r"accent \hat = conj2");
+    let (code, stdout, _) = exactdq_with_input(&["verify", "-"], &src);
+    assert_eq!(code, 1, "{stdout}");
+    let failing: Vec<&str> = stdout
+        .lines()
+        .filter(|l| l.starts_with('✗') || l.starts_with("    ") || l.contains(" claims: "))
+        .collect();
+    assert_eq!(shown, failing, "{stdout}");
+    assert!(
+        shown.iter().any(|l| l.contains(": as written ")),
+        "{stdout}"
+    );
+}
+
 /// A whole page pastes: the preamble, a line of the paper's introduction exactdq cannot read
 /// (a set), and Example 1 through Remark 4. The set is listed with `!` and the error, every
 /// other claim is still checked (Remark 1's v = (0, 0, 0) and Remark 2's φ = 0 are about other
@@ -233,7 +266,7 @@ fn a_whole_page_is_checked_around_what_cannot_be_read() {
     assert!(stdout.contains("`\\mathbb` names a set"), "{stdout}");
     assert!(
         stdout.contains("\\varphi ≠ 0")
-            && stdout.contains("value: expected 0 (this part), computed pi/3 (\\varphi)"),
+            && stdout.contains("value: as written 0 (this part), computed pi/3 (\\varphi)"),
         "{stdout}"
     );
     assert!(

@@ -49,10 +49,12 @@ pub struct Entry<T> {
 pub struct Difference {
     /// The component (`εi`, `x`, `(1,2)`, `value`).
     pub component: String,
-    /// The value this part has, as written (what the text claims), in plain syntax.
+    /// The value this part has *as written* (what the text claims: the part's own expression
+    /// evaluated as it stands), in plain syntax. The reports call it "as written"; the field
+    /// keeps its old name.
     pub expected: String,
-    /// The value of the part it is compared with (the chain's first part, or the name a
-    /// definition bound), in plain syntax.
+    /// The value exactdq *computed* for the part it is compared with (the name a definition
+    /// bound, or the chain's first part), in plain syntax.
     pub computed: String,
 }
 

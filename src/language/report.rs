@@ -360,9 +360,11 @@ pub fn steps_text<T: LangScalar>(run: &Evaluation<T>, format: Format) -> String 
 /// The verdicts of `verify` as text: one line per claim — ✓ (holds), ✗ (fails), ? (not
 /// checked: unbound names) or ! (could not be read or evaluated: an input error, the file
 /// still checked around it) — with the file and line, the claim `reference = part` (cut to fit
-/// a line) and which part of its chain it is; under a ✗ each differing component, expected (the
-/// value of this part, as written) and computed (the value of the part it is compared with);
-/// and a summary line.
+/// a line) and which part of its chain it is; under a ✗ each differing component, *as written*
+/// (the value of this part, the book's text evaluated as it stands) and *computed* (the value
+/// exactdq computed for the part it is compared with: the name a definition bound, or the
+/// chain's first part), as `εi: as written -3/2 (this part), computed 3/2 (\hat{\alpha}_t)`;
+/// and a summary line. The book's value is never called "expected": it is the one in doubt.
 #[must_use]
 pub fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) -> String {
     let mut out = String::new();
@@ -397,7 +399,7 @@ pub fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) 
                 for d in diffs {
                     let _ = writeln!(
                         out,
-                        "    {}: expected {} (this part), computed {} ({reference})",
+                        "    {}: as written {} (this part), computed {} ({reference})",
                         d.component, d.expected, d.computed
                     );
                 }

@@ -603,7 +603,7 @@ fn errors_show_the_line_a_caret_what_was_expected_and_a_suggestion() {
     assert_eq!(code, 2);
     assert_eq!(
         err,
-        "unknown name: `alpah_r` is not bound\n --> -:2:11\n  |\n2 | print 2 * alpah_r\n  |           ^^^^^^^\n  = expected a name bound by `let` or a definition, a constant (i, j, k, e, pi) or a number\n  = help: did you mean `alpha_r`?\n"
+        "unknown name: `alpah_r` is not bound\n --> -:2:11\n  |\n2 | print 2 * alpah_r\n  |           ^^^^^^^\n  = expected a name bound by `let` or a definition, a constant (i, j, k, e, pi, deg) or a number\n  = help: did you mean `alpha_r`?\n"
     );
     let (code, _, err) = exactdq_with_input(&["verify", "-"], "let a = (1 + 2\n");
     assert_eq!(code, 2);

@@ -1,4 +1,5 @@
 mod cli;
+mod cli_input;
 mod cli_language;
 mod cli_statements;
 mod derivation;

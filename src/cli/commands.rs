@@ -136,7 +136,10 @@ pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
             };
             let program = match parse_file(&source, &limits) {
                 Ok(p) => p,
-                Err(e) => return input_error(format!("{}\n", e.render("<transform>", &source))),
+                Err(e) => {
+                    let note = motion_note(t, &source, &e);
+                    return input_error(format!("{}{note}\n", e.render("<transform>", &source)));
+                }
             };
             ("<transform>".to_string(), source, program)
         }
@@ -298,7 +301,8 @@ fn vector(what: &str, text: &str) -> Result<String, String> {
     ))
 }
 
-/// An angle: an expression in radians with `pi` (`pi/3`), or degrees with `deg` (`60deg`).
+/// An angle: a plain expression, read as the language reads it — in radians with `pi`
+/// (`pi/3`), or in degrees (`60deg`, `60°`, `22.5deg`, `x*deg`).
 fn angle(text: &str) -> Result<String, String> {
     let t = text.trim();
     if t.is_empty() || t.contains('\n') || t.contains('#') {
@@ -306,10 +310,7 @@ fn angle(text: &str) -> Result<String, String> {
             "the angle `{text}` must be an expression such as pi/3 or 60deg"
         ));
     }
-    Ok(match t.strip_suffix("deg") {
-        Some(d) => format!("({})*pi/180", d.trim()),
-        None => t.to_string(),
-    })
+    Ok(t.to_string())
 }
 
 /// The program `exactdq transform` evaluates: the point, each motion in the order given, their

@@ -24,6 +24,22 @@ pub enum Constant {
     Eps,
     /// π (`pi`, `π`, `\pi`): only rational multiples of it are values (angles).
     Pi,
+    /// The degree, the angle π/180 (`deg`). A number written with a degree sign is that many
+    /// of it — `30deg` and `30°` in plain syntax, `30^\circ`, `30°` and `\ang{30}` in LaTeX —
+    /// read as the product of the number and this constant, so `30°` is exactly π/6.
+    ///
+    /// ```
+    /// use exactdq::language::{evaluate, parse_file, EvalOptions, LanguageLimits, Verdict};
+    /// use exactdq::Real;
+    /// let src = "claim 30deg = 30° = 30*deg = pi/6\nclaim sin(22.5°) = sin(pi/8)\n\
+    ///            $$\\cos 60^\\circ = \\cos\\ang{60} = \\frac12$$\n";
+    /// let program = parse_file(src, &LanguageLimits::default())?;
+    /// let run = evaluate::<Real>(src, &program, &EvalOptions::default())?;
+    /// assert_eq!(run.claims.len(), 6);
+    /// assert!(run.claims.iter().all(|c| c.verdict == Verdict::Holds));
+    /// # Ok::<(), exactdq::language::LangError>(())
+    /// ```
+    Degree,
 }
 
 /// How a factor joins a product.

@@ -160,11 +160,7 @@ pub fn evaluate<T: LangScalar>(
 ) -> Result<Evaluation<T>, LangError> {
     let mut ev = Evaluator {
         source,
-        // `deg` is the angle π/180, so degrees are exact angles: `60*deg`, `cos(23*deg)`
-        env: HashMap::from([(
-            Name::from_plain("deg"),
-            Value::Angle(crate::rational(1, 180)),
-        )]),
+        env: HashMap::new(),
         accents: HashMap::from([
             (Accent::Bar, ConjugateKind::First),
             (Accent::Hat, ConjugateKind::Second),
@@ -582,13 +578,23 @@ impl<T: LangScalar> Evaluator<'_, T> {
         let bound: Vec<String> = self.env.keys().map(Name::plain).collect();
         let mut err = LangError::new(ErrorKind::Name, span, format!("`{name}` is not bound"))
             .with_expected(
-                "a name bound by `let` or a definition, a constant (i, j, k, e, pi) or a number",
+                "a name bound by `let` or a definition, a constant (i, j, k, e, pi, deg) or a \
+                 number",
             );
         let candidates = bound
             .iter()
             .map(String::as_str)
-            .chain(["i", "j", "k", "e", "eps", "pi"]);
-        if let Some(s) = suggest(&name.plain(), candidates) {
+            .chain(["i", "j", "k", "e", "eps", "pi", "deg"]);
+        let plain = name.plain();
+        // `deg30`: the unit written before its number
+        let degrees_first = plain
+            .strip_prefix("deg")
+            .filter(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()));
+        if let Some(n) = degrees_first {
+            err = err.with_suggestion(format!(
+                "for {n} degrees write {n}deg (or {n}°): the unit follows its number"
+            ));
+        } else if let Some(s) = suggest(&plain, candidates) {
             err = err.with_suggestion(format!("did you mean `{s}`?"));
         } else if name.accent.is_some() && self.env.contains_key(&name.unaccented()) {
             err = err.with_suggestion(format!(

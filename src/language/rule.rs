@@ -1,7 +1,9 @@
 //! An expression as a [`Formula`], so a derivation can show a definition the way it was
 //! written (`\alpha = \alpha_t \cdot \alpha_r`) before its value.
 
-use num_traits::One;
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Pow, Signed, Zero};
 
 use super::ast::{Constant, Expr, ExprKind, MulOp};
 use crate::formula::{Delim, Formula, Symbol, ToFormula};
@@ -9,6 +11,9 @@ use crate::render::{Layout, plain, value_formula};
 use crate::trace::{Label, Operation, Step, Value};
 
 const PI: Symbol = Symbol::spelled(r"\pi", "pi", "π");
+/// The degree sign: `30°` in text, `30{}^{\circ}` in LaTeX (the empty group lets it follow a
+/// power), `30*deg` in plain syntax, which reads back in.
+const DEGREE: Symbol = Symbol::spelled(r"{}^{\circ}", "deg", "°");
 const COS: Symbol = Symbol::from_static(r"\cos", "cos");
 const SIN: Symbol = Symbol::from_static(r"\sin", "sin");
 
@@ -31,6 +36,7 @@ pub fn expr_formula(e: &Expr) -> Formula {
             Constant::K => Symbol::K,
             Constant::Eps => Symbol::EPSILON,
             Constant::Pi => PI,
+            Constant::Degree => DEGREE,
         }),
         ExprKind::Name(n) => n.label().formula(),
         ExprKind::Neg(x) => expr_formula(x).negate(),
@@ -41,10 +47,23 @@ pub fn expr_formula(e: &Expr) -> Formula {
             }),
         )),
         ExprKind::Product(first, rest) => {
-            let mut acc = expr_formula(first);
+            let mut acc = match (&first.kind, rest.first()) {
+                // `22.5°` stays a decimal: `45/2°` would read as 45/(2°)
+                (ExprKind::Number(r), Some((_, d)))
+                    if d.kind == ExprKind::Constant(Constant::Degree) =>
+                {
+                    decimal(r).unwrap_or_else(|| expr_formula(first))
+                }
+                _ => expr_formula(first),
+            };
             let mut implicit: Vec<Formula> = Vec::new();
             let mut dotted: Vec<Formula> = Vec::new();
             for (op, f) in rest {
+                // a degree stands after its number however it was joined: `30*deg` is 30°
+                let op = match (&f.kind, op) {
+                    (ExprKind::Constant(Constant::Degree), MulOp::Mul) => &MulOp::Implicit,
+                    _ => op,
+                };
                 let f = expr_formula(f);
                 match op {
                     MulOp::Implicit => {
@@ -91,6 +110,35 @@ pub fn expr_formula(e: &Expr) -> Formula {
     }
 }
 
+/// A number literal that is not an integer as the decimal it was written as (a decimal
+/// literal's denominator divides a power of ten; its trailing zeros are not kept), or `None`
+/// for an integer or any other rational.
+fn decimal(r: &BigRational) -> Option<Formula> {
+    if r.is_integer() || r.is_negative() {
+        return None;
+    }
+    // the number of places: the larger power of 2 or 5 in the denominator, which has no other
+    // prime factor
+    let mut rest = r.denom().clone();
+    let mut count = |p: u8| {
+        let p = BigInt::from(p);
+        let mut n = 0usize;
+        while (&rest % &p).is_zero() {
+            rest /= &p;
+            n += 1;
+        }
+        n
+    };
+    let places = count(2).max(count(5));
+    if !rest.is_one() {
+        return None;
+    }
+    let scaled = r.numer() * (Pow::pow(BigInt::from(10u8), places) / r.denom());
+    let digits = format!("{scaled:0>width$}", width = places + 1);
+    let (int, frac) = digits.split_at(digits.len() - places);
+    Some(Formula::Decimal(format!("{int}.{frac}")))
+}
+
 /// The derivation step `label = rule = value`, or `label = value` (given data) when the rule
 /// reads the same as the value (`u = (1/3, 2/3, 2/3)`).
 pub(crate) fn evaluated_step<T: ToFormula>(
@@ -103,5 +151,56 @@ pub(crate) fn evaluated_step<T: ToFormula>(
         Step::new(label, Operation::Given, value)
     } else {
         Step::new(label, Operation::Evaluated, value).with_rule(rule)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::language::{LanguageLimits, parse_expression};
+    use crate::render::{latex, plain, text};
+
+    fn formula(src: &str) -> Formula {
+        let e = parse_expression(src, &LanguageLimits::default())
+            .unwrap_or_else(|e| panic!("{src}: {e}"));
+        expr_formula(&e)
+    }
+
+    #[test]
+    fn degrees_show_as_written() {
+        for (src, t, l, p) in [
+            ("30deg", "30°", r"30{}^{\circ}", "30*deg"),
+            ("30°", "30°", r"30{}^{\circ}", "30*deg"),
+            ("30*deg", "30°", r"30{}^{\circ}", "30*deg"),
+            ("-22.5°", "−22.5°", r"-22.5{}^{\circ}", "-22.5*deg"),
+            ("0.125deg", "0.125°", r"0.125{}^{\circ}", "0.125*deg"),
+            (
+                "(1 + 2)*deg",
+                "(1 + 2)°",
+                r"\left(1 + 2\right){}^{\circ}",
+                "(1 + 2)*deg",
+            ),
+            ("2*30deg", "2·30°", r"2 \cdot 30{}^{\circ}", "2*30*deg"),
+            ("0.5", "1/2", r"\frac{1}{2}", "1/2"),
+        ] {
+            let f = formula(src);
+            assert_eq!(
+                (text(&f), latex(&f), plain(&f)),
+                (t.into(), l.into(), p.into()),
+                "{src}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_decimal_is_written_back_only_when_it_is_one() {
+        let r = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+        let shown = |x: BigRational| decimal(&x).map(|f| plain(&f));
+        assert_eq!(shown(r(45, 2)), Some("22.5".into()));
+        assert_eq!(shown(r(1, 1000)), Some("0.001".into()));
+        assert_eq!(shown(r(7, 40)), Some("0.175".into()));
+        assert_eq!(shown(r(1, 3)), None);
+        assert_eq!(shown(r(3, 1)), None);
+        assert_eq!(shown(r(-1, 2)), None);
     }
 }

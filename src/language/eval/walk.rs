@@ -38,13 +38,22 @@ impl<T: LangScalar> Evaluator<'_, T> {
                         }
                         ExprKind::Product(_, rest) => {
                             let (op, f) = rest.get(idx).ok_or_else(missing)?;
-                            at(
-                                f.span,
-                                match op {
-                                    MulOp::Mul | MulOp::Implicit => acc.mul(&v),
-                                    MulOp::Div => acc.div(&v),
-                                },
-                            )?
+                            let r = match op {
+                                MulOp::Mul | MulOp::Implicit => acc.mul(&v),
+                                MulOp::Div => acc.div(&v),
+                            };
+                            match at(f.span, r) {
+                                Ok(v) => v,
+                                Err(err) if *op == MulOp::Div && degree_literal(f) => {
+                                    return Err(err.with_suggestion(format!(
+                                        "the degree unit belongs to `{}` alone, so this divides \
+                                         by that angle; for a fraction of a degree write a \
+                                         decimal, 0.5deg, or (1/2)*deg",
+                                        f.span.text(self.source)
+                                    )));
+                                }
+                                Err(err) => return Err(err),
+                            }
                         }
                         _ => return Err(missing()),
                     };
@@ -147,6 +156,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 Constant::K => Value::Quaternion(Quaternion::k()),
                 Constant::Eps => Value::Dual(Dual::epsilon()),
                 Constant::Pi => Value::Angle(crate::rational(1, 1)),
+                Constant::Degree => Value::Angle(crate::rational(1, 180)),
             },
             ExprKind::Name(n) => self.lookup(n, e.span)?,
             kind => {
@@ -336,4 +346,12 @@ fn unknown_function(name: &str, span: Span) -> LangError {
         err = err.with_suggestion(format!("did you mean `{s}`?"));
     }
     err
+}
+
+/// Whether `e` is a number with its degree unit (`2deg`, `2°`, `2^\circ`).
+fn degree_literal(e: &Expr) -> bool {
+    matches!(&e.kind, ExprKind::Product(n, rest)
+        if matches!(n.kind, ExprKind::Number(_))
+            && matches!(rest.as_slice(), [(MulOp::Implicit, d)]
+                if d.kind == ExprKind::Constant(Constant::Degree)))
 }

@@ -43,7 +43,7 @@ pub(super) enum Tok {
     /// The 2nd, 4th, … `&` of a row of `align`, `align*` or `aligned`: it separates two
     /// equations set side by side.
     ColSep,
-    /// `^\circ`, `^{\circ}`, `°`: the degree sign.
+    /// `^\circ`, `^{\circ}`, `°`, `\degree`, `\textdegree`: the degree sign.
     Degree,
 }
 
@@ -76,6 +76,7 @@ const STRUCTURAL: &[&str] = &[
     "mathit",
     "mathrm",
     "operatorname",
+    "ang",
 ];
 
 /// Commands dropped without a trace (spacing, sizes, numbering).
@@ -174,6 +175,8 @@ fn known_commands() -> impl Iterator<Item = &'static str> {
         "times",
         "begin",
         "end",
+        "degree",
+        "textdegree",
     ];
     STRUCTURAL
         .iter()
@@ -371,6 +374,7 @@ impl Lexer<'_> {
             "varepsilon" | "epsilon" => return Ok(Some(Tok::Const(Constant::Eps))),
             "pi" => return Ok(Some(Tok::Const(Constant::Pi))),
             "cdot" | "times" | "ast" => return Ok(Some(Tok::Mul)),
+            "degree" | "textdegree" => return Ok(Some(Tok::Degree)),
             "begin" | "end" => {
                 let (arg, arg_span) = self.braced_argument(here)?;
                 let env = arg.trim();

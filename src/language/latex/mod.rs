@@ -46,8 +46,13 @@
 //!   textbooks mean it: `\cos 2\theta` is cos(2θ), `\sin 2x_1` is sin(2x₁), but `\cos 2` is
 //!   cos 2 and `\sin 2 i` is (sin 2)·i. `\tan`, `\log`, `\exp` and the other functions are
 //!   errors.
-//! - **Degrees**: `90^\circ`, `90^{\circ}`, `90°` are 90·(1/180)·π, so
-//!   `\cos 60^\circ = \frac12` holds; `\circ` anywhere else is an error.
+//! - **Degrees**: `90^\circ`, `90^{\circ}`, `90°`, `90\degree` (gensymb), `\ang{90}` and
+//!   `\ang{12;30;15}` (siunitx: degrees; minutes; seconds, any field empty) are that many
+//!   degrees: the base times the degree π/180 (`Constant::Degree`), as the plain syntax reads
+//!   `90deg`, so `\cos 60^\circ = \frac12` holds and `22.5^\circ` is exactly π/8. The degree
+//!   sign takes the atom before it, as a superscript would (`\frac12^\circ` is half a
+//!   degree); a second degree sign or a `^` after it is an error, and so is `\circ` anywhere
+//!   else.
 //! - **Groups**: `( … )`, `[ … ]`, `{ … }`; sized with `\left( … \right)`, `\left[ …
 //!   \right]`, `\bigl( … \bigr)`, `\Big(`, `\bigg(`, `\Bigg(` and their `l`/`r` forms (the
 //!   size commands are dropped, but a group's span begins at them, so a claim's text shows

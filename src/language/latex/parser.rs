@@ -223,6 +223,9 @@ impl Parser<'_> {
             Some(Tok::Degree) => {
                 let deg = self.here();
                 self.bump();
+                if matches!(self.peek(), Some(Tok::Caret | Tok::Degree)) {
+                    return Err(self.after_degree_sign());
+                }
                 Ok(degrees(base, deg))
             }
             Some(Tok::Underscore) => fail(LangError::syntax(
@@ -435,6 +438,7 @@ impl Parser<'_> {
             "hat" | "widehat" => self.accented(Accent::Hat, cs),
             "tilde" | "widetilde" => self.accented(Accent::Tilde, cs),
             "mathrm" | "operatorname" => self.word(cs, depth),
+            "ang" => self.ang(cs, depth),
             c if is_decoration(c) => self.decorated(cs, depth),
             _ => fail(self.unexpected(
                 Token {
@@ -444,6 +448,91 @@ impl Parser<'_> {
                 "an expression",
             )),
         }
+    }
+
+    /// A `^` or a second degree sign after a degree sign (`30°°`, `30^\circ^2`).
+    #[cold]
+    #[inline(never)]
+    fn after_degree_sign(&self) -> Box<LangError> {
+        Box::new(if self.peek() == Some(Tok::Degree) {
+            LangError::syntax(self.here(), "a second degree sign", "an operator")
+                .with_suggestion("write the degree sign once: `30^\\circ`")
+        } else {
+            LangError::syntax(
+                self.here(),
+                "a superscript after a degree sign",
+                "an operator",
+            )
+            .with_suggestion("put the angle in braces: `{30^\\circ}^2`")
+        })
+    }
+
+    /// siunitx's `\ang{30}` (also `\ang{22.5}`, `\ang{-30}`) and `\ang{12;30;15}` (degrees,
+    /// minutes and seconds, any of them empty): that angle in degrees.
+    fn ang(&mut self, cs: Span, depth: usize) -> PResult<Expr> {
+        let open = self.here();
+        if self.peek() != Some(Tok::LBrace) {
+            return fail(
+                self.wanted("`{`: `\\ang{30}`")
+                    .with_suggestion("write the angle in braces: `\\ang{30}`"),
+            );
+        }
+        self.bump();
+        // the degrees, minutes and seconds, each a sum or empty, separated by `;`
+        let mut fields: Vec<Option<Expr>> = Vec::new();
+        loop {
+            fields.push(
+                if matches!(self.peek(), Some(Tok::Semicolon | Tok::RBrace)) {
+                    None
+                } else {
+                    Some(self.sum(depth)?)
+                },
+            );
+            if self.peek() != Some(Tok::Semicolon) || fields.len() == 3 {
+                break;
+            }
+            self.bump();
+        }
+        if fields.len() == 3 && self.peek() == Some(Tok::Semicolon) {
+            return fail(
+                LangError::syntax(self.here(), "a fourth field in `\\ang`", "`}`")
+                    .with_suggestion("`\\ang{D;M;S}` has degrees, minutes and seconds"),
+            );
+        }
+        let end = self.expect(Tok::RBrace, open, "`;` or `}`")?;
+        let per = [1u16, 60, 3600];
+        let terms: Vec<(bool, Expr)> = fields
+            .into_iter()
+            .zip(per)
+            .filter_map(|(f, per)| {
+                let f = f?;
+                Some((
+                    false,
+                    if per == 1 {
+                        f
+                    } else {
+                        let span = f.span;
+                        let n = BigRational::from_integer(BigInt::from(per));
+                        expr(
+                            ExprKind::Product(
+                                Box::new(f),
+                                vec![(MulOp::Div, expr(ExprKind::Number(n), span))],
+                            ),
+                            span,
+                        )
+                    },
+                ))
+            })
+            .collect();
+        if terms.is_empty() {
+            return fail(
+                LangError::syntax(open.to(end), "an empty angle", "a number of degrees")
+                    .with_suggestion("write the degrees inside: `\\ang{30}`"),
+            );
+        }
+        let mut angle = join(terms, ExprKind::Sum)?;
+        angle.span = cs.to(end);
+        Ok(degrees(angle, end))
     }
 
     /// `\frac{a}{b}`: a/b.
@@ -569,17 +658,17 @@ fn join<Op>(
     })
 }
 
-/// `base` degrees, at the degree sign `deg`: base · 1/180 · π.
+/// `base` degrees, at the degree sign `deg`: base times the degree π/180, as the plain
+/// syntax reads `30deg`.
 fn degrees(base: Expr, deg: Span) -> Expr {
     let span = base.span.to(deg);
-    let per_degree = BigRational::new(BigInt::one(), BigInt::from(180u8));
     expr(
         ExprKind::Product(
             Box::new(base),
-            vec![
-                (MulOp::Mul, expr(ExprKind::Number(per_degree), deg)),
-                (MulOp::Mul, expr(ExprKind::Constant(Constant::Pi), deg)),
-            ],
+            vec![(
+                MulOp::Implicit,
+                expr(ExprKind::Constant(Constant::Degree), deg),
+            )],
         ),
         span,
     )

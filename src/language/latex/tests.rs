@@ -33,6 +33,7 @@ fn show(e: &Expr) -> String {
             Constant::K => "k",
             Constant::Eps => "eps",
             Constant::Pi => "pi",
+            Constant::Degree => "deg",
         }
         .into(),
         ExprKind::Name(n) => n.to_string(),
@@ -463,13 +464,24 @@ fn a_number_and_a_name_are_one_trig_argument() {
 
 #[test]
 fn degrees_are_a_multiple_of_pi() {
+    // the number times the degree π/180, as the plain syntax reads `90deg`
     reads(&[
-        (r"90^\circ", "expr: (90*1/180*pi)"),
-        (r"90^{\circ}", "expr: (90*1/180*pi)"),
-        (r"90^ { \circ }", "expr: (90*1/180*pi)"),
-        ("90°", "expr: (90*1/180*pi)"),
-        (r"\cos 60^\circ", "expr: cos((60*1/180*pi))"),
-        (r"\frac{1}{2}^\circ x", "expr: (((1/2)*1/180*pi) x)"),
+        (r"90^\circ", "expr: (90 deg)"),
+        (r"90^{\circ}", "expr: (90 deg)"),
+        (r"90^ { \circ }", "expr: (90 deg)"),
+        ("90°", "expr: (90 deg)"),
+        (r"90\degree", "expr: (90 deg)"),
+        (r"90\textdegree", "expr: (90 deg)"),
+        (r"22.5^\circ", "expr: (45/2 deg)"),
+        (r"-30^\circ", "expr: -(30 deg)"),
+        (r"\ang{90}", "expr: (90 deg)"),
+        (r"\ang{22.5}", "expr: (45/2 deg)"),
+        (r"\ang{-30}", "expr: (-30 deg)"),
+        (r"\ang{12;30;15}", "expr: ((12 + (30/60) + (15/3600)) deg)"),
+        (r"\ang{;30}", "expr: ((30/60) deg)"),
+        (r"\cos 60^\circ", "expr: cos((60 deg))"),
+        (r"\sin \ang{30}", "expr: sin((30 deg))"),
+        (r"\frac{1}{2}^\circ x", "expr: (((1/2) deg) x)"),
     ]);
     let src = r"\sin 30^\circ";
     let StmtKind::Expr(e) = &stmts(src)[0].kind else {
@@ -479,7 +491,26 @@ fn degrees_are_a_multiple_of_pi() {
         panic!("{e:?}")
     };
     assert_eq!(args[0].span.text(src), r"30^\circ");
+    let src = r"\sin \ang{30} = \frac12";
+    let StmtKind::Chain(parts) = &stmts(src)[0].kind else {
+        panic!()
+    };
+    assert_eq!(parts[0].span.text(src), r"\sin \ang{30}");
     assert!(err(r"x^2^\circ").message.contains("double superscript"));
+    for (src, message) in [
+        ("30°°", "a second degree sign"),
+        (r"30^\circ^\circ", "a second degree sign"),
+        (r"30^\circ\degree", "a second degree sign"),
+        (r"30^\circ^2", "a superscript after a degree sign"),
+        (r"\ang{}", "an empty angle"),
+        (r"\ang{;;}", "an empty angle"),
+        (r"\ang{1;2;3;4}", "a fourth field"),
+    ] {
+        let e = err(src);
+        assert!(e.message.contains(message), "{src}: {e:?}");
+        assert!(e.suggestion.is_some(), "{src}: {e:?}");
+    }
+    assert!(err(r"\ang 30").expected.is_some());
     let e = err(r"f \circ g");
     assert!(e.message.contains("degree"), "{e:?}");
     // `\circle` is another command, not a degree sign
@@ -569,6 +600,10 @@ const PIECES: &[&str] = &[
     r"\bigl[",
     r"^\circ",
     "°",
+    r"\degree",
+    r"\ang{",
+    r"\ang{30}",
+    ";",
     r"\begin{align}",
     r"\mathbf{u}",
     r"\mathrm{r}",

@@ -35,6 +35,10 @@ const PIECES: &[&str] = &[
     "pi",
     "π",
     "ε",
+    "deg",
+    "°",
+    "degrees",
+    r"\circ",
     "f",
     "sqrt",
     "rotation",
@@ -187,9 +191,15 @@ fn leaf() -> impl Strategy<Value = Expr> {
         Constant::K,
         Constant::Eps,
         Constant::Pi,
+        Constant::Degree,
     ];
     prop_oneof![
         (0u32..100_000, 0u32..4).prop_map(|(n, k)| number(n, k)),
+        // a number with its degree unit, `22.5deg`
+        (0u32..1000, 0u32..2).prop_map(|(n, k)| node(ExprKind::Product(
+            Box::new(number(n, k)),
+            vec![(MulOp::Implicit, node(ExprKind::Constant(Constant::Degree)))]
+        ))),
         prop::sample::select(constants.to_vec()).prop_map(|c| node(ExprKind::Constant(c))),
         name().prop_map(|n| node(ExprKind::Name(n))),
     ]
@@ -267,6 +277,7 @@ fn print(e: &Expr) -> String {
             Constant::K => "k",
             Constant::Eps => "eps",
             Constant::Pi => "pi",
+            Constant::Degree => "deg",
         }
         .to_string(),
         ExprKind::Name(n) => n.to_string(),
@@ -279,6 +290,14 @@ fn print(e: &Expr) -> String {
                 s.push_str(&term(t));
             }
             s
+        }
+        // a number with its degree unit: `22.5deg`
+        ExprKind::Product(first, rest)
+            if matches!(rest.as_slice(), [(MulOp::Implicit, _)])
+                && matches!(first.kind, ExprKind::Number(_)) =>
+        {
+            let unit = rest.iter().map(|(_, u)| print(u)).collect::<String>();
+            format!("{}{unit}", print(first))
         }
         ExprKind::Product(first, rest) => {
             let factor = |t: &Expr| wrap(t, is_sum_or_product(t));

@@ -18,6 +18,9 @@ use crate::language::span::Span;
 pub(super) enum Tok {
     /// A number literal `12` or `0.25` (digits checked against the limit).
     Number,
+    /// The degree unit `deg` or `°` written directly after a number literal (`30deg`,
+    /// `22.5°`): the next token after that [`Tok::Number`], and only there.
+    Degree,
     /// A plain identifier `x`, `alpha_r`, `ξ̃` (possibly a constant or a keyword).
     Ident,
     /// A LaTeX-style name `\alpha_r`, `\hat{\xi}_t`, `\vec{u}`.
@@ -54,6 +57,10 @@ pub(super) struct Lexer<'a> {
     pos: usize,
     end: usize,
     limits: &'a LanguageLimits,
+    /// The degree unit read with the number before it, to be the next token.
+    unit: Option<Span>,
+    /// Where the last degree unit ends (a second one there is an error).
+    unit_end: Option<usize>,
 }
 
 /// The constants' plain spellings.
@@ -64,6 +71,7 @@ pub(super) fn constant_of(ident: &str) -> Option<Constant> {
         "k" => Constant::K,
         "e" | "eps" | "ε" => Constant::Eps,
         "pi" | "π" => Constant::Pi,
+        "deg" => Constant::Degree,
         _ => return None,
     })
 }
@@ -119,6 +127,8 @@ impl<'a> Lexer<'a> {
             pos,
             end,
             limits,
+            unit: None,
+            unit_end: None,
         }
     }
 
@@ -171,6 +181,12 @@ impl<'a> Lexer<'a> {
 
     /// The next token; [`Tok::End`] (again and again) at the end.
     pub(super) fn next_token(&mut self) -> Result<Token, LangError> {
+        if let Some(span) = self.unit.take() {
+            return Ok(Token {
+                tok: Tok::Degree,
+                span,
+            });
+        }
         self.skip_blanks();
         let start = self.pos;
         let Some(c) = self.bump() else {
@@ -211,6 +227,7 @@ impl<'a> Lexer<'a> {
             }
             '=' => Tok::Eq,
             '\\' => return self.latex(start),
+            '°' => return Err(self.stray_degree_sign(start)),
             c if ident_start(c) => {
                 self.eat_while(ident_continue);
                 let ident = Span::new(start, self.pos).text(self.src);
@@ -242,6 +259,47 @@ impl<'a> Lexer<'a> {
         let text = span.text(self.src);
         LangError::syntax(span, format!("`{text}` is not an operator"), expected)
             .with_suggestion(help)
+    }
+
+    /// The length of a degree unit (`°`, or `deg` not followed by more of a name) at `at`.
+    fn unit_at(&self, at: usize) -> Option<usize> {
+        let rest = self.src.get(at..self.end)?;
+        if rest.starts_with('°') {
+            return Some('°'.len_utf8());
+        }
+        let after = rest.strip_prefix("deg")?;
+        (!after.starts_with(ident_continue)).then_some(3)
+    }
+
+    /// The error for a `°` at `start` that does not stand directly after a number.
+    fn stray_degree_sign(&self, start: usize) -> LangError {
+        let span = Span::new(start, start + '°'.len_utf8());
+        let before = self.src.get(..start).unwrap_or("");
+        let trimmed = before.trim_end();
+        if self.unit_end == Some(trimmed.len()) {
+            return LangError::syntax(span, "a second degree sign", "an operator")
+                .with_suggestion("write the degree unit once: 30° or 30deg");
+        }
+        let err = LangError::syntax(
+            span,
+            "a degree sign `°` stands directly after a number, as in 30°",
+            "an expression or an operator",
+        );
+        if trimmed.len() < before.len() && trimmed.ends_with(|c: char| c.is_ascii_digit()) {
+            let number: String = trimmed
+                .chars()
+                .rev()
+                .take_while(|c| c.is_ascii_digit() || *c == '.')
+                .collect::<Vec<_>>()
+                .into_iter()
+                .rev()
+                .collect();
+            return err.with_suggestion(format!("write {number}° without the space"));
+        }
+        err.with_suggestion(
+            "for an angle in degrees that is not a number, multiply by the degree `deg`: \
+             x*deg, (a + b)*deg",
+        )
     }
 
     fn unexpected_char(&self, start: usize, c: char) -> LangError {
@@ -320,6 +378,23 @@ impl<'a> Lexer<'a> {
                 ),
             )
             .with_suggestion("write it as a product or power of smaller numbers"));
+        }
+        if let Some(len) = self.unit_at(self.pos) {
+            let unit = Span::new(self.pos, self.pos + len);
+            self.pos = unit.end;
+            if let Some(again) = self.unit_at(self.pos) {
+                return Err(LangError::syntax(
+                    Span::new(unit.start, self.pos + again),
+                    format!(
+                        "`{}` has two degree units",
+                        Span::new(start, self.pos + again).text(self.src)
+                    ),
+                    "one degree unit",
+                )
+                .with_suggestion(format!("write {text}{}", unit.text(self.src))));
+            }
+            self.unit = Some(unit);
+            self.unit_end = Some(unit.end);
         }
         Ok(Token {
             tok: Tok::Number,
@@ -599,6 +674,9 @@ fn unknown_command(cmd: &str, span: Span) -> LangError {
     let help = match cmd {
         "frac" | "dfrac" | "tfrac" => format!("{book} write a/b"),
         "sqrt" => format!("{book} write sqrt(x)"),
+        "circ" | "degree" | "textdegree" | "ang" => {
+            "in plain syntax the degree unit follows its number: 30deg or 30°".to_string()
+        }
         "cdot" | "times" | "ast" => format!("{book} write *"),
         "left" | "right" | "big" | "Big" | "bigl" | "bigr" => format!("{book} write ( and )"),
         "sin" | "cos" | "tan" | "exp" | "ln" | "log" | "arcsin" | "arccos" | "arctan" => {

@@ -22,16 +22,18 @@
 //! product    = unary { ( "*" | "/" ) unary }            one flat Product node
 //! unary      = "-" unary | power                        -x^2 is -(x^2)
 //! power      = primary [ "^" unary ]                    2^3^2 is 2^(3^2); 2^-1 is allowed
-//! primary    = number | constant | name
+//! primary    = number [ unit ] | constant | name      30deg, 22.5° (no space before the unit)
 //!            | callee "(" [ expr { "," expr } ] ")"     a call (any name; f() too)
 //!            | "(" expr ")" | "[" expr "]"              grouping
 //!            | "(" expr "," expr { "," expr } ")"       a tuple; also with [ ]
 //! callee     = ident | latex-name                       the name as written; f (x) too
 //!
 //! number     = digit { digit } [ "." digit { digit } ]  exact: 0.25 is 1/4
+//! unit       = "deg" | "°"                              degrees: 30deg is 30·π/180 = π/6
 //! constant   = "i" | "j" | "k"                          the quaternion units
 //!            | "e" | "eps" | "ε" | "\varepsilon" | "\epsilon"    the dual unit ε
 //!            | "pi" | "π" | "\pi"
+//!            | "deg"                                    the degree π/180: x*deg
 //! name       = ident | latex-name
 //! ident      = ( letter | "_" ) { letter | digit | "_" | combining-accent }
 //!              alpha_r is alpha with subscript r; α̂ (U+0302) is alpha under a hat
@@ -49,7 +51,17 @@
 //! Operators: `+`, `-` (also `−`, U+2212), `*` (also `·` and `×`), `/`, `^`. There is no
 //! implicit multiplication (`2 pi` and `2pi` are errors: write `2*pi`), no unary `+`, no
 //! scientific notation (`1e5`: write `1*10^5`), and a decimal needs a digit on both sides of
-//! its point (`.5`: write `0.5`). A constant's spelling with a subscript or more letters is a
+//! its point (`.5`: write `0.5`).
+//!
+//! **Degrees.** A degree unit, `deg` or `°`, written directly after a number literal makes
+//! that number an angle in degrees: `30deg`, `30°`, `-30deg`, `22.5°` (decimals are exact:
+//! π/8). It is a unit, not a multiplication, and it belongs to the literal alone: `1/2deg` is
+//! 1/(2°), so half a degree is `0.5deg`. Any other expression in degrees is multiplied by the
+//! constant `deg`, π/180: `x*deg`, `(a + b)*deg` (`30*deg` is `30deg`); `x deg`, `30 deg`,
+//! `x°`, `30°°` and `deg30` are errors that say what to write. The LaTeX reader reads
+//! `30^\circ`, `30°` and `\ang{30}` the same way.
+//!
+//! A constant's spelling with a subscript or more letters is a
 //! name (`e_1`, `\pi_1`, `pi2`). `let`, `claim`, `print` and `accent` begin statements and
 //! cannot be bound; a line starting with a near miss followed by a name (`lett a = 1`) is an
 //! error that suggests the keyword.
@@ -298,6 +310,7 @@ fn binding_name(p: &mut Parser<'_>) -> Result<Name, LangError> {
             Constant::I | Constant::J | Constant::K => format!("the quaternion unit {text}"),
             Constant::Eps => "the dual unit ε".to_string(),
             Constant::Pi => "the constant π".to_string(),
+            Constant::Degree => "the degree, the angle π/180".to_string(),
         };
         return Err(LangError::syntax(
             tok.span,

@@ -4,7 +4,7 @@
 
 use std::collections::VecDeque;
 
-use crate::language::ast::{Expr, ExprKind, MulOp};
+use crate::language::ast::{Constant, Expr, ExprKind, MulOp};
 use crate::language::error::LangError;
 use crate::language::limits::LanguageLimits;
 use crate::language::names::Name;
@@ -258,7 +258,12 @@ impl<'a> Parser<'a> {
             Tok::LBracket => "[…]",
             _ => next.span.text(src),
         };
-        let help = if a.chars().count() + b.chars().count() <= 40 {
+        let number = matches!(prev.kind, ExprKind::Number(_));
+        let help = if number && b == "deg" {
+            format!("write {a}{b} with no space: a degree unit stands directly after its number")
+        } else if number && next.tok == Tok::Ident && b.starts_with("deg") {
+            format!("write {a}deg for {a} degrees")
+        } else if a.chars().count() + b.chars().count() <= 40 {
             format!("write {a}*{b}")
         } else {
             "put * between them".to_string()
@@ -283,14 +288,24 @@ impl<'a> Parser<'a> {
         match tok.tok {
             Tok::Number => {
                 self.bump()?;
-                match number_value(text) {
-                    Some(value) => expr(ExprKind::Number(value)),
-                    None => Err(LangError::syntax(
+                let Some(value) = number_value(text) else {
+                    return Err(LangError::syntax(
                         tok.span,
                         "an unreadable number",
                         "a number",
-                    )),
+                    ));
+                };
+                let number = Expr::new(ExprKind::Number(value), tok.span);
+                if self.peek()?.tok != Tok::Degree {
+                    return Ok(Primary::Expr(number));
                 }
+                // `30deg`, `30°`: the number times the degree, read as one operand
+                let unit = self.bump()?.span;
+                let degree = Expr::new(ExprKind::Constant(Constant::Degree), unit);
+                Ok(Primary::Expr(Expr::new(
+                    ExprKind::Product(Box::new(number), vec![(MulOp::Implicit, degree)]),
+                    tok.span.to(unit),
+                )))
             }
             Tok::Ident | Tok::Latex(_) | Tok::LatexConstant(_) => {
                 self.bump()?;

@@ -203,6 +203,7 @@ fn constants() {
         ("pi", Constant::Pi),
         ("π", Constant::Pi),
         (r"\pi", Constant::Pi),
+        ("deg", Constant::Degree),
     ] {
         assert_eq!(expr(src).kind, ExprKind::Constant(c), "{src}");
     }
@@ -349,6 +350,108 @@ fn calls() {
     assert_eq!(e.span, Span::new(5, 6), "the `(` of f");
     assert!(e.message.contains("not closed"));
     assert_eq!(e.expected.as_deref(), Some(")"));
+}
+
+#[test]
+fn a_degree_unit_belongs_to_its_number() {
+    for (src, shape) in [
+        ("30deg", "(30 Degree)"),
+        ("30°", "(30 Degree)"),
+        ("22.5deg", "(45/2 Degree)"),
+        ("22.5°", "(45/2 Degree)"),
+        ("-30deg", "(-(30 Degree))"),
+        ("30*deg", "(30 * Degree)"),
+        ("sin(30deg)", "sin[(30 Degree)]"),
+        ("2*30° + 1", "((2 * (30 Degree)) + 1)"),
+        // the unit is the literal's alone: this divides by 2°
+        ("1/2deg", "(1 / (2 Degree))"),
+        ("30deg^2", "((30 Degree) ^ 2)"),
+        ("(30deg, 60°)", "<(30 Degree), (60 Degree)>"),
+    ] {
+        assert_eq!(sexp(&expr(src)), shape, "{src}");
+    }
+    let src = "sin(22.5°)";
+    let ExprKind::Call { args, .. } = expr(src).kind else {
+        panic!()
+    };
+    assert_eq!(args[0].span.text(src), "22.5°");
+    let ExprKind::Product(n, rest) = &args[0].kind else {
+        panic!()
+    };
+    assert_eq!((n.span.text(src), rest[0].1.span.text(src)), ("22.5", "°"));
+    // names that begin with the unit's letters stay names
+    assert_eq!(name_of("degree").base, "degree");
+    assert_eq!(name_of("deg_1"), Name::new("deg", Some("1"), None));
+}
+
+#[test]
+fn misplaced_degree_units_say_what_to_write() {
+    for (src, at, fix) in [
+        ("30 deg", "deg", "write 30deg with no space"),
+        ("x deg", "deg", "write x*deg"),
+        ("(1 + 2)deg", "deg", "write (1 + 2)*deg"),
+        ("30degrees", "degrees", "write 30deg for 30 degrees"),
+        ("2pi", "pi", "write 2*pi"),
+    ] {
+        let e = expr_err(src);
+        assert_eq!(e.span.text(src), at, "{src}");
+        assert!(help(&e).starts_with(fix), "{src}: {e}");
+        assert!(e.message.contains("no implicit multiplication"), "{src}");
+    }
+    for (src, at, says, fix) in [
+        ("30°°", "°°", "two degree units", "write 30°"),
+        ("30deg°", "deg°", "two degree units", "write 30deg"),
+        ("1.5°deg", "°deg", "two degree units", "write 1.5°"),
+        (
+            "30° °",
+            "°",
+            "a second degree sign",
+            "write the degree unit once",
+        ),
+        (
+            "30 °",
+            "°",
+            "directly after a number",
+            "write 30° without the space",
+        ),
+        (
+            "x°",
+            "°",
+            "directly after a number",
+            "multiply by the degree `deg`",
+        ),
+        (
+            "(1 + 2)°",
+            "°",
+            "directly after a number",
+            "multiply by the degree `deg`",
+        ),
+        (
+            "°",
+            "°",
+            "directly after a number",
+            "multiply by the degree `deg`",
+        ),
+        (
+            r"30^\circ",
+            r"\circ",
+            "not part of the plain syntax",
+            "30deg or 30°",
+        ),
+        (
+            r"\ang{30}",
+            r"\ang",
+            "not part of the plain syntax",
+            "30deg or 30°",
+        ),
+        ("deg(30)", "deg(", "not a function", "write deg*(…)"),
+    ] {
+        let e = expr_err(src);
+        assert_eq!(e.span.text(src), at, "{src}");
+        assert!(e.message.contains(says), "{src}: {e}");
+        assert!(help(&e).contains(fix), "{src}: {e}");
+        assert!(e.expected.is_some(), "{src}: {e}");
+    }
 }
 
 #[test]
@@ -579,6 +682,7 @@ fn let_errors() {
         ("let pi = 3", "pi", "the constant π"),
         (r"let \pi = 3", r"\pi", "the constant π"),
         ("let eps = 0", "eps", "the dual unit ε"),
+        ("let deg = 1", "deg", "the degree"),
         ("let (a, e) = v", "e", "the dual unit ε"),
         ("let print = 1", "print", "keyword"),
     ] {

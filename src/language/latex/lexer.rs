@@ -162,7 +162,7 @@ const RELATIONS: &[&str] = &[
 /// Functions books use that the language does not have.
 const UNSUPPORTED_FUNCTIONS: &[&str] = &[
     "tan", "cot", "sec", "csc", "arcsin", "arccos", "arctan", "sinh", "cosh", "tanh", "log", "ln",
-    "exp", "lg", "det", "max", "min",
+    "exp", "lg", "det", "max", "min", "arg", "deg", "gcd", "dim", "ker", "sup", "inf", "lim",
 ];
 
 /// Every command name the lexer knows, for suggestions.
@@ -534,6 +534,14 @@ fn unknown_command(name: &str, here: Span) -> LangError {
     if name == "tan" {
         return LangError::new(ErrorKind::Name, here, "`\\tan` is not supported")
             .with_suggestion("write `\\frac{\\sin x}{\\cos x}`");
+    }
+    if name == "deg" {
+        return LangError::new(
+            ErrorKind::Name,
+            here,
+            "`\\deg` is the degree of a polynomial, which is not supported",
+        )
+        .with_suggestion("write an angle in degrees as `30^\\circ`, `30°` or `\\ang{30}`");
     }
     if UNSUPPORTED_FUNCTIONS.contains(&name) {
         return LangError::new(

@@ -511,6 +511,15 @@ fn degrees_are_a_multiple_of_pi() {
         assert!(e.suggestion.is_some(), "{src}: {e:?}");
     }
     assert!(err(r"\ang 30").expected.is_some());
+    // `\deg` is not the degree sign, and `\arg` is not a typo of `\ang`
+    let e = err(r"30\deg");
+    assert!(e.suggestion.unwrap_or_default().contains(r"\ang{30}"));
+    assert!(
+        !err(r"\arg x")
+            .suggestion
+            .unwrap_or_default()
+            .contains("ang")
+    );
     let e = err(r"f \circ g");
     assert!(e.message.contains("degree"), "{e:?}");
     // `\circle` is another command, not a degree sign

@@ -274,8 +274,9 @@ impl<'a> Lexer<'a> {
     /// The error for a `°` at `start` that does not stand directly after a number.
     fn stray_degree_sign(&self, start: usize) -> LangError {
         let span = Span::new(start, start + '°'.len_utf8());
+        // what stands before it on its line, without the spaces between
         let before = self.src.get(..start).unwrap_or("");
-        let trimmed = before.trim_end();
+        let trimmed = before.trim_end_matches([' ', '\t']);
         if self.unit_end == Some(trimmed.len()) {
             return LangError::syntax(span, "a second degree sign", "an operator")
                 .with_suggestion("write the degree unit once: 30° or 30deg");
@@ -285,15 +286,17 @@ impl<'a> Lexer<'a> {
             "a degree sign `°` stands directly after a number, as in 30°",
             "an expression or an operator",
         );
-        if trimmed.len() < before.len() && trimmed.ends_with(|c: char| c.is_ascii_digit()) {
-            let number: String = trimmed
-                .chars()
-                .rev()
-                .take_while(|c| c.is_ascii_digit() || *c == '.')
-                .collect::<Vec<_>>()
-                .into_iter()
-                .rev()
-                .collect();
+        let number_start = trimmed
+            .rfind(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .map_or(0, |i| {
+                i + trimmed[i..].chars().next().map_or(1, char::len_utf8)
+            });
+        let number = &trimmed[number_start..];
+        let after_name = trimmed[..number_start].ends_with(ident_continue);
+        if trimmed.len() < before.len()
+            && number.starts_with(|c: char| c.is_ascii_digit())
+            && !after_name
+        {
             return err.with_suggestion(format!("write {number}° without the space"));
         }
         err.with_suggestion(

@@ -415,6 +415,24 @@ fn misplaced_degree_units_say_what_to_write() {
             "write 30° without the space",
         ),
         (
+            "1 + 22.5 °",
+            "°",
+            "directly after a number",
+            "write 22.5° without the space",
+        ),
+        (
+            "x1 °",
+            "°",
+            "directly after a number",
+            "multiply by the degree `deg`",
+        ),
+        (
+            "α2 °",
+            "°",
+            "directly after a number",
+            "multiply by the degree `deg`",
+        ),
+        (
             "x°",
             "°",
             "directly after a number",

@@ -289,10 +289,15 @@ impl<'a> Lexer<'a> {
         let number_start = trimmed
             .rfind(|c: char| !(c.is_ascii_digit() || c == '.'))
             .map_or(0, |i| {
-                i + trimmed[i..].chars().next().map_or(1, char::len_utf8)
+                i + trimmed
+                    .get(i..)
+                    .and_then(|t| t.chars().next())
+                    .map_or(1, char::len_utf8)
             });
-        let number = &trimmed[number_start..];
-        let after_name = trimmed[..number_start].ends_with(ident_continue);
+        let number = trimmed.get(number_start..).unwrap_or("");
+        let after_name = trimmed
+            .get(..number_start)
+            .is_some_and(|t| t.ends_with(ident_continue));
         if trimmed.len() < before.len()
             && number.starts_with(|c: char| c.is_ascii_digit())
             && !after_name

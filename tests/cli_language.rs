@@ -628,7 +628,7 @@ fn exit_codes_of_verify_and_run() {
     assert_eq!(code, 1, "{out}");
     assert_eq!(
         out,
-        "a = 2\n✗ -:2  a ≠ 3  [part 2 of 2]\n    value: expected 3 (this part), computed 2 (a)\n1 claim: 0 hold, 1 fails, 0 not checked\n"
+        "a = 2\n✗ -:2  a ≠ 3  [part 2 of 2]\n    value: as written 3 (this part), computed 2 (a)\n1 claim: 0 hold, 1 fails, 0 not checked\n"
     );
     // a book line with names nobody bound is not checked, not an error
     assert_eq!(exactdq_with_input(&["verify", "-"], "$$ x = y $$\n").0, 0);
@@ -668,7 +668,7 @@ fn errors_show_the_line_a_caret_what_was_expected_and_a_suggestion() {
     assert_eq!(code, 2);
     assert_eq!(
         err,
-        "unknown name: `alpah_r` is not bound\n --> -:2:11\n  |\n2 | print 2 * alpah_r\n  |           ^^^^^^^\n  = expected a name bound by `let` or a definition, a constant (i, j, k, e, pi) or a number\n  = help: did you mean `alpha_r`?\n"
+        "unknown name: `alpah_r` is not bound\n --> -:2:11\n  |\n2 | print 2 * alpah_r\n  |           ^^^^^^^\n  = expected a name bound by `let` or a definition, a constant (i, j, k, e, pi, deg) or a number\n  = help: did you mean `alpha_r`?\n"
     );
     let (code, _, err) = exactdq_with_input(&["verify", "-"], "let a = (1 + 2\n");
     assert_eq!(code, 2);

@@ -1,5 +1,6 @@
 mod cli;
 mod cli_help;
+mod cli_input;
 mod cli_language;
 mod cli_statements;
 mod derivation;

@@ -43,7 +43,7 @@ pub(super) enum Tok {
     /// The 2nd, 4th, … `&` of a row of `align`, `align*` or `aligned`: it separates two
     /// equations set side by side.
     ColSep,
-    /// `^\circ`, `^{\circ}`, `°`: the degree sign.
+    /// `^\circ`, `^{\circ}`, `°`, `\degree`, `\textdegree`: the degree sign.
     Degree,
 }
 
@@ -76,6 +76,7 @@ const STRUCTURAL: &[&str] = &[
     "mathit",
     "mathrm",
     "operatorname",
+    "ang",
 ];
 
 /// Commands dropped without a trace (spacing, sizes, numbering).
@@ -161,7 +162,7 @@ const RELATIONS: &[&str] = &[
 /// Functions books use that the language does not have.
 const UNSUPPORTED_FUNCTIONS: &[&str] = &[
     "tan", "cot", "sec", "csc", "arcsin", "arccos", "arctan", "sinh", "cosh", "tanh", "log", "ln",
-    "exp", "lg", "det", "max", "min",
+    "exp", "lg", "det", "max", "min", "arg", "deg", "gcd", "dim", "ker", "sup", "inf", "lim",
 ];
 
 /// Every command name the lexer knows, for suggestions.
@@ -174,6 +175,8 @@ fn known_commands() -> impl Iterator<Item = &'static str> {
         "times",
         "begin",
         "end",
+        "degree",
+        "textdegree",
     ];
     STRUCTURAL
         .iter()
@@ -371,6 +374,7 @@ impl Lexer<'_> {
             "varepsilon" | "epsilon" => return Ok(Some(Tok::Const(Constant::Eps))),
             "pi" => return Ok(Some(Tok::Const(Constant::Pi))),
             "cdot" | "times" | "ast" => return Ok(Some(Tok::Mul)),
+            "degree" | "textdegree" => return Ok(Some(Tok::Degree)),
             "begin" | "end" => {
                 let (arg, arg_span) = self.braced_argument(here)?;
                 let env = arg.trim();
@@ -530,6 +534,14 @@ fn unknown_command(name: &str, here: Span) -> LangError {
     if name == "tan" {
         return LangError::new(ErrorKind::Name, here, "`\\tan` is not supported")
             .with_suggestion("write `\\frac{\\sin x}{\\cos x}`");
+    }
+    if name == "deg" {
+        return LangError::new(
+            ErrorKind::Name,
+            here,
+            "`\\deg` is the degree of a polynomial, which is not supported",
+        )
+        .with_suggestion("write an angle in degrees as `30^\\circ`, `30°` or `\\ang{30}`");
     }
     if UNSUPPORTED_FUNCTIONS.contains(&name) {
         return LangError::new(

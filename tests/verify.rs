@@ -201,35 +201,26 @@ fn the_readme_shows_the_real_output() {
 
 /// The README's report of the paper's mislabel is the real one: the ✗ lines of the output,
 /// each with every component that differs (as written, computed), and the summary line; the ✓
-/// and ? lines are left out (a `…` line, if the README adds one, stands for them).
+/// and ? lines it leaves out are marked with `…` lines, as every cut in the README is.
 #[test]
 fn the_readme_shows_the_real_mislabel_report() {
-    let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let readme = crate::readme::readme();
     let command = "sed 's/accent \\\\hat = conj3/accent \\\\hat = conj2/' examples/paper-example-1.tex | cargo run --release -- verify -";
     let after = readme
         .split(&format!("{command}\n```\n```text\n"))
         .nth(1)
         .expect("the README shows the mislabel's report");
-    let shown: Vec<&str> = after
-        .split("```")
-        .next()
-        .unwrap()
-        .lines()
-        .filter(|l| *l != "…")
-        .collect();
+    let shown = after.split("```").next().unwrap_or_default();
     let src = example().replace(r"accent \hat = conj3", r"accent \hat = conj2");
     let (code, stdout, _) = exactdq_with_input(&["verify", "-"], &src);
     assert_eq!(code, 1, "{stdout}");
-    let failing: Vec<&str> = stdout
-        .lines()
-        .filter(|l| l.starts_with('✗') || l.starts_with("    ") || l.contains(" claims: "))
-        .collect();
-    assert_eq!(shown, failing, "{stdout}");
-    assert!(
-        shown.iter().any(|l| l.contains(": as written ")),
-        "{stdout}"
-    );
+    if let Err(e) = crate::readme::shown_with_cuts(shown, &stdout) {
+        panic!("{e}\n---\n{stdout}");
+    }
+    let failing = stdout.lines().filter(|l| l.starts_with('✗')).count();
+    let shown_failing = shown.lines().filter(|l| l.starts_with('✗')).count();
+    assert_eq!((failing, shown_failing), (3, 3), "{stdout}");
+    assert!(shown.contains(": as written "), "{stdout}");
 }
 
 /// A whole page pastes: the preamble, a line of the paper's introduction exactdq cannot read

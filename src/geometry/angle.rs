@@ -11,6 +11,10 @@ use crate::scalar::{pi_fraction_text, reduce_fraction};
 /// and sine of the angle nor those of its half, so a rotation by it is the same dual
 /// quaternion, and agrees with what [`Trig`](crate::Trig) answers for the same `(p, q)`.
 ///
+/// Literal angles are made without a `Result`: [`Angle::frac_pi`] takes `p` and `q` as const
+/// parameters and refuses a non-positive `q` when the program is compiled, and
+/// [`Angle::degrees`] cannot fail. [`Angle::pi_fraction`] takes values known only at run time.
+///
 /// # Examples
 /// ```
 /// use exactdq::geometry::Angle;
@@ -18,6 +22,7 @@ use crate::scalar::{pi_fraction_text, reduce_fraction};
 /// assert_eq!((a.numer(), a.denom()), (1, 3));
 /// assert_eq!(a.to_string(), "π/3");
 /// assert_eq!(Angle::degrees(60), a);
+/// assert_eq!(Angle::frac_pi::<2, 6>(), a);
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -80,28 +85,80 @@ impl Angle {
         }
     }
 
-    /// The angle of `d` degrees, `d·π/180`.
-    pub fn degrees(d: i64) -> Self {
-        let (p, q) = reduce_fraction(d, 180);
-        // |p| ≤ |d| and q ≤ 180, so both fit
+    /// The angle `P·π/Q` for a fraction written in the program, without a `Result`: the
+    /// denominator `Q` must be positive (a negative angle has its sign in `P`), and that is
+    /// checked when the program is compiled, so the call cannot fail. The fraction is reduced
+    /// (`frac_pi::<2, 6>()` is π/3); a `const fn`, so it also makes a `const`.
+    ///
+    /// A negative `P` is written in braces, `Angle::frac_pi::<{ -1 }, 2>()`. A `Q` of zero or
+    /// less does not compile ("the denominator Q of Angle::frac_pi::<P, Q> must be positive"),
+    /// from `cargo build` on (`cargo check` does not evaluate it).
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::geometry::{rotation, Angle};
+    /// use exactdq::Real;
+    /// const THIRD_TURN: Angle = Angle::frac_pi::<2, 3>();
+    /// assert_eq!(THIRD_TURN, Angle::pi_fraction(2, 3)?);
+    /// assert_eq!(Angle::frac_pi::<{ -4 }, 6>().to_string(), "-2π/3");
+    /// assert_eq!(Angle::frac_pi::<0, 7>(), Angle::zero());
+    /// let r = |n: i64| Real::from(n);
+    /// let q = rotation([r(1), r(1), r(1)], THIRD_TURN)?; // no `?` on the angle
+    /// assert_eq!(q.real.w, Real::rational(1, 2));
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    ///
+    /// ```compile_fail,E0080
+    /// let _ = exactdq::geometry::Angle::frac_pi::<1, 0>(); // a zero denominator
+    /// ```
+    pub const fn frac_pi<const P: i64, const Q: i64>() -> Self {
+        const {
+            assert!(
+                Q > 0,
+                "the denominator Q of Angle::frac_pi::<P, Q> must be positive; write a negative angle's sign in P, as frac_pi::<{{ -1 }}, 2>()"
+            )
+        };
+        // 0 < Q ≤ i64::MAX and |P| ≤ 2⁶³: the reduced p and q fit in i64 (p = i64::MIN only
+        // when g = 1)
+        let g = gcd(P.unsigned_abs(), Q as u64);
         Angle {
-            p: p as i64,
-            q: q as i64,
+            p: P / (g as i64),
+            q: Q / (g as i64),
+        }
+    }
+
+    /// The angle of `d` degrees, `d·π/180`, reduced (`degrees(60)` is π/3). It cannot fail,
+    /// and is a `const fn`.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::geometry::Angle;
+    /// const RIGHT: Angle = Angle::degrees(90);
+    /// assert_eq!((RIGHT.numer(), RIGHT.denom()), (1, 2));
+    /// assert_eq!(Angle::degrees(-23).to_string(), "-23π/180");
+    /// assert_eq!(Angle::degrees(i64::MIN).denom(), 45);
+    /// ```
+    pub const fn degrees(d: i64) -> Self {
+        // g divides 180, so it fits; |p| ≤ |d| and q ≤ 180
+        let g = gcd(d.unsigned_abs(), 180);
+        Angle {
+            p: d / (g as i64),
+            q: 180 / (g as i64),
         }
     }
 
     /// The zero angle.
-    pub fn zero() -> Self {
+    pub const fn zero() -> Self {
         Angle { p: 0, q: 1 }
     }
 
     /// The numerator `p` of `p·π/q`.
-    pub fn numer(&self) -> i64 {
+    pub const fn numer(&self) -> i64 {
         self.p
     }
 
     /// The denominator `q > 0` of `p·π/q`.
-    pub fn denom(&self) -> i64 {
+    pub const fn denom(&self) -> i64 {
         self.q
     }
 
@@ -134,6 +191,16 @@ impl Angle {
     pub fn to_radians_f64(&self) -> f64 {
         self.p as f64 / self.q as f64 * std::f64::consts::PI
     }
+}
+
+/// The greatest common divisor of `a` and `b` (`gcd(0, b) = b`), usable in `const` code.
+const fn gcd(mut a: u64, mut b: u64) -> u64 {
+    while b != 0 {
+        let t = a % b;
+        a = b;
+        b = t;
+    }
+    a
 }
 
 /// `pπ/q` for a reduced fraction in 128 bits.
@@ -174,6 +241,50 @@ mod tests {
             Angle { p: 1, q: 3 }
         );
         assert!(Angle::pi_fraction(1, i64::MAX).unwrap().half().is_err());
+    }
+
+    #[test]
+    fn literal_angles_match_the_checked_constructor() {
+        assert_eq!(Angle::frac_pi::<2, 6>(), Angle::pi_fraction(2, 6).unwrap());
+        assert_eq!(Angle::frac_pi::<{ -3 }, 9>(), Angle { p: -1, q: 3 });
+        assert_eq!(Angle::frac_pi::<0, 5>(), Angle::zero());
+        assert_eq!(Angle::frac_pi::<6, 3>(), Angle { p: 2, q: 1 });
+        // the extremes: i64::MIN over 1, and over a power of two
+        assert_eq!(
+            Angle::frac_pi::<{ i64::MIN }, 1>(),
+            Angle::pi_fraction(i64::MIN, 1).unwrap()
+        );
+        assert_eq!(
+            Angle::frac_pi::<{ i64::MIN }, 4>(),
+            Angle {
+                p: i64::MIN / 4,
+                q: 1
+            }
+        );
+        assert_eq!(
+            Angle::frac_pi::<{ i64::MAX }, { i64::MAX }>(),
+            Angle { p: 1, q: 1 }
+        );
+        // degrees, const, for every residue the reduction meets
+        for d in [
+            -360, -181, -180, -90, -1, 0, 1, 23, 45, 60, 90, 120, 180, 270, 360, 1000,
+        ] {
+            assert_eq!(
+                Angle::degrees(d),
+                Angle::pi_fraction(d, 180).unwrap(),
+                "{d}"
+            );
+        }
+        assert_eq!(
+            Angle::degrees(i64::MIN),
+            Angle::pi_fraction(i64::MIN, 180).unwrap()
+        );
+        assert_eq!(
+            Angle::degrees(i64::MAX),
+            Angle::pi_fraction(i64::MAX, 180).unwrap()
+        );
+        const Q: Angle = Angle::frac_pi::<1, 4>();
+        assert_eq!((Q.numer(), Q.denom()), (1, 4));
     }
 
     #[test]

@@ -4,14 +4,17 @@
 use super::definition::stated_definitions;
 use super::{Delim, Formula, GeneratorDefinition, Symbol};
 use crate::algebra::{Dual, DualQuaternion, Quaternion};
-use crate::scalar::{Quadratic, Rational};
+use crate::scalar::{Quadratic, Rational, Ring};
 use num_bigint::BigInt;
 use num_traits::{FromPrimitive, One, Signed as _};
 
 /// Conversion of a value into its presentation.
 ///
-/// Implemented for the scalars ([`Rational`], [`Quadratic`], `f64`), the algebras
-/// ([`Dual`], [`Quaternion`], [`DualQuaternion`]) over any `T: ToFormula`, and [`Formula`]
+/// Implemented for the scalars ([`Rational`], [`Quadratic`], `f64`, [`Real`](crate::Real)),
+/// the algebras ([`Dual`], [`Quaternion`], [`DualQuaternion`]) over any `T: ToFormula`, the
+/// geometry's values (a vector or point `[T; 3]`, a matrix `[[T; C]; R]`,
+/// [`Angle`](crate::geometry::Angle), [`Line`](crate::geometry::Line),
+/// [`Plane`](crate::geometry::Plane), [`Pitch`](crate::geometry::Pitch)), and [`Formula`]
 /// itself. Every backend ([`latex`](fn@crate::render::latex), [`plain`](fn@crate::render::plain), `Display`) goes
 /// through it, so a value looks the same, rule for rule, in every format.
 pub trait ToFormula {
@@ -162,6 +165,79 @@ impl<T: ToFormula> ToFormula for DualQuaternion<T> {
 
     fn definitions(&self) -> Vec<GeneratorDefinition> {
         stated_definitions(self.coefficient_refs())
+    }
+}
+
+/// A vector or point `[x, y, z]` (what [`transform_point`](crate::geometry::transform_point),
+/// [`point_coords`](crate::geometry::point_coords) and the other geometry functions return):
+/// `(x, y, z)`, in the plain syntax the language reads back and prints for a vector
+/// (`\left(x, y, z\right)` in LaTeX). Any scalar's array of three has it, so `plain`, `latex`,
+/// `text` and the `Display` adapters `.plain()` and `.latex()` take a point as they take every
+/// other value (an array cannot implement `Display` itself: neither the trait nor the type is
+/// this crate's).
+///
+/// # Examples
+/// ```
+/// use exactdq::render::{latex, plain, text, ToPlain};
+/// use exactdq::{Q3, rational};
+/// let p = [Q3::from(rational(-1, 3)), Q3::new(rational(1, 3), rational(1, 1)), Q3::from(rational(2, 1))];
+/// assert_eq!(plain(&p), "(-1/3, 1/3 + sqrt(3), 2)");
+/// assert_eq!(latex(&p), r"\left(-\frac{1}{3}, \frac{1}{3} + \sqrt{3}, 2\right)");
+/// assert_eq!(text(&p), "(−1/3, 1/3 + √3, 2)");
+/// assert_eq!(format!("X̃ = {}", p.plain()), "X̃ = (-1/3, 1/3 + sqrt(3), 2)");
+/// ```
+impl<T: Ring + ToFormula> ToFormula for [T; 3] {
+    fn to_formula(&self) -> Formula {
+        Formula::tuple(Delim::Round, self.iter().map(ToFormula::to_formula))
+    }
+
+    fn definitions(&self) -> Vec<GeneratorDefinition> {
+        stated_definitions(self)
+    }
+}
+
+/// A matrix given by its rows (what [`to_matrix`](crate::geometry::to_matrix) and
+/// [`rotation_matrix`](crate::geometry::rotation_matrix) return): `[[a, b, …], [c, d, …], …]`,
+/// row by row, in the syntax the language reads back (`from_matrix([[…], …])`) and prints.
+///
+/// # Examples
+/// ```
+/// use exactdq::render::{latex, plain};
+/// use exactdq::rational;
+/// let m = [[rational(0, 1), rational(-1, 1)], [rational(1, 2), rational(0, 1)]];
+/// assert_eq!(plain(&m), "[[0, -1], [1/2, 0]]");
+/// assert_eq!(latex(&m), r"\left[\left[0, -1\right], \left[\frac{1}{2}, 0\right]\right]");
+/// ```
+impl<T: Ring + ToFormula, const C: usize, const R: usize> ToFormula for [[T; C]; R] {
+    fn to_formula(&self) -> Formula {
+        Formula::tuple(
+            Delim::Square,
+            self.iter()
+                .map(|row| Formula::tuple(Delim::Square, row.iter().map(ToFormula::to_formula))),
+        )
+    }
+
+    fn definitions(&self) -> Vec<GeneratorDefinition> {
+        stated_definitions(self.iter().flatten())
+    }
+}
+
+/// The angle `p·π/q` as a formula: `\frac{\pi}{3}`, `\frac{2\pi}{5}`, `-\frac{\pi}{2}`,
+/// `\pi`, `0` (plain `pi/3`, `2*pi/5`, `-pi/2`, `pi`, `0`).
+pub(crate) fn angle_formula(numer: i64, denom: i64) -> Formula {
+    const PI: Symbol = Symbol::spelled(r"\pi", "pi", "π");
+    let top = Formula::product([Formula::int(numer.unsigned_abs()), Formula::sym(PI)]);
+    let magnitude = if denom == 1 {
+        top
+    } else {
+        Formula::frac(top, Formula::int(denom))
+    };
+    if numer == 0 {
+        Formula::zero()
+    } else if numer < 0 {
+        magnitude.negate()
+    } else {
+        magnitude
     }
 }
 

@@ -22,6 +22,7 @@ mod convert;
 mod definition;
 mod substitute;
 
+pub(crate) use convert::angle_formula;
 pub use convert::{Layout, ToFormula, dual_quaternion_formula};
 pub use definition::{GeneratorDefinition, definitions_of, merge_definitions};
 pub(crate) use definition::{ROOT_OF, stated_definitions};

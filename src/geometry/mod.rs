@@ -6,8 +6,8 @@
 //! | rotation by φ about the unit axis u through the origin | α_r = cos(φ/2) + sin(φ/2)(u₁ i + u₂ j + u₃ k) | [`rotation`], [`rotation_cos_sin_half`] |
 //! | translation by v | α_t = 1 + ε(v₁/2 i + v₂/2 j + v₃/2 k) | [`translation`] |
 //! | rotation about an axis through p | α_t(p) · α_r · α_t(−p) | [`rotation_about`] |
-//! | "first a, then b" | b · a | [`compose`] |
-//! | moving a point | ξ' = α ξ α̃ (α̃ the combined conjugate) | [`transform`], [`transform_point`] |
+//! | "first a, then b" | b · a | [`first_then`]`(a, b)` (the motions in the order they happen); [`product`]`(b, a)` (the factors in the order written) |
+//! | moving a point | ξ' = α ξ α̃ (α̃ the combined conjugate) | [`transform`]`(α, ξ)`, [`transform_point`]`(α, X)`: the motion first |
 //! | the three conjugates | ᾱ, α̂, α̃ | [`conjugate`] |
 //! | inverse, unit | ᾱ (α ᾱ)⁻¹, α / ‖α‖ | [`inverse`], [`normalize`], [`normalize_f64`] |
 //! | the 4×4 matrix [[R, t], [0, 1]], and back | R from r, t = 2 d r̄ | [`to_matrix`], [`from_matrix`], [`rotation_matrix`], [`rotor_from_matrix`] |
@@ -40,6 +40,7 @@ pub mod names;
 mod plane;
 mod point;
 mod power;
+mod present;
 mod renormalize;
 mod rotation;
 mod same;
@@ -58,8 +59,8 @@ pub use matrix::{
     Matrix3, Matrix4, from_matrix, rotation_matrix, rotor_from_matrix, to_matrix, to_matrix_with,
 };
 pub use motion::{
-    compose, compose_with, conjugate, conjugate_accent, conjugate_with, product, product_with,
-    rotation_about, rotation_about_with, sandwich_with, transform, transform_point,
+    conjugate, conjugate_accent, conjugate_with, first_then, first_then_with, product,
+    product_with, rotation_about, rotation_about_with, sandwich_with, transform, transform_point,
     transform_point_with, transform_with, translation, translation_with,
 };
 pub use plane::{Plane, transform_plane, transform_plane_with};

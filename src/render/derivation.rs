@@ -39,23 +39,7 @@ impl Default for RenderOptions {
     }
 }
 
-/// The angle `p·π/q` as a formula: `\frac{\pi}{3}`, `\frac{2\pi}{5}`, `-\frac{\pi}{2}`, `\pi`, `0`.
-pub(crate) fn angle_formula(numer: i64, denom: i64) -> Formula {
-    const PI: Symbol = Symbol::spelled(r"\pi", "pi", "π");
-    let top = Formula::product([Formula::int(numer.unsigned_abs()), Formula::sym(PI)]);
-    let magnitude = if denom == 1 {
-        top
-    } else {
-        Formula::frac(top, Formula::int(denom))
-    };
-    if numer == 0 {
-        Formula::zero()
-    } else if numer < 0 {
-        magnitude.negate()
-    } else {
-        magnitude
-    }
-}
+pub(crate) use crate::formula::angle_formula;
 
 /// The presentation of a step's value in `layout`.
 pub fn value_formula<T: ToFormula>(value: &Value<T>, layout: Layout) -> Formula {

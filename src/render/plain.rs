@@ -20,13 +20,15 @@
 //! A product of fractions is written without parentheses (`1/2*eps` means `(1/2)*eps`), which
 //! is the value intended under left associativity.
 //!
-//! The `Display` impls of [`Quadratic`], [`Dual`], [`Quaternion`] and [`DualQuaternion`] live
-//! here (not beside the types), so the number and algebra layers stay free of presentation.
+//! The `Display` impls of [`Quadratic`], [`Dual`], [`Quaternion`], [`DualQuaternion`],
+//! [`Line`] and [`Plane`] live here (not beside the types), so the number, algebra and
+//! geometry layers stay free of presentation.
 
 use super::walk::{self, Spelling};
 use crate::algebra::{Dual, DualQuaternion, Quaternion};
 use crate::formula::{Formula, Slot, Symbol, ToFormula};
-use crate::scalar::Quadratic;
+use crate::geometry::{Line, Plane};
+use crate::scalar::{Quadratic, Ring};
 use std::fmt;
 
 /// The plain-text form of `x`, in the expression language's syntax.
@@ -111,6 +113,20 @@ impl<T: ToFormula> fmt::Display for Quaternion<T> {
 
 /// Plain text in the paper's layout, e.g. `1 + 4*eps*i + 2*eps*j + 2*eps*k`.
 impl<T: ToFormula> fmt::Display for DualQuaternion<T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write_plain(f, &self.to_formula())
+    }
+}
+
+/// Plain text, e.g. `plucker((0, 0, 1), (0, -1, 0))`.
+impl<T: Ring + ToFormula> fmt::Display for Line<T> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write_plain(f, &self.to_formula())
+    }
+}
+
+/// Plain text, e.g. `plane((0, 0, 2), 1/2)`.
+impl<T: Ring + ToFormula> fmt::Display for Plane<T> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write_plain(f, &self.to_formula())
     }

@@ -16,7 +16,7 @@
 mod workload;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use exactdq::geometry::{Angle, compose, rotation, transform_point, translation};
+use exactdq::geometry::{Angle, first_then, rotation, transform_point, translation};
 use exactdq::{DualQuaternion, Q3, rational};
 use std::hint::black_box;
 use std::time::Duration;
@@ -26,7 +26,7 @@ use std::time::Duration;
 fn example_1(axis: &[Q3; 3], shift: &[Q3; 3], p: &[Q3; 3]) -> (DualQuaternion<Q3>, [Q3; 3]) {
     let a_r = rotation(axis.clone(), Angle::pi_fraction(1, 3).expect("π/3")).expect("in ℚ(√3)");
     let a_t = translation(shift.clone());
-    let alpha = compose(&a_r, &a_t);
+    let alpha = first_then(&a_r, &a_t);
     let moved = transform_point(&alpha, p.clone()).expect("a unit motion");
     (alpha, moved)
 }

@@ -22,7 +22,7 @@ mod workload;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use exactdq::geometry::{
-    Angle, compose, normalize_axis, point, point_coords, rotation, transform, transform_point,
+    Angle, first_then, normalize_axis, point, point_coords, rotation, transform, transform_point,
     translation,
 };
 use exactdq::{DualQuaternion, Error, Field, Q3, Quaternion, Ring, Sqrt, Trig, rational};
@@ -119,7 +119,7 @@ fn baseline_transform_point<T: Ring>(
 fn example_untraced<T: Trig + Sqrt>(axis: &[T; 3], shift: &[T; 3], p: &[T; 3]) -> [T; 3] {
     let a_r = rotation(axis.clone(), Angle::pi_fraction(1, 3).expect("π/3")).expect("in field");
     let a_t = translation(shift.clone());
-    let alpha = compose(&a_r, &a_t);
+    let alpha = first_then(&a_r, &a_t);
     point_coords(&transform(&alpha, &point(p.clone())))
 }
 
@@ -162,7 +162,7 @@ fn chain<T: Trig + Sqrt>(w: &workload::Workload, baseline: bool) -> [T; 3] {
         m = if baseline {
             baseline_compose(&m, &d)
         } else {
-            compose(&m, &d)
+            first_then(&m, &d)
         };
     }
     let p = workload::point::<T>(w);
@@ -254,7 +254,7 @@ fn bench_chain(c: &mut Criterion) {
 
 fn bench_f64(c: &mut Criterion) {
     let axis = [1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0];
-    let alpha = compose(
+    let alpha = first_then(
         &rotation(axis, Angle::pi_fraction(1, 3).expect("π/3")).expect("f64"),
         &translation([-3.0, -2.0, -1.0]),
     );

@@ -21,7 +21,7 @@ use crate::check::cross_check;
 use crate::error::Result;
 use crate::formula::{Accent, Formula, ToFormula};
 use crate::geometry::{
-    Angle, Vector3, compose_with, conjugate, conjugate_with, point_coords_with, point_with,
+    Angle, Vector3, conjugate, conjugate_with, first_then_with, point_coords_with, point_with,
     product_with, rotation_with, sandwich_with, translation_with,
 };
 use crate::render::{RenderOptions, Report};
@@ -172,7 +172,7 @@ pub fn example_1_with<T: Trig + Sqrt>(trace: &mut impl Trace<T>) -> Result<Paper
         &Names::new(ALPHA_T_HAT, [ALPHA_T]),
         trace,
     );
-    let alpha = compose_with(
+    let alpha = first_then_with(
         &alpha_r,
         &alpha_t,
         &Names::new(ALPHA, [ALPHA_R, ALPHA_T]),

@@ -6,10 +6,10 @@ use exactdq::algebra::Conjugate;
 use exactdq::formula::{Formula, FracLayout};
 use exactdq::geometry::names::{self, ALPHA, BETA};
 use exactdq::geometry::{
-    Angle, compose, compose_with, conjugate, conjugate_with, inverse, inverse_with, normalize,
-    normalize_with, point, point_coords, point_coords_with, point_with, product, product_with,
-    rotation, rotation_with, transform, transform_point, transform_point_with, transform_with,
-    translation, translation_with,
+    Angle, conjugate, conjugate_with, first_then, first_then_with, inverse, inverse_with,
+    normalize, normalize_with, point, point_coords, point_coords_with, point_with, product,
+    product_with, rotation, rotation_with, transform, transform_point, transform_point_with,
+    transform_with, translation, translation_with,
 };
 use exactdq::paper::{example_1_derivation, example_1_report};
 use exactdq::render::{Layout, RenderOptions, Report, ToFormula, latex, text};
@@ -35,8 +35,8 @@ fn traced_equals_untraced<T: Trig + Sqrt>() {
 
     let t = translation(shift.clone());
     assert_eq!(translation_with(shift, &names::TRANSLATION, &mut d), t);
-    let m = compose(&r, &t);
-    assert_eq!(compose_with(&r, &t, &names::COMPOSE, &mut d), m);
+    let m = first_then(&r, &t);
+    assert_eq!(first_then_with(&r, &t, &names::FIRST_THEN, &mut d), m);
     assert_eq!(m, &t * &r);
     assert_eq!(
         product_with(&t, &r, &names::PRODUCT, &mut d),
@@ -210,7 +210,7 @@ fn hostile_report() -> Report<exactdq::Rational> {
     let lb = Label::user(r"}\end{document}");
     d.given(la.clone(), Value::DualQuaternion(a.clone()));
     d.given(lb.clone(), Value::DualQuaternion(b.clone()));
-    compose_with(
+    first_then_with(
         &a,
         &b,
         &Names::new(Label::user("x_1^2 & 100% #$~"), [la, lb]),

@@ -16,7 +16,7 @@ use crate::workloads::workload::Json;
 use exactdq::ToF64;
 use exactdq::formula::{FracLayout, GeneratorNames, definitions_of};
 use exactdq::geometry::names::{self, ALPHA, PHI, SUB_1, SUB_2, U};
-use exactdq::geometry::{Angle, compose_with, rotation_with};
+use exactdq::geometry::{Angle, first_then_with, rotation_with};
 use exactdq::render::{Layout, RenderOptions, Report, plain};
 use exactdq::scalar::Real;
 use exactdq::trace::{Derivation, Label, Names, Operation, Step, Trace, Value};
@@ -52,7 +52,7 @@ fn two_fields(trace: &mut impl Trace<Real>) {
         trace,
     )
     .expect("a rotation by 2π/9");
-    compose_with(&a1, &a2, &names::COMPOSE, trace);
+    first_then_with(&a1, &a2, &names::FIRST_THEN, trace);
 }
 
 fn angle<T>(a: Angle) -> Value<T> {

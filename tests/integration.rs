@@ -11,6 +11,7 @@ mod language_limits;
 mod language_motion;
 mod latex_reader;
 mod laws;
+mod library_ergonomics;
 mod matrices_lines;
 #[cfg(feature = "nalgebra")]
 mod nalgebra_interop;

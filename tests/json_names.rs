@@ -11,7 +11,7 @@ use crate::workloads::workload::Json;
 use exactdq::Q3;
 use exactdq::algebra::Conjugate;
 use exactdq::geometry::{
-    Angle, compose_with, conjugate_with, inverse_with, normalize_with, point_coords_with,
+    Angle, conjugate_with, first_then_with, inverse_with, normalize_with, point_coords_with,
     point_with, rotation_about_with, rotation_cos_sin_half_with, rotation_with, transform_with,
 };
 use exactdq::render::{RenderOptions, Report};
@@ -135,7 +135,7 @@ fn hostile_derivation() -> Derivation<Q3> {
     let r = rotation_with(u.clone(), phi, &Names::new(l(3), [l(0), l(1)]), &mut d).expect("π/3");
     let about = rotation_about_with(u, phi, p, &Names::new(l(4), [l(0), l(1), l(2)]), &mut d)
         .expect("about p");
-    let m = compose_with(&r, &about, &Names::new(l(5), [l(3), l(4)]), &mut d);
+    let m = first_then_with(&r, &about, &Names::new(l(5), [l(3), l(4)]), &mut d);
     conjugate_with(Conjugate::Dual, &m, &Names::new(l(6), [l(5)]), &mut d);
     inverse_with(&m, &Names::new(l(7), [l(5)]), &mut d).expect("a unit");
     let twice = m.scale(&q(2, 1));
@@ -304,7 +304,7 @@ fn the_derivation_names_stay_apart_when_labels_repeat() {
     let one = DualQuaternion::<Q3>::identity();
     let mut d = Derivation::new();
     d.given(Label::user("a"), Value::DualQuaternion(one.clone()));
-    compose_with(
+    first_then_with(
         &one,
         &one,
         &Names::new(Label::user("a"), [Label::user("a"), Label::user("a")]),

@@ -185,7 +185,7 @@ fn transform_takes_a_vector_or_a_point_dual_quaternion() {
     )
     .unwrap();
     let tr = geometry::translation([r(-3, 1), r(-2, 1), r(-1, 1)]);
-    let alpha = geometry::compose(&rot, &tr);
+    let alpha = geometry::first_then(&rot, &tr);
     let image = geometry::transform_point(&alpha, [r(4, 1), r(2, 1), r(2, 1)]).unwrap();
     let src = "let alpha = translation((-3, -2, -1)) * rotation((1/3, 2/3, 2/3), pi/3)\n\
                print transform(alpha, (4, 2, 2))\n\

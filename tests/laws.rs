@@ -15,7 +15,7 @@ use crate::support::{
 };
 use exactdq::check::cross_check;
 use exactdq::geometry::{
-    Angle, Vector3, compose, is_point, point, rotation, transform, transform_point, translation,
+    Angle, Vector3, first_then, is_point, point, rotation, transform, transform_point, translation,
 };
 use exactdq::{
     Dual, DualQuaternion, Error, Field, Q3, Quadratic, Quaternion, Rational, Ring, Signed, ToF64,
@@ -629,7 +629,7 @@ proptest! {
     fn composition_is_applying_one_after_another(m in motion(), n in motion(), p in point_q3()) {
         let (a, b) = (build_q3(&m)?, build_q3(&n)?);
         let ba = &b * &a;
-        prop_assert_eq!(&compose(&a, &b), &ba, "compose(a, b) = b·a");
+        prop_assert_eq!(&first_then(&a, &b), &ba, "first_then(a, b) = b·a");
         let once = ok(transform_point(&ba, p.clone()), "(b·a)(p)")?;
         let twice = ok(transform_point(&b, ok(transform_point(&a, p), "a(p)")?), "b(a(p))")?;
         prop_assert_eq!(once, twice, "(b·a)(p) = b(a(p))");

@@ -6,7 +6,7 @@
 use exactdq::DualQuaternion;
 use exactdq::Quaternion;
 use exactdq::geometry::{
-    compose, from_matrix, inverse, normalize_f64, pow_f64, rotation_cos_sin_half,
+    first_then, from_matrix, inverse, normalize_f64, pow_f64, rotation_cos_sin_half,
     rotor_from_matrix, sclerp, to_matrix, transform_point, translation,
 };
 use nalgebra::{
@@ -78,7 +78,7 @@ impl Spec {
     fn ours(&self) -> DualQuaternion<f64> {
         let half = self.angle / 2.0;
         let r = rotation_cos_sin_half(self.axis, half.cos(), half.sin()).unwrap();
-        compose(&r, &translation(self.t))
+        first_then(&r, &translation(self.t))
     }
 
     fn theirs(&self) -> UnitDualQuaternion<f64> {

@@ -2,7 +2,7 @@
 //! canonical values whatever the order the fields grew in, geometry over `Real`, and the errors.
 
 use exactdq::geometry::{
-    Angle, compose, normalize_axis, rotation, rotation_about, transform_point, translation,
+    Angle, first_then, normalize_axis, rotation, rotation_about, transform_point, translation,
 };
 use exactdq::render::plain;
 use exactdq::scalar::poly::Poly;
@@ -336,9 +336,9 @@ proptest! {
         let c = rotation([r(axis.0), r(axis.1), r(axis.2)], Angle::pi_fraction(1, 3).unwrap()).unwrap();
         let t = translation([r(shift.0), r(shift.1), r(shift.2)]);
         // t·(c·(b·a)): a meets b first
-        let order_ab = || compose(&compose(&compose(&a, &b), &c), &t);
+        let order_ab = || first_then(&first_then(&first_then(&a, &b), &c), &t);
         // ((t·c)·b)·a: c meets b first
-        let order_cb = || compose(&a, &compose(&b, &compose(&c, &t)));
+        let order_cb = || first_then(&a, &first_then(&b, &first_then(&c, &t)));
         let (m1, m2) = if ab_first {
             let m1 = order_ab();
             (m1, order_cb())
@@ -467,7 +467,7 @@ fn rotations_from_different_fields_compose() {
     let a = rotation([r(0), r(0), r(1)], Angle::pi_fraction(1, 2).unwrap()).unwrap(); // √2
     let b = rotation([r(1), r(0), r(0)], Angle::pi_fraction(1, 3).unwrap()).unwrap(); // √3
     let c = rotation([r(1), r(1), r(0)], Angle::pi_fraction(1, 4).unwrap()).unwrap(); // nested
-    let m = compose(&compose(&a, &b), &c);
+    let m = first_then(&first_then(&a, &b), &c);
     assert!(m.is_unit());
     let p = transform_point(&m, [r(1), r(2), r(3)]).unwrap();
     let len2 = &p[0] * &p[0] + &p[1] * &p[1] + &p[2] * &p[2];

@@ -12,7 +12,7 @@ use crate::workloads::workload::Json;
 use exactdq::check::cross_check;
 use exactdq::geometry::names::{self, ALPHA, PHI, SUB_1, SUB_2, U};
 use exactdq::geometry::{
-    Angle, Vector3, compose_with, point_coords_with, point_with, rotation_with, transform_with,
+    Angle, Vector3, first_then_with, point_coords_with, point_with, rotation_with, transform_with,
 };
 use exactdq::paper::labels;
 use exactdq::render::{RenderOptions, Report, definitions_text, plain};
@@ -55,7 +55,7 @@ fn two_rotations<T: Trig + Sqrt>(trace: &mut impl Trace<T>) -> Vector3<T> {
         trace,
     )
     .expect("a rotation by 2π/7");
-    let alpha = compose_with(&a1, &a2, &names::COMPOSE, trace);
+    let alpha = first_then_with(&a1, &a2, &names::FIRST_THEN, trace);
     let xi = point_with(x, &names::POINT, trace);
     let moved = transform_with(&alpha, &xi, &names::TRANSFORM, trace);
     point_coords_with(&moved, &names::READ_BACK, trace)

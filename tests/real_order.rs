@@ -2,7 +2,7 @@
 //! pass the degree limit), the total order over invalid values, `Eq`/`Ord`/`Hash` agreeing,
 //! and the coefficient limit checked when a value is made.
 
-use exactdq::geometry::{Angle, compose, rotation};
+use exactdq::geometry::{Angle, first_then, rotation};
 use exactdq::scalar::poly::Poly;
 use exactdq::{Error, Limits, Real, ToF64};
 use num_bigint::BigInt;
@@ -60,7 +60,7 @@ fn tiny(e: u32) -> Real {
 fn motion_coefficient_of_degree_128() -> Real {
     let a = rotation([r(0), r(0), r(1)], Angle::pi_fraction(93, 128).unwrap()).unwrap();
     let b = rotation([r(1), r(0), r(0)], Angle::pi_fraction(1, 2).unwrap()).unwrap();
-    compose(&a, &b).real.w
+    first_then(&a, &b).real.w
 }
 
 // ---------------------------------------------------------------- the audit's reproducers

@@ -4,7 +4,7 @@
 
 use crate::support::{Motion, point_rational, rotation_spec};
 use exactdq::geometry::{
-    Angle, Pitch, ScrewKind, Vector3, compose, exp, inverse, log, names, pow_f64, pow_int,
+    Angle, Pitch, ScrewKind, Vector3, exp, first_then, inverse, log, names, pow_f64, pow_int,
     pow_int_with, pow_rational, pow_rational_with, rotation, rotation_about, rotation_cos_sin_half,
     sclerp, screw, screw_from_moment, screw_from_moment_with, screw_params, screw_with,
     transform_point, translation,
@@ -41,13 +41,13 @@ fn a_screw_is_the_rotation_about_its_axis_and_a_translation_along_it() {
     ];
     for (u, p, angle, h) in cases {
         let angle = angle.unwrap();
-        let s = screw(v(u), v(p), angle, h.clone()).unwrap();
+        let s = screw(v(u), angle, h.clone(), v(p)).unwrap();
         let length = (r(u[0] * u[0] + u[1] * u[1] + u[2] * u[2])).sqrt().unwrap();
         let along = u.map(|c| r(c) * &h * &length.try_inv_real());
         let about = rotation_about(v(u), angle, v(p)).unwrap();
         let t = translation(along);
-        assert_eq!(s, compose(&about, &t), "{u:?} {p:?} {angle}");
-        assert_eq!(s, compose(&t, &about), "the two commute");
+        assert_eq!(s, first_then(&about, &t), "{u:?} {p:?} {angle}");
+        assert_eq!(s, first_then(&t, &about), "the two commute");
         assert!(s.is_unit());
         // the moment form of the same line: m = p × u (u as given, not normalised)
         let m = [
@@ -55,7 +55,7 @@ fn a_screw_is_the_rotation_about_its_axis_and_a_translation_along_it() {
             p[2] * u[0] - p[0] * u[2],
             p[0] * u[1] - p[1] * u[0],
         ];
-        assert_eq!(screw_from_moment(v(u), v(m), angle, h).unwrap(), s);
+        assert_eq!(screw_from_moment(v(u), angle, h, v(m)).unwrap(), s);
     }
 }
 
@@ -80,7 +80,7 @@ fn quarter_turn_about_a_vertical_line_with_displacement_three() {
     // origin (1, 0, 0), moment p × û = (0, −1, 0), θ = π/2, h = 3, pitch 3/(π/2) = 6/π.
     let t = translation(v([1, -1, 3]));
     let rot = rotation(v([0, 0, 1]), Angle::pi_fraction(1, 2).unwrap()).unwrap();
-    let m = compose(&rot, &t);
+    let m = first_then(&rot, &t);
     let s2 = Real::sqrt_of(2) * q(1, 4);
     assert_eq!(
         m.dual,
@@ -99,9 +99,9 @@ fn quarter_turn_about_a_vertical_line_with_displacement_three() {
     assert_eq!(
         screw(
             v([0, 0, 1]),
-            v([1, 0, 0]),
             Angle::pi_fraction(1, 2).unwrap(),
-            r(3)
+            r(3),
+            v([1, 0, 0])
         )
         .unwrap(),
         m
@@ -120,7 +120,7 @@ fn the_papers_example_1_as_a_screw() {
     // the moment p × û = (−1/3 − √3, 5/6, −2/3 + √3/2).
     let s3 = Real::sqrt_of(3);
     let u = [q(1, 3), q(2, 3), q(2, 3)];
-    let alpha = compose(
+    let alpha = first_then(
         &rotation(u.clone(), Angle::pi_fraction(1, 3).unwrap()).unwrap(),
         &translation(v([-3, -2, -1])),
     );
@@ -147,7 +147,7 @@ fn the_papers_example_1_as_a_screw() {
     ];
     assert_eq!(p.moment, moment);
     assert_eq!(
-        screw(u, point, Angle::pi_fraction(1, 3).unwrap(), r(-3)).unwrap(),
+        screw(u, Angle::pi_fraction(1, 3).unwrap(), r(-3), point).unwrap(),
         alpha
     );
 }
@@ -194,9 +194,9 @@ fn edge_cases_have_their_documented_screws() {
     // a half turn about (−1, 0, 0) with displacement 4 is the half turn about (1, 0, 0) with −4
     let half = screw(
         v([-1, 0, 0]),
-        v([0, 1, 0]),
         Angle::pi_fraction(1, 1).unwrap(),
         r(4),
+        v([0, 1, 0]),
     )
     .unwrap();
     let p = screw_params(&half).unwrap();
@@ -234,7 +234,7 @@ proptest! {
         prop_assert_eq!(&screw_params(&-&alpha).unwrap(), &p);
         if let Some(angle) = p.angle {
             if p.kind != ScrewKind::Identity && p.kind != ScrewKind::Translation {
-                let back = screw(p.direction.clone(), p.point.clone(), angle, p.displacement.clone()).unwrap();
+                let back = screw(p.direction.clone(), angle, p.displacement.clone(), p.point.clone()).unwrap();
                 prop_assert!(same_motion(&back, &alpha));
             }
         }
@@ -248,7 +248,7 @@ proptest! {
 
 #[test]
 fn integer_powers_are_exact() {
-    let a = compose(
+    let a = first_then(
         &rotation(v([1, 2, 3]), Angle::pi_fraction(2, 7).unwrap()).unwrap(),
         &translation([q(1, 2), r(-1), r(4)]),
     );
@@ -295,9 +295,9 @@ fn cube_root_of_a_rotation_by_two_fifths_of_pi() {
     // and of a screw: the angle and the displacement are divided by three
     let s = screw(
         v([1, 2, 3]),
-        v([1, 0, 0]),
         Angle::pi_fraction(2, 5).unwrap(),
         r(6),
+        v([1, 0, 0]),
     )
     .unwrap();
     let s_root = pow_rational(&s, &rational(1, 3)).unwrap();
@@ -319,9 +319,9 @@ fn cube_root_of_a_rotation_by_two_fifths_of_pi() {
 fn the_f64_interpolation_agrees_with_the_exact_powers() {
     let s = screw(
         v([2, -1, 2]),
-        v([0, 3, 1]),
         Angle::pi_fraction(4, 5).unwrap(),
         q(7, 2),
+        v([0, 3, 1]),
     )
     .unwrap();
     let f: DualQuaternion<f64> =
@@ -347,7 +347,7 @@ fn the_f64_interpolation_agrees_with_the_exact_powers() {
         assert!((a - b).abs() < 1e-14);
     }
     // endpoints, equal motions, a ↔ −a
-    let g = screw([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], Angle::degrees(100), -2.0).unwrap();
+    let g = screw([1.0, 0.0, 0.0], Angle::degrees(100), -2.0, [0.0, 1.0, 0.0]).unwrap();
     assert_eq!(sclerp(&f, &g, 0.0).unwrap(), f);
     assert_eq!(sclerp(&f, &g, 1.0).unwrap(), g);
     assert_eq!(sclerp(&g, &g, 0.7).unwrap(), g);
@@ -358,10 +358,10 @@ fn the_f64_interpolation_agrees_with_the_exact_powers() {
 fn bad_input_gets_typed_errors() {
     let a = Angle::pi_fraction(1, 2).unwrap();
     assert_eq!(
-        screw(v([0, 0, 0]), v([1, 0, 0]), a, r(1)).unwrap_err(),
+        screw(v([0, 0, 0]), a, r(1), v([1, 0, 0])).unwrap_err(),
         Error::ZeroAxis
     );
-    let e = screw_from_moment(v([0, 0, 1]), v([1, 0, 1]), a, r(1)).unwrap_err();
+    let e = screw_from_moment(v([0, 0, 1]), a, r(1), v([1, 0, 1])).unwrap_err();
     assert!(matches!(e, Error::InvalidMoment { .. }), "{e}");
     assert!(e.to_string().contains("not perpendicular"), "{e}");
     let two = DualQuaternion::identity().scale(&r(2));
@@ -398,14 +398,14 @@ fn the_traced_screws_and_powers_record_valid_latex() {
         Angle::pi_fraction(1, 2).unwrap(),
     );
     let mut d = Derivation::new();
-    let traced = screw_with(u.clone(), p.clone(), a, r(3), &names::SCREW, &mut d).unwrap();
-    assert_eq!(traced, screw(u.clone(), p, a, r(3)).unwrap());
+    let traced = screw_with(u.clone(), a, r(3), p.clone(), &names::SCREW, &mut d).unwrap();
+    assert_eq!(traced, screw(u.clone(), a, r(3), p).unwrap());
     assert_eq!(d.steps().len(), 1);
     assert_eq!(d.steps()[0].operation, Operation::Screw);
     // the moment form, and a power: every fragment and the align block are valid LaTeX
     let m = v([0, -2, 0]);
     let by_moment =
-        screw_from_moment_with(u, m, a, r(3), &names::SCREW_FROM_MOMENT, &mut d).unwrap();
+        screw_from_moment_with(u, a, r(3), m, &names::SCREW_FROM_MOMENT, &mut d).unwrap();
     assert_eq!(by_moment, traced);
     pow_int_with(&traced, -2, &names::POW_INT, &mut d).unwrap();
     let latex = d.latex_fragments();

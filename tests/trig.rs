@@ -1,7 +1,7 @@
 //! Exact trigonometry on the general scalar `Real`: identities for every angle pπ/q with q ≤ 24,
 //! rotations by 2π/q composed q times, agreement with f64, the radical forms, degrees, limits.
 
-use exactdq::geometry::{Angle, compose, rotation};
+use exactdq::geometry::{Angle, first_then, rotation};
 use exactdq::render::{definitions, latex, plain};
 use exactdq::scalar::{Limits, Real};
 use exactdq::{DualQuaternion, Error, Quaternion, ToF64, Trig};
@@ -89,7 +89,7 @@ fn rotation_by_a_q_th_turn_composed_q_times_is_minus_one() {
         let turn = rotation(axis.clone(), Angle::pi_fraction(2, d).unwrap()).unwrap();
         let mut acc = turn.clone();
         for _ in 1..d {
-            acc = compose(&acc, &turn);
+            acc = first_then(&acc, &turn);
         }
         assert_eq!(acc, minus_one, "rotation by 2π/{d}, {d} times");
     }
@@ -195,11 +195,11 @@ fn degrees_are_angles() {
     let axis = [r(1), r(2), r(2)];
     let plus = rotation(axis.clone(), Angle::degrees(23)).unwrap();
     let minus = rotation(axis.clone(), Angle::degrees(-23)).unwrap();
-    let one = compose(&plus, &minus);
+    let one = first_then(&plus, &minus);
     assert_eq!(one.real.w, r(1));
     assert_eq!(one.real.x, r(0));
     let twice = rotation(axis, Angle::degrees(46)).unwrap();
-    assert_eq!(compose(&plus, &plus), twice);
+    assert_eq!(first_then(&plus, &plus), twice);
 }
 
 #[test]

@@ -161,11 +161,11 @@ impl<T: ToF64> ScrewParams<T> {
 /// A quarter turn about the vertical line through (1, 0, 0) with the displacement 3 along it:
 /// the motion x ↦ R x + t with t = p − R p + 3 ẑ = (1, −1, 3).
 /// ```
-/// use exactdq::geometry::{compose, rotation, screw_params, translation, Angle, Pitch, ScrewKind};
+/// use exactdq::geometry::{first_then, rotation, screw_params, translation, Angle, Pitch, ScrewKind};
 /// use exactdq::render::plain;
 /// use exactdq::Real;
 /// let r = |n: i64| Real::from(n);
-/// let q = compose(
+/// let q = first_then(
 ///     &rotation([r(0), r(0), r(1)], Angle::pi_fraction(1, 2)?)?,
 ///     &translation([r(1), r(-1), r(3)]),
 /// );
@@ -414,7 +414,7 @@ pub(crate) fn motion_text<T: Ring>(q: &DualQuaternion<T>) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{compose, rotation, screw, translation};
+    use crate::geometry::{first_then, rotation, screw, translation};
     use crate::scalar::{Q3, Real, rational};
 
     fn r(n: i64) -> Real {
@@ -450,9 +450,9 @@ mod tests {
         // (0, 1, 0) with displacement −2 (the first non-zero component made positive)
         let q = screw(
             [r(0), r(-1), r(0)],
-            [r(0), r(0), r(1)],
             Angle::pi_fraction(1, 1).unwrap(),
             r(2),
+            [r(0), r(0), r(1)],
         )
         .unwrap();
         let s = screw_params(&q).unwrap();
@@ -465,9 +465,9 @@ mod tests {
         // and the screw it names is the same motion (up to sign)
         let back = screw(
             s.direction,
-            s.point,
             Angle::pi_fraction(1, 1).unwrap(),
             s.displacement,
+            s.point,
         )
         .unwrap();
         assert!(back == q || back == -&q);
@@ -504,7 +504,7 @@ mod tests {
             Real::rational(4, 5),
         )
         .unwrap();
-        let s = screw_params(&compose(&q, &translation([r(0), r(0), r(2)]))).unwrap();
+        let s = screw_params(&first_then(&q, &translation([r(0), r(0), r(2)]))).unwrap();
         assert_eq!(s.angle, None);
         assert_eq!(
             (s.cos.clone(), s.sin.clone()),
@@ -539,9 +539,9 @@ mod tests {
         use crate::render::{latex, plain};
         let q = screw(
             [r(0), r(0), r(1)],
-            [r(0), r(0), r(0)],
             Angle::pi_fraction(1, 3).unwrap(),
             Real::rational(5, 2),
+            [r(0), r(0), r(0)],
         )
         .unwrap();
         let s = screw_params(&q).unwrap();
@@ -549,9 +549,9 @@ mod tests {
         assert_eq!(latex(&s.pitch), r"\frac{15}{2\pi}");
         let back = screw(
             [r(0), r(0), r(1)],
-            [r(0), r(0), r(0)],
             Angle::pi_fraction(1, 3).unwrap(),
             Real::rational(-5, 2),
+            [r(0), r(0), r(0)],
         )
         .unwrap();
         assert_eq!(plain(&screw_params(&back).unwrap().pitch), "-15/(2*pi)");
@@ -560,7 +560,7 @@ mod tests {
     #[test]
     fn works_in_quadratic_fields_where_the_roots_are_there() {
         let q3 = |n, d| Q3::from(rational(n, d));
-        let m = compose(
+        let m = first_then(
             &rotation(
                 [q3(1, 3), q3(2, 3), q3(2, 3)],
                 Angle::pi_fraction(1, 3).unwrap(),

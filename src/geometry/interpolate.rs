@@ -172,7 +172,7 @@ pub fn pow_f64(q: &DualQuaternion<f64>, t: f64) -> Result<DualQuaternion<f64>> {
 /// ```
 /// use exactdq::geometry::{sclerp, screw, Angle};
 /// use exactdq::DualQuaternion;
-/// let s = |phi, h| screw([0.0, 0.0, 1.0], [1.0, 0.0, 0.0], phi, h);
+/// let s = |phi, h| screw([0.0, 0.0, 1.0], phi, h, [1.0, 0.0, 0.0]);
 /// let mid = sclerp(&DualQuaternion::identity(), &s(Angle::pi_fraction(1, 2)?, 2.0)?, 0.5)?;
 /// let expect = s(Angle::pi_fraction(1, 4)?, 1.0)?;
 /// assert!(mid.coefficients().iter().zip(expect.coefficients()).all(|(a, b)| (a - b).abs() < 1e-15));
@@ -237,7 +237,7 @@ fn cos_minus_sinc_over_square(x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{Angle, compose, rotation, screw, translation};
+    use crate::geometry::{Angle, first_then, rotation, screw, translation};
 
     fn close(a: &DualQuaternion<f64>, b: &DualQuaternion<f64>, tol: f64) -> bool {
         a.coefficients()
@@ -269,9 +269,9 @@ mod tests {
     fn log_inverts_exp() {
         let s = screw(
             [1.0, -2.0, 0.5],
-            [0.3, 1.0, -2.0],
             Angle::pi_fraction(5, 7).unwrap(),
             1.75,
+            [0.3, 1.0, -2.0],
         )
         .unwrap();
         let x = log(&s).unwrap();
@@ -285,7 +285,7 @@ mod tests {
         let half_turn = rotation([0.0, -1.0, 0.0], Angle::pi_fraction(1, 1).unwrap()).unwrap();
         let y = log(&half_turn).unwrap();
         assert!((y.real.y - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
-        let tiny = compose(
+        let tiny = first_then(
             &rotation(
                 [0.0, 1.0, 0.0],
                 Angle::pi_fraction(1, 1_000_000_000).unwrap(),
@@ -314,8 +314,8 @@ mod tests {
 
     #[test]
     fn sclerp_edge_cases() {
-        let a = screw([0.0, 1.0, 1.0], [1.0, 0.0, 0.0], Angle::degrees(40), 1.0).unwrap();
-        let b = screw([1.0, 0.0, 1.0], [0.0, 2.0, 0.0], Angle::degrees(170), -3.0).unwrap();
+        let a = screw([0.0, 1.0, 1.0], Angle::degrees(40), 1.0, [1.0, 0.0, 0.0]).unwrap();
+        let b = screw([1.0, 0.0, 1.0], Angle::degrees(170), -3.0, [0.0, 2.0, 0.0]).unwrap();
         assert_eq!(sclerp(&a, &b, 0.0).unwrap(), a);
         assert_eq!(sclerp(&a, &b, 1.0).unwrap(), b);
         assert_eq!(sclerp(&a, &-&b, 1.0).unwrap(), b);
@@ -328,10 +328,10 @@ mod tests {
         // equal rotations: the translation is interpolated linearly
         let r = rotation([1.0, 1.0, 0.0], Angle::degrees(30)).unwrap();
         let (t0, t1) = (translation([0.0, 0.0, 0.0]), translation([2.0, 4.0, -6.0]));
-        let mid = sclerp(&compose(&r, &t0), &compose(&r, &t1), 0.25).unwrap();
+        let mid = sclerp(&first_then(&r, &t0), &first_then(&r, &t1), 0.25).unwrap();
         assert!(close(
             &mid,
-            &compose(&r, &translation([0.5, 1.0, -1.5])),
+            &first_then(&r, &translation([0.5, 1.0, -1.5])),
             1e-15
         ));
         assert_eq!(sclerp(&a, &a, 0.5).unwrap(), a);

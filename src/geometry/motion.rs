@@ -50,7 +50,19 @@ pub fn translation_with<T: Field>(
     alpha
 }
 
-/// The product `a · b` of two dual quaternions (the operator `&a * &b`), as a traced step.
+/// The product `a · b` of two dual quaternions (the operator `&a * &b`), as a traced step:
+/// `a` on the left. As motions, `a · b` is "first `b`, then `a`"; [`first_then`] takes the
+/// motions in the order they happen.
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::{first_then, product, translation};
+/// use exactdq::rational;
+/// let a = translation([rational(1, 1), rational(0, 1), rational(0, 1)]);
+/// let b = translation([rational(0, 1), rational(2, 1), rational(0, 1)]);
+/// assert_eq!(product(&a, &b), &a * &b);
+/// assert_eq!(product(&a, &b), first_then(&b, &a)); // a · b: first b, then a
+/// ```
 #[inline]
 pub fn product<T: Ring>(a: &DualQuaternion<T>, b: &DualQuaternion<T>) -> DualQuaternion<T> {
     product_with(a, b, &names::PRODUCT, &mut NoTrace)
@@ -78,16 +90,58 @@ pub fn product_with<T: Ring>(
     out
 }
 
-/// "First `first`, then `then`": the product `then · first` (later motions multiply on the
-/// left, so the paper's "rotate, then translate" is `compose(α_r, α_t) = α_t · α_r`).
+/// The motion "first `first`, then `then`": the product `then · first`.
+///
+/// The arguments come in the order the motions happen, and the name says it:
+/// `first_then(a, b)` is b · a, because a later motion multiplies on the left (it acts on the
+/// point that the earlier one has already moved: b (a ξ ã) b̃ = (b a) ξ (b a)~). So the
+/// paper's "rotate, then translate" is `first_then(&α_r, &α_t)` = α_t · α_r. For the product in
+/// the order it is written, a · b, use [`product`] or `&a * &b`.
+///
+/// # Examples
+/// A quarter turn about z, then a shift by (1, 0, 0), takes (1, 0, 0) to (0, 1, 0) and then to
+/// (1, 1, 0); the other order gives (2, 0, 0) and then (0, 2, 0):
+/// ```
+/// use exactdq::geometry::{first_then, rotation, transform_point, translation, Angle};
+/// use exactdq::Real;
+/// let r = |n: i64| Real::from(n);
+/// let turn = rotation([r(0), r(0), r(1)], Angle::frac_pi::<1, 2>())?;
+/// let shift = translation([r(1), r(0), r(0)]);
+/// let m = first_then(&turn, &shift);
+/// assert_eq!(m, &shift * &turn);
+/// assert_eq!(transform_point(&m, [r(1), r(0), r(0)])?, [r(1), r(1), r(0)]);
+/// let other = first_then(&shift, &turn);
+/// assert_eq!(transform_point(&other, [r(1), r(0), r(0)])?, [r(0), r(2), r(0)]);
+/// # Ok::<(), exactdq::Error>(())
+/// ```
 #[inline]
-pub fn compose<T: Ring>(first: &DualQuaternion<T>, then: &DualQuaternion<T>) -> DualQuaternion<T> {
-    compose_with(first, then, &names::COMPOSE, &mut NoTrace)
+pub fn first_then<T: Ring>(
+    first: &DualQuaternion<T>,
+    then: &DualQuaternion<T>,
+) -> DualQuaternion<T> {
+    first_then_with(first, then, &names::FIRST_THEN, &mut NoTrace)
 }
 
-/// [`compose`], recording `α = α₂ · α₁ = …` (`names`: the result from `[first, then]`).
+/// [`first_then`], recording `α = α₂ · α₁ = …` (`names`: the result from `[first, then]`,
+/// in the order the motions happen; the rule shows the product, the later motion on the left).
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::{first_then_with, names, translation};
+/// use exactdq::trace::Derivation;
+/// use exactdq::rational;
+/// let a = translation([rational(1, 1), rational(0, 1), rational(0, 1)]);
+/// let b = translation([rational(0, 1), rational(2, 1), rational(0, 1)]);
+/// let mut d = Derivation::new();
+/// let m = first_then_with(&a, &b, &names::FIRST_THEN, &mut d);
+/// assert_eq!(m, &b * &a);
+/// assert_eq!(
+///     d.latex_fragments(),
+///     [r"\alpha = \alpha_2 \cdot \alpha_1 = 1 + \frac{1}{2}\varepsilon i + \varepsilon j"]
+/// );
+/// ```
 #[inline]
-pub fn compose_with<T: Ring>(
+pub fn first_then_with<T: Ring>(
     first: &DualQuaternion<T>,
     then: &DualQuaternion<T>,
     names: &Names<2>,
@@ -291,8 +345,29 @@ pub fn rotation_about_with<T: Trig + Sqrt>(
     Ok(m)
 }
 
-/// The sandwich α ξ α̃ with the combined (third-kind) conjugate α̃ = r̄ − εd̄: for a unit α and
-/// a point ξ it is the moved point.
+/// The motion `alpha` applied to the dual quaternion `xi`: the sandwich α ξ α̃, `alpha` on
+/// both sides (on the right as its combined, third-kind conjugate α̃ = r̄ − εd̄), `xi` in the
+/// middle. For a unit α and a point ξ ([`point`](super::point)) it is the moved point.
+///
+/// The motion comes first, then what it moves, as in every `transform*` function
+/// ([`transform_point`], [`transform_line`](super::transform_line),
+/// [`transform_plane`](super::transform_plane)) and in the language's `transform(q, p)`. Moving
+/// by a, then by b, is `transform(&first_then(&a, &b), &xi)` =
+/// `transform(&b, &transform(&a, &xi))`.
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::{first_then, point, point_coords, rotation, transform, translation, Angle};
+/// use exactdq::Real;
+/// let r = |n: i64| Real::from(n);
+/// let turn = rotation([r(0), r(0), r(1)], Angle::frac_pi::<1, 2>())?;
+/// let shift = translation([r(1), r(0), r(0)]);
+/// let xi = point([r(1), r(0), r(0)]);
+/// let moved = transform(&first_then(&turn, &shift), &xi);
+/// assert_eq!(moved, transform(&shift, &transform(&turn, &xi)));
+/// assert_eq!(point_coords(&moved), [r(1), r(1), r(0)]);
+/// # Ok::<(), exactdq::Error>(())
+/// ```
 #[inline]
 pub fn transform<T: Ring>(alpha: &DualQuaternion<T>, xi: &DualQuaternion<T>) -> DualQuaternion<T> {
     transform_with(alpha, xi, &names::TRANSFORM, &mut NoTrace)
@@ -377,7 +452,8 @@ pub fn sandwich_with<T: Ring>(
     out
 }
 
-/// The image of the point `p` under the unit dual quaternion `alpha = r + εd`.
+/// The image of the point `p` under the unit dual quaternion `alpha = r + εd`: the motion
+/// first, then the point, as in [`transform`].
 ///
 /// It equals the point read back from the sandwich α ξ α̃ ([`transform`]), computed without
 /// forming the two dual quaternion products: for a unit α,

@@ -74,8 +74,8 @@ pub static ROTATION: Names<2> = Names::new(Label::sub(ALPHA, SUB_R), [l(U), l(PH
 pub static TRANSLATION: Names<1> = Names::new(Label::sub(ALPHA, SUB_T), [l(V)]);
 /// `product`: γ = α · β.
 pub static PRODUCT: Names<2> = Names::new(l(GAMMA), [l(ALPHA), l(BETA)]);
-/// `compose`: α = α₂ · α₁ ("first α₁, then α₂").
-pub static COMPOSE: Names<2> = Names::new(
+/// `first_then`: α = α₂ · α₁ ("first α₁, then α₂").
+pub static FIRST_THEN: Names<2> = Names::new(
     l(ALPHA),
     [Label::sub(ALPHA, SUB_1), Label::sub(ALPHA, SUB_2)],
 );
@@ -121,10 +121,10 @@ pub const ALPHA_POW_N: Symbol = Symbol::spelled(r"\alpha^{n}", "alpha_pow_n", "�
 pub const ALPHA_POW_T: Symbol = Symbol::spelled(r"\alpha^{t}", "alpha_pow_t", "αᵗ");
 
 /// `screw`: α from the direction u, the point p on the axis, the angle φ and the displacement h.
-pub static SCREW: Names<4> = Names::new(l(ALPHA), [l(U), l(P), l(PHI), l(H_DISPLACEMENT)]);
+pub static SCREW: Names<4> = Names::new(l(ALPHA), [l(U), l(PHI), l(H_DISPLACEMENT), l(P)]);
 /// `screw_from_moment`: α from the direction u, the moment m, the angle φ and the displacement h.
 pub static SCREW_FROM_MOMENT: Names<4> =
-    Names::new(l(ALPHA), [l(U), l(MOMENT), l(PHI), l(H_DISPLACEMENT)]);
+    Names::new(l(ALPHA), [l(U), l(PHI), l(H_DISPLACEMENT), l(MOMENT)]);
 /// `pow_int`: αⁿ from α.
 pub static POW_INT: Names<1> = Names::new(l(ALPHA_POW_N), [l(ALPHA)]);
 /// `pow_rational`: αᵗ from α.

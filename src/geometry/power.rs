@@ -30,10 +30,10 @@ pub const MAX_EXACT_EXPONENT: u64 = 1 << 16;
 ///
 /// # Examples
 /// ```
-/// use exactdq::geometry::{pow_int, rotation, translation, compose, Angle};
+/// use exactdq::geometry::{pow_int, rotation, translation, first_then, Angle};
 /// use exactdq::{DualQuaternion, Real};
 /// let r = |n: i64| Real::from(n);
-/// let q = compose(&rotation([r(1), r(1), r(1)], Angle::pi_fraction(2, 5)?)?, &translation([r(1), r(2), r(3)]));
+/// let q = first_then(&rotation([r(1), r(1), r(1)], Angle::pi_fraction(2, 5)?)?, &translation([r(1), r(2), r(3)]));
 /// assert_eq!(&pow_int(&q, 7)? * &pow_int(&q, -7)?, DualQuaternion::identity());
 /// assert_eq!(pow_int(&q, 3)?, &(&q * &q) * &q);
 /// # Ok::<(), exactdq::Error>(())
@@ -241,7 +241,7 @@ fn power_step<T: Ring>(names: &Names<1>, exponent: Formula, value: &DualQuaterni
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::{compose, rotation, screw, screw_params, translation};
+    use crate::geometry::{first_then, rotation, screw, screw_params, translation};
     use crate::scalar::{Real, rational};
 
     fn r(n: i64) -> Real {
@@ -250,7 +250,7 @@ mod tests {
 
     #[test]
     fn integer_powers_and_their_limits() {
-        let q = compose(
+        let q = first_then(
             &rotation([r(0), r(0), r(1)], Angle::pi_fraction(1, 3).unwrap()).unwrap(),
             &translation([r(1), r(0), r(0)]),
         );
@@ -274,13 +274,13 @@ mod tests {
     #[test]
     fn rational_powers_scale_the_screw() {
         let third = Angle::pi_fraction(1, 3).unwrap();
-        let q = screw([r(1), r(0), r(0)], [r(0), r(2), r(0)], third, r(6)).unwrap();
+        let q = screw([r(1), r(0), r(0)], third, r(6), [r(0), r(2), r(0)]).unwrap();
         let half = pow_rational(&q, &rational(1, 2)).unwrap();
         let expect = screw(
             [r(1), r(0), r(0)],
-            [r(0), r(2), r(0)],
             Angle::pi_fraction(1, 6).unwrap(),
             r(3),
+            [r(0), r(2), r(0)],
         )
         .unwrap();
         assert_eq!(half, expect);

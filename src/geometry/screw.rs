@@ -19,10 +19,17 @@ use crate::formula::{Accent, Formula, Symbol};
 use crate::scalar::{Field, Ring, Signed, Sqrt, Trig};
 use crate::trace::{Names, NoTrace, Note, Operation, Step, Trace, Value};
 
-/// The screw motion by `angle` about the axis with direction `direction` through `point`, with
-/// the displacement `displacement` along the (normalised) direction: the rotation about the
-/// axis, right-hand rule, and the translation by h û. The direction is normalised exactly, as
-/// [`rotation`](super::rotation) does.
+/// The screw motion by `angle` about the axis with direction `direction` through the point
+/// `through`, with the displacement `displacement` along the (normalised) direction: the
+/// rotation about the axis, right-hand rule, and the translation by h û. The direction is
+/// normalised exactly, as [`rotation`](super::rotation) does.
+///
+/// The arguments come in the order of the language's builtin
+/// `screw(axis, angle, displacement[, through])` and of
+/// [`rotation_about`](super::rotation_about)`(axis, angle, through)`: the axis's direction,
+/// what happens about it, and last where the axis is (`[0, 0, 0]` for an axis through the
+/// origin, the builtin's default). [`screw_from_moment`] keeps the same order, with the
+/// axis's moment last.
 ///
 /// # Errors
 /// [`Error::ZeroAxis`] for a zero direction; the scalar's errors (the length of the direction
@@ -33,43 +40,58 @@ use crate::trace::{Names, NoTrace, Note, Operation, Step, Trace, Value};
 /// A quarter turn about the vertical line through (1, 0, 0) with the displacement 3 is that
 /// rotation followed by the translation by (0, 0, 3):
 /// ```
-/// use exactdq::geometry::{compose, rotation_about, screw, translation, Angle};
+/// use exactdq::geometry::{first_then, rotation_about, screw, translation, Angle};
 /// use exactdq::Real;
 /// let r = |n: i64| Real::from(n);
 /// let quarter = Angle::pi_fraction(1, 2)?;
-/// let s = screw([r(0), r(0), r(2)], [r(1), r(0), r(0)], quarter, r(3))?;
+/// let s = screw([r(0), r(0), r(2)], quarter, r(3), [r(1), r(0), r(0)])?;
 /// let about = rotation_about([r(0), r(0), r(1)], quarter, [r(1), r(0), r(0)])?;
-/// assert_eq!(s, compose(&about, &translation([r(0), r(0), r(3)])));
+/// assert_eq!(s, first_then(&about, &translation([r(0), r(0), r(3)])));
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 #[inline]
 pub fn screw<T: Trig + Sqrt>(
     direction: Vector3<T>,
-    point: Vector3<T>,
     angle: Angle,
     displacement: T,
+    through: Vector3<T>,
 ) -> Result<DualQuaternion<T>> {
     screw_with(
         direction,
-        point,
         angle,
         displacement,
+        through,
         &names::SCREW,
         &mut NoTrace,
     )
 }
 
 /// [`screw`], recording `α = cos(Θ/2) + sin(Θ/2)(û + εm) = …` (`names`: α from the
-/// direction u, the point p, the angle φ and the displacement h), with a note that says
-/// Θ = φ + εh and that m is the moment of the axis through p.
+/// direction u, the angle φ, the displacement h and the point p, in the order of the
+/// arguments), with a note that says Θ = φ + εh and that m is the moment of the axis through p.
+///
+/// # Examples
+/// ```
+/// use exactdq::geometry::{names, screw, screw_with, Angle};
+/// use exactdq::trace::Derivation;
+/// use exactdq::Real;
+/// let r = |n: i64| Real::from(n);
+/// let half = Angle::frac_pi::<1, 1>();
+/// let mut d = Derivation::new();
+/// let s = screw_with([r(0), r(0), r(1)], half, r(4), [r(1), r(0), r(0)], &names::SCREW, &mut d)?;
+/// assert_eq!(s, screw([r(0), r(0), r(1)], half, r(4), [r(1), r(0), r(0)])?);
+/// let inputs: Vec<String> = d.steps()[0].inputs.iter().map(|l| l.id()).collect();
+/// assert_eq!(inputs, ["u", "phi", "h", "p"]);
+/// # Ok::<(), exactdq::Error>(())
+/// ```
 ///
 /// # Errors
 /// As [`screw`].
 pub fn screw_with<T: Trig + Sqrt>(
     direction: Vector3<T>,
-    point: Vector3<T>,
     angle: Angle,
     displacement: T,
+    through: Vector3<T>,
     names: &Names<4>,
     trace: &mut impl Trace<T>,
 ) -> Result<DualQuaternion<T>> {
@@ -77,14 +99,14 @@ pub fn screw_with<T: Trig + Sqrt>(
         format!(
             "along {} through {}",
             vector_text(&direction),
-            vector_text(&point)
+            vector_text(&through)
         )
     });
-    let unit = unit_direction(&direction, &point, &displacement).map_err(&context)?;
-    let moment = cross(&point, &unit);
+    let unit = unit_direction(&direction, &through, &displacement).map_err(&context)?;
+    let moment = cross(&through, &unit);
     let alpha = screw_of_unit_axis(&unit, &moment, angle, &displacement).map_err(&context)?;
     trace.step(|| {
-        let [_, l_point, _, _] = &names.inputs;
+        let [_, _, _, l_point] = &names.inputs;
         let m = Formula::sym(names::MOMENT);
         let note = format!("m is the moment of the axis through {}", l_point.id());
         screw_step(names, &alpha, m, &note)
@@ -95,7 +117,8 @@ pub fn screw_with<T: Trig + Sqrt>(
 /// The screw motion by `angle` and `displacement` about the line with the Plücker coordinates
 /// (`direction`, `moment`): the moment is p × u for any point p of the line, so it must be
 /// perpendicular to the direction. A non-unit direction is normalised exactly, and the moment
-/// scaled with it.
+/// scaled with it. The arguments come in [`screw`]'s order, with the moment where `screw` has
+/// the point.
 ///
 /// # Errors
 /// [`Error::ZeroAxis`] for a zero direction; [`Error::InvalidMoment`] when, in an exact field,
@@ -107,39 +130,40 @@ pub fn screw_with<T: Trig + Sqrt>(
 /// use exactdq::geometry::{screw, screw_from_moment, Angle};
 /// use exactdq::Real;
 /// let r = |n: i64| Real::from(n);
-/// let third = Angle::pi_fraction(2, 3)?;
-/// let by_moment = screw_from_moment([r(0), r(0), r(2)], [r(0), r(-2), r(0)], third, r(5))?;
-/// assert_eq!(by_moment, screw([r(0), r(0), r(1)], [r(1), r(0), r(0)], third, r(5))?);
-/// assert!(screw_from_moment([r(0), r(0), r(1)], [r(0), r(0), r(1)], third, r(5)).is_err());
+/// let third = Angle::frac_pi::<2, 3>();
+/// let by_moment = screw_from_moment([r(0), r(0), r(2)], third, r(5), [r(0), r(-2), r(0)])?;
+/// assert_eq!(by_moment, screw([r(0), r(0), r(1)], third, r(5), [r(1), r(0), r(0)])?);
+/// assert!(screw_from_moment([r(0), r(0), r(1)], third, r(5), [r(0), r(0), r(1)]).is_err());
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 #[inline]
 pub fn screw_from_moment<T: Trig + Sqrt + Signed>(
     direction: Vector3<T>,
-    moment: Vector3<T>,
     angle: Angle,
     displacement: T,
+    moment: Vector3<T>,
 ) -> Result<DualQuaternion<T>> {
     screw_from_moment_with(
         direction,
-        moment,
         angle,
         displacement,
+        moment,
         &names::SCREW_FROM_MOMENT,
         &mut NoTrace,
     )
 }
 
 /// [`screw_from_moment`], recording `α = cos(Θ/2) + sin(Θ/2)(û + εm) = …` (`names`: α from
-/// the direction u, the moment m, the angle φ and the displacement h).
+/// the direction u, the angle φ, the displacement h and the moment m, in the order of the
+/// arguments).
 ///
 /// # Errors
 /// As [`screw_from_moment`].
 pub fn screw_from_moment_with<T: Trig + Sqrt + Signed>(
     direction: Vector3<T>,
-    moment: Vector3<T>,
     angle: Angle,
     displacement: T,
+    moment: Vector3<T>,
     names: &Names<4>,
     trace: &mut impl Trace<T>,
 ) -> Result<DualQuaternion<T>> {
@@ -183,7 +207,7 @@ pub fn screw_from_moment_with<T: Trig + Sqrt + Signed>(
     ];
     let alpha = screw_of_unit_axis(&unit, &unit_moment, angle, &displacement).map_err(&context)?;
     trace.step(|| {
-        let [_, l_moment, _, _] = &names.inputs;
+        let [_, _, _, l_moment] = &names.inputs;
         let note = format!("{} is the moment of the line", l_moment.id());
         screw_step(names, &alpha, l_moment.formula(), &note)
     });
@@ -261,7 +285,7 @@ fn screw_step<T: Ring>(
     moment: &str,
 ) -> Step<T> {
     const THETA: Symbol = Symbol::spelled(r"\Theta", "Theta", "Θ");
-    let [l_u, _, l_phi, l_h] = &names.inputs;
+    let [l_u, l_phi, l_h, _] = &names.inputs;
     let half = || Formula::frac(Formula::sym(THETA), Formula::int(2));
     let trig = |latex, plain| Formula::call(Symbol::from_static(latex, plain), half());
     let epsilon = || Formula::sym(Symbol::EPSILON);

@@ -455,7 +455,9 @@ pub(super) struct Labels<'a> {
 
 impl<'a> Labels<'a> {
     /// The same labels with the inputs taken in the order `order` (indices into the call's
-    /// arguments), for a geometry function whose parameters come in another order.
+    /// arguments), for a geometry function whose parameters come in another order; an index
+    /// past the call's last argument is the expression `0`, for an optional argument that
+    /// defaults to the origin (the geometry then records the origin as a given value).
     pub(super) fn reordered(&self, order: &[usize]) -> Labels<'a> {
         let given = order
             .iter()

@@ -117,17 +117,18 @@ pub(super) fn screw<T: LangScalar>(
         Some(p) => want_vector(p, "the point the axis goes through", span)?,
         None => [T::zero(), T::zero(), T::zero()],
     };
-    // the geometry's inputs are (direction, point, angle, displacement)
+    // the geometry takes the builtin's order, with the point always given
     let origin = || Value::Vector([T::zero(), T::zero(), T::zero()]);
     let ordered = [
         args[0].clone(),
-        args.get(3).cloned().unwrap_or_else(origin),
         args[1].clone(),
         args[2].clone(),
+        args.get(3).cloned().unwrap_or_else(origin),
     ];
-    let reordered = labels.map(|l| l.reordered(&[0, 3, 1, 2]));
-    let names = names_for(&default_names::SCREW, reordered.as_ref(), &ordered, trace);
-    let q = geometry::screw_with(axis, through, angle, h, &names, trace).map_err(math(span))?;
+    // a missing point is the origin, recorded as the given `0` as if it had been written
+    let padded = labels.map(|l| l.reordered(&[0, 1, 2, 3]));
+    let names = names_for(&default_names::SCREW, padded.as_ref(), &ordered, trace);
+    let q = geometry::screw_with(axis, angle, h, through, &names, trace).map_err(math(span))?;
     Ok(Value::DualQuaternion(q))
 }
 

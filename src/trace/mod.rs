@@ -5,7 +5,7 @@
 //! and reports each value it produces to a [`Trace`] sink through a closure:
 //!
 //! - [`NoTrace`] is zero-sized and never calls the closure, so the untraced path (every plain
-//!   function such as [`compose`](crate::geometry::compose)) records nothing and clones nothing;
+//!   function such as [`first_then`](crate::geometry::first_then)) records nothing and clones nothing;
 //! - [`Derivation`] calls it and keeps the [`Step`]s, in order.
 //!
 //! A step holds the quantity's [`Label`] (`\tilde{\alpha}`, `α̃`), the rule that produced it as a
@@ -14,7 +14,7 @@
 //! formats: [`render`](crate::render) turns a derivation into LaTeX, text or JSON.
 //!
 //! ```
-//! use exactdq::geometry::{compose_with, translation};
+//! use exactdq::geometry::{first_then_with, translation};
 //! use exactdq::trace::{Derivation, Label, Names, Value};
 //! use exactdq::formula::Symbol;
 //! use exactdq::rational;
@@ -23,7 +23,7 @@
 //! let b = translation([rational(0, 1), rational(2, 1), rational(0, 1)]);
 //! let names = Names::new(Label::user("c"), [Label::user("a"), Label::user("b")]);
 //! let mut d = Derivation::new();
-//! let c = compose_with(&a, &b, &names, &mut d);
+//! let c = first_then_with(&a, &b, &names, &mut d);
 //! assert_eq!(d.len(), 1);
 //! assert_eq!(d.steps()[0].value, Value::DualQuaternion(c));
 //! ```

@@ -12,7 +12,7 @@
 //!   integer or an integer multiple of √3 (normalised exactly by the library).
 
 use exactdq::geometry::{
-    Angle, Vector3, compose, rotation, rotation_about, rotation_cos_sin_half, translation,
+    Angle, Vector3, first_then, rotation, rotation_about, rotation_cos_sin_half, translation,
 };
 use exactdq::{
     Dual, DualQuaternion, Field, Q3, Quadratic, Quaternion, Rational, Sqrt, Trig, rational,
@@ -319,10 +319,10 @@ impl Motion {
     pub fn build<T: Trig + Sqrt>(&self) -> exactdq::Result<DualQuaternion<T>> {
         let mut alpha = DualQuaternion::identity();
         for r in &self.rotations {
-            alpha = compose(&alpha, &r.build()?);
+            alpha = first_then(&alpha, &r.build()?);
         }
         let t = translation(self.translation.each_ref().map(T::from_rational));
-        Ok(compose(&alpha, &t))
+        Ok(first_then(&alpha, &t))
     }
 }
 

@@ -9,7 +9,7 @@ use super::{every_option, fragments_of_derivation};
 use exactdq::formula::Symbol;
 use exactdq::geometry::names::{ALPHA, BETA};
 use exactdq::geometry::{
-    Angle, compose_with, rotation, rotation_with, translation, translation_with,
+    Angle, first_then_with, rotation, rotation_with, translation, translation_with,
 };
 use exactdq::paper::example_1_document;
 use exactdq::render::{RenderOptions, Report, ToFormula};
@@ -145,7 +145,7 @@ fn chain_of_compositions(n: usize) -> Report<Q3> {
     for k in 1..=n {
         let step = if k % 2 == 1 { &shift } else { &turn };
         let names = Names::new(alpha(k), [alpha(k - 1), beta(k)]);
-        acc = compose_with(&acc, step, &names, &mut d);
+        acc = first_then_with(&acc, step, &names, &mut d);
     }
     Report {
         title: format!("A chain of {n} compositions"),
@@ -201,7 +201,7 @@ fn hostile_names_are_inert_in_the_compiled_document() {
             Label::user(&format!("{name} then {k}")),
             [label.clone(), label],
         );
-        compose_with(&dq, &dq, &names, &mut d);
+        first_then_with(&dq, &dq, &names, &mut d);
     }
     let report = Report {
         title: HOSTILE[0].to_owned(),
@@ -273,7 +273,7 @@ fn every_traced_algorithm<T: exactdq::Trig + exactdq::Sqrt + ToFormula>() -> Der
     )
     .expect("a rotation by π/3");
     let shift = translation_with(lift([-3, -2, -1], 1), &names::TRANSLATION, &mut d);
-    let alpha = compose_with(&turn, &shift, &names::COMPOSE, &mut d);
+    let alpha = first_then_with(&turn, &shift, &names::FIRST_THEN, &mut d);
     for kind in [Conjugate::Quaternion, Conjugate::Dual, Conjugate::Combined] {
         conjugate_with(kind, &alpha, &names::CONJUGATE, &mut d);
     }
@@ -370,13 +370,13 @@ fn user_named_report(chain: usize) -> Report<Q3> {
         &Names::new(user(BASE), [user("w")]),
         &mut d,
     );
-    let tool = compose_with(
+    let tool = first_then_with(
         &world,
         &turn,
         &Names::new(user("world_from_tool"), [user(WORLD), shoulder]),
         &mut d,
     );
-    let mut acc = compose_with(
+    let mut acc = first_then_with(
         &hostile_turn,
         &tool,
         &Names::new(
@@ -393,7 +393,7 @@ fn user_named_report(chain: usize) -> Report<Q3> {
             _ => (&base, BASE),
         };
         let next = Label::sub(Symbol::user("M"), Symbol::user(&k.to_string()));
-        acc = compose_with(
+        acc = first_then_with(
             &acc,
             step,
             &Names::new(next.clone(), [prev, user(name)]),

@@ -405,7 +405,8 @@ fn sclerp_ends_at_its_endpoints_and_its_steps_multiply_out() {
 }
 
 /// The default labels of a builtin's inputs given as expressions are numbered apart from the
-/// names the program bound, so a step never shadows a user's `p` or `h`.
+/// names the program bound, so a step never shadows a user's `p` or `h`; the inputs are
+/// recorded in the order they are written (the library's `screw` takes the builtin's order).
 #[test]
 fn input_labels_never_shadow_the_users_names() {
     let (code, out, _) = exactdq_with_input(
@@ -414,7 +415,7 @@ fn input_labels_never_shadow_the_users_names() {
     );
     assert_eq!(code, 0);
     assert!(
-        out.starts_with("p = 5\nh = 7\nu = (0, 0, 1)\np_1 = (1, 0, 0)\nφ = π/2\nh_1 = 3\n"),
+        out.starts_with("p = 5\nh = 7\nu = (0, 0, 1)\nφ = π/2\nh_1 = 3\np_1 = (1, 0, 0)\n"),
         "{out}"
     );
 }

@@ -32,7 +32,8 @@ pub struct Angle {
 }
 
 impl Angle {
-    /// The angle `p·π/q`.
+    /// The angle `p·π/q`, for `p` and `q` known only at run time (a fraction written in the
+    /// program is [`Angle::frac_pi`], which cannot fail).
     ///
     /// # Errors
     /// [`Error::InvalidAngle`] when `q` is zero, or when the reduced denominator is 2⁶³ (`q =

@@ -61,7 +61,7 @@ pub fn normalize_axis<T: Sqrt>(u: Vector3<T>) -> Result<Vector3<T>> {
 /// use exactdq::geometry::{rotation, Angle};
 /// use exactdq::{Q3, Quaternion, rational};
 /// let u = [rational(1, 3), rational(2, 3), rational(2, 3)].map(Q3::from);
-/// let a_r = rotation(u, Angle::pi_fraction(1, 3)?)?;
+/// let a_r = rotation(u, Angle::frac_pi::<1, 3>())?; // a literal angle: no `?` of its own
 /// let expected = Quaternion::new(
 ///     Q3::new(rational(0, 1), rational(1, 2)), // √3/2
 ///     Q3::from(rational(1, 6)),

@@ -136,7 +136,9 @@ fn the_readme_function_prints_its_point_in_every_scalar() {
 
 #[test]
 fn the_library_screw_takes_the_builtins_arguments_in_the_builtins_order() {
-    let cases: [(&str, [i64; 3], Angle, i64, Option<[i64; 3]>); 4] = [
+    // the builtin's arguments as written, then the axis, angle, displacement and point
+    type Case = (&'static str, [i64; 3], Angle, i64, Option<[i64; 3]>);
+    let cases: [Case; 4] = [
         (
             "(0, 0, 2), pi/2, 3, (1, 0, 0)",
             [0, 0, 2],

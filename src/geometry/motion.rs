@@ -234,7 +234,7 @@ pub fn conjugate_with<T: Ring>(
 /// translate(p) · rotate(u, angle) · translate(−p).
 ///
 /// # Errors
-/// As [`rotation`].
+/// As [`rotation`](super::rotation).
 ///
 /// # Examples
 /// A half turn about the vertical line through (1, 0, 0) takes the origin to (2, 0, 0):

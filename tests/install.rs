@@ -6,7 +6,7 @@
 //!
 //! Both build the crate again (in release, and as a dependency), in folders under `target/`.
 
-use crate::readme::{readme, shell_examples};
+use crate::readme::{readme, shell_examples, shown_with_cuts};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -113,12 +113,14 @@ fn cargo_install_gives_a_command_that_runs_every_readme_example() {
             String::from_utf8_lossy(&out.stdout),
             String::from_utf8_lossy(&out.stderr)
         );
-        assert_eq!(
-            got.trim_end(),
-            example.expected,
-            "installed `exactdq {}`",
-            example.command
-        );
+        if let Err(why) = shown_with_cuts(&example.expected, &got) {
+            panic!(
+                "installed `exactdq {}`: {why}\n--- the README shows\n{}\n--- it prints\n{}",
+                example.command,
+                example.expected,
+                got.trim_end()
+            );
+        }
     }
 }
 
@@ -159,7 +161,7 @@ fn a_crate_with_the_readme_dependency_runs_the_readme_code() {
     let here = root().display().to_string().replace('\\', "/");
     let manifest = format!(
         "[package]\nname = \"readme-dependent\"\nversion = \"0.0.0\"\nedition = \"2024\"\npublish = false\n\n[workspace]\n\n{}",
-        snippet.replace("\"../exactdq\"", &format!("\"{here}\""))
+        snippet.replace("\"/path/to/exactdq\"", &format!("\"{here}\""))
     );
     assert!(
         manifest.contains(&here),

@@ -312,3 +312,49 @@ pub fn dual_quaternion_formula<T: ToFormula>(dq: &DualQuaternion<T>, layout: Lay
         ),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::{latex, plain, text};
+    use crate::scalar::{Q3, Real, rational};
+
+    #[test]
+    fn arrays_of_every_scalar_are_tuples() {
+        assert_eq!(plain(&[1.5, -0.0, f64::NAN]), "(1.5, 0, NaN)");
+        assert_eq!(
+            text(&[rational(-1, 2), rational(0, 1), rational(3, 1)]),
+            "(−1/2, 0, 3)"
+        );
+        let q = [
+            Q3::sqrt_d(),
+            Q3::from(rational(1, 2)),
+            Q3::new(rational(1, 1), rational(-2, 1)),
+        ];
+        assert_eq!(
+            latex(&q),
+            r"\left(\sqrt{3}, \frac{1}{2}, 1 - 2\sqrt{3}\right)"
+        );
+        // a negative entry is not parenthesised: the commas separate
+        assert_eq!(plain(&[-1.0, -2.0, -3.0]), "(-1, -2, -3)");
+    }
+
+    #[test]
+    fn matrices_are_rows_and_state_each_generator_once() {
+        let c7 = Real::cos_pi(2, 7).unwrap();
+        let c9 = Real::cos_pi(2, 9).unwrap();
+        let m = [[c7.clone(), c9.clone()], [c9, c7]];
+        let defs: Vec<String> = m
+            .definitions()
+            .iter()
+            .map(|d| plain(&d.formulas()[0]))
+            .collect();
+        assert_eq!(defs, ["c = cos(2*pi/7)", "c = cos(2*pi/9)"]);
+        let empty: [[f64; 0]; 2] = [[], []];
+        assert_eq!(plain(&empty), "[[], []]");
+        assert_eq!(plain(&[[1.0, 2.0, 3.0]]), "[[1, 2, 3]]");
+        // a 3×3 matrix is a matrix, not a vector of vectors
+        let r = [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+        assert_eq!(plain(&r), "[[0, -1, 0], [1, 0, 0], [0, 0, 1]]");
+    }
+}

@@ -462,7 +462,7 @@ fn values_built_two_ways_are_exactly_equal() {
         d.iter()
             .map(|d| (
                 d.component.as_str(),
-                d.expected.as_str(),
+                d.as_written.as_str(),
                 d.computed.as_str()
             ))
             .collect::<Vec<_>>(),

@@ -50,9 +50,8 @@ pub struct Difference {
     /// The component (`εi`, `x`, `(1,2)`, `value`).
     pub component: String,
     /// The value this part has *as written* (what the text claims: the part's own expression
-    /// evaluated as it stands), in plain syntax. The reports call it "as written"; the field
-    /// keeps its old name.
-    pub expected: String,
+    /// evaluated as it stands), in plain syntax: the book's value, the one in doubt.
+    pub as_written: String,
     /// The value exactdq *computed* for the part it is compared with (the name a definition
     /// bound, or the chain's first part), in plain syntax.
     pub computed: String,
@@ -678,9 +677,9 @@ fn claim_differences<T: LangScalar>(
     r: &Value<T>,
     v: &Value<T>,
 ) -> super::value::OpResult<Vec<Difference>> {
-    let diff = |component: String, expected: String, computed: String| Difference {
+    let diff = |component: String, as_written: String, computed: String| Difference {
         component,
-        expected,
+        as_written,
         computed,
     };
     match (r, v) {
@@ -722,7 +721,7 @@ fn claim_differences<T: LangScalar>(
                 for d in claim_differences(x, y)? {
                     out.push(diff(
                         format!("{name} {}", d.component),
-                        d.expected,
+                        d.as_written,
                         d.computed,
                     ));
                 }

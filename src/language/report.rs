@@ -255,7 +255,7 @@ fn json_claim(source: &str, c: &ClaimResult) -> json::Claim {
                     .iter()
                     .map(|d| json::Difference {
                         component: d.component.clone(),
-                        as_written: d.expected.clone(),
+                        as_written: d.as_written.clone(),
                         computed: d.computed.clone(),
                     })
                     .collect(),
@@ -379,7 +379,7 @@ pub fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) 
                     let _ = writeln!(
                         out,
                         "    {}: as written {} (this part), computed {} ({reference})",
-                        d.component, d.expected, d.computed
+                        d.component, d.as_written, d.computed
                     );
                 }
             }

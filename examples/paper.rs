@@ -9,11 +9,12 @@
 //! cargo run --release --example paper -- --help      # the flags
 //! ```
 //!
-//! It reads its flags exactly as the `exactdq` binary does (`exactdq::cli`): an unknown flag is
-//! a usage error (exit status 2, with a message), `--help` prints the usage.
+//! It reads its flags exactly as the `exactdq` binary does (`exactdq::cli`, clap's grammar): an
+//! unknown flag is a usage error (exit status 2, with clap's message, whose usage line and help
+//! hint name `cargo run --release --example paper --`), `--help` prints the help.
 
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
-    exactdq::cli::run(&exactdq::cli::PAPER_EXAMPLE, std::env::args().skip(1))
+    exactdq::cli::run(&exactdq::cli::PAPER_EXAMPLE, std::env::args_os().skip(1))
 }

@@ -6,10 +6,10 @@ use exactdq::algebra::Conjugate;
 use exactdq::formula::{Formula, FracLayout};
 use exactdq::geometry::names::{self, ALPHA, BETA};
 use exactdq::geometry::{
-    Angle, compose, compose_with, conjugate, conjugate_with, inverse, inverse_with, normalize,
-    normalize_with, point, point_coords, point_coords_with, point_with, product, product_with,
-    rotation, rotation_with, transform, transform_point, transform_point_with, transform_with,
-    translation, translation_with,
+    Angle, conjugate, conjugate_with, first_then, first_then_with, inverse, inverse_with,
+    normalize, normalize_with, point, point_coords, point_coords_with, point_with, product,
+    product_with, rotation, rotation_with, transform, transform_point, transform_point_with,
+    transform_with, translation, translation_with,
 };
 use exactdq::paper::{example_1_derivation, example_1_report};
 use exactdq::render::{Layout, RenderOptions, Report, ToFormula, latex, text};
@@ -35,8 +35,8 @@ fn traced_equals_untraced<T: Trig + Sqrt>() {
 
     let t = translation(shift.clone());
     assert_eq!(translation_with(shift, &names::TRANSLATION, &mut d), t);
-    let m = compose(&r, &t);
-    assert_eq!(compose_with(&r, &t, &names::COMPOSE, &mut d), m);
+    let m = first_then(&r, &t);
+    assert_eq!(first_then_with(&r, &t, &names::FIRST_THEN, &mut d), m);
     assert_eq!(m, &t * &r);
     assert_eq!(
         product_with(&t, &r, &names::PRODUCT, &mut d),
@@ -186,12 +186,56 @@ fn plain_text_reads_like_the_paper() {
 fn json_has_one_object_per_step_in_sympy_syntax() {
     let r = example_1_report().unwrap();
     let json = r.to_json();
+    let doc: exactdq::render::json::Document =
+        serde_json::from_str(&json).unwrap_or_else(|e| panic!("{e}\n{json}"));
+    assert_eq!(doc.steps.len(), r.derivation.len());
     assert_eq!(json.matches("\"index\": ").count(), r.derivation.len());
+    let step = |name: &str| {
+        doc.steps
+            .iter()
+            .find(|s| s.name == name)
+            .unwrap_or_else(|| panic!("no step {name}"))
+    };
     // α's eight coefficients, in the order [1, i, j, k, ε, εi, εj, εk]
-    assert!(json.contains(r#""exact": ["sqrt(3)/2", "1/6", "1/3", "1/3", "3/4", "-1/6 - 3*sqrt(3)/4", "5/12 - sqrt(3)/2", "-1/3 - sqrt(3)/4"]"#), "{json}");
-    assert!(json.contains(r#""f64": [0.8660254037844386, 0.16666666666666666, 0.3333333333333333, 0.3333333333333333, 0.75, -1.4657047723433247, -0.44935873711777197, -0.7663460352255527]"#), "{json}");
-    assert!(json.contains(r#""operation": "conjugate_combined""#));
-    assert!(json.contains(r#""exact": ["pi/3"]"#));
+    let alpha = step("alpha");
+    assert_eq!(
+        alpha.exact,
+        [
+            "sqrt(3)/2",
+            "1/6",
+            "1/3",
+            "1/3",
+            "3/4",
+            "-1/6 - 3*sqrt(3)/4",
+            "5/12 - sqrt(3)/2",
+            "-1/3 - sqrt(3)/4"
+        ]
+    );
+    assert_eq!(
+        alpha.float,
+        [
+            0.8660254037844386,
+            0.16666666666666666,
+            0.3333333333333333,
+            0.3333333333333333,
+            0.75,
+            -1.4657047723433247,
+            -0.44935873711777197,
+            -0.7663460352255527
+        ]
+        .map(Some)
+    );
+    assert!(
+        doc.steps
+            .iter()
+            .any(|s| s.operation == "conjugate_combined")
+    );
+    assert_eq!(step("phi").exact, ["pi/3"]);
+    let check = doc
+        .cross_check
+        .flatten()
+        .unwrap_or_else(|| panic!("{json}"));
+    assert_eq!(check.max_abs_error, 4.996003610813204e-16);
     assert!(
         json.contains(r#""max_abs_error": 4.996003610813204e-16"#),
         "{json}"
@@ -210,7 +254,7 @@ fn hostile_report() -> Report<exactdq::Rational> {
     let lb = Label::user(r"}\end{document}");
     d.given(la.clone(), Value::DualQuaternion(a.clone()));
     d.given(lb.clone(), Value::DualQuaternion(b.clone()));
-    compose_with(
+    first_then_with(
         &a,
         &b,
         &Names::new(Label::user("x_1^2 & 100% #$~"), [la, lb]),

@@ -16,7 +16,7 @@ use crate::workloads::workload::Json;
 use exactdq::ToF64;
 use exactdq::formula::{FracLayout, GeneratorNames, definitions_of};
 use exactdq::geometry::names::{self, ALPHA, PHI, SUB_1, SUB_2, U};
-use exactdq::geometry::{Angle, compose_with, rotation_with};
+use exactdq::geometry::{Angle, first_then_with, rotation_with};
 use exactdq::render::{Layout, RenderOptions, Report, plain};
 use exactdq::scalar::Real;
 use exactdq::trace::{Derivation, Label, Names, Operation, Step, Trace, Value};
@@ -52,7 +52,7 @@ fn two_fields(trace: &mut impl Trace<Real>) {
         trace,
     )
     .expect("a rotation by 2π/9");
-    compose_with(&a1, &a2, &names::COMPOSE, trace);
+    first_then_with(&a1, &a2, &names::FIRST_THEN, trace);
 }
 
 fn angle<T>(a: Angle) -> Value<T> {
@@ -375,7 +375,16 @@ fn separate_scalars_of_two_fields_are_told_apart_and_one_field_keeps_plain_c() {
     assert!(text.contains("c₃") && !has_bare(&text, "c"), "{text}");
     assert_eq!(mixed.definitions().len(), 3);
     let json = mixed.to_json();
-    assert!(json.contains(r#""exact": ["c_1", "c_2", "#), "{json}");
+    let doc: exactdq::render::json::Document =
+        serde_json::from_str(&json).unwrap_or_else(|e| panic!("{e}\n{json}"));
+    assert_eq!(doc.steps[0].exact[..2], ["c_1", "c_2"], "{json}");
+    assert_eq!(
+        doc.definitions
+            .iter()
+            .map(|d| d.symbol.plain.as_str())
+            .collect::<Vec<_>>(),
+        ["c_1", "c_2", "c_3"]
+    );
     let latex = &mixed.latex_fragments()[0];
     assert!(latex.starts_with(r"v = \left(c_{1}, c_{2}, "), "{latex}");
     assert!(latex.contains("c_{3}") && !has_bare(latex, "c"), "{latex}");

@@ -1,16 +1,21 @@
 mod cli;
+mod cli_help;
+mod cli_input;
 mod cli_language;
 mod cli_statements;
 mod derivation;
 mod errors;
 mod fuzz_language;
 mod generators;
+mod install;
 mod json_names;
+mod json_schema;
 mod language;
 mod language_limits;
 mod language_motion;
 mod latex_reader;
 mod laws;
+mod library_ergonomics;
 mod matrices_lines;
 #[cfg(feature = "nalgebra")]
 mod nalgebra_interop;

@@ -127,7 +127,7 @@ fn the_dual_number_conjugate_finds_the_papers_mislabel() {
         "{stdout}"
     );
     // the α̂_t line: the dual-number conjugate 1 + 3/2 εi + εj + 1/2 εk against the paper's value
-    assert!(stdout.contains("    εi: expected -3/2 (this part), computed 3/2 (\\hat{\\alpha}_t)\n    εj: expected -1 (this part), computed 1 (\\hat{\\alpha}_t)\n    εk: expected -1/2 (this part), computed 1/2 (\\hat{\\alpha}_t)\n"), "{stdout}");
+    assert!(stdout.contains("    εi: as written -3/2 (this part), computed 3/2 (\\hat{\\alpha}_t)\n    εj: as written -1 (this part), computed 1 (\\hat{\\alpha}_t)\n    εk: as written -1/2 (this part), computed 1/2 (\\hat{\\alpha}_t)\n"), "{stdout}");
     // the α̃ chain's middle: only the dual part differs
     let block = stdout.split(&format!("-:{tilde}  ")).nth(1).unwrap();
     let comps: Vec<&str> = block
@@ -165,7 +165,7 @@ fn a_changed_coefficient_is_found() {
         .collect();
     assert_eq!(failed.len(), 1, "{stdout}");
     assert!(
-        stdout.contains("    ε: expected 5/4 (this part), computed 3/4 (\\alpha)\n"),
+        stdout.contains("    ε: as written 5/4 (this part), computed 3/4 (\\alpha)\n"),
         "{stdout}"
     );
 }
@@ -194,13 +194,33 @@ fn the_readme_shows_the_real_output() {
     let (code, stdout, _) =
         exactdq_with_input(&["verify", "examples/paper-example-1.tex", "--steps"], "");
     assert_eq!(code, 0);
-    let mut real = stdout.lines();
-    for line in shown.lines().filter(|l| *l != "…") {
-        assert!(
-            real.any(|r| r == line),
-            "the README shows a line the main job does not print (in this order):\n{line}\n---\n{stdout}"
-        );
+    if let Err(e) = crate::readme::shown_with_cuts(shown, &stdout) {
+        panic!("{e}\n---\n{stdout}");
     }
+}
+
+/// The README's report of the paper's mislabel is the real one: the ✗ lines of the output,
+/// each with every component that differs (as written, computed), and the summary line; the ✓
+/// and ? lines it leaves out are marked with `…` lines, as every cut in the README is.
+#[test]
+fn the_readme_shows_the_real_mislabel_report() {
+    let readme = crate::readme::readme();
+    let command = "sed 's/accent \\\\hat = conj3/accent \\\\hat = conj2/' examples/paper-example-1.tex | cargo run --release -- verify -";
+    let after = readme
+        .split(&format!("{command}\n```\n```text\n"))
+        .nth(1)
+        .expect("the README shows the mislabel's report");
+    let shown = after.split("```").next().unwrap_or_default();
+    let src = example().replace(r"accent \hat = conj3", r"accent \hat = conj2");
+    let (code, stdout, _) = exactdq_with_input(&["verify", "-"], &src);
+    assert_eq!(code, 1, "{stdout}");
+    if let Err(e) = crate::readme::shown_with_cuts(shown, &stdout) {
+        panic!("{e}\n---\n{stdout}");
+    }
+    let failing = stdout.lines().filter(|l| l.starts_with('✗')).count();
+    let shown_failing = shown.lines().filter(|l| l.starts_with('✗')).count();
+    assert_eq!((failing, shown_failing), (3, 3), "{stdout}");
+    assert!(shown.contains(": as written "), "{stdout}");
 }
 
 /// A whole page pastes: the preamble, a line of the paper's introduction exactdq cannot read
@@ -233,7 +253,7 @@ fn a_whole_page_is_checked_around_what_cannot_be_read() {
     assert!(stdout.contains("`\\mathbb` names a set"), "{stdout}");
     assert!(
         stdout.contains("\\varphi ≠ 0")
-            && stdout.contains("value: expected 0 (this part), computed pi/3 (\\varphi)"),
+            && stdout.contains("value: as written 0 (this part), computed pi/3 (\\varphi)"),
         "{stdout}"
     );
     assert!(

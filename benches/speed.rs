@@ -25,7 +25,7 @@
 mod workload;
 
 use criterion::{Criterion, criterion_group};
-use exactdq::geometry::{Angle, rotation, transform_point, translation};
+use exactdq::geometry::{Angle, rotation, translation};
 use exactdq::scalar::Real;
 use exactdq::{DualQuaternion, Q3, Rational, Ring, Sqrt, Trig, rational};
 use std::hint::black_box;

@@ -645,7 +645,7 @@ impl<T: LangScalar> Value<T> {
             (Value::Scalar(_, Some(p)), Value::Scalar(_, Some(q)))
                 if !q.is_zero() && shadow::fits_product(p, q) =>
             {
-                Ok(Value::rational(p / q))
+                Ok(Value::rational(shadow::quotient(p, q)))
             }
             (_, Value::Scalar(..) | Value::Dual(_)) => {
                 let inv = rhs.inv()?;

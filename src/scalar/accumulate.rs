@@ -145,7 +145,7 @@ impl<'s> Accumulator<'s> {
 
     /// Turns the sum into sign and magnitude in place: `(negative, number of limbs)`, the
     /// magnitude being the limbs up to that number.
-    pub(crate) fn to_magnitude(&mut self) -> (bool, usize) {
+    pub(crate) fn make_magnitude(&mut self) -> (bool, usize) {
         let mag = &mut *self.limbs;
         let negative = mag.last().is_some_and(|top| top >> 63 == 1);
         if negative {
@@ -162,9 +162,9 @@ impl<'s> Accumulator<'s> {
     }
 
     /// The sum as a `BigInt`; `halves` is scratch space. (The limbs are left as
-    /// [`Self::to_magnitude`] leaves them.)
-    pub(crate) fn to_bigint(&mut self, halves: &mut Vec<u32>) -> BigInt {
-        let (negative, len) = self.to_magnitude();
+    /// [`Self::make_magnitude`] leaves them.)
+    pub(crate) fn take_bigint(&mut self, halves: &mut Vec<u32>) -> BigInt {
+        let (negative, len) = self.make_magnitude();
         from_magnitude(negative, &self.limbs[..len], halves)
     }
 }
@@ -219,7 +219,7 @@ pub(crate) fn quadratic_sum<'a>(
         }
         a.add_scaled(&ad, d);
         let halves = &mut scratch.halves;
-        (a.to_bigint(halves), b.to_bigint(halves))
+        (a.take_bigint(halves), b.take_bigint(halves))
     };
     SCRATCH.with(|cell| match cell.try_borrow_mut() {
         Ok(mut scratch) => sum(&mut scratch),
@@ -301,8 +301,8 @@ pub(crate) fn dual_quaternion_product(
             if scaled {
                 sa.add_scaled(&sad, d);
             }
-            (signs[2 * c], lens[2 * c]) = sa.to_magnitude();
-            (signs[2 * c + 1], lens[2 * c + 1]) = sb.to_magnitude();
+            (signs[2 * c], lens[2 * c]) = sa.make_magnitude();
+            (signs[2 * c + 1], lens[2 * c + 1]) = sb.make_magnitude();
         }
         let mut den = if da.is_one() {
             db.clone()
@@ -542,7 +542,7 @@ mod tests {
                     acc.add_product(a, b, false);
                     acc.add_product(b, c, subtract);
                     acc.add_product(a, a, true);
-                    assert_eq!(acc.to_bigint(&mut halves), want, "{a} {b} {c}");
+                    assert_eq!(acc.take_bigint(&mut halves), want, "{a} {b} {c}");
                 }
             }
         }
@@ -558,12 +558,12 @@ mod tests {
         d.add_product(&b, &b, false);
         acc.add_scaled(&d, 3);
         let mut halves = Vec::new();
-        assert_eq!(acc.to_bigint(&mut halves), -(&a * &b) + 3 * (&b * &b));
+        assert_eq!(acc.take_bigint(&mut halves), -(&a * &b) + 3 * (&b * &b));
         let mut u = vec![0; 3];
         let mut z = Accumulator::over(&mut u);
         z.add_product(&a, &BigInt::from(1), false);
         z.add_product(&a, &BigInt::from(1), true);
-        assert!(z.to_bigint(&mut halves).is_zero());
+        assert!(z.take_bigint(&mut halves).is_zero());
     }
 
     #[test]

@@ -27,7 +27,7 @@
 mod accumulate;
 pub mod cyclotomic;
 mod float;
-mod fraction;
+pub(crate) mod fraction;
 mod pi;
 pub mod poly;
 mod quadratic;

@@ -78,6 +78,13 @@ pub(super) fn constant_of(ident: &str) -> Option<Constant> {
 
 /// The exact value of a checked number literal (`0.25` → 1/4).
 pub(super) fn number_value(text: &str) -> Option<BigRational> {
+    // the everyday literal, a whole number of a few digits, without a string or a gcd
+    if text.len() <= 18 && text.bytes().all(|b| b.is_ascii_digit()) {
+        return text
+            .parse::<u64>()
+            .ok()
+            .map(|n| BigRational::from_integer(n.into()));
+    }
     let (int, frac) = text.split_once('.').unwrap_or((text, ""));
     let digits = format!("{int}{frac}");
     let numer = BigInt::parse_bytes(digits.as_bytes(), 10)?;
@@ -719,4 +726,31 @@ fn unknown_command(cmd: &str, span: Span) -> LangError {
         "a name, a number or an operator",
     )
     .with_suggestion(help)
+}
+
+#[cfg(test)]
+mod number_tests {
+    use super::number_value;
+    use crate::Rational;
+    use num_bigint::BigInt;
+
+    #[test]
+    fn whole_numbers_and_decimals_are_exact() {
+        let r = |n: i64, d: i64| Some(Rational::new(BigInt::from(n), BigInt::from(d)));
+        assert_eq!(number_value("0"), r(0, 1));
+        assert_eq!(number_value("007"), r(7, 1));
+        assert_eq!(
+            number_value("999999999999999999"),
+            r(999_999_999_999_999_999, 1)
+        );
+        assert_eq!(number_value("2.50"), r(5, 2));
+        assert_eq!(number_value(".5"), r(1, 2));
+        // past a machine word the digits are read as a big integer
+        let big = "18446744073709551616000";
+        assert_eq!(
+            number_value(big),
+            Some(Rational::from_integer(big.parse::<BigInt>().unwrap()))
+        );
+        assert_eq!(number_value(""), None);
+    }
 }

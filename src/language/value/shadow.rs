@@ -20,12 +20,30 @@ fn shadow_bits(r: &Rational) -> u64 {
     r.numer().bits() + r.denom().bits()
 }
 
-/// `a · b`, when it fits in [`SHADOW_BITS`]; integers without a gcd.
 /// Whether [`shadow_mul`] keeps the product of `a` and `b` (or of `a` and `1/b`).
 pub(super) fn fits_product(a: &Rational, b: &Rational) -> bool {
     shadow_bits(a) + shadow_bits(b) <= SHADOW_BITS
 }
 
+/// `a / b` for `b ≠ 0` (the `p/q` of every fraction a script writes): two integers of a machine
+/// word are reduced by a gcd of words, without the big-integer gcd of `Ratio::new`.
+pub(super) fn quotient(a: &Rational, b: &Rational) -> Rational {
+    use num_traits::ToPrimitive;
+    if a.denom().is_one() && b.denom().is_one() {
+        if let (Some(n), Some(d)) = (a.numer().to_i64(), b.numer().to_i64()) {
+            if d != 0 {
+                let g = crate::scalar::fraction::gcd_u64(n.unsigned_abs(), d.unsigned_abs());
+                // g ≥ 1 divides both; the signs go to the numerator
+                let (n, d) = (i128::from(n) / i128::from(g), i128::from(d) / i128::from(g));
+                let (n, d) = if d < 0 { (-n, -d) } else { (n, d) };
+                return Rational::new_raw(n.into(), d.into());
+            }
+        }
+    }
+    a / b
+}
+
+/// `a · b`, when it fits in [`SHADOW_BITS`]; integers without a gcd.
 pub(super) fn shadow_mul(a: &Rational, b: &Rational) -> Option<Rational> {
     if shadow_bits(a) + shadow_bits(b) > SHADOW_BITS {
         return None;
@@ -106,4 +124,39 @@ pub(super) fn rational_cos_sin(r: &Rational) -> (Option<Rational>, Option<Ration
     // sin(x) = cos(x − π/2): subtract 3 sixths
     let sin_sixths = (sixths - 3).rem_euclid(12);
     (cos_of(sixths), cos_of(sin_sixths))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::quotient;
+    use crate::Rational;
+    use num_bigint::BigInt;
+
+    #[test]
+    fn a_quotient_of_words_is_the_reduced_fraction() {
+        let r = |n: i64, d: i64| Rational::new(BigInt::from(n), BigInt::from(d));
+        let z = |n: i64| Rational::from_integer(BigInt::from(n));
+        for (n, d) in [
+            (2, 3),
+            (6, -4),
+            (-6, -4),
+            (0, -5),
+            (7, 1),
+            (i64::MIN, -1),
+            (i64::MIN, 2),
+            (i64::MAX, i64::MIN),
+        ] {
+            let q = quotient(&z(n), &z(d));
+            assert_eq!(q, r(n, d), "{n}/{d}");
+            // reduced, with a positive denominator, as Ratio::new makes it
+            assert_eq!((q.numer(), q.denom()), (r(n, d).numer(), r(n, d).denom()));
+        }
+        // a fraction divided by an integer, and big integers, take Ratio's division
+        assert_eq!(quotient(&r(1, 3), &z(2)), r(1, 6));
+        let big = Rational::from_integer(BigInt::from(10).pow(30));
+        assert_eq!(
+            quotient(&big, &z(4)),
+            Rational::from_integer(BigInt::from(10).pow(30) / 4)
+        );
+    }
 }

@@ -28,6 +28,7 @@
 use super::plain::write_plain;
 use crate::formula::{Formula, GeneratorDefinition, Symbol, ToFormula};
 use crate::scalar::cyclotomic;
+use crate::scalar::fraction::ratio;
 use crate::scalar::poly::real_root_intervals;
 use crate::scalar::real::{Bottom, BottomKind, QuadGen, QuadKind, Real, Repr, Tower};
 use crate::scalar::{Rational, Ring, Signed, ToF64};
@@ -192,7 +193,7 @@ impl<'a> View<'a> {
             }
             let (e, mask) = (j % self.d, j / self.d + mask_offset);
             let (outside, factors) = self.monomial(e, mask);
-            let q = Rational::new(c * self.scale.pow(e as u32) * outside, den.clone());
+            let q = ratio(c * self.scale.pow(e as u32) * outside, den.clone());
             out.push(self.term(&q, factors));
         }
         out
@@ -243,15 +244,15 @@ impl<'a> View<'a> {
                 continue;
             };
             // x = a + b·√m: b from the coefficient j, then every other coefficient must agree
-            let b = Rational::new(num[j].clone(), den * &root[j]);
+            let b = ratio(num[j].clone(), den * &root[j]);
             let fits = (1..self.d).all(|i| {
-                Rational::new(num[i].clone(), den.clone())
+                ratio(num[i].clone(), den.clone())
                     == &b * Rational::from_integer(root[i].clone())
             });
             if !fits {
                 continue;
             }
-            let a = Rational::new(num[0].clone(), den.clone())
+            let a = ratio(num[0].clone(), den.clone())
                 - &b * Rational::from_integer(root[0].clone());
             let surd = self.term(&b, vec![Formula::sqrt(Formula::int(*m))]);
             return Some(Formula::sum([a.to_formula(), surd]));
@@ -297,7 +298,7 @@ impl<'a> View<'a> {
             return None;
         }
         let t = self.shown_square_part(&w);
-        let q = Rational::new(s * &t, d2.clone());
+        let q = ratio(s * &t, d2.clone());
         let q = if sign == Ordering::Less { -q } else { q };
         let root = Formula::sqrt(self.element(k - 1, &w, &(&t * &t)));
         Some(self.term(&q, vec![root]))

@@ -372,25 +372,24 @@ fn small_product(
     let den = u64::try_from(da)
         .ok()?
         .checked_mul(u64::try_from(db).ok()?)?;
-    let word = |v: &[Pair<'_>; 8]| -> Option<[[i128; 2]; 8]> {
-        let mut out = [[0i128; 2]; 8];
+    let word = |v: &[Pair<'_>; 8]| -> Option<[[i64; 2]; 8]> {
+        let mut out = [[0i64; 2]; 8];
         for (o, [x0, x1]) in out.iter_mut().zip(v) {
-            *o = [
-                i64::try_from(*x0).ok()?.into(),
-                i64::try_from(*x1).ok()?.into(),
-            ];
+            *o = [small(x0)?, small(x1)?];
         }
         Some(out)
     };
     let (a, b) = (word(a)?, word(b)?);
     let d = i128::from(d);
+    // a product of two words is one machine multiplication into 128 bits
+    let mul = |x: i64, y: i64| i128::from(x) * i128::from(y);
     let mut nums = [[0i128; 2]; 8];
     for (c, num) in nums.iter_mut().enumerate() {
         let parts: &[(usize, usize)] = if c < 4 { &[(0, 0)] } else { &[(0, 4), (4, 0)] };
         for &(pa, pb) in parts {
             for &(i, j, neg) in &HAMILTON[c % 4] {
                 let ([x0, x1], [y0, y1]) = (a[pa + i], b[pb + j]);
-                let (p, q) = (x0 * y0 + d * (x1 * y1), x0 * y1 + x1 * y0);
+                let (p, q) = (mul(x0, y0) + d * mul(x1, y1), mul(x0, y1) + mul(x1, y0));
                 if neg {
                     num[0] -= p;
                     num[1] -= q;
@@ -410,9 +409,28 @@ fn small_product(
             g = fraction::gcd_u64(g, (n.unsigned_abs() % u128::from(g)) as u64);
         }
     }
-    let g = i128::from(g);
-    let out = nums.map(|pair| pair.map(|n| BigInt::from(n / g)));
-    Some((out, BigInt::from(den / g as u64)))
+    let big = |n: i128| match i64::try_from(n) {
+        Ok(n) => BigInt::from(n),
+        Err(_) => BigInt::from(n),
+    };
+    if g == 1 {
+        return Some((nums.map(|pair| pair.map(big)), BigInt::from(den)));
+    }
+    let gi = i128::from(g);
+    let out = nums.map(|pair| pair.map(|n| big(n / gi)));
+    Some((out, BigInt::from(den / g)))
+}
+
+/// `x` as an `i64` when it is one, read from its limbs (`None` otherwise).
+#[inline]
+fn small(x: &BigInt) -> Option<i64> {
+    let mut digits = x.magnitude().iter_u64_digits();
+    let m = match (digits.next(), digits.next()) {
+        (None, _) => return Some(0),
+        (Some(m), None) => i64::try_from(m).ok()?,
+        _ => return None,
+    };
+    Some(if x.sign() == Sign::Minus { -m } else { m })
 }
 
 /// Where numerator `k` (coefficient `k / 2`, part `k % 2`) of [`dual_quaternion_product`]
@@ -423,17 +441,63 @@ fn start(k: usize, width: usize) -> usize {
 }
 
 /// `gcd(g, every non-zero numerator)`, stopping at 1.
+///
+/// The remainders are taken by the first `g` (the later, smaller ones divide it, so
+/// `gcd(g', n) = gcd(g', n mod g)`), each as one sum `Σ limbᵢ·(2⁶⁴ⁱ mod g)` in 128 bits and a
+/// single division at the end: the products are independent of one another, where a
+/// remainder limb by limb waits for the previous one at every step.
 fn gcd_with(mut g: u64, limbs: &[u64], lens: &[usize; 16], width: usize) -> u64 {
+    if g <= 1 {
+        return g;
+    }
+    let longest = lens.iter().copied().max().unwrap_or(0);
+    let mut stack = [0u64; 64];
+    let mut heap = Vec::new();
+    let weights: &mut [u64] = if longest <= stack.len() {
+        &mut stack[..longest]
+    } else {
+        heap.resize(longest, 0);
+        &mut heap
+    };
+    powers_of_the_base(g, weights);
+    let m = g;
     for (k, &len) in lens.iter().enumerate() {
         if g == 1 {
             break;
         }
         if len > 0 {
             let at = start(k, width);
-            g = fraction::gcd_u64(g, rem_limbs(&limbs[at..at + len], g));
+            g = fraction::gcd_u64(g, weighted_rem(&limbs[at..at + len], weights, m));
         }
     }
     g
+}
+
+/// `out[i] = 2⁶⁴ⁱ mod m` for a modulus `m ≥ 1`, each reduced, so each fits in a word.
+fn powers_of_the_base(m: u64, out: &mut [u64]) {
+    let m128 = u128::from(m);
+    let base = ((1u128 << 64) % m128) as u64;
+    let mut w = 1 % m;
+    for o in out.iter_mut() {
+        *o = w;
+        w = ((u128::from(w) * u128::from(base)) % m128) as u64;
+    }
+}
+
+/// `n mod m` for a magnitude in limbs (least significant first), from the limbs' weights
+/// `2⁶⁴ⁱ mod m` ([`powers_of_the_base`]): the products are summed in 128 bits, folded back
+/// below 2⁶⁴·m whenever the sum would overflow, and divided once.
+fn weighted_rem(n: &[u64], weights: &[u64], m: u64) -> u64 {
+    let m128 = u128::from(m);
+    let mut acc: u128 = 0;
+    for (&limb, &w) in n.iter().zip(weights) {
+        let p = u128::from(limb) * u128::from(w);
+        acc = match acc.checked_add(p) {
+            Some(a) => a,
+            None => (acc % m128) + p,
+        };
+    }
+    (acc % m128) as u64
 }
 
 /// Divides every numerator and the denominator by their common factor `g`.
@@ -446,17 +510,6 @@ fn divide_all(g: u64, limbs: &mut [u64], lens: &mut [usize; 16], width: usize, d
         }
     }
     fraction::divide_exact_word(den, g);
-}
-
-/// `n mod m` for a magnitude in limbs (least significant first), `m > 0`.
-fn rem_limbs(n: &[u64], m: u64) -> u64 {
-    if let Some(hm) = fraction::HalfWordModulus::new(m) {
-        return hm.rem_digits(n.iter().copied());
-    }
-    let m = u128::from(m);
-    n.iter()
-        .rev()
-        .fold(0u128, |r, &l| ((r << 64) | u128::from(l)) % m) as u64
 }
 
 /// `n /= g` in place for a magnitude in limbs that `g > 0` divides exactly: the power of two
@@ -512,6 +565,26 @@ mod tests {
 
     fn big(s: &str) -> BigInt {
         s.parse().unwrap()
+    }
+
+    #[test]
+    fn weighted_remainders_are_the_big_integer_remainders() {
+        let numbers = [
+            BigInt::from(0),
+            BigInt::from(462),
+            big("123456789012345678901234567890123"),
+            (BigInt::from(1) << 1400u32) - BigInt::from(12345),
+            (BigInt::from(u64::MAX) << 6400u32) + BigInt::from(u64::MAX),
+        ];
+        for m in [1u64, 2, 6, 462, 223_092_870, 4_132_280_413, (1 << 32) + 15, u64::MAX] {
+            for n in &numbers {
+                let limbs: Vec<u64> = n.magnitude().iter_u64_digits().collect();
+                let mut weights = vec![0; limbs.len()];
+                powers_of_the_base(m, &mut weights);
+                let want = n % BigInt::from(m);
+                assert_eq!(BigInt::from(weighted_rem(&limbs, &weights, m)), want, "{n} mod {m}");
+            }
+        }
     }
 
     fn values() -> Vec<BigInt> {

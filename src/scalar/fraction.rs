@@ -235,6 +235,24 @@ pub(crate) fn divide_exact_word(n: &mut BigInt, g: u64) {
     }
 }
 
+/// `n/d` in lowest terms with a positive denominator, the value `Ratio::new` makes (`d ≠ 0`,
+/// as there). When both fit in a machine word they are reduced by a gcd of words: num-bigint's
+/// binary gcd costs thousands of instructions even on one-limb numbers, and printing a value
+/// makes one such fraction per coefficient.
+pub(crate) fn ratio(n: BigInt, d: BigInt) -> super::Rational {
+    use num_traits::ToPrimitive;
+    if let (Some(a), Some(b)) = (n.to_i64(), d.to_i64()) {
+        if b != 0 {
+            let g = gcd_u64(a.unsigned_abs(), b.unsigned_abs());
+            // g ≥ 1 divides both; the sign goes to the numerator
+            let (a, b) = (i128::from(a) / i128::from(g), i128::from(b) / i128::from(g));
+            let (a, b) = if b < 0 { (-a, -b) } else { (a, b) };
+            return super::Rational::new_raw(a.into(), b.into());
+        }
+    }
+    super::Rational::new(n, d)
+}
+
 /// The gcd of two machine words.
 pub(crate) fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
     while b != 0 {
@@ -246,6 +264,28 @@ pub(crate) fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ratio_of_words_is_the_reduced_fraction() {
+        for (n, d) in [
+            (2i64, 3i64),
+            (6, -4),
+            (-6, -4),
+            (0, -5),
+            (7, 1),
+            (i64::MIN, -1),
+            (i64::MIN, 2),
+            (i64::MAX, i64::MIN),
+        ] {
+            let want = super::super::Rational::new(n.into(), d.into());
+            let got = ratio(n.into(), d.into());
+            assert_eq!((got.numer(), got.denom()), (want.numer(), want.denom()), "{n}/{d}");
+        }
+        // past a machine word, Ratio::new
+        let big = BigInt::from(10).pow(30);
+        let got = ratio(big.clone() * 6, BigInt::from(-4));
+        assert_eq!(got, super::super::Rational::new(big * -3, BigInt::from(2)));
+    }
 
     #[test]
     fn remainders_by_words_agree_with_big_integer_remainders() {

@@ -2,7 +2,7 @@
 //! rational cosines and sines: bounded, so that no input makes them grow without limit.
 
 use num_bigint::BigInt;
-use num_traits::{One, Signed as _, ToPrimitive};
+use num_traits::{One, Signed as _, ToPrimitive, Zero};
 
 use super::{OpResult, Value};
 use crate::language::error::ErrorKind;
@@ -25,20 +25,11 @@ pub(super) fn fits_product(a: &Rational, b: &Rational) -> bool {
     shadow_bits(a) + shadow_bits(b) <= SHADOW_BITS
 }
 
-/// `a / b` for `b ≠ 0` (the `p/q` of every fraction a script writes): two integers of a machine
-/// word are reduced by a gcd of words, without the big-integer gcd of `Ratio::new`.
+/// `a / b` for `b ≠ 0` (the `p/q` of every fraction a script writes): two integers are
+/// divided as one fraction, reduced by a gcd of words when they fit in them.
 pub(super) fn quotient(a: &Rational, b: &Rational) -> Rational {
-    use num_traits::ToPrimitive;
-    if a.denom().is_one() && b.denom().is_one() {
-        if let (Some(n), Some(d)) = (a.numer().to_i64(), b.numer().to_i64()) {
-            if d != 0 {
-                let g = crate::scalar::fraction::gcd_u64(n.unsigned_abs(), d.unsigned_abs());
-                // g ≥ 1 divides both; the signs go to the numerator
-                let (n, d) = (i128::from(n) / i128::from(g), i128::from(d) / i128::from(g));
-                let (n, d) = if d < 0 { (-n, -d) } else { (n, d) };
-                return Rational::new_raw(n.into(), d.into());
-            }
-        }
+    if a.denom().is_one() && b.denom().is_one() && !b.numer().is_zero() {
+        return crate::scalar::fraction::ratio(a.numer().clone(), b.numer().clone());
     }
     a / b
 }

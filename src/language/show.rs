@@ -75,7 +75,7 @@ pub fn exact_strings<T: super::value::LangScalar>(v: &Value<T>) -> Vec<String> {
         _ => v
             .coefficients()
             .into_iter()
-            .map(|c| plain_closed(c))
+            .map(|c| c.quick_plain().unwrap_or_else(|| plain_closed(c)))
             .collect(),
     }
 }

@@ -104,6 +104,13 @@ pub trait LangScalar:
     /// `x` as this scalar when the scalar is `f64` (`None` for exact scalars: an `f64` result
     /// never silently becomes an exact value).
     fn from_f64(x: f64) -> Option<Self>;
+
+    /// The value's exact plain text when the scalar can write it without building its formula
+    /// (a [`Real`](crate::Real) of ℚ or ℚ(√p)): the same text as the formula's. `None`, the
+    /// default, takes the formula.
+    fn quick_plain(&self) -> Option<String> {
+        None
+    }
 }
 
 impl LangScalar for crate::Real {
@@ -113,6 +120,10 @@ impl LangScalar for crate::Real {
 
     fn from_f64(_: f64) -> Option<Self> {
         None
+    }
+
+    fn quick_plain(&self) -> Option<String> {
+        crate::render::real::quadratic_plain(self)
     }
 }
 

@@ -71,7 +71,7 @@ mod document;
 pub mod json;
 mod latex;
 mod plain;
-mod real;
+pub(crate) mod real;
 #[cfg(test)]
 mod tests;
 mod text;

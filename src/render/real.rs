@@ -246,14 +246,13 @@ impl<'a> View<'a> {
             // x = a + b·√m: b from the coefficient j, then every other coefficient must agree
             let b = ratio(num[j].clone(), den * &root[j]);
             let fits = (1..self.d).all(|i| {
-                ratio(num[i].clone(), den.clone())
-                    == &b * Rational::from_integer(root[i].clone())
+                ratio(num[i].clone(), den.clone()) == &b * Rational::from_integer(root[i].clone())
             });
             if !fits {
                 continue;
             }
-            let a = ratio(num[0].clone(), den.clone())
-                - &b * Rational::from_integer(root[0].clone());
+            let a =
+                ratio(num[0].clone(), den.clone()) - &b * Rational::from_integer(root[0].clone());
             let surd = self.term(&b, vec![Formula::sqrt(Formula::int(*m))]);
             return Some(Formula::sum([a.to_formula(), surd]));
         }
@@ -341,6 +340,71 @@ impl ToFormula for Real {
     fn definitions(&self) -> Vec<GeneratorDefinition> {
         definitions([self])
     }
+}
+
+/// The plain form of a value of ℚ or of ℚ(√p) with `p` a prime generator — `-1/6`,
+/// `sqrt(3)/2`, `1/3 - 3*sqrt(3)/4` — written straight from its two numerators, without
+/// building the formula; exactly what [`write_plain`] prints of [`Real::to_formula`] (and what
+/// the language prints: such a value has no generator to define). `None` for every other value
+/// (an invalid one, a cyclotomic bottom, nested roots, several generators), which take the
+/// formula.
+pub(crate) fn quadratic_plain(x: &Real) -> Option<String> {
+    let Repr::Value { tower, num, den } = x.repr() else {
+        return None;
+    };
+    let p = match (tower.bottom(), tower.generators()) {
+        (None, []) => None,
+        (None, [g]) => match g.kind {
+            QuadKind::Prime(p) => Some(p),
+            QuadKind::Nested => return None,
+        },
+        _ => return None,
+    };
+    let zero = BigInt::ZERO;
+    let (a, b) = match (&num[..], p) {
+        ([a], _) => (a, &zero),
+        ([a, b], Some(_)) => (a, b),
+        _ => return None,
+    };
+    let mut out = String::new();
+    let fraction = |out: &mut String, n: &BigInt, d: &BigInt, surd: Option<u64>| {
+        use std::fmt::Write as _;
+        let (n, d) = (n.abs(), d.clone());
+        let q = ratio(n, d);
+        // `n*sqrt(p)/d`, with the 1s left out as the formula leaves them out
+        let _ = match (surd, q.numer().is_one(), q.denom().is_one()) {
+            (None, _, true) => write!(out, "{}", q.numer()),
+            (None, _, false) => write!(out, "{}/{}", q.numer(), q.denom()),
+            (Some(p), true, true) => write!(out, "sqrt({p})"),
+            (Some(p), false, true) => write!(out, "{}*sqrt({p})", q.numer()),
+            (Some(p), true, false) => write!(out, "sqrt({p})/{}", q.denom()),
+            (Some(p), false, false) => write!(out, "{}*sqrt({p})/{}", q.numer(), q.denom()),
+        };
+    };
+    match (a.is_zero(), b.is_zero() || p.is_none()) {
+        (true, true) => out.push('0'),
+        (false, true) => {
+            if a.is_negative() {
+                out.push('-');
+            }
+            fraction(&mut out, a, den, None);
+        }
+        (true, false) => {
+            if b.is_negative() {
+                out.push('-');
+            }
+            fraction(&mut out, b, den, p);
+        }
+        (false, false) => {
+            if a.is_negative() {
+                out.push('-');
+            }
+            fraction(&mut out, a, den, None);
+            out.push_str(if b.is_negative() { " - " } else { " + " });
+            fraction(&mut out, b, den, p);
+        }
+    }
+    Some(out)
 }
 
 /// The plain form (`sqrt(2 + sqrt(2))/2`, `c^2 - 1/2`); an invalid value prints its error.

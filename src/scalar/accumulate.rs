@@ -576,13 +576,26 @@ mod tests {
             (BigInt::from(1) << 1400u32) - BigInt::from(12345),
             (BigInt::from(u64::MAX) << 6400u32) + BigInt::from(u64::MAX),
         ];
-        for m in [1u64, 2, 6, 462, 223_092_870, 4_132_280_413, (1 << 32) + 15, u64::MAX] {
+        for m in [
+            1u64,
+            2,
+            6,
+            462,
+            223_092_870,
+            4_132_280_413,
+            (1 << 32) + 15,
+            u64::MAX,
+        ] {
             for n in &numbers {
                 let limbs: Vec<u64> = n.magnitude().iter_u64_digits().collect();
                 let mut weights = vec![0; limbs.len()];
                 powers_of_the_base(m, &mut weights);
                 let want = n % BigInt::from(m);
-                assert_eq!(BigInt::from(weighted_rem(&limbs, &weights, m)), want, "{n} mod {m}");
+                assert_eq!(
+                    BigInt::from(weighted_rem(&limbs, &weights, m)),
+                    want,
+                    "{n} mod {m}"
+                );
             }
         }
     }

@@ -279,7 +279,11 @@ mod tests {
         ] {
             let want = super::super::Rational::new(n.into(), d.into());
             let got = ratio(n.into(), d.into());
-            assert_eq!((got.numer(), got.denom()), (want.numer(), want.denom()), "{n}/{d}");
+            assert_eq!(
+                (got.numer(), got.denom()),
+                (want.numer(), want.denom()),
+                "{n}/{d}"
+            );
         }
         // past a machine word, Ratio::new
         let big = BigInt::from(10).pow(30);

@@ -180,3 +180,54 @@ fn square_content_of_a_shown_radicand_comes_out() {
     // and the value printed is the value: 4·(√c)² = 4c
     assert_eq!(&root * &root, c);
 }
+
+mod quadratic_plain_is_the_formula {
+    use super::super::quadratic_plain;
+    use crate::render::plain;
+    use crate::scalar::Real;
+    use num_bigint::BigInt;
+    use proptest::prelude::*;
+
+    fn value(a: (i64, i64), b: (i64, i64), p: i64, big: u32) -> Real {
+        let scale = Real::from(BigInt::from(10).pow(big));
+        let q = |(n, d): (i64, i64)| Real::rational(n, d.max(1));
+        q(a) * &scale + q(b) * Real::sqrt_of(p)
+    }
+
+    proptest! {
+        #[test]
+        fn for_every_value_of_q_and_q_sqrt_p(
+            an in -40i64..40, ad in 1i64..30, bn in -40i64..40, bd in 1i64..30,
+            p in prop::sample::select(vec![2i64, 3, 5, 6, 7, 10, 11, 13, 97]),
+            big in prop::sample::select(vec![0u32, 0, 0, 25]),
+        ) {
+            let x = value((an, ad), (bn, bd), p, big);
+            match quadratic_plain(&x) {
+                Some(fast) => prop_assert_eq!(fast, plain(&x)),
+                // √6 and √10 are two generators' product: the formula's case
+                None => prop_assert!(p == 6 || p == 10, "{x:?} took the formula"),
+            }
+        }
+    }
+
+    #[test]
+    fn the_everyday_values_take_the_fast_path() {
+        for (x, want) in [
+            (Real::from(0), "0"),
+            (Real::rational(-7, 2), "-7/2"),
+            (Real::sqrt_of(3) * Real::rational(1, 2), "sqrt(3)/2"),
+            (
+                Real::rational(-1, 6) - Real::sqrt_of(3) * Real::rational(3, 4),
+                "-1/6 - 3*sqrt(3)/4",
+            ),
+            (Real::from(2) - Real::sqrt_of(3), "2 - sqrt(3)"),
+            (Real::sqrt_of(3) * Real::from(5), "5*sqrt(3)"),
+        ] {
+            assert_eq!(quadratic_plain(&x).as_deref(), Some(want));
+            assert_eq!(plain(&x), want);
+        }
+        // a cyclotomic value takes the formula
+        let c = Real::cos_pi(2, 7).unwrap();
+        assert_eq!(quadratic_plain(&c), None);
+    }
+}

@@ -394,7 +394,7 @@ impl<const D: i64> Ring for Quadratic<D> {
         self * rhs
     }
 
-    /// Sums the products into one buffer per numerator ([`Accumulator`]) when every left
+    /// Sums the products into one buffer per numerator (the accumulator of `scalar::accumulate`) when every left
     /// operand carries one denominator and every right operand another (the coefficients of
     /// two normalized quaternions), so no intermediate value is allocated; the denominator is
     /// their product. Otherwise multiplies and adds one product at a time.

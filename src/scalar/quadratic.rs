@@ -394,10 +394,10 @@ impl<const D: i64> Ring for Quadratic<D> {
         self * rhs
     }
 
-    /// Sums the products into one buffer per numerator (the accumulator of `scalar::accumulate`) when every left
-    /// operand carries one denominator and every right operand another (the coefficients of
-    /// two normalized quaternions), so no intermediate value is allocated; the denominator is
-    /// their product. Otherwise multiplies and adds one product at a time.
+    /// Sums the products into one buffer per numerator (the accumulator of
+    /// `scalar::accumulate`) when every left operand carries one denominator and every right
+    /// operand another (the coefficients of two normalized quaternions), so no intermediate
+    /// value is allocated; the denominator is their product. Otherwise multiplies and adds one product at a time.
     fn sum_of_products(terms: &[(&Self, &Self, bool)]) -> Self {
         let Some(&(x0, y0, _)) = terms.first() else {
             return Self::zero();

@@ -68,6 +68,9 @@ forward_binop!([T: Ring] DualQuaternion<T>, DualQuaternion<T>, Sub, sub, SubAssi
 // (r₁ + εd₁)(r₂ + εd₂) = r₁r₂ + ε(r₁d₂ + d₁r₂), since ε² = 0
 impl<'b, T: Ring> Mul<&'b DualQuaternion<T>> for &DualQuaternion<T> {
     type Output = DualQuaternion<T>;
+    // inlined into the caller, as nalgebra's products are: for f64 the product is a few dozen
+    // vector instructions, and a call around them costs a measurable part of it
+    #[inline]
     fn mul(self, rhs: &'b DualQuaternion<T>) -> DualQuaternion<T> {
         let (r1, d1) = (&self.real, &self.dual);
         let (r2, d2) = (&rhs.real, &rhs.dual);

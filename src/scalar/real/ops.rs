@@ -259,7 +259,10 @@ pub(super) fn dual_quaternion_product_quadratic(a: [&Real; 8], b: [&Real; 8]) ->
         (_, 0) => (tower_a, d_a),
         _ => return None,
     };
-    if !super::limits::bits_allowed(ba + bb + 64)
+    // every numerator of the product is a sum of 16 products of at most ba + bb + 64 bits (the
+    // radicand has at most 64), so below ba + bb + 70 bits, and the denominator divides da·db:
+    // when both bounds are allowed, so is every result, which then needs no check of its own
+    if !super::limits::bits_allowed(ba + bb + 70)
         || !super::limits::bits_allowed(da.bits() + db.bits())
     {
         return None;
@@ -278,7 +281,7 @@ pub(super) fn dual_quaternion_product_quadratic(a: [&Real; 8], b: [&Real; 8]) ->
         } else {
             Coeffs::two(p, q)
         };
-        checked(tower.clone(), num, den.clone(), "a product")
+        Real::raw(tower.clone(), num, den.clone())
     }))
 }
 

@@ -409,6 +409,7 @@ fn small_product(
             g = fraction::gcd_u64(g, (n.unsigned_abs() % u128::from(g)) as u64);
         }
     }
+    // the two arms differ in type: `From<i64>` builds one limb, `From<i128>` goes through u128
     let big = |n: i128| match i64::try_from(n) {
         Ok(n) => BigInt::from(n),
         Err(_) => BigInt::from(n),

@@ -1,9 +1,13 @@
 //! The f64 cross-check: the same generic algorithm, run on an exact field and on `f64`, must
-//! agree once the exact result is rounded.
+//! agree once the exact result is rounded. The one module that compares exact values with
+//! their `f64` twins, for the paper's derivation and for the language alike.
 //!
 //! [`Coefficients`] flattens any value (scalar, vector, quaternion, dual quaternion) into its
 //! coefficients as `f64` — correctly rounded for exact values — and [`cross_check`] compares an
 //! exact value with its floating-point twin and reports the largest absolute error.
+//! [`F64Check`] does the same for every value of a program (`exactdq --check-f64`): the
+//! language hands it each value's coefficients as a [`Compared`], and it reports the largest
+//! error per value, or why the check cannot be made.
 
 use crate::algebra::{Dual, DualQuaternion, Quaternion};
 use crate::scalar::{Quadratic, Rational, ToF64};
@@ -116,24 +120,128 @@ pub fn cross_check<E: Coefficients + ?Sized, F: Coefficients + ?Sized>(
 ) -> CrossCheck {
     let exact = exact.coefficients_f64();
     let float = float.coefficients_f64();
-    let mut max_abs_error = if exact.len() == float.len() {
-        0.0
+    let (max_abs_error, worst) = if exact.len() == float.len() {
+        largest_error(exact.iter().copied().zip(float.iter().copied()))
     } else {
-        f64::INFINITY
+        (f64::INFINITY, 0)
     };
-    let mut worst = 0;
-    for (i, (e, f)) in exact.iter().zip(&float).enumerate() {
-        let d = (e - f).abs();
-        let d = if d.is_nan() { f64::INFINITY } else { d };
-        if d > max_abs_error {
-            max_abs_error = d;
-            worst = i;
-        }
-    }
     CrossCheck {
         exact,
         float,
         max_abs_error,
         worst,
+    }
+}
+
+/// The largest absolute difference over the pairs `(exact, float)` (a NaN difference counts as
+/// infinite) and the index of the first pair where it occurs (0 when there is none).
+fn largest_error(pairs: impl Iterator<Item = (f64, f64)>) -> (f64, usize) {
+    let (mut largest, mut worst) = (0.0_f64, 0);
+    for (i, (e, f)) in pairs.enumerate() {
+        let d = (e - f).abs();
+        let d = if d.is_nan() { f64::INFINITY } else { d };
+        if d > largest {
+            largest = d;
+            worst = i;
+        }
+    }
+    (largest, worst)
+}
+
+/// One value of a program as [`F64Check::compare`] sees it: the exact value's coefficients
+/// rounded to `f64`, the `f64` run's, and what the caller knows of their kinds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Compared {
+    /// How a message names the value (`` `x` ``, `value 3`).
+    pub what: String,
+    /// The exact value's coefficients, correctly rounded.
+    pub exact: Vec<f64>,
+    /// The `f64` run's coefficients.
+    pub float: Vec<f64>,
+    /// Whether the two values are of the same kind (a vector and a vector).
+    pub same_kind: bool,
+    /// Whether an infinite exact coefficient is a closed form's ∞ (a record's pitch) rather
+    /// than an overflow, so that an equal infinity in the `f64` run is no error.
+    pub symbolic: bool,
+}
+
+/// The largest absolute error of each value's `f64` run, in the order of the values; no
+/// errors and a [`failure`](Self::failure) when the `f64` run failed or produced different
+/// values.
+///
+/// # Examples
+/// ```
+/// use exactdq::check::{Compared, F64Check};
+/// let value = |exact: Vec<f64>, float: Vec<f64>| Compared {
+///     what: "`x`".into(), exact, float, same_kind: true, symbolic: false,
+/// };
+/// let check = F64Check::compare([value(vec![0.5, 1.0], vec![0.5, 1.0 + 1e-16]), value(vec![2.0], vec![2.0])]);
+/// assert_eq!((check.errors.len(), check.failure.as_deref()), (2, None));
+/// assert!(check.max() < 1e-15);
+/// let overflow = F64Check::compare([value(vec![f64::INFINITY], vec![1.0])]);
+/// assert_eq!(
+///     overflow.failure.as_deref(),
+///     Some("`x`: the exact value is beyond the range of f64 (it rounds to inf)")
+/// );
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct F64Check {
+    /// Per value: the largest absolute error over its coefficients.
+    pub errors: Vec<f64>,
+    /// Why the check could not be made, when it could not.
+    pub failure: Option<String>,
+}
+
+impl F64Check {
+    /// A check that could not be made, for the reason `why`.
+    #[must_use]
+    pub fn failed(why: impl Into<String>) -> F64Check {
+        F64Check {
+            errors: Vec::new(),
+            failure: Some(why.into()),
+        }
+    }
+
+    /// Compares each value's exact coefficients with its `f64` run's. Equal values
+    /// (infinities too, for a [`symbolic`](Compared::symbolic) value) are no error; a value of
+    /// another kind or length, or one beyond the range of `f64`, is a reason the check cannot
+    /// be made, said as such, never a NaN.
+    #[must_use]
+    pub fn compare(values: impl IntoIterator<Item = Compared>) -> F64Check {
+        let mut errors = Vec::new();
+        for v in values {
+            if v.exact.len() != v.float.len() || !v.same_kind {
+                return F64Check::failed("the f64 run produced values of other kinds");
+            }
+            let mut pairs = Vec::with_capacity(v.exact.len());
+            for (&x, &y) in v.exact.iter().zip(&v.float) {
+                if x == y && (x.is_finite() || v.symbolic) {
+                    continue;
+                }
+                if !x.is_finite() || !y.is_finite() {
+                    let why = if x.is_finite() {
+                        format!("the f64 run gave {y} where the exact value is {x}")
+                    } else {
+                        format!("the exact value is beyond the range of f64 (it rounds to {x})")
+                    };
+                    return F64Check::failed(format!("{}: {why}", v.what));
+                }
+                pairs.push((x, y));
+            }
+            errors.push(largest_error(pairs.into_iter()).0);
+        }
+        F64Check {
+            errors,
+            failure: None,
+        }
+    }
+
+    /// The largest error over all values.
+    #[must_use]
+    pub fn max(&self) -> f64 {
+        self.errors
+            .iter()
+            .copied()
+            .fold(0.0, |m, d| if d.is_nan() || d > m { d } else { m })
     }
 }

@@ -8,7 +8,6 @@ mod macros;
 
 pub mod algebra;
 pub mod check;
-pub mod cli;
 pub mod error;
 mod escape;
 pub mod formula;
@@ -22,6 +21,7 @@ pub mod trace;
 
 pub use algebra::{Dual, DualQuaternion, Quaternion};
 pub use error::{Error, Result};
+pub use language::{Document, Options, Report, run, verify};
 pub use scalar::{
     Field, Limits, Q3, Quadratic, Rational, Real, Ring, Signed, Sqrt, ToF64, Trig, rational,
 };

@@ -13,8 +13,10 @@
 //! the dual-number conjugate r − εd. The derivation computes it with the combined conjugate,
 //! shows the rule `α̂_t = α̃_t`, and adds a note; [`PaperExample::alpha_t_hat`] says the same.
 //!
-//! [`report`] prints the derivation as LaTeX, text, JSON or a standalone document; the main job
-//! (`cargo run --release --example paper`, or the `exactdq` binary) prints it.
+//! [`example_1_report`] is the derivation with its title and the f64 cross-check of X̃, which
+//! writes itself as LaTeX, text, JSON or a standalone document ([`example_1_document`]). The
+//! main job, `exactdq paper` (or `exactdq verify examples/paper-example-1.tex --steps`), is the
+//! language's: it verifies the paper's own text against the same computation.
 
 use crate::algebra::{Conjugate, DualQuaternion};
 use crate::check::cross_check;
@@ -301,6 +303,16 @@ pub const SUMMARY: &str = "The point X is rotated about the unit axis u through 
 ///
 /// # Errors
 /// None in practice (ℚ(√3) holds every value); the type allows the scalar layer's errors.
+///
+/// # Examples
+/// ```
+/// use exactdq::render::RenderOptions;
+/// let report = exactdq::paper::example_1_report()?;
+/// let opts = RenderOptions::default();
+/// assert!(report.to_latex(&opts).contains(r"\tilde{X} &= \left[-\frac{1}{3}, \frac{1}{3} + \sqrt{3}, \frac{4}{3} - \sqrt{3}\right]"));
+/// assert!(report.to_text(&opts).contains("X̃ = [−1/3, 1/3 + √3, 4/3 − √3]"));
+/// # Ok::<(), exactdq::Error>(())
+/// ```
 pub fn example_1_report() -> Result<Report<Q3>> {
     let exact = example_1::<Q3>()?;
     let float = example_1::<f64>()?;
@@ -310,45 +322,6 @@ pub fn example_1_report() -> Result<Report<Q3>> {
         summary: SUMMARY.to_owned(),
         derivation: example_1_derivation::<Q3>()?,
         cross_check: Some((labels::X_TILDE, check)),
-    })
-}
-
-/// The notation of a [`report`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Notation {
-    /// LaTeX: the derivation as one `align*` block, notes and the cross-check as `%` comments.
-    Latex,
-    /// Unicode text, one line per step (`α = α_t·α_r = √3/2 + 3/4ε + …`).
-    Plain,
-    /// JSON, one object per step (see the README's schema).
-    Json,
-    /// A standalone LaTeX document (article + amsmath) that pdflatex compiles.
-    Tex,
-}
-
-/// Example 1 step by step, exactly in ℚ(√3), in the paper's order and notation, in the chosen
-/// notation, followed by the f64 cross-check.
-///
-/// # Errors
-/// None in practice (ℚ(√3) holds every value); the type allows the scalar layer's errors.
-///
-/// # Examples
-/// ```
-/// use exactdq::paper::{report, Notation};
-/// let text = report(Notation::Latex)?;
-/// assert!(text.contains(r"\tilde{X} &= \left[-\frac{1}{3}, \frac{1}{3} + \sqrt{3}, \frac{4}{3} - \sqrt{3}\right]"));
-/// let text = report(Notation::Plain)?;
-/// assert!(text.contains("X̃ = [−1/3, 1/3 + √3, 4/3 − √3]"));
-/// # Ok::<(), exactdq::Error>(())
-/// ```
-pub fn report(notation: Notation) -> Result<String> {
-    let r = example_1_report()?;
-    let opts = RenderOptions::default();
-    Ok(match notation {
-        Notation::Latex => r.to_latex(&opts),
-        Notation::Plain => r.to_text(&opts),
-        Notation::Json => r.to_json(),
-        Notation::Tex => r.to_document(&opts),
     })
 }
 
@@ -367,8 +340,8 @@ pub fn report(notation: Notation) -> Result<String> {
 /// ```
 #[must_use]
 pub fn example_1_document() -> String {
-    match report(Notation::Tex) {
-        Ok(doc) => doc,
+    match example_1_report() {
+        Ok(report) => report.to_document(&RenderOptions::default()),
         Err(e) => format!(
             "\\documentclass{{article}}\n\\begin{{document}}\n{}\n\\end{{document}}\n",
             crate::escape::latex_text(&e.to_string())

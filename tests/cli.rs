@@ -14,21 +14,51 @@ fn exactdq(args: &[&str]) -> (i32, String, String) {
     )
 }
 
+/// `exactdq paper`'s output for `args` and the golden file that pins it: `verify` of the
+/// embedded Example 1 file with `--steps` and `--check-f64`, in verify's formats, or the
+/// standalone document.
+const PAPER: [(&[&str], &str, Option<&str>); 4] = [
+    (&[], "paper-verify.latex.txt", Some("latex")),
+    (
+        &["paper", "--plain"],
+        "paper-verify.plain.txt",
+        Some("text"),
+    ),
+    (&["--json"], "paper-verify.json", Some("json")),
+    (&["paper", "--tex"], "paper-verify.tex", None),
+];
+
 #[test]
-fn prints_the_papers_example_step_by_step() {
-    let (code, stdout, stderr) = exactdq(&[]);
-    assert_eq!((code, stderr.as_str()), (0, ""));
-    crate::paper::assert_golden("paper-example-1.latex.txt", &stdout);
-    let (code, stdout, _) = exactdq(&["paper", "--plain"]);
-    assert_eq!(code, 0);
-    crate::paper::assert_golden("paper-example-1.plain.txt", &stdout);
-    let (code, stdout, stderr) = exactdq(&["--json"]);
-    assert_eq!((code, stderr.as_str()), (0, ""));
-    crate::paper::assert_golden("paper-example-1.json", &stdout);
-    let (code, stdout, stderr) = exactdq(&["paper", "--tex"]);
-    assert_eq!((code, stderr.as_str()), (0, ""));
-    crate::paper::assert_golden("paper-example-1.tex", &stdout);
-    assert_eq!(stdout, exactdq::paper::example_1_document());
+fn the_paper_is_verify_of_the_embedded_example_file() {
+    for (args, golden, format) in PAPER {
+        let (code, stdout, stderr) = exactdq(args);
+        assert_eq!((code, stderr.as_str()), (0, ""), "{args:?}");
+        crate::paper::assert_golden(golden, &stdout);
+        // byte for byte what `verify` prints of the file in the repository
+        if let Some(format) = format {
+            let out = Command::new(env!("CARGO_BIN_EXE_exactdq"))
+                .args([
+                    "verify",
+                    "examples/paper-example-1.tex",
+                    "--steps",
+                    "--check-f64",
+                ])
+                .args(["--format", format])
+                .current_dir(env!("CARGO_MANIFEST_DIR"))
+                .output()
+                .expect("run exactdq verify");
+            assert_eq!(out.status.code(), Some(0));
+            assert_eq!(String::from_utf8_lossy(&out.stdout), stdout, "{args:?}");
+        }
+    }
+    let (_, plain, _) = exactdq(&["--plain"]);
+    assert!(plain.ends_with(
+        "18 claims: 17 hold, 0 fail, 1 not checked\n\
+         f64 check: largest absolute error 6.106e-16 over 20 values\n"
+    ));
+    let (_, tex, _) = exactdq(&["--tex"]);
+    assert!(tex.starts_with("\\documentclass"));
+    assert!(tex.contains("examples/paper-example-1.tex: 18 claims: 17 hold"));
 }
 
 /// The built example `paper` (`cargo build --example paper`, once per test run), found from
@@ -80,13 +110,8 @@ fn example(args: &[&str]) -> (i32, String, String) {
 
 #[test]
 fn the_example_prints_the_same_derivation() {
-    // `cargo run --example paper` is the README's main job; it shares the binary's flags
-    for (args, golden) in [
-        (&[][..], "paper-example-1.latex.txt"),
-        (&["--plain"][..], "paper-example-1.plain.txt"),
-        (&["--json"][..], "paper-example-1.json"),
-        (&["paper", "--tex"][..], "paper-example-1.tex"),
-    ] {
+    // `cargo run --example paper` compiles the binary's command line: the same output
+    for (args, golden, _) in PAPER {
         let (code, stdout, stderr) = example(args);
         assert_eq!((code, stderr.as_str()), (0, ""), "{args:?}");
         crate::paper::assert_golden(golden, &stdout);

@@ -1,6 +1,7 @@
 //! Every JSON output, read back with `serde_json` into the library's typed schema
-//! (`exactdq::render::json`), as a program that uses the crate would: the paper's `--json`,
-//! `Derivation::to_json`, and `run`, `eval`, `verify` and `transform` with `--format json`
+//! (`exactdq::render::json`), as a program that uses the crate would: the paper's report and
+//! `Derivation::to_json`, and `paper --json`, `run`, `eval`, `verify` and `transform` with
+//! `--format json`
 //! through the real binary. Each must parse, hold the values the other outputs show, and
 //! write back to the very same text.
 
@@ -69,8 +70,33 @@ fn inputs_name_earlier_steps(steps: &[Step]) {
 }
 
 #[test]
-fn the_papers_json_reads_back_into_a_document() {
+fn the_paper_commands_json_is_verifys_and_reads_back_into_a_run() {
+    // `exactdq --json` is `verify` of the embedded Example 1 file with the derivation and the
+    // f64 check
     let out = run_binary(&["--json"], "", 0);
+    let verify = [
+        "verify",
+        EXAMPLE,
+        "--steps",
+        "--check-f64",
+        "--format",
+        "json",
+    ];
+    assert_eq!(out, run_binary(&verify, "", 0));
+    let run: Run = read_back(&out);
+    assert_eq!(run.claims.len(), 18);
+    let holds = run.claims.iter().filter(|c| c.verdict == Verdict::Holds);
+    assert_eq!(holds.count(), 17);
+    assert_eq!(exact(value(&run, r"\tilde{X}")), X_TILDE);
+    assert!(run.steps.as_ref().is_some_and(|s| !s.is_empty()));
+    let check = run.f64_check.expect("the f64 check");
+    assert!(check.failure.is_none());
+    assert!(check.max_error.is_some_and(|e| e > 0.0 && e < 1e-14));
+}
+
+#[test]
+fn the_papers_report_json_reads_back_into_a_document() {
+    let out = example_1_report().unwrap().to_json();
     let doc: Document = read_back(&out);
     assert_eq!(
         (doc.format.as_str(), doc.version),

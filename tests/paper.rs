@@ -203,19 +203,14 @@ pub fn assert_golden(name: &str, actual: &str) {
 
 #[test]
 fn the_derivation_is_pinned_in_every_notation() {
-    use exactdq::paper::{Notation, report};
-    assert_golden(
-        "paper-example-1.latex.txt",
-        &report(Notation::Latex).unwrap(),
-    );
-    assert_golden(
-        "paper-example-1.plain.txt",
-        &report(Notation::Plain).unwrap(),
-    );
-    assert_golden("paper-example-1.json", &report(Notation::Json).unwrap());
+    let report = exactdq::paper::example_1_report().unwrap();
+    let opts = exactdq::render::RenderOptions::default();
+    assert_golden("paper-example-1.latex.txt", &report.to_latex(&opts));
+    assert_golden("paper-example-1.plain.txt", &report.to_text(&opts));
+    assert_golden("paper-example-1.json", &report.to_json());
     assert_golden("paper-example-1.tex", &exactdq::paper::example_1_document());
     assert_eq!(
-        report(Notation::Tex).unwrap(),
+        report.to_document(&opts),
         exactdq::paper::example_1_document()
     );
 }

@@ -287,3 +287,119 @@ fn align_rows_and_limits_in_book_lines() {
         "{out}"
     );
 }
+
+/// The library's `verify`, `run` and `eval` are what the binary prints: the report of the
+/// paper's file, written as text, LaTeX and JSON, is the binary's output byte for byte, and its
+/// outcome is the exit status.
+#[test]
+fn the_library_api_prints_what_the_binary_prints() {
+    use exactdq::language::{Document, Format, Options, Outcome, Verdict, verify};
+    let doc = Document::new(EXAMPLE, example());
+    let options = Options {
+        trace: true,
+        check_f64: true,
+        ..Options::default()
+    };
+    let report = verify(&doc, &options).expect("the paper's file reads and evaluates");
+    assert!(report.passed());
+    assert_eq!(report.outcome(), Outcome::Passed);
+    assert_eq!(report.claims().len(), 18);
+    let unchecked = report
+        .claims()
+        .iter()
+        .filter(|c| matches!(c.verdict, Verdict::NotChecked(_)))
+        .count();
+    assert_eq!(unchecked, 1);
+    assert!(report.steps().is_some_and(|d| !d.is_empty()));
+    let check = report.f64_check().expect("the f64 check");
+    assert!(check.failure.is_none() && check.max() < 1e-14);
+    for (format, flag) in [
+        (Format::Text, "text"),
+        (Format::Latex, "latex"),
+        (Format::Json, "json"),
+    ] {
+        let args = [
+            "verify",
+            EXAMPLE,
+            "--steps",
+            "--check-f64",
+            "--format",
+            flag,
+        ];
+        let (code, stdout, stderr) = exactdq_with_input(&args, "");
+        assert_eq!((code, stderr.as_str()), (0, ""), "{flag}");
+        assert_eq!(report.write(format), stdout, "{flag}");
+    }
+    // the mislabel: a failed claim, exit status 1
+    let mislabel = Document::new(
+        "-",
+        example().replace("accent \\hat = conj3", "accent \\hat = conj2"),
+    );
+    let report = verify(&mislabel, &Options::default()).unwrap();
+    assert_eq!(report.outcome(), Outcome::Failed);
+    assert!(!report.passed());
+    let (code, stdout, _) = exactdq_with_input(&["verify", "-"], &mislabel.source);
+    assert_eq!((code, report.to_text()), (1, stdout));
+}
+
+/// The field limits of [`Options`](exactdq::language::Options) hold for the call only: the
+/// process-wide limits are the same before and after, whatever the call's were.
+#[test]
+fn the_field_limits_are_scoped_to_the_call() {
+    use exactdq::language::{Document, Options, eval, run};
+    let before = exactdq::Limits::current();
+    let rotation = "rotation((1, 2, 3), 23*pi/180)";
+    // degree 192: past the default limit, 128
+    let e = eval(rotation, &Options::default()).unwrap_err();
+    assert!(e.message.contains("needs degree 192"), "{}", e.message);
+    assert!(
+        e.message.contains("Limits::max_degree = 128"),
+        "{}",
+        e.message
+    );
+    let raised = Options {
+        limits: exactdq::Limits {
+            max_degree: 192,
+            ..exactdq::Limits::default()
+        },
+        ..Options::default()
+    };
+    let doc = Document::new("r.txt", format!("let a = {rotation}\nclaim norm(a) = 1\n"));
+    let report = run(&doc, &raised).expect("degree 192 is allowed");
+    assert!(report.passed());
+    assert_eq!(exactdq::Limits::current(), before);
+    // a tighter limit, too, for this call only
+    let tight = Options {
+        limits: exactdq::Limits {
+            max_degree: 2,
+            ..exactdq::Limits::default()
+        },
+        ..Options::default()
+    };
+    let e = eval("sqrt(2) + sqrt(3)", &tight).unwrap_err();
+    assert!(
+        e.message.contains("Limits::max_degree = 2"),
+        "{}",
+        e.message
+    );
+    assert_eq!(exactdq::Limits::current(), before);
+    assert!(eval("sqrt(2) + sqrt(3)", &Options::default()).is_ok());
+}
+
+/// The language's limits and the time limit are the caller's, too.
+#[test]
+fn the_language_limits_are_the_callers() {
+    use exactdq::language::{Document, LanguageLimits, Options, eval, verify};
+    let small = Options {
+        language_limits: LanguageLimits {
+            max_depth: 3,
+            ..LanguageLimits::default()
+        },
+        ..Options::default()
+    };
+    let e = eval("((((1))))", &small).unwrap_err();
+    assert!(e.message.contains("max_depth = 3"), "{}", e.message);
+    let e = verify(&Document::new("d", "claim ((((1)))) = 1\n"), &small).unwrap_err();
+    assert!(e.render("d", "claim ((((1)))) = 1\n").contains(" --> d:1:"));
+    assert!(eval("((((1))))", &Options::default()).is_ok());
+}

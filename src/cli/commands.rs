@@ -1,14 +1,14 @@
-//! Running the language commands: reading the input, evaluating exactly (and in `f64` when
-//! asked), and printing in the chosen format.
+//! Running the commands: reading the input into a [`Document`], calling the library's
+//! [`verify`], [`run`] or [`eval`], and printing the [`Report`] in the chosen format (or the
+//! error, with where it is and how to raise a limit) with the exit status of its outcome.
 
 use std::io::Read as _;
+use std::process::ExitCode;
 
-use super::{Options, Subcommand, TransformArgs};
-use crate::Real;
-use crate::language::{
-    EvalOptions, Evaluation, F64Check, Format, LangError, LanguageLimits, Program, Stmt, StmtKind,
-    claims_text, evaluate, parse_expression, parse_file, steps_text, to_json, value_latex,
-    value_plain, values_latex, values_text,
+use super::{Options, PaperOutput, Subcommand, TransformArgs};
+use exactdq::Limits;
+use exactdq::language::{
+    self, Document, EXPRESSION, Format, LangError, Outcome as Verdicts, Report, eval, run, verify,
 };
 
 /// What a command printed and its exit status.
@@ -16,6 +16,17 @@ pub(super) struct Outcome {
     pub stdout: String,
     pub stderr: String,
     pub status: u8,
+}
+
+impl Outcome {
+    /// Prints the outputs and returns the exit status.
+    pub(super) fn print(self) -> ExitCode {
+        print!("{}", self.stdout);
+        if !self.stderr.is_empty() {
+            eprint!("{}", self.stderr);
+        }
+        ExitCode::from(self.status)
+    }
 }
 
 fn input_error(stderr: String) -> Outcome {
@@ -44,45 +55,43 @@ fn read(file: &str) -> Result<String, String> {
     })
 }
 
-/// How long one evaluation may take ([`EvalOptions::time_limit`]): no input hangs the tool.
+/// How long one evaluation may take ([`language::Options::time_limit`]): no input hangs the
+/// tool.
 const TIME_LIMIT: std::time::Duration = std::time::Duration::from_secs(10);
 
-/// Evaluates exactly (tracing when asked) and, with `--check-f64`, again in `f64`.
-fn evaluate_all(
-    source: &str,
-    program: &Program,
-    options: Options,
-) -> Result<(Evaluation<Real>, Option<F64Check>), LangError> {
-    let eval_options = EvalOptions {
+/// The library's options for the command line's: the field limits raised by `--max-degree`
+/// and `--max-bits` (for this call only), the time limit.
+fn library_options(options: Options) -> language::Options {
+    let mut limits = Limits::current();
+    if let Some(d) = options.max_degree {
+        limits.max_degree = d;
+    }
+    if let Some(b) = options.max_bits {
+        limits.max_coefficient_bits = b;
+    }
+    language::Options {
         trace: options.steps,
-        limits: LanguageLimits::default(),
+        check_f64: options.check_f64,
+        limits,
         time_limit: Some(TIME_LIMIT),
-    };
-    let exact = evaluate::<Real>(source, program, &eval_options)?;
-    let check = options.check_f64.then(|| {
-        let f64_options = EvalOptions {
-            time_limit: Some(TIME_LIMIT),
-            ..EvalOptions::default()
-        };
-        let float = evaluate::<f64>(source, program, &f64_options);
-        F64Check::compare(&exact, float.as_ref().map_err(ToString::to_string))
-    });
-    Ok((exact, check))
+        ..language::Options::default()
+    }
 }
 
-/// A field-limit error, with how to raise the limit from the command line.
-fn with_cli_advice(e: LangError) -> LangError {
+/// A field-limit error, with how to raise the limit from the command line (`limits`: the ones
+/// the call ran with).
+fn with_cli_advice(e: LangError, limits: &Limits) -> LangError {
     if e.suggestion.is_some() {
         return e;
     }
     if e.message.contains("Limits::max_degree") {
-        let current = crate::Limits::current().max_degree;
+        let current = limits.max_degree;
         return e.with_suggestion(format!(
             "raise the limit from the command line with --max-degree N (now {current})"
         ));
     }
     if e.message.contains("Limits::max_coefficient_bits") {
-        let current = crate::Limits::current().max_coefficient_bits;
+        let current = limits.max_coefficient_bits;
         return e.with_suggestion(format!(
             "raise the limit from the command line with --max-bits N (now {current})"
         ));
@@ -90,141 +99,94 @@ fn with_cli_advice(e: LangError) -> LangError {
     e
 }
 
+/// The exit status of a report: 0 when it passed, 1 when a claim fails, 2 on an input error.
+fn status(report: &Report) -> u8 {
+    match report.outcome() {
+        Verdicts::Passed => 0,
+        Verdicts::Failed => 1,
+        Verdicts::InputError => 2,
+    }
+}
+
 /// Runs a language command.
 pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
-    let limits = LanguageLimits::default();
-    let mut field = crate::Limits::current();
-    if let Some(d) = options.max_degree {
-        field.max_degree = d;
-    }
-    if let Some(b) = options.max_bits {
-        field.max_coefficient_bits = b;
-    }
-    crate::Limits::set(field);
-    let (file, source, program) = match sub {
-        Subcommand::Verify(f) | Subcommand::Run(f) => {
-            let source = match read(f) {
-                Ok(s) => s,
-                Err(e) => return input_error(e),
-            };
-            let program = match parse_file(&source, &limits) {
-                Ok(p) => p,
-                Err(e) => return input_error(format!("{}\n", e.render(f, &source))),
-            };
-            (f.clone(), source, program)
-        }
-        Subcommand::Eval(expr) => {
-            let e = match parse_expression(expr, &limits) {
-                Ok(e) => e,
-                Err(err) => return input_error(format!("{}\n", err.render("<expression>", expr))),
-            };
-            let stmt = Stmt {
-                span: e.span,
-                kind: StmtKind::Print(e),
-                line: 1,
-            };
-            (
-                "<expression>".to_string(),
-                expr.clone(),
-                Program { stmts: vec![stmt] },
-            )
-        }
-        Subcommand::Transform(t) => {
-            let source = match transform_program(t) {
-                Ok(s) => s,
-                Err(e) => return input_error(format!("exactdq: {e}\n")),
-            };
-            let program = match parse_file(&source, &limits) {
-                Ok(p) => p,
-                Err(e) => {
-                    let note = motion_note(t, &source, &e);
-                    return input_error(format!("{}{note}\n", e.render("<transform>", &source)));
-                }
-            };
-            ("<transform>".to_string(), source, program)
-        }
+    let library = library_options(options);
+    let document = match sub {
+        Subcommand::Verify(f) | Subcommand::Run(f) => match read(f) {
+            Ok(source) => Document::new(f.as_str(), source),
+            Err(e) => return input_error(e),
+        },
+        Subcommand::Eval(expr) => Document::new(EXPRESSION, expr.as_str()),
+        Subcommand::Transform(t) => match transform_program(t) {
+            Ok(source) => Document::new("<transform>", source),
+            Err(e) => return input_error(format!("exactdq: {e}\n")),
+        },
     };
-    let (run, check) = match evaluate_all(&source, &program, options) {
+    let report = match sub {
+        Subcommand::Verify(_) => verify(&document, &library),
+        Subcommand::Run(_) | Subcommand::Transform(_) => run(&document, &library),
+        Subcommand::Eval(expr) => eval(expr, &library),
+    };
+    let report = match report {
         Ok(r) => r,
         Err(e) => {
-            let e = with_cli_advice(e);
-            let mut shown = e.render(&file, &source);
+            let e = with_cli_advice(e, &library.limits);
+            let mut shown = e.render(&document.name, &document.source);
             if let Subcommand::Transform(t) = sub {
-                shown.push_str(&motion_note(t, &source, &e));
+                shown.push_str(&motion_note(t, &document.source, &e));
             }
             return input_error(format!("{shown}\n"));
         }
     };
-    let status = if run.input_errors() > 0 {
-        2
-    } else if run.all_hold() {
-        0
-    } else {
-        1
-    };
-    let steps = if options.steps {
-        steps_text(&run, options.format)
-    } else {
-        String::new()
-    };
-    let stdout = match (options.format, sub) {
-        (Format::Json, _) => to_json(&source, &run, options.steps, check.as_ref()),
-        (Format::Latex, Subcommand::Verify(_)) => {
-            let claims: String = claims_text(&file, &source, &run)
-                .lines()
-                .map(|l| format!("% {l}\n"))
-                .collect();
-            format!("{steps}{claims}")
+    let stdout = match (sub, options.format) {
+        // the image of the point (the JSON has every value)
+        (Subcommand::Transform(_), Format::Text | Format::Latex) => {
+            report.last_value(options.format)
         }
-        (Format::Text, Subcommand::Verify(_)) => {
-            let mut out = with_blank(steps);
-            out.push_str(&claims_text(&file, &source, &run));
-            if let Some(c) = &check {
-                out.push_str(&check_line(c));
-            }
-            out
-        }
-        (format, Subcommand::Transform(_)) => {
-            let image = run.entries.last().map(|e| match format {
-                Format::Latex => format!("{}\n", value_latex(&e.value)),
-                _ => format!("{}\n", value_plain(&e.value)),
-            });
-            let mut out = with_blank(steps);
-            out.push_str(&image.unwrap_or_default());
-            if let Some(c) = &check {
-                out.push_str(&check_line(c));
-            }
-            out
-        }
-        (Format::Latex, _) => {
-            // the derivation (when one was recorded), then the values, then the cross-check
-            let mut out = with_blank(steps);
-            out.push_str(&values_latex(&run));
-            if let Some(c) = &check {
-                out.push_str(&format!("% {}", check_line(c)));
-            }
-            out
-        }
-        (Format::Text, _) => {
-            let mut out = with_blank(steps);
-            out.push_str(&values_text(&run, check.as_ref()));
-            if !run.claims.is_empty() {
-                out.push_str(&claims_text(&file, &source, &run));
-            }
-            out
-        }
+        (_, format) => report.write(format),
     };
     Outcome {
         stdout,
         stderr: String::new(),
-        status,
+        status: status(&report),
+    }
+}
+
+/// The paper's Example 1 as `exactdq verify examples/paper-example-1.tex` reads it, embedded.
+const EXAMPLE_1: &str = include_str!("../../examples/paper-example-1.tex");
+
+/// The name its verdicts cite: the file's, so that the output is the one
+/// `exactdq verify examples/paper-example-1.tex --steps --check-f64` prints in the repository.
+const EXAMPLE_1_NAME: &str = "examples/paper-example-1.tex";
+
+/// `exactdq paper`: `verify` of the embedded Example 1 file with `--steps` and `--check-f64`,
+/// in one of `verify`'s formats or as a standalone document.
+pub(super) fn paper(output: PaperOutput) -> Outcome {
+    let options = Options {
+        steps: true,
+        check_f64: true,
+        ..Options::default()
+    };
+    let document = Document::new(EXAMPLE_1_NAME, EXAMPLE_1);
+    let report = match verify(&document, &library_options(options)) {
+        Ok(r) => r,
+        Err(e) => return input_error(format!("{}\n", e.render(&document.name, &document.source))),
+    };
+    let stdout = match output {
+        PaperOutput::Format(format) => report.write(format),
+        PaperOutput::Document => report.to_document(exactdq::paper::TITLE),
+    };
+    Outcome {
+        stdout,
+        stderr: String::new(),
+        status: status(&report),
     }
 }
 
 /// For an error in the program `transform` made: which argument the line came from (line
 /// 1 is the point, line n + 1 the n-th motion).
 fn motion_note(t: &TransformArgs, source: &str, e: &LangError) -> String {
-    let (line, _) = crate::language::line_col(source, e.span.start);
+    let (line, _) = language::line_col(source, e.span.start);
     match line.checked_sub(2).and_then(|n| t.motions.get(n)) {
         Some((rotate, spec)) => format!(
             "\n  = note: from `--{} {spec}`",
@@ -235,25 +197,6 @@ fn motion_note(t: &TransformArgs, source: &str, e: &LangError) -> String {
             t.point.as_deref().unwrap_or_default()
         ),
         None => String::new(),
-    }
-}
-
-fn with_blank(steps: String) -> String {
-    if steps.is_empty() {
-        steps
-    } else {
-        format!("{}\n\n", steps.trim_end())
-    }
-}
-
-fn check_line(c: &F64Check) -> String {
-    match &c.failure {
-        Some(f) => format!("f64 check: {f}\n"),
-        None => format!(
-            "f64 check: largest absolute error {:.3e} over {} values\n",
-            c.max(),
-            c.errors.len()
-        ),
     }
 }
 
@@ -319,20 +262,7 @@ fn angle(text: &str) -> Result<String, String> {
 /// # Errors
 /// A message when an argument does not have the expected shape.
 ///
-/// # Examples
-/// ```
-/// use exactdq::cli::{transform_program, TransformArgs};
-/// let t = TransformArgs {
-///     point: Some("4,2,2".into()),
-///     motions: vec![(true, "1/3,2/3,2/3:pi/3".into()), (false, "-3,-2,-1".into())],
-/// };
-/// assert_eq!(
-///     transform_program(&t).unwrap(),
-///     "let X = (4, 2, 2)\nlet alpha_1 = rotation((1/3, 2/3, 2/3), pi/3)\n\
-///      let alpha_2 = translation((-3, -2, -1))\nlet alpha = alpha_2 * alpha_1\n\
-///      let \\tilde{X} = transform(alpha, X)\n"
-/// );
-/// ```
+/// (`tests::transform_writes_one_let_per_motion` shows one.)
 pub fn transform_program(t: &TransformArgs) -> Result<String, String> {
     let point = t
         .point
@@ -374,4 +304,38 @@ pub fn transform_program(t: &TransformArgs) -> Result<String, String> {
     out.push_str(&format!("let alpha = {composed}\n"));
     out.push_str("let \\tilde{X} = transform(alpha, X)\n");
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn transform_writes_one_let_per_motion() {
+        let t = TransformArgs {
+            point: Some("4,2,2".into()),
+            motions: vec![
+                (true, "1/3,2/3,2/3:pi/3".into()),
+                (false, "-3,-2,-1".into()),
+            ],
+        };
+        assert_eq!(
+            transform_program(&t).unwrap(),
+            "let X = (4, 2, 2)\nlet alpha_1 = rotation((1/3, 2/3, 2/3), pi/3)\n\
+             let alpha_2 = translation((-3, -2, -1))\nlet alpha = alpha_2 * alpha_1\n\
+             let \\tilde{X} = transform(alpha, X)\n"
+        );
+    }
+
+    #[test]
+    fn the_paper_is_the_embedded_file_verified() {
+        let out = paper(PaperOutput::Format(Format::Text));
+        assert_eq!((out.status, out.stderr.as_str()), (0, ""));
+        assert!(
+            out.stdout
+                .contains("18 claims: 17 hold, 0 fail, 1 not checked\nf64 check: "),
+            "{}",
+            out.stdout
+        );
+    }
 }

@@ -8,7 +8,7 @@ use super::Program;
 /// The help text after the options of `exactdq --help`.
 pub(super) fn top_after_help(run: &str) -> String {
     let functions = wrap(
-        &crate::language::function_names().join(", "),
+        &exactdq::language::function_names().join(", "),
         "Functions of the language: ".len(),
         96,
     );
@@ -17,9 +17,9 @@ pub(super) fn top_after_help(run: &str) -> String {
 With no command, {run} runs `paper`: `{run} --plain` is `{run} paper --plain`.
 `{run} COMMAND --help` (or `{run} help COMMAND`) shows a command's options and an example.
 
-Exit status: 0 success (every claim holds), 1 a claim fails (or the paper's computation
-fails), 2 an input error: a usage error, a file that cannot be read, a parse or evaluation
-error, with a message on standard error that shows where and why.
+Exit status: 0 success (every claim holds), 1 a claim fails, 2 an input error: a usage
+error, a file that cannot be read, a parse or evaluation error, with a message on standard
+error that shows where and why.
 
 Functions of the language: {functions}"
     )

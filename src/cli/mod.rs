@@ -1,7 +1,7 @@
-//! The command line, shared by the `exactdq` binary (`src/main.rs`) and the paper's example
-//! (`cargo run --release --example paper --`), so that both read the same flags the same way.
-//! The grammar is clap's derive ([`command`] is the whole of it, [`parse`] reads arguments into
-//! a [`Command`]); `exactdq --help` and `exactdq COMMAND --help` print it:
+//! The command line of the `exactdq` binary (`src/main.rs`), compiled into the paper's example
+//! (`cargo run --release --example paper --`) too, so that both read the same flags the same
+//! way. The grammar is clap's derive ([`command`] is the whole of it, [`parse`] reads arguments
+//! into a [`Command`]); `exactdq --help` and `exactdq COMMAND --help` print it:
 //!
 //! ```text
 //! exactdq verify FILE [options]
@@ -17,31 +17,32 @@
 //! `--max-bits N`.
 //!
 //! Exit status: 0 on success (every claim holds; help, version and completions too), 1 when a
-//! claim fails (or the paper's computation fails), 2 on an input error — a usage error, a file
-//! that cannot be read, a parse or evaluation error — with a message on standard error that
-//! shows where and why.
+//! claim fails, 2 on an input error — a usage error, a file that cannot be read, a parse or
+//! evaluation error — with a message on standard error that shows where and why.
 //!
-//! This is the last layer: it uses [`language`](crate::language) and [`paper`](crate::paper),
-//! and nothing uses it.
+//! It only reads arguments and prints: each command builds a
+//! [`Document`](exactdq::language::Document) and [`Options`](exactdq::language::Options), calls
+//! the library's [`verify`](exactdq::language::verify), [`run`](exactdq::language::run) or
+//! [`eval`](exactdq::language::eval), prints the [`Report`](exactdq::language::Report) and maps
+//! its outcome to the exit status. `paper` is `verify` of the embedded Example 1 file.
 
 mod args;
 mod commands;
 mod help;
 
 pub use args::{command, parse};
-pub use commands::transform_program;
 
-use crate::language::Format;
-use crate::paper::{Notation, report};
 use clap_complete::Shell;
+use exactdq::language::Format;
 use std::ffi::OsString;
 use std::process::ExitCode;
 
-/// What a program is called: `name` starts its own messages, `invocation` is how a user runs
-/// it (the usage lines and the help hints of clap's messages name it).
+/// What a program is called: `name` is the program name clap reads the arguments after,
+/// `invocation` is how a user runs it (the usage lines and the help hints of clap's messages
+/// name it).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Program {
-    /// The name that starts the messages that are not clap's (`paper: …`); clap's usage
+    /// The program name (`exactdq`, `paper`), the first argument clap reads; clap's usage
     /// errors start with `error:`.
     pub name: &'static str,
     /// How it is run, as the usage text shows it (`exactdq`, `cargo run --release --example paper --`).
@@ -49,16 +50,31 @@ pub struct Program {
 }
 
 /// The `exactdq` binary.
+#[cfg_attr(
+    not(test),
+    allow(dead_code, reason = "the example runs as PAPER_EXAMPLE")
+)]
 pub const EXACTDQ: Program = Program {
     name: "exactdq",
     invocation: "exactdq",
 };
 
 /// The example `cargo run --release --example paper`.
+#[cfg_attr(not(test), allow(dead_code, reason = "the binary runs as EXACTDQ"))]
 pub const PAPER_EXAMPLE: Program = Program {
     name: "paper",
     invocation: "cargo run --release --example paper --",
 };
+
+/// What `exactdq paper` prints of the embedded Example 1 file, verified with `--steps` and
+/// `--check-f64`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PaperOutput {
+    /// `--latex` (the default), `--plain`, `--json`: `verify`'s `--format latex|text|json`.
+    Format(Format),
+    /// `--tex`: the report as a standalone LaTeX document (article + amsmath) for pdflatex.
+    Document,
+}
 
 /// The options every language command takes.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -69,10 +85,10 @@ pub struct Options {
     pub steps: bool,
     /// `--check-f64`: re-run in `f64` and report the largest error per value.
     pub check_f64: bool,
-    /// `--max-degree N`: the largest field degree ([`Limits::max_degree`](crate::Limits)).
+    /// `--max-degree N`: the largest field degree ([`Limits::max_degree`](exactdq::Limits)).
     pub max_degree: Option<usize>,
     /// `--max-bits N`: the largest coefficient size in bits
-    /// ([`Limits::max_coefficient_bits`](crate::Limits)).
+    /// ([`Limits::max_coefficient_bits`](exactdq::Limits)).
     pub max_bits: Option<u64>,
 }
 
@@ -80,7 +96,7 @@ pub struct Options {
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct TransformArgs {
     /// `--point X,Y,Z` (always there when [`parse`] made it: the option is required;
-    /// [`transform_program`] refuses `None`).
+    /// `transform_program` refuses `None`).
     pub point: Option<String>,
     /// Each `--rotate AXIS:ANGLE[@POINT]` (`true`) or `--translate V` (`false`), in order.
     pub motions: Vec<(bool, String)>,
@@ -102,8 +118,8 @@ pub enum Subcommand {
 /// What the command line asks for.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Command {
-    /// The paper's Example 1 in the given notation.
-    Paper(Notation),
+    /// `paper`: `verify` of the embedded Example 1 file, in the given output.
+    Paper(PaperOutput),
     /// A language command with its options.
     Language(Subcommand, Options),
     /// `completions SHELL`: a completion script for the shell, for the installed `exactdq`.
@@ -120,24 +136,8 @@ where
 {
     let argv: Vec<OsString> = args.into_iter().map(Into::into).collect();
     match parse(program, argv.iter().cloned()) {
-        Ok(Command::Paper(notation)) => match report(notation) {
-            Ok(text) => {
-                print!("{text}");
-                ExitCode::SUCCESS
-            }
-            Err(e) => {
-                eprintln!("{}: {e}", program.name);
-                ExitCode::from(1)
-            }
-        },
-        Ok(Command::Language(sub, options)) => {
-            let outcome = commands::execute(&sub, options);
-            print!("{}", outcome.stdout);
-            if !outcome.stderr.is_empty() {
-                eprint!("{}", outcome.stderr);
-            }
-            ExitCode::from(outcome.status)
-        }
+        Ok(Command::Paper(output)) => commands::paper(output).print(),
+        Ok(Command::Language(sub, options)) => commands::execute(&sub, options).print(),
         Ok(Command::Completions(shell)) => {
             // for the installed binary, `exactdq`, whichever program prints it
             let mut cmd = command(program);

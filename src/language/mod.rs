@@ -6,10 +6,14 @@
 //!   [`parse_expression`] reads one plain expression (`exactdq eval`).
 //! - [`evaluate`] runs a program over any scalar (exactly over [`Real`](crate::Real), or in
 //!   `f64` to cross-check), recording a derivation when asked, and checks every claim.
+//! - [`verify`], [`run`] and [`eval`] do all of it for a [`Document`] under [`Options`] (the
+//!   field limits scoped to the call) and return a [`Report`] that writes itself as `exactdq`
+//!   prints it.
 //! - Errors are [`LangError`]s with a span, rendered with the line and a caret.
 
 mod ast;
 mod builtins;
+mod document;
 mod error;
 mod eval;
 mod latex;
@@ -26,13 +30,12 @@ mod value;
 
 pub use ast::{ConjugateKind, Constant, Expr, ExprKind, MulOp, Program, Stmt, StmtKind};
 pub use builtins::Builtin;
+pub use document::{Document, EXPRESSION, Options, Outcome, Report, eval, run, verify};
 pub use error::{ErrorKind, LangError, suggest};
 pub use eval::{ClaimResult, Difference, Entry, EvalOptions, Evaluation, Verdict, evaluate};
 pub use limits::LanguageLimits;
 pub use names::{Name, greek};
-pub use report::{
-    F64Check, Format, claims_text, run_json, steps_text, to_json, values_latex, values_text,
-};
+pub use report::{Format, claims_text, run_json, steps_text, to_json, values_latex, values_text};
 pub use rule::expr_formula;
 pub use show::{angle_plain, exact_strings, latex_closed, plain_closed, value_latex, value_plain};
 pub use source::parse_file;

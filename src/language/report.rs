@@ -6,7 +6,8 @@ use std::fmt::Write as _;
 use super::eval::{ClaimResult, Entry, Evaluation, Verdict};
 use super::show::{exact_strings, value_latex, value_plain};
 use super::span::Span;
-use super::value::LangScalar;
+use super::value::{LangScalar, Value};
+use crate::check::{Compared, F64Check};
 use crate::render::{RenderOptions, json};
 
 /// The output format.
@@ -21,92 +22,85 @@ pub enum Format {
     Json,
 }
 
-/// The largest absolute error of each value's `f64` run, in the order of the entries; `None`
-/// for the whole check when the `f64` run failed or produced different values.
-#[derive(Clone, Debug, PartialEq)]
-pub struct F64Check {
-    /// Per entry: the largest absolute error over its coefficients.
-    pub errors: Vec<f64>,
-    /// Why the check could not be made, when it could not.
-    pub failure: Option<String>,
+/// The `f64` cross-check of a run ([`F64Check::compare`]): each exact value against the same
+/// value of the `f64` run of the same program, or why they cannot be compared.
+pub(crate) fn f64_check<T: LangScalar>(
+    exact: &Evaluation<T>,
+    float: Result<&Evaluation<f64>, String>,
+) -> F64Check {
+    let float = match float {
+        Ok(f) => f,
+        Err(e) => return F64Check::failed(format!("the f64 run failed: {e}")),
+    };
+    if float.entries.len() != exact.entries.len() {
+        return F64Check::failed(format!(
+            "the f64 run produced {} values, the exact run {}",
+            float.entries.len(),
+            exact.entries.len()
+        ));
+    }
+    F64Check::compare(
+        exact
+            .entries
+            .iter()
+            .zip(&float.entries)
+            .enumerate()
+            .map(|(n, (e, f))| Compared {
+                what: e
+                    .name
+                    .as_ref()
+                    .map_or_else(|| format!("value {}", n + 1), |m| format!("`{m}`")),
+                exact: e.value.f64_coefficients(),
+                float: f.value.f64_coefficients(),
+                same_kind: same_kind(&e.value, &f.value),
+                // an infinite coefficient is a closed form's ∞ (a record's pitch) or an overflow
+                symbolic: symbolic(&e.value),
+            }),
+    )
 }
 
-impl F64Check {
-    /// Compares the exact run with the `f64` run of the same program.
-    #[must_use]
-    pub fn compare<T: LangScalar>(
-        exact: &Evaluation<T>,
-        float: Result<&Evaluation<f64>, String>,
-    ) -> F64Check {
-        let float = match float {
-            Ok(f) => f,
-            Err(e) => {
-                return F64Check {
-                    errors: Vec::new(),
-                    failure: Some(format!("the f64 run failed: {e}")),
-                };
-            }
-        };
-        if float.entries.len() != exact.entries.len() {
-            return F64Check {
-                errors: Vec::new(),
-                failure: Some(format!(
-                    "the f64 run produced {} values, the exact run {}",
-                    float.entries.len(),
-                    exact.entries.len()
-                )),
-            };
-        }
-        let mut errors = Vec::with_capacity(exact.entries.len());
-        for (n, (e, f)) in exact.entries.iter().zip(&float.entries).enumerate() {
-            let (ec, fc) = (e.value.f64_coefficients(), f.value.f64_coefficients());
-            if ec.len() != fc.len() || e.value.kind() != f.value.kind() {
-                return F64Check {
-                    errors: Vec::new(),
-                    failure: Some("the f64 run produced values of other kinds".into()),
-                };
-            }
-            // equal values (infinities too: a pitch ∞) are no error; a value beyond f64's range
-            // is a reason the check cannot be made, said as such, never a NaN
-            let mut err = 0.0_f64;
-            // an infinite coefficient is a closed form's ∞ (a record's pitch) or an overflow
-            let symbolic = matches!(e.value.kind(), "record" | "expression");
-            for (x, y) in ec.iter().zip(&fc) {
-                if x == y && (x.is_finite() || symbolic) {
-                    continue;
-                }
-                if !x.is_finite() || !y.is_finite() {
-                    let what = e
-                        .name
-                        .as_ref()
-                        .map_or_else(|| format!("value {}", n + 1), |m| format!("`{m}`"));
-                    let why = if x.is_finite() {
-                        format!("the f64 run gave {y} where the exact value is {x}")
-                    } else {
-                        format!("the exact value is beyond the range of f64 (it rounds to {x})")
-                    };
-                    return F64Check {
-                        errors: Vec::new(),
-                        failure: Some(format!("{what}: {why}")),
-                    };
-                }
-                err = err.max((x - y).abs());
-            }
-            errors.push(err);
-        }
-        F64Check {
-            errors,
-            failure: None,
-        }
+/// Whether the value is a record or a closed form (or an approximation of one), whose
+/// infinite coefficients are its ∞ (a pitch), not an overflow.
+fn symbolic<T>(v: &Value<T>) -> bool {
+    match v {
+        Value::Record(_) | Value::Expression { .. } => true,
+        Value::Approx(inner) => symbolic(inner),
+        _ => false,
     }
+}
 
-    /// The largest error over all values.
-    #[must_use]
-    pub fn max(&self) -> f64 {
-        self.errors
-            .iter()
-            .copied()
-            .fold(0.0, |m, d| if d.is_nan() || d > m { d } else { m })
+/// Whether `a` and `b` are values of the same kind (an `f64` approximation is of the kind of
+/// the value it approximates).
+fn same_kind<T, U>(a: &Value<T>, b: &Value<U>) -> bool {
+    use Value as V;
+    match (a, b) {
+        (V::Approx(a), b) => same_kind(a, b),
+        (a, V::Approx(b)) => same_kind(a, b),
+        (V::Scalar(..), V::Scalar(..))
+        | (V::Angle(_), V::Angle(_))
+        | (V::Dual(_), V::Dual(_))
+        | (V::Vector(_), V::Vector(_))
+        | (V::Quaternion(_), V::Quaternion(_))
+        | (V::DualQuaternion(_), V::DualQuaternion(_))
+        | (V::Matrix { .. }, V::Matrix { .. })
+        | (V::Line { .. }, V::Line { .. })
+        | (V::Plane { .. }, V::Plane { .. })
+        | (V::Record(_), V::Record(_))
+        | (V::Expression { .. }, V::Expression { .. }) => true,
+        (
+            V::Scalar(..)
+            | V::Angle(_)
+            | V::Dual(_)
+            | V::Vector(_)
+            | V::Quaternion(_)
+            | V::DualQuaternion(_)
+            | V::Matrix { .. }
+            | V::Line { .. }
+            | V::Plane { .. }
+            | V::Record(_)
+            | V::Expression { .. },
+            _,
+        ) => false,
     }
 }
 
@@ -200,8 +194,7 @@ fn floats(coefficients: Vec<f64>) -> Vec<Option<f64>> {
 /// A value's own keys: `kind`, then `exact` and `f64` (and `shape` for a matrix), or, for a
 /// record, `fields` (each field a value object); an `f64` approximation has `"exact": null`
 /// and `"approximate": true`.
-fn json_value<T: LangScalar>(v: &super::value::Value<T>) -> json::Value {
-    use super::value::Value;
+fn json_value<T: LangScalar>(v: &Value<T>) -> json::Value {
     let body = match v {
         Value::Record(fields) => json::ValueBody::Record {
             fields: fields

@@ -180,7 +180,7 @@ fn json_string_at(s: &str) -> (String, &str) {
 
 // ---------------------------------------------------------------- LaTeX fragments of a text
 
-/// The math fragments of a LaTeX report text such as `paper::report(Notation::Latex)` or a golden
+/// The math fragments of a LaTeX report text such as `paper::example_1_report()?.to_latex(…)` or a golden
 /// `*.latex*` file: every `\begin{align*}` … `\end{align*}` block (or another display
 /// environment) as one fragment, the `$…$` pieces of a line of text with inline math (the
 /// `where $c = …$` line after a block), every other non-blank line as one fragment with its

@@ -7,7 +7,7 @@ use super::check::{
 use super::{LAYOUTS, edge_cases, every_layout, every_option, fragments_of_derivation};
 use exactdq::formula::FracLayout;
 use exactdq::geometry::{Angle, rotation};
-use exactdq::paper::{Notation, example_1, example_1_derivation, example_1_report, report};
+use exactdq::paper::{example_1, example_1_derivation, example_1_report};
 use exactdq::render::{Report, ToFormula, dual_quaternion_formula, latex, latex_with};
 use exactdq::{Dual, DualQuaternion, Q3, Quadratic, Quaternion, Rational, rational};
 use proptest::strategy::{Strategy, ValueTree};
@@ -17,7 +17,9 @@ use proptest::test_runner::TestRunner;
 
 #[test]
 fn katex_accepts_every_line_of_the_papers_report() {
-    let text = report(Notation::Latex).expect("the report of Example 1");
+    let text = example_1_report()
+        .expect("the report of Example 1")
+        .to_latex(&exactdq::render::RenderOptions::default());
     let fragments = fragments_of_report(&text);
     assert!(
         fragments.iter().any(|f| f.starts_with("\\begin{align*}")),

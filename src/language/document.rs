@@ -1,0 +1,456 @@
+//! The language as a library: a [`Document`] (a name and its text) is verified with
+//! [`verify`], run with [`run`], or one expression evaluated with [`eval`], under [`Options`];
+//! each returns a [`Report`] that holds the values, the claims' verdicts, the derivation and
+//! the `f64` cross-check, says whether the document passed, and writes itself as text, LaTeX,
+//! JSON or a standalone LaTeX document — exactly what `exactdq` prints.
+
+use std::time::Duration;
+
+use super::ast::{Program, Stmt, StmtKind};
+use super::error::LangError;
+use super::eval::{ClaimResult, Entry, EvalOptions, Evaluation, evaluate};
+use super::limits::LanguageLimits;
+use super::report::{
+    Format, claims_text, f64_check, steps_text, to_json, values_latex, values_text,
+};
+use super::show::{value_latex, value_plain};
+use crate::check::F64Check;
+use crate::render::RenderOptions;
+use crate::scalar::{Limits, Real};
+use crate::trace::Derivation;
+
+/// A text to verify or run: its name (a file name, `-` for standard input, `<expression>`),
+/// which every verdict and error message cites, and its source.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Document {
+    /// The name verdicts and errors cite (`examples/paper-example-1.tex:29`).
+    pub name: String,
+    /// The text: plain statements and book lines ([`parse_file`](super::parse_file)).
+    pub source: String,
+}
+
+impl Document {
+    /// A document named `name` with the text `source`.
+    #[must_use]
+    pub fn new(name: impl Into<String>, source: impl Into<String>) -> Document {
+        Document {
+            name: name.into(),
+            source: source.into(),
+        }
+    }
+}
+
+/// How to verify, run or evaluate.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Options {
+    /// Record the derivation, every step with its rule and value (`--steps`).
+    pub trace: bool,
+    /// Evaluate again in `f64` and compare every value with the exact one (`--check-f64`).
+    pub check_f64: bool,
+    /// The limits of the readers and the evaluator (input size, nesting, digits, exponents).
+    pub language_limits: LanguageLimits,
+    /// The field limits (degree, coefficient size), in force for this call only
+    /// ([`Limits::with`]); `Limits::default()` unless set (`--max-degree`, `--max-bits`).
+    pub limits: Limits,
+    /// How long each evaluation may take ([`EvalOptions::time_limit`]); `None`: no bound.
+    pub time_limit: Option<Duration>,
+}
+
+/// What a [`Report`] reports on: the claims of a verified document, or the values of a run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Mode {
+    Verify,
+    Run,
+}
+
+/// How a verification or run came out, from the best to the worst.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    /// Every claim that could be checked holds (`exactdq` exits 0).
+    Passed,
+    /// A claim fails (exit status 1).
+    Failed,
+    /// A book line or part could not be read or evaluated (exit status 2).
+    InputError,
+}
+
+/// The result of [`verify`], [`run`] or [`eval`]: the values, the claims with their verdicts,
+/// the derivation (with [`Options::trace`]) and the `f64` cross-check (with
+/// [`Options::check_f64`]); it writes itself as `exactdq` prints it.
+///
+/// # Examples
+/// ```
+/// use exactdq::language::{Document, Options, Verdict, verify};
+/// let doc = Document::new("two.txt", "let x = sqrt(12)\nclaim x = 2*sqrt(3)\nclaim x = 3\n");
+/// let report = verify(&doc, &Options::default())?;
+/// assert!(!report.passed());
+/// assert_eq!(report.claims()[0].verdict, Verdict::Holds);
+/// assert!(matches!(report.claims()[1].verdict, Verdict::Fails(_)));
+/// assert_eq!(
+///     report.to_text(),
+///     "✓ two.txt:2  x = 2*sqrt(3)  [part 2 of 2]\n\
+///      ✗ two.txt:3  x ≠ 3  [part 2 of 2]\n    \
+///      value: as written 3 (this part), computed 2*sqrt(3) (x)\n\
+///      2 claims: 1 holds, 1 fails, 0 not checked\n"
+/// );
+/// # Ok::<(), exactdq::language::LangError>(())
+/// ```
+#[derive(Clone, Debug)]
+pub struct Report {
+    document: Document,
+    mode: Mode,
+    traced: bool,
+    evaluation: Evaluation<Real>,
+    check: Option<F64Check>,
+}
+
+/// Verifies `document`: evaluates it exactly and checks every claim (every `=` of a book line,
+/// every `claim`), within `options`' limits.
+///
+/// # Errors
+/// A [`LangError`] when the document cannot be read (a syntax error, past a limit) or a plain
+/// statement cannot be evaluated; [`LangError::render`] with the document's name and source
+/// shows it. A book line that cannot be read or evaluated is not an error: its claim has the
+/// verdict [`Verdict::Error`](super::Verdict::Error) and the report the outcome
+/// [`Outcome::InputError`].
+///
+/// # Examples
+/// ```
+/// use exactdq::language::{Document, Options, Verdict, verify};
+/// let doc = Document::new("ex.tex", "let a = pi/3\n$\\cos a = \\frac{1}{2}$\n");
+/// let report = verify(&doc, &Options::default())?;
+/// assert!(report.passed());
+/// assert_eq!(report.claims()[0].verdict, Verdict::Holds);
+/// assert!(report.to_text().ends_with("1 claim: 1 holds, 0 fail, 0 not checked\n"));
+/// # Ok::<(), exactdq::language::LangError>(())
+/// ```
+pub fn verify(document: &Document, options: &Options) -> Result<Report, LangError> {
+    report(document, None, Mode::Verify, options)
+}
+
+/// Runs `document`: evaluates it exactly, every `let` and `print` a value (its claims are
+/// checked too).
+///
+/// # Errors
+/// As [`verify`].
+///
+/// # Examples
+/// ```
+/// use exactdq::language::{Document, Options, run};
+/// let doc = Document::new("r.txt", "let q = rotation((0, 0, 1), pi/2)\nprint q * q\n");
+/// let report = run(&doc, &Options::default())?;
+/// assert!(report.passed());
+/// assert_eq!(report.values().len(), 2);
+/// assert_eq!(report.to_text(), "q = sqrt(2)/2 + sqrt(2)/2*k\nk\n");
+/// # Ok::<(), exactdq::language::LangError>(())
+/// ```
+pub fn run(document: &Document, options: &Options) -> Result<Report, LangError> {
+    report(document, None, Mode::Run, options)
+}
+
+/// The name [`eval`]'s report and errors give the expression.
+pub const EXPRESSION: &str = "<expression>";
+
+/// Evaluates one plain-syntax expression (`exactdq eval`); the report's document is named
+/// [`EXPRESSION`].
+///
+/// # Errors
+/// As [`verify`]: render the error with [`EXPRESSION`] and `expr`.
+///
+/// # Examples
+/// ```
+/// use exactdq::language::{Options, eval};
+/// let options = Options { check_f64: true, ..Options::default() };
+/// let report = eval("cos(pi/6)", &options)?;
+/// assert_eq!(report.to_text().lines().next(), Some("sqrt(3)/2    # f64: largest |error| 0.000e0"));
+/// assert_eq!(report.f64_check().map(|c| c.errors.len()), Some(1));
+/// # Ok::<(), exactdq::language::LangError>(())
+/// ```
+pub fn eval(expr: &str, options: &Options) -> Result<Report, LangError> {
+    let document = Document::new(EXPRESSION, expr);
+    let program = Limits::with(options.limits, || {
+        let e = super::parse_expression(expr, &options.language_limits)?;
+        Ok::<_, LangError>(Program {
+            stmts: vec![Stmt {
+                span: e.span,
+                kind: StmtKind::Print(e),
+                line: 1,
+            }],
+        })
+    })?;
+    report(&document, Some(program), Mode::Run, options)
+}
+
+/// Reads (unless `program` is given), evaluates and cross-checks `document`, all with the
+/// field limits of `options` in force.
+fn report(
+    document: &Document,
+    program: Option<Program>,
+    mode: Mode,
+    options: &Options,
+) -> Result<Report, LangError> {
+    Limits::with(options.limits, || {
+        let source = &document.source;
+        let program = match program {
+            Some(p) => p,
+            None => super::parse_file(source, &options.language_limits)?,
+        };
+        let exact_options = EvalOptions {
+            trace: options.trace,
+            limits: options.language_limits.clone(),
+            time_limit: options.time_limit,
+        };
+        let evaluation = evaluate::<Real>(source, &program, &exact_options)?;
+        let check = options.check_f64.then(|| {
+            let float_options = EvalOptions {
+                time_limit: options.time_limit,
+                ..EvalOptions::default()
+            };
+            let float = evaluate::<f64>(source, &program, &float_options);
+            f64_check(&evaluation, float.as_ref().map_err(ToString::to_string))
+        });
+        Ok(Report {
+            document: document.clone(),
+            mode,
+            traced: options.trace,
+            evaluation,
+            check,
+        })
+    })
+}
+
+impl Report {
+    /// The document reported on.
+    #[must_use]
+    pub fn document(&self) -> &Document {
+        &self.document
+    }
+
+    /// The values, one per `let` (one per name taken apart), `print` and book definition.
+    #[must_use]
+    pub fn values(&self) -> &[Entry<Real>] {
+        &self.evaluation.entries
+    }
+
+    /// The claims with their verdicts, in order.
+    #[must_use]
+    pub fn claims(&self) -> &[ClaimResult] {
+        &self.evaluation.claims
+    }
+
+    /// The derivation, when [`Options::trace`] asked for it.
+    #[must_use]
+    pub fn steps(&self) -> Option<&Derivation<Real>> {
+        self.traced.then_some(&self.evaluation.derivation)
+    }
+
+    /// The `f64` cross-check, when [`Options::check_f64`] asked for it.
+    #[must_use]
+    pub fn f64_check(&self) -> Option<&F64Check> {
+        self.check.as_ref()
+    }
+
+    /// The whole evaluation (values, claims, derivation).
+    #[must_use]
+    pub fn evaluation(&self) -> &Evaluation<Real> {
+        &self.evaluation
+    }
+
+    /// How it came out: an input error in a book line outweighs a failed claim.
+    #[must_use]
+    pub fn outcome(&self) -> Outcome {
+        if self.evaluation.input_errors() > 0 {
+            Outcome::InputError
+        } else if self.evaluation.all_hold() {
+            Outcome::Passed
+        } else {
+            Outcome::Failed
+        }
+    }
+
+    /// Whether every claim that could be checked holds and every line could be read
+    /// ([`Outcome::Passed`]).
+    #[must_use]
+    pub fn passed(&self) -> bool {
+        self.outcome() == Outcome::Passed
+    }
+
+    /// The report in `format`: [`to_text`](Self::to_text), [`to_latex`](Self::to_latex) or
+    /// [`to_json`](Self::to_json).
+    #[must_use]
+    pub fn write(&self, format: Format) -> String {
+        match format {
+            Format::Text => self.to_text(),
+            Format::Latex => self.to_latex(),
+            Format::Json => self.to_json(),
+        }
+    }
+
+    /// Plain text: the derivation (when traced) and a blank line, then for [`verify`] one
+    /// verdict per claim and a summary line ([`claims_text`]) and the `f64` check's line; for
+    /// [`run`] and [`eval`] every value as `name = value` ([`values_text`]), with the claims'
+    /// verdicts after them when there are claims.
+    #[must_use]
+    pub fn to_text(&self) -> String {
+        let mut out = self.steps_with_blank(Format::Text);
+        match self.mode {
+            Mode::Verify => {
+                out.push_str(&self.claims_text());
+                out.push_str(&self.check_line());
+            }
+            Mode::Run => {
+                out.push_str(&values_text(&self.evaluation, self.check.as_ref()));
+                if !self.evaluation.claims.is_empty() {
+                    out.push_str(&self.claims_text());
+                }
+            }
+        }
+        out
+    }
+
+    /// LaTeX: for [`verify`], the derivation as an `align*` block (when traced) and the
+    /// verdicts as `%` comments; for [`run`] and [`eval`], the derivation and a blank line, the
+    /// values as one `align*` block ([`values_latex`]) and the `f64` check as a `%` comment.
+    #[must_use]
+    pub fn to_latex(&self) -> String {
+        match self.mode {
+            Mode::Verify => {
+                let mut out = self.steps_in(Format::Latex);
+                for line in self.claims_text().lines() {
+                    out.push_str("% ");
+                    out.push_str(line);
+                    out.push('\n');
+                }
+                out
+            }
+            Mode::Run => {
+                let mut out = self.steps_with_blank(Format::Latex);
+                out.push_str(&values_latex(&self.evaluation));
+                let check = self.check_line();
+                if !check.is_empty() {
+                    out.push_str("% ");
+                    out.push_str(&check);
+                }
+                out
+            }
+        }
+    }
+
+    /// JSON: `{"values": [...], "claims": [...]}`, plus `"steps"` and `"definitions"` when
+    /// traced and `"f64_check"` with a cross-check ([`to_json`](super::to_json), the README's
+    /// schema).
+    #[must_use]
+    pub fn to_json(&self) -> String {
+        to_json(
+            &self.document.source,
+            &self.evaluation,
+            self.traced,
+            self.check.as_ref(),
+        )
+    }
+
+    /// The last value alone, after the derivation (when traced) and before the `f64` check's
+    /// line: what `exactdq transform` prints, the image of its point — in LaTeX with
+    /// [`Format::Latex`], else in plain syntax (for JSON, [`to_json`](Self::to_json)).
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::language::{Document, Format, Options, run};
+    /// let doc = Document::new("t", "let X = (1, 0, 0)\nlet Y = transform(rotation((0, 0, 1), pi/2), X)\n");
+    /// let report = run(&doc, &Options::default())?;
+    /// assert_eq!(report.last_value(Format::Text), "(0, 1, 0)\n");
+    /// assert_eq!(report.last_value(Format::Latex), "\\left(0, 1, 0\\right)\n");
+    /// # Ok::<(), exactdq::language::LangError>(())
+    /// ```
+    #[must_use]
+    pub fn last_value(&self, format: Format) -> String {
+        let mut out = self.steps_with_blank(format);
+        if let Some(e) = self.evaluation.entries.last() {
+            out.push_str(&match format {
+                Format::Latex => value_latex(&e.value),
+                _ => value_plain(&e.value),
+            });
+            out.push('\n');
+        }
+        out.push_str(&self.check_line());
+        out
+    }
+
+    /// A standalone LaTeX document (article + amsmath) that pdflatex compiles: `title`, a
+    /// summary of the verdicts (and of the `f64` check), and the derivation's given data,
+    /// steps and result, as [`render::Report::to_document`](crate::render::Report::to_document)
+    /// sets them.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::language::{Document, Options, verify};
+    /// let doc = Document::new("d.txt", "let x = sqrt(2)\nclaim x^2 = 2\n");
+    /// let report = verify(&doc, &Options { trace: true, ..Options::default() })?;
+    /// let tex = report.to_document("Two");
+    /// assert!(tex.starts_with("\\documentclass"));
+    /// assert!(tex.contains("1 claim: 1 holds, 0 fail, 0 not checked."));
+    /// # Ok::<(), exactdq::language::LangError>(())
+    /// ```
+    #[must_use]
+    pub fn to_document(&self, title: &str) -> String {
+        let mut summary = format!("{}: {}", self.document.name, self.summary_line());
+        if let Some(line) = self.check_line().strip_suffix('\n') {
+            summary.push_str("; ");
+            summary.push_str(line);
+        }
+        summary.push('.');
+        crate::render::Report {
+            title: title.to_owned(),
+            summary,
+            derivation: self.evaluation.derivation.clone(),
+            cross_check: None,
+        }
+        .to_document(&RenderOptions::default())
+    }
+
+    /// The verdicts' summary line, without its newline (`18 claims: 17 hold, 0 fail, 1 not
+    /// checked`).
+    fn summary_line(&self) -> String {
+        let text = self.claims_text();
+        text.lines().last().unwrap_or_default().to_owned()
+    }
+
+    fn claims_text(&self) -> String {
+        claims_text(&self.document.name, &self.document.source, &self.evaluation)
+    }
+
+    /// The derivation in `format` (empty unless traced and something was recorded).
+    fn steps_in(&self, format: Format) -> String {
+        if self.traced {
+            steps_text(&self.evaluation, format)
+        } else {
+            String::new()
+        }
+    }
+
+    /// The derivation and a blank line after it (nothing when there is none).
+    fn steps_with_blank(&self, format: Format) -> String {
+        let steps = self.steps_in(format);
+        if steps.is_empty() {
+            steps
+        } else {
+            format!("{}\n\n", steps.trim_end())
+        }
+    }
+
+    /// The `f64` check's line (`f64 check: largest absolute error 2.220e-16 over 4 values`),
+    /// empty without a check.
+    fn check_line(&self) -> String {
+        match &self.check {
+            None => String::new(),
+            Some(c) => match &c.failure {
+                Some(f) => format!("f64 check: {f}\n"),
+                None => format!(
+                    "f64 check: largest absolute error {:.3e} over {} values\n",
+                    c.max(),
+                    c.errors.len()
+                ),
+            },
+        }
+    }
+}

@@ -73,6 +73,7 @@ pub use rotation::{
 pub use same::{canonical_sign, inverse_transform_point, same_motion, same_motion_within};
 pub use screw::{screw, screw_from_moment, screw_from_moment_with, screw_with};
 pub use unit::{inverse, inverse_with, normalize, normalize_with};
+pub(crate) use vec3::{cross, dot};
 
 /// The error of the first invalid coefficient (see [`Ring::check`](crate::Ring::check)): every
 /// geometry function that returns a `Result` checks its result, so an exact scalar whose

@@ -4,7 +4,7 @@
 use std::collections::HashMap;
 
 use super::ast::{ConjugateKind, Expr, ExprKind, Program, Stmt, StmtKind};
-use super::builtins::{self, Builtin};
+use super::builtins;
 use super::error::{ErrorKind, LangError, suggest};
 use super::limits::LanguageLimits;
 use super::names::Name;
@@ -227,7 +227,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 let label = match &e.kind {
                     ExprKind::Call { name, args, .. } => builtins::find(name)
                         .filter(|b| b.traced())
-                        .map(|b| builtins::default_out(b, args.len())),
+                        .map(|b| b.default_out(args.len())),
                     _ => None,
                 };
                 let v = self.top(e, Some(label.unwrap_or_else(|| Label::user("value"))))?;
@@ -657,10 +657,14 @@ impl<T: LangScalar> Evaluator<'_, T> {
                         })
                         .collect();
                     let taken: Vec<String> = self.env.keys().map(|n| n.label().id()).collect();
+                    let naming = builtins::Naming {
+                        inputs: &labels,
+                        out: label,
+                        taken: &taken,
+                    };
                     let d = self.derivation.as_mut();
-                    return builtins::call_traced(
-                        b, *name_span, e.span, &values, &labels, label, &taken, d,
-                    );
+                    let spans = (*name_span, e.span);
+                    return builtins::call_traced(b, spans, &values, naming, self.limits, d);
                 }
             }
         }
@@ -733,12 +737,5 @@ fn claim_differences<T: LangScalar>(
             .into_iter()
             .map(|(component, e, f)| diff(component, plain_closed(&f), plain_closed(&e)))
             .collect()),
-    }
-}
-
-impl Builtin {
-    /// Whether a derivation shows this function's own rule (rotation, translation, …).
-    fn traced(self) -> bool {
-        builtins::TRACED.contains(&self)
     }
 }

@@ -14,7 +14,6 @@ mod error;
 mod eval;
 mod latex;
 mod limits;
-mod motion;
 mod names;
 mod plain;
 mod report;
@@ -25,7 +24,6 @@ mod span;
 mod value;
 
 pub use ast::{ConjugateKind, Constant, Expr, ExprKind, MulOp, Program, Stmt, StmtKind};
-pub use builtins::Builtin;
 pub use error::{ErrorKind, LangError, suggest};
 pub use eval::{ClaimResult, Difference, Entry, EvalOptions, Evaluation, Verdict, evaluate};
 pub use limits::LanguageLimits;

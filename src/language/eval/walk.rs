@@ -82,7 +82,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     };
                     let start = values.len().checked_sub(args.len()).ok_or_else(missing)?;
                     let given = values.split_off(start);
-                    values.push(builtins::call(b, *name_span, e.span, &given)?);
+                    values.push(builtins::call(b, *name_span, e.span, &given, self.limits)?);
                 }
                 Task::Item(it) => match values.last() {
                     Some(Value::Scalar(..)) => {}

@@ -1,0 +1,233 @@
+//! Lines and planes: `line`, `plucker`, `plane`, and moving them, `transform_line` and
+//! `transform_plane`.
+
+use super::args::{call_formula, math, names_for, want_motion, want_scalar, want_vector};
+use super::{Call, Spec, Table, Traced};
+use crate::formula::{Formula, Symbol};
+use crate::geometry::{self, Line, Plane, names as default_names};
+use crate::language::error::{ErrorKind, LangError};
+use crate::language::value::{LangScalar, Value};
+use crate::trace::{Label, Names, Operation, Step, Trace};
+
+/// d, a line's direction.
+const D: Symbol = Symbol::from_static("d", "d");
+/// n, a plane's normal.
+const NORMAL: Symbol = Symbol::from_static("n", "n");
+/// c, a plane's offset.
+const OFFSET: Symbol = Symbol::from_static("c", "c");
+
+/// `line`: L from the point p and the direction d.
+static LINE: Names<2> = Names::new(
+    Label::new(default_names::L),
+    [Label::new(default_names::P), Label::new(D)],
+);
+/// `plucker`: L from the direction d and the moment m.
+static PLUCKER: Names<2> = Names::new(
+    Label::new(default_names::L),
+    [Label::new(D), Label::new(default_names::MOMENT)],
+);
+/// `plane`: Π from the normal n and the offset c.
+static PLANE: Names<2> = Names::new(
+    Label::new(default_names::PLANE),
+    [Label::new(NORMAL), Label::new(OFFSET)],
+);
+
+impl<T: LangScalar, S: Trace<T>> Table<T, S> {
+    pub(super) const LINE: Spec<T, S> = Spec {
+        name: "line",
+        aliases: &[],
+        signature: "line(point, direction)",
+        doc: "the Plücker line through point along direction (direction, then moment = point × \
+              direction)",
+        arity: (2, 2),
+        traced: Traced::Yes(|_| &LINE.out),
+        run: |c, trace| line(c, false, trace),
+    };
+    pub(super) const PLUCKER: Spec<T, S> = Spec {
+        name: "plucker",
+        aliases: &[],
+        signature: "plucker(direction, moment)",
+        doc: "the Plücker line with this direction and moment (moment · direction must be 0)",
+        arity: (2, 2),
+        traced: Traced::Yes(|_| &PLUCKER.out),
+        run: |c, trace| line(c, true, trace),
+    };
+    pub(super) const TRANSFORM_LINE: Spec<T, S> = Spec {
+        name: "transform_line",
+        aliases: &[],
+        signature: "transform_line(q, l)",
+        doc: "the line l moved by q",
+        arity: (2, 2),
+        traced: Traced::Yes(|_| &default_names::TRANSFORM_LINE.out),
+        run: |c, trace| transform_figure(c, true, trace),
+    };
+    pub(super) const PLANE: Spec<T, S> = Spec {
+        name: "plane",
+        aliases: &[],
+        signature: "plane(normal, offset)",
+        doc: "the plane normal · x = offset",
+        arity: (2, 2),
+        traced: Traced::Yes(|_| &PLANE.out),
+        run: plane,
+    };
+    pub(super) const TRANSFORM_PLANE: Spec<T, S> = Spec {
+        name: "transform_plane",
+        aliases: &[],
+        signature: "transform_plane(q, p)",
+        doc: "the plane p moved by q",
+        arity: (2, 2),
+        traced: Traced::Yes(|_| &default_names::TRANSFORM_PLANE.out),
+        run: |c, trace| transform_figure(c, false, trace),
+    };
+}
+
+/// `line(point, direction)` and `plucker(direction, moment)`.
+fn line<T: LangScalar>(
+    c: &Call<'_, T>,
+    plucker: bool,
+    trace: &mut impl Trace<T>,
+) -> Result<Value<T>, LangError> {
+    let (args, span, labels) = (c.args, c.span, c.labels);
+    let (a, b) = if plucker {
+        (
+            want_vector(&args[0], "the direction", span)?,
+            want_vector(&args[1], "the moment", span)?,
+        )
+    } else {
+        (
+            want_vector(&args[0], "the point", span)?,
+            want_vector(&args[1], "the direction", span)?,
+        )
+    };
+    let names = names_for(if plucker { &PLUCKER } else { &LINE }, labels, args, trace);
+    let l = if plucker {
+        Line::new(a, b).map_err(math(span)).map_err(|e| {
+            e.with_suggestion(
+                "use line(point, direction), which computes the moment point × direction",
+            )
+        })?
+    } else {
+        Line::through(a, b).map_err(math(span))?
+    };
+    trace.step(|| {
+        let [first, second] = &names.inputs;
+        let step = Step::new(
+            names.out.clone(),
+            Operation::Line,
+            crate::trace::Value::Line {
+                direction: l.direction.clone(),
+                moment: l.moment.clone(),
+            },
+        )
+        .with_inputs(names.inputs.clone());
+        if plucker {
+            step
+        } else {
+            // L = (d, p × d)
+            let moment = call_formula(
+                r"\operatorname{cross}",
+                "cross",
+                vec![first.formula(), second.formula()],
+            );
+            step.with_rule(Formula::tuple(
+                crate::formula::Delim::Round,
+                [second.formula(), moment],
+            ))
+        }
+    });
+    Ok(Value::Line {
+        direction: l.direction,
+        moment: l.moment,
+    })
+}
+
+/// `plane(normal, offset)`: n · x = offset.
+fn plane<T: LangScalar, S: Trace<T>>(
+    c: &Call<'_, T>,
+    trace: &mut S,
+) -> Result<Value<T>, LangError> {
+    let (args, span, labels) = (c.args, c.span, c.labels);
+    let n = want_vector(&args[0], "the normal", span)?;
+    let d = want_scalar(&args[1], "the offset", span)?;
+    let names = names_for(&PLANE, labels, args, trace);
+    let p = Plane::new(n, d).map_err(math(span))?;
+    trace.step(|| {
+        Step::new(
+            names.out.clone(),
+            Operation::Plane,
+            crate::trace::Value::Plane {
+                normal: p.normal.clone(),
+                offset: p.offset.clone(),
+            },
+        )
+        .with_inputs(names.inputs.clone())
+    });
+    Ok(Value::Plane {
+        normal: p.normal,
+        offset: p.offset,
+    })
+}
+
+/// `transform_line(q, l)` (`want_line`) and `transform_plane(q, p)`.
+fn transform_figure<T: LangScalar>(
+    c: &Call<'_, T>,
+    want_line: bool,
+    trace: &mut impl Trace<T>,
+) -> Result<Value<T>, LangError> {
+    let v = moved(c, trace)?;
+    if want_line != matches!(v, Value::Line { .. }) {
+        return Err(LangError::new(
+            ErrorKind::Type,
+            c.span,
+            if want_line {
+                "transform_line moves a line; for a plane use transform_plane"
+            } else {
+                "transform_plane moves a plane; for a line use transform_line"
+            },
+        ));
+    }
+    Ok(v)
+}
+
+/// The line or plane `args[1]` moved by `args[0]`.
+fn moved<T: LangScalar>(c: &Call<'_, T>, trace: &mut impl Trace<T>) -> Result<Value<T>, LangError> {
+    let (args, span, labels) = (c.args, c.span, c.labels);
+    let q = want_motion(&args[0], "the motion", span)?;
+    match &args[1] {
+        Value::Line { direction, moment } => {
+            let l = Line {
+                direction: direction.clone(),
+                moment: moment.clone(),
+            };
+            let names = names_for(&default_names::TRANSFORM_LINE, labels, args, trace);
+            let m = geometry::transform_line_with(&q, &l, &names, trace).map_err(math(span))?;
+            Ok(Value::Line {
+                direction: m.direction,
+                moment: m.moment,
+            })
+        }
+        Value::Plane { normal, offset } => {
+            let p = Plane {
+                normal: normal.clone(),
+                offset: offset.clone(),
+            };
+            let names = names_for(&default_names::TRANSFORM_PLANE, labels, args, trace);
+            let m = geometry::transform_plane_with(&q, &p, &names, trace).map_err(math(span))?;
+            Ok(Value::Plane {
+                normal: m.normal,
+                offset: m.offset,
+            })
+        }
+        other => Err(LangError::new(
+            ErrorKind::Type,
+            span,
+            format!(
+                "the second argument must be a line or a plane, not {}",
+                other.kind_words()
+            ),
+        )
+        .with_expected(
+            "line(point, direction), plucker(direction, moment) or plane(normal, offset)",
+        )),
+    }
+}

@@ -1,0 +1,259 @@
+//! Book chains and claims: which part is the reference, a definition's name, the verdict on
+//! every other part, and the components in which two values differ.
+
+use super::{ClaimResult, Difference, Entry, Evaluator, Verdict, conjugate};
+use crate::language::ast::{ConjugateKind, Expr, ExprKind, Stmt};
+use crate::language::error::{ErrorKind, LangError};
+use crate::language::show::plain_closed;
+use crate::language::span::Span;
+use crate::language::value::{LangScalar, Value};
+use crate::trace::{Operation, Step};
+
+impl<T: LangScalar> Evaluator<'_, T> {
+    /// Records an error met reading or evaluating the book text at `span` as a claim that was
+    /// not checked, so the rest of the file is still checked.
+    pub(super) fn book_error(&mut self, stmt: &Stmt, span: Span, err: &LangError) {
+        let (line, _) = crate::language::span::line_col(self.source, span.start);
+        let mut message = format!("{}: {}", err.kind.title(), err.message);
+        if let Some(x) = &err.expected {
+            message.push_str(&format!("; expected {x}"));
+        }
+        if let Some(h) = &err.suggestion {
+            message.push_str(&format!("; {h}"));
+        }
+        let (err_line, err_col) = crate::language::span::line_col(self.source, err.span.start);
+        message.push_str(&format!(" (at {err_line}:{err_col})"));
+        self.out.claims.push(ClaimResult {
+            line,
+            chain: stmt.span,
+            part: span,
+            reference: span,
+            index: 0,
+            parts: 1,
+            verdict: Verdict::Error(message),
+        });
+    }
+
+    /// A book chain: a definition of its first part when that is a name not yet bound, and a
+    /// claim for every other `=`.
+    pub(super) fn chain(&mut self, stmt: &Stmt, parts: &[Expr]) -> Result<(), LangError> {
+        let defines = match &parts[0].kind {
+            ExprKind::Name(n) if !self.is_bound(n) => Some(n.clone()),
+            _ => None,
+        };
+        let mut values: Vec<Option<Value<T>>> = Vec::with_capacity(parts.len());
+        let mut missing: Vec<Vec<String>> = Vec::with_capacity(parts.len());
+        let mut errors: Vec<Option<LangError>> = vec![None; parts.len()];
+        for (idx, p) in parts.iter().enumerate() {
+            if idx == 0 && defines.is_some() {
+                values.push(None);
+                missing.push(Vec::new());
+                continue;
+            }
+            let unbound = self.unbound(p);
+            if unbound.is_empty() {
+                let label = match (&defines, values.iter().any(Option::is_some)) {
+                    (Some(n), false) => Some(n.label()),
+                    _ => None,
+                };
+                let v = if label.is_some() {
+                    self.top(p, label)
+                } else {
+                    self.eval(p, 0)
+                };
+                match v {
+                    Ok(v) => values.push(Some(v)),
+                    // the time limit stops the run; any other error, a field limit too, is this
+                    // part's, reported in place
+                    Err(e) if e.message.contains("EvalOptions::time_limit") => return Err(e),
+                    Err(e) => {
+                        values.push(None);
+                        errors[idx] = Some(e);
+                    }
+                }
+                missing.push(Vec::new());
+            } else {
+                values.push(None);
+                missing.push(unbound.into_iter().map(|(n, _)| n.to_string()).collect());
+            }
+        }
+        let Some(name) = defines else {
+            self.record_conjugate(&parts[0], values.first().cloned().flatten());
+            let reference = values.iter().position(Option::is_some).unwrap_or(0);
+            return self.compare_parts(stmt, parts, &values, &missing, &errors, reference);
+        };
+        let Some(def) = values.iter().position(Option::is_some) else {
+            // nothing could be evaluated: every part is not checked, the name stays unbound
+            return self.compare_parts(stmt, parts, &values, &missing, &errors, 0);
+        };
+        let v = values[def]
+            .clone()
+            .unwrap_or_else(|| Value::rational(crate::rational(0, 1)));
+        self.env.insert(name.clone(), v.clone());
+        self.out.entries.push(Entry {
+            name: Some(name),
+            value: v,
+            line: stmt.line,
+            span: stmt.span,
+        });
+        self.compare_parts(stmt, parts, &values, &missing, &errors, def)?;
+        // the claims read `name = part`: point them at the name the definition bound
+        let first = parts[0].span;
+        let n = self.out.claims.len();
+        for c in self
+            .out
+            .claims
+            .iter_mut()
+            .rev()
+            .take_while(|c| c.chain == stmt.span)
+            .take(n)
+        {
+            c.reference = first;
+        }
+        Ok(())
+    }
+
+    /// When the chain starts with an accented name read as a conjugate (`\hat{\alpha}_t`),
+    /// records the step that computes it, so a derivation shows the value the claims are
+    /// checked against.
+    fn record_conjugate(&mut self, first: &Expr, value: Option<Value<T>>) {
+        let (ExprKind::Name(n), Some(v)) = (&first.kind, value) else {
+            return;
+        };
+        let Some(accent) = n.accent else {
+            return;
+        };
+        if self.env.contains_key(n) {
+            return;
+        }
+        let kind = self
+            .accents
+            .get(&accent)
+            .copied()
+            .unwrap_or(ConjugateKind::Third);
+        if let (Some(d), Some(tv)) = (self.derivation.as_mut(), v.to_trace()) {
+            let step = Step::new(n.label(), Operation::Conjugate(conjugate(kind)), tv)
+                .with_inputs([n.unaccented().label()]);
+            d.push(step);
+        }
+    }
+
+    /// Records a claim for every part other than `reference` (and a definition's name).
+    pub(super) fn compare_parts(
+        &mut self,
+        stmt: &Stmt,
+        parts: &[Expr],
+        values: &[Option<Value<T>>],
+        missing: &[Vec<String>],
+        errors: &[Option<LangError>],
+        reference: usize,
+    ) -> Result<(), LangError> {
+        let reference_value = values.get(reference).cloned().flatten();
+        let error_text = |e: &LangError| {
+            let (l, c) = crate::language::span::line_col(self.source, e.span.start);
+            let mut m = format!("{}: {} (at {l}:{c})", e.kind.title(), e.message);
+            if let Some(h) = &e.suggestion {
+                m.push_str(&format!("; {h}"));
+            }
+            m
+        };
+        for (idx, part) in parts.iter().enumerate() {
+            if idx == reference {
+                continue;
+            }
+            let verdict = match (&values[idx], &reference_value) {
+                (Some(v), Some(r)) => match claim_differences(r, v) {
+                    Ok(diffs) if diffs.is_empty() => Verdict::Holds,
+                    Ok(diffs) => Verdict::Fails(diffs),
+                    Err((kind, message)) => {
+                        Verdict::Error(error_text(&LangError::new(kind, part.span, message)))
+                    }
+                },
+                (None, _) if errors.get(idx).is_some_and(Option::is_some) => {
+                    Verdict::Error(errors[idx].as_ref().map(error_text).unwrap_or_default())
+                }
+                (None, _) if !missing[idx].is_empty() => Verdict::NotChecked(missing[idx].clone()),
+                (None, _) => continue, // the name a definition defines
+                (Some(_), None) => match errors.get(reference).and_then(Option::as_ref) {
+                    Some(e) => Verdict::Error(error_text(e)),
+                    None => Verdict::NotChecked(missing[reference].clone()),
+                },
+            };
+            let (line, _) = crate::language::span::line_col(self.source, part.span.start);
+            self.out.claims.push(ClaimResult {
+                line,
+                chain: stmt.span,
+                part: part.span,
+                reference: parts[reference].span,
+                index: idx,
+                parts: parts.len(),
+                verdict,
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The components that differ between the reference `r` and the part `v`, in plain syntax.
+fn claim_differences<T: LangScalar>(
+    r: &Value<T>,
+    v: &Value<T>,
+) -> crate::language::value::OpResult<Vec<Difference>> {
+    let diff = |component: String, as_written: String, computed: String| Difference {
+        component,
+        as_written,
+        computed,
+    };
+    match (r, v) {
+        (Value::Approx(_), _) | (_, Value::Approx(_)) => Err((
+            ErrorKind::Type,
+            "an f64 approximation (from sclerp) cannot be checked exactly; compare exact values"
+                .into(),
+        )),
+        // π is transcendental: an angle r·π equals a number only when both are 0
+        (Value::Angle(_), Value::Scalar(..)) | (Value::Scalar(..), Value::Angle(_)) => {
+            let zero = |x: &Value<T>| match x {
+                Value::Angle(a) => num_traits::Zero::is_zero(a),
+                other => other.as_rational().is_some_and(num_traits::Zero::is_zero),
+            };
+            Ok(if zero(r) && zero(v) {
+                Vec::new()
+            } else {
+                vec![diff(
+                    "value".into(),
+                    crate::language::show::value_plain(v),
+                    crate::language::show::value_plain(r),
+                )]
+            })
+        }
+        (Value::Expression { plain: a, .. }, Value::Expression { plain: b, .. }) => Ok(if a == b {
+            Vec::new()
+        } else {
+            vec![diff("value".into(), b.clone(), a.clone())]
+        }),
+        (Value::Record(a), Value::Record(b)) => {
+            if a.len() != b.len() || a.iter().zip(b).any(|((x, _), (y, _))| x != y) {
+                return Err((
+                    ErrorKind::Type,
+                    "cannot compare records with different fields".into(),
+                ));
+            }
+            let mut out = Vec::new();
+            for ((name, x), (_, y)) in a.iter().zip(b) {
+                for d in claim_differences(x, y)? {
+                    out.push(diff(
+                        format!("{name} {}", d.component),
+                        d.as_written,
+                        d.computed,
+                    ));
+                }
+            }
+            Ok(out)
+        }
+        _ => Ok(r
+            .differences(v)?
+            .into_iter()
+            .map(|(component, e, f)| diff(component, plain_closed(&f), plain_closed(&e)))
+            .collect()),
+    }
+}

@@ -2,7 +2,7 @@
 //! `inv`, `real` and `dual`.
 
 use super::args::{math, names_for};
-use super::{Call, Spec, Table, Traced};
+use super::{Call, Out, Spec, Table};
 use crate::algebra::Conjugate;
 use crate::geometry::{self, names as default_names};
 use crate::language::error::{ErrorKind, LangError};
@@ -10,77 +10,53 @@ use crate::language::value::{LangScalar, Value, at};
 use crate::trace::Trace;
 
 impl<T: LangScalar, S: Trace<T>> Table<T, S> {
-    pub(super) const CONJ1: Spec<T, S> = Spec {
-        name: "conj1",
-        aliases: &["conj_quaternion"],
-        signature: "conj1(q)",
-        doc: "the conjugate of the first kind r̄ + εd̄ (quaternion conjugate)",
-        arity: (1, 1),
-        traced: Traced::Yes(|_| &default_names::CONJUGATE.out),
-        run: |c, trace| conjugate(Conjugate::Quaternion, c, trace),
-    };
-    pub(super) const CONJ2: Spec<T, S> = Spec {
-        name: "conj2",
-        aliases: &["conj_dual"],
-        signature: "conj2(q)",
-        doc: "the conjugate of the second kind r − εd (dual-number conjugate)",
-        arity: (1, 1),
-        traced: Traced::Yes(|_| &default_names::CONJUGATE.out),
-        run: |c, trace| conjugate(Conjugate::Dual, c, trace),
-    };
-    pub(super) const CONJ3: Spec<T, S> = Spec {
-        name: "conj3",
-        aliases: &["conj_combined"],
-        signature: "conj3(q)",
-        doc: "the conjugate of the third kind r̄ − εd̄ (both; the one points move by)",
-        arity: (1, 1),
-        traced: Traced::Yes(|_| &default_names::CONJUGATE.out),
-        run: |c, trace| conjugate(Conjugate::Combined, c, trace),
-    };
-    pub(super) const NORM: Spec<T, S> = Spec {
-        name: "norm",
-        aliases: &[],
-        signature: "norm(q)",
-        doc: "q·conj1(q): a dual number for a dual quaternion, a number for a quaternion",
-        arity: (1, 1),
-        traced: Traced::No,
-        run: norm,
-    };
-    pub(super) const INV: Spec<T, S> = Spec {
-        name: "inv",
-        aliases: &["inverse"],
-        signature: "inv(q)",
-        doc: "the inverse of a number, dual number, quaternion or dual quaternion",
-        arity: (1, 1),
-        traced: Traced::Yes(|_| &default_names::INVERSE.out),
-        run: inv,
-    };
-    pub(super) const REAL: Spec<T, S> = Spec {
-        name: "real",
-        aliases: &[],
-        signature: "real(q)",
-        doc: "the real part r of r + εd (of a dual number a + bε: a)",
-        arity: (1, 1),
-        traced: Traced::No,
-        run: |c, _| part(true, c),
-    };
-    pub(super) const DUAL: Spec<T, S> = Spec {
-        name: "dual",
-        aliases: &[],
-        signature: "dual(q)",
-        doc: "the dual part d of r + εd (of a dual number a + bε: b)",
-        arity: (1, 1),
-        traced: Traced::No,
-        run: |c, _| part(false, c),
-    };
+    pub(super) const CONJ1: Spec<T, S> = Spec::new(
+        "conj1(q)",
+        "the conjugate of the first kind r̄ + εd̄ (quaternion conjugate)",
+        |c, trace| conjugate(Conjugate::Quaternion, c, trace),
+    )
+    .aliases(&["conj_quaternion"])
+    .traced(|_| &default_names::CONJUGATE.out);
+    pub(super) const CONJ2: Spec<T, S> = Spec::new(
+        "conj2(q)",
+        "the conjugate of the second kind r − εd (dual-number conjugate)",
+        |c, trace| conjugate(Conjugate::Dual, c, trace),
+    )
+    .aliases(&["conj_dual"])
+    .traced(|_| &default_names::CONJUGATE.out);
+    pub(super) const CONJ3: Spec<T, S> = Spec::new(
+        "conj3(q)",
+        "the conjugate of the third kind r̄ − εd̄ (both; the one points move by)",
+        |c, trace| conjugate(Conjugate::Combined, c, trace),
+    )
+    .aliases(&["conj_combined"])
+    .traced(|_| &default_names::CONJUGATE.out);
+    pub(super) const NORM: Spec<T, S> = Spec::new(
+        "norm(q)",
+        "q·conj1(q): a dual number for a dual quaternion, a number for a quaternion",
+        norm,
+    );
+    pub(super) const INV: Spec<T, S> = Spec::new(
+        "inv(q)",
+        "the inverse of a number, dual number, quaternion or dual quaternion",
+        inv,
+    )
+    .aliases(&["inverse"])
+    .traced(|_| &default_names::INVERSE.out);
+    pub(super) const REAL: Spec<T, S> = Spec::new(
+        "real(q)",
+        "the real part r of r + εd (of a dual number a + bε: a)",
+        |c, _| part(true, c),
+    );
+    pub(super) const DUAL: Spec<T, S> = Spec::new(
+        "dual(q)",
+        "the dual part d of r + εd (of a dual number a + bε: b)",
+        |c, _| part(false, c),
+    );
 }
 
 /// `conj1(q)`, `conj2(q)`, `conj3(q)`.
-fn conjugate<T: LangScalar>(
-    kind: Conjugate,
-    c: &Call<'_, T>,
-    trace: &mut impl Trace<T>,
-) -> Result<Value<T>, LangError> {
+fn conjugate<T: LangScalar>(kind: Conjugate, c: &Call<'_, T>, trace: &mut impl Trace<T>) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     Ok(match &args[0] {
         Value::DualQuaternion(q) => {
@@ -97,7 +73,7 @@ fn conjugate<T: LangScalar>(
     })
 }
 
-fn norm<T: LangScalar, S>(c: &Call<'_, T>, _: &mut S) -> Result<Value<T>, LangError> {
+fn norm<T: LangScalar, S>(c: &Call<'_, T>, _: &mut S) -> Out<T> {
     let a0 = &c.args[0];
     Ok(match a0 {
         Value::DualQuaternion(q) => Value::Dual(q.norm()),
@@ -114,7 +90,7 @@ fn norm<T: LangScalar, S>(c: &Call<'_, T>, _: &mut S) -> Result<Value<T>, LangEr
     })
 }
 
-fn inv<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Result<Value<T>, LangError> {
+fn inv<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     Ok(match &args[0] {
         Value::DualQuaternion(q) => {
@@ -126,7 +102,7 @@ fn inv<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Result<Val
 }
 
 /// `real(q)` (`real`) and `dual(q)`.
-fn part<T: LangScalar>(real: bool, c: &Call<'_, T>) -> Result<Value<T>, LangError> {
+fn part<T: LangScalar>(real: bool, c: &Call<'_, T>) -> Out<T> {
     let a0 = &c.args[0];
     Ok(match a0 {
         Value::DualQuaternion(q) => {

@@ -2,7 +2,7 @@
 //! `transform_plane`.
 
 use super::args::{call_formula, math, names_for, want_motion, want_scalar, want_vector};
-use super::{Call, Spec, Table, Traced};
+use super::{Call, Out, Spec, Table};
 use crate::formula::{Formula, Symbol};
 use crate::geometry::{self, Line, Plane, names as default_names};
 use crate::language::error::{ErrorKind, LangError};
@@ -33,60 +33,41 @@ static PLANE: Names<2> = Names::new(
 );
 
 impl<T: LangScalar, S: Trace<T>> Table<T, S> {
-    pub(super) const LINE: Spec<T, S> = Spec {
-        name: "line",
-        aliases: &[],
-        signature: "line(point, direction)",
-        doc: "the Plücker line through point along direction (direction, then moment = point × \
-              direction)",
-        arity: (2, 2),
-        traced: Traced::Yes(|_| &LINE.out),
-        run: |c, trace| line(c, false, trace),
-    };
-    pub(super) const PLUCKER: Spec<T, S> = Spec {
-        name: "plucker",
-        aliases: &[],
-        signature: "plucker(direction, moment)",
-        doc: "the Plücker line with this direction and moment (moment · direction must be 0)",
-        arity: (2, 2),
-        traced: Traced::Yes(|_| &PLUCKER.out),
-        run: |c, trace| line(c, true, trace),
-    };
-    pub(super) const TRANSFORM_LINE: Spec<T, S> = Spec {
-        name: "transform_line",
-        aliases: &[],
-        signature: "transform_line(q, l)",
-        doc: "the line l moved by q",
-        arity: (2, 2),
-        traced: Traced::Yes(|_| &default_names::TRANSFORM_LINE.out),
-        run: |c, trace| transform_figure(c, true, trace),
-    };
-    pub(super) const PLANE: Spec<T, S> = Spec {
-        name: "plane",
-        aliases: &[],
-        signature: "plane(normal, offset)",
-        doc: "the plane normal · x = offset",
-        arity: (2, 2),
-        traced: Traced::Yes(|_| &PLANE.out),
-        run: plane,
-    };
-    pub(super) const TRANSFORM_PLANE: Spec<T, S> = Spec {
-        name: "transform_plane",
-        aliases: &[],
-        signature: "transform_plane(q, p)",
-        doc: "the plane p moved by q",
-        arity: (2, 2),
-        traced: Traced::Yes(|_| &default_names::TRANSFORM_PLANE.out),
-        run: |c, trace| transform_figure(c, false, trace),
-    };
+    pub(super) const LINE: Spec<T, S> = Spec::new(
+        "line(point, direction)",
+        "the Plücker line through point along direction (direction, then moment = point × \
+         direction)",
+        |c, trace| line(c, false, trace),
+    )
+    .traced(|_| &LINE.out);
+    pub(super) const PLUCKER: Spec<T, S> = Spec::new(
+        "plucker(direction, moment)",
+        "the Plücker line with this direction and moment (moment · direction must be 0)",
+        |c, trace| line(c, true, trace),
+    )
+    .traced(|_| &PLUCKER.out);
+    pub(super) const TRANSFORM_LINE: Spec<T, S> = Spec::new(
+        "transform_line(q, l)",
+        "the line l moved by q",
+        |c, trace| transform_figure(c, true, trace),
+    )
+    .traced(|_| &default_names::TRANSFORM_LINE.out);
+    pub(super) const PLANE: Spec<T, S> = Spec::new(
+        "plane(normal, offset)",
+        "the plane normal · x = offset",
+        plane,
+    )
+    .traced(|_| &PLANE.out);
+    pub(super) const TRANSFORM_PLANE: Spec<T, S> = Spec::new(
+        "transform_plane(q, p)",
+        "the plane p moved by q",
+        |c, trace| transform_figure(c, false, trace),
+    )
+    .traced(|_| &default_names::TRANSFORM_PLANE.out);
 }
 
 /// `line(point, direction)` and `plucker(direction, moment)`.
-fn line<T: LangScalar>(
-    c: &Call<'_, T>,
-    plucker: bool,
-    trace: &mut impl Trace<T>,
-) -> Result<Value<T>, LangError> {
+fn line<T: LangScalar>(c: &Call<'_, T>, plucker: bool, trace: &mut impl Trace<T>) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let (a, b) = if plucker {
         (
@@ -142,10 +123,7 @@ fn line<T: LangScalar>(
 }
 
 /// `plane(normal, offset)`: n · x = offset.
-fn plane<T: LangScalar, S: Trace<T>>(
-    c: &Call<'_, T>,
-    trace: &mut S,
-) -> Result<Value<T>, LangError> {
+fn plane<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let n = want_vector(&args[0], "the normal", span)?;
     let d = want_scalar(&args[1], "the offset", span)?;
@@ -173,7 +151,7 @@ fn transform_figure<T: LangScalar>(
     c: &Call<'_, T>,
     want_line: bool,
     trace: &mut impl Trace<T>,
-) -> Result<Value<T>, LangError> {
+) -> Out<T> {
     let v = moved(c, trace)?;
     if want_line != matches!(v, Value::Line { .. }) {
         return Err(LangError::new(
@@ -190,7 +168,7 @@ fn transform_figure<T: LangScalar>(
 }
 
 /// The line or plane `args[1]` moved by `args[0]`.
-fn moved<T: LangScalar>(c: &Call<'_, T>, trace: &mut impl Trace<T>) -> Result<Value<T>, LangError> {
+fn moved<T: LangScalar>(c: &Call<'_, T>, trace: &mut impl Trace<T>) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let q = want_motion(&args[0], "the motion", span)?;
     match &args[1] {

@@ -33,7 +33,7 @@ pub(crate) use args::Labels;
 
 /// One built-in function: everything the language knows about it.
 pub(crate) struct Spec<T, S> {
-    /// The name a program calls it by.
+    /// The name a program calls it by (the signature's, before the bracket).
     pub(crate) name: &'static str,
     /// Other names for it (`rotate` for `rotation`), listed after every main name.
     pub(crate) aliases: &'static [&'static str],
@@ -42,12 +42,72 @@ pub(crate) struct Spec<T, S> {
     pub(crate) signature: &'static str,
     /// What it gives, in one line.
     pub(crate) doc: &'static str,
-    /// How many arguments it takes: (fewest, most).
+    /// How many arguments it takes: (fewest, most), as the signature writes them.
     pub(crate) arity: (usize, usize),
     /// Whether a derivation shows its own rule.
     pub(crate) traced: Traced,
     /// Runs it on arguments as many as [`arity`](Self::arity) allows.
     pub(crate) run: Run<T, S>,
+}
+
+impl<T, S> Spec<T, S> {
+    /// The untraced builtin written `signature` (its name and arity are read from it), which
+    /// gives `doc` and runs `run`; a signature that does not read is a compile error.
+    pub(super) const fn new(signature: &'static str, doc: &'static str, run: Run<T, S>) -> Self {
+        let (name, arity) = read_signature(signature);
+        Spec {
+            name,
+            aliases: &[],
+            signature,
+            doc,
+            arity,
+            traced: Traced::No,
+            run,
+        }
+    }
+
+    /// The same, also called by `aliases`.
+    pub(super) const fn aliases(mut self, aliases: &'static [&'static str]) -> Self {
+        self.aliases = aliases;
+        self
+    }
+
+    /// The same, traced: `out` is as in [`Traced::Yes`].
+    pub(super) const fn traced(mut self, out: fn(usize) -> &'static Label) -> Self {
+        self.traced = Traced::Yes(out);
+        self
+    }
+}
+
+/// The name of `name(a, b[, c])` and how many arguments it takes, (2, 3): one more than the
+/// commas before the bracket, and as many more as the commas in it.
+const fn read_signature(signature: &'static str) -> (&'static str, (usize, usize)) {
+    let bytes = signature.as_bytes();
+    let mut open = 0;
+    while open < bytes.len() && bytes[open] != b'(' {
+        open += 1;
+    }
+    let (head, _) = bytes.split_at(open);
+    let Ok(name) = std::str::from_utf8(head) else {
+        panic!("a builtin's name is text");
+    };
+    let (mut fewest, mut optional, mut in_brackets) = (1, 0, false);
+    let mut i = open;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'[' => in_brackets = true,
+            b']' => in_brackets = false,
+            b',' if in_brackets => optional += 1,
+            b',' => fewest += 1,
+            _ => {}
+        }
+        i += 1;
+    }
+    assert!(
+        open + 2 < bytes.len() && bytes[bytes.len() - 1] == b')',
+        "a builtin's signature is name(arguments)"
+    );
+    (name, (fewest, fewest + optional))
 }
 
 // by hand: a derive would ask `T: Copy`
@@ -74,7 +134,10 @@ impl<T, S> std::fmt::Debug for Spec<T, S> {
 
 /// How a builtin runs: on a call whose argument count is within the spec's arity, recording
 /// its steps in `S`.
-pub(crate) type Run<T, S> = fn(&Call<'_, T>, &mut S) -> Result<Value<T>, LangError>;
+pub(crate) type Run<T, S> = fn(&Call<'_, T>, &mut S) -> Out<T>;
+
+/// What a builtin gives: its value, or the error at the call.
+pub(crate) type Out<T> = Result<Value<T>, LangError>;
 
 /// Whether a derivation shows a builtin's own rule.
 #[derive(Clone, Copy)]

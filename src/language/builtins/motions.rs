@@ -4,7 +4,7 @@
 use super::args::{
     math, names_for, record_call, want_angle, want_motion, want_scalar, want_vector,
 };
-use super::{Call, Spec, Table, Traced};
+use super::{Call, Out, Spec, Table};
 use crate::formula::Symbol;
 use crate::geometry::{self, Pitch, names as default_names};
 use crate::language::error::{ErrorKind, LangError};
@@ -24,103 +24,75 @@ static FROM_MATRIX: Names<1> = Names::new(
 );
 
 impl<T: LangScalar, S: Trace<T>> Table<T, S> {
-    pub(super) const POINT: Spec<T, S> = Spec {
-        name: "point",
-        aliases: &[],
-        signature: "point(v)",
-        doc: "the point v as the dual quaternion 1 + ε(xi + yj + zk)",
-        arity: (1, 1),
-        traced: Traced::Yes(|_| &default_names::POINT.out),
-        run: point,
-    };
-    pub(super) const COORDS: Spec<T, S> = Spec {
-        name: "coords",
-        aliases: &[],
-        signature: "coords(q)",
-        doc: "the vector (x, y, z) of a point dual quaternion",
-        arity: (1, 1),
-        traced: Traced::Yes(|_| &default_names::READ_BACK.out),
-        run: coords,
-    };
-    pub(super) const ROTATION: Spec<T, S> = Spec {
-        name: "rotation",
-        aliases: &["rotate"],
-        signature: "rotation(axis, angle[, through])",
-        doc: "the rotation by angle about axis (normalised exactly), through the origin or the \
-              point through",
-        arity: (2, 3),
-        traced: Traced::Yes(|n| {
-            if n == 3 {
-                &default_names::ROTATION_ABOUT.out
-            } else {
-                &default_names::ROTATION.out
-            }
-        }),
-        run: rotation,
-    };
-    pub(super) const TRANSLATION: Spec<T, S> = Spec {
-        name: "translation",
-        aliases: &["translate"],
-        signature: "translation(v)",
-        doc: "the translation by v: 1 + ε(v/2)",
-        arity: (1, 1),
-        traced: Traced::Yes(|_| &default_names::TRANSLATION.out),
-        run: translation,
-    };
-    pub(super) const TRANSFORM: Spec<T, S> = Spec {
-        name: "transform",
-        aliases: &[],
-        signature: "transform(q, p)",
-        doc: "the image of the point p (a vector, or a point dual quaternion) under q: q ξ conj3(q)",
-        arity: (2, 2),
-        traced: Traced::Yes(|_| &default_names::TRANSFORM_POINT.out),
-        run: transform,
-    };
-    pub(super) const MATRIX: Spec<T, S> = Spec {
-        name: "matrix",
-        aliases: &[],
-        signature: "matrix(q)",
-        doc: "the 4×4 homogeneous matrix of a unit dual quaternion (acting on column vectors)",
-        arity: (1, 1),
-        traced: Traced::Yes(|_| &default_names::TO_MATRIX.out),
-        run: matrix,
-    };
-    pub(super) const FROM_MATRIX: Spec<T, S> = Spec {
-        name: "from_matrix",
-        aliases: &[],
-        signature: "from_matrix(M)",
-        doc: "the unit dual quaternion of a 4×4 rigid-motion matrix (or the unit quaternion of a \
-              3×3 rotation matrix), checked exactly",
-        arity: (1, 1),
-        traced: Traced::Yes(|_| &FROM_MATRIX.out),
-        run: from_matrix,
-    };
-    pub(super) const SCREW: Spec<T, S> = Spec {
-        name: "screw",
-        aliases: &[],
-        signature: "screw(axis, angle, displacement[, through])",
-        doc: "the screw motion: a rotation by angle about the axis (through the origin or the \
-              point through) and a displacement along it",
-        arity: (3, 4),
-        traced: Traced::Yes(|_| &default_names::SCREW.out),
-        run: screw,
-    };
-    pub(super) const SCREW_PARAMS: Spec<T, S> = Spec {
-        name: "screw_params",
-        aliases: &[],
-        signature: "screw_params(q)",
-        doc: "the Chasles decomposition of a unit dual quaternion: the record {direction, \
-              moment, point, angle, displacement, pitch}",
-        arity: (1, 1),
-        traced: Traced::Yes(|_| &SCREW_PARAMS.out),
-        run: screw_params,
-    };
+    pub(super) const POINT: Spec<T, S> = Spec::new(
+        "point(v)",
+        "the point v as the dual quaternion 1 + ε(xi + yj + zk)",
+        point,
+    )
+    .traced(|_| &default_names::POINT.out);
+    pub(super) const COORDS: Spec<T, S> = Spec::new(
+        "coords(q)",
+        "the vector (x, y, z) of a point dual quaternion",
+        coords,
+    )
+    .traced(|_| &default_names::READ_BACK.out);
+    pub(super) const ROTATION: Spec<T, S> = Spec::new(
+        "rotation(axis, angle[, through])",
+        "the rotation by angle about axis (normalised exactly), through the origin or the \
+         point through",
+        rotation,
+    )
+    .aliases(&["rotate"])
+    .traced(|n| {
+        if n == 3 {
+            &default_names::ROTATION_ABOUT.out
+        } else {
+            &default_names::ROTATION.out
+        }
+    });
+    pub(super) const TRANSLATION: Spec<T, S> = Spec::new(
+        "translation(v)",
+        "the translation by v: 1 + ε(v/2)",
+        translation,
+    )
+    .aliases(&["translate"])
+    .traced(|_| &default_names::TRANSLATION.out);
+    pub(super) const TRANSFORM: Spec<T, S> = Spec::new(
+        "transform(q, p)",
+        "the image of the point p (a vector, or a point dual quaternion) under q: q ξ conj3(q)",
+        transform,
+    )
+    .traced(|_| &default_names::TRANSFORM_POINT.out);
+    pub(super) const MATRIX: Spec<T, S> = Spec::new(
+        "matrix(q)",
+        "the 4×4 homogeneous matrix of a unit dual quaternion (acting on column vectors)",
+        matrix,
+    )
+    .traced(|_| &default_names::TO_MATRIX.out);
+    pub(super) const FROM_MATRIX: Spec<T, S> = Spec::new(
+        "from_matrix(M)",
+        "the unit dual quaternion of a 4×4 rigid-motion matrix (or the unit quaternion of a \
+         3×3 rotation matrix), checked exactly",
+        from_matrix,
+    )
+    .traced(|_| &FROM_MATRIX.out);
+    pub(super) const SCREW: Spec<T, S> = Spec::new(
+        "screw(axis, angle, displacement[, through])",
+        "the screw motion: a rotation by angle about the axis (through the origin or the \
+         point through) and a displacement along it",
+        screw,
+    )
+    .traced(|_| &default_names::SCREW.out);
+    pub(super) const SCREW_PARAMS: Spec<T, S> = Spec::new(
+        "screw_params(q)",
+        "the Chasles decomposition of a unit dual quaternion: the record {direction, \
+         moment, point, angle, displacement, pitch}",
+        screw_params,
+    )
+    .traced(|_| &SCREW_PARAMS.out);
 }
 
-fn point<T: LangScalar, S: Trace<T>>(
-    c: &Call<'_, T>,
-    trace: &mut S,
-) -> Result<Value<T>, LangError> {
+fn point<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let v = want_vector(&args[0], "point's argument", span)?;
     let names = names_for(&default_names::POINT, labels, args, trace);
@@ -129,10 +101,7 @@ fn point<T: LangScalar, S: Trace<T>>(
     )))
 }
 
-fn coords<T: LangScalar, S: Trace<T>>(
-    c: &Call<'_, T>,
-    trace: &mut S,
-) -> Result<Value<T>, LangError> {
+fn coords<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let q = want_motion(&args[0], "coords' argument", span)?;
     if !geometry::is_point(&q) {
@@ -150,10 +119,7 @@ fn coords<T: LangScalar, S: Trace<T>>(
     )))
 }
 
-fn rotation<T: LangScalar, S: Trace<T>>(
-    c: &Call<'_, T>,
-    trace: &mut S,
-) -> Result<Value<T>, LangError> {
+fn rotation<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let axis = want_vector(&args[0], "the rotation axis", span)?;
     let angle = want_angle(&args[1], span)?;
@@ -171,10 +137,7 @@ fn rotation<T: LangScalar, S: Trace<T>>(
     })
 }
 
-fn translation<T: LangScalar, S: Trace<T>>(
-    c: &Call<'_, T>,
-    trace: &mut S,
-) -> Result<Value<T>, LangError> {
+fn translation<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let v = want_vector(&args[0], "the translation", span)?;
     let names = names_for(&default_names::TRANSLATION, labels, args, trace);
@@ -183,10 +146,7 @@ fn translation<T: LangScalar, S: Trace<T>>(
     )))
 }
 
-fn transform<T: LangScalar, S: Trace<T>>(
-    c: &Call<'_, T>,
-    trace: &mut S,
-) -> Result<Value<T>, LangError> {
+fn transform<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let q = want_motion(&args[0], "the motion", span)?;
     Ok(match &args[1] {
@@ -211,10 +171,7 @@ fn transform<T: LangScalar, S: Trace<T>>(
     })
 }
 
-fn matrix<T: LangScalar, S: Trace<T>>(
-    c: &Call<'_, T>,
-    trace: &mut S,
-) -> Result<Value<T>, LangError> {
+fn matrix<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let q = want_motion(&args[0], "matrix's argument", span)?;
     let names = names_for(&default_names::TO_MATRIX, labels, args, trace);
@@ -228,10 +185,7 @@ fn matrix<T: LangScalar, S: Trace<T>>(
 
 /// `from_matrix(M)`: a 4×4 homogeneous matrix to its unit dual quaternion, a 3×3 rotation
 /// matrix to its unit quaternion.
-fn from_matrix<T: LangScalar, S: Trace<T>>(
-    c: &Call<'_, T>,
-    trace: &mut S,
-) -> Result<Value<T>, LangError> {
+fn from_matrix<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let Value::Matrix {
         rows,
@@ -277,10 +231,7 @@ fn from_matrix<T: LangScalar, S: Trace<T>>(
 }
 
 /// `screw(axis, angle, displacement[, through])`.
-fn screw<T: LangScalar, S: Trace<T>>(
-    c: &Call<'_, T>,
-    trace: &mut S,
-) -> Result<Value<T>, LangError> {
+fn screw<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let axis = want_vector(&args[0], "the screw axis", span)?;
     let angle = want_angle(&args[1], span)?;
@@ -305,10 +256,7 @@ fn screw<T: LangScalar, S: Trace<T>>(
 }
 
 /// `screw_params(q)`: the record `{direction, moment, point, angle, displacement, pitch}`.
-fn screw_params<T: LangScalar, S: Trace<T>>(
-    c: &Call<'_, T>,
-    trace: &mut S,
-) -> Result<Value<T>, LangError> {
+fn screw_params<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let q = want_motion(&args[0], "screw_params' argument", span)?;
     let names = names_for(&SCREW_PARAMS, labels, args, trace);

@@ -5,7 +5,7 @@
 use num_traits::{One, Zero};
 
 use super::args::{Labels, math, names_for, want_motion};
-use super::{Call, Spec, Table, Traced};
+use super::{Call, Out, Spec, Table};
 use crate::algebra::DualQuaternion;
 use crate::formula::{Formula, Symbol, ToFormula};
 use crate::geometry::{self, names as default_names};
@@ -30,32 +30,26 @@ static SCLERP: Names<2> = Names::new(
 );
 
 impl<T: LangScalar, S: Trace<T>> Table<T, S> {
-    pub(super) const POW: Spec<T, S> = Spec {
-        name: "pow",
-        aliases: &[],
-        signature: "pow(q, t)",
-        doc: "qᵗ: exact for integer t, and for rational t when q's angle is a rational multiple \
-              of π",
-        arity: (2, 2),
-        // a rational power relabels αⁿ as αᵗ (`pow`)
-        traced: Traced::Yes(|_| &default_names::POW_INT.out),
-        run: pow,
-    };
-    pub(super) const SCLERP: Spec<T, S> = Spec {
-        name: "sclerp",
-        aliases: &[],
-        signature: "sclerp(a, b, t)",
-        doc: "screw-linear interpolation a(a⁻¹b)ᵗ: exact when algebraic, otherwise an f64 \
-              approximation",
-        arity: (3, 3),
-        traced: Traced::Yes(|_| &SCLERP.out),
-        run: sclerp,
-    };
+    // a rational power relabels αⁿ as αᵗ (`pow`)
+    pub(super) const POW: Spec<T, S> = Spec::new(
+        "pow(q, t)",
+        "qᵗ: exact for integer t, and for rational t when q's angle is a rational multiple \
+         of π",
+        pow,
+    )
+    .traced(|_| &default_names::POW_INT.out);
+    pub(super) const SCLERP: Spec<T, S> = Spec::new(
+        "sclerp(a, b, t)",
+        "screw-linear interpolation a(a⁻¹b)ᵗ: exact when algebraic, otherwise an f64 \
+         approximation",
+        sclerp,
+    )
+    .traced(|_| &SCLERP.out);
 }
 
 /// `pow(q, t)`: an integer power exactly, a rational power exactly when the angle is a rational
 /// multiple of π (in `f64`: any real t).
-fn pow<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Result<Value<T>, LangError> {
+fn pow<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     // the caller's limit, as `^` reads it
     let max_exponent = c.limits.max_exponent;
@@ -130,10 +124,7 @@ fn pow<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Result<Val
 /// rational multiple of π and t rational), otherwise the `f64` ScLERP as an approximation (also
 /// when the exact value would pass a field limit). a and b must be unit dual quaternions, for
 /// every t.
-fn sclerp<T: LangScalar, S: Trace<T>>(
-    c: &Call<'_, T>,
-    trace: &mut S,
-) -> Result<Value<T>, LangError> {
+fn sclerp<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let a = want_motion(&args[0], "sclerp's first argument", span)?;
     let b = want_motion(&args[1], "sclerp's second argument", span)?;

@@ -161,10 +161,11 @@ fn an_unknown_function_gets_the_nearest_name_or_alias() {
 
 #[test]
 fn pow_reads_the_callers_exponent_limit_as_caret_does() {
-    let tight = LanguageLimits {
-        max_exponent: 3,
+    let exponents_up_to = |max_exponent| LanguageLimits {
+        max_exponent,
         ..LanguageLimits::default()
     };
+    let (tight, wide) = (exponents_up_to(3), exponents_up_to(2000));
     let limit = "past the limit LanguageLimits::max_exponent = 3";
     for src in [
         "pow(rotation((0, 0, 1), pi/2), 5)",
@@ -175,10 +176,6 @@ fn pow_reads_the_callers_exponent_limit_as_caret_does() {
         assert!(e.message.contains(limit), "{src}: {}", e.message);
     }
     // within the caller's limit, and past the default one when the caller allows it
-    let wide = LanguageLimits {
-        max_exponent: 2000,
-        ..LanguageLimits::default()
-    };
     for (src, limits) in [("pow(i, 3)", &tight), ("pow(i, 1500)", &wide)] {
         let run = print(src, limits).unwrap_or_else(|e| panic!("{src}: {e:?}"));
         assert!(

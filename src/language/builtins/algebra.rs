@@ -2,7 +2,7 @@
 //! `inv`, `real` and `dual`.
 
 use super::args::{math, names_for};
-use super::{Call, Out, Spec, Table};
+use super::{Call, Defaults, Out, Spec, Table};
 use crate::algebra::Conjugate;
 use crate::geometry::{self, names as default_names};
 use crate::language::error::{ErrorKind, LangError};
@@ -16,21 +16,21 @@ impl<T: LangScalar, S: Trace<T>> Table<T, S> {
         |c, trace| conjugate(Conjugate::Quaternion, c, trace),
     )
     .aliases(&["conj_quaternion"])
-    .traced(|_| &default_names::CONJUGATE.out);
+    .traced(|_| Defaults::of(&default_names::CONJUGATE));
     pub(super) const CONJ2: Spec<T, S> = Spec::new(
         "conj2(q)",
         "the conjugate of the second kind r − εd (dual-number conjugate)",
         |c, trace| conjugate(Conjugate::Dual, c, trace),
     )
     .aliases(&["conj_dual"])
-    .traced(|_| &default_names::CONJUGATE.out);
+    .traced(|_| Defaults::of(&default_names::CONJUGATE));
     pub(super) const CONJ3: Spec<T, S> = Spec::new(
         "conj3(q)",
         "the conjugate of the third kind r̄ − εd̄ (both; the one points move by)",
         |c, trace| conjugate(Conjugate::Combined, c, trace),
     )
     .aliases(&["conj_combined"])
-    .traced(|_| &default_names::CONJUGATE.out);
+    .traced(|_| Defaults::of(&default_names::CONJUGATE));
     pub(super) const NORM: Spec<T, S> = Spec::new(
         "norm(q)",
         "q·conj1(q): a dual number for a dual quaternion, a number for a quaternion",
@@ -42,7 +42,7 @@ impl<T: LangScalar, S: Trace<T>> Table<T, S> {
         inv,
     )
     .aliases(&["inverse"])
-    .traced(|_| &default_names::INVERSE.out);
+    .traced(|_| Defaults::of(&default_names::INVERSE));
     pub(super) const REAL: Spec<T, S> = Spec::new(
         "real(q)",
         "the real part r of r + εd (of a dual number a + bε: a)",

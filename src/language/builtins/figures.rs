@@ -2,7 +2,7 @@
 //! `transform_plane`.
 
 use super::args::{call_formula, math, names_for, want_motion, want_scalar, want_vector};
-use super::{Call, Out, Spec, Table};
+use super::{Call, Defaults, Out, Spec, Table};
 use crate::formula::{Formula, Symbol};
 use crate::geometry::{self, Line, Plane, names as default_names};
 use crate::language::error::{ErrorKind, LangError};
@@ -39,31 +39,31 @@ impl<T: LangScalar, S: Trace<T>> Table<T, S> {
          direction)",
         |c, trace| line(c, false, trace),
     )
-    .traced(|_| &LINE.out);
+    .traced(|_| Defaults::of(&LINE));
     pub(super) const PLUCKER: Spec<T, S> = Spec::new(
         "plucker(direction, moment)",
         "the Plücker line with this direction and moment (moment · direction must be 0)",
         |c, trace| line(c, true, trace),
     )
-    .traced(|_| &PLUCKER.out);
+    .traced(|_| Defaults::of(&PLUCKER));
     pub(super) const TRANSFORM_LINE: Spec<T, S> = Spec::new(
         "transform_line(q, l)",
         "the line l moved by q",
         |c, trace| transform_figure(c, true, trace),
     )
-    .traced(|_| &default_names::TRANSFORM_LINE.out);
+    .traced(|_| Defaults::of(&default_names::TRANSFORM_LINE));
     pub(super) const PLANE: Spec<T, S> = Spec::new(
         "plane(normal, offset)",
         "the plane normal · x = offset",
         plane,
     )
-    .traced(|_| &PLANE.out);
+    .traced(|_| Defaults::of(&PLANE));
     pub(super) const TRANSFORM_PLANE: Spec<T, S> = Spec::new(
         "transform_plane(q, p)",
         "the plane p moved by q",
         |c, trace| transform_figure(c, false, trace),
     )
-    .traced(|_| &default_names::TRANSFORM_PLANE.out);
+    .traced(|_| Defaults::of(&default_names::TRANSFORM_PLANE));
 }
 
 /// `line(point, direction)` and `plucker(direction, moment)`.

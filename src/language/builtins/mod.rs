@@ -27,7 +27,7 @@ use super::limits::LanguageLimits;
 use super::span::Span;
 use super::value::{LangScalar, Value};
 use crate::formula::Formula;
-use crate::trace::{Derivation, Label, NoTrace, Trace};
+use crate::trace::{Derivation, Label, Names, NoTrace, Trace};
 
 pub(crate) use args::Labels;
 
@@ -72,9 +72,9 @@ impl<T, S> Spec<T, S> {
         self
     }
 
-    /// The same, traced: `out` is as in [`Traced::Yes`].
-    pub(super) const fn traced(mut self, out: fn(usize) -> &'static Label) -> Self {
-        self.traced = Traced::Yes(out);
+    /// The same, traced: `defaults` is as in [`Traced::Yes`].
+    pub(super) const fn traced(mut self, defaults: fn(usize) -> Defaults) -> Self {
+        self.traced = Traced::Yes(defaults);
         self
     }
 }
@@ -127,8 +127,13 @@ impl<T, S> std::fmt::Debug for Spec<T, S> {
             .field("signature", &self.signature)
             .field("doc", &self.doc)
             .field("arity", &self.arity)
-            .field("traced", &matches!(self.traced, Traced::Yes(_)))
-            .finish_non_exhaustive()
+            .finish_non_exhaustive()?;
+        // the default labels of a call with the fewest arguments
+        if let Traced::Yes(defaults) = self.traced {
+            let d = defaults(self.arity.0);
+            write!(f, ", traced as {:?} from {:?}", d.out, d.inputs)?;
+        }
+        Ok(())
     }
 }
 
@@ -145,10 +150,30 @@ pub(crate) enum Traced {
     /// No: a `let` of a call is one step, the call as written, evaluated (`sqrt`, `dot`).
     No,
     /// Yes: a `let` of a call runs the geometry's traced twin (`rotation_with`, …) under the
-    /// `let`'s name. The function gives, for a call with that many arguments, the label the
-    /// result has when nothing names it (α_r for a rotation, α_t for a translation), the `out`
-    /// of the default `Names` the run passes to the twin.
-    Yes(fn(usize) -> &'static Label),
+    /// `let`'s name. The function gives, for a call with that many arguments, the default labels
+    /// the run passes to the twin: the result's when nothing names it (α_r for a rotation, α_t
+    /// for a translation), and each input's when it is written as an expression.
+    Yes(fn(usize) -> Defaults),
+}
+
+/// The labels a traced builtin's steps have when the program gives none: a view of one of the
+/// geometry's (or the builtin's own) `Names`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Defaults {
+    /// The result's label.
+    pub(crate) out: &'static Label,
+    /// The inputs' labels, in the twin's order.
+    pub(crate) inputs: &'static [Label],
+}
+
+impl Defaults {
+    /// The labels of `names`.
+    pub(crate) fn of<const N: usize>(names: &'static Names<N>) -> Self {
+        Defaults {
+            out: &names.out,
+            inputs: &names.inputs,
+        }
+    }
 }
 
 /// A call of a builtin, its arguments evaluated.
@@ -231,7 +256,7 @@ impl Builtin {
     /// (α_r for a rotation, α_t for a translation, ξ̃ for a moved point).
     pub(crate) fn default_out(self, n: usize) -> Label {
         match specs().get(self.0).map(|s| s.traced) {
-            Some(Traced::Yes(out)) => out(n).clone(),
+            Some(Traced::Yes(defaults)) => defaults(n).out.clone(),
             _ => Label::user("value"),
         }
     }

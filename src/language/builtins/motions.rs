@@ -4,7 +4,7 @@
 use super::args::{
     math, names_for, record_call, want_angle, want_motion, want_scalar, want_vector,
 };
-use super::{Call, Out, Spec, Table};
+use super::{Call, Defaults, Out, Spec, Table};
 use crate::formula::Symbol;
 use crate::geometry::{self, Pitch, names as default_names};
 use crate::language::error::{ErrorKind, LangError};
@@ -29,13 +29,13 @@ impl<T: LangScalar, S: Trace<T>> Table<T, S> {
         "the point v as the dual quaternion 1 + ε(xi + yj + zk)",
         point,
     )
-    .traced(|_| &default_names::POINT.out);
+    .traced(|_| Defaults::of(&default_names::POINT));
     pub(super) const COORDS: Spec<T, S> = Spec::new(
         "coords(q)",
         "the vector (x, y, z) of a point dual quaternion",
         coords,
     )
-    .traced(|_| &default_names::READ_BACK.out);
+    .traced(|_| Defaults::of(&default_names::READ_BACK));
     pub(super) const ROTATION: Spec<T, S> = Spec::new(
         "rotation(axis, angle[, through])",
         "the rotation by angle about axis (normalised exactly), through the origin or the \
@@ -45,9 +45,9 @@ impl<T: LangScalar, S: Trace<T>> Table<T, S> {
     .aliases(&["rotate"])
     .traced(|n| {
         if n == 3 {
-            &default_names::ROTATION_ABOUT.out
+            Defaults::of(&default_names::ROTATION_ABOUT)
         } else {
-            &default_names::ROTATION.out
+            Defaults::of(&default_names::ROTATION)
         }
     });
     pub(super) const TRANSLATION: Spec<T, S> = Spec::new(
@@ -56,40 +56,40 @@ impl<T: LangScalar, S: Trace<T>> Table<T, S> {
         translation,
     )
     .aliases(&["translate"])
-    .traced(|_| &default_names::TRANSLATION.out);
+    .traced(|_| Defaults::of(&default_names::TRANSLATION));
     pub(super) const TRANSFORM: Spec<T, S> = Spec::new(
         "transform(q, p)",
         "the image of the point p (a vector, or a point dual quaternion) under q: q ξ conj3(q)",
         transform,
     )
-    .traced(|_| &default_names::TRANSFORM_POINT.out);
+    .traced(|_| Defaults::of(&default_names::TRANSFORM_POINT));
     pub(super) const MATRIX: Spec<T, S> = Spec::new(
         "matrix(q)",
         "the 4×4 homogeneous matrix of a unit dual quaternion (acting on column vectors)",
         matrix,
     )
-    .traced(|_| &default_names::TO_MATRIX.out);
+    .traced(|_| Defaults::of(&default_names::TO_MATRIX));
     pub(super) const FROM_MATRIX: Spec<T, S> = Spec::new(
         "from_matrix(M)",
         "the unit dual quaternion of a 4×4 rigid-motion matrix (or the unit quaternion of a \
          3×3 rotation matrix), checked exactly",
         from_matrix,
     )
-    .traced(|_| &FROM_MATRIX.out);
+    .traced(|_| Defaults::of(&FROM_MATRIX));
     pub(super) const SCREW: Spec<T, S> = Spec::new(
         "screw(axis, angle, displacement[, through])",
         "the screw motion: a rotation by angle about the axis (through the origin or the \
          point through) and a displacement along it",
         screw,
     )
-    .traced(|_| &default_names::SCREW.out);
+    .traced(|_| Defaults::of(&default_names::SCREW));
     pub(super) const SCREW_PARAMS: Spec<T, S> = Spec::new(
         "screw_params(q)",
         "the Chasles decomposition of a unit dual quaternion: the record {direction, \
          moment, point, angle, displacement, pitch}",
         screw_params,
     )
-    .traced(|_| &SCREW_PARAMS.out);
+    .traced(|_| Defaults::of(&SCREW_PARAMS));
 }
 
 fn point<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {

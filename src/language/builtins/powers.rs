@@ -5,7 +5,7 @@
 use num_traits::{One, Zero};
 
 use super::args::{Labels, math, names_for, want_motion};
-use super::{Call, Out, Spec, Table};
+use super::{Call, Defaults, Out, Spec, Table};
 use crate::algebra::DualQuaternion;
 use crate::formula::{Formula, Symbol, ToFormula};
 use crate::geometry::{self, names as default_names};
@@ -37,14 +37,14 @@ impl<T: LangScalar, S: Trace<T>> Table<T, S> {
          of π",
         pow,
     )
-    .traced(|_| &default_names::POW_INT.out);
+    .traced(|_| Defaults::of(&default_names::POW_INT));
     pub(super) const SCLERP: Spec<T, S> = Spec::new(
         "sclerp(a, b, t)",
         "screw-linear interpolation a(a⁻¹b)ᵗ: exact when algebraic, otherwise an f64 \
          approximation",
         sclerp,
     )
-    .traced(|_| &SCLERP.out);
+    .traced(|_| Defaults::of(&SCLERP));
 }
 
 /// `pow(q, t)`: an integer power exactly, a rational power exactly when the angle is a rational

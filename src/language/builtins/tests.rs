@@ -204,3 +204,89 @@ fn every_builtin_runs_on_any_arguments_without_a_panic() {
         }
     }
 }
+
+/// A call of every traced builtin, its arguments written as expressions.
+const TRACED_CALLS: &[&str] = &[
+    "point((1, 2, 3))",
+    "coords(point((1, 2, 3)))",
+    "rotation((0, 0, 1), pi/2)",
+    "rotation((0, 0, 1), pi/2, (1, 0, 0))",
+    "translation((1, 2, 3))",
+    "transform(rotation((0, 0, 1), pi/2), (1, 0, 0))",
+    "conj1(1 + 2*i + 3*e*j)",
+    "conj2(1 + 2*i + 3*e*j)",
+    "conj3(1 + 2*i + 3*e*j)",
+    "inv(rotation((0, 0, 1), pi/2))",
+    "matrix(rotation((0, 0, 1), pi/2))",
+    "screw((0, 0, 1), pi/2, 2)",
+    "screw_params(screw((0, 0, 1), pi/2, 2))",
+    "line((1, 0, 0), (0, 0, 1))",
+    "plucker((0, 0, 1), (0, -1, 0))",
+    "transform_line(rotation((0, 0, 1), pi/2), line((1, 0, 0), (0, 0, 1)))",
+    "plane((0, 0, 1), 2)",
+    "transform_plane(rotation((0, 0, 1), pi/2), plane((0, 0, 1), 2))",
+    "from_matrix(matrix(rotation((0, 0, 1), pi/2)))",
+    "pow(rotation((0, 0, 1), pi/2), 3)",
+    "sclerp(1, rotation((0, 0, 1), pi/2), 1/2)",
+];
+
+/// How many arguments the outer call in `call` has.
+fn arguments_of(call: &str) -> usize {
+    let (mut depth, mut n) = (0, 1);
+    for ch in call.chars() {
+        match ch {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            ',' if depth == 1 => n += 1,
+            _ => {}
+        }
+    }
+    n
+}
+
+/// The derivation of `src` (a program), traced.
+fn steps(src: &str) -> Vec<crate::trace::Label> {
+    let program = parse_file(src, &LanguageLimits::default()).expect("parse");
+    let options = EvalOptions {
+        trace: true,
+        ..EvalOptions::default()
+    };
+    let run = evaluate::<Real>(src, &program, &options).unwrap_or_else(|e| panic!("{src}: {e:?}"));
+    run.derivation
+        .steps()
+        .iter()
+        .map(|s| s.label.clone())
+        .collect()
+}
+
+#[test]
+fn a_traced_call_uses_the_default_labels_its_spec_names() {
+    let mut called: Vec<&str> = Vec::new();
+    for call in TRACED_CALLS {
+        let name = call.split('(').next().unwrap_or("");
+        let b = find(name).unwrap_or_else(|| panic!("{name}"));
+        let s = specs()[b.0];
+        let super::Traced::Yes(defaults) = s.traced else {
+            panic!("{s:?} is not traced");
+        };
+        let n = arguments_of(call);
+        let d = defaults(n);
+        // each input written as an expression is a step under its default label
+        let labels = steps(&format!("let x = {call}\n"));
+        for input in d.inputs.iter().take(n) {
+            assert!(
+                labels.contains(input),
+                "{call}: no step {input:?} in {labels:?}"
+            );
+        }
+        // a print of the call labels its result with the default
+        let labels = steps(&format!("print {call}\n"));
+        assert_eq!(labels.last(), Some(d.out), "{call}");
+        called.push(name);
+    }
+    for s in specs() {
+        if matches!(s.traced, super::Traced::Yes(_)) {
+            assert!(called.contains(&s.name), "no traced call of {s:?}");
+        }
+    }
+}

@@ -120,12 +120,12 @@ pub enum Error {
         value: String,
         /// The field it lives in, or would have needed.
         field: String,
-        /// The limit that was hit, with its current setting: a field of
-        /// [`Limits`](crate::scalar::Limits) (`"Limits::max_degree = 128"`), which the message
-        /// then says how to raise, or a fixed bound of this version, described and marked as
-        /// such (`"1000 recombination subsets (fixed)"`).
-        limit: String,
-        /// How much was needed (`"degree 256"`, `"2000000 bits"`).
+        /// The limit that was hit, with its setting in force and the amount needed: a field
+        /// of [`Limits`](crate::scalar::Limits) ([`Limit::Degree`],
+        /// [`Limit::CoefficientBits`]), which the message then says how to raise, or a fixed
+        /// bound of this version ([`Limit::is_fixed`]).
+        limit: Limit,
+        /// How much was needed, in words (`"degree 256"`, `"2000000 bits"`).
         needed: String,
     },
     /// A polynomial given to define a number field is not irreducible over ℚ.
@@ -169,14 +169,117 @@ pub enum Error {
     },
 }
 
-/// The `limit` text of [`Error::LimitExceeded`] for the field-degree limit in force.
-pub(crate) fn degree_limit(limit: usize) -> String {
-    format!("Limits::max_degree = {limit}")
+/// Which bound an [`Error::LimitExceeded`] passed: the setting in force and, where it is
+/// known, how much was needed, as numbers (the error's message says it in words).
+///
+/// Its `Display` is the limit as the message names it (`Limits::max_degree = 128`, or a fixed
+/// bound followed by `(fixed)`).
+///
+/// # Examples
+/// ```
+/// use exactdq::scalar::{Limits, Real};
+/// use exactdq::{Error, Limit};
+/// let tight = Limits { max_degree: 2, ..Limits::current() };
+/// let e = Limits::with(tight, || (Real::sqrt_of(2) + Real::sqrt_of(3)).check()).unwrap_err();
+/// let Error::LimitExceeded { limit, .. } = e.root() else { panic!("{e}") };
+/// assert_eq!(*limit, Limit::Degree { needed: Some(4), max: 2 });
+/// assert_eq!(limit.to_string(), "Limits::max_degree = 2");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Limit {
+    /// [`Limits::max_degree`](crate::scalar::Limits::max_degree): a field of degree `needed`
+    /// over ℚ was needed (for a compositum, at most `needed`; `None` when the degree does not
+    /// fit in a `usize`), past the setting `max`.
+    Degree {
+        /// The degree needed, when it fits in a `usize`.
+        needed: Option<usize>,
+        /// The setting in force.
+        max: usize,
+    },
+    /// [`Limits::max_coefficient_bits`](crate::scalar::Limits::max_coefficient_bits): a
+    /// numerator, denominator or working precision of `needed` bits was needed (`None` when
+    /// only "more than `max`" is known), past the setting `max`.
+    CoefficientBits {
+        /// The bits needed, when known.
+        needed: Option<u64>,
+        /// The setting in force.
+        max: u64,
+    },
+    /// A fixed bound of this version: the factorisation of a polynomial over ℚ tries at most
+    /// `max` subsets of its `modular_factors` modular factors when recombining them.
+    RecombinationSubsets {
+        /// How many modular factors there were to recombine.
+        modular_factors: usize,
+        /// The bound.
+        max: u64,
+    },
+    /// A fixed bound of this version: an exact integer power qⁿ needs |n| ≤ `max`
+    /// ([`MAX_EXACT_EXPONENT`](crate::geometry::MAX_EXACT_EXPONENT)).
+    ExactExponent {
+        /// |n|.
+        needed: u64,
+        /// The bound.
+        max: u64,
+    },
 }
 
-/// The `limit` text of [`Error::LimitExceeded`] for the coefficient-size limit in force.
-pub(crate) fn coefficient_limit(limit: u64) -> String {
-    format!("Limits::max_coefficient_bits = {limit}")
+impl Limit {
+    /// Whether this is a fixed bound of this version rather than one of the
+    /// [`Limits`](crate::scalar::Limits), which can be raised.
+    #[must_use]
+    pub fn is_fixed(&self) -> bool {
+        !matches!(self, Limit::Degree { .. } | Limit::CoefficientBits { .. })
+    }
+
+    /// The setting in force, whichever limit this is.
+    #[must_use]
+    pub fn max(&self) -> u64 {
+        match *self {
+            Limit::Degree { max, .. } => max as u64,
+            Limit::CoefficientBits { max, .. }
+            | Limit::RecombinationSubsets { max, .. }
+            | Limit::ExactExponent { max, .. } => max,
+        }
+    }
+
+    /// The bound without the `(fixed)` mark: the part of the message after "the bound of".
+    fn bound(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Limit::Degree { max, .. } => write!(f, "Limits::max_degree = {max}"),
+            Limit::CoefficientBits { max, .. } => {
+                write!(f, "Limits::max_coefficient_bits = {max}")
+            }
+            Limit::RecombinationSubsets { max, .. } => write!(f, "{max} recombination subsets"),
+            Limit::ExactExponent { max, .. } => {
+                write!(f, "|n| ≤ {max} for exact integer powers")
+            }
+        }
+    }
+}
+
+impl fmt::Display for Limit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.bound(f)?;
+        if self.is_fixed() {
+            write!(f, " (fixed)")?;
+        }
+        Ok(())
+    }
+}
+
+/// A limit equals the text its `Display` writes (`Limits::max_degree = 128`).
+impl PartialEq<str> for Limit {
+    fn eq(&self, other: &str) -> bool {
+        self.to_string() == other
+    }
+}
+
+/// A limit equals the text its `Display` writes (`Limits::max_degree = 128`).
+impl PartialEq<&str> for Limit {
+    fn eq(&self, other: &&str) -> bool {
+        self.to_string() == *other
+    }
 }
 
 impl Error {
@@ -289,20 +392,30 @@ impl fmt::Display for Error {
                 field,
                 limit,
                 needed,
-            } => match limit.strip_suffix(" (fixed)") {
-                Some(bound) => write!(
-                    f,
-                    "{value} in {field} needs {needed}, past the bound of {bound}, which is \
-                     fixed in this version (it is not one of the Limits); keep the computation \
-                     smaller"
-                ),
-                None => write!(
-                    f,
-                    "{value} in {field} needs {needed}, past the limit {limit}; raise it with \
-                     Limits::set (or Limits::with for one computation), or keep the \
-                     computation in a smaller field"
-                ),
-            },
+            } => {
+                struct Bound<'a>(&'a Limit);
+                impl fmt::Display for Bound<'_> {
+                    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                        self.0.bound(f)
+                    }
+                }
+                if limit.is_fixed() {
+                    write!(
+                        f,
+                        "{value} in {field} needs {needed}, past the bound of {}, which is \
+                         fixed in this version (it is not one of the Limits); keep the \
+                         computation smaller",
+                        Bound(limit)
+                    )
+                } else {
+                    write!(
+                        f,
+                        "{value} in {field} needs {needed}, past the limit {limit}; raise it \
+                         with Limits::set (or Limits::with for one computation), or keep the \
+                         computation in a smaller field"
+                    )
+                }
+            }
             Error::ReduciblePolynomial { poly, factors } => write!(
                 f,
                 "the polynomial {poly} is not irreducible over ℚ: {poly} = {factors}; give one \

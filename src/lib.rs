@@ -21,7 +21,7 @@ pub mod scalar;
 pub mod trace;
 
 pub use algebra::{Dual, DualQuaternion, Quaternion};
-pub use error::{Error, Result};
+pub use error::{Error, Limit, Result};
 pub use scalar::{
     Field, Limits, Q3, Quadratic, Rational, Real, Ring, Signed, Sqrt, ToF64, Trig, rational,
 };

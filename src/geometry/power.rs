@@ -60,7 +60,10 @@ pub fn pow_int_with<T: Field>(
         return Err(Error::LimitExceeded {
             value: format!("the power {n} of the motion {}", motion_text(q)),
             field: "an exact field".into(),
-            limit: format!("|n| ≤ {MAX_EXACT_EXPONENT} for exact integer powers (fixed)"),
+            limit: crate::error::Limit::ExactExponent {
+                needed: magnitude,
+                max: MAX_EXACT_EXPONENT,
+            },
             needed: format!("|n| = {magnitude}"),
         });
     }

@@ -233,7 +233,10 @@ mod tests {
         let inner = crate::Error::LimitExceeded {
             value: "x".into(),
             field: "ℚ".into(),
-            limit: "Limits::max_degree = 128".into(),
+            limit: crate::error::Limit::Degree {
+                needed: Some(256),
+                max: 128,
+            },
             needed: "degree 256".into(),
         };
         let e = crate::Error::Context {

@@ -528,7 +528,10 @@ impl RealCyclotomic {
             return Err(crate::Error::LimitExceeded {
                 value: format!("2cos(2π/{m})"),
                 field: format!("ℚ(2cos(2π/{m}))"),
-                limit: crate::error::degree_limit(limit),
+                limit: crate::error::Limit::Degree {
+                    needed: usize::try_from(degree).ok(),
+                    max: limit,
+                },
                 needed: format!("degree {degree}"),
             });
         }

@@ -101,7 +101,10 @@ pub fn compositum(
                 g.short_text()
             ),
             field: "ℚ".into(),
-            limit: crate::error::degree_limit(limit),
+            limit: crate::error::Limit::Degree {
+                needed: Some(m * n),
+                max: limit,
+            },
             needed: format!("degree up to {}", m * n),
         });
     }

@@ -90,7 +90,10 @@ fn check_limits(f: &Poly, max_degree: usize, max_bits: u64) -> Result<()> {
         return Err(Error::LimitExceeded {
             value: format!("the factorisation of {}", f.short_text()),
             field: "ℚ[x]".into(),
-            limit: crate::error::degree_limit(max_degree),
+            limit: crate::error::Limit::Degree {
+                needed: Some(n),
+                max: max_degree,
+            },
             needed: format!("degree {n}"),
         });
     }
@@ -105,7 +108,10 @@ fn check_limits(f: &Poly, max_degree: usize, max_bits: u64) -> Result<()> {
         return Err(Error::LimitExceeded {
             value: format!("the factorisation of a polynomial of degree {n}"),
             field: "ℚ[x]".into(),
-            limit: crate::error::coefficient_limit(max_bits),
+            limit: crate::error::Limit::CoefficientBits {
+                needed: Some(bits),
+                max: max_bits,
+            },
             needed: format!("{bits} bits"),
         });
     }
@@ -358,7 +364,10 @@ fn recombine(
                     return Err(Error::LimitExceeded {
                         value: format!("the factorisation of {what}"),
                         field: "ℚ[x]".into(),
-                        limit: format!("{MAX_SUBSETS} recombination subsets (fixed)"),
+                        limit: crate::error::Limit::RecombinationSubsets {
+                            modular_factors: remaining.len(),
+                            max: MAX_SUBSETS,
+                        },
                         needed: format!("subsets of {} modular factors", remaining.len()),
                     });
                 }

@@ -193,7 +193,10 @@ fn norm_factors(n: &Poly, d: usize) -> Result<Vec<Poly>> {
         return Err(Error::LimitExceeded {
             value: format!("the norm used to decide a square root modulo a degree-{d} polynomial"),
             field: format!("a field of degree {d}"),
-            limit: crate::error::coefficient_limit(limit),
+            limit: crate::error::Limit::CoefficientBits {
+                needed: Some(bits),
+                max: limit,
+            },
             needed: format!("{bits} bits"),
         });
     }

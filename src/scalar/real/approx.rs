@@ -176,7 +176,10 @@ impl Enclosures<'_> {
             return Err(Error::LimitExceeded {
                 value: what(),
                 field: self.tower.field_description(),
-                limit: crate::error::coefficient_limit(cap),
+                limit: crate::error::Limit::CoefficientBits {
+                    needed: Some(extra),
+                    max: cap,
+                },
                 needed: format!("{extra} guard bits to enclose it"),
             });
         }
@@ -402,7 +405,10 @@ pub(crate) fn sign_coefficients(tower: &Tower, num: &[BigInt], den: &BigInt) -> 
                 return Err(Error::LimitExceeded {
                     value: text(tower, num, den),
                     field: tower.field_description(),
-                    limit: crate::error::coefficient_limit(cap),
+                    limit: crate::error::Limit::CoefficientBits {
+                        needed: None,
+                        max: cap,
+                    },
                     needed: format!("more than {cap} bits of precision to decide its sign"),
                 });
             }
@@ -480,7 +486,10 @@ pub(crate) fn to_decimal(x: &Real, digits: usize) -> Result<String> {
         return Err(Error::LimitExceeded {
             value: text(tower, num, den),
             field: tower.field_description(),
-            limit: crate::error::coefficient_limit(cap),
+            limit: crate::error::Limit::CoefficientBits {
+                needed: Some(digit_bits),
+                max: cap,
+            },
             needed: format!("{digit_bits} bits to write {digits} decimal digits"),
         });
     }
@@ -510,7 +519,10 @@ pub(crate) fn to_decimal(x: &Real, digits: usize) -> Result<String> {
                 return Err(Error::LimitExceeded {
                     value: text(tower, num, den),
                     field: tower.field_description(),
-                    limit: crate::error::coefficient_limit(cap),
+                    limit: crate::error::Limit::CoefficientBits {
+                        needed: Some(bits.saturating_add(1)),
+                        max: cap,
+                    },
                     needed: format!("more than {bits} bits to round it to {digits} digits"),
                 });
             }

@@ -93,10 +93,13 @@ pub(super) fn minimal_polynomial_of(
     }
     let n = tower.degree();
     let cap = Limits::current().max_coefficient_bits;
-    let too_big = |needed: String| Error::LimitExceeded {
+    let too_big = |bits: u64, needed: String| Error::LimitExceeded {
         value: format!("the minimal polynomial of {}", what()),
         field: tower.field_description(),
-        limit: crate::error::coefficient_limit(cap),
+        limit: crate::error::Limit::CoefficientBits {
+            needed: Some(bits),
+            max: cap,
+        },
         needed,
     };
     let mut powers = Powers::new(tower, num);
@@ -112,7 +115,7 @@ pub(super) fn minimal_polynomial_of(
             continue;
         }
         let Some(rel) =
-            relation_mod(zp, n, &mut powers).map_err(|b| too_big(format!("{b} bits")))?
+            relation_mod(zp, n, &mut powers).map_err(|b| too_big(b, format!("{b} bits")))?
         else {
             continue;
         };
@@ -147,10 +150,11 @@ pub(super) fn minimal_polynomial_of(
             previous = Some(c);
         }
         if modulus.bits() > cap.saturating_add(64) {
-            return Err(too_big(format!(
-                "coefficients of more than {} bits",
-                modulus.bits() / 2
-            )));
+            let bits = modulus.bits() / 2;
+            return Err(too_big(
+                bits.saturating_add(1),
+                format!("coefficients of more than {bits} bits"),
+            ));
         }
     }
     Err(Error::Internal {

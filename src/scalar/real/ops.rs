@@ -85,7 +85,10 @@ pub(super) fn checked(
         return Real::invalid(Error::LimitExceeded {
             value: what.to_string(),
             field: tower.field_description(),
-            limit: crate::error::coefficient_limit(limit),
+            limit: crate::error::Limit::CoefficientBits {
+                needed: Some(bits),
+                max: limit,
+            },
             needed: format!("{bits} bits"),
         });
     }

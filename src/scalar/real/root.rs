@@ -80,7 +80,10 @@ fn real_root(poly: &Poly, index: usize, strict: bool) -> Result<Real> {
         return Err(Error::LimitExceeded {
             value: format!("the root number {index} of {poly}"),
             field: "ℚ(θ)".into(),
-            limit: crate::error::degree_limit(limit),
+            limit: crate::error::Limit::Degree {
+                needed: Some(degree),
+                max: limit,
+            },
             needed: format!("a polynomial of degree {degree}"),
         });
     }

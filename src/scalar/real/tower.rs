@@ -107,15 +107,15 @@ impl Tower {
             .filter(|&n| n <= limit);
         let Some(degree) = degree else {
             let text = super::describe::field_text(bottom.as_ref(), &gens);
+            let needed = u32::try_from(gens.len())
+                .ok()
+                .and_then(|k| 1usize.checked_shl(k))
+                .and_then(|p| p.checked_mul(d));
             return Err(Error::LimitExceeded {
                 value: what.to_string(),
                 field: text,
-                limit: crate::error::degree_limit(limit),
-                needed: match u32::try_from(gens.len())
-                    .ok()
-                    .and_then(|k| 1usize.checked_shl(k))
-                    .and_then(|p| p.checked_mul(d))
-                {
+                limit: crate::error::Limit::Degree { needed, max: limit },
+                needed: match needed {
                     Some(n) => format!("degree {n}"),
                     None => format!("degree {d}·2^{}", gens.len()),
                 },

@@ -379,7 +379,10 @@ fn limit_error(value: String, n: u128, degree: Option<u128>) -> Error {
     Error::LimitExceeded {
         value,
         field: format!("ℚ(ζ_{n})⁺, the real subfield of the {n}-th cyclotomic field"),
-        limit: crate::error::degree_limit(limit),
+        limit: crate::error::Limit::Degree {
+            needed: degree.and_then(|d| usize::try_from(d).ok()),
+            max: limit,
+        },
         needed: match degree {
             Some(d) => format!("degree {d}"),
             None => format!("degree φ({n})/2, beyond 64 bits"),

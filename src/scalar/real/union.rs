@@ -104,7 +104,10 @@ pub(crate) fn union(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<Arc<Union>> {
                     b.field_description()
                 ),
                 field: u.tower.field_description(),
-                limit: crate::error::degree_limit(limit),
+                limit: crate::error::Limit::Degree {
+                    needed: Some(u.tower.degree()),
+                    max: limit,
+                },
                 needed: format!("degree {}", u.tower.degree()),
             });
         }
@@ -309,7 +312,10 @@ fn cyclotomic_bottom(field: &RealCyclotomic, a: &Tower, b: &Tower) -> Result<Bot
                 b.field_description()
             ),
             field: format!("ℚ(2cos(2π/{l}))"),
-            limit: crate::error::degree_limit(limit),
+            limit: crate::error::Limit::Degree {
+                needed: Some(psi.len() - 1),
+                max: limit,
+            },
             needed: format!("degree {}", psi.len() - 1),
         });
     }

@@ -271,14 +271,16 @@ impl fmt::Display for Limit {
 /// A limit equals the text its `Display` writes (`Limits::max_degree = 128`).
 impl PartialEq<str> for Limit {
     fn eq(&self, other: &str) -> bool {
-        self.to_string() == other
-    }
-}
-
-/// A limit equals the text its `Display` writes (`Limits::max_degree = 128`).
-impl PartialEq<&str> for Limit {
-    fn eq(&self, other: &&str) -> bool {
-        self.to_string() == *other
+        /// Consumes the expected text while the limit writes itself, failing at a difference.
+        struct Rest<'a>(&'a str);
+        impl fmt::Write for Rest<'_> {
+            fn write_str(&mut self, s: &str) -> fmt::Result {
+                self.0 = self.0.strip_prefix(s).ok_or(fmt::Error)?;
+                Ok(())
+            }
+        }
+        let mut rest = Rest(other);
+        fmt::write(&mut rest, format_args!("{self}")).is_ok() && rest.0.is_empty()
     }
 }
 

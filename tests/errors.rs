@@ -4,7 +4,7 @@ use exactdq::geometry::{Angle, rotation, rotation_about, rotation_cos_sin_half, 
 use exactdq::scalar::poly::Poly;
 use exactdq::scalar::{Limits, Real};
 use exactdq::{
-    DualQuaternion, Error, Field, Q3, Quadratic, Quaternion, Rational, Sqrt, Trig, rational,
+    DualQuaternion, Error, Field, Limit, Q3, Quadratic, Quaternion, Rational, Sqrt, Trig, rational,
 };
 use num_bigint::BigInt;
 
@@ -316,5 +316,143 @@ fn long_field_names_are_abbreviated() {
         text.contains("… (4 generators, degree 16) and ℚ(√2, √5)(√(10 + 2√5))")
             && text.chars().count() < 600,
         "{text}"
+    );
+}
+
+#[test]
+fn a_limit_error_carries_its_limit_as_data() {
+    let r = |n: i64| Real::from(n);
+    // the rotation by 23° about (1, 2, 3) needs degree 192, past the default 128
+    let e = rotation([r(1), r(2), r(3)], Angle::degrees(23)).unwrap_err();
+    let Error::LimitExceeded { limit, needed, .. } = e.root() else {
+        panic!("{e:?}")
+    };
+    assert_eq!(
+        *limit,
+        Limit::Degree {
+            needed: Some(192),
+            max: 128
+        }
+    );
+    assert_eq!((limit.max(), limit.is_fixed()), (128, false));
+    assert_eq!(needed, "degree 192");
+    // its text is the limit the message names
+    assert_eq!(limit.to_string(), "Limits::max_degree = 128");
+    assert!(
+        e.to_string().contains(&format!("past the limit {limit};")),
+        "{e}"
+    );
+    // the setting in force is the one carried, also under a scoped override
+    let tight = Limits {
+        max_degree: 2,
+        max_coefficient_bits: 100,
+    };
+    let e = Limits::with(tight, || (Real::sqrt_of(2) + Real::sqrt_of(3)).check()).unwrap_err();
+    assert!(
+        matches!(
+            e.root(),
+            Error::LimitExceeded {
+                limit: Limit::Degree {
+                    needed: Some(4),
+                    max: 2
+                },
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    let e = Limits::with(tight, || {
+        let x = Real::from(BigInt::from(3) << 60u32) + Real::sqrt_of(2);
+        (&x * &x).check().unwrap_err()
+    });
+    assert!(
+        matches!(
+            e.root(),
+            Error::LimitExceeded {
+                limit: Limit::CoefficientBits {
+                    needed: Some(124),
+                    max: 100
+                },
+                ..
+            }
+        ),
+        "{e:?}"
+    );
+    // a fixed bound of this version is marked as such
+    let q = rotation([r(0), r(0), r(1)], Angle::pi_fraction(1, 2).unwrap()).unwrap();
+    let e = exactdq::geometry::pow_int(&q, 1 << 20).unwrap_err();
+    let Error::LimitExceeded { limit, .. } = e.root() else {
+        panic!("{e:?}")
+    };
+    assert_eq!(
+        *limit,
+        Limit::ExactExponent {
+            needed: 1 << 20,
+            max: 1 << 16
+        }
+    );
+    assert!(limit.is_fixed());
+    assert_eq!(
+        limit.to_string(),
+        "|n| ≤ 65536 for exact integer powers (fixed)"
+    );
+    assert!(
+        e.to_string()
+            .contains("past the bound of |n| ≤ 65536 for exact integer powers, which is fixed"),
+        "{e}"
+    );
+}
+
+#[test]
+fn errors_chain_their_sources() {
+    let e = Error::ZeroAxis.context("the rotation of the example");
+    let source = std::error::Error::source(&e).expect("the context's error");
+    assert_eq!(source.downcast_ref::<Error>(), Some(&Error::ZeroAxis));
+    assert!(std::error::Error::source(source).is_none());
+    // a context of a context: every level is reached in turn, down to the root
+    let e = Error::ZeroAxis.context("inner").context("outer");
+    let mut levels = Vec::new();
+    let mut at: Option<&dyn std::error::Error> = Some(&e);
+    while let Some(level) = at {
+        levels.push(level.to_string());
+        at = level.source();
+    }
+    assert_eq!(levels.len(), 3, "{levels:?}");
+    assert!(
+        levels[0].starts_with("outer: inner: the rotation axis"),
+        "{levels:?}"
+    );
+    assert_eq!(levels[2], Error::ZeroAxis.to_string());
+}
+
+#[test]
+fn a_language_error_shows_its_caret_itself() {
+    use exactdq::language::{ErrorKind, LangError, LanguageLimits, Span, parse_file};
+    let src = "let a = 1\nlet b = rotatoin((1, 0, 0), pi)\n";
+    let e = parse_file(src, &LanguageLimits::default());
+    // a plain statement's unknown function is found when it runs; the reader's own errors
+    // carry the text they point into
+    assert!(e.is_ok());
+    let src = "let a = 1\nlet b = (1, 2\n";
+    let e = parse_file(src, &LanguageLimits::default()).unwrap_err();
+    assert_eq!((e.text(), e.document()), (Some(src), None));
+    let shown = e.render("in.dq", src);
+    assert!(shown.contains(" --> in.dq:2:"), "{shown}");
+    // Display: the same as render, named when the document is, unnamed otherwise
+    assert_eq!(e.clone().with_document("in.dq").to_string(), shown);
+    let unnamed = e.to_string();
+    assert_eq!(unnamed, shown.replacen(" --> in.dq:", " --> ", 1));
+    // without its text an error is one line, its summary
+    let e = LangError::new(ErrorKind::Name, Span::new(8, 16), "no function `rotatoin`")
+        .with_suggestion("did you mean `rotation`?");
+    assert_eq!(
+        e.to_string(),
+        "unknown name: no function `rotatoin`; did you mean `rotation`?"
+    );
+    assert_eq!(e.to_string(), e.summary());
+    let src = "let b = rotatoin((1, 0, 0), pi)";
+    assert_eq!(
+        e.with_text(src).to_string(),
+        "unknown name: no function `rotatoin`\n --> 1:9\n  |\n1 | let b = rotatoin((1, 0, 0), pi)\n  |         ^^^^^^^^\n  = help: did you mean `rotation`?"
     );
 }

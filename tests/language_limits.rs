@@ -6,7 +6,10 @@ use std::time::Instant;
 
 use crate::language::error;
 use exactdq::Real;
-use exactdq::language::{ErrorKind, EvalOptions, LangError, LanguageLimits, evaluate, parse_file};
+use exactdq::language::{
+    ErrorKind, EvalOptions, LangError, LanguageLimit, LanguageLimits, evaluate, parse_file,
+};
+use exactdq::{Error, Limit};
 
 /// `src`'s error, which must be a limit error, within two seconds.
 fn limit_error(src: &str) -> LangError {
@@ -193,8 +196,108 @@ fn a_time_limit_stops_a_long_evaluation() {
     assert!(start.elapsed() < crate::cli_language::time_bound());
     assert_eq!(e.kind, ErrorKind::Limit, "{e}");
     assert!(e.message.contains("EvalOptions::time_limit"), "{e}");
+    assert_eq!(
+        e.which_limit(),
+        Some(LanguageLimit::Time {
+            max: std::time::Duration::from_micros(1)
+        })
+    );
     // without one, the same program runs to its end
     let short = "let a = cos(2*pi/7)\nlet a = inv(a + 1/3)\n";
     let program = parse_file(short, &LanguageLimits::default()).unwrap();
     assert!(evaluate::<Real>(short, &program, &EvalOptions::default()).is_ok());
+}
+
+#[test]
+fn a_limit_error_says_which_limit_its_setting_and_what_was_needed() {
+    let which = |src: &str| limit_error(src).which_limit();
+    let big = format!("print {}\n", "1 + ".repeat(300_000));
+    assert_eq!(
+        which(&big),
+        Some(LanguageLimit::InputBytes {
+            needed: big.len(),
+            max: 1 << 20
+        })
+    );
+    let digits = format!("print {}\n", "7".repeat(2001));
+    assert_eq!(
+        which(&digits),
+        Some(LanguageLimit::Digits {
+            needed: 2001,
+            max: 2000
+        })
+    );
+    let book = format!("$$ {} $$\n", "7".repeat(2001));
+    assert_eq!(
+        book_limit_error(&book).which_limit(),
+        Some(LanguageLimit::Digits {
+            needed: 2001,
+            max: 2000
+        })
+    );
+    let deep = format!("print {}1{}\n", "-(".repeat(300), ")".repeat(300));
+    assert!(
+        matches!(which(&deep), Some(LanguageLimit::Depth { needed, max: 200 }) if needed > 200),
+        "{:?}",
+        which(&deep)
+    );
+    for (src, needed) in [
+        ("print 2^100000\n", Some(100_000)),
+        ("print 2^-1001\n", Some(1001)),
+        ("print 2^(10^30)\n", None),
+        ("print pow(rotation((0, 0, 1), pi/2), 2000)\n", Some(2000)),
+    ] {
+        assert_eq!(
+            which(src),
+            Some(LanguageLimit::Exponent { needed, max: 1000 }),
+            "{src}"
+        );
+    }
+    let statements = "print 1\n".repeat(10_001);
+    assert_eq!(
+        which(&statements),
+        Some(LanguageLimit::Statements {
+            needed: 10_001,
+            max: 10_000
+        })
+    );
+    // a value past a field limit: the library's typed limit, through the error's context
+    assert_eq!(
+        which("print rotation((1, 2, 3), 23*pi/180)\n"),
+        Some(LanguageLimit::Field(Limit::Degree {
+            needed: Some(192),
+            max: 128
+        }))
+    );
+    assert!(
+        matches!(
+            which("print (10^1000)^1000\n"),
+            Some(LanguageLimit::Field(Limit::CoefficientBits { needed: Some(n), max: 1_048_576 }))
+                if n > 1_048_576
+        ),
+        "{:?}",
+        which("print (10^1000)^1000\n")
+    );
+    // an error that passed no limit has none
+    assert_eq!(error("print 1/0\n").which_limit(), None);
+}
+
+#[test]
+fn a_field_limit_error_keeps_the_library_error_as_its_source() {
+    let e = limit_error("print rotation((1, 2, 3), 23*pi/180)\n");
+    // the language error → the library error with its context → the limit error itself
+    let source = std::error::Error::source(&e).expect("a source");
+    let library = source.downcast_ref::<Error>().expect("an exactdq::Error");
+    assert_eq!(e.message, library.to_string());
+    assert!(matches!(library, Error::Context { .. }), "{library:?}");
+    let inner = std::error::Error::source(library).expect("the context's error");
+    assert_eq!(
+        inner.downcast_ref::<Error>(),
+        Some(library.root()),
+        "{inner}"
+    );
+    assert!(std::error::Error::source(inner).is_none());
+    // a limit of the language's own has no library error behind it
+    let e = limit_error("print 2^100000\n");
+    assert!(std::error::Error::source(&e).is_none());
 }

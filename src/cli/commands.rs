@@ -75,19 +75,17 @@ fn with_cli_advice(e: LangError) -> LangError {
     if e.suggestion.is_some() {
         return e;
     }
-    if e.message.contains("Limits::max_degree") {
-        let current = crate::Limits::current().max_degree;
-        return e.with_suggestion(format!(
-            "raise the limit from the command line with --max-degree N (now {current})"
-        ));
-    }
-    if e.message.contains("Limits::max_coefficient_bits") {
-        let current = crate::Limits::current().max_coefficient_bits;
-        return e.with_suggestion(format!(
-            "raise the limit from the command line with --max-bits N (now {current})"
-        ));
-    }
-    e
+    use crate::{Limit, language::LanguageLimit};
+    let advice = match e.which_limit() {
+        Some(LanguageLimit::Field(Limit::Degree { max, .. })) => {
+            format!("raise the limit from the command line with --max-degree N (now {max})")
+        }
+        Some(LanguageLimit::Field(Limit::CoefficientBits { max, .. })) => {
+            format!("raise the limit from the command line with --max-bits N (now {max})")
+        }
+        _ => return e,
+    };
+    e.with_suggestion(advice)
 }
 
 /// Runs a language command.

@@ -1,9 +1,14 @@
 //! Errors of the language: what was wrong, where (a [`Span`]), what was expected and, where
 //! possible, a suggestion; rendered with the source line and a caret under the span.
+//!
+//! An error carries the text its span points into (and the name of its document) once the
+//! reader or the evaluator that made it has handed it back, so that it can show itself.
 
 use std::fmt;
+use std::sync::Arc;
 
-use super::span::{Span, snippet};
+use super::limits::LanguageLimit;
+use super::span::{Span, snippet, snippet_unnamed};
 
 /// What kind of input error a [`LangError`] is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -38,6 +43,16 @@ impl ErrorKind {
 
 /// An input error with its place in the source.
 ///
+/// Like a regular expression's syntax error, it owns the text it points into
+/// ([`text`](Self::text), set by [`parse_file`](super::parse_file) and
+/// [`parse_expression`](super::parse_expression), or with [`with_text`](Self::with_text))
+/// and, where known, the name of its document ([`document`](Self::document),
+/// [`with_document`](Self::with_document)); its `Display` then is [`render`](Self::render)'s,
+/// with the line and the caret. Without the text it is [`summary`](Self::summary), one line.
+/// A math or limit error keeps the library [`Error`](crate::Error) behind it as its
+/// [`source`](std::error::Error::source); [`which_limit`](Self::which_limit) says which limit
+/// a limit error passed.
+///
 /// # Examples
 /// ```
 /// use exactdq::language::{ErrorKind, LangError, Span};
@@ -48,6 +63,8 @@ impl ErrorKind {
 /// assert!(shown.starts_with("unknown name: no function `rotatoin`\n --> in.dq:1:9"));
 /// assert!(shown.contains("        ^^^^^^^^\n"));
 /// assert!(shown.ends_with("= help: did you mean `rotation`?"));
+/// // with its text and name, the error shows itself alike
+/// assert_eq!(e.clone().with_text(src).with_document("in.dq").to_string(), shown);
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct LangError {
@@ -63,6 +80,22 @@ pub struct LangError {
     pub suggestion: Option<String>,
     /// The library error behind a [`ErrorKind::Math`] or [`ErrorKind::Limit`] error.
     pub source: Option<Box<crate::Error>>,
+    /// The language limit a [`ErrorKind::Limit`] error of the language's own passed (a field
+    /// limit is the [`source`](Self::source)'s; [`which_limit`](Self::which_limit) gives
+    /// either).
+    pub limit: Option<Box<LanguageLimit>>,
+    /// The text the span points into and its document's name, when the error has them (shared
+    /// by the errors of one text).
+    pub origin: Option<Arc<Origin>>,
+}
+
+/// The text a [`LangError`]'s span points into, and the name of its document when known.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Origin {
+    /// The document's name (`paper.tex`, `-`), when known.
+    pub document: Option<String>,
+    /// The whole text, when known.
+    pub text: Option<Arc<str>>,
 }
 
 impl LangError {
@@ -76,6 +109,8 @@ impl LangError {
             expected: None,
             suggestion: None,
             source: None,
+            limit: None,
+            origin: None,
         }
     }
 
@@ -107,6 +142,78 @@ impl LangError {
         self
     }
 
+    /// The same error, saying which language limit it passed.
+    #[must_use]
+    pub fn with_limit(mut self, limit: LanguageLimit) -> Self {
+        self.limit = Some(Box::new(limit));
+        self
+    }
+
+    /// The same error, owning the text its span points into (keeping its document's name).
+    #[must_use]
+    pub fn with_text(mut self, text: impl Into<Arc<str>>) -> Self {
+        let document = self.origin.take().and_then(|o| o.document.clone());
+        self.origin = Some(Arc::new(Origin {
+            document,
+            text: Some(text.into()),
+        }));
+        self
+    }
+
+    /// The same error, naming the document its text is (keeping its text).
+    #[must_use]
+    pub fn with_document(mut self, name: impl Into<String>) -> Self {
+        let text = self.origin.take().and_then(|o| o.text.clone());
+        self.origin = Some(Arc::new(Origin {
+            document: Some(name.into()),
+            text,
+        }));
+        self
+    }
+
+    /// The text the span points into, when the error has it.
+    #[must_use]
+    pub fn text(&self) -> Option<&str> {
+        self.origin.as_deref().and_then(|o| o.text.as_deref())
+    }
+
+    /// The name of the document the error is in, when known.
+    #[must_use]
+    pub fn document(&self) -> Option<&str> {
+        self.origin.as_deref().and_then(|o| o.document.as_deref())
+    }
+
+    /// Which limit this error passed, with its setting and what was needed: the language's
+    /// own, or the field limit of the library error behind it (looking through its context).
+    /// `None` for an error that passed no limit, and for the fixed bounds on angles (a
+    /// numerator or denominator past 64 bits).
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::language::{evaluate, parse_file, EvalOptions, LanguageLimit, LanguageLimits};
+    /// use exactdq::{Limit, Limits, Real};
+    /// let src = "print sqrt(2) + sqrt(3)";
+    /// let program = parse_file(src, &LanguageLimits::default())?;
+    /// let tight = Limits { max_degree: 2, ..Limits::current() };
+    /// let e = Limits::with(tight, || evaluate::<Real>(src, &program, &EvalOptions::default()))
+    ///     .unwrap_err();
+    /// assert_eq!(
+    ///     e.which_limit(),
+    ///     Some(LanguageLimit::Field(Limit::Degree { needed: Some(4), max: 2 }))
+    /// );
+    /// # Ok::<(), exactdq::language::LangError>(())
+    /// ```
+    #[must_use]
+    pub fn which_limit(&self) -> Option<LanguageLimit> {
+        if let Some(limit) = self.limit.as_deref() {
+            return Some(*limit);
+        }
+        match self.source.as_deref().map(crate::Error::root) {
+            Some(crate::Error::LimitExceeded { limit, .. }) => Some(LanguageLimit::Field(*limit)),
+            _ => None,
+        }
+    }
+
     /// The same error, with a suggestion.
     #[must_use]
     pub fn with_suggestion(mut self, suggestion: impl Into<String>) -> Self {
@@ -118,8 +225,29 @@ impl LangError {
     /// what was expected and the suggestion.
     #[must_use]
     pub fn render(&self, file: &str, source: &str) -> String {
+        self.render_in(Some(file), source)
+    }
+
+    /// The error on one line, without its place: `kind: message (expected …); suggestion`.
+    #[must_use]
+    pub fn summary(&self) -> String {
+        let mut out = format!("{}: {}", self.kind.title(), self.message);
+        if let Some(e) = &self.expected {
+            out.push_str(&format!(" (expected {e})"));
+        }
+        if let Some(s) = &self.suggestion {
+            out.push_str(&format!("; {s}"));
+        }
+        out
+    }
+
+    /// [`render`](Self::render), naming the document `file` when there is one.
+    fn render_in(&self, file: Option<&str>, source: &str) -> String {
         let mut out = format!("{}: {}\n", self.kind.title(), self.message);
-        out.push_str(&snippet(file, source, self.span));
+        out.push_str(&match file {
+            Some(file) => snippet(file, source, self.span),
+            None => snippet_unnamed(source, self.span),
+        });
         // the notes' `=` stands under the gutter's `|`, however wide the line number
         let (line, _) = super::span::line_col(source, self.span.start);
         let pad = " ".repeat(line.to_string().len() + 1);
@@ -142,19 +270,24 @@ fn is_limit(e: &crate::Error) -> bool {
 }
 
 impl fmt::Display for LangError {
+    /// With its [`text`](LangError::text), the error as [`LangError::render`] shows it;
+    /// without, on one line: `kind: message (expected …); suggestion`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.kind.title(), self.message)?;
-        if let Some(e) = &self.expected {
-            write!(f, " (expected {e})")?;
+        match self.text() {
+            Some(text) => f.write_str(&self.render_in(self.document(), text)),
+            None => f.write_str(&self.summary()),
         }
-        if let Some(s) = &self.suggestion {
-            write!(f, "; {s}")?;
-        }
-        Ok(())
     }
 }
 
-impl std::error::Error for LangError {}
+impl std::error::Error for LangError {
+    /// The library error behind a math or limit error.
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        self.source
+            .as_deref()
+            .map(|e| e as &(dyn std::error::Error + 'static))
+    }
+}
 
 /// The closest of `candidates` to `word` (by edit distance, transpositions counting one),
 /// when it is close enough to be a likely typo: `rotatoin` → `rotation`.

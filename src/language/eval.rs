@@ -491,9 +491,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 (Some(v), Some(r)) => match claim_differences(r, v) {
                     Ok(diffs) if diffs.is_empty() => Verdict::Holds,
                     Ok(diffs) => Verdict::Fails(diffs),
-                    Err((kind, message)) => {
-                        Verdict::Error(error_text(&LangError::new(kind, part.span, message)))
-                    }
+                    Err(e) => Verdict::Error(error_text(&e.at(part.span))),
                 },
                 (None, _) if errors.get(idx).is_some_and(Option::is_some) => {
                     Verdict::Error(errors[idx].as_ref().map(error_text).unwrap_or_default())
@@ -683,10 +681,9 @@ fn claim_differences<T: LangScalar>(
         computed,
     };
     match (r, v) {
-        (Value::Approx(_), _) | (_, Value::Approx(_)) => Err((
+        (Value::Approx(_), _) | (_, Value::Approx(_)) => Err(super::value::OpError::new(
             ErrorKind::Type,
-            "an f64 approximation (from sclerp) cannot be checked exactly; compare exact values"
-                .into(),
+            "an f64 approximation (from sclerp) cannot be checked exactly; compare exact values",
         )),
         // π is transcendental: an angle r·π equals a number only when both are 0
         (Value::Angle(_), Value::Scalar(..)) | (Value::Scalar(..), Value::Angle(_)) => {
@@ -711,9 +708,9 @@ fn claim_differences<T: LangScalar>(
         }),
         (Value::Record(a), Value::Record(b)) => {
             if a.len() != b.len() || a.iter().zip(b).any(|((x, _), (y, _))| x != y) {
-                return Err((
+                return Err(super::value::OpError::new(
                     ErrorKind::Type,
-                    "cannot compare records with different fields".into(),
+                    "cannot compare records with different fields",
                 ));
             }
             let mut out = Vec::new();

@@ -20,6 +20,68 @@ pub struct LanguageLimits {
     pub max_statements: usize,
 }
 
+/// Which limit an [`ErrorKind::Limit`] error passed, its setting and what was needed: one of
+/// the [`LanguageLimits`], the evaluation's time limit, or a field limit
+/// ([`Limit`](crate::Limit)) a value passed. [`LangError::which_limit`] gives it.
+///
+/// # Examples
+/// ```
+/// use exactdq::language::{parse_expression, LanguageLimit, LanguageLimits};
+/// let limits = LanguageLimits { max_digits: 3, ..LanguageLimits::default() };
+/// let e = parse_expression("12345", &limits).unwrap_err();
+/// assert_eq!(e.which_limit(), Some(LanguageLimit::Digits { needed: 5, max: 3 }));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum LanguageLimit {
+    /// [`LanguageLimits::max_input_bytes`]: the input has `needed` bytes.
+    InputBytes {
+        /// The input's length in bytes.
+        needed: usize,
+        /// The setting in force.
+        max: usize,
+    },
+    /// [`LanguageLimits::max_depth`]: brackets, calls and powers nest `needed` deep.
+    Depth {
+        /// How deep the input nests.
+        needed: usize,
+        /// The setting in force.
+        max: usize,
+    },
+    /// [`LanguageLimits::max_digits`]: a number literal has `needed` digits.
+    Digits {
+        /// The literal's digits.
+        needed: usize,
+        /// The setting in force.
+        max: usize,
+    },
+    /// [`LanguageLimits::max_exponent`]: an integer exponent of absolute value `needed`
+    /// (`None` when it does not fit in 64 bits).
+    Exponent {
+        /// The exponent's absolute value, when it fits in a `u64`.
+        needed: Option<u64>,
+        /// The setting in force.
+        max: u32,
+    },
+    /// [`LanguageLimits::max_statements`]: the file has at least `needed` statements (the
+    /// reader stops at the first past the limit).
+    Statements {
+        /// The statements read, the first one past the limit included.
+        needed: usize,
+        /// The setting in force.
+        max: usize,
+    },
+    /// [`EvalOptions::time_limit`](super::EvalOptions::time_limit): the evaluation took
+    /// longer than `max`.
+    Time {
+        /// The setting in force.
+        max: std::time::Duration,
+    },
+    /// A value passed a field limit ([`Limits`](crate::Limits)) or a fixed bound of the
+    /// library: the [`Limit`](crate::Limit) of the error behind this one.
+    Field(crate::Limit),
+}
+
 impl Default for LanguageLimits {
     fn default() -> Self {
         LanguageLimits {
@@ -48,6 +110,10 @@ impl LanguageLimits {
                     self.max_input_bytes
                 ),
             )
+            .with_limit(LanguageLimit::InputBytes {
+                needed: source.len(),
+                max: self.max_input_bytes,
+            })
             .with_suggestion("split the input into smaller files"));
         }
         Ok(())
@@ -68,6 +134,10 @@ impl LanguageLimits {
                     self.max_depth
                 ),
             )
+            .with_limit(LanguageLimit::Depth {
+                needed: depth,
+                max: self.max_depth,
+            })
             .with_suggestion("bind inner parts to names with `let` and use the names"));
         }
         Ok(())

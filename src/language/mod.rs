@@ -26,9 +26,9 @@ mod value;
 
 pub use ast::{ConjugateKind, Constant, Expr, ExprKind, MulOp, Program, Stmt, StmtKind};
 pub use builtins::Builtin;
-pub use error::{ErrorKind, LangError, suggest};
+pub use error::{ErrorKind, LangError, Origin, suggest};
 pub use eval::{ClaimResult, Difference, Entry, EvalOptions, Evaluation, Verdict, evaluate};
-pub use limits::LanguageLimits;
+pub use limits::{LanguageLimit, LanguageLimits};
 pub use names::{Name, greek};
 pub use report::{
     F64Check, Format, claims_text, run_json, steps_text, to_json, values_latex, values_text,
@@ -50,6 +50,8 @@ pub fn function_names() -> Vec<&'static str> {
 /// # Errors
 /// A [`LangError`] with the span of the first problem.
 pub fn parse_expression(source: &str, limits: &LanguageLimits) -> Result<Expr, LangError> {
-    limits.check_input(source)?;
-    plain::parse_expression(source, Span::new(0, source.len()), limits)
+    limits
+        .check_input(source)
+        .and_then(|()| plain::parse_expression(source, Span::new(0, source.len()), limits))
+        .map_err(|e| e.with_text(source))
 }

@@ -433,6 +433,10 @@ pub(super) fn pow<T: LangScalar>(
                     span,
                     format!("the exponent {t} is past the limit LanguageLimits::max_exponent = {max_exponent}"),
                 )
+                .with_limit(super::LanguageLimit::Exponent {
+                    needed: num_traits::ToPrimitive::to_u64(t.to_integer().magnitude()),
+                    max: max_exponent,
+                })
             })?;
         let names = names_int(trace);
         return Ok(Value::DualQuaternion(

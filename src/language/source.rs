@@ -43,6 +43,11 @@ use super::{latex, plain};
 /// The first [`LangError`]: a delimiter not closed, a statement the plain reader or the
 /// LaTeX reader rejects, or a limit passed.
 pub fn parse_file(source: &str, limits: &LanguageLimits) -> Result<Program, LangError> {
+    read_file(source, limits).map_err(|e| e.with_text(source))
+}
+
+/// [`parse_file`], its error without the text.
+fn read_file(source: &str, limits: &LanguageLimits) -> Result<Program, LangError> {
     limits.check_input(source)?;
     let mut stmts = Vec::new();
     for seg in segments(source)? {
@@ -69,6 +74,10 @@ pub fn parse_file(source: &str, limits: &LanguageLimits) -> Result<Program, Lang
                     limits.max_statements
                 ),
             )
+            .with_limit(super::LanguageLimit::Statements {
+                needed: stmts.len(),
+                max: limits.max_statements,
+            })
             .with_suggestion("split the file"));
         }
     }

@@ -74,6 +74,16 @@ pub fn line_of(source: &str, at: usize) -> (usize, &str, usize) {
 /// cut around the span so the caret stays on screen.
 #[must_use]
 pub fn snippet(file: &str, source: &str, span: Span) -> String {
+    snippet_at(&format!("{file}:"), source, span)
+}
+
+/// [`snippet`] for a text with no document name: the location is `--> 3:9`.
+pub(crate) fn snippet_unnamed(source: &str, span: Span) -> String {
+    snippet_at("", source, span)
+}
+
+/// [`snippet`] with `place` (`paper.tex:`, or nothing) before the line and column.
+fn snippet_at(place: &str, source: &str, span: Span) -> String {
     let (number, text, line_start) = line_of(source, span.start);
     let (_, col) = line_col(source, span.start);
     let start_in_line =
@@ -113,7 +123,7 @@ pub fn snippet(file: &str, source: &str, span: Span) -> String {
     let (width, more) = if width > 80 { (80, "…") } else { (width, "") };
     let gutter = number.to_string().len();
     let mut out = String::new();
-    let _ = writeln!(out, "{:gutter$}--> {file}:{number}:{col}", "");
+    let _ = writeln!(out, "{:gutter$}--> {place}{number}:{col}", "");
     let _ = writeln!(out, "{:gutter$} |", "");
     let _ = writeln!(out, "{number} | {prefix}{shown}{suffix}");
     let _ = write!(out, "{:gutter$} | {lead}{}{more}", "", "^".repeat(width));

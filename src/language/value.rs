@@ -72,10 +72,37 @@ pub enum Value<T> {
 }
 
 /// What went wrong in an operation, before the evaluator puts it at a span.
-pub(crate) type OpResult<T> = Result<T, (ErrorKind, String)>;
+pub(crate) type OpResult<T> = Result<T, OpError>;
+
+/// An operation's error before it is put at a place: its kind, its message, and the library
+/// error behind a math or limit error.
+#[derive(Debug)]
+pub(crate) struct OpError {
+    kind: ErrorKind,
+    message: String,
+    source: Option<Box<crate::Error>>,
+}
+
+impl OpError {
+    /// An error of `kind` saying `message`.
+    pub(crate) fn new(kind: ErrorKind, message: impl Into<String>) -> Self {
+        OpError {
+            kind,
+            message: message.into(),
+            source: None,
+        }
+    }
+
+    /// The error at `span`.
+    pub(crate) fn at(self, span: Span) -> LangError {
+        let mut e = LangError::new(self.kind, span, self.message);
+        e.source = self.source;
+        e
+    }
+}
 
 fn type_err<T>(message: impl Into<String>) -> OpResult<T> {
-    Err((ErrorKind::Type, message.into()))
+    Err(OpError::new(ErrorKind::Type, message))
 }
 
 fn math<T>(e: crate::Error) -> OpResult<T> {
@@ -84,12 +111,16 @@ fn math<T>(e: crate::Error) -> OpResult<T> {
     } else {
         ErrorKind::Math
     };
-    Err((kind, e.to_string()))
+    Err(OpError {
+        kind,
+        message: e.to_string(),
+        source: Some(Box::new(e)),
+    })
 }
 
 /// Puts an operation's error at `span`.
 pub(crate) fn at<T>(span: Span, r: OpResult<T>) -> Result<T, LangError> {
-    r.map_err(|(kind, message)| LangError::new(kind, span, message))
+    r.map_err(|e| e.at(span))
 }
 
 /// The scalar capabilities the evaluator needs: exact ([`Real`](crate::Real),
@@ -865,7 +896,7 @@ fn zip3<T: Clone>(a: &[T; 3], b: &[T; 3], f: impl Fn(&T, &T) -> T) -> [T; 3] {
 pub(crate) fn angle_parts(r: &Rational) -> OpResult<(i64, i64)> {
     match (r.numer().to_i64(), r.denom().to_i64()) {
         (Some(p), Some(q)) => Ok((p, q)),
-        _ => Err((
+        _ => Err(OpError::new(
             ErrorKind::Limit,
             format!(
                 "the angle {r}·π has a numerator or denominator past 64 bits; exact angles are \

@@ -254,6 +254,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     limit.as_secs_f64()
                 ),
             )
+            .with_limit(crate::language::LanguageLimit::Time { max: limit })
             .with_suggestion(
                 "keep the computation in smaller fields (fewer square roots, angles with \
                  smaller denominators) or split it into several files",
@@ -286,7 +287,11 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 ErrorKind::Limit,
                 span,
                 format!("the exponent {r} is past the limit LanguageLimits::max_exponent = {max}"),
-            )),
+            )
+            .with_limit(crate::language::LanguageLimit::Exponent {
+                needed: r.to_integer().magnitude().to_u64(),
+                max: self.limits.max_exponent,
+            })),
         }
     }
 }

@@ -347,15 +347,21 @@ impl Parser<'_> {
         }
         let span = start.to(self.last_span());
         if digits.len() > self.limits.max_digits {
-            return fail(LangError::new(
-                ErrorKind::Limit,
-                span,
-                format!(
-                    "the number has {} digits, past the limit LanguageLimits::max_digits = {}",
-                    digits.len(),
-                    self.limits.max_digits
-                ),
-            ));
+            return fail(
+                LangError::new(
+                    ErrorKind::Limit,
+                    span,
+                    format!(
+                        "the number has {} digits, past the limit LanguageLimits::max_digits = {}",
+                        digits.len(),
+                        self.limits.max_digits
+                    ),
+                )
+                .with_limit(crate::language::LanguageLimit::Digits {
+                    needed: digits.len(),
+                    max: self.limits.max_digits,
+                }),
+            );
         }
         let n = BigInt::parse_bytes(digits.as_bytes(), 10).unwrap_or_default();
         let d = Pow::pow(BigInt::from(10u8), frac);

@@ -392,6 +392,10 @@ impl<'a> Lexer<'a> {
                     self.limits.max_digits
                 ),
             )
+            .with_limit(crate::language::LanguageLimit::Digits {
+                needed: digits,
+                max: self.limits.max_digits,
+            })
             .with_suggestion("write it as a product or power of smaller numbers"));
         }
         if let Some(len) = self.unit_at(self.pos) {

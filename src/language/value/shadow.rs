@@ -59,7 +59,7 @@ pub(super) fn shadow_add(a: &Rational, b: &Rational) -> Option<Rational> {
 /// The angle `r·π`, or a limit error when `r` did not fit.
 pub(super) fn angle<T>(r: Option<Rational>) -> OpResult<Value<T>> {
     r.map(Value::Angle).ok_or_else(|| {
-        (
+        super::OpError::new(
             ErrorKind::Limit,
             format!(
                 "an angle's multiple of π needs more than {SHADOW_BITS} bits; exact angles are \

@@ -16,6 +16,10 @@ use num_integer::Integer;
 use num_traits::{One, Zero};
 use std::sync::Arc;
 
+mod fused;
+
+pub(super) use fused::{dual_quaternion_product_quadratic, sum_of_products_quadratic};
+
 /// Both operands in one tower: `(tower, num_a, den_a, num_b, den_b)` (borrowed when possible).
 pub(super) enum Aligned<'a> {
     Same(
@@ -154,149 +158,6 @@ fn mul_den(da: &BigInt, db: &BigInt) -> BigInt {
         da.clone()
     } else {
         da * db
-    }
-}
-
-/// `Σ ±(x · y)` summed in place ([`accumulate::quadratic_sum`]) when every term lies in one
-/// field of degree ≤ 2 (ℚ or ℚ(√p)), every left operand carries one denominator and every right
-/// operand another — the coefficients of two normalized quaternions. `None` otherwise, and when
-/// an intermediate value of the product-by-product route could pass the coefficient-size limit
-/// (then that route, with its checks, gives the answer).
-pub(super) fn sum_of_products_quadratic(terms: &[(&Real, &Real, bool)]) -> Option<Real> {
-    let (x0, y0, _) = terms.first()?;
-    let (Repr::Value { tower, den: dx, .. }, Repr::Value { den: dy, .. }) = (&x0.repr, &y0.repr)
-    else {
-        return None;
-    };
-    let d = match (tower.bottom(), tower.generators()) {
-        (None, []) => 0,
-        (None, [g]) => match g.kind {
-            QuadKind::Prime(p) => p,
-            QuadKind::Nested => return None,
-        },
-        _ => return None,
-    };
-    let (mut bx, mut by) = (0, 0);
-    for (x, y, _) in terms {
-        match (&x.repr, &y.repr) {
-            (
-                Repr::Value {
-                    tower: tx,
-                    num: nx,
-                    den: ex,
-                },
-                Repr::Value {
-                    tower: ty,
-                    num: ny,
-                    den: ey,
-                },
-            ) if Arc::ptr_eq(tx, tower) && Arc::ptr_eq(ty, tower) && ex == dx && ey == dy => {
-                bx = nx.iter().map(BigInt::bits).fold(bx, u64::max);
-                by = ny.iter().map(BigInt::bits).fold(by, u64::max);
-            }
-            _ => return None,
-        }
-    }
-    let bound = bx + by + 2 * u64::from(usize::BITS - terms.len().leading_zeros()) + 64;
-    if !super::limits::bits_allowed(bound) || !super::limits::bits_allowed(dx.bits() + dy.bits()) {
-        return None;
-    }
-    let zero = BigInt::ZERO;
-    let (a, b) = accumulate::quadratic_sum(
-        terms.len(),
-        |i| {
-            let (x, y, neg) = terms[i];
-            (numerator_pair(x, &zero), numerator_pair(y, &zero), neg)
-        },
-        d,
-    );
-    let num = if d == 0 {
-        Coeffs::one(a)
-    } else {
-        Coeffs::two(a, b)
-    };
-    Some(checked(tower.clone(), num, mul_den(dx, dy), "a product"))
-}
-
-/// The field `(tower, d)` of degree ≤ 2 (ℚ: `d = 0`; ℚ(√p): `d = p`) that every value lies in,
-/// if they share one and one denominator, and the largest numerator's bits; `None` otherwise.
-fn shared_quadratic<'a>(values: &[&'a Real]) -> Option<(&'a Arc<Tower>, u64, &'a BigInt, u64)> {
-    let Repr::Value { tower, den, .. } = &values.first()?.repr else {
-        return None;
-    };
-    let d = match (tower.bottom(), tower.generators()) {
-        (None, []) => 0,
-        (None, [g]) => match g.kind {
-            QuadKind::Prime(p) => p,
-            QuadKind::Nested => return None,
-        },
-        _ => return None,
-    };
-    let mut bits = 0;
-    for v in values {
-        match &v.repr {
-            Repr::Value {
-                tower: t,
-                num,
-                den: e,
-            } if Arc::ptr_eq(t, tower) && e == den => {
-                bits = num.iter().map(BigInt::bits).fold(bits, u64::max);
-            }
-            _ => return None,
-        }
-    }
-    Some((tower, d, den, bits))
-}
-
-/// The product of two dual quaternions in one field of degree ≤ 2, each with one shared
-/// denominator, summed and reduced in machine words
-/// ([`accumulate::dual_quaternion_product`]); `None` for any other operands, and when an
-/// intermediate value of the product-by-product route could pass the coefficient-size limit.
-pub(super) fn dual_quaternion_product_quadratic(a: [&Real; 8], b: [&Real; 8]) -> Option<[Real; 8]> {
-    let (tower_a, d_a, da, ba) = shared_quadratic(&a)?;
-    let (tower_b, d_b, db, bb) = shared_quadratic(&b)?;
-    // one field, or ℚ with ℚ(√p) (a translation times a rotation): ℚ's values are x + 0·√p
-    let (tower, d) = match (d_a, d_b) {
-        _ if Arc::ptr_eq(tower_a, tower_b) => (tower_a, d_a),
-        (0, _) => (tower_b, d_b),
-        (_, 0) => (tower_a, d_a),
-        _ => return None,
-    };
-    // every numerator of the product is a sum of 16 products of at most ba + bb + 64 bits (the
-    // radicand has at most 64), so below ba + bb + 70 bits, and the denominator divides da·db:
-    // when both bounds are allowed, so is every result, which then needs no check of its own
-    if !super::limits::bits_allowed(ba + bb + 70)
-        || !super::limits::bits_allowed(da.bits() + db.bits())
-    {
-        return None;
-    }
-    let zero = BigInt::ZERO;
-    let (nums, den) = accumulate::dual_quaternion_product(
-        &a.map(|x| numerator_pair(x, &zero)),
-        da,
-        &b.map(|y| numerator_pair(y, &zero)),
-        db,
-        d,
-    );
-    Some(nums.map(|[p, q]| {
-        let num = if d == 0 {
-            Coeffs::one(p)
-        } else {
-            Coeffs::two(p, q)
-        };
-        Real::raw(tower.clone(), num, den.clone())
-    }))
-}
-
-/// The numerators of a value of degree ≤ 2 as a pair (`zero` for the missing one).
-fn numerator_pair<'a>(v: &'a Real, zero: &'a BigInt) -> [&'a BigInt; 2] {
-    match &v.repr {
-        Repr::Value { num, .. } => match &num[..] {
-            [a, b] => [a, b],
-            [a] => [a, zero],
-            _ => [zero, zero],
-        },
-        Repr::Invalid(_) => [zero, zero],
     }
 }
 

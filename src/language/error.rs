@@ -1,8 +1,9 @@
 //! Errors of the language: what was wrong, where (a [`Span`]), what was expected and, where
 //! possible, a suggestion; rendered with the source line and a caret under the span.
 //!
-//! An error carries the text its span points into (and the name of its document) once the
-//! reader or the evaluator that made it has handed it back, so that it can show itself.
+//! An error carries the text its span points into (and the name of its document, when known)
+//! once the reader that made it has handed it back, or a caller has given it the text
+//! ([`LangError::with_text`]), so that it can show itself.
 
 use std::fmt;
 use std::sync::Arc;

@@ -245,6 +245,8 @@ fn a_limit_error_says_which_limit_its_setting_and_what_was_needed() {
         ("print 2^100000\n", Some(100_000)),
         ("print 2^-1001\n", Some(1001)),
         ("print 2^(10^30)\n", None),
+        // the most negative 64-bit exponent, whose absolute value is not an i64
+        ("print 2^(-9223372036854775808)\n", Some(1 << 63)),
         ("print pow(rotation((0, 0, 1), pi/2), 2000)\n", Some(2000)),
     ] {
         assert_eq!(
@@ -300,4 +302,33 @@ fn a_field_limit_error_keeps_the_library_error_as_its_source() {
     // a limit of the language's own has no library error behind it
     let e = limit_error("print 2^100000\n");
     assert!(std::error::Error::source(&e).is_none());
+}
+
+#[test]
+fn the_library_never_sets_the_process_wide_limits() {
+    // limits are scoped to a computation (`Limits::with`); only the command line may set them
+    fn calls(dir: &std::path::Path, found: &mut Vec<String>) {
+        let Ok(entries) = std::fs::read_dir(dir) else {
+            return;
+        };
+        for entry in entries.flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                if !path.ends_with("cli") && !path.ends_with("bin") {
+                    calls(&path, found);
+                }
+            } else if path.extension().is_some_and(|e| e == "rs") && !path.ends_with("main.rs") {
+                let text = std::fs::read_to_string(&path).unwrap_or_default();
+                if text.contains("Limits::set(") {
+                    found.push(path.display().to_string());
+                }
+            }
+        }
+    }
+    let mut found = Vec::new();
+    calls(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src"),
+        &mut found,
+    );
+    assert!(found.is_empty(), "Limits::set in {found:?}");
 }

@@ -282,7 +282,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
         }
         let max = i64::from(self.limits.max_exponent);
         match r.to_integer().to_i64() {
-            Some(n) if n.abs() <= max => Ok(n),
+            Some(n) if n.unsigned_abs() <= max.unsigned_abs() => Ok(n),
             _ => Err(LangError::new(
                 ErrorKind::Limit,
                 span,

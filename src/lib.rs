@@ -20,7 +20,7 @@ pub mod scalar;
 pub mod trace;
 
 pub use algebra::{Dual, DualQuaternion, Quaternion};
-pub use error::{Error, Result};
+pub use error::{Error, Limit, Result};
 pub use language::{Document, Options, Report, run, verify};
 pub use scalar::{
     Field, Limits, Q3, Quadratic, Rational, Real, Ring, Signed, Sqrt, ToF64, Trig, rational,

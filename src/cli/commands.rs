@@ -78,25 +78,23 @@ fn library_options(options: Options) -> language::Options {
     }
 }
 
-/// A field-limit error, with how to raise the limit from the command line (`limits`: the ones
-/// the call ran with).
-fn with_cli_advice(e: LangError, limits: &Limits) -> LangError {
+/// A field-limit error, with how to raise the limit from the command line (the setting it
+/// names is the one the call ran with, carried by the error's typed limit).
+fn with_cli_advice(e: LangError) -> LangError {
     if e.suggestion.is_some() {
         return e;
     }
-    if e.message.contains("Limits::max_degree") {
-        let current = limits.max_degree;
-        return e.with_suggestion(format!(
-            "raise the limit from the command line with --max-degree N (now {current})"
-        ));
-    }
-    if e.message.contains("Limits::max_coefficient_bits") {
-        let current = limits.max_coefficient_bits;
-        return e.with_suggestion(format!(
-            "raise the limit from the command line with --max-bits N (now {current})"
-        ));
-    }
-    e
+    use exactdq::{Limit, language::LanguageLimit};
+    let advice = match e.which_limit() {
+        Some(LanguageLimit::Field(Limit::Degree { max, .. })) => {
+            format!("raise the limit from the command line with --max-degree N (now {max})")
+        }
+        Some(LanguageLimit::Field(Limit::CoefficientBits { max, .. })) => {
+            format!("raise the limit from the command line with --max-bits N (now {max})")
+        }
+        _ => return e,
+    };
+    e.with_suggestion(advice)
 }
 
 /// The exit status of a report: 0 when it passed, 1 when a claim fails, 2 on an input error.
@@ -130,7 +128,7 @@ pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
     let report = match report {
         Ok(r) => r,
         Err(e) => {
-            let e = with_cli_advice(e, &library.limits);
+            let e = with_cli_advice(e);
             let mut shown = e.render(&document.name, &document.source);
             if let Subcommand::Transform(t) = sub {
                 shown.push_str(&motion_note(t, &document.source, &e));

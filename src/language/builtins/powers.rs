@@ -98,6 +98,10 @@ fn pow<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
                     span,
                     format!("the exponent {t} is past the limit LanguageLimits::max_exponent = {max_exponent}"),
                 )
+                .with_limit(crate::language::LanguageLimit::Exponent {
+                    needed: num_traits::ToPrimitive::to_u64(t.to_integer().magnitude()),
+                    max: max_exponent,
+                })
             })?;
         let names = names_int(trace);
         return Ok(Value::DualQuaternion(

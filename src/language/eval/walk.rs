@@ -254,6 +254,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     limit.as_secs_f64()
                 ),
             )
+            .with_limit(crate::language::LanguageLimit::Time { max: limit })
             .with_suggestion(
                 "keep the computation in smaller fields (fewer square roots, angles with \
                  smaller denominators) or split it into several files",
@@ -281,12 +282,16 @@ impl<T: LangScalar> Evaluator<'_, T> {
         }
         let max = i64::from(self.limits.max_exponent);
         match r.to_integer().to_i64() {
-            Some(n) if n.abs() <= max => Ok(n),
+            Some(n) if n.unsigned_abs() <= max.unsigned_abs() => Ok(n),
             _ => Err(LangError::new(
                 ErrorKind::Limit,
                 span,
                 format!("the exponent {r} is past the limit LanguageLimits::max_exponent = {max}"),
-            )),
+            )
+            .with_limit(crate::language::LanguageLimit::Exponent {
+                needed: r.to_integer().magnitude().to_u64(),
+                max: self.limits.max_exponent,
+            })),
         }
     }
 }

@@ -18,6 +18,7 @@ pub mod language;
 pub mod paper;
 pub mod render;
 pub mod scalar;
+mod shape;
 pub mod trace;
 
 pub use algebra::{Dual, DualQuaternion, Quaternion};

@@ -144,16 +144,7 @@ pub fn example_1_with<T: Trig + Sqrt>(trace: &mut impl Trace<T>) -> Result<Paper
     let (x, u, v) = (lift(&x), lift(&u), lift(&v));
     trace.step(|| Step::new(X, Operation::Given, Value::Point(x.clone())));
     trace.step(|| Step::new(U, Operation::Given, Value::Vector(u.clone())));
-    trace.step(|| {
-        Step::new(
-            PHI,
-            Operation::Given,
-            Value::Angle {
-                numer: phi.numer(),
-                denom: phi.denom(),
-            },
-        )
-    });
+    trace.step(|| Step::new(PHI, Operation::Given, Value::Angle(phi)));
     trace.step(|| Step::new(V, Operation::Given, Value::Vector(v.clone())));
 
     let xi = point_with(x, &Names::new(XI, [X]), trace);

@@ -56,10 +56,7 @@ fn two_fields(trace: &mut impl Trace<Real>) {
 }
 
 fn angle<T>(a: Angle) -> Value<T> {
-    Value::Angle {
-        numer: a.numer(),
-        denom: a.denom(),
-    }
+    Value::Angle(a)
 }
 
 fn derivation() -> Derivation<Real> {

@@ -130,7 +130,10 @@ fn hostile_derivation() -> Derivation<Q3> {
     let (u, p) = ([q(1, 3), q(2, 3), q(2, 3)], [q(1, 1), q(0, 1), q(0, 1)]);
     let phi = Angle::degrees(60);
     d.given(l(0), Value::Vector(u.clone()));
-    d.given(l(1), Value::Angle { numer: 1, denom: 3 });
+    d.given(
+        l(1),
+        Value::Angle(exactdq::geometry::Angle::frac_pi::<1, 3>()),
+    );
     d.given(l(2), Value::Vector(p.clone()));
     let r = rotation_with(u.clone(), phi, &Names::new(l(3), [l(0), l(1)]), &mut d).expect("π/3");
     let about = rotation_about_with(u, phi, p, &Names::new(l(4), [l(0), l(1), l(2)]), &mut d)

@@ -348,13 +348,7 @@ fn traced_twins_agree_and_render() {
     );
     assert_eq!(d.steps()[2].value.kind(), "matrix");
     assert_eq!(d.steps()[2].value.coefficients().len(), 16);
-    assert_eq!(
-        d.steps()[3].value,
-        Value::Line {
-            direction: l.direction.clone(),
-            moment: l.moment.clone()
-        }
-    );
+    assert_eq!(d.steps()[3].value, Value::Line(l.clone()));
     // the translation (1, 0, 0) shift by 3·(1/3): H's last column, in every output
     let latex = d.latex_fragments();
     assert!(

@@ -62,10 +62,7 @@ fn two_rotations<T: Trig + Sqrt>(trace: &mut impl Trace<T>) -> Vector3<T> {
 }
 
 fn angle<T>(a: Angle) -> Value<T> {
-    Value::Angle {
-        numer: a.numer(),
-        denom: a.denom(),
-    }
+    Value::Angle(a)
 }
 
 /// The derivation on `Real`, as a report with the f64 cross-check of X̃.
@@ -179,11 +176,11 @@ fn the_json_parses_and_its_numbers_are_the_exact_values_rounded() {
         let exact = array(field(j, "exact"));
         let float: Vec<f64> = array(field(j, "f64")).iter().map(number).collect();
         match &step.value {
-            Value::Angle { numer, denom } => {
+            Value::Angle(a) => {
                 assert_eq!(exact.len(), 1);
                 assert_eq!(
                     float,
-                    [*numer as f64 / *denom as f64 * std::f64::consts::PI]
+                    [a.numer() as f64 / a.denom() as f64 * std::f64::consts::PI]
                 );
             }
             v => {

@@ -203,7 +203,7 @@ pub fn to_matrix_with<T: Ring + ToF64>(
 
 /// A matrix as a step's value, row by row.
 fn matrix_value<T: Clone, const N: usize>(m: &[[T; N]; N]) -> Value<T> {
-    Value::Matrix(m.iter().map(|row| row.to_vec()).collect())
+    Value::Matrix(crate::shape::Matrix::from(m.clone()))
 }
 
 /// `[[1, 0], [0, 1]]`: a matrix in messages.

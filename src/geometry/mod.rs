@@ -30,7 +30,6 @@
 //! cosine and sine of the half-angle from the scalar field ([`Trig`](crate::Trig)). A field
 //! that does not contain them answers with a typed error that says what is needed.
 
-mod angle;
 mod chasles;
 mod interpolate;
 mod line;
@@ -46,9 +45,12 @@ mod rotation;
 mod same;
 mod screw;
 mod unit;
-mod vec3;
 
-pub use angle::Angle;
+pub(crate) use crate::shape::vec3;
+pub use crate::shape::{Matrix, Vector3};
+pub(crate) use crate::shape::{check_all, vector_text};
+
+pub use crate::shape::Angle;
 pub use chasles::{MAX_PI_DENOMINATOR, Pitch, ScrewKind, ScrewParams, screw_params};
 pub use interpolate::{UNIT_TOLERANCE, exp, is_unit_f64, log, pow_f64, sclerp};
 pub use line::{
@@ -73,15 +75,6 @@ pub use rotation::{
 pub use same::{canonical_sign, inverse_transform_point, same_motion, same_motion_within};
 pub use screw::{screw, screw_from_moment, screw_from_moment_with, screw_with};
 pub use unit::{inverse, inverse_with, normalize, normalize_with};
-
-/// The error of the first invalid coefficient (see [`Ring::check`](crate::Ring::check)): every
-/// geometry function that returns a `Result` checks its result, so an exact scalar whose
-/// infallible operators had to give up (a field past the limits) is reported, not returned.
-pub(crate) fn check_all<'a, T: crate::Ring + 'a>(
-    values: impl IntoIterator<Item = &'a T>,
-) -> crate::Result<()> {
-    values.into_iter().try_for_each(|v| v.check())
-}
 
 /// `e` as met while computing `what()` ([`Error::Context`](crate::Error::Context)): the
 /// scalar's errors (a value not in the field, a limit passed) then say which geometric value
@@ -135,12 +128,3 @@ pub(crate) fn require_unit<T: crate::Ring>(alpha: &crate::DualQuaternion<T>) -> 
     }
     Ok(())
 }
-
-/// `(1, 2, 3)`: a vector in messages.
-pub(crate) fn vector_text<T: crate::Ring>(v: &Vector3<T>) -> String {
-    let [x, y, z] = v;
-    format!("({}, {}, {})", x.describe(), y.describe(), z.describe())
-}
-
-/// A vector of three scalars `(x, y, z)`.
-pub type Vector3<T> = [T; 3];

@@ -226,10 +226,7 @@ pub(super) fn line<T: LangScalar>(
         let step = Step::new(
             names.out.clone(),
             Operation::Line,
-            crate::trace::Value::Line {
-                direction: l.direction.clone(),
-                moment: l.moment.clone(),
-            },
+            crate::trace::Value::Line(l.clone()),
         )
         .with_inputs(names.inputs.clone());
         if plucker {
@@ -268,10 +265,7 @@ pub(super) fn plane<T: LangScalar>(
         Step::new(
             names.out.clone(),
             Operation::Plane,
-            crate::trace::Value::Plane {
-                normal: p.normal.clone(),
-                offset: p.offset.clone(),
-            },
+            crate::trace::Value::Plane(p.clone()),
         )
         .with_inputs(names.inputs.clone())
     });

@@ -292,25 +292,27 @@ impl<T: LangScalar> Value<T> {
         use crate::trace::Value as V;
         Some(match self {
             Value::Scalar(x, _) => V::Scalar(x.clone()),
-            Value::Angle(r) => V::Angle {
-                numer: r.numer().to_i64()?,
-                denom: r.denom().to_i64()?,
-            },
+            Value::Angle(r) => V::Angle(
+                crate::geometry::Angle::pi_fraction(r.numer().to_i64()?, r.denom().to_i64()?)
+                    .ok()?,
+            ),
             Value::Dual(d) => V::Dual(d.clone()),
             Value::Vector(x) => V::Vector(x.clone()),
             Value::Quaternion(q) => V::Quaternion(q.clone()),
             Value::DualQuaternion(q) => V::DualQuaternion(q.clone()),
-            Value::Matrix { cols, entries, .. } => {
-                V::Matrix(entries.chunks((*cols).max(1)).map(<[T]>::to_vec).collect())
-            }
-            Value::Line { direction, moment } => V::Line {
+            Value::Matrix {
+                rows,
+                cols,
+                entries,
+            } => V::Matrix(crate::geometry::Matrix::new(*rows, *cols, entries.clone()).ok()?),
+            Value::Line { direction, moment } => V::Line(crate::geometry::Line {
                 direction: direction.clone(),
                 moment: moment.clone(),
-            },
-            Value::Plane { normal, offset } => V::Plane {
+            }),
+            Value::Plane { normal, offset } => V::Plane(crate::geometry::Plane {
                 normal: normal.clone(),
                 offset: offset.clone(),
-            },
+            }),
             Value::Record(fields) => V::Record(
                 fields
                     .iter()

@@ -12,6 +12,7 @@ use crate::formula::{
     Delim, Formula, FracLayout, GeneratorDefinition, GeneratorNames, Layout, Named, Symbol,
     ToFormula, dual_quaternion_formula, merge_definitions, stated_definitions,
 };
+use crate::shape::{Line, Plane};
 use crate::trace::{Derivation, Label, Note, NotePart, Operation, Step, Value};
 
 /// How a derivation is laid out: the dual quaternion [`Layout`], LaTeX fractions stacked or
@@ -50,24 +51,24 @@ pub fn value_formula<T: ToFormula>(value: &Value<T>, layout: Layout) -> Formula 
         Value::DualQuaternion(dq) => dual_quaternion_formula(dq, layout),
         Value::Vector(v) => Formula::tuple(Delim::Round, v.iter().map(ToFormula::to_formula)),
         Value::Point(p) => Formula::tuple(Delim::Square, p.iter().map(ToFormula::to_formula)),
-        Value::Line { direction, moment } => Formula::tuple(
+        Value::Line(l) => Formula::tuple(
             Delim::Round,
-            [direction, moment]
+            [&l.direction, &l.moment]
                 .map(|v| Formula::tuple(Delim::Round, v.iter().map(ToFormula::to_formula))),
         ),
-        Value::Plane { normal, offset } => Formula::tuple(
+        Value::Plane(p) => Formula::tuple(
             Delim::Round,
             [
-                Formula::tuple(Delim::Round, normal.iter().map(ToFormula::to_formula)),
-                offset.to_formula(),
+                Formula::tuple(Delim::Round, p.normal.iter().map(ToFormula::to_formula)),
+                p.offset.to_formula(),
             ],
         ),
-        Value::Matrix(rows) => Formula::tuple(
+        Value::Matrix(m) => Formula::tuple(
             Delim::Square,
-            rows.iter()
+            m.row_slices()
                 .map(|row| Formula::tuple(Delim::Square, row.iter().map(ToFormula::to_formula))),
         ),
-        Value::Angle { numer, denom } => angle_formula(*numer, *denom),
+        Value::Angle(a) => angle_formula(a.numer(), a.denom()),
         Value::Record(fields) => Formula::tuple(
             Delim::Round,
             fields.iter().map(|(name, v)| {
@@ -94,21 +95,16 @@ fn named_value<'a, T: ToFormula>(
         }
         Value::Vector(v) => Value::Vector(v.each_ref().map(n)),
         Value::Point(v) => Value::Point(v.each_ref().map(n)),
-        Value::Line { direction, moment } => Value::Line {
-            direction: direction.each_ref().map(n),
-            moment: moment.each_ref().map(n),
-        },
-        Value::Plane { normal, offset } => Value::Plane {
-            normal: normal.each_ref().map(n),
-            offset: n(offset),
-        },
-        Value::Matrix(rows) => {
-            Value::Matrix(rows.iter().map(|row| row.iter().map(n).collect()).collect())
-        }
-        Value::Angle { numer, denom } => Value::Angle {
-            numer: *numer,
-            denom: *denom,
-        },
+        Value::Line(l) => Value::Line(Line {
+            direction: l.direction.each_ref().map(n),
+            moment: l.moment.each_ref().map(n),
+        }),
+        Value::Plane(p) => Value::Plane(Plane {
+            normal: p.normal.each_ref().map(n),
+            offset: n(&p.offset),
+        }),
+        Value::Matrix(m) => Value::Matrix(m.map(n)),
+        Value::Angle(a) => Value::Angle(*a),
         Value::Record(fields) => Value::Record(
             fields
                 .iter()

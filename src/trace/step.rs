@@ -3,6 +3,7 @@
 use super::Label;
 use crate::algebra::{Conjugate, Dual, DualQuaternion, Quaternion};
 use crate::formula::Formula;
+use crate::shape::{Angle, Line, Matrix, Plane};
 
 /// One step of a derivation: `label = rule = value`, produced by `operation`.
 #[derive(Clone, Debug, PartialEq)]
@@ -88,29 +89,13 @@ pub enum Value<T> {
     /// A point `[x, y, z]`.
     Point([T; 3]),
     /// A Plücker line: its direction `d` and its moment `m = p × d` (`p` any point on it).
-    Line {
-        /// The direction `d`.
-        direction: [T; 3],
-        /// The moment `m = p × d`.
-        moment: [T; 3],
-    },
+    Line(Line<T>),
     /// A plane `n · x = offset`.
-    Plane {
-        /// The normal `n`.
-        normal: [T; 3],
-        /// The offset: `n · x` for every point `x` of the plane.
-        offset: T,
-    },
-    /// A matrix, row by row (every row has the same length): a 3×3 rotation matrix, a 4×4
-    /// homogeneous matrix.
-    Matrix(Vec<Vec<T>>),
-    /// The exact angle `numer·π/denom`.
-    Angle {
-        /// The numerator `p` of `p·π/q`.
-        numer: i64,
-        /// The denominator `q > 0` of `p·π/q`.
-        denom: i64,
-    },
+    Plane(Plane<T>),
+    /// A matrix: a 3×3 rotation matrix, a 4×4 homogeneous matrix.
+    Matrix(Matrix<T>),
+    /// The exact angle `p·π/q`.
+    Angle(Angle),
     /// A record of named values (the Chasles decomposition of a motion: its direction,
     /// moment, point, angle, displacement and pitch), shown `(name = value, …)`.
     Record(Vec<(String, Value<T>)>),
@@ -132,11 +117,11 @@ impl<T> Value<T> {
             Value::Quaternion(q) => q.coefficient_refs().to_vec(),
             Value::DualQuaternion(dq) => dq.coefficient_refs().to_vec(),
             Value::Vector(v) | Value::Point(v) => v.iter().collect(),
-            Value::Line { direction, moment } => direction.iter().chain(moment).collect(),
-            Value::Plane { normal, offset } => normal.iter().chain([offset]).collect(),
-            Value::Matrix(rows) => rows.iter().flatten().collect(),
+            Value::Line(l) => l.direction.iter().chain(&l.moment).collect(),
+            Value::Plane(p) => p.normal.iter().chain([&p.offset]).collect(),
+            Value::Matrix(m) => m.entries().iter().collect(),
             Value::Record(fields) => fields.iter().flat_map(|(_, v)| v.coefficients()).collect(),
-            Value::Angle { .. } | Value::Formula(..) => Vec::new(),
+            Value::Angle(_) | Value::Formula(..) => Vec::new(),
         }
     }
 
@@ -151,10 +136,10 @@ impl<T> Value<T> {
             Value::DualQuaternion(_) => "dual_quaternion",
             Value::Vector(_) => "vector",
             Value::Point(_) => "point",
-            Value::Line { .. } => "line",
-            Value::Plane { .. } => "plane",
+            Value::Line(_) => "line",
+            Value::Plane(_) => "plane",
             Value::Matrix(_) => "matrix",
-            Value::Angle { .. } => "angle",
+            Value::Angle(_) => "angle",
             Value::Record(_) => "record",
             Value::Formula(..) => "formula",
         }

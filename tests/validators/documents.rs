@@ -336,7 +336,10 @@ fn user_named_report(chain: usize) -> Report<Q3> {
     let user = Label::user;
     let mut d = Derivation::new();
     d.given(user("shoulder"), Value::Vector([q(1, 1), q(2, 1), q(2, 1)]));
-    d.given(user("shoulder angle"), Value::Angle { numer: 1, denom: 3 });
+    d.given(
+        user("shoulder angle"),
+        Value::Angle(exactdq::geometry::Angle::frac_pi::<1, 3>()),
+    );
     let shoulder = Label::sub(ALPHA, Symbol::user("shoulder"));
     let turn = rotation_with(
         [q(1, 1), q(2, 1), q(2, 1)],

@@ -18,9 +18,12 @@ fn push_value<T: ToFormula + ToF64>(
     float: &mut Vec<Option<f64>>,
 ) {
     match value {
-        Value::Angle { numer, denom } => {
-            exact.push(plain(&angle_formula(*numer, *denom)));
-            float.push(finite(crate::scalar::pi_fraction_to_f64(*numer, *denom)));
+        Value::Angle(a) => {
+            exact.push(plain(&angle_formula(a.numer(), a.denom())));
+            float.push(finite(crate::scalar::pi_fraction_to_f64(
+                a.numer(),
+                a.denom(),
+            )));
         }
         Value::Formula(f, x) => {
             exact.push(plain(f));
@@ -43,7 +46,7 @@ fn push_value<T: ToFormula + ToF64>(
 /// The number of entries `value` takes in a step's `exact` and `f64` arrays.
 fn entry_count<T>(value: &Value<T>) -> usize {
     match value {
-        Value::Angle { .. } | Value::Formula(..) => 1,
+        Value::Angle(_) | Value::Formula(..) => 1,
         Value::Record(fields) => fields.iter().map(|(_, v)| entry_count(v)).sum(),
         other => other.coefficients().len(),
     }

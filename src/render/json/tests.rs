@@ -212,7 +212,10 @@ fn a_record_step_lists_its_fields() {
         Label::user("s"),
         Operation::Screw,
         TraceValue::Record(vec![
-            ("angle".to_owned(), TraceValue::Angle { numer: 1, denom: 3 }),
+            (
+                "angle".to_owned(),
+                TraceValue::Angle(crate::geometry::Angle::frac_pi::<1, 3>()),
+            ),
             (
                 "axis".to_owned(),
                 TraceValue::Vector([rational(1, 1), rational(0, 1), rational(0, 1)]),

@@ -32,5 +32,6 @@ mod support;
 mod trig;
 mod twins;
 mod validators;
+mod value_kinds;
 mod verify;
 mod workloads;

@@ -3,7 +3,7 @@
 //! plain syntax read back as the same value; errors typed and placed. The limits are in
 //! `language_limits.rs`.
 
-use exactdq::geometry::{self, Angle};
+use exactdq::geometry::{self, Angle, Matrix};
 use exactdq::language::{
     ErrorKind, EvalOptions, Evaluation, LangError, LanguageLimits, Value, Verdict, evaluate,
     parse_file, value_plain,
@@ -191,8 +191,8 @@ fn transform_takes_a_vector_or_a_point_dual_quaternion() {
                print transform(alpha, (4, 2, 2))\n\
                print transform(alpha, point((4, 2, 2)))\n";
     let out = run(src).unwrap();
-    assert_eq!(out.entries[1].value, Value::Vector(image.clone()));
-    let Value::DualQuaternion(xi) = &out.entries[2].value else {
+    assert_eq!(out.entries[1].value, Value::vector(image.clone()));
+    let Some(xi) = out.entries[2].value.as_dual_quaternion() else {
         panic!("{:?}", out.entries[2].value)
     };
     assert_eq!(xi, &geometry::point(image));
@@ -302,15 +302,11 @@ fn inverses_of_every_algebra_kind() {
 fn the_matrix_acts_on_points_as_transform_does() {
     let motion = "translation((1, -2, 5)) * rotation((1, 2, 2), pi/3)";
     let m = val(&format!("matrix({motion})"));
-    let Value::Matrix {
-        rows,
-        cols,
-        entries,
-    } = &m
-    else {
+    let Some(matrix) = m.as_matrix() else {
         panic!("{m:?}")
     };
-    assert_eq!((*rows, *cols, entries.len()), (4, 4, 16));
+    let (rows, cols, entries) = (matrix.rows(), matrix.cols(), matrix.entries());
+    assert_eq!((rows, cols, entries.len()), (4, 4, 16));
     for p in [[1, 0, 0], [0, 1, 0], [0, 0, 1], [4, 2, 2], [-3, 7, 1]] {
         let h = [r(p[0], 1), r(p[1], 1), r(p[2], 1), r(1, 1)];
         let image: Vec<Real> = (0..4)
@@ -645,7 +641,7 @@ fn dual_numbers_and_parts_taken_apart() {
     );
     assert_eq!(out.entries.len(), 6);
     let d = Dual::new(r(2, 1), r(3, 1));
-    assert_eq!(val("2 + 3*e"), Value::Dual(d));
+    assert_eq!(val("2 + 3*e"), Value::dual(d));
 }
 
 #[test]
@@ -653,11 +649,7 @@ fn a_matrix_reads_back_from_its_rows() {
     let m = val("[[1, 2], [3, 4]] * [[0, 1], [1, 0]]");
     assert_eq!(
         m,
-        Value::Matrix {
-            rows: 2,
-            cols: 2,
-            entries: vec![r(2, 1), r(1, 1), r(4, 1), r(3, 1)],
-        }
+        Value::matrix(Matrix::new(2, 2, vec![r(2, 1), r(1, 1), r(4, 1), r(3, 1)]).unwrap())
     );
     assert_eq!(value_plain(&m), "[[2, 1], [4, 3]]");
     let e = error("print [[1, 2], [3]]\n");

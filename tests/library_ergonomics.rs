@@ -10,6 +10,7 @@ use exactdq::geometry::{
 };
 use exactdq::language::{EvalOptions, LanguageLimits, Value, evaluate, parse_file};
 use exactdq::render::{ToLatex, ToPlain, latex, plain, text};
+use exactdq::trace::Value as TraceValue;
 use exactdq::{Field, Q3, Real, rational};
 
 fn r(n: i64) -> Real {
@@ -53,7 +54,8 @@ fn a_moved_point_prints_and_reads_back_through_the_language() {
         written.starts_with('(') && written.ends_with(')'),
         "{written}"
     );
-    let Value::Vector(back) = last_value(&format!("print {written}\n")) else {
+    let Value::Trace(TraceValue::Vector(back), _) = last_value(&format!("print {written}\n"))
+    else {
         panic!("not a vector: {written}")
     };
     assert_eq!(back, p, "{written}");
@@ -80,27 +82,31 @@ fn matrices_lines_planes_and_angles_print_as_the_language_does() {
     let line = transform_line(&m, &Line::through(v([0, 0, 0]), v([1, 0, 0])).unwrap()).unwrap();
     let plane = transform_plane(&m, &Plane::new(v([0, 0, 1]), r(2)).unwrap()).unwrap();
     // each plain string is what the language evaluates back to the same value
-    let Value::Matrix { entries, .. } = last_value(&format!("print {}\n", plain(&h))) else {
+    let back = last_value(&format!("print {}\n", plain(&h)));
+    let Some(m) = back.as_matrix() else {
         panic!("not a matrix: {}", plain(&h))
     };
-    assert_eq!(entries, h.iter().flatten().cloned().collect::<Vec<_>>());
-    let Value::Line { direction, moment } = last_value(&format!("print {}\n", plain(&line))) else {
+    assert_eq!(m.entries(), h.iter().flatten().cloned().collect::<Vec<_>>());
+    let Value::Trace(TraceValue::Line(back), _) = last_value(&format!("print {}\n", plain(&line)))
+    else {
         panic!("not a line: {line}")
     };
-    assert_eq!(Line { direction, moment }, line);
-    let Value::Plane { normal, offset } = last_value(&format!("print {}\n", plain(&plane))) else {
+    assert_eq!(back, line);
+    let Value::Trace(TraceValue::Plane(back), _) =
+        last_value(&format!("print {}\n", plain(&plane)))
+    else {
         panic!("not a plane: {plane}")
     };
-    assert_eq!(Plane { normal, offset }, plane);
+    assert_eq!(back, plane);
     assert_eq!(line.to_string(), plain(&line));
     assert_eq!(plane.to_string(), plain(&plane));
     // an angle reads back as the same multiple of π
     let a = Angle::frac_pi::<{ -5 }, 12>();
     assert_eq!(plain(&a), "-5*pi/12");
-    let Value::Angle(back) = last_value(&format!("print {}\n", plain(&a))) else {
+    let Some(back) = last_value(&format!("print {}\n", plain(&a))).as_angle() else {
         panic!("not an angle")
     };
-    assert_eq!(back, rational(-5, 12));
+    assert_eq!(back, a);
     // and every LaTeX form is valid
     crate::validators::check::katex_check(&[latex(&h), latex(&line), latex(&plane), latex(&a)]);
     assert_eq!(text(&a), "−5π/12");
@@ -163,7 +169,9 @@ fn the_library_screw_takes_the_builtins_arguments_in_the_builtins_order() {
         ),
     ];
     for (args, axis, angle, h, through) in cases {
-        let Value::DualQuaternion(lang) = last_value(&format!("print screw({args})\n")) else {
+        let Value::Trace(TraceValue::DualQuaternion(lang), _) =
+            last_value(&format!("print screw({args})\n"))
+        else {
             panic!("screw({args}) is not a dual quaternion")
         };
         // the same arguments in the same places; the builtin's missing point is the origin

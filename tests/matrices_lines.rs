@@ -356,7 +356,7 @@ fn traced_twins_agree_and_render() {
         "{}",
         latex[1]
     );
-    assert!(latex[2].starts_with(r"H = \left[\left["), "{}", latex[2]);
+    assert!(latex[2].starts_with(r"H = \begin{pmatrix}"), "{}", latex[2]);
     assert!(
         latex[3].starts_with(r"\tilde{L} = \alpha \cdot L \cdot \bar{\alpha} = \left(\left("),
         "{}",

@@ -206,20 +206,27 @@ impl<T: Ring + ToFormula> ToFormula for [T; 3] {
 /// use exactdq::rational;
 /// let m = [[rational(0, 1), rational(-1, 1)], [rational(1, 2), rational(0, 1)]];
 /// assert_eq!(plain(&m), "[[0, -1], [1/2, 0]]");
-/// assert_eq!(latex(&m), r"\left[\left[0, -1\right], \left[\frac{1}{2}, 0\right]\right]");
+/// assert_eq!(latex(&m), r"\begin{pmatrix} 0 & -1 \\ \frac{1}{2} & 0 \end{pmatrix}");
 /// ```
 impl<T: Ring + ToFormula, const C: usize, const R: usize> ToFormula for [[T; C]; R] {
     fn to_formula(&self) -> Formula {
-        Formula::tuple(
-            Delim::Square,
-            self.iter()
-                .map(|row| Formula::tuple(Delim::Square, row.iter().map(ToFormula::to_formula))),
-        )
+        matrix_formula(self.iter().map(<[T; C]>::as_slice))
     }
 
     fn definitions(&self) -> Vec<GeneratorDefinition> {
         stated_definitions(self.iter().flatten())
     }
+}
+
+/// A matrix given by its rows as a formula: a [`Delim::Matrix`] tuple of the rows, each a
+/// [`Delim::Square`] tuple.
+pub(crate) fn matrix_formula<'a, T: ToFormula + 'a>(
+    rows: impl Iterator<Item = &'a [T]>,
+) -> Formula {
+    Formula::tuple(
+        Delim::Matrix,
+        rows.map(|row| Formula::tuple(Delim::Square, row.iter().map(ToFormula::to_formula))),
+    )
 }
 
 /// The angle `p·π/q` as a formula: `\frac{\pi}{3}`, `\frac{2\pi}{5}`, `-\frac{\pi}{2}`,

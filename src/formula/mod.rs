@@ -22,8 +22,8 @@ mod convert;
 mod definition;
 mod substitute;
 
-pub(crate) use convert::angle_formula;
 pub use convert::{Layout, ToFormula, dual_quaternion_formula};
+pub(crate) use convert::{angle_formula, matrix_formula};
 pub use definition::{GeneratorDefinition, definitions_of, merge_definitions};
 pub(crate) use definition::{ROOT_OF, stated_definitions};
 pub use substitute::{GeneratorNames, Named, numbered};
@@ -260,6 +260,9 @@ pub enum Delim {
     Round,
     /// `[a, b, c]`.
     Square,
+    /// A matrix, its items the rows (each a [`Delim::Square`] tuple): `[[a, b], [c, d]]` in
+    /// plain syntax and text, a `pmatrix` in LaTeX.
+    Matrix,
 }
 
 impl Delim {
@@ -268,7 +271,7 @@ impl Delim {
     pub fn chars(self) -> (char, char) {
         match self {
             Delim::Round => ('(', ')'),
-            Delim::Square => ('[', ']'),
+            Delim::Square | Delim::Matrix => ('[', ']'),
         }
     }
 }

@@ -5,11 +5,11 @@ use super::error::{ErrorKind, LangError};
 use super::limits::LanguageLimits;
 use super::rule::evaluated_step;
 use super::span::Span;
-use super::value::{LangScalar, Value, angle_parts, at};
+use super::value::{LangScalar, Value, at};
 use crate::algebra::{Conjugate, DualQuaternion};
 use crate::formula::Formula;
 use crate::geometry::{self, Angle, names as default_names};
-use crate::trace::{Derivation, Label, Names, NoTrace, Trace};
+use crate::trace::{Derivation, Label, Names, NoTrace, Trace, Value as Shared};
 
 /// A built-in function.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -391,15 +391,12 @@ pub(super) fn want_vector<T: LangScalar>(
     what: &str,
     span: Span,
 ) -> Result<[T; 3], LangError> {
-    match v {
-        Value::Vector(x) => Ok(x.clone()),
-        other => Err(LangError::new(
+    match v.as_vector() {
+        Some(x) => Ok(x.clone()),
+        None => Err(LangError::new(
             ErrorKind::Type,
             span,
-            format!(
-                "{what} must be a vector (x, y, z), not {}",
-                other.kind_words()
-            ),
+            format!("{what} must be a vector (x, y, z), not {}", v.kind_words()),
         )),
     }
 }
@@ -422,24 +419,22 @@ pub(super) fn want_motion<T: LangScalar>(
 }
 
 pub(super) fn want_angle<T: LangScalar>(v: &Value<T>, span: Span) -> Result<Angle, LangError> {
-    let r = match v {
-        Value::Angle(r) => r.clone(),
-        Value::Scalar(_, Some(r)) if num_traits::Zero::is_zero(r) => r.clone(),
-        other => {
-            let what = match other {
-                Value::Scalar(..) => "a number that is not a rational multiple of π".to_string(),
-                o => o.kind_words().to_string(),
+    match v.as_angle() {
+        Some(a) => Ok(a),
+        None if v.as_rational().is_some_and(num_traits::Zero::is_zero) => Ok(Angle::zero()),
+        None => {
+            let what = match v.as_scalar() {
+                Some(_) => "a number that is not a rational multiple of π".to_string(),
+                None => v.kind_words().to_string(),
             };
-            return Err(LangError::new(
+            Err(LangError::new(
                 ErrorKind::Type,
                 span,
                 format!("the angle must be a rational multiple of π; this is {what}"),
             )
-            .with_suggestion("write angles with pi: pi/3, 2*pi/5, 23*pi/180 (degrees)"));
+            .with_suggestion("write angles with pi: pi/3, 2*pi/5, 23*pi/180 (degrees)"))
         }
-    };
-    let (p, q) = at(span, angle_parts(&r))?;
-    Angle::pi_fraction(p, q).map_err(|e| LangError::from_math(span, e))
+    }
 }
 
 /// The names a traced call records: the `let`'s label for the result; for each input its own
@@ -504,7 +499,7 @@ pub(super) fn names_for<const N: usize, T: LangScalar>(
             Some(Ok(label)) => *slot = label.clone(),
             Some(Err(rule)) => {
                 *slot = l.fresh(slot);
-                if let Some(v) = args.get(i).and_then(Value::to_trace) {
+                if let Some(v) = args.get(i).map(Value::to_trace) {
                     let label = slot.clone();
                     trace.step(|| evaluated_step(label, rule.clone(), v));
                 }
@@ -568,7 +563,7 @@ fn apply<T: LangScalar>(
         Builtin::Point => {
             let v = want_vector(a0, "point's argument", span)?;
             let names = names_for(&default_names::POINT, labels, args, trace);
-            Value::DualQuaternion(geometry::point_with(v, &names, trace))
+            Value::dual_quaternion(geometry::point_with(v, &names, trace))
         }
         Builtin::Coords => {
             let q = want_motion(a0, "coords' argument", span)?;
@@ -584,7 +579,7 @@ fn apply<T: LangScalar>(
                 ));
             }
             let names = names_for(&default_names::READ_BACK, labels, args, trace);
-            Value::Vector(geometry::point_coords_with(&q, &names, trace))
+            Value::vector(geometry::point_coords_with(&q, &names, trace))
         }
         Builtin::Rotation => {
             let axis = want_vector(a0, "the rotation axis", span)?;
@@ -592,12 +587,12 @@ fn apply<T: LangScalar>(
             if let Some(p) = args.get(2) {
                 let p = want_vector(p, "the point the axis goes through", span)?;
                 let names = names_for(&default_names::ROTATION_ABOUT, labels, args, trace);
-                Value::DualQuaternion(
+                Value::dual_quaternion(
                     geometry::rotation_about_with(axis, angle, p, &names, trace).map_err(math)?,
                 )
             } else {
                 let names = names_for(&default_names::ROTATION, labels, args, trace);
-                Value::DualQuaternion(
+                Value::dual_quaternion(
                     geometry::rotation_with(axis, angle, &names, trace).map_err(math)?,
                 )
             }
@@ -605,20 +600,20 @@ fn apply<T: LangScalar>(
         Builtin::Translation => {
             let v = want_vector(a0, "the translation", span)?;
             let names = names_for(&default_names::TRANSLATION, labels, args, trace);
-            Value::DualQuaternion(geometry::translation_with(v, &names, trace))
+            Value::dual_quaternion(geometry::translation_with(v, &names, trace))
         }
         Builtin::Transform => {
             let q = want_motion(a0, "the motion", span)?;
-            match &args[1] {
-                Value::Vector(p) => {
+            match args[1].as_vector() {
+                Some(p) => {
                     let names = names_for(&default_names::TRANSFORM_POINT, labels, args, trace);
-                    Value::Vector(
+                    Value::vector(
                         geometry::transform_point_with(&q, p.clone(), &names, trace)
                             .map_err(math)?,
                     )
                 }
-                other => {
-                    let xi = want_motion(other, "the point", span)?;
+                None => {
+                    let xi = want_motion(&args[1], "the point", span)?;
                     if !geometry::is_point(&xi) {
                         return Err(LangError::new(
                             ErrorKind::Type,
@@ -627,7 +622,7 @@ fn apply<T: LangScalar>(
                         ));
                     }
                     let names = names_for(&default_names::TRANSFORM, labels, args, trace);
-                    Value::DualQuaternion(geometry::transform_with(&q, &xi, &names, trace))
+                    Value::dual_quaternion(geometry::transform_with(&q, &xi, &names, trace))
                 }
             }
         }
@@ -637,61 +632,61 @@ fn apply<T: LangScalar>(
                 Builtin::Conj2 => Conjugate::Dual,
                 _ => Conjugate::Combined,
             };
-            match a0 {
-                Value::DualQuaternion(q) => {
+            match a0.as_dual_quaternion() {
+                Some(q) => {
                     let names = names_for(&default_names::CONJUGATE, labels, args, trace);
-                    Value::DualQuaternion(geometry::conjugate_with(kind, q, &names, trace))
+                    Value::dual_quaternion(geometry::conjugate_with(kind, q, &names, trace))
                 }
-                other => other.conjugate(kind).ok_or_else(|| {
+                None => a0.conjugate(kind).ok_or_else(|| {
                     LangError::new(
                         ErrorKind::Type,
                         span,
-                        format!("{} has no conjugate", other.kind_words()),
+                        format!("{} has no conjugate", a0.kind_words()),
                     )
                 })?,
             }
         }
-        Builtin::Norm => match a0 {
-            Value::DualQuaternion(q) => Value::Dual(q.norm()),
-            Value::Quaternion(q) => Value::Scalar(q.norm_squared(), None),
-            Value::Dual(d) => Value::Dual(d * d),
-            Value::Scalar(..) => at(span, a0.mul(a0))?,
-            other => {
+        Builtin::Norm => match a0.shared() {
+            Some(Shared::DualQuaternion(q)) => Value::dual(q.norm()),
+            Some(Shared::Quaternion(q)) => Value::scalar(q.norm_squared()),
+            Some(Shared::Dual(d)) => Value::dual(d * d),
+            Some(Shared::Scalar(_)) => at(span, a0.mul(a0))?,
+            _ => {
                 return Err(LangError::new(
                     ErrorKind::Type,
                     span,
-                    format!("norm takes a dual quaternion, not {}", other.kind_words()),
+                    format!("norm takes a dual quaternion, not {}", a0.kind_words()),
                 ));
             }
         },
-        Builtin::Inv => match a0 {
-            Value::DualQuaternion(q) => {
+        Builtin::Inv => match a0.as_dual_quaternion() {
+            Some(q) => {
                 let names = names_for(&default_names::INVERSE, labels, args, trace);
-                Value::DualQuaternion(geometry::inverse_with(q, &names, trace).map_err(math)?)
+                Value::dual_quaternion(geometry::inverse_with(q, &names, trace).map_err(math)?)
             }
-            other => at(span, other.inv())?,
+            None => at(span, a0.inv())?,
         },
         Builtin::Real | Builtin::Dual => {
             let real = b == Builtin::Real;
-            match a0 {
-                Value::DualQuaternion(q) => {
-                    Value::Quaternion(if real { q.real.clone() } else { q.dual.clone() })
+            match a0.shared() {
+                Some(Shared::DualQuaternion(q)) => {
+                    Value::quaternion(if real { q.real.clone() } else { q.dual.clone() })
                 }
-                Value::Dual(d) => {
-                    Value::Scalar(if real { d.real.clone() } else { d.dual.clone() }, None)
+                Some(Shared::Dual(d)) => {
+                    Value::scalar(if real { d.real.clone() } else { d.dual.clone() })
                 }
-                Value::Quaternion(_) | Value::Scalar(..) => {
+                Some(Shared::Quaternion(_) | Shared::Scalar(_)) => {
                     if real {
                         a0.clone()
                     } else {
                         Value::rational(crate::rational(0, 1))
                     }
                 }
-                other => {
+                _ => {
                     return Err(LangError::new(
                         ErrorKind::Type,
                         span,
-                        format!("{} has no real and dual parts", other.kind_words()),
+                        format!("{} has no real and dual parts", a0.kind_words()),
                     ));
                 }
             }
@@ -700,11 +695,7 @@ fn apply<T: LangScalar>(
             let q = want_motion(a0, "matrix's argument", span)?;
             let names = names_for(&default_names::TO_MATRIX, labels, args, trace);
             let m = geometry::to_matrix_with(&q, &names, trace).map_err(math)?;
-            Value::Matrix {
-                rows: 4,
-                cols: 4,
-                entries: m.into_iter().flatten().collect(),
-            }
+            Value::matrix(geometry::Matrix::from(m))
         }
         Builtin::Screw => super::motion::screw(args, span, labels, trace)?,
         Builtin::ScrewParams => super::motion::screw_params(args, span, labels, trace)?,
@@ -714,7 +705,7 @@ fn apply<T: LangScalar>(
         Builtin::TransformLine | Builtin::TransformPlane => {
             let v = super::motion::transform_figure(args, span, labels, trace)?;
             let want_line = b == Builtin::TransformLine;
-            if want_line != matches!(v, Value::Line { .. }) {
+            if want_line != matches!(v.shared(), Some(Shared::Line(_))) {
                 return Err(LangError::new(
                     ErrorKind::Type,
                     span,
@@ -741,9 +732,9 @@ fn apply<T: LangScalar>(
             let v = want_vector(&args[1], "the second argument", span)?;
             let m = |a: &T, b: &T| a.mul_ref(b);
             if b == Builtin::Dot {
-                Value::Scalar(m(&u[0], &v[0]) + &m(&u[1], &v[1]) + &m(&u[2], &v[2]), None)
+                Value::scalar(m(&u[0], &v[0]) + &m(&u[1], &v[1]) + &m(&u[2], &v[2]))
             } else {
-                Value::Vector([
+                Value::vector([
                     m(&u[1], &v[2]) - &m(&u[2], &v[1]),
                     m(&u[2], &v[0]) - &m(&u[0], &v[2]),
                     m(&u[0], &v[1]) - &m(&u[1], &v[0]),

@@ -14,7 +14,7 @@ use super::span::Span;
 use super::value::{LangScalar, Value};
 use crate::algebra::Conjugate;
 use crate::formula::{Accent, Formula};
-use crate::trace::{Derivation, Label, Operation, Step};
+use crate::trace::{Derivation, Label, Operation, Step, Value as Shared};
 
 /// How to evaluate.
 #[derive(Clone, Debug, Default)]
@@ -291,13 +291,17 @@ impl<T: LangScalar> Evaluator<'_, T> {
             });
             return Ok(());
         }
-        let parts: Vec<Value<T>> = match &v {
-            Value::Vector(_) | Value::Quaternion(_) | Value::DualQuaternion(_) | Value::Dual(_) => {
-                v.coefficients()
-                    .into_iter()
-                    .map(|c| Value::Scalar(c.clone(), None))
-                    .collect()
-            }
+        let parts: Vec<Value<T>> = match v.shared() {
+            Some(
+                Shared::Vector(_)
+                | Shared::Quaternion(_)
+                | Shared::DualQuaternion(_)
+                | Shared::Dual(_),
+            ) => v
+                .coefficients()
+                .into_iter()
+                .map(|c| Value::scalar(c.clone()))
+                .collect(),
             _ => Vec::new(),
         };
         if parts.len() != names.len() {
@@ -314,16 +318,14 @@ impl<T: LangScalar> Evaluator<'_, T> {
         }
         for (n, p) in names.iter().zip(parts) {
             let p = match p {
-                Value::Scalar(x, _) => {
+                Value::Trace(Shared::Scalar(x), _) => {
                     let r = x.exact_rational();
-                    Value::Scalar(x, r)
+                    Value::scalar_with(x, r)
                 }
                 other => other,
             };
             if let Some(d) = self.derivation.as_mut() {
-                if let Some(tv) = Value::to_trace(&p) {
-                    d.given(n.label(), tv);
-                }
+                d.given(n.label(), p.to_trace());
             }
             self.env.insert(n.clone(), p.clone());
             self.out.entries.push(Entry {
@@ -457,9 +459,13 @@ impl<T: LangScalar> Evaluator<'_, T> {
             .get(&accent)
             .copied()
             .unwrap_or(ConjugateKind::Third);
-        if let (Some(d), Some(tv)) = (self.derivation.as_mut(), v.to_trace()) {
-            let step = Step::new(n.label(), Operation::Conjugate(conjugate(kind)), tv)
-                .with_inputs([n.unaccented().label()]);
+        if let Some(d) = self.derivation.as_mut() {
+            let step = Step::new(
+                n.label(),
+                Operation::Conjugate(conjugate(kind)),
+                v.to_trace(),
+            )
+            .with_inputs([n.unaccented().label()]);
             d.push(step);
         }
     }
@@ -526,15 +532,10 @@ impl<T: LangScalar> Evaluator<'_, T> {
             return true;
         }
         name.accent.is_some()
-            && self.env.get(&name.unaccented()).is_some_and(|v| {
-                matches!(
-                    v,
-                    Value::Scalar(..)
-                        | Value::Dual(_)
-                        | Value::Quaternion(_)
-                        | Value::DualQuaternion(_)
-                )
-            })
+            && self
+                .env
+                .get(&name.unaccented())
+                .is_some_and(Value::is_algebra)
     }
 
     /// The names in `e` nobody bound, each once, with where they are.
@@ -665,8 +666,8 @@ impl<T: LangScalar> Evaluator<'_, T> {
             }
         }
         let v = self.eval(e, 0)?;
-        if let (Some(d), Some(tv)) = (self.derivation.as_mut(), Value::to_trace(&v)) {
-            d.push(evaluated_step(label, expr_formula(e), tv));
+        if let Some(d) = self.derivation.as_mut() {
+            d.push(evaluated_step(label, expr_formula(e), v.to_trace()));
         }
         Ok(v)
     }
@@ -689,10 +690,11 @@ fn claim_differences<T: LangScalar>(
                 .into(),
         )),
         // π is transcendental: an angle r·π equals a number only when both are 0
-        (Value::Angle(_), Value::Scalar(..)) | (Value::Scalar(..), Value::Angle(_)) => {
-            let zero = |x: &Value<T>| match x {
-                Value::Angle(a) => num_traits::Zero::is_zero(a),
-                other => other.as_rational().is_some_and(num_traits::Zero::is_zero),
+        (Value::Trace(Shared::Angle(_), _), Value::Trace(Shared::Scalar(_), _))
+        | (Value::Trace(Shared::Scalar(_), _), Value::Trace(Shared::Angle(_), _)) => {
+            let zero = |x: &Value<T>| match x.as_angle() {
+                Some(a) => a.numer() == 0,
+                None => x.as_rational().is_some_and(num_traits::Zero::is_zero),
             };
             Ok(if zero(r) && zero(v) {
                 Vec::new()

@@ -12,7 +12,7 @@ use crate::algebra::DualQuaternion;
 use crate::formula::{Formula, Symbol, ToFormula};
 use crate::geometry::{self, Line, Pitch, Plane, names as default_names};
 use crate::scalar::Rational;
-use crate::trace::{Label, Names, Operation, Step, Trace};
+use crate::trace::{Label, Names, Operation, Step, Trace, Value as Shared};
 
 /// σ, the Chasles decomposition (the screw) of a motion.
 const SIGMA: Symbol = Symbol::spelled(r"\sigma", "sigma", "σ");
@@ -77,9 +77,7 @@ fn record_call<T: LangScalar>(
     (latex, plain): (&'static str, &'static str),
     value: &Value<T>,
 ) {
-    let Some(v) = value.to_trace() else {
-        return;
-    };
+    let v = value.to_trace();
     let [input] = &names.inputs;
     trace.step(|| {
         Step::new(names.out.clone(), operation, v)
@@ -93,12 +91,12 @@ fn math(span: Span) -> impl Fn(crate::Error) -> LangError {
 }
 
 fn want_scalar<T: LangScalar>(v: &Value<T>, what: &str, span: Span) -> Result<T, LangError> {
-    match v {
-        Value::Scalar(x, _) => Ok(x.clone()),
-        other => Err(LangError::new(
+    match v.as_scalar() {
+        Some(x) => Ok(x.clone()),
+        None => Err(LangError::new(
             ErrorKind::Type,
             span,
-            format!("{what} must be a number, not {}", other.kind_words()),
+            format!("{what} must be a number, not {}", v.kind_words()),
         )),
     }
 }
@@ -118,7 +116,7 @@ pub(super) fn screw<T: LangScalar>(
         None => [T::zero(), T::zero(), T::zero()],
     };
     // the geometry takes the builtin's order, with the point always given
-    let origin = || Value::Vector([T::zero(), T::zero(), T::zero()]);
+    let origin = || Value::vector([T::zero(), T::zero(), T::zero()]);
     let ordered = [
         args[0].clone(),
         args[1].clone(),
@@ -129,7 +127,7 @@ pub(super) fn screw<T: LangScalar>(
     let padded = labels.map(|l| l.reordered(&[0, 1, 2, 3]));
     let names = names_for(&default_names::SCREW, padded.as_ref(), &ordered, trace);
     let q = geometry::screw_with(axis, angle, h, through, &names, trace).map_err(math(span))?;
-    Ok(Value::DualQuaternion(q))
+    Ok(Value::dual_quaternion(q))
 }
 
 /// `screw_params(q)`: the record `{direction, moment, point, angle, displacement, pitch}`.
@@ -143,7 +141,7 @@ pub(super) fn screw_params<T: LangScalar>(
     let names = names_for(&SCREW_PARAMS, labels, args, trace);
     let s = geometry::screw_params(&q).map_err(math(span))?;
     let angle = match s.angle {
-        Some(a) => Value::Angle(crate::rational(a.numer(), a.denom())),
+        Some(a) => Value::angle(a),
         None => Value::Expression {
             plain: format!("acos({})", plain_closed(&s.cos)),
             latex: format!(r"\arccos\left({}\right)", super::show::latex_closed(&s.cos)),
@@ -180,11 +178,11 @@ pub(super) fn screw_params<T: LangScalar>(
         },
     };
     let out = Value::Record(vec![
-        ("direction".into(), Value::Vector(s.direction)),
-        ("moment".into(), Value::Vector(s.moment)),
-        ("point".into(), Value::Vector(s.point)),
+        ("direction".into(), Value::vector(s.direction)),
+        ("moment".into(), Value::vector(s.moment)),
+        ("point".into(), Value::vector(s.point)),
         ("angle".into(), angle),
-        ("displacement".into(), Value::Scalar(h, None)),
+        ("displacement".into(), Value::scalar(h)),
         ("pitch".into(), pitch),
     ]);
     let spelled = (r"\operatorname{screw\_params}", "screw_params");
@@ -244,10 +242,7 @@ pub(super) fn line<T: LangScalar>(
             ))
         }
     });
-    Ok(Value::Line {
-        direction: l.direction,
-        moment: l.moment,
-    })
+    Ok(Value::line(l))
 }
 
 /// `plane(normal, offset)`: n · x = offset.
@@ -269,10 +264,7 @@ pub(super) fn plane<T: LangScalar>(
         )
         .with_inputs(names.inputs.clone())
     });
-    Ok(Value::Plane {
-        normal: p.normal,
-        offset: p.offset,
-    })
+    Ok(Value::plane(p))
 }
 
 /// `transform_line(q, l)` and `transform_plane(q, p)`.
@@ -283,37 +275,23 @@ pub(super) fn transform_figure<T: LangScalar>(
     trace: &mut impl Trace<T>,
 ) -> Result<Value<T>, LangError> {
     let q = want_motion(&args[0], "the motion", span)?;
-    match &args[1] {
-        Value::Line { direction, moment } => {
-            let l = Line {
-                direction: direction.clone(),
-                moment: moment.clone(),
-            };
+    match args[1].shared() {
+        Some(Shared::Line(l)) => {
             let names = names_for(&default_names::TRANSFORM_LINE, labels, args, trace);
-            let m = geometry::transform_line_with(&q, &l, &names, trace).map_err(math(span))?;
-            Ok(Value::Line {
-                direction: m.direction,
-                moment: m.moment,
-            })
+            let m = geometry::transform_line_with(&q, l, &names, trace).map_err(math(span))?;
+            Ok(Value::line(m))
         }
-        Value::Plane { normal, offset } => {
-            let p = Plane {
-                normal: normal.clone(),
-                offset: offset.clone(),
-            };
+        Some(Shared::Plane(p)) => {
             let names = names_for(&default_names::TRANSFORM_PLANE, labels, args, trace);
-            let m = geometry::transform_plane_with(&q, &p, &names, trace).map_err(math(span))?;
-            Ok(Value::Plane {
-                normal: m.normal,
-                offset: m.offset,
-            })
+            let m = geometry::transform_plane_with(&q, p, &names, trace).map_err(math(span))?;
+            Ok(Value::plane(m))
         }
-        other => Err(LangError::new(
+        _ => Err(LangError::new(
             ErrorKind::Type,
             span,
             format!(
                 "the second argument must be a line or a plane, not {}",
-                other.kind_words()
+                args[1].kind_words()
             ),
         )
         .with_expected(
@@ -330,12 +308,7 @@ pub(super) fn from_matrix<T: LangScalar>(
     labels: Option<&Labels<'_>>,
     trace: &mut impl Trace<T>,
 ) -> Result<Value<T>, LangError> {
-    let Value::Matrix {
-        rows,
-        cols,
-        entries,
-    } = &args[0]
-    else {
+    let Some(matrix) = args[0].as_matrix() else {
         return Err(LangError::new(
             ErrorKind::Type,
             span,
@@ -345,15 +318,16 @@ pub(super) fn from_matrix<T: LangScalar>(
             "a 4×4 matrix [[r11, r12, r13, t1], …, [0, 0, 0, 1]] or a 3×3 rotation matrix",
         ));
     };
-    let at = |r: usize, c: usize| entries[r * cols + c].clone();
+    let (rows, cols) = (matrix.rows(), matrix.cols());
+    let at = |r: usize, c: usize| matrix.row(r)[c].clone();
     let out = match (rows, cols) {
         (4, 4) => {
             let m: [[T; 4]; 4] = std::array::from_fn(|r| std::array::from_fn(|c| at(r, c)));
-            Value::DualQuaternion(geometry::from_matrix(&m).map_err(math(span))?)
+            Value::dual_quaternion(geometry::from_matrix(&m).map_err(math(span))?)
         }
         (3, 3) => {
             let m: [[T; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|c| at(r, c)));
-            Value::Quaternion(geometry::rotor_from_matrix(&m).map_err(math(span))?)
+            Value::quaternion(geometry::rotor_from_matrix(&m).map_err(math(span))?)
         }
         _ => {
             return Err(LangError::new(
@@ -364,7 +338,7 @@ pub(super) fn from_matrix<T: LangScalar>(
         }
     };
     let mut defaults = FROM_MATRIX.clone();
-    if *rows == 3 {
+    if rows == 3 {
         defaults.inputs = [Label::new(default_names::R)];
     }
     let names = names_for(&defaults, labels, args, trace);
@@ -384,13 +358,13 @@ pub(super) fn pow<T: LangScalar>(
 ) -> Result<Value<T>, LangError> {
     let q = want_motion(&args[0], "pow's first argument", span)?;
     let t = match &args[1] {
-        Value::Scalar(_, Some(t)) => t.clone(),
-        Value::Scalar(x, None) if !T::is_exact() => {
+        Value::Trace(Shared::Scalar(_), Some(t)) => t.clone(),
+        Value::Trace(Shared::Scalar(x), None) if !T::is_exact() => {
             // the f64 run: any real exponent
             let r = geometry::pow_f64(&to_f64(&q), x.to_f64()).map_err(math(span))?;
-            return from_f64(&r, span).map(Value::DualQuaternion);
+            return from_f64(&r, span).map(Value::dual_quaternion);
         }
-        Value::Scalar(x, None) => {
+        Value::Trace(Shared::Scalar(x), None) => {
             return Err(LangError::new(
                 ErrorKind::Math,
                 span,
@@ -429,7 +403,7 @@ pub(super) fn pow<T: LangScalar>(
                 )
             })?;
         let names = names_int(trace);
-        return Ok(Value::DualQuaternion(
+        return Ok(Value::dual_quaternion(
             geometry::pow_int_with(&q, n, &names, trace).map_err(math(span))?,
         ));
     }
@@ -437,14 +411,14 @@ pub(super) fn pow<T: LangScalar>(
         let f = to_f64(&q);
         let t64 = num_traits::ToPrimitive::to_f64(&t).unwrap_or(f64::NAN);
         let r = geometry::pow_f64(&f, t64).map_err(math(span))?;
-        return from_f64(&r, span).map(Value::DualQuaternion);
+        return from_f64(&r, span).map(Value::dual_quaternion);
     }
     let mut names = names_for(&default_names::POW_RATIONAL, labels, args, trace);
     // a print of `pow(q, 1/3)` is labelled by the integer power's default, αⁿ: here it is αᵗ
     if names.out == default_names::POW_INT.out {
         names.out = default_names::POW_RATIONAL.out.clone();
     }
-    Ok(Value::DualQuaternion(
+    Ok(Value::dual_quaternion(
         geometry::pow_rational_with(&q, &t, &names, trace).map_err(math(span))?,
     ))
 }
@@ -462,7 +436,7 @@ pub(super) fn sclerp<T: LangScalar>(
     let a = want_motion(&args[0], "sclerp's first argument", span)?;
     let b = want_motion(&args[1], "sclerp's second argument", span)?;
     let t = match &args[2] {
-        Value::Scalar(x, r) => (x.to_f64(), r.clone()),
+        Value::Trace(Shared::Scalar(x), r) => (x.to_f64(), r.clone()),
         other => {
             return Err(LangError::new(
                 ErrorKind::Type,
@@ -488,7 +462,7 @@ pub(super) fn sclerp<T: LangScalar>(
         }
         if let Some(r) = &t.1 {
             match exact_sclerp(&a, &b, r, args, labels, trace) {
-                Ok(v) => return Ok(Value::DualQuaternion(v)),
+                Ok(v) => return Ok(Value::dual_quaternion(v)),
                 Err(e)
                     if matches!(
                         e.root(),
@@ -500,10 +474,11 @@ pub(super) fn sclerp<T: LangScalar>(
     }
     let r = geometry::sclerp(&to_f64(&a), &to_f64(&b), t.0).map_err(math(span))?;
     if T::is_exact() {
-        let v = Value::Approx(Box::new(Value::DualQuaternion(r)));
+        let v = Value::Approx(Box::new(Value::dual_quaternion(r)));
         // the derivation shows the approximation as what it is, `γ ≈ …`
         if trace.enabled() {
-            if let Some(tv) = v.to_trace() {
+            {
+                let tv = v.to_trace();
                 let names = names_for(&SCLERP, labels, &args[..2], trace);
                 let [la, lb] = names.inputs.clone();
                 trace.step(|| {
@@ -525,7 +500,7 @@ pub(super) fn sclerp<T: LangScalar>(
         }
         return Ok(v);
     }
-    from_f64(&r, span).map(Value::DualQuaternion)
+    from_f64(&r, span).map(Value::dual_quaternion)
 }
 
 /// a·(a⁻¹b)ᵗ exactly, recording δ = a⁻¹b, δᵗ and the result (a and b units).

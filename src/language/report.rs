@@ -219,10 +219,7 @@ fn json_value<T: LangScalar>(v: &super::value::Value<T>) -> json::Value {
             exact: Some(exact_strings(v)),
             approximate: false,
             float: floats(v.f64_coefficients()),
-            shape: match v {
-                Value::Matrix { rows, cols, .. } => Some([*rows, *cols]),
-                _ => None,
-            },
+            shape: v.as_matrix().map(|m| [m.rows(), m.cols()]),
         },
     };
     json::Value {

@@ -4,7 +4,7 @@
 //! Widths are in "digits": the width of one digit in display math (5 pt at 10 pt type), so an
 //! article's text width (345 pt) is about 69. The estimate errs on the wide side.
 
-use crate::formula::{Formula, FracLayout, Prec, Slot, Symbol, needs_parens};
+use crate::formula::{Delim, Formula, FracLayout, Prec, Slot, Symbol, needs_parens};
 
 /// The estimated width of `f` set in display math, in digits.
 pub(crate) fn width(f: &Formula, l: FracLayout) -> f64 {
@@ -46,6 +46,11 @@ pub(crate) fn width(f: &Formula, l: FracLayout) -> f64 {
         Formula::Group(x) => width(x, l) + 2.4,
         Formula::Equals(sides) => sides.iter().map(|s| width(s, l) + 3.0).sum(),
         Formula::Call { name, arg } => name.text().chars().count() as f64 + width(arg, l) + 2.8,
+        // a matrix is as wide as its widest row, without the brackets
+        Formula::Tuple {
+            delim: Delim::Matrix,
+            items,
+        } => items.iter().map(|x| width(x, l)).fold(0.0, f64::max) + 2.4,
         Formula::Tuple { items, .. } => items.iter().map(|x| width(x, l) + 1.6).sum::<f64>() + 2.4,
     }
 }
@@ -227,6 +232,18 @@ fn flatten(f: &Formula, lead: &'static str, budget: f64, l: FracLayout, out: &mu
                 });
             }
         }
+        // a matrix too wide for a row cannot be a `pmatrix` (an environment is not broken):
+        // it is set as its rows in brackets, broken between them as any tuple
+        Formula::Tuple {
+            delim: Delim::Matrix,
+            items,
+        } => flatten(
+            &Formula::tuple(Delim::Square, items.iter().cloned()),
+            lead,
+            budget,
+            l,
+            out,
+        ),
         Formula::Tuple { delim, items } => {
             let (open, close) = delim.chars();
             out.push(Tok::Open {

@@ -7,12 +7,9 @@
 use super::breaking::{break_term, split_sum, width};
 use super::latex::latex_with;
 use super::text::text;
-use crate::algebra::{Dual, DualQuaternion, Quaternion};
 use crate::formula::{
-    Delim, Formula, FracLayout, GeneratorDefinition, GeneratorNames, Layout, Named, Symbol,
-    ToFormula, dual_quaternion_formula, merge_definitions, stated_definitions,
+    Formula, FracLayout, GeneratorDefinition, GeneratorNames, Layout, ToFormula, merge_definitions,
 };
-use crate::shape::{Line, Plane};
 use crate::trace::{Derivation, Label, Note, NotePart, Operation, Step, Value};
 
 /// How a derivation is laid out: the dual quaternion [`Layout`], LaTeX fractions stacked or
@@ -42,100 +39,10 @@ impl Default for RenderOptions {
 
 pub(crate) use crate::formula::angle_formula;
 
-/// The presentation of a step's value in `layout`.
-pub fn value_formula<T: ToFormula>(value: &Value<T>, layout: Layout) -> Formula {
-    match value {
-        Value::Scalar(x) => x.to_formula(),
-        Value::Dual(d) => d.to_formula(),
-        Value::Quaternion(q) => q.to_formula(),
-        Value::DualQuaternion(dq) => dual_quaternion_formula(dq, layout),
-        Value::Vector(v) => Formula::tuple(Delim::Round, v.iter().map(ToFormula::to_formula)),
-        Value::Point(p) => Formula::tuple(Delim::Square, p.iter().map(ToFormula::to_formula)),
-        Value::Line(l) => Formula::tuple(
-            Delim::Round,
-            [&l.direction, &l.moment]
-                .map(|v| Formula::tuple(Delim::Round, v.iter().map(ToFormula::to_formula))),
-        ),
-        Value::Plane(p) => Formula::tuple(
-            Delim::Round,
-            [
-                Formula::tuple(Delim::Round, p.normal.iter().map(ToFormula::to_formula)),
-                p.offset.to_formula(),
-            ],
-        ),
-        Value::Matrix(m) => Formula::tuple(
-            Delim::Square,
-            m.row_slices()
-                .map(|row| Formula::tuple(Delim::Square, row.iter().map(ToFormula::to_formula))),
-        ),
-        Value::Angle(a) => angle_formula(a.numer(), a.denom()),
-        Value::Record(fields) => Formula::tuple(
-            Delim::Round,
-            fields.iter().map(|(name, v)| {
-                Formula::equals([Formula::sym(Symbol::user(name)), value_formula(v, layout)])
-            }),
-        ),
-        Value::Formula(f, _) => f.clone(),
-    }
-}
+mod value;
 
-/// The value with every coefficient shown under `names` (see [`GeneratorNames::named`]).
-fn named_value<'a, T: ToFormula>(
-    value: &'a Value<T>,
-    names: &'a GeneratorNames,
-) -> Value<Named<'a, T>> {
-    let n = |x: &'a T| names.named(x);
-    let q = |q: &'a Quaternion<T>| Quaternion::new(n(&q.w), n(&q.x), n(&q.y), n(&q.z));
-    match value {
-        Value::Scalar(x) => Value::Scalar(n(x)),
-        Value::Dual(d) => Value::Dual(Dual::new(n(&d.real), n(&d.dual))),
-        Value::Quaternion(x) => Value::Quaternion(q(x)),
-        Value::DualQuaternion(dq) => {
-            Value::DualQuaternion(DualQuaternion::new(q(&dq.real), q(&dq.dual)))
-        }
-        Value::Vector(v) => Value::Vector(v.each_ref().map(n)),
-        Value::Point(v) => Value::Point(v.each_ref().map(n)),
-        Value::Line(l) => Value::Line(Line {
-            direction: l.direction.each_ref().map(n),
-            moment: l.moment.each_ref().map(n),
-        }),
-        Value::Plane(p) => Value::Plane(Plane {
-            normal: p.normal.each_ref().map(n),
-            offset: n(&p.offset),
-        }),
-        Value::Matrix(m) => Value::Matrix(m.map(n)),
-        Value::Angle(a) => Value::Angle(*a),
-        Value::Record(fields) => Value::Record(
-            fields
-                .iter()
-                .map(|(name, v)| (name.clone(), named_value(v, names)))
-                .collect(),
-        ),
-        Value::Formula(f, x) => Value::Formula(f.clone(), *x),
-    }
-}
-
-/// The presentation of a step's value in `layout`, each coefficient's generator under the
-/// symbol `names` give it (`c_1`, `c_2`, … when values of several fields are shown together;
-/// see [`Derivation::generator_names`]). With names that rename nothing, [`value_formula`].
-pub fn named_value_formula<T: ToFormula>(
-    value: &Value<T>,
-    layout: Layout,
-    names: &GeneratorNames,
-) -> Formula {
-    if names.is_identity() {
-        value_formula(value, layout)
-    } else {
-        value_formula(&named_value(value, names), layout)
-    }
-}
-
-/// The definitions of the named symbols in a step's value (see [`ToFormula::definitions`]),
-/// each once, under the symbols the value's presentation writes ([`value_formula`]); a
-/// derivation shows them under its [`generator_names`](Derivation::generator_names).
-pub fn value_definitions<T: ToFormula>(value: &Value<T>) -> Vec<GeneratorDefinition> {
-    stated_definitions(value.coefficients())
-}
+pub(crate) use value::{closed_formula, closed_value_formula};
+pub use value::{named_value_formula, value_definitions, value_formula};
 
 /// The definitions that the values of `steps` need, each once, in order of first appearance,
 /// under the symbols the values write.
@@ -561,7 +468,7 @@ impl<T: ToFormula> Derivation<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::formula::Accent;
+    use crate::formula::{Accent, Symbol};
     use crate::{Q3, rational};
 
     fn user(name: &str) -> Label {

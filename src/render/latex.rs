@@ -115,6 +115,7 @@ impl Spelling for LatexSpelling {
     const SIZED: [&'static str; 2] = [r"\left", r"\right"];
     const DOT: &'static str = r" \cdot ";
     const LOOKS_AROUND: bool = true;
+    const MATRIX_ENVIRONMENT: bool = true;
 
     fn layout(&self) -> FracLayout {
         self.0

@@ -85,6 +85,7 @@ pub use derivation::{
     RenderOptions, definitions_latex, definitions_text, named_step_formula, named_value_formula,
     note_latex, note_text, step_formula, value_definitions, value_formula,
 };
+pub(crate) use derivation::{closed_formula, closed_value_formula};
 pub use document::Report;
 pub use latex::{Latex, ToLatex, latex, latex_with, write_latex, write_latex_with};
 pub use plain::{Plain, ToPlain, plain, write_plain};

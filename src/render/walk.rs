@@ -22,6 +22,9 @@ pub(super) trait Spelling: Sized {
     /// Whether [`Spelling::times`] looks at the neighbouring factors: if it does, each factor is
     /// rendered on its own first, to find its first and last characters.
     const LOOKS_AROUND: bool = false;
+    /// Whether a [`Delim::Matrix`] tuple is set as a `pmatrix` environment (LaTeX) rather than
+    /// as its rows in brackets.
+    const MATRIX_ENVIRONMENT: bool = false;
 
     /// How fractions are laid out, which decides their precedence.
     fn layout(&self) -> FracLayout {
@@ -172,6 +175,26 @@ fn delimited<S: Spelling, W: Write + ?Sized>(
     close::<S, W>(out, delim)
 }
 
+/// Writes the rows of a matrix as `\begin{pmatrix} a & b \\ c & d \end{pmatrix}`: each row's
+/// entries (the items of its tuple) joined by `&`.
+fn matrix_environment<S: Spelling, W: Write + ?Sized>(
+    sp: &S,
+    out: &mut W,
+    rows: &[Formula],
+) -> fmt::Result {
+    out.write_str(r"\begin{pmatrix} ")?;
+    for (idx, row) in rows.iter().enumerate() {
+        if idx > 0 {
+            out.write_str(r" \\ ")?;
+        }
+        match row {
+            Formula::Tuple { items, .. } => joined(sp, out, items, " & ", Slot::Top)?,
+            one => write_in(sp, out, one, Slot::Top)?,
+        }
+    }
+    out.write_str(r" \end{pmatrix}")
+}
+
 /// Writes the factors of an implicit product, each joined by [`Spelling::times`].
 fn product<S: Spelling, W: Write + ?Sized>(
     sp: &S,
@@ -267,6 +290,10 @@ pub(super) fn write_bare<S: Spelling, W: Write + ?Sized>(
             };
             delimited(sp, out, Delim::Round, args)
         }
+        Formula::Tuple {
+            delim: Delim::Matrix,
+            items,
+        } if S::MATRIX_ENVIRONMENT => matrix_environment(sp, out, items),
         Formula::Tuple { delim, items } => delimited(sp, out, *delim, items),
     }
 }

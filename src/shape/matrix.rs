@@ -49,6 +49,17 @@ impl<T> Matrix<T> {
         })
     }
 
+    /// The matrix of a shape known to be right (an operand's, a product's): no check beyond
+    /// a debug assertion.
+    pub(crate) fn from_shape(rows: usize, cols: usize, entries: Vec<T>) -> Self {
+        debug_assert_eq!(rows * cols, entries.len());
+        Matrix {
+            rows,
+            cols,
+            entries,
+        }
+    }
+
     /// The number of rows.
     #[must_use]
     pub fn rows(&self) -> usize {

@@ -125,6 +125,40 @@ impl<T> Value<T> {
         }
     }
 
+    /// The same value with `f` applied to every scalar coefficient (an angle and a closed form
+    /// are kept as they are).
+    #[must_use]
+    pub fn map<'a, U>(&'a self, f: &impl Fn(&'a T) -> U) -> Value<U> {
+        let q = |q: &'a Quaternion<T>| Quaternion::new(f(&q.w), f(&q.x), f(&q.y), f(&q.z));
+        match self {
+            Value::Scalar(x) => Value::Scalar(f(x)),
+            Value::Dual(d) => Value::Dual(Dual::new(f(&d.real), f(&d.dual))),
+            Value::Quaternion(x) => Value::Quaternion(q(x)),
+            Value::DualQuaternion(dq) => {
+                Value::DualQuaternion(DualQuaternion::new(q(&dq.real), q(&dq.dual)))
+            }
+            Value::Vector(v) => Value::Vector(v.each_ref().map(f)),
+            Value::Point(v) => Value::Point(v.each_ref().map(f)),
+            Value::Line(l) => Value::Line(Line {
+                direction: l.direction.each_ref().map(f),
+                moment: l.moment.each_ref().map(f),
+            }),
+            Value::Plane(p) => Value::Plane(Plane {
+                normal: p.normal.each_ref().map(f),
+                offset: f(&p.offset),
+            }),
+            Value::Matrix(m) => Value::Matrix(m.map(f)),
+            Value::Angle(a) => Value::Angle(*a),
+            Value::Record(fields) => Value::Record(
+                fields
+                    .iter()
+                    .map(|(name, v)| (name.clone(), v.map(f)))
+                    .collect(),
+            ),
+            Value::Formula(x, approx) => Value::Formula(x.clone(), *approx),
+        }
+    }
+
     /// The kind of value, as JSON names it: `scalar`, `dual`, `quaternion`, `dual_quaternion`,
     /// `vector`, `point`, `line`, `plane`, `matrix`, `angle`, `record`, `formula`.
     #[must_use]

@@ -5,11 +5,13 @@ use num_traits::ToPrimitive;
 
 use super::Evaluator;
 use crate::algebra::{Dual, Quaternion};
+use crate::geometry::{Angle, Matrix};
 use crate::language::ast::{Constant, Expr, ExprKind, MulOp};
 use crate::language::builtins::{self, Builtin};
 use crate::language::error::{ErrorKind, LangError, suggest};
 use crate::language::span::Span;
 use crate::language::value::{LangScalar, Value, at};
+use crate::trace::Value as Shared;
 
 impl<T: LangScalar> Evaluator<'_, T> {
     /// Evaluates `e` (at nesting `depth`) with a work list of its own instead of recursion, so
@@ -85,7 +87,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     values.push(builtins::call(b, *name_span, e.span, &given)?);
                 }
                 Task::Item(it) => match values.last() {
-                    Some(Value::Scalar(..)) => {}
+                    Some(v) if v.as_scalar().is_some() => {}
                     Some(other) => {
                         return Err(LangError::new(
                             ErrorKind::Type,
@@ -102,31 +104,25 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     let start = values.len().checked_sub(3).ok_or_else(missing)?;
                     let mut c = Vec::with_capacity(3);
                     for v in values.split_off(start) {
-                        if let Value::Scalar(x, _) = v {
+                        if let Value::Trace(Shared::Scalar(x), _) = v {
                             c.push(x);
                         }
                     }
                     let [x, y, z]: [T; 3] = c.try_into().map_err(|_| {
                         LangError::new(ErrorKind::Type, e.span, "a vector has 3 components")
                     })?;
-                    values.push(Value::Vector([x, y, z]));
+                    values.push(Value::vector([x, y, z]));
                 }
                 Task::Matrix(rows, cols) => {
                     let start = values.len().checked_sub(rows * cols).ok_or_else(missing)?;
                     let mut entries = Vec::with_capacity(rows * cols);
                     for v in values.split_off(start) {
-                        if let Value::Scalar(x, _) = v {
+                        if let Value::Trace(Shared::Scalar(x), _) = v {
                             entries.push(x);
                         }
                     }
-                    if entries.len() != rows * cols {
-                        return Err(missing());
-                    }
-                    values.push(Value::Matrix {
-                        rows,
-                        cols,
-                        entries,
-                    });
+                    let m = Matrix::new(rows, cols, entries).map_err(|_| missing())?;
+                    values.push(Value::matrix(m));
                 }
                 Task::Check(e) => {
                     at(e.span, values.last().ok_or_else(missing)?.check())?;
@@ -151,12 +147,12 @@ impl<T: LangScalar> Evaluator<'_, T> {
         let leaf = match &e.kind {
             ExprKind::Number(r) => Value::rational(r.clone()),
             ExprKind::Constant(c) => match c {
-                Constant::I => Value::Quaternion(Quaternion::i()),
-                Constant::J => Value::Quaternion(Quaternion::j()),
-                Constant::K => Value::Quaternion(Quaternion::k()),
-                Constant::Eps => Value::Dual(Dual::epsilon()),
-                Constant::Pi => Value::Angle(crate::rational(1, 1)),
-                Constant::Degree => Value::Angle(crate::rational(1, 180)),
+                Constant::I => Value::quaternion(Quaternion::i()),
+                Constant::J => Value::quaternion(Quaternion::j()),
+                Constant::K => Value::quaternion(Quaternion::k()),
+                Constant::Eps => Value::dual(Dual::epsilon()),
+                Constant::Pi => Value::angle(Angle::frac_pi::<1, 1>()),
+                Constant::Degree => Value::angle(Angle::degrees(1)),
             },
             ExprKind::Name(n) => self.lookup(n, e.span)?,
             kind => {

@@ -5,6 +5,7 @@ use num_bigint::BigInt;
 use num_traits::{One, Signed as _, ToPrimitive, Zero};
 
 use super::{OpResult, Value};
+use crate::geometry::Angle;
 use crate::language::error::ErrorKind;
 use crate::scalar::Rational;
 
@@ -56,9 +57,10 @@ pub(super) fn shadow_add(a: &Rational, b: &Rational) -> Option<Rational> {
     Some(a + b)
 }
 
-/// The angle `r·π`, or a limit error when `r` did not fit.
+/// The angle `r·π`, or a limit error when `r` did not fit in the shadow's bits or its
+/// reduced numerator or denominator does not fit in 64 bits (an [`Angle`]'s).
 pub(super) fn angle<T>(r: Option<Rational>) -> OpResult<Value<T>> {
-    r.map(Value::Angle).ok_or_else(|| {
+    let r = r.ok_or_else(|| {
         (
             ErrorKind::Limit,
             format!(
@@ -66,7 +68,11 @@ pub(super) fn angle<T>(r: Option<Rational>) -> OpResult<Value<T>> {
                  p·π/q with p and q that fit in 64 bits"
             ),
         )
-    })
+    })?;
+    let (p, q) = super::angle_parts(&r)?;
+    Angle::pi_fraction(p, q)
+        .map(Value::angle)
+        .map_err(|e| (ErrorKind::Limit, e.to_string()))
 }
 
 /// The exact rational square root of `r`, when it is one.

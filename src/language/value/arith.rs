@@ -1,0 +1,446 @@
+//! The arithmetic of the language's values: sums, products, quotients, inverses, integer
+//! powers, square roots, cosines and sines, and the exact comparison of claims.
+//!
+//! Angle arithmetic is computed on the rationals r of r·π (bounded by the shadow's size) and
+//! the result made an [`Angle`]; an angle whose reduced p/q does not fit in 64 bits is a limit
+//! error where it is made.
+
+use num_traits::{One, ToPrimitive, Zero};
+
+use super::shadow::{self, angle, rational_cos_sin, rational_sqrt, shadow_add, shadow_mul};
+use super::{LangScalar, OpResult, Shared, Value, math, type_err};
+use crate::geometry::{Angle, Matrix};
+use crate::language::error::ErrorKind;
+use crate::scalar::Rational;
+
+/// The rational r of the angle r·π.
+pub(super) fn angle_rational(a: Angle) -> Rational {
+    Rational::new(a.numer().into(), a.denom().into())
+}
+
+impl<T: LangScalar> Value<T> {
+    /// `-self`.
+    #[must_use]
+    pub fn neg(&self) -> Value<T> {
+        match self {
+            // −p·π/q as p·π/(−q): reduced, it fits for every Angle
+            Value::Trace(Shared::Angle(a), _) => {
+                Value::angle(Angle::pi_fraction(a.numer(), -a.denom()).unwrap_or(*a))
+            }
+            // coefficient by coefficient; a line with its direction reversed is the same line,
+            // a plane likewise
+            Value::Trace(v, r) => Value::Trace(v.map(&|x: &T| -x.clone()), r.as_ref().map(|r| -r)),
+            Value::Record(fields) => {
+                Value::Record(fields.iter().map(|(n, v)| (n.clone(), v.neg())).collect())
+            }
+            Value::Expression {
+                plain,
+                latex,
+                approx,
+            } => Value::Expression {
+                plain: format!("-({plain})"),
+                latex: format!("-\\left({latex}\\right)"),
+                approx: -approx,
+            },
+            Value::Approx(v) => Value::Approx(Box::new(v.neg())),
+        }
+    }
+
+    /// `self + rhs`.
+    pub(crate) fn add(&self, rhs: &Self) -> OpResult<Value<T>> {
+        match (self.shared(), rhs.shared()) {
+            (Some(Shared::Angle(a)), Some(Shared::Angle(b))) => {
+                angle(shadow_add(&angle_rational(*a), &angle_rational(*b)))
+            }
+            (Some(Shared::Angle(a)), _) | (_, Some(Shared::Angle(a))) => {
+                let other = if self.as_angle().is_some() { rhs } else { self };
+                if other.as_rational().is_some_and(Zero::is_zero) {
+                    Ok(Value::angle(*a))
+                } else {
+                    type_err(format!(
+                        "cannot add an angle (a multiple of π) and {}: the sum is not a rational \
+                         multiple of π, and only those are exact values",
+                        other.kind_words()
+                    ))
+                }
+            }
+            (Some(Shared::Vector(a)), Some(Shared::Vector(b))) => {
+                Ok(Value::vector(zip3(a, b, |x, y| x.clone() + y)))
+            }
+            (Some(Shared::Matrix(a)), Some(Shared::Matrix(b)))
+                if a.rows() == b.rows() && a.cols() == b.cols() =>
+            {
+                let entries = a.entries().iter().zip(b.entries());
+                Ok(Value::matrix(shape(
+                    a.rows(),
+                    a.cols(),
+                    entries.map(|(x, y)| x.clone() + y).collect(),
+                )))
+            }
+            _ => {
+                let Some((a, b)) = Value::promoted_pair(self, rhs) else {
+                    return type_err(format!(
+                        "cannot add {} and {}",
+                        self.kind_words(),
+                        rhs.kind_words()
+                    ));
+                };
+                promoted_op(a, b, Op::Add)
+            }
+        }
+    }
+
+    /// `self − rhs`.
+    pub(crate) fn sub(&self, rhs: &Self) -> OpResult<Value<T>> {
+        self.add(&rhs.neg())
+    }
+
+    /// `self · rhs` (quaternion products are not commutative: the order is kept).
+    pub(crate) fn mul(&self, rhs: &Self) -> OpResult<Value<T>> {
+        match (self.shared(), rhs.shared()) {
+            (Some(Shared::Angle(_)), Some(Shared::Angle(_))) => type_err(
+                "cannot multiply two angles: π² is not an algebraic number; exact values \
+                 use π only in angles (rational multiples of π such as 2*pi/5)",
+            ),
+            (Some(Shared::Angle(a)), _) | (_, Some(Shared::Angle(a))) => {
+                let other = if self.as_angle().is_some() { rhs } else { self };
+                match other.as_rational() {
+                    Some(r) => angle(shadow_mul(&angle_rational(*a), r)),
+                    None if other.as_scalar().is_some() => type_err(
+                        "an angle times an irrational number is not a rational multiple of π; \
+                         exactdq's exact angles are rational multiples of π such as 23*pi/180",
+                    ),
+                    None => type_err(format!(
+                        "cannot multiply an angle and {}",
+                        other.kind_words()
+                    )),
+                }
+            }
+            (Some(Shared::Scalar(s)), Some(Shared::Vector(v)))
+            | (Some(Shared::Vector(v)), Some(Shared::Scalar(s))) => {
+                Ok(Value::vector(v.clone().map(|x| x * s)))
+            }
+            (Some(Shared::Vector(_)), Some(Shared::Vector(_))) => {
+                type_err("cannot multiply two vectors; use dot(u, v) or cross(u, v)")
+            }
+            (Some(Shared::Scalar(s)), Some(Shared::Matrix(m)))
+            | (Some(Shared::Matrix(m)), Some(Shared::Scalar(s))) => {
+                Ok(Value::matrix(m.map(|x| x.clone() * s)))
+            }
+            (Some(Shared::Matrix(a)), Some(Shared::Matrix(b))) => matrix_product(a, b),
+            // the common case of a chain: no promotion, so no copies of the operands
+            (Some(Shared::DualQuaternion(x)), Some(Shared::DualQuaternion(y))) => {
+                Ok(Value::dual_quaternion(x * y))
+            }
+            _ => {
+                let Some((a, b)) = Value::promoted_pair(self, rhs) else {
+                    return type_err(format!(
+                        "cannot multiply {} by {}",
+                        self.kind_words(),
+                        rhs.kind_words()
+                    ));
+                };
+                promoted_op(a, b, Op::Mul)
+            }
+        }
+    }
+
+    /// `self / rhs`: by a non-zero number or dual number, or an angle by an angle.
+    pub(crate) fn div(&self, rhs: &Self) -> OpResult<Value<T>> {
+        if let (Some(a), Some(b)) = (self.as_angle(), rhs.as_angle()) {
+            if b.numer() == 0 {
+                return math(crate::Error::DivisionByZero {
+                    what: "division by the angle 0".into(),
+                });
+            }
+            return Ok(Value::rational(angle_rational(a) / angle_rational(b)));
+        }
+        // a fraction of rationals (every `p/q` written in a script): the quotient at once,
+        // the same value as the product by the inverse below, without computing it in `T`
+        if let (Some(p), Some(q)) = (self.as_rational(), rhs.as_rational()) {
+            if !q.is_zero() && shadow::fits_product(p, q) {
+                return Ok(Value::rational(shadow::quotient(p, q)));
+            }
+        }
+        match rhs.shared() {
+            Some(Shared::Scalar(_) | Shared::Dual(_)) => {
+                let inv = rhs.inv()?;
+                let plain_kind = matches!(
+                    self.shared(),
+                    Some(Shared::Angle(_) | Shared::Vector(_) | Shared::Matrix(_))
+                );
+                if plain_kind && matches!(rhs.shared(), Some(Shared::Dual(_))) {
+                    return type_err(format!(
+                        "cannot divide {} by a dual number",
+                        self.kind_words()
+                    ));
+                }
+                self.mul(&inv)
+            }
+            Some(Shared::Quaternion(_) | Shared::DualQuaternion(_)) => type_err(format!(
+                "division by {} is ambiguous (quaternion products do not commute): write \
+                 a * inv(b) or inv(b) * a",
+                rhs.kind_words()
+            )),
+            _ => type_err(format!(
+                "cannot divide {} by {}",
+                self.kind_words(),
+                rhs.kind_words()
+            )),
+        }
+    }
+
+    /// The inverse of a number, dual number, quaternion or dual quaternion.
+    pub(crate) fn inv(&self) -> OpResult<Value<T>> {
+        let r = match self {
+            Value::Trace(Shared::Scalar(x), r) => {
+                if r.as_ref().is_some_and(Zero::is_zero) {
+                    return math(crate::Error::DivisionByZero {
+                        what: "the inverse of 0".into(),
+                    });
+                }
+                x.try_inv()
+                    .map(|v| Value::scalar_with(v, r.as_ref().map(|r| r.recip())))
+            }
+            Value::Trace(Shared::Dual(d), _) => d.try_inverse().map(Value::dual),
+            Value::Trace(Shared::Quaternion(q), _) => q.try_inverse().map(Value::quaternion),
+            Value::Trace(Shared::DualQuaternion(q), _) => {
+                q.try_inverse().map(Value::dual_quaternion)
+            }
+            other => return type_err(format!("{} has no inverse", capital(other.kind_words()))),
+        };
+        r.or_else(math)
+    }
+
+    /// `self ^ n` for an integer `n` (negative: a power of the inverse).
+    pub(crate) fn pow(&self, n: i64) -> OpResult<Value<T>> {
+        if n < 0 {
+            return self.inv()?.pow(n.checked_neg().unwrap_or(i64::MAX));
+        }
+        match self.shared() {
+            Some(Shared::Angle(_)) if n == 1 => return Ok(self.clone()),
+            Some(Shared::Angle(_)) => {
+                return type_err("a power of an angle is not an angle: π² is not algebraic");
+            }
+            Some(Shared::Vector(_) | Shared::Matrix(_)) => {
+                return type_err(format!("cannot take a power of {}", self.kind_words()));
+            }
+            _ => {}
+        }
+        let mut result: Value<T> = Value::rational(Rational::one())
+            .promote(self.algebra_level().unwrap_or(0))
+            .unwrap_or_else(|| Value::rational(Rational::one()));
+        let mut base = self.clone();
+        let mut e = n;
+        while e > 0 {
+            if e & 1 == 1 {
+                result = result.mul(&base)?;
+                result.check()?;
+            }
+            e >>= 1;
+            if e > 0 {
+                base = base.mul(&base)?;
+                base.check()?;
+            }
+        }
+        Ok(result)
+    }
+
+    /// The square root of a non-negative number.
+    pub(crate) fn sqrt(&self) -> OpResult<Value<T>> {
+        let Value::Trace(Shared::Scalar(x), r) = self else {
+            return type_err(format!("sqrt takes a number, not {}", self.kind_words()));
+        };
+        let root = match x.try_sqrt() {
+            Ok(v) => v,
+            Err(e) => return math(e),
+        };
+        Ok(Value::scalar_with(root, r.as_ref().and_then(rational_sqrt)))
+    }
+
+    /// `(cos, sin)` of an angle (or of the number 0).
+    pub(crate) fn cos_sin(&self) -> OpResult<(Value<T>, Value<T>)> {
+        let a = match self {
+            Value::Trace(Shared::Angle(a), _) => *a,
+            Value::Trace(Shared::Scalar(_), Some(r)) if r.is_zero() => Angle::zero(),
+            Value::Trace(Shared::Scalar(_), _) => {
+                return type_err(
+                    "cos and sin are exact only for rational multiples of π: write the angle \
+                     with pi, e.g. cos(pi/3) or sin(23*pi/180)",
+                );
+            }
+            other => {
+                return type_err(format!(
+                    "cos and sin take an angle, not {}",
+                    other.kind_words()
+                ));
+            }
+        };
+        let (c, s) = match T::try_cos_sin_pi(a.numer(), a.denom()) {
+            Ok(cs) => cs,
+            Err(e) => return math(e),
+        };
+        let (rc, rs) = rational_cos_sin(&angle_rational(a));
+        Ok((Value::scalar_with(c, rc), Value::scalar_with(s, rs)))
+    }
+
+    /// Compares exactly: the components that differ, as (component name, this value's
+    /// coefficient, the other's). Values of different algebra kinds are compared at their
+    /// common kind (a quaternion is a dual quaternion with dual part 0).
+    pub(crate) fn differences<'a>(&'a self, other: &'a Self) -> OpResult<Vec<(String, T, T)>> {
+        let (a, b) = match (self.shared(), other.shared()) {
+            (Some(Shared::Angle(x)), Some(Shared::Angle(y))) => {
+                return Ok(if x == y {
+                    Vec::new()
+                } else {
+                    let f = |a: &Angle| T::from_rational(&angle_rational(*a));
+                    vec![("angle/π".into(), f(x), f(y))]
+                });
+            }
+            (Some(Shared::Angle(x)), Some(Shared::Scalar(y)))
+            | (Some(Shared::Scalar(y)), Some(Shared::Angle(x))) => {
+                let r = if self.as_angle().is_some() {
+                    other.as_rational()
+                } else {
+                    self.as_rational()
+                };
+                let both_zero = x.numer() == 0 && r.is_some_and(Zero::is_zero);
+                return if both_zero {
+                    Ok(Vec::new())
+                } else {
+                    type_err(format!(
+                        "cannot compare the angle {}·π with the number {}: π is transcendental, \
+                         so they are never equal unless both are 0",
+                        angle_rational(*x),
+                        y.describe()
+                    ))
+                };
+            }
+            (Some(Shared::Vector(_)), Some(Shared::Vector(_)))
+            | (Some(Shared::Line(_)), Some(Shared::Line(_)))
+            | (Some(Shared::Plane(_)), Some(Shared::Plane(_))) => (self.clone(), other.clone()),
+            (Some(Shared::Matrix(m)), Some(Shared::Matrix(n))) => {
+                if m.rows() != n.rows() || m.cols() != n.cols() {
+                    return type_err(format!(
+                        "cannot compare a {}×{} matrix with a {}×{} matrix",
+                        m.rows(),
+                        m.cols(),
+                        n.rows(),
+                        n.cols()
+                    ));
+                }
+                (self.clone(), other.clone())
+            }
+            _ => match Value::promoted_pair(self, other) {
+                Some(pair) => pair,
+                None => {
+                    return type_err(format!(
+                        "cannot compare {} with {}",
+                        self.kind_words(),
+                        other.kind_words()
+                    ));
+                }
+            },
+        };
+        let names = a.component_names();
+        Ok(a.coefficients()
+            .into_iter()
+            .zip(b.coefficients())
+            .zip(names)
+            .filter(|((x, y), _)| x != y)
+            .map(|((x, y), n)| (n, x.clone(), y.clone()))
+            .collect())
+    }
+}
+
+/// A sum or a product.
+#[derive(Clone, Copy)]
+enum Op {
+    Add,
+    Mul,
+}
+
+/// `a op b` for two algebra values at the same level (see `Value::promoted_pair`); a scalar's
+/// rational is carried when both have one and the result fits.
+fn promoted_op<T: LangScalar>(a: Value<T>, b: Value<T>, op: Op) -> OpResult<Value<T>> {
+    let (Value::Trace(x, r), Value::Trace(y, s)) = (a, b) else {
+        return type_err("cannot combine these values");
+    };
+    Ok(match (x, y) {
+        (Shared::Scalar(x), Shared::Scalar(y)) => {
+            let rs = r.zip(s);
+            match op {
+                Op::Add => Value::scalar_with(x + &y, rs.and_then(|(r, s)| shadow_add(&r, &s))),
+                Op::Mul => {
+                    Value::scalar_with(x.mul_ref(&y), rs.and_then(|(r, s)| shadow_mul(&r, &s)))
+                }
+            }
+        }
+        (Shared::Dual(x), Shared::Dual(y)) => Value::dual(match op {
+            Op::Add => x + y,
+            Op::Mul => &x * &y,
+        }),
+        (Shared::Quaternion(x), Shared::Quaternion(y)) => Value::quaternion(match op {
+            Op::Add => x + y,
+            Op::Mul => &x * &y,
+        }),
+        (Shared::DualQuaternion(x), Shared::DualQuaternion(y)) => {
+            Value::dual_quaternion(match op {
+                Op::Add => x + y,
+                Op::Mul => &x * &y,
+            })
+        }
+        _ => return type_err("cannot combine these values"),
+    })
+}
+
+/// The product of two matrices, or why their shapes do not allow one.
+fn matrix_product<T: LangScalar>(a: &Matrix<T>, b: &Matrix<T>) -> OpResult<Value<T>> {
+    let (rows, cols, r2, c2) = (a.rows(), a.cols(), b.rows(), b.cols());
+    if cols != r2 {
+        return type_err(format!(
+            "cannot multiply a {rows}×{cols} matrix by a {r2}×{c2} matrix"
+        ));
+    }
+    let (x, y) = (a.entries(), b.entries());
+    let mut out = Vec::with_capacity(rows * c2);
+    for i in 0..rows {
+        for j in 0..c2 {
+            let mut acc = T::zero();
+            for k in 0..cols {
+                acc = acc + &x[i * cols + k].mul_ref(&y[k * c2 + j]);
+            }
+            out.push(acc);
+        }
+    }
+    Ok(Value::matrix(shape(rows, c2, out)))
+}
+
+/// A matrix whose shape is right by construction (the shape of an operand or of a product).
+fn shape<T>(rows: usize, cols: usize, entries: Vec<T>) -> Matrix<T> {
+    Matrix::from_shape(rows, cols, entries)
+}
+
+fn capital(s: &str) -> String {
+    let mut c = s.chars();
+    c.next()
+        .map_or_else(String::new, |f| f.to_uppercase().chain(c).collect())
+}
+
+fn zip3<T: Clone>(a: &[T; 3], b: &[T; 3], f: impl Fn(&T, &T) -> T) -> [T; 3] {
+    [f(&a[0], &b[0]), f(&a[1], &b[1]), f(&a[2], &b[2])]
+}
+
+/// `(p, q)` of the angle `r·π` as `i64`s.
+pub(crate) fn angle_parts(r: &Rational) -> OpResult<(i64, i64)> {
+    match (r.numer().to_i64(), r.denom().to_i64()) {
+        (Some(p), Some(q)) => Ok((p, q)),
+        _ => Err((
+            ErrorKind::Limit,
+            format!(
+                "the angle {r}·π has a numerator or denominator past 64 bits; exact angles are \
+                 p·π/q with p and q that fit in 64 bits"
+            ),
+        )),
+    }
+}

@@ -391,14 +391,7 @@ pub(super) fn want_vector<T: LangScalar>(
     what: &str,
     span: Span,
 ) -> Result<[T; 3], LangError> {
-    match v.as_vector() {
-        Some(x) => Ok(x.clone()),
-        None => Err(LangError::new(
-            ErrorKind::Type,
-            span,
-            format!("{what} must be a vector (x, y, z), not {}", v.kind_words()),
-        )),
-    }
+    v.wanted(Value::as_vector, what, "a vector (x, y, z)", span)
 }
 
 pub(super) fn want_motion<T: LangScalar>(

@@ -91,14 +91,7 @@ fn math(span: Span) -> impl Fn(crate::Error) -> LangError {
 }
 
 fn want_scalar<T: LangScalar>(v: &Value<T>, what: &str, span: Span) -> Result<T, LangError> {
-    match v.as_scalar() {
-        Some(x) => Ok(x.clone()),
-        None => Err(LangError::new(
-            ErrorKind::Type,
-            span,
-            format!("{what} must be a number, not {}", v.kind_words()),
-        )),
-    }
+    v.wanted(Value::as_scalar, what, "a number", span)
 }
 
 /// `screw(axis, angle, displacement[, through])`.

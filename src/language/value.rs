@@ -443,6 +443,24 @@ impl<T: LangScalar> Value<T> {
         }
     }
 
+    /// The data `get` takes from the value, or a type error at `span`: "`what` must be
+    /// `expected`, not …".
+    pub(crate) fn wanted<'a, X: Clone + 'a>(
+        &'a self,
+        get: impl FnOnce(&'a Self) -> Option<&'a X>,
+        what: &str,
+        expected: &str,
+        span: Span,
+    ) -> Result<X, LangError> {
+        get(self).cloned().ok_or_else(|| {
+            LangError::new(
+                ErrorKind::Type,
+                span,
+                format!("{what} must be {expected}, not {}", self.kind_words()),
+            )
+        })
+    }
+
     /// Whether the value is usable (an exact scalar past the field limits carries its error).
     pub(crate) fn check(&self) -> OpResult<()> {
         for c in self.coefficients() {

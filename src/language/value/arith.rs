@@ -77,16 +77,7 @@ impl<T: LangScalar> Value<T> {
                     entries.map(|(x, y)| x.clone() + y).collect(),
                 )))
             }
-            _ => {
-                let Some((a, b)) = Value::promoted_pair(self, rhs) else {
-                    return type_err(format!(
-                        "cannot add {} and {}",
-                        self.kind_words(),
-                        rhs.kind_words()
-                    ));
-                };
-                promoted_op(a, b, Op::Add)
-            }
+            _ => promoted_op(self, rhs, Op::Add),
         }
     }
 
@@ -132,16 +123,7 @@ impl<T: LangScalar> Value<T> {
             (Some(Shared::DualQuaternion(x)), Some(Shared::DualQuaternion(y))) => {
                 Ok(Value::dual_quaternion(x * y))
             }
-            _ => {
-                let Some((a, b)) = Value::promoted_pair(self, rhs) else {
-                    return type_err(format!(
-                        "cannot multiply {} by {}",
-                        self.kind_words(),
-                        rhs.kind_words()
-                    ));
-                };
-                promoted_op(a, b, Op::Mul)
-            }
+            _ => promoted_op(self, rhs, Op::Mul),
         }
     }
 
@@ -360,11 +342,15 @@ enum Op {
     Mul,
 }
 
-/// `a op b` for two algebra values at the same level (see `Value::promoted_pair`); a scalar's
-/// rational is carried when both have one and the result fits.
-fn promoted_op<T: LangScalar>(a: Value<T>, b: Value<T>, op: Op) -> OpResult<Value<T>> {
-    let (Value::Trace(x, r), Value::Trace(y, s)) = (a, b) else {
-        return type_err("cannot combine these values");
+/// `a op b` for two algebra values, at their common level (see `Value::promoted_pair`); a
+/// scalar's rational is carried when both have one and the result fits.
+fn promoted_op<T: LangScalar>(a: &Value<T>, b: &Value<T>, op: Op) -> OpResult<Value<T>> {
+    let Some((Value::Trace(x, r), Value::Trace(y, s))) = Value::promoted_pair(a, b) else {
+        let (a, b) = (a.kind_words(), b.kind_words());
+        return type_err(match op {
+            Op::Add => format!("cannot add {a} and {b}"),
+            Op::Mul => format!("cannot multiply {a} by {b}"),
+        });
     };
     Ok(match (x, y) {
         (Shared::Scalar(x), Shared::Scalar(y)) => {

@@ -76,7 +76,7 @@ fn the_steps_and_the_value_line_spell_a_value_alike() {
     for (kind, expr) in KINDS {
         let (step, value) = step_and_value(expr);
         // the step holds the value itself (an approximation as the symbol `≈ …`)
-        assert_eq!(step, value.to_trace(), "{kind}");
+        assert_eq!(Some(step.clone()), value.to_trace(), "{kind}");
         let step_latex = latex(&value_formula(&step, Layout::Paper));
         let step_plain = plain(&value_formula(&step, Layout::Paper));
         let (value_latex, value_plain) = (
@@ -92,7 +92,8 @@ fn the_steps_and_the_value_line_spell_a_value_alike() {
                     panic!("{kind}: {value:?}")
                 };
                 for (name, field) in fields {
-                    let tex = latex(&value_formula(&field.to_trace(), Layout::Paper));
+                    let shared = field.to_trace().expect("a field a step holds");
+                    let tex = latex(&value_formula(&shared, Layout::Paper));
                     assert!(
                         value_latex
                             .contains(&format!(r"\text{{{}}} = {tex}", name.replace('_', r"\_"))),

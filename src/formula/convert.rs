@@ -231,17 +231,18 @@ pub(crate) fn matrix_formula<'a, T: ToFormula + 'a>(
 
 /// The angle `p·π/q` as a formula: `\frac{\pi}{3}`, `\frac{2\pi}{5}`, `-\frac{\pi}{2}`,
 /// `\pi`, `0` (plain `pi/3`, `2*pi/5`, `-pi/2`, `pi`, `0`).
-pub(crate) fn angle_formula(numer: i64, denom: i64) -> Formula {
+pub(crate) fn angle_formula(numer: impl Into<BigInt>, denom: impl Into<BigInt>) -> Formula {
     const PI: Symbol = Symbol::spelled(r"\pi", "pi", "π");
-    let top = Formula::product([Formula::int(numer.unsigned_abs()), Formula::sym(PI)]);
-    let magnitude = if denom == 1 {
+    let (numer, denom) = (numer.into(), denom.into());
+    let top = Formula::product([Formula::int(numer.abs()), Formula::sym(PI)]);
+    let magnitude = if denom.is_one() {
         top
     } else {
         Formula::frac(top, Formula::int(denom))
     };
-    if numer == 0 {
+    if num_traits::Zero::is_zero(&numer) {
         Formula::zero()
-    } else if numer < 0 {
+    } else if numer.is_negative() {
         magnitude.negate()
     } else {
         magnitude

@@ -5,7 +5,7 @@ use super::error::{ErrorKind, LangError};
 use super::limits::LanguageLimits;
 use super::rule::evaluated_step;
 use super::span::Span;
-use super::value::{LangScalar, Value, at};
+use super::value::{LangScalar, Value, angle_parts, at};
 use crate::algebra::{Conjugate, DualQuaternion};
 use crate::formula::Formula;
 use crate::geometry::{self, Angle, names as default_names};
@@ -415,6 +415,12 @@ pub(super) fn want_angle<T: LangScalar>(v: &Value<T>, span: Span) -> Result<Angl
     match v.as_angle() {
         Some(a) => Ok(a),
         None if v.as_rational().is_some_and(num_traits::Zero::is_zero) => Ok(Angle::zero()),
+        // an angle past 64 bits: the limit error that says so
+        None if v.angle_multiple().is_some() => {
+            let r = v.angle_multiple().unwrap_or_default();
+            let (p, q) = at(span, angle_parts(&r))?;
+            Angle::pi_fraction(p, q).map_err(|e| LangError::from_math(span, e))
+        }
         None => {
             let what = match v.as_scalar() {
                 Some(_) => "a number that is not a rational multiple of π".to_string(),
@@ -492,7 +498,7 @@ pub(super) fn names_for<const N: usize, T: LangScalar>(
             Some(Ok(label)) => *slot = label.clone(),
             Some(Err(rule)) => {
                 *slot = l.fresh(slot);
-                if let Some(v) = args.get(i).map(Value::to_trace) {
+                if let Some(v) = args.get(i).and_then(Value::to_trace) {
                     let label = slot.clone();
                     trace.step(|| evaluated_step(label, rule.clone(), v));
                 }

@@ -325,7 +325,9 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 other => other,
             };
             if let Some(d) = self.derivation.as_mut() {
-                d.given(n.label(), p.to_trace());
+                if let Some(tv) = p.to_trace() {
+                    d.given(n.label(), tv);
+                }
             }
             self.env.insert(n.clone(), p.clone());
             self.out.entries.push(Entry {
@@ -459,13 +461,9 @@ impl<T: LangScalar> Evaluator<'_, T> {
             .get(&accent)
             .copied()
             .unwrap_or(ConjugateKind::Third);
-        if let Some(d) = self.derivation.as_mut() {
-            let step = Step::new(
-                n.label(),
-                Operation::Conjugate(conjugate(kind)),
-                v.to_trace(),
-            )
-            .with_inputs([n.unaccented().label()]);
+        if let (Some(d), Some(tv)) = (self.derivation.as_mut(), v.to_trace()) {
+            let step = Step::new(n.label(), Operation::Conjugate(conjugate(kind)), tv)
+                .with_inputs([n.unaccented().label()]);
             d.push(step);
         }
     }
@@ -666,8 +664,8 @@ impl<T: LangScalar> Evaluator<'_, T> {
             }
         }
         let v = self.eval(e, 0)?;
-        if let Some(d) = self.derivation.as_mut() {
-            d.push(evaluated_step(label, expr_formula(e), v.to_trace()));
+        if let (Some(d), Some(tv)) = (self.derivation.as_mut(), v.to_trace()) {
+            d.push(evaluated_step(label, expr_formula(e), tv));
         }
         Ok(v)
     }
@@ -690,10 +688,12 @@ fn claim_differences<T: LangScalar>(
                 .into(),
         )),
         // π is transcendental: an angle r·π equals a number only when both are 0
-        (Value::Trace(Shared::Angle(_), _), Value::Trace(Shared::Scalar(_), _))
-        | (Value::Trace(Shared::Scalar(_), _), Value::Trace(Shared::Angle(_), _)) => {
-            let zero = |x: &Value<T>| match x.as_angle() {
-                Some(a) => a.numer() == 0,
+        (a, b)
+            if (a.angle_multiple().is_some() && b.as_scalar().is_some())
+                || (a.as_scalar().is_some() && b.angle_multiple().is_some()) =>
+        {
+            let zero = |x: &Value<T>| match x.angle_multiple() {
+                Some(a) => num_traits::Zero::is_zero(&a),
                 None => x.as_rational().is_some_and(num_traits::Zero::is_zero),
             };
             Ok(if zero(r) && zero(v) {

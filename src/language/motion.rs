@@ -77,7 +77,9 @@ fn record_call<T: LangScalar>(
     (latex, plain): (&'static str, &'static str),
     value: &Value<T>,
 ) {
-    let v = value.to_trace();
+    let Some(v) = value.to_trace() else {
+        return;
+    };
     let [input] = &names.inputs;
     trace.step(|| {
         Step::new(names.out.clone(), operation, v)
@@ -470,8 +472,7 @@ pub(super) fn sclerp<T: LangScalar>(
         let v = Value::Approx(Box::new(Value::dual_quaternion(r)));
         // the derivation shows the approximation as what it is, `γ ≈ …`
         if trace.enabled() {
-            {
-                let tv = v.to_trace();
+            if let Some(tv) = v.to_trace() {
                 let names = names_for(&SCLERP, labels, &args[..2], trace);
                 let [la, lb] = names.inputs.clone();
                 trace.step(|| {

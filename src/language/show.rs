@@ -42,6 +42,7 @@ pub fn latex_closed<X: ToFormula + ?Sized>(x: &X) -> String {
 pub fn exact_strings<T: LangScalar>(v: &Value<T>) -> Vec<String> {
     match v {
         Value::Trace(crate::trace::Value::Angle(a), _) => vec![angle_plain(*a)],
+        Value::WideAngle(_) => vec![value_plain(v)],
         Value::Expression { plain, .. } => vec![plain.clone()],
         Value::Record(fields) => fields.iter().flat_map(|(_, v)| exact_strings(v)).collect(),
         Value::Approx(_) => Vec::new(),
@@ -73,6 +74,7 @@ pub fn angle_plain(a: Angle) -> String {
 pub fn value_plain<T: LangScalar>(v: &Value<T>) -> String {
     match v {
         Value::Trace(shared, _) => plain(&closed_value_formula(shared, true)),
+        Value::WideAngle(r) => plain(&angle_formula(r.numer().clone(), r.denom().clone())),
         Value::Record(fields) => format!(
             "{{{}}}",
             fields
@@ -93,6 +95,7 @@ pub fn value_plain<T: LangScalar>(v: &Value<T>) -> String {
 pub fn value_latex<T: LangScalar>(v: &Value<T>) -> String {
     match v {
         Value::Trace(shared, _) => latex(&closed_value_formula(shared, false)),
+        Value::WideAngle(r) => latex(&angle_formula(r.numer().clone(), r.denom().clone())),
         Value::Record(fields) => format!(
             r"\left\{{{}\right\}}",
             fields

@@ -63,6 +63,10 @@ pub enum Value<T> {
     /// [`Shared::Formula`]: those are the variants below), with, for a scalar, the exact
     /// rational it is when it is one.
     Trace(Shared<T>, Option<Rational>),
+    /// An angle r·π whose reduced numerator or denominator does not fit in the 64 bits of an
+    /// [`Angle`] (`2^70*pi`): printed, and computed with on its rational (`2^70*pi/2^70` is π
+    /// again); an error where an `Angle` is needed (cos, sin, a rotation).
+    WideAngle(Rational),
     /// A record of named values (`screw_params(q)`).
     Record(Vec<(String, Value<T>)>),
     /// An exact value written as a closed form that is not a field element (`acos(1/3)`,
@@ -184,6 +188,16 @@ impl<T> Value<T> {
         as_matrix -> Matrix<T> = Matrix;
     }
 
+    /// The rational r of the angle r·π, when the value is an angle.
+    #[must_use]
+    pub fn angle_multiple(&self) -> Option<Rational> {
+        match self {
+            Value::Trace(Shared::Angle(a), _) => Some(arith::angle_rational(*a)),
+            Value::WideAngle(r) => Some(r.clone()),
+            _ => None,
+        }
+    }
+
     /// Whether the value is a number, dual number, quaternion or dual quaternion.
     #[must_use]
     pub fn is_algebra(&self) -> bool {
@@ -293,6 +307,7 @@ impl<T: LangScalar> Value<T> {
     pub fn kind(&self) -> &'static str {
         match self {
             Value::Trace(v, _) => v.kind(),
+            Value::WideAngle(_) => "angle",
             Value::Record(_) => "record",
             Value::Expression { .. } => "expression",
             Value::Approx(v) => v.kind(),
@@ -317,6 +332,7 @@ impl<T: LangScalar> Value<T> {
                 Shared::Record(_) => "a record",
                 _ => "a closed-form expression",
             },
+            Value::WideAngle(_) => "an angle",
             Value::Record(_) => "a record",
             Value::Expression { .. } => "a closed-form expression",
             Value::Approx(_) => "an f64 approximation",
@@ -330,7 +346,7 @@ impl<T: LangScalar> Value<T> {
         match self {
             Value::Trace(v, _) => v.coefficients(),
             Value::Record(fields) => fields.iter().flat_map(|(_, v)| v.coefficients()).collect(),
-            Value::Expression { .. } | Value::Approx(_) => Vec::new(),
+            Value::WideAngle(_) | Value::Expression { .. } | Value::Approx(_) => Vec::new(),
         }
     }
 
@@ -349,6 +365,8 @@ impl<T: LangScalar> Value<T> {
             Value::Trace(Shared::Angle(a), _) => {
                 vec![crate::scalar::pi_fraction_to_f64(a.numer(), a.denom())]
             }
+            // past 64 bits no f64 is computed (as `pi_fraction_to_f64` takes 64-bit parts)
+            Value::WideAngle(_) => vec![f64::NAN],
             v => v.coefficients().iter().map(|c| c.to_f64()).collect(),
         }
     }
@@ -386,7 +404,7 @@ impl<T: LangScalar> Value<T> {
                         .map(move |c| format!("{n} {c}"))
                 })
                 .collect(),
-            Value::Expression { .. } | Value::Approx(_) => s(&["value"]),
+            Value::WideAngle(_) | Value::Expression { .. } | Value::Approx(_) => s(&["value"]),
         }
     }
 
@@ -413,16 +431,18 @@ impl<T: LangScalar> Value<T> {
 
     /// The value as a derivation step holds it: the value itself, a record field by field, a
     /// closed form as a [`Formula`](crate::trace::Value::Formula) symbol, an `f64`
-    /// approximation as the symbol `≈ …` (never as an exact value).
+    /// approximation as the symbol `≈ …` (never as an exact value); `None` for an angle past
+    /// 64 bits, which no step holds.
     #[must_use]
-    pub fn to_trace(&self) -> Shared<T> {
+    pub fn to_trace(&self) -> Option<Shared<T>> {
         use crate::formula::{Formula, Symbol};
-        match self {
+        Some(match self {
             Value::Trace(v, _) => v.clone(),
+            Value::WideAngle(_) => return None,
             Value::Record(fields) => Shared::Record(
                 fields
                     .iter()
-                    .map(|(name, v)| (name.clone(), v.to_trace()))
+                    .filter_map(|(name, v)| Some((name.clone(), v.to_trace()?)))
                     .collect(),
             ),
             Value::Expression {
@@ -440,7 +460,7 @@ impl<T: LangScalar> Value<T> {
                 )),
                 v.f64_coefficients().first().copied().unwrap_or(f64::NAN),
             ),
-        }
+        })
     }
 
     /// The data `get` takes from the value, or a type error at `span`: "`what` must be

@@ -30,6 +30,7 @@ impl<T: LangScalar> Value<T> {
             // coefficient by coefficient; a line with its direction reversed is the same line,
             // a plane likewise
             Value::Trace(v, r) => Value::Trace(v.map(&|x: &T| -x.clone()), r.as_ref().map(|r| -r)),
+            Value::WideAngle(r) => Value::WideAngle(-r),
             Value::Record(fields) => {
                 Value::Record(fields.iter().map(|(n, v)| (n.clone(), v.neg())).collect())
             }
@@ -48,22 +49,27 @@ impl<T: LangScalar> Value<T> {
 
     /// `self + rhs`.
     pub(crate) fn add(&self, rhs: &Self) -> OpResult<Value<T>> {
-        match (self.shared(), rhs.shared()) {
-            (Some(Shared::Angle(a)), Some(Shared::Angle(b))) => {
-                angle(shadow_add(&angle_rational(*a), &angle_rational(*b)))
-            }
-            (Some(Shared::Angle(a)), _) | (_, Some(Shared::Angle(a))) => {
-                let other = if self.as_angle().is_some() { rhs } else { self };
-                if other.as_rational().is_some_and(Zero::is_zero) {
-                    Ok(Value::angle(*a))
+        match (self.angle_multiple(), rhs.angle_multiple()) {
+            (Some(a), Some(b)) => return angle(shadow_add(&a, &b)),
+            (Some(_), None) | (None, Some(_)) => {
+                let (a, other) = if self.angle_multiple().is_some() {
+                    (self, rhs)
+                } else {
+                    (rhs, self)
+                };
+                return if other.as_rational().is_some_and(Zero::is_zero) {
+                    Ok(a.clone())
                 } else {
                     type_err(format!(
                         "cannot add an angle (a multiple of π) and {}: the sum is not a rational \
                          multiple of π, and only those are exact values",
                         other.kind_words()
                     ))
-                }
+                };
             }
+            (None, None) => {}
+        }
+        match (self.shared(), rhs.shared()) {
             (Some(Shared::Vector(a)), Some(Shared::Vector(b))) => {
                 Ok(Value::vector(zip3(a, b, |x, y| x.clone() + y)))
             }
@@ -88,15 +94,21 @@ impl<T: LangScalar> Value<T> {
 
     /// `self · rhs` (quaternion products are not commutative: the order is kept).
     pub(crate) fn mul(&self, rhs: &Self) -> OpResult<Value<T>> {
-        match (self.shared(), rhs.shared()) {
-            (Some(Shared::Angle(_)), Some(Shared::Angle(_))) => type_err(
-                "cannot multiply two angles: π² is not an algebraic number; exact values \
-                 use π only in angles (rational multiples of π such as 2*pi/5)",
-            ),
-            (Some(Shared::Angle(a)), _) | (_, Some(Shared::Angle(a))) => {
-                let other = if self.as_angle().is_some() { rhs } else { self };
-                match other.as_rational() {
-                    Some(r) => angle(shadow_mul(&angle_rational(*a), r)),
+        match (self.angle_multiple(), rhs.angle_multiple()) {
+            (Some(_), Some(_)) => {
+                return type_err(
+                    "cannot multiply two angles: π² is not an algebraic number; exact values \
+                     use π only in angles (rational multiples of π such as 2*pi/5)",
+                );
+            }
+            (Some(a), None) | (None, Some(a)) => {
+                let other = if self.angle_multiple().is_some() {
+                    rhs
+                } else {
+                    self
+                };
+                return match other.as_rational() {
+                    Some(r) => angle(shadow_mul(&a, r)),
                     None if other.as_scalar().is_some() => type_err(
                         "an angle times an irrational number is not a rational multiple of π; \
                          exactdq's exact angles are rational multiples of π such as 23*pi/180",
@@ -105,8 +117,11 @@ impl<T: LangScalar> Value<T> {
                         "cannot multiply an angle and {}",
                         other.kind_words()
                     )),
-                }
+                };
             }
+            (None, None) => {}
+        }
+        match (self.shared(), rhs.shared()) {
             (Some(Shared::Scalar(s)), Some(Shared::Vector(v)))
             | (Some(Shared::Vector(v)), Some(Shared::Scalar(s))) => {
                 Ok(Value::vector(v.clone().map(|x| x * s)))
@@ -129,13 +144,13 @@ impl<T: LangScalar> Value<T> {
 
     /// `self / rhs`: by a non-zero number or dual number, or an angle by an angle.
     pub(crate) fn div(&self, rhs: &Self) -> OpResult<Value<T>> {
-        if let (Some(a), Some(b)) = (self.as_angle(), rhs.as_angle()) {
-            if b.numer() == 0 {
+        if let (Some(a), Some(b)) = (self.angle_multiple(), rhs.angle_multiple()) {
+            if b.is_zero() {
                 return math(crate::Error::DivisionByZero {
                     what: "division by the angle 0".into(),
                 });
             }
-            return Ok(Value::rational(angle_rational(a) / angle_rational(b)));
+            return Ok(Value::rational(a / b));
         }
         // a fraction of rationals (every `p/q` written in a script): the quotient at once,
         // the same value as the product by the inverse below, without computing it in `T`
@@ -147,10 +162,11 @@ impl<T: LangScalar> Value<T> {
         match rhs.shared() {
             Some(Shared::Scalar(_) | Shared::Dual(_)) => {
                 let inv = rhs.inv()?;
-                let plain_kind = matches!(
-                    self.shared(),
-                    Some(Shared::Angle(_) | Shared::Vector(_) | Shared::Matrix(_))
-                );
+                let plain_kind = matches!(self, Value::WideAngle(_))
+                    || matches!(
+                        self.shared(),
+                        Some(Shared::Angle(_) | Shared::Vector(_) | Shared::Matrix(_))
+                    );
                 if plain_kind && matches!(rhs.shared(), Some(Shared::Dual(_))) {
                     return type_err(format!(
                         "cannot divide {} by a dual number",
@@ -199,15 +215,15 @@ impl<T: LangScalar> Value<T> {
         if n < 0 {
             return self.inv()?.pow(n.checked_neg().unwrap_or(i64::MAX));
         }
-        match self.shared() {
-            Some(Shared::Angle(_)) if n == 1 => return Ok(self.clone()),
-            Some(Shared::Angle(_)) => {
-                return type_err("a power of an angle is not an angle: π² is not algebraic");
-            }
-            Some(Shared::Vector(_) | Shared::Matrix(_)) => {
-                return type_err(format!("cannot take a power of {}", self.kind_words()));
-            }
-            _ => {}
+        if self.angle_multiple().is_some() {
+            return if n == 1 {
+                Ok(self.clone())
+            } else {
+                type_err("a power of an angle is not an angle: π² is not algebraic")
+            };
+        }
+        if let Some(Shared::Vector(_) | Shared::Matrix(_)) = self.shared() {
+            return type_err(format!("cannot take a power of {}", self.kind_words()));
         }
         let mut result: Value<T> = Value::rational(Rational::one())
             .promote(self.algebra_level().unwrap_or(0))
@@ -244,6 +260,10 @@ impl<T: LangScalar> Value<T> {
     pub(crate) fn cos_sin(&self) -> OpResult<(Value<T>, Value<T>)> {
         let a = match self {
             Value::Trace(Shared::Angle(a), _) => *a,
+            Value::WideAngle(r) => {
+                angle_parts(r)?;
+                return type_err("an angle past 64 bits");
+            }
             Value::Trace(Shared::Scalar(_), Some(r)) if r.is_zero() => Angle::zero(),
             Value::Trace(Shared::Scalar(_), _) => {
                 return type_err(
@@ -270,34 +290,37 @@ impl<T: LangScalar> Value<T> {
     /// coefficient, the other's). Values of different algebra kinds are compared at their
     /// common kind (a quaternion is a dual quaternion with dual part 0).
     pub(crate) fn differences<'a>(&'a self, other: &'a Self) -> OpResult<Vec<(String, T, T)>> {
-        let (a, b) = match (self.shared(), other.shared()) {
-            (Some(Shared::Angle(x)), Some(Shared::Angle(y))) => {
+        match (self.angle_multiple(), other.angle_multiple()) {
+            (Some(x), Some(y)) => {
                 return Ok(if x == y {
                     Vec::new()
                 } else {
-                    let f = |a: &Angle| T::from_rational(&angle_rational(*a));
-                    vec![("angle/π".into(), f(x), f(y))]
+                    let f = |r: &Rational| T::from_rational(r);
+                    vec![("angle/π".into(), f(&x), f(&y))]
                 });
             }
-            (Some(Shared::Angle(x)), Some(Shared::Scalar(y)))
-            | (Some(Shared::Scalar(y)), Some(Shared::Angle(x))) => {
-                let r = if self.as_angle().is_some() {
-                    other.as_rational()
+            (Some(x), None) | (None, Some(x)) => {
+                let number = if self.angle_multiple().is_some() {
+                    other
                 } else {
-                    self.as_rational()
+                    self
                 };
-                let both_zero = x.numer() == 0 && r.is_some_and(Zero::is_zero);
-                return if both_zero {
-                    Ok(Vec::new())
-                } else {
-                    type_err(format!(
-                        "cannot compare the angle {}·π with the number {}: π is transcendental, \
-                         so they are never equal unless both are 0",
-                        angle_rational(*x),
-                        y.describe()
-                    ))
-                };
+                if let Some(y) = number.as_scalar() {
+                    let both_zero = x.is_zero() && number.as_rational().is_some_and(Zero::is_zero);
+                    return if both_zero {
+                        Ok(Vec::new())
+                    } else {
+                        type_err(format!(
+                            "cannot compare the angle {x}·π with the number {}: π is \
+                             transcendental, so they are never equal unless both are 0",
+                            y.describe()
+                        ))
+                    };
+                }
             }
+            (None, None) => {}
+        }
+        let (a, b) = match (self.shared(), other.shared()) {
             (Some(Shared::Vector(_)), Some(Shared::Vector(_)))
             | (Some(Shared::Line(_)), Some(Shared::Line(_)))
             | (Some(Shared::Plane(_)), Some(Shared::Plane(_))) => (self.clone(), other.clone()),

@@ -57,8 +57,8 @@ pub(super) fn shadow_add(a: &Rational, b: &Rational) -> Option<Rational> {
     Some(a + b)
 }
 
-/// The angle `r·π`, or a limit error when `r` did not fit in the shadow's bits or its
-/// reduced numerator or denominator does not fit in 64 bits (an [`Angle`]'s).
+/// The angle `r·π` (a [`Value::WideAngle`] when its reduced numerator or denominator does not
+/// fit in an [`Angle`]'s 64 bits), or a limit error when `r` did not fit in the shadow's bits.
 pub(super) fn angle<T>(r: Option<Rational>) -> OpResult<Value<T>> {
     let r = r.ok_or_else(|| {
         (
@@ -69,10 +69,12 @@ pub(super) fn angle<T>(r: Option<Rational>) -> OpResult<Value<T>> {
             ),
         )
     })?;
-    let (p, q) = super::angle_parts(&r)?;
-    Angle::pi_fraction(p, q)
-        .map(Value::angle)
-        .map_err(|e| (ErrorKind::Limit, e.to_string()))
+    match super::angle_parts(&r) {
+        Ok((p, q)) => Angle::pi_fraction(p, q)
+            .map(Value::angle)
+            .map_err(|e| (ErrorKind::Limit, e.to_string())),
+        Err(_) => Ok(Value::WideAngle(r)),
+    }
 }
 
 /// The exact rational square root of `r`, when it is one.

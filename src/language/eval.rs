@@ -13,7 +13,7 @@ use super::span::Span;
 use super::value::{LangScalar, Value};
 use crate::algebra::Conjugate;
 use crate::formula::{Accent, Formula};
-use crate::trace::{Derivation, Label};
+use crate::trace::{Derivation, Label, Value as Shared};
 
 /// How to evaluate.
 #[derive(Clone, Debug, Default)]
@@ -291,13 +291,17 @@ impl<T: LangScalar> Evaluator<'_, T> {
             });
             return Ok(());
         }
-        let parts: Vec<Value<T>> = match &v {
-            Value::Vector(_) | Value::Quaternion(_) | Value::DualQuaternion(_) | Value::Dual(_) => {
-                v.coefficients()
-                    .into_iter()
-                    .map(|c| Value::Scalar(c.clone(), None))
-                    .collect()
-            }
+        let parts: Vec<Value<T>> = match v.shared() {
+            Some(
+                Shared::Vector(_)
+                | Shared::Quaternion(_)
+                | Shared::DualQuaternion(_)
+                | Shared::Dual(_),
+            ) => v
+                .coefficients()
+                .into_iter()
+                .map(|c| Value::scalar(c.clone()))
+                .collect(),
             _ => Vec::new(),
         };
         if parts.len() != names.len() {
@@ -314,14 +318,14 @@ impl<T: LangScalar> Evaluator<'_, T> {
         }
         for (n, p) in names.iter().zip(parts) {
             let p = match p {
-                Value::Scalar(x, _) => {
+                Value::Trace(Shared::Scalar(x), _) => {
                     let r = x.exact_rational();
-                    Value::Scalar(x, r)
+                    Value::scalar_with(x, r)
                 }
                 other => other,
             };
             if let Some(d) = self.derivation.as_mut() {
-                if let Some(tv) = Value::to_trace(&p) {
+                if let Some(tv) = p.to_trace() {
                     d.given(n.label(), tv);
                 }
             }
@@ -343,15 +347,10 @@ impl<T: LangScalar> Evaluator<'_, T> {
             return true;
         }
         name.accent.is_some()
-            && self.env.get(&name.unaccented()).is_some_and(|v| {
-                matches!(
-                    v,
-                    Value::Scalar(..)
-                        | Value::Dual(_)
-                        | Value::Quaternion(_)
-                        | Value::DualQuaternion(_)
-                )
-            })
+            && self
+                .env
+                .get(&name.unaccented())
+                .is_some_and(Value::is_algebra)
     }
 
     /// The names in `e` nobody bound, each once, with where they are.
@@ -486,7 +485,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
             }
         }
         let v = self.eval(e, 0)?;
-        if let (Some(d), Some(tv)) = (self.derivation.as_mut(), Value::to_trace(&v)) {
+        if let (Some(d), Some(tv)) = (self.derivation.as_mut(), v.to_trace()) {
             d.push(evaluated_step(label, expr_formula(e), tv));
         }
         Ok(v)

@@ -70,35 +70,51 @@ fn symbolic<T>(v: &Value<T>) -> bool {
 }
 
 /// Whether `a` and `b` are values of the same kind (an `f64` approximation is of the kind of
-/// the value it approximates).
+/// the value it approximates; an angle too wide for 64 bits is an angle).
 fn same_kind<T, U>(a: &Value<T>, b: &Value<U>) -> bool {
+    use crate::trace::Value as S;
     use Value as V;
     match (a, b) {
         (V::Approx(a), b) => same_kind(a, b),
         (a, V::Approx(b)) => same_kind(a, b),
-        (V::Scalar(..), V::Scalar(..))
-        | (V::Angle(_), V::Angle(_))
-        | (V::Dual(_), V::Dual(_))
-        | (V::Vector(_), V::Vector(_))
-        | (V::Quaternion(_), V::Quaternion(_))
-        | (V::DualQuaternion(_), V::DualQuaternion(_))
-        | (V::Matrix { .. }, V::Matrix { .. })
-        | (V::Line { .. }, V::Line { .. })
-        | (V::Plane { .. }, V::Plane { .. })
+        (V::Trace(x, _), V::Trace(y, _)) => same_trace_kind(x, y),
+        (V::WideAngle(_), V::WideAngle(_) | V::Trace(S::Angle(_), _))
+        | (V::Trace(S::Angle(_), _), V::WideAngle(_))
         | (V::Record(_), V::Record(_))
         | (V::Expression { .. }, V::Expression { .. }) => true,
+        (V::Trace(..) | V::WideAngle(_) | V::Record(_) | V::Expression { .. }, _) => false,
+    }
+}
+
+/// Whether two derivation values are of the same kind.
+fn same_trace_kind<T, U>(a: &crate::trace::Value<T>, b: &crate::trace::Value<U>) -> bool {
+    use crate::trace::Value as S;
+    match (a, b) {
+        (S::Scalar(_), S::Scalar(_))
+        | (S::Dual(_), S::Dual(_))
+        | (S::Quaternion(_), S::Quaternion(_))
+        | (S::DualQuaternion(_), S::DualQuaternion(_))
+        | (S::Vector(_), S::Vector(_))
+        | (S::Point(_), S::Point(_))
+        | (S::Line(_), S::Line(_))
+        | (S::Plane(_), S::Plane(_))
+        | (S::Matrix(_), S::Matrix(_))
+        | (S::Angle(_), S::Angle(_))
+        | (S::Record(_), S::Record(_))
+        | (S::Formula(..), S::Formula(..)) => true,
         (
-            V::Scalar(..)
-            | V::Angle(_)
-            | V::Dual(_)
-            | V::Vector(_)
-            | V::Quaternion(_)
-            | V::DualQuaternion(_)
-            | V::Matrix { .. }
-            | V::Line { .. }
-            | V::Plane { .. }
-            | V::Record(_)
-            | V::Expression { .. },
+            S::Scalar(_)
+            | S::Dual(_)
+            | S::Quaternion(_)
+            | S::DualQuaternion(_)
+            | S::Vector(_)
+            | S::Point(_)
+            | S::Line(_)
+            | S::Plane(_)
+            | S::Matrix(_)
+            | S::Angle(_)
+            | S::Record(_)
+            | S::Formula(..),
             _,
         ) => false,
     }
@@ -212,10 +228,7 @@ fn json_value<T: LangScalar>(v: &Value<T>) -> json::Value {
             exact: Some(exact_strings(v)),
             approximate: false,
             float: floats(v.f64_coefficients()),
-            shape: match v {
-                Value::Matrix { rows, cols, .. } => Some([*rows, *cols]),
-                _ => None,
-            },
+            shape: v.as_matrix().map(|m| [m.rows(), m.cols()]),
         },
     };
     json::Value {

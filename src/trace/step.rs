@@ -3,6 +3,7 @@
 use super::Label;
 use crate::algebra::{Conjugate, Dual, DualQuaternion, Quaternion};
 use crate::formula::Formula;
+use crate::shape::{Angle, Line, Matrix, Plane};
 
 /// One step of a derivation: `label = rule = value`, produced by `operation`.
 #[derive(Clone, Debug, PartialEq)]
@@ -88,29 +89,13 @@ pub enum Value<T> {
     /// A point `[x, y, z]`.
     Point([T; 3]),
     /// A Plücker line: its direction `d` and its moment `m = p × d` (`p` any point on it).
-    Line {
-        /// The direction `d`.
-        direction: [T; 3],
-        /// The moment `m = p × d`.
-        moment: [T; 3],
-    },
+    Line(Line<T>),
     /// A plane `n · x = offset`.
-    Plane {
-        /// The normal `n`.
-        normal: [T; 3],
-        /// The offset: `n · x` for every point `x` of the plane.
-        offset: T,
-    },
-    /// A matrix, row by row (every row has the same length): a 3×3 rotation matrix, a 4×4
-    /// homogeneous matrix.
-    Matrix(Vec<Vec<T>>),
-    /// The exact angle `numer·π/denom`.
-    Angle {
-        /// The numerator `p` of `p·π/q`.
-        numer: i64,
-        /// The denominator `q > 0` of `p·π/q`.
-        denom: i64,
-    },
+    Plane(Plane<T>),
+    /// A matrix: a 3×3 rotation matrix, a 4×4 homogeneous matrix.
+    Matrix(Matrix<T>),
+    /// The exact angle `p·π/q`.
+    Angle(Angle),
     /// A record of named values (the Chasles decomposition of a motion: its direction,
     /// moment, point, angle, displacement and pitch), shown `(name = value, …)`.
     Record(Vec<(String, Value<T>)>),
@@ -132,11 +117,45 @@ impl<T> Value<T> {
             Value::Quaternion(q) => q.coefficient_refs().to_vec(),
             Value::DualQuaternion(dq) => dq.coefficient_refs().to_vec(),
             Value::Vector(v) | Value::Point(v) => v.iter().collect(),
-            Value::Line { direction, moment } => direction.iter().chain(moment).collect(),
-            Value::Plane { normal, offset } => normal.iter().chain([offset]).collect(),
-            Value::Matrix(rows) => rows.iter().flatten().collect(),
+            Value::Line(l) => l.direction.iter().chain(&l.moment).collect(),
+            Value::Plane(p) => p.normal.iter().chain([&p.offset]).collect(),
+            Value::Matrix(m) => m.entries().iter().collect(),
             Value::Record(fields) => fields.iter().flat_map(|(_, v)| v.coefficients()).collect(),
-            Value::Angle { .. } | Value::Formula(..) => Vec::new(),
+            Value::Angle(_) | Value::Formula(..) => Vec::new(),
+        }
+    }
+
+    /// The same value with `f` applied to every scalar coefficient (an angle and a closed form
+    /// are kept as they are).
+    #[must_use]
+    pub fn map<'a, U>(&'a self, f: &impl Fn(&'a T) -> U) -> Value<U> {
+        let q = |q: &'a Quaternion<T>| Quaternion::new(f(&q.w), f(&q.x), f(&q.y), f(&q.z));
+        match self {
+            Value::Scalar(x) => Value::Scalar(f(x)),
+            Value::Dual(d) => Value::Dual(Dual::new(f(&d.real), f(&d.dual))),
+            Value::Quaternion(x) => Value::Quaternion(q(x)),
+            Value::DualQuaternion(dq) => {
+                Value::DualQuaternion(DualQuaternion::new(q(&dq.real), q(&dq.dual)))
+            }
+            Value::Vector(v) => Value::Vector(v.each_ref().map(f)),
+            Value::Point(v) => Value::Point(v.each_ref().map(f)),
+            Value::Line(l) => Value::Line(Line {
+                direction: l.direction.each_ref().map(f),
+                moment: l.moment.each_ref().map(f),
+            }),
+            Value::Plane(p) => Value::Plane(Plane {
+                normal: p.normal.each_ref().map(f),
+                offset: f(&p.offset),
+            }),
+            Value::Matrix(m) => Value::Matrix(m.map(f)),
+            Value::Angle(a) => Value::Angle(*a),
+            Value::Record(fields) => Value::Record(
+                fields
+                    .iter()
+                    .map(|(name, v)| (name.clone(), v.map(f)))
+                    .collect(),
+            ),
+            Value::Formula(x, approx) => Value::Formula(x.clone(), *approx),
         }
     }
 
@@ -151,10 +170,10 @@ impl<T> Value<T> {
             Value::DualQuaternion(_) => "dual_quaternion",
             Value::Vector(_) => "vector",
             Value::Point(_) => "point",
-            Value::Line { .. } => "line",
-            Value::Plane { .. } => "plane",
+            Value::Line(_) => "line",
+            Value::Plane(_) => "plane",
             Value::Matrix(_) => "matrix",
-            Value::Angle { .. } => "angle",
+            Value::Angle(_) => "angle",
             Value::Record(_) => "record",
             Value::Formula(..) => "formula",
         }

@@ -8,6 +8,7 @@ use crate::geometry::{self, names as default_names};
 use crate::language::error::{ErrorKind, LangError};
 use crate::language::value::{LangScalar, Value, at};
 use crate::trace::Trace;
+use crate::trace::Value as Shared;
 
 impl<T: LangScalar, S: Trace<T>> Table<T, S> {
     pub(super) const CONJ1: Spec<T, S> = Spec::new(
@@ -59,9 +60,9 @@ impl<T: LangScalar, S: Trace<T>> Table<T, S> {
 fn conjugate<T: LangScalar>(kind: Conjugate, c: &Call<'_, T>, trace: &mut impl Trace<T>) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     Ok(match &args[0] {
-        Value::DualQuaternion(q) => {
+        Value::Trace(Shared::DualQuaternion(q), _) => {
             let names = names_for(&default_names::CONJUGATE, labels, args, trace);
-            Value::DualQuaternion(geometry::conjugate_with(kind, q, &names, trace))
+            Value::dual_quaternion(geometry::conjugate_with(kind, q, &names, trace))
         }
         other => other.conjugate(kind).ok_or_else(|| {
             LangError::new(
@@ -76,10 +77,10 @@ fn conjugate<T: LangScalar>(kind: Conjugate, c: &Call<'_, T>, trace: &mut impl T
 fn norm<T: LangScalar, S>(c: &Call<'_, T>, _: &mut S) -> Out<T> {
     let a0 = &c.args[0];
     Ok(match a0 {
-        Value::DualQuaternion(q) => Value::Dual(q.norm()),
-        Value::Quaternion(q) => Value::Scalar(q.norm_squared(), None),
-        Value::Dual(d) => Value::Dual(d * d),
-        Value::Scalar(..) => at(c.span, a0.mul(a0))?,
+        Value::Trace(Shared::DualQuaternion(q), _) => Value::dual(q.norm()),
+        Value::Trace(Shared::Quaternion(q), _) => Value::scalar(q.norm_squared()),
+        Value::Trace(Shared::Dual(d), _) => Value::dual(d * d),
+        Value::Trace(Shared::Scalar(_), _) => at(c.span, a0.mul(a0))?,
         other => {
             return Err(LangError::new(
                 ErrorKind::Type,
@@ -93,9 +94,9 @@ fn norm<T: LangScalar, S>(c: &Call<'_, T>, _: &mut S) -> Out<T> {
 fn inv<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     Ok(match &args[0] {
-        Value::DualQuaternion(q) => {
+        Value::Trace(Shared::DualQuaternion(q), _) => {
             let names = names_for(&default_names::INVERSE, labels, args, trace);
-            Value::DualQuaternion(geometry::inverse_with(q, &names, trace).map_err(math(span))?)
+            Value::dual_quaternion(geometry::inverse_with(q, &names, trace).map_err(math(span))?)
         }
         other => at(span, other.inv())?,
     })
@@ -105,11 +106,13 @@ fn inv<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
 fn part<T: LangScalar>(real: bool, c: &Call<'_, T>) -> Out<T> {
     let a0 = &c.args[0];
     Ok(match a0 {
-        Value::DualQuaternion(q) => {
-            Value::Quaternion(if real { q.real.clone() } else { q.dual.clone() })
+        Value::Trace(Shared::DualQuaternion(q), _) => {
+            Value::quaternion(if real { q.real.clone() } else { q.dual.clone() })
         }
-        Value::Dual(d) => Value::Scalar(if real { d.real.clone() } else { d.dual.clone() }, None),
-        Value::Quaternion(_) | Value::Scalar(..) => {
+        Value::Trace(Shared::Dual(d), _) => {
+            Value::scalar(if real { d.real.clone() } else { d.dual.clone() })
+        }
+        Value::Trace(Shared::Quaternion(_), _) | Value::Trace(Shared::Scalar(_), _) => {
             if real {
                 a0.clone()
             } else {

@@ -8,6 +8,7 @@ use super::super::value::{LangScalar, Value, angle_parts, at};
 use crate::algebra::DualQuaternion;
 use crate::formula::{Formula, Symbol};
 use crate::geometry::Angle;
+use crate::trace::Value as Shared;
 use crate::trace::{Label, Names, Operation, Step, Trace};
 
 /// The error of a failed geometry or scalar operation, at `span`.
@@ -20,17 +21,7 @@ pub(super) fn want_vector<T: LangScalar>(
     what: &str,
     span: Span,
 ) -> Result<[T; 3], LangError> {
-    match v {
-        Value::Vector(x) => Ok(x.clone()),
-        other => Err(LangError::new(
-            ErrorKind::Type,
-            span,
-            format!(
-                "{what} must be a vector (x, y, z), not {}",
-                other.kind_words()
-            ),
-        )),
-    }
+    v.wanted(Value::as_vector, what, "a vector (x, y, z)", span)
 }
 
 pub(super) fn want_motion<T: LangScalar>(
@@ -51,24 +42,28 @@ pub(super) fn want_motion<T: LangScalar>(
 }
 
 pub(super) fn want_angle<T: LangScalar>(v: &Value<T>, span: Span) -> Result<Angle, LangError> {
-    let r = match v {
-        Value::Angle(r) => r.clone(),
-        Value::Scalar(_, Some(r)) if num_traits::Zero::is_zero(r) => r.clone(),
-        other => {
-            let what = match other {
-                Value::Scalar(..) => "a number that is not a rational multiple of π".to_string(),
-                o => o.kind_words().to_string(),
+    match v.as_angle() {
+        Some(a) => Ok(a),
+        None if v.as_rational().is_some_and(num_traits::Zero::is_zero) => Ok(Angle::zero()),
+        // an angle past 64 bits: the limit error that says so
+        None if v.angle_multiple().is_some() => {
+            let r = v.angle_multiple().unwrap_or_default();
+            let (p, q) = at(span, angle_parts(&r))?;
+            Angle::pi_fraction(p, q).map_err(|e| LangError::from_math(span, e))
+        }
+        None => {
+            let what = match v.as_scalar() {
+                Some(_) => "a number that is not a rational multiple of π".to_string(),
+                None => v.kind_words().to_string(),
             };
-            return Err(LangError::new(
+            Err(LangError::new(
                 ErrorKind::Type,
                 span,
                 format!("the angle must be a rational multiple of π; this is {what}"),
             )
-            .with_suggestion("write angles with pi: pi/3, 2*pi/5, 23*pi/180 (degrees)"));
+            .with_suggestion("write angles with pi: pi/3, 2*pi/5, 23*pi/180 (degrees)"))
         }
-    };
-    let (p, q) = at(span, angle_parts(&r))?;
-    Angle::pi_fraction(p, q).map_err(|e| LangError::from_math(span, e))
+    }
 }
 
 pub(super) fn want_scalar<T: LangScalar>(
@@ -77,7 +72,7 @@ pub(super) fn want_scalar<T: LangScalar>(
     span: Span,
 ) -> Result<T, LangError> {
     match v {
-        Value::Scalar(x, _) => Ok(x.clone()),
+        Value::Trace(Shared::Scalar(x), _) => Ok(x.clone()),
         other => Err(LangError::new(
             ErrorKind::Type,
             span,

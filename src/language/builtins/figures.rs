@@ -7,6 +7,7 @@ use crate::formula::{Formula, Symbol};
 use crate::geometry::{self, Line, Plane, names as default_names};
 use crate::language::error::{ErrorKind, LangError};
 use crate::language::value::{LangScalar, Value};
+use crate::trace::Value as Shared;
 use crate::trace::{Label, Names, Operation, Step, Trace};
 
 /// d, a line's direction.
@@ -95,10 +96,7 @@ fn line<T: LangScalar>(c: &Call<'_, T>, plucker: bool, trace: &mut impl Trace<T>
         let step = Step::new(
             names.out.clone(),
             Operation::Line,
-            crate::trace::Value::Line {
-                direction: l.direction.clone(),
-                moment: l.moment.clone(),
-            },
+            crate::trace::Value::Line(l.clone()),
         )
         .with_inputs(names.inputs.clone());
         if plucker {
@@ -116,10 +114,7 @@ fn line<T: LangScalar>(c: &Call<'_, T>, plucker: bool, trace: &mut impl Trace<T>
             ))
         }
     });
-    Ok(Value::Line {
-        direction: l.direction,
-        moment: l.moment,
-    })
+    Ok(Value::line(l))
 }
 
 /// `plane(normal, offset)`: n · x = offset.
@@ -133,17 +128,11 @@ fn plane<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
         Step::new(
             names.out.clone(),
             Operation::Plane,
-            crate::trace::Value::Plane {
-                normal: p.normal.clone(),
-                offset: p.offset.clone(),
-            },
+            crate::trace::Value::Plane(p.clone()),
         )
         .with_inputs(names.inputs.clone())
     });
-    Ok(Value::Plane {
-        normal: p.normal,
-        offset: p.offset,
-    })
+    Ok(Value::plane(p))
 }
 
 /// `transform_line(q, l)` (`want_line`) and `transform_plane(q, p)`.
@@ -153,7 +142,7 @@ fn transform_figure<T: LangScalar>(
     trace: &mut impl Trace<T>,
 ) -> Out<T> {
     let v = moved(c, trace)?;
-    if want_line != matches!(v, Value::Line { .. }) {
+    if want_line != matches!(v.shared(), Some(Shared::Line(_))) {
         return Err(LangError::new(
             ErrorKind::Type,
             c.span,
@@ -171,37 +160,23 @@ fn transform_figure<T: LangScalar>(
 fn moved<T: LangScalar>(c: &Call<'_, T>, trace: &mut impl Trace<T>) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let q = want_motion(&args[0], "the motion", span)?;
-    match &args[1] {
-        Value::Line { direction, moment } => {
-            let l = Line {
-                direction: direction.clone(),
-                moment: moment.clone(),
-            };
+    match args[1].shared() {
+        Some(Shared::Line(l)) => {
             let names = names_for(&default_names::TRANSFORM_LINE, labels, args, trace);
-            let m = geometry::transform_line_with(&q, &l, &names, trace).map_err(math(span))?;
-            Ok(Value::Line {
-                direction: m.direction,
-                moment: m.moment,
-            })
+            let m = geometry::transform_line_with(&q, l, &names, trace).map_err(math(span))?;
+            Ok(Value::line(m))
         }
-        Value::Plane { normal, offset } => {
-            let p = Plane {
-                normal: normal.clone(),
-                offset: offset.clone(),
-            };
+        Some(Shared::Plane(p)) => {
             let names = names_for(&default_names::TRANSFORM_PLANE, labels, args, trace);
-            let m = geometry::transform_plane_with(&q, &p, &names, trace).map_err(math(span))?;
-            Ok(Value::Plane {
-                normal: m.normal,
-                offset: m.offset,
-            })
+            let m = geometry::transform_plane_with(&q, p, &names, trace).map_err(math(span))?;
+            Ok(Value::plane(m))
         }
-        other => Err(LangError::new(
+        _ => Err(LangError::new(
             ErrorKind::Type,
             span,
             format!(
                 "the second argument must be a line or a plane, not {}",
-                other.kind_words()
+                args[1].kind_words()
             ),
         )
         .with_expected(

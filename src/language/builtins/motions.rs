@@ -10,6 +10,7 @@ use crate::geometry::{self, Pitch, names as default_names};
 use crate::language::error::{ErrorKind, LangError};
 use crate::language::show::{latex_closed, plain_closed};
 use crate::language::value::{LangScalar, Value};
+use crate::trace::Value as Shared;
 use crate::trace::{Label, Names, Operation, Trace};
 
 /// σ, the Chasles decomposition (the screw) of a motion.
@@ -96,7 +97,7 @@ fn point<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
     let v = want_vector(&args[0], "point's argument", span)?;
     let names = names_for(&default_names::POINT, labels, args, trace);
-    Ok(Value::DualQuaternion(geometry::point_with(
+    Ok(Value::dual_quaternion(geometry::point_with(
         v, &names, trace,
     )))
 }
@@ -114,7 +115,7 @@ fn coords<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> 
         .with_suggestion("move a point with transform(q, p), which gives the vector directly"));
     }
     let names = names_for(&default_names::READ_BACK, labels, args, trace);
-    Ok(Value::Vector(geometry::point_coords_with(
+    Ok(Value::vector(geometry::point_coords_with(
         &q, &names, trace,
     )))
 }
@@ -126,12 +127,12 @@ fn rotation<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T
     Ok(if let Some(p) = args.get(2) {
         let p = want_vector(p, "the point the axis goes through", span)?;
         let names = names_for(&default_names::ROTATION_ABOUT, labels, args, trace);
-        Value::DualQuaternion(
+        Value::dual_quaternion(
             geometry::rotation_about_with(axis, angle, p, &names, trace).map_err(math(span))?,
         )
     } else {
         let names = names_for(&default_names::ROTATION, labels, args, trace);
-        Value::DualQuaternion(
+        Value::dual_quaternion(
             geometry::rotation_with(axis, angle, &names, trace).map_err(math(span))?,
         )
     })
@@ -141,7 +142,7 @@ fn translation<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Ou
     let (args, span, labels) = (c.args, c.span, c.labels);
     let v = want_vector(&args[0], "the translation", span)?;
     let names = names_for(&default_names::TRANSLATION, labels, args, trace);
-    Ok(Value::DualQuaternion(geometry::translation_with(
+    Ok(Value::dual_quaternion(geometry::translation_with(
         v, &names, trace,
     )))
 }
@@ -150,9 +151,9 @@ fn transform<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<
     let (args, span, labels) = (c.args, c.span, c.labels);
     let q = want_motion(&args[0], "the motion", span)?;
     Ok(match &args[1] {
-        Value::Vector(p) => {
+        Value::Trace(Shared::Vector(p), _) => {
             let names = names_for(&default_names::TRANSFORM_POINT, labels, args, trace);
-            Value::Vector(
+            Value::vector(
                 geometry::transform_point_with(&q, p.clone(), &names, trace).map_err(math(span))?,
             )
         }
@@ -166,7 +167,7 @@ fn transform<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<
                 ));
             }
             let names = names_for(&default_names::TRANSFORM, labels, args, trace);
-            Value::DualQuaternion(geometry::transform_with(&q, &xi, &names, trace))
+            Value::dual_quaternion(geometry::transform_with(&q, &xi, &names, trace))
         }
     })
 }
@@ -176,23 +177,14 @@ fn matrix<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> 
     let q = want_motion(&args[0], "matrix's argument", span)?;
     let names = names_for(&default_names::TO_MATRIX, labels, args, trace);
     let m = geometry::to_matrix_with(&q, &names, trace).map_err(math(span))?;
-    Ok(Value::Matrix {
-        rows: 4,
-        cols: 4,
-        entries: m.into_iter().flatten().collect(),
-    })
+    Ok(Value::matrix(geometry::Matrix::from(m)))
 }
 
 /// `from_matrix(M)`: a 4×4 homogeneous matrix to its unit dual quaternion, a 3×3 rotation
 /// matrix to its unit quaternion.
 fn from_matrix<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let (args, span, labels) = (c.args, c.span, c.labels);
-    let Value::Matrix {
-        rows,
-        cols,
-        entries,
-    } = &args[0]
-    else {
+    let Some(matrix) = args[0].as_matrix() else {
         return Err(LangError::new(
             ErrorKind::Type,
             span,
@@ -202,15 +194,16 @@ fn from_matrix<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Ou
             "a 4×4 matrix [[r11, r12, r13, t1], …, [0, 0, 0, 1]] or a 3×3 rotation matrix",
         ));
     };
-    let at = |r: usize, c: usize| entries[r * cols + c].clone();
+    let (rows, cols) = (matrix.rows(), matrix.cols());
+    let at = |r: usize, c: usize| matrix.row(r)[c].clone();
     let out = match (rows, cols) {
         (4, 4) => {
             let m: [[T; 4]; 4] = std::array::from_fn(|r| std::array::from_fn(|c| at(r, c)));
-            Value::DualQuaternion(geometry::from_matrix(&m).map_err(math(span))?)
+            Value::dual_quaternion(geometry::from_matrix(&m).map_err(math(span))?)
         }
         (3, 3) => {
             let m: [[T; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|c| at(r, c)));
-            Value::Quaternion(geometry::rotor_from_matrix(&m).map_err(math(span))?)
+            Value::quaternion(geometry::rotor_from_matrix(&m).map_err(math(span))?)
         }
         _ => {
             return Err(LangError::new(
@@ -221,7 +214,7 @@ fn from_matrix<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Ou
         }
     };
     let mut defaults = FROM_MATRIX.clone();
-    if *rows == 3 {
+    if rows == 3 {
         defaults.inputs = [Label::new(default_names::R)];
     }
     let names = names_for(&defaults, labels, args, trace);
@@ -241,7 +234,7 @@ fn screw<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
         None => [T::zero(), T::zero(), T::zero()],
     };
     // the geometry takes the builtin's order, with the point always given
-    let origin = || Value::Vector([T::zero(), T::zero(), T::zero()]);
+    let origin = || Value::vector([T::zero(), T::zero(), T::zero()]);
     let ordered = [
         args[0].clone(),
         args[1].clone(),
@@ -252,7 +245,7 @@ fn screw<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let padded = labels.map(|l| l.reordered(&[0, 1, 2, 3]));
     let names = names_for(&default_names::SCREW, padded.as_ref(), &ordered, trace);
     let q = geometry::screw_with(axis, angle, h, through, &names, trace).map_err(math(span))?;
-    Ok(Value::DualQuaternion(q))
+    Ok(Value::dual_quaternion(q))
 }
 
 /// `screw_params(q)`: the record `{direction, moment, point, angle, displacement, pitch}`.
@@ -262,7 +255,7 @@ fn screw_params<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> O
     let names = names_for(&SCREW_PARAMS, labels, args, trace);
     let s = geometry::screw_params(&q).map_err(math(span))?;
     let angle = match s.angle {
-        Some(a) => Value::Angle(crate::rational(a.numer(), a.denom())),
+        Some(a) => Value::angle(a),
         None => Value::Expression {
             plain: format!("acos({})", plain_closed(&s.cos)),
             latex: format!(r"\arccos\left({}\right)", latex_closed(&s.cos)),
@@ -299,11 +292,11 @@ fn screw_params<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> O
         },
     };
     let out = Value::Record(vec![
-        ("direction".into(), Value::Vector(s.direction)),
-        ("moment".into(), Value::Vector(s.moment)),
-        ("point".into(), Value::Vector(s.point)),
+        ("direction".into(), Value::vector(s.direction)),
+        ("moment".into(), Value::vector(s.moment)),
+        ("point".into(), Value::vector(s.point)),
         ("angle".into(), angle),
-        ("displacement".into(), Value::Scalar(h, None)),
+        ("displacement".into(), Value::scalar(h)),
         ("pitch".into(), pitch),
     ]);
     let spelled = (r"\operatorname{screw\_params}", "screw_params");

@@ -2,6 +2,7 @@
 //! multiples of π, rational exponents) and `sclerp` (exact when algebraic, else an `f64`
 //! approximation).
 
+use crate::trace::Value as Shared;
 use num_traits::{One, Zero};
 
 use super::args::{Labels, math, names_for, want_motion};
@@ -55,13 +56,13 @@ fn pow<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     let max_exponent = c.limits.max_exponent;
     let q = want_motion(&args[0], "pow's first argument", span)?;
     let t = match &args[1] {
-        Value::Scalar(_, Some(t)) => t.clone(),
-        Value::Scalar(x, None) if !T::is_exact() => {
+        Value::Trace(Shared::Scalar(_), Some(t)) => t.clone(),
+        Value::Trace(Shared::Scalar(x), None) if !T::is_exact() => {
             // the f64 run: any real exponent
             let r = geometry::pow_f64(&to_f64(&q), x.to_f64()).map_err(math(span))?;
-            return from_f64(&r, span).map(Value::DualQuaternion);
+            return from_f64(&r, span).map(Value::dual_quaternion);
         }
-        Value::Scalar(x, None) => {
+        Value::Trace(Shared::Scalar(x), None) => {
             return Err(LangError::new(
                 ErrorKind::Math,
                 span,
@@ -104,7 +105,7 @@ fn pow<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
                 })
             })?;
         let names = names_int(trace);
-        return Ok(Value::DualQuaternion(
+        return Ok(Value::dual_quaternion(
             geometry::pow_int_with(&q, n, &names, trace).map_err(math(span))?,
         ));
     }
@@ -112,14 +113,14 @@ fn pow<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
         let f = to_f64(&q);
         let t64 = num_traits::ToPrimitive::to_f64(&t).unwrap_or(f64::NAN);
         let r = geometry::pow_f64(&f, t64).map_err(math(span))?;
-        return from_f64(&r, span).map(Value::DualQuaternion);
+        return from_f64(&r, span).map(Value::dual_quaternion);
     }
     let mut names = names_for(&default_names::POW_RATIONAL, labels, args, trace);
     // a print of `pow(q, 1/3)` is labelled by the integer power's default, αⁿ: here it is αᵗ
     if names.out == default_names::POW_INT.out {
         names.out = default_names::POW_RATIONAL.out.clone();
     }
-    Ok(Value::DualQuaternion(
+    Ok(Value::dual_quaternion(
         geometry::pow_rational_with(&q, &t, &names, trace).map_err(math(span))?,
     ))
 }
@@ -133,7 +134,7 @@ fn sclerp<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> 
     let a = want_motion(&args[0], "sclerp's first argument", span)?;
     let b = want_motion(&args[1], "sclerp's second argument", span)?;
     let t = match &args[2] {
-        Value::Scalar(x, r) => (x.to_f64(), r.clone()),
+        Value::Trace(Shared::Scalar(x), r) => (x.to_f64(), r.clone()),
         other => {
             return Err(LangError::new(
                 ErrorKind::Type,
@@ -159,7 +160,7 @@ fn sclerp<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> 
         }
         if let Some(r) = &t.1 {
             match exact_sclerp(&a, &b, r, args, labels, trace) {
-                Ok(v) => return Ok(Value::DualQuaternion(v)),
+                Ok(v) => return Ok(Value::dual_quaternion(v)),
                 Err(e)
                     if matches!(
                         e.root(),
@@ -171,7 +172,7 @@ fn sclerp<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> 
     }
     let r = geometry::sclerp(&to_f64(&a), &to_f64(&b), t.0).map_err(math(span))?;
     if T::is_exact() {
-        let v = Value::Approx(Box::new(Value::DualQuaternion(r)));
+        let v = Value::Approx(Box::new(Value::dual_quaternion(r)));
         // the derivation shows the approximation as what it is, `γ ≈ …`
         if trace.enabled() {
             if let Some(tv) = v.to_trace() {
@@ -196,7 +197,7 @@ fn sclerp<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> 
         }
         return Ok(v);
     }
-    from_f64(&r, span).map(Value::DualQuaternion)
+    from_f64(&r, span).map(Value::dual_quaternion)
 }
 
 /// a·(a⁻¹b)ᵗ exactly, recording δ = a⁻¹b, δᵗ and the result (a and b units).

@@ -50,10 +50,10 @@ fn two_vectors<T: LangScalar>(c: &Call<'_, T>) -> Result<([T; 3], [T; 3]), LangE
 
 fn dot<T: LangScalar, S>(c: &Call<'_, T>, _: &mut S) -> Out<T> {
     let (u, v) = two_vectors(c)?;
-    Ok(Value::Scalar(geometry::dot(&u, &v), None))
+    Ok(Value::scalar(geometry::dot(&u, &v)))
 }
 
 fn cross<T: LangScalar, S>(c: &Call<'_, T>, _: &mut S) -> Out<T> {
     let (u, v) = two_vectors(c)?;
-    Ok(Value::Vector(geometry::cross(&u, &v)))
+    Ok(Value::vector(geometry::cross(&u, &v)))
 }

@@ -178,10 +178,7 @@ fn pow_reads_the_callers_exponent_limit_as_caret_does() {
     // within the caller's limit, and past the default one when the caller allows it
     for (src, limits) in [("pow(i, 3)", &tight), ("pow(i, 1500)", &wide)] {
         let run = print(src, limits).unwrap_or_else(|e| panic!("{src}: {e:?}"));
-        assert!(
-            matches!(run.entries[0].value, Value::DualQuaternion(_)),
-            "{src}"
-        );
+        assert!(run.entries[0].value.as_dual_quaternion().is_some(), "{src}");
     }
 }
 
@@ -189,8 +186,8 @@ fn pow_reads_the_callers_exponent_limit_as_caret_does() {
 fn every_builtin_runs_on_any_arguments_without_a_panic() {
     let values = [
         Value::rational(rational(1, 2)),
-        Value::Vector([Real::from(1), Real::from(0), Real::from(0)]),
-        Value::Angle(rational(1, 3)),
+        Value::vector([Real::from(1), Real::from(0), Real::from(0)]),
+        Value::angle(crate::geometry::Angle::frac_pi::<1, 3>()),
     ];
     for (i, s) in specs().iter().enumerate() {
         for n in s.arity.0..=s.arity.1 {

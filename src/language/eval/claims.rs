@@ -208,10 +208,13 @@ fn claim_differences<T: LangScalar>(
             "an f64 approximation (from sclerp) cannot be checked exactly; compare exact values",
         )),
         // π is transcendental: an angle r·π equals a number only when both are 0
-        (Value::Angle(_), Value::Scalar(..)) | (Value::Scalar(..), Value::Angle(_)) => {
-            let zero = |x: &Value<T>| match x {
-                Value::Angle(a) => num_traits::Zero::is_zero(a),
-                other => other.as_rational().is_some_and(num_traits::Zero::is_zero),
+        (a, b)
+            if (a.angle_multiple().is_some() && b.as_scalar().is_some())
+                || (a.as_scalar().is_some() && b.angle_multiple().is_some()) =>
+        {
+            let zero = |x: &Value<T>| match x.angle_multiple() {
+                Some(a) => num_traits::Zero::is_zero(&a),
+                None => x.as_rational().is_some_and(num_traits::Zero::is_zero),
             };
             Ok(if zero(r) && zero(v) {
                 Vec::new()

@@ -5,6 +5,7 @@ use num_bigint::BigInt;
 use num_traits::{One, Signed as _, ToPrimitive, Zero};
 
 use super::{OpResult, Value};
+use crate::geometry::Angle;
 use crate::language::error::ErrorKind;
 use crate::scalar::Rational;
 
@@ -56,9 +57,10 @@ pub(super) fn shadow_add(a: &Rational, b: &Rational) -> Option<Rational> {
     Some(a + b)
 }
 
-/// The angle `r·π`, or a limit error when `r` did not fit.
+/// The angle `r·π` (a [`Value::WideAngle`] when its reduced numerator or denominator does not
+/// fit in an [`Angle`]'s 64 bits), or a limit error when `r` did not fit in the shadow's bits.
 pub(super) fn angle<T>(r: Option<Rational>) -> OpResult<Value<T>> {
-    r.map(Value::Angle).ok_or_else(|| {
+    let r = r.ok_or_else(|| {
         super::OpError::new(
             ErrorKind::Limit,
             format!(
@@ -66,7 +68,13 @@ pub(super) fn angle<T>(r: Option<Rational>) -> OpResult<Value<T>> {
                  p·π/q with p and q that fit in 64 bits"
             ),
         )
-    })
+    })?;
+    match super::angle_parts(&r) {
+        Ok((p, q)) => Angle::pi_fraction(p, q)
+            .map(Value::angle)
+            .map_err(|e| super::OpError::new(ErrorKind::Limit, e.to_string())),
+        Err(_) => Ok(Value::WideAngle(r)),
+    }
 }
 
 /// The exact rational square root of `r`, when it is one.

@@ -14,9 +14,9 @@ use super::super::limits::LanguageLimits;
 use super::super::names::Name;
 use super::super::span::Span;
 use super::lexer::{Tok, Token};
-use crate::formula::Accent;
-use names::{is_decoration, letter};
+use names::letter;
 
+mod commands;
 mod names;
 
 /// The expression in `toks` (all of them); `end` is where "expected more" errors point.
@@ -425,186 +425,6 @@ impl Parser<'_> {
         })
     }
 
-    /// A command: each kind in its own function, so that this frame, on every recursion
-    /// through a command, stays small.
-    fn command(&mut self, name: &'static str, depth: usize) -> PResult<Expr> {
-        let cs = self.here();
-        self.bump();
-        match name {
-            "frac" | "dfrac" | "tfrac" | "cfrac" => self.fraction(cs, depth),
-            "sqrt" => self.root(cs, depth),
-            "cos" | "sin" => self.trig(name, cs, depth),
-            "bar" | "overline" => self.accented(Accent::Bar, cs),
-            "hat" | "widehat" => self.accented(Accent::Hat, cs),
-            "tilde" | "widetilde" => self.accented(Accent::Tilde, cs),
-            "mathrm" | "operatorname" => self.word(cs, depth),
-            "ang" => self.ang(cs, depth),
-            c if is_decoration(c) => self.decorated(cs, depth),
-            _ => fail(self.unexpected(
-                Token {
-                    tok: Tok::Cmd(name),
-                    span: cs,
-                },
-                "an expression",
-            )),
-        }
-    }
-
-    /// A `^` or a second degree sign after a degree sign (`30°°`, `30^\circ^2`).
-    #[cold]
-    #[inline(never)]
-    fn after_degree_sign(&self) -> Box<LangError> {
-        Box::new(if self.peek() == Some(Tok::Degree) {
-            LangError::syntax(self.here(), "a second degree sign", "an operator")
-                .with_suggestion("write the degree sign once: `30^\\circ`")
-        } else {
-            LangError::syntax(
-                self.here(),
-                "a superscript after a degree sign",
-                "an operator",
-            )
-            .with_suggestion("put the angle in braces: `{30^\\circ}^2`")
-        })
-    }
-
-    /// siunitx's `\ang{30}` (also `\ang{22.5}`, `\ang{-30}`) and `\ang{12;30;15}` (degrees,
-    /// minutes and seconds, any of them empty): that angle in degrees.
-    fn ang(&mut self, cs: Span, depth: usize) -> PResult<Expr> {
-        let open = self.here();
-        if self.peek() != Some(Tok::LBrace) {
-            return fail(
-                self.wanted("`{`: `\\ang{30}`")
-                    .with_suggestion("write the angle in braces: `\\ang{30}`"),
-            );
-        }
-        self.bump();
-        // the degrees, minutes and seconds, each a sum or empty, separated by `;`
-        let mut fields: Vec<Option<Expr>> = Vec::new();
-        loop {
-            fields.push(
-                if matches!(self.peek(), Some(Tok::Semicolon | Tok::RBrace)) {
-                    None
-                } else {
-                    Some(self.sum(depth)?)
-                },
-            );
-            if self.peek() != Some(Tok::Semicolon) || fields.len() == 3 {
-                break;
-            }
-            self.bump();
-        }
-        if fields.len() == 3 && self.peek() == Some(Tok::Semicolon) {
-            return fail(
-                LangError::syntax(self.here(), "a fourth field in `\\ang`", "`}`")
-                    .with_suggestion("`\\ang{D;M;S}` has degrees, minutes and seconds"),
-            );
-        }
-        let end = self.expect(Tok::RBrace, open, "`;` or `}`")?;
-        let per = [1u16, 60, 3600];
-        let terms: Vec<(bool, Expr)> = fields
-            .into_iter()
-            .zip(per)
-            .filter_map(|(f, per)| {
-                let f = f?;
-                Some((
-                    false,
-                    if per == 1 {
-                        f
-                    } else {
-                        let span = f.span;
-                        let n = BigRational::from_integer(BigInt::from(per));
-                        expr(
-                            ExprKind::Product(
-                                Box::new(f),
-                                vec![(MulOp::Div, expr(ExprKind::Number(n), span))],
-                            ),
-                            span,
-                        )
-                    },
-                ))
-            })
-            .collect();
-        if terms.is_empty() {
-            return fail(
-                LangError::syntax(open.to(end), "an empty angle", "a number of degrees")
-                    .with_suggestion("write the degrees inside: `\\ang{30}`"),
-            );
-        }
-        let mut angle = join(terms, ExprKind::Sum)?;
-        angle.span = cs.to(end);
-        Ok(degrees(angle, end))
-    }
-
-    /// `\frac{a}{b}`: a/b.
-    fn fraction(&mut self, cs: Span, depth: usize) -> PResult<Expr> {
-        let num = self.argument(depth)?;
-        let den = self.argument(depth)?;
-        let span = cs.to(self.last_span());
-        Ok(expr(
-            ExprKind::Product(Box::new(num), vec![(MulOp::Div, den)]),
-            span,
-        ))
-    }
-
-    /// `\sqrt{x}`; `\sqrt[n]{x}` is an error.
-    fn root(&mut self, cs: Span, depth: usize) -> PResult<Expr> {
-        if self.peek() == Some(Tok::LBrack) {
-            let close = self
-                .toks
-                .get(self.pos..)
-                .unwrap_or(&[])
-                .iter()
-                .find(|t| t.tok == Tok::RBrack)
-                .map_or(self.here(), |t| t.span);
-            return fail(
-                LangError::syntax(
-                    self.here().to(close),
-                    "only square roots can be taken",
-                    "`\\sqrt{…}`",
-                )
-                .with_suggestion("write `\\sqrt{…}` without the `[n]`"),
-            );
-        }
-        let x = self.argument(depth)?;
-        Ok(call("sqrt", cs, vec![x]))
-    }
-
-    /// `\cos x`, `\sin \frac{\varphi}{2}`, `\sin^2 x`, `\sin(x)`: the argument is the next atom.
-    fn trig(&mut self, name: &'static str, cs: Span, depth: usize) -> PResult<Expr> {
-        let exp = if self.peek() == Some(Tok::Caret) {
-            self.bump();
-            Some(self.exponent(depth)?)
-        } else {
-            None
-        };
-        if !self.starts_factor() {
-            return fail(self.wanted(&format!(
-                "the argument of `\\{name}`, such as `\\frac{{\\varphi}}{{2}}` or `(x)`"
-            )));
-        }
-        let arg = match self.peek() {
-            Some(Tok::LParen | Tok::LBrack) => self.bracket(depth + 1)?,
-            _ if self.number_then_name() => {
-                let n = self.number()?;
-                let x = self.power(depth)?;
-                let span = n.span.to(x.span);
-                expr(
-                    ExprKind::Product(Box::new(n), vec![(MulOp::Implicit, x)]),
-                    span,
-                )
-            }
-            _ => self.power(depth)?,
-        };
-        let c = call(name, cs, vec![arg]);
-        Ok(match exp {
-            None => c,
-            Some(exp) => {
-                let span = c.span.to(exp.span);
-                expr(ExprKind::Pow(Box::new(c), Box::new(exp)), span)
-            }
-        })
-    }
-
     /// Whether a number follows, then a name (a Latin or Greek letter, not a unit `i`, `j`,
     /// `k` or `e` without subscript): `\cos 2\theta` is cos(2θ), as books mean it.
     fn number_then_name(&self) -> bool {
@@ -670,18 +490,6 @@ fn degrees(base: Expr, deg: Span) -> Expr {
                 expr(ExprKind::Constant(Constant::Degree), deg),
             )],
         ),
-        span,
-    )
-}
-
-fn call(name: &str, name_span: Span, args: Vec<Expr>) -> Expr {
-    let span = args.iter().fold(name_span, |s, a| s.to(a.span));
-    expr(
-        ExprKind::Call {
-            name: name.to_string(),
-            name_span,
-            args,
-        },
         span,
     )
 }

@@ -12,7 +12,8 @@
 use crate::validators::check::{
     fragments_of_report, json_latex_fields, katex_check_named, pdflatex_compile,
 };
-use exactdq::render::{RenderOptions, Report, definitions, definitions_text, latex, plain};
+use exactdq::formula::definitions;
+use exactdq::render::{RenderOptions, Report, definitions_text, latex, plain};
 use exactdq::scalar::{Real, poly::Poly};
 use exactdq::trace::{Derivation, Label, Value};
 use exactdq::{ToF64, Trig};

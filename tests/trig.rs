@@ -1,8 +1,9 @@
 //! Exact trigonometry on the general scalar `Real`: identities for every angle pπ/q with q ≤ 24,
 //! rotations by 2π/q composed q times, agreement with f64, the radical forms, degrees, limits.
 
+use exactdq::formula::definitions;
 use exactdq::geometry::{Angle, first_then, rotation};
-use exactdq::render::{definitions, latex, plain};
+use exactdq::render::{latex, plain};
 use exactdq::scalar::{Limits, Real};
 use exactdq::{DualQuaternion, Error, Quaternion, ToF64, Trig};
 

@@ -21,6 +21,7 @@ use std::borrow::Cow;
 mod convert;
 mod definition;
 mod precedence;
+mod real;
 mod substitute;
 
 pub(crate) use convert::angle_formula;
@@ -29,6 +30,8 @@ pub use definition::{GeneratorDefinition, definitions_of, merge_definitions};
 pub(crate) use definition::{ROOT_OF, stated_definitions};
 pub use precedence::FracLayout;
 pub(crate) use precedence::{Prec, Slot, needs_parens};
+pub use real::definitions;
+pub(crate) use real::quadratic_plain;
 pub use substitute::{GeneratorNames, Named, numbered};
 
 /// A named symbol (`ε`, `i`, `\alpha`, …) with its spelling in each backend.

@@ -123,7 +123,7 @@ impl LangScalar for crate::Real {
     }
 
     fn quick_plain(&self) -> Option<String> {
-        crate::render::real::quadratic_plain(self)
+        crate::formula::quadratic_plain(self)
     }
 }
 

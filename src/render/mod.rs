@@ -71,7 +71,6 @@ mod document;
 pub mod json;
 mod latex;
 mod plain;
-pub(crate) mod real;
 #[cfg(test)]
 mod tests;
 mod text;
@@ -88,5 +87,4 @@ pub use derivation::{
 pub use document::Report;
 pub use latex::{Latex, ToLatex, latex, latex_with, write_latex, write_latex_with};
 pub use plain::{Plain, ToPlain, plain, write_plain};
-pub use real::definitions;
 pub use text::{text, write_text};

@@ -20,15 +20,15 @@
 //! A product of fractions is written without parentheses (`1/2*eps` means `(1/2)*eps`), which
 //! is the value intended under left associativity.
 //!
-//! The `Display` impls of [`Quadratic`], [`Dual`], [`Quaternion`], [`DualQuaternion`],
-//! [`Line`] and [`Plane`] live here (not beside the types), so the number, algebra and
+//! The `Display` impls of [`Quadratic`], [`Real`], [`Dual`], [`Quaternion`],
+//! [`DualQuaternion`], [`Line`] and [`Plane`] live here (not beside the types), so the number, algebra and
 //! geometry layers stay free of presentation.
 
 use super::walk::{self, Spelling};
 use crate::algebra::{Dual, DualQuaternion, Quaternion};
 use crate::formula::{Formula, Slot, Symbol, ToFormula};
 use crate::geometry::{Line, Plane};
-use crate::scalar::{Quadratic, Ring};
+use crate::scalar::{Quadratic, Real, Ring};
 use std::fmt;
 
 /// The plain-text form of `x`, in the expression language's syntax.
@@ -94,6 +94,16 @@ impl fmt::Display for Formula {
 impl<const D: i64> fmt::Display for Quadratic<D> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write_plain(f, &self.to_formula())
+    }
+}
+
+/// The plain form (`sqrt(2 + sqrt(2))/2`, `c^2 - 1/2`); an invalid value prints its error.
+impl fmt::Display for Real {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.check() {
+            Err(e) => write!(f, "invalid value: {e}"),
+            Ok(()) => write_plain(f, &self.to_formula()),
+        }
     }
 }
 

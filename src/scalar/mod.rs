@@ -40,7 +40,7 @@ mod trig;
 pub use pi::pi_fraction_to_f64;
 pub use quadratic::{Q3, Quadratic};
 pub use rational::{Rational, rational, try_rational};
-pub use real::{Limits, Real, Term};
+pub use real::{FieldView, Generator, Limits, Real, RealView, RootOf, SquareRoot, Term};
 pub use round::ratio_to_f64;
 pub(crate) use trig::reduce_fraction;
 pub use trig::{SurdForm, cos_pi_surd, pi_fraction_text};

@@ -164,7 +164,8 @@ fn katex_accepts_every_fragment_of_the_papers_derivation_in_every_layout() {
 /// formulas and as the `where $…$` line a derivation adds — with stacked and inline fractions.
 #[test]
 fn katex_accepts_every_rendering_of_real_values() {
-    use exactdq::render::{GeneratorDefinition, definitions, definitions_latex};
+    use exactdq::formula::definitions;
+    use exactdq::render::{GeneratorDefinition, definitions_latex};
     use exactdq::scalar::Real;
     use exactdq::scalar::poly::Poly;
     let mut values: Vec<(String, Real)> = Vec::new();

@@ -93,10 +93,12 @@ mod tower;
 mod traits;
 mod trig;
 mod union;
+mod view;
 
 pub use api::Term;
 pub(crate) use describe::rational_text;
 pub use limits::Limits;
+pub use view::{FieldView, Generator, RealView, RootOf, SquareRoot};
 
 use crate::error::Error;
 use num_bigint::BigInt;

@@ -1,5 +1,5 @@
-//! The presentation of [`Real`]: radicals, merged prime roots, and a named generator for
-//! number fields.
+//! The conversion of [`Real`] to a [`Formula`]: radicals, merged prime roots, and a named
+//! generator for number fields, written from the value's read-only [`RealView`] alone.
 //!
 //! A value is shown term by term over its field's basis (θ^e·∏ g_i, in basis order), each term
 //! as a coefficient times a monomial, the way [`Quadratic`](crate::Quadratic) shows `b√D`:
@@ -13,7 +13,7 @@
 //!   are preferred wherever they exist).
 //! * **The bottom generator** of a number field is a named symbol: `c` for c = cos(2π/N)
 //!   (the field's θ = 2cos(2π/N) = 2c), `θ` (`\theta`, plain `theta`) for the root of a user's
-//!   polynomial. [`Real::definitions`] and [`definitions`] give what the symbol means: for
+//!   polynomial. [`Real::definitions`] and [`definitions`](fn@definitions) give what the symbol means: for
 //!   cos(2π/7), `c = \cos\frac{2\pi}{7}` and `8 c^3 + 4 c^2 - 4 c - 1 = 0` (plain
 //!   `c = cos(2*pi/7)`, `8*c^3 + 4*c^2 - 4*c - 1 = 0`); for a root, which real root it is and
 //!   its value (plain `theta = root_of(theta^3 - 4*theta + 1, 1)`, the index counting the real
@@ -25,35 +25,30 @@
 //! The plain form is the expression language's syntax, so a printed value parses back.
 //! An invalid value (see [`Real::check`]) shows as `invalid`; its `Display` prints the error.
 
-use super::plain::write_plain;
-use crate::formula::{Formula, GeneratorDefinition, Symbol, ToFormula};
+use super::{Delim, Formula, GeneratorDefinition, ROOT_OF, Symbol, ToFormula};
 use crate::scalar::cyclotomic;
 use crate::scalar::fraction::ratio;
-use crate::scalar::poly::real_root_intervals;
-use crate::scalar::real::{Bottom, BottomKind, QuadGen, QuadKind, Real, Repr, Tower};
-use crate::scalar::{Rational, Ring, Signed, ToF64};
+use crate::scalar::{FieldView, Generator, Rational, Real, RealView, SquareRoot};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed as _, ToPrimitive as _, Zero};
 use std::cell::RefCell;
 use std::cmp::Ordering;
-use std::fmt;
-use std::sync::Arc;
 
 /// The symbol of a bottom generator: `c` (cyclotomic) or `θ` (a user's root).
-fn generator_symbol(b: &Bottom) -> Symbol {
-    match b.kind {
-        BottomKind::Cyclotomic(_) => Symbol::from_static("c", "c"),
-        BottomKind::Root { .. } => Symbol::spelled(r"\theta", "theta", "θ"),
+fn generator_symbol(g: Generator<'_>) -> Symbol {
+    match g {
+        Generator::Cyclotomic(_) => Symbol::from_static("c", "c"),
+        Generator::Root(_) => Symbol::spelled(r"\theta", "theta", "θ"),
     }
 }
 
 /// θ = s·(shown symbol): s = 2 for θ = 2cos(2π/N) = 2c; s = lc for θ = lc·α.
-fn generator_scale(b: &Bottom) -> BigInt {
-    match &b.kind {
-        BottomKind::Cyclotomic(_) => BigInt::from(2),
-        BottomKind::Root { poly, .. } => {
-            let lc = poly.leading();
+fn generator_scale(g: Generator<'_>) -> BigInt {
+    match g {
+        Generator::Cyclotomic(_) => BigInt::from(2),
+        Generator::Root(root) => {
+            let lc = root.leading();
             if lc.is_integer() && lc.is_positive() {
                 lc.to_integer()
             } else {
@@ -63,11 +58,11 @@ fn generator_scale(b: &Bottom) -> BigInt {
     }
 }
 
-/// The tower's pieces that the renderer reads.
+/// The field's pieces that the conversion reads.
 struct View<'a> {
-    tower: &'a Arc<Tower>,
-    bottom: Option<&'a Bottom>,
-    gens: &'a [QuadGen],
+    field: FieldView<'a>,
+    bottom: Option<Generator<'a>>,
+    gens: Vec<SquareRoot<'a>>,
     d: usize,
     scale: BigInt,
     /// The formulas √r_i of the nested generators, filled on first use: `(t, √(r_i/t²))`, with
@@ -76,15 +71,16 @@ struct View<'a> {
 }
 
 impl<'a> View<'a> {
-    fn new(tower: &'a Arc<Tower>) -> Self {
-        let bottom = tower.bottom();
+    fn new(field: FieldView<'a>) -> Self {
+        let bottom = field.generator();
+        let gens = field.square_roots();
         View {
-            tower,
+            field,
             bottom,
-            gens: tower.generators(),
-            d: tower.bottom_degree(),
+            roots: RefCell::new(vec![None; gens.len()]),
+            gens,
+            d: field.bottom_degree(),
             scale: bottom.map_or_else(BigInt::one, generator_scale),
-            roots: RefCell::new(vec![None; tower.generators().len()]),
         }
     }
 
@@ -111,10 +107,10 @@ impl<'a> View<'a> {
             if mask >> i & 1 == 0 {
                 continue;
             }
-            match g.kind {
-                QuadKind::Prime(p) => primes *= p,
-                QuadKind::Nested => {
-                    let (t, root) = self.root_of_generator(i, g);
+            match g.prime() {
+                Some(p) => primes *= p,
+                None => {
+                    let (t, root) = self.root_of_generator(i, *g);
                     outside *= t;
                     nested.push(root);
                 }
@@ -130,14 +126,14 @@ impl<'a> View<'a> {
     /// √r of the nested generator `i` as `t·√(r/t²)` (computed once per rendering): the stored
     /// radicand is integral over θ, and written over the shown symbol (θ = 2c) it may have a
     /// square content, which comes out (√(2θ)/2 = √(4c)/2 is shown as √c).
-    fn root_of_generator(&self, i: usize, g: &QuadGen) -> (BigInt, Formula) {
+    fn root_of_generator(&self, i: usize, g: SquareRoot<'_>) -> (BigInt, Formula) {
         if let Some(Some(f)) = self.roots.borrow().get(i) {
             return f.clone();
         }
-        let t = self.shown_square_part(&g.radicand);
+        let t = self.shown_square_part(g.radicand());
         let f = (
             t.clone(),
-            Formula::sqrt(self.element(i, &g.radicand, &(&t * &t))),
+            Formula::sqrt(self.element(i, g.radicand(), &(&t * &t))),
         );
         if let Some(slot) = self.roots.borrow_mut().get_mut(i) {
             *slot = Some(f.clone());
@@ -207,7 +203,7 @@ impl<'a> View<'a> {
             }
             return Formula::sum(self.flat_terms(num, den, 0));
         };
-        if g.kind != QuadKind::Nested {
+        if g.prime().is_some() {
             return Formula::sum(self.flat_terms(num, den, 0));
         }
         let half = self.d << (k - 1);
@@ -226,17 +222,13 @@ impl<'a> View<'a> {
     /// conductor of ℚ(√m) divides N) as `a + b√m`: radical forms are preferred. `None` for a
     /// rational value, another bottom, or an element of no quadratic subfield.
     fn quadratic_form(&self, num: &[BigInt], den: &BigInt) -> Option<Formula> {
-        let Some(Bottom {
-            kind: BottomKind::Cyclotomic(n),
-            ..
-        }) = self.bottom
-        else {
+        let Some(Generator::Cyclotomic(n)) = self.bottom else {
             return None;
         };
         if num.len() != self.d || num[1..].iter().all(Zero::is_zero) {
             return None;
         }
-        let field = cyclotomic::RealCyclotomic::shared(*n);
+        let field = cyclotomic::RealCyclotomic::shared(n);
         for (m, root) in field.quadratic_subfields() {
             let mut root = root.clone();
             root.resize(self.d, BigInt::zero());
@@ -266,20 +258,15 @@ impl<'a> View<'a> {
         if b.iter().filter(|c| !c.is_zero()).count() < 2 {
             return None;
         }
-        let r = &self.gens[k - 1].radicand;
-        let below = self.tower.truncated(k - 1, "rendering").ok()?;
-        let bv = Real::from_tower_coefficients(below.clone(), b.to_vec(), den.clone());
-        let rv = Real::from_tower_coefficients(below.clone(), r.clone(), BigInt::one());
-        let b2r = bv.mul_ref(&bv).mul_ref(&rv);
-        let sign = bv.sign();
-        let (tower, (n2, d2)) = (b2r.tower()?, b2r.coefficients()?);
-        if !Arc::ptr_eq(tower, &below) || sign == Ordering::Equal {
+        let r = self.gens[k - 1].radicand();
+        let (sign, n2, d2) = self.field.square_times_radicand(k - 1, b, den)?;
+        if sign == Ordering::Equal {
             return None;
         }
         // in lowest terms (products are not reduced), then
         // √(n2/d2) = √(n2·d2)/d2 = (s/d2)·√(w/s²)
         let g = n2.iter().fold(d2.clone(), |g, c| g.gcd(c));
-        let (n2, d2): (Vec<BigInt>, BigInt) = (n2.iter().map(|c| c / &g).collect(), d2 / &g);
+        let (n2, d2): (Vec<BigInt>, BigInt) = (n2.iter().map(|c| c / &g).collect(), &d2 / &g);
         let d2 = &d2;
         let w: Vec<BigInt> = n2.iter().map(|c| c * d2).collect();
         let content = w.iter().fold(BigInt::zero(), |g, c| g.gcd(c));
@@ -307,7 +294,7 @@ impl<'a> View<'a> {
 /// The length of the plain form, the measure of which of two forms is simpler.
 fn plain_len(f: &Formula) -> usize {
     let mut out = String::new();
-    let _ = write_plain(&mut out, f);
+    let _ = crate::render::write_plain(&mut out, f);
     out.chars().count()
 }
 
@@ -328,11 +315,11 @@ fn square_root_part(n: &BigInt) -> BigInt {
 /// value.
 impl ToFormula for Real {
     fn to_formula(&self) -> Formula {
-        match self.repr() {
-            Repr::Invalid(_) => Formula::sym(Symbol::from_static(r"\text{invalid}", "invalid")),
-            Repr::Value { tower, num, den } => {
-                let view = View::new(tower);
-                view.element(view.gens.len(), num, den)
+        match self.view() {
+            None => Formula::sym(Symbol::from_static(r"\text{invalid}", "invalid")),
+            Some(value) => {
+                let view = View::new(value.field());
+                view.element(view.gens.len(), value.numerators(), value.denominator())
             }
         }
     }
@@ -349,19 +336,15 @@ impl ToFormula for Real {
 /// (an invalid one, a cyclotomic bottom, nested roots, several generators), which take the
 /// formula.
 pub(crate) fn quadratic_plain(x: &Real) -> Option<String> {
-    let Repr::Value { tower, num, den } = x.repr() else {
-        return None;
-    };
-    let p = match (tower.bottom(), tower.generators()) {
+    let value: RealView<'_> = x.view()?;
+    let (field, num, den) = (value.field(), value.numerators(), value.denominator());
+    let p = match (field.generator(), &field.square_roots()[..]) {
         (None, []) => None,
-        (None, [g]) => match g.kind {
-            QuadKind::Prime(p) => Some(p),
-            QuadKind::Nested => return None,
-        },
+        (None, [g]) => Some(g.prime()?),
         _ => return None,
     };
     let zero = BigInt::ZERO;
-    let (a, b) = match (&num[..], p) {
+    let (a, b) = match (num, p) {
         ([a], _) => (a, &zero),
         ([a, b], Some(_)) => (a, b),
         _ => return None,
@@ -405,16 +388,6 @@ pub(crate) fn quadratic_plain(x: &Real) -> Option<String> {
         }
     }
     Some(out)
-}
-
-/// The plain form (`sqrt(2 + sqrt(2))/2`, `c^2 - 1/2`); an invalid value prints its error.
-impl fmt::Display for Real {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.check() {
-            Err(e) => write!(f, "invalid value: {e}"),
-            Ok(()) => write_plain(f, &self.to_formula()),
-        }
-    }
 }
 
 /// `Σ c_e·x^e`, highest degree first, from integer coefficients (low to high).
@@ -463,20 +436,20 @@ fn cos_of_turn(n: u64) -> Formula {
 /// The generator θ of a bottom of this kind as a closed formula: `2*cos(2*pi/7)` for
 /// θ = 2cos(2π/7), `root_of(x^3 - x - 1, 0)` (times the leading coefficient) for a root; the
 /// polynomial is written in `x`, a variable bound by `root_of`.
-fn generator_value(kind: &BottomKind) -> Formula {
-    match kind {
-        BottomKind::Cyclotomic(n) => Formula::product([Formula::int(2), cos_of_turn(*n)]),
-        BottomKind::Root { poly, index, .. } => {
-            let (_, ints) = poly.primitive_ints();
+fn generator_value(g: Generator<'_>) -> Formula {
+    match g {
+        Generator::Cyclotomic(n) => Formula::product([Formula::int(2), cos_of_turn(n)]),
+        Generator::Root(root_of) => {
+            let ints = root_of.polynomial();
             let x = Symbol::from_static("x", "x");
             let root = Formula::Call {
-                name: crate::formula::ROOT_OF,
+                name: ROOT_OF,
                 arg: Box::new(Formula::Tuple {
-                    delim: crate::formula::Delim::Round,
-                    items: vec![polynomial(&ints, &x), Formula::int(*index as u64)],
+                    delim: Delim::Round,
+                    items: vec![polynomial(&ints, &x), Formula::int(root_of.index() as u64)],
                 }),
             };
-            let lc = poly.leading();
+            let lc = root_of.leading();
             if lc.is_integer() && !lc.is_one() {
                 Formula::product([Formula::int(lc.to_integer()), root])
             } else {
@@ -486,22 +459,16 @@ fn generator_value(kind: &BottomKind) -> Formula {
     }
 }
 
-/// The definition of the bottom generator `b` of `tower`.
-fn bottom_definition(tower: &Tower, b: &Bottom) -> GeneratorDefinition {
-    let symbol = generator_symbol(b);
+/// The definition of the bottom generator `g` of `field`.
+fn bottom_definition(field: FieldView<'_>, g: Generator<'_>) -> GeneratorDefinition {
+    let symbol = generator_symbol(g);
     // the shown symbol is θ/s, θ the bottom's generator: its f64 value, correctly rounded
-    let approximation = tower.truncated(0, "rendering").map_or(f64::NAN, |bottom| {
-        let mut unit = vec![BigInt::zero(); bottom.degree()];
-        if let Some(x) = unit.get_mut(1) {
-            *x = BigInt::one();
-        }
-        Real::from_tower_coefficients(bottom, unit, generator_scale(b)).to_f64()
-    });
-    match &b.kind {
-        BottomKind::Cyclotomic(n) => {
+    let approximation = field.generator_to_f64(&generator_scale(g));
+    let minpoly = field.minimal_polynomial();
+    match g {
+        Generator::Cyclotomic(n) => {
             // Ψ_N(2c) = Σ ψ_e 2^e c^e, made primitive
-            let mut coefficients: Vec<BigInt> = b
-                .minpoly
+            let mut coefficients: Vec<BigInt> = minpoly
                 .iter()
                 .enumerate()
                 .map(|(e, c)| c * BigInt::from(2).pow(e as u32))
@@ -515,9 +482,9 @@ fn bottom_definition(tower: &Tower, b: &Bottom) -> GeneratorDefinition {
             }
             let x = Formula::sym(symbol.clone());
             // every root of Ψ_N is real (2cos(2πk/N)); θ_N = 2cos(2π/N) is the largest
-            let degree = b.minpoly.len().saturating_sub(1);
+            let degree = minpoly.len().saturating_sub(1);
             GeneratorDefinition {
-                value: Some(Formula::equals([x, cos_of_turn(*n)])),
+                value: Some(Formula::equals([x, cos_of_turn(n)])),
                 equation: equation(&coefficients, &symbol),
                 root_index: degree.saturating_sub(1),
                 real_roots: degree,
@@ -525,16 +492,11 @@ fn bottom_definition(tower: &Tower, b: &Bottom) -> GeneratorDefinition {
                 symbol,
             }
         }
-        BottomKind::Root {
-            poly,
-            index,
-            origin,
-        } => {
-            let (_, ints) = poly.primitive_ints();
+        Generator::Root(root_of) => {
+            let ints = root_of.polynomial();
             // a compositum's primitive element γ = θ_a + k·θ_b, when it is one
-            let value = origin.0.as_ref().map(|parts| {
-                let (a, b, k) = &**parts;
-                let kb = Formula::product([Formula::int(*k), generator_value(b)]);
+            let value = root_of.parts().map(|(a, b, k)| {
+                let kb = Formula::product([Formula::int(k), generator_value(b)]);
                 Formula::equals([
                     Formula::sym(symbol.clone()),
                     Formula::sum([generator_value(a), kb]),
@@ -543,8 +505,8 @@ fn bottom_definition(tower: &Tower, b: &Bottom) -> GeneratorDefinition {
             GeneratorDefinition {
                 value,
                 equation: equation(&ints, &symbol),
-                root_index: *index,
-                real_roots: real_root_intervals(poly).len(),
+                root_index: root_of.index(),
+                real_roots: root_of.real_roots(),
                 approximation,
                 symbol,
             }
@@ -577,7 +539,8 @@ fn mentions(f: &Formula, s: &Symbol) -> bool {
 ///
 /// # Examples
 /// ```
-/// use exactdq::render::{definitions, latex, plain};
+/// use exactdq::formula::definitions;
+/// use exactdq::render::{latex, plain};
 /// use exactdq::scalar::Real;
 /// let c = Real::cos_pi(2, 7)?;
 /// assert_eq!(plain(&c), "c");
@@ -589,26 +552,29 @@ fn mentions(f: &Formula, s: &Symbol) -> bool {
 /// ```
 #[must_use]
 pub fn definitions<'a>(values: impl IntoIterator<Item = &'a Real>) -> Vec<GeneratorDefinition> {
-    let mut seen: Vec<(BottomKind, Vec<BigInt>)> = Vec::new();
+    let mut seen: Vec<FieldView<'a>> = Vec::new();
     let mut out = Vec::new();
     for v in values {
-        let Some((t, b)) = v.tower().and_then(|t| Some((t, t.bottom()?))) else {
+        let Some((field, g)) = v
+            .view()
+            .and_then(|v| Some((v.field(), v.field().generator()?)))
+        else {
             continue;
         };
-        if seen.iter().any(|(k, p)| *k == b.kind && *p == b.minpoly)
-            || !mentions(&v.to_formula(), &generator_symbol(b))
+        if seen.iter().any(|f| f.same_generator(&field))
+            || !mentions(&v.to_formula(), &generator_symbol(g))
         {
             continue;
         }
-        seen.push((b.kind.clone(), b.minpoly.clone()));
-        out.push(bottom_definition(t, b));
+        seen.push(field);
+        out.push(bottom_definition(field, g));
     }
     out
 }
 
 impl Real {
     /// The definitions of the named generator in this value's rendering (empty when the value
-    /// is written in radicals alone); see [`definitions`].
+    /// is written in radicals alone); see [`definitions`](fn@definitions).
     ///
     /// # Examples
     /// ```

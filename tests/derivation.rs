@@ -3,7 +3,7 @@
 //! escaping of user names, JSON.
 
 use exactdq::algebra::Conjugate;
-use exactdq::formula::{Formula, FracLayout};
+use exactdq::formula::{Formula, FracLayout, Layout, ToFormula};
 use exactdq::geometry::names::{self, ALPHA, BETA};
 use exactdq::geometry::{
     Angle, conjugate, conjugate_with, first_then, first_then_with, inverse, inverse_with,
@@ -12,7 +12,7 @@ use exactdq::geometry::{
     transform_with, translation, translation_with,
 };
 use exactdq::paper::{example_1_derivation, example_1_report};
-use exactdq::render::{Layout, RenderOptions, Report, ToFormula, latex, text};
+use exactdq::render::{RenderOptions, Report, latex, text};
 use exactdq::trace::{Derivation, Label, Names, Operation, Value};
 use exactdq::{DualQuaternion, Q3, Ring, Sqrt, Trig, rational};
 

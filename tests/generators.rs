@@ -14,10 +14,10 @@ use crate::validators::check::{
 };
 use crate::workloads::workload::Json;
 use exactdq::ToF64;
-use exactdq::formula::{FracLayout, GeneratorNames, definitions_of};
+use exactdq::formula::{FracLayout, GeneratorNames, Layout, definitions_of};
 use exactdq::geometry::names::{self, ALPHA, PHI, SUB_1, SUB_2, U};
 use exactdq::geometry::{Angle, first_then_with, rotation_with};
-use exactdq::render::{Layout, RenderOptions, Report, plain};
+use exactdq::render::{RenderOptions, Report, plain};
 use exactdq::scalar::Real;
 use exactdq::trace::{Derivation, Label, Names, Operation, Step, Trace, Value};
 use std::collections::HashMap;

@@ -57,12 +57,12 @@ fn a_moved_point_prints_and_reads_back_through_the_language() {
         panic!("not a vector: {written}")
     };
     assert_eq!(back, p, "{written}");
-    assert!(exactdq::render::ToFormula::definitions(&p).is_empty());
+    assert!(exactdq::formula::ToFormula::definitions(&p).is_empty());
     // a point over a generator names it, and states its definition once for the whole point
     let c = Real::cos_pi(2, 7).unwrap();
     let q = [c.clone(), &c * &c, r(1)];
     assert_eq!(plain(&q), "(c, c^2, 1)");
-    let defs: Vec<String> = exactdq::render::ToFormula::definitions(&q)
+    let defs: Vec<String> = exactdq::formula::ToFormula::definitions(&q)
         .iter()
         .map(|d| plain(&d.formulas()[0]))
         .collect();

@@ -1,6 +1,5 @@
-use exactdq::render::{
-    Layout, ToFormula, ToLatex, ToPlain, dual_quaternion_formula, latex, plain, text,
-};
+use exactdq::formula::{Layout, ToFormula, dual_quaternion_formula};
+use exactdq::render::{ToLatex, ToPlain, latex, plain, text};
 use exactdq::{Dual, DualQuaternion, Q3, Quaternion, Rational, rational};
 
 // Golden strings for the LaTeX and plain-text renderings: the values of the paper's Example 1
@@ -396,7 +395,7 @@ fn extreme_f64_values_have_an_exponent_and_keep_every_digit() {
     );
     assert_eq!(plain(&dq_small), "0.5 + 1e-300*i - 3e20*eps*k");
     let power =
-        exactdq::render::Formula::pow(1e-300_f64.to_formula(), exactdq::render::Formula::int(2));
+        exactdq::formula::Formula::pow(1e-300_f64.to_formula(), exactdq::formula::Formula::int(2));
     k.eq(latex(&power), r"\left(1 \times 10^{-300}\right)^2");
     k.eq(latex(&0.0_f64), "0");
     k.eq(latex(&-2.25_f64), "-2.25");
@@ -465,7 +464,7 @@ fn plain_text_of_zero_one_and_epsilon() {
 
 #[test]
 fn accents_over_long_names_span_them() {
-    use exactdq::render::{Accent, Formula, Symbol};
+    use exactdq::formula::{Accent, Formula, Symbol};
     let mut k = Katex::default();
     let over = |a: Accent, name: &str| latex(&Formula::accent(a, Formula::sym(Symbol::user(name))));
     k.eq(over(Accent::Hat, "u"), r"\hat{u}");

@@ -11,8 +11,8 @@
 //!
 //! This module sits below the trace layer (a derivation step's rule is a `Formula` over named
 //! inputs) and knows only the number and algebra types; the backends that spell a tree
-//! (LaTeX, plain syntax, Unicode text) are in [`render`](crate::render), which re-exports these
-//! types.
+//! (LaTeX, plain syntax, Unicode text) are in [`render`](crate::render); a user imports these
+//! types from here.
 
 use num_bigint::BigInt;
 use num_traits::{One, Signed as _, Zero};

@@ -6,8 +6,8 @@ use num_rational::BigRational;
 use num_traits::{One, Pow, Signed, Zero};
 
 use super::ast::{Constant, Expr, ExprKind, MulOp};
-use crate::formula::{Delim, Formula, Symbol, ToFormula};
-use crate::render::{Layout, plain, value_formula};
+use crate::formula::{Delim, Formula, Layout, Symbol, ToFormula};
+use crate::render::{plain, value_formula};
 use crate::trace::{Label, Operation, Step, Value};
 
 const PI: Symbol = Symbol::spelled(r"\pi", "pi", "π");

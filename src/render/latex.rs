@@ -58,7 +58,8 @@ pub fn write_latex<W: Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Re
 ///
 /// # Examples
 /// ```
-/// use exactdq::render::{FracLayout, ToFormula, write_latex_with};
+/// use exactdq::formula::{FracLayout, ToFormula};
+/// use exactdq::render::write_latex_with;
 /// use exactdq::{Q3, rational};
 /// let x = Q3::new(rational(1, 3), rational(-3, 4)).to_formula();
 /// let mut s = String::new();

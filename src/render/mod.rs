@@ -64,6 +64,14 @@
 //! `\frac{\sqrt{3}}{2} + \frac{3}{4}\varepsilon + \left(\frac{1}{6} + \left(-\frac{1}{6} -
 //! \frac{3\sqrt{3}}{4}\right)\varepsilon\right) i + …`, and in plain text as
 //! `sqrt(3)/2 + 3/4*eps + (1/6 + (-1/6 - 3*sqrt(3)/4)*eps)*i + …`.
+//!
+//! [`Formula`]: crate::formula::Formula
+//! [`ToFormula`]: crate::formula::ToFormula
+//! [`Layout::Paper`]: crate::formula::Layout::Paper
+//! [`Layout::Terms`]: crate::formula::Layout::Terms
+//! [`Layout::Parts`]: crate::formula::Layout::Parts
+//! [`Layout::ScalarVector`]: crate::formula::Layout::ScalarVector
+//! [`dual_quaternion_formula`]: crate::formula::dual_quaternion_formula
 
 mod breaking;
 mod derivation;
@@ -76,10 +84,6 @@ mod tests;
 mod text;
 mod walk;
 
-pub use crate::formula::{
-    Accent, Delim, Formula, FracLayout, GeneratorDefinition, GeneratorNames, Layout, Symbol,
-    ToFormula, dual_quaternion_formula,
-};
 pub use derivation::{
     RenderOptions, definitions_latex, definitions_text, named_step_formula, named_value_formula,
     note_latex, note_text, step_formula, value_definitions, value_formula,

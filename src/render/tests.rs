@@ -2,7 +2,10 @@
 
 use super::*;
 use crate::algebra::{Dual, DualQuaternion, Quaternion};
-use crate::formula::{FracLayout, Slot, needs_parens};
+use crate::formula::{
+    Accent, Formula, FracLayout, Layout, Slot, Symbol, ToFormula, dual_quaternion_formula,
+    needs_parens,
+};
 use crate::scalar::{Q3, Rational, rational};
 
 fn int(n: i64) -> Formula {

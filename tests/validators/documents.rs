@@ -6,13 +6,13 @@ use super::check::{
     pdflatex_compile_in, pdftotext, project_root,
 };
 use super::{every_option, fragments_of_derivation};
-use exactdq::formula::Symbol;
+use exactdq::formula::{Symbol, ToFormula};
 use exactdq::geometry::names::{ALPHA, BETA};
 use exactdq::geometry::{
     Angle, first_then_with, rotation, rotation_with, translation, translation_with,
 };
 use exactdq::paper::example_1_document;
-use exactdq::render::{RenderOptions, Report, ToFormula};
+use exactdq::render::{RenderOptions, Report};
 use exactdq::trace::{Derivation, Label, Names, Value};
 use exactdq::{DualQuaternion, Q3, rational};
 

@@ -5,10 +5,10 @@ use super::check::{
     fragments_of_report, json_latex_fields, katex_check, katex_check_named, project_root,
 };
 use super::{LAYOUTS, edge_cases, every_layout, every_option, fragments_of_derivation};
-use exactdq::formula::FracLayout;
+use exactdq::formula::{FracLayout, ToFormula, dual_quaternion_formula};
 use exactdq::geometry::{Angle, rotation};
 use exactdq::paper::{Notation, example_1, example_1_derivation, example_1_report, report};
-use exactdq::render::{Report, ToFormula, dual_quaternion_formula, latex, latex_with};
+use exactdq::render::{Report, latex, latex_with};
 use exactdq::{Dual, DualQuaternion, Q3, Quadratic, Quaternion, Rational, rational};
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::TestRunner;
@@ -158,14 +158,14 @@ fn katex_accepts_every_fragment_of_the_papers_derivation_in_every_layout() {
 // ---------------------------------------------------------------- the general scalar Real
 
 /// Every LaTeX that the rendering of `Real` writes for the cases of `tests/trig.rs` and
-/// `src/render/real/tests.rs`: cos and sin of pπ/q for every q ≤ 24 and 0 ≤ p < 2q (rationals,
+/// `src/formula/real/tests.rs`: cos and sin of pπ/q for every q ≤ 24 and 0 ≤ p < 2q (rationals,
 /// prime roots, nested radicals, named generators), Gauss's cos(2π/17), values of mixed
 /// fields, a user's root θ, rotations as dual quaternions, and every generator definition — as
 /// formulas and as the `where $…$` line a derivation adds — with stacked and inline fractions.
 #[test]
 fn katex_accepts_every_rendering_of_real_values() {
-    use exactdq::formula::definitions;
-    use exactdq::render::{GeneratorDefinition, definitions_latex};
+    use exactdq::formula::{GeneratorDefinition, definitions};
+    use exactdq::render::definitions_latex;
     use exactdq::scalar::Real;
     use exactdq::scalar::poly::Poly;
     let mut values: Vec<(String, Real)> = Vec::new();

@@ -21,10 +21,8 @@ mod harness;
 mod katex;
 
 use check::{fragments_of_report, json_latex_fields};
-use exactdq::formula::FracLayout;
-use exactdq::render::{
-    Layout, RenderOptions, Report, ToFormula, dual_quaternion_formula, latex, latex_with,
-};
+use exactdq::formula::{FracLayout, Layout, ToFormula, dual_quaternion_formula};
+use exactdq::render::{RenderOptions, Report, latex, latex_with};
 use exactdq::{DualQuaternion, Q3, rational};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 

@@ -169,7 +169,7 @@ impl Spellings {
     /// # Examples
     /// ```
     /// use exactdq::render::json::Spellings;
-    /// use exactdq::render::Formula;
+    /// use exactdq::formula::Formula;
     /// let s = Spellings::of(&Formula::frac(Formula::int(1), Formula::int(3)));
     /// assert_eq!((s.latex.as_str(), s.text.as_str(), s.plain.as_str()), (r"\frac{1}{3}", "1/3", "1/3"));
     /// ```

@@ -1,7 +1,7 @@
 //! Bad input gets a typed error with a message that says what was wrong and what to do.
 
 use exactdq::geometry::{Angle, rotation, rotation_about, rotation_cos_sin_half, transform_point};
-use exactdq::scalar::poly::Poly;
+use exactdq::scalar::Poly;
 use exactdq::scalar::{Limits, Real};
 use exactdq::{
     DualQuaternion, Error, Field, Q3, Quadratic, Quaternion, Rational, Sqrt, Trig, rational,

@@ -5,7 +5,7 @@ use exactdq::geometry::{
     Angle, first_then, normalize_axis, rotation, rotation_about, transform_point, translation,
 };
 use exactdq::render::plain;
-use exactdq::scalar::poly::Poly;
+use exactdq::scalar::Poly;
 use exactdq::{DualQuaternion, Error, Field, Limits, Q3, Real, Signed, ToF64};
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;

@@ -14,7 +14,7 @@ use crate::validators::check::{
 };
 use exactdq::formula::definitions;
 use exactdq::render::{RenderOptions, Report, definitions_text, latex, plain};
-use exactdq::scalar::{Real, poly::Poly};
+use exactdq::scalar::{Poly, Real};
 use exactdq::trace::{Derivation, Label, Value};
 use exactdq::{ToF64, Trig};
 

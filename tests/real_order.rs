@@ -3,7 +3,7 @@
 //! and the coefficient limit checked when a value is made.
 
 use exactdq::geometry::{Angle, first_then, rotation};
-use exactdq::scalar::poly::Poly;
+use exactdq::scalar::Poly;
 use exactdq::{Error, Limits, Real, ToF64};
 use num_bigint::BigInt;
 use proptest::prelude::*;

@@ -37,7 +37,7 @@ impl GeneratorDefinition {
     /// # Examples
     /// ```
     /// use exactdq::render::plain;
-    /// use exactdq::scalar::{poly::Poly, Real};
+    /// use exactdq::scalar::{Poly, Real};
     /// // x³ − 4x + 1 has three real roots; the second smallest is ≈ 0.2541
     /// let t = Real::root_of(&Poly::from_ints(&[1, -4, 0, 1]), 1)?;
     /// let text: Vec<String> = t.definitions()[0].formulas().iter().map(plain).collect();

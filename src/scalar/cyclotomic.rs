@@ -11,18 +11,17 @@
 //! * **Values in ℚ(θ_M)**: [`RealCyclotomic`] holds Ψ_M and the table of D_k(θ_M) mod Ψ_M, so
 //!   `2cos(2πa/M)` is a polynomial in θ_M ([`RealCyclotomic::two_cos`]); a real element of
 //!   ℤ\[ζ_M\] ([`CyclicInt`], computed in ℤ\[x\]/(x^M − 1)) becomes one through
-//!   Σ c_k ζ^k = Σ c_k D_k(θ)/2 ([`RealCyclotomic::from_cyclic`]); and √m for every square-free
+//!   Σ c_k ζ^k = Σ c_k D_k(θ)/2 ([`RealCyclotomic::embed_cyclic`]); and √m for every square-free
 //!   `m` whose conductor divides `M` is one, from Gauss sums ([`RealCyclotomic::sqrt_int`]).
 //!
 //! Everything here is exact integer arithmetic; nothing is approximated.
 
 mod integers;
 
-pub use integers::{
-    FERMAT_PRIMES, conductor, factorize, is_constructible, is_prime, is_square_free, legendre,
-    real_degree, totient,
-};
+pub use integers::{FERMAT_PRIMES, conductor, factorize, is_constructible, legendre, totient};
 use integers::{divisors, mobius};
+#[cfg(test)]
+pub(crate) use integers::{is_prime, is_square_free, real_degree};
 
 use num_bigint::BigInt;
 use num_integer::Integer;
@@ -116,12 +115,8 @@ pub fn cyclotomic_poly(m: u64) -> IntPoly {
 /// The Dickson polynomial D_k (with parameter 1), D_k(x + 1/x) = x^k + x^{−k}, so
 /// D_k(2cos t) = 2cos(kt): D_0 = 2, D_1 = x, D_{k+1} = x·D_k − D_{k−1}. Monic of degree `k` for
 /// k ≥ 1 (its size grows like k², so keep k moderate).
-///
-/// ```
-/// use exactdq::scalar::cyclotomic::{dickson, int_poly};
-/// assert_eq!(dickson(3), int_poly(&[0, -3, 0, 1])); // 2cos 3t = (2cos t)³ − 3·2cos t
-/// ```
 #[must_use]
+#[cfg(test)]
 pub fn dickson(k: usize) -> IntPoly {
     let mut prev = int_poly(&[2]);
     if k == 0 {
@@ -153,13 +148,6 @@ fn dickson_step(prev: &mut IntPoly, cur: &mut IntPoly) {
 ///
 /// From the palindromic Φ_M of degree 2n: x^{−n}Φ_M(x) = c_n + Σ_{k≥1} c_{n+k}(x^k + x^{−k}),
 /// and x^k + x^{−k} = D_k(x + 1/x), so Ψ_M = c_n + Σ_{k=1}^{n} c_{n+k}·D_k.
-///
-/// ```
-/// use exactdq::scalar::cyclotomic::{int_poly, psi};
-/// // 2cos(2π/7) is a root of x³ + x² − 2x − 1 (so c = cos(2π/7) of 8c³ + 4c² − 4c − 1)
-/// assert_eq!(psi(7), int_poly(&[-1, -2, 1, 1]));
-/// assert_eq!(psi(5), int_poly(&[-1, 1, 1]));
-/// ```
 #[must_use]
 pub fn psi(m: u64) -> IntPoly {
     match m {
@@ -242,6 +230,7 @@ pub fn mul_mod(p: &[BigInt], q: &[BigInt], f: &[BigInt]) -> IntPoly {
 
 /// `p(x)` evaluated at the `f64` point `x` (Horner), for numerical checks.
 #[must_use]
+#[cfg(test)]
 pub fn eval_f64(p: &[BigInt], x: f64) -> f64 {
     use num_traits::ToPrimitive;
     p.iter()
@@ -252,6 +241,7 @@ pub fn eval_f64(p: &[BigInt], x: f64) -> f64 {
 /// `p(q(x))` for integer polynomials (Horner over `q`), optionally reduced mod a monic `f`
 /// after each step.
 #[must_use]
+#[cfg(test)]
 pub fn compose_mod(p: &[BigInt], q: &[BigInt], f: Option<&[BigInt]>) -> IntPoly {
     let mut acc: IntPoly = Vec::new();
     for c in p.iter().rev() {
@@ -337,6 +327,7 @@ impl CyclicInt {
 
     /// `self + other`.
     #[must_use]
+    #[cfg(test)]
     pub fn add(&self, other: &CyclicInt) -> CyclicInt {
         let mut out = self.clone();
         for (o, c) in out.coefficients.iter_mut().zip(&other.coefficients) {
@@ -356,6 +347,7 @@ impl CyclicInt {
     /// The image under ζ ↦ ζ^t (t coprime to M: a Galois automorphism; otherwise a ring map
     /// into a subring).
     #[must_use]
+    #[cfg(test)]
     pub fn galois(&self, t: i64) -> CyclicInt {
         let n = self.order() as i64;
         let mut out = CyclicInt::zero(n as usize);
@@ -369,6 +361,7 @@ impl CyclicInt {
 
     /// The same element in ℤ\[ζ_{M·s}\] (ζ_M = ζ_{Ms}^s).
     #[must_use]
+    #[cfg(test)]
     pub fn lift(&self, s: usize) -> CyclicInt {
         let mut out = CyclicInt::zero(self.order() * s);
         for (k, c) in self.coefficients.iter().enumerate() {
@@ -380,6 +373,7 @@ impl CyclicInt {
     /// Whether the element is real, x = x̄ (ζ ↦ ζ^{−1}): exactly, by reducing x − x̄ modulo the
     /// cyclotomic polynomial Φ_M (the representation modulo x^M − 1 is not unique).
     #[must_use]
+    #[cfg(test)]
     pub fn is_real(&self) -> bool {
         let diff = self.add(&self.galois(-1).scale(&BigInt::from(-1)));
         let mut p = diff.coefficients;
@@ -389,6 +383,7 @@ impl CyclicInt {
 
     /// The complex value, for numerical checks.
     #[must_use]
+    #[cfg(test)]
     pub fn eval_f64(&self) -> (f64, f64) {
         use num_traits::ToPrimitive;
         let n = self.order() as f64;
@@ -514,13 +509,7 @@ impl RealCyclotomic {
     ///
     /// # Errors
     /// [`Error::LimitExceeded`](crate::Error::LimitExceeded) past the degree limit.
-    ///
-    /// ```
-    /// use exactdq::scalar::cyclotomic::RealCyclotomic;
-    /// assert_eq!(RealCyclotomic::try_shared(7)?.degree(), 3);
-    /// assert!(RealCyclotomic::try_shared(65537).is_err()); // degree 32768
-    /// # Ok::<(), exactdq::Error>(())
-    /// ```
+    #[cfg(test)]
     pub fn try_shared(m: u64) -> crate::Result<std::sync::Arc<RealCyclotomic>> {
         let limit = crate::scalar::Limits::current().max_degree;
         let degree = real_degree(m.max(1));
@@ -580,14 +569,6 @@ impl RealCyclotomic {
     }
 
     /// 2cos(2πa/M) = D_a(θ_M) mod Ψ_M, for any integer `a`.
-    ///
-    /// ```
-    /// use exactdq::scalar::cyclotomic::{RealCyclotomic, int_poly};
-    /// let f = RealCyclotomic::new(7);
-    /// // 2cos(4π/7) = θ² − 2, 2cos(6π/7) = −θ² − θ + 1 (mod θ³ + θ² − 2θ − 1)
-    /// assert_eq!(f.two_cos(2), int_poly(&[-2, 0, 1]));
-    /// assert_eq!(f.two_cos(3), int_poly(&[1, -1, -1]));
-    /// ```
     #[must_use]
     pub fn two_cos(&self, a: i64) -> IntPoly {
         let m = self.m as i64;
@@ -602,7 +583,7 @@ impl RealCyclotomic {
     /// ℚ(θ_M): x = (x + x̄)/2 = Σ c_k D_k(θ)/2, as `(numerator polynomial, denominator 1 or 2)`.
     /// For a non-real x this is its real part. `None` when the orders differ.
     #[must_use]
-    pub fn from_cyclic(&self, x: &CyclicInt) -> Option<(IntPoly, BigInt)> {
+    pub fn embed_cyclic(&self, x: &CyclicInt) -> Option<(IntPoly, BigInt)> {
         if x.order() as u64 != self.m {
             return None;
         }
@@ -622,19 +603,10 @@ impl RealCyclotomic {
 
     /// √m for a square-free `m ≥ 1` as an integer polynomial in θ_M (reduced mod Ψ_M), when the
     /// conductor of ℚ(√m) divides `M`; `None` otherwise. √5 = 2θ_5 + 1, √2 = θ_8, √3 = θ_12.
-    ///
-    /// ```
-    /// use exactdq::scalar::cyclotomic::{RealCyclotomic, int_poly};
-    /// let f = RealCyclotomic::new(5);
-    /// let r = f.sqrt_int(5).unwrap();
-    /// assert_eq!(r, int_poly(&[1, 2])); // √5 = 1 + 2θ_5 = 1 + 4cos(2π/5)
-    /// assert_eq!(f.mul(&r, &r), int_poly(&[5]));
-    /// assert_eq!(f.sqrt_int(2), None); // the conductor of ℚ(√2) is 8
-    /// ```
     #[must_use]
     pub fn sqrt_int(&self, m: u64) -> Option<IntPoly> {
         let x = sqrt_cyclic(m, self.m as usize)?;
-        let (num, den) = self.from_cyclic(&x)?;
+        let (num, den) = self.embed_cyclic(&x)?;
         // √m is an algebraic integer and ℤ[θ_M] the ring of integers: the denominator is 1
         debug_assert!(den.is_one(), "√{m} lies in ℤ[θ]");
         if den.is_one() { Some(num) } else { None }
@@ -642,13 +614,6 @@ impl RealCyclotomic {
 
     /// Every square-free m > 1 with √m in the field (the conductor of ℚ(√m) divides M),
     /// ascending, with √m as an integer polynomial in θ_M; computed once.
-    ///
-    /// ```
-    /// use exactdq::scalar::cyclotomic::RealCyclotomic;
-    /// let f = RealCyclotomic::new(24); // ℚ(cos(π/12)) = ℚ(√2, √3)
-    /// let ms: Vec<u64> = f.quadratic_subfields().iter().map(|(m, _)| *m).collect();
-    /// assert_eq!(ms, [2, 3, 6]);
-    /// ```
     #[must_use]
     pub fn quadratic_subfields(&self) -> &[(u64, IntPoly)] {
         self.quadratic.get_or_init(|| {
@@ -671,12 +636,14 @@ impl RealCyclotomic {
 
     /// `p · q` in the field (reduced mod Ψ_M).
     #[must_use]
+    #[cfg(test)]
     pub fn mul(&self, p: &[BigInt], q: &[BigInt]) -> IntPoly {
         mul_mod(p, q, &self.psi)
     }
 
     /// The numerical value of θ_M.
     #[must_use]
+    #[cfg(test)]
     pub fn theta_f64(&self) -> f64 {
         2.0 * (std::f64::consts::TAU / self.m as f64).cos()
     }
@@ -693,5 +660,7 @@ pub fn embed_theta(n: u64, field: &RealCyclotomic) -> Option<IntPoly> {
     Some(field.two_cos((l / n) as i64))
 }
 
+#[cfg(test)]
+mod examples;
 #[cfg(test)]
 mod tests;

@@ -25,25 +25,28 @@
 //! `f64` up to rounding.
 
 mod accumulate;
-pub mod cyclotomic;
+pub(crate) mod cyclotomic;
+#[cfg(test)]
+mod examples;
 mod float;
 pub(crate) mod fraction;
 mod pi;
-pub mod poly;
+pub(crate) mod poly;
 mod quadratic;
 mod rational;
-pub mod real;
+pub(crate) mod real;
 mod round;
 mod square_free;
 mod trig;
 
-pub use pi::pi_fraction_to_f64;
+pub(crate) use pi::pi_fraction_to_f64;
+pub use poly::Poly;
 pub use quadratic::{Q3, Quadratic};
 pub use rational::{Rational, rational, try_rational};
 pub use real::{FieldView, Generator, Limits, Real, RealView, RootOf, SquareRoot, Term};
-pub use round::ratio_to_f64;
+pub(crate) use round::ratio_to_f64;
+pub(crate) use trig::pi_fraction_text;
 pub(crate) use trig::reduce_fraction;
-pub use trig::{SurdForm, cos_pi_surd, pi_fraction_text};
 
 use crate::error::Result;
 use num_traits::{One, Zero};

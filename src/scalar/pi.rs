@@ -47,14 +47,6 @@ fn pi_enclosure(bits: u64) -> (BigInt, BigInt) {
 
 /// The `f64` nearest to `p·π/q` (correctly rounded); `q = 0` gives ±∞ (NaN for `0/0`), as
 /// IEEE division does.
-///
-/// # Examples
-/// ```
-/// use exactdq::scalar::pi_fraction_to_f64;
-/// assert_eq!(pi_fraction_to_f64(1, 1), std::f64::consts::PI);
-/// assert_eq!(pi_fraction_to_f64(1, 3), 1.0471975511965979); // not 1.0471975511965976
-/// assert_eq!(pi_fraction_to_f64(0, 7), 0.0);
-/// ```
 pub fn pi_fraction_to_f64(p: i64, q: i64) -> f64 {
     if p == 0 || q == 0 {
         return ratio_to_f64(&BigInt::from(p), &BigInt::from(q));

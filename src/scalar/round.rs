@@ -11,15 +11,6 @@ use num_traits::{ToPrimitive, Zero};
 /// The `f64` nearest to `num / den` (round to nearest, ties to even).
 ///
 /// A zero denominator gives `±inf` (or NaN for `0/0`), as IEEE division does.
-///
-/// # Examples
-/// ```
-/// use exactdq::scalar::ratio_to_f64;
-/// use num_bigint::BigInt;
-/// assert_eq!(ratio_to_f64(&BigInt::from(1), &BigInt::from(3)), 1.0 / 3.0);
-/// // 2^-1074 is the smallest subnormal; a third of it rounds to zero.
-/// assert_eq!(ratio_to_f64(&BigInt::from(1), &(BigInt::from(3) << 1074u32)), 0.0);
-/// ```
 pub fn ratio_to_f64(num: &BigInt, den: &BigInt) -> f64 {
     if den.is_zero() {
         return if num.is_zero() {

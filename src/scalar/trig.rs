@@ -60,19 +60,6 @@ fn gcd(mut a: i128, mut b: i128) -> i128 {
 ///
 /// # Errors
 /// [`Error::InvalidAngle`] when `q == 0`.
-///
-/// # Examples
-/// ```
-/// use exactdq::scalar::{cos_pi_surd, SurdForm};
-/// use exactdq::rational;
-/// // cos(π/6) = √3/2
-/// assert_eq!(
-///     cos_pi_surd(1, 6)?,
-///     SurdForm::Value { rational: rational(0, 1), coefficient: rational(1, 2), radicand: 3 }
-/// );
-/// assert_eq!(cos_pi_surd(1, 8)?, SurdForm::Needs("√(2 + √2)".to_string()));
-/// # Ok::<(), exactdq::Error>(())
-/// ```
 pub fn cos_pi_surd(p: i64, q: i64) -> Result<SurdForm> {
     if q == 0 {
         return Err(Error::zero_denominator(p));

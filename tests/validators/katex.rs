@@ -166,8 +166,8 @@ fn katex_accepts_every_fragment_of_the_papers_derivation_in_every_layout() {
 fn katex_accepts_every_rendering_of_real_values() {
     use exactdq::formula::{GeneratorDefinition, definitions};
     use exactdq::render::definitions_latex;
+    use exactdq::scalar::Poly;
     use exactdq::scalar::Real;
-    use exactdq::scalar::poly::Poly;
     let mut values: Vec<(String, Real)> = Vec::new();
     for q in 1..=24 {
         for p in 0..2 * q {

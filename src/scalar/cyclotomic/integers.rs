@@ -126,6 +126,7 @@ pub fn totient(n: u64) -> u64 {
 
 /// The degree of θ_M = 2cos(2π/M) over ℚ: φ(M)/2 for M ≥ 3, and 1 for M = 1, 2.
 #[must_use]
+#[cfg(test)]
 pub fn real_degree(m: u64) -> u64 {
     if m <= 2 { 1 } else { totient(m) / 2 }
 }
@@ -139,14 +140,6 @@ pub fn is_square_free(n: u64) -> bool {
 /// The conductor of ℚ(√m) for a square-free `m ≥ 1`: the least `M` with √m ∈ ℚ(ζ_M), which is
 /// `m` when m ≡ 1 (mod 4) and `4m` otherwise (1 for m = 1). `None` when `m` is zero or not
 /// square-free, or when 4m does not fit in 64 bits.
-///
-/// ```
-/// use exactdq::scalar::cyclotomic::conductor;
-/// assert_eq!(conductor(5), Some(5)); // √5 ∈ ℚ(ζ_5)
-/// assert_eq!(conductor(3), Some(12)); // √3 = 2cos(π/6)
-/// assert_eq!(conductor(2), Some(8)); // √2 = 2cos(π/4)
-/// assert_eq!(conductor(12), None); // not square-free
-/// ```
 #[must_use]
 pub fn conductor(m: u64) -> Option<u64> {
     if !is_square_free(m) {
@@ -166,12 +159,6 @@ pub const FERMAT_PRIMES: [u64; 5] = [3, 5, 17, 257, 65537];
 /// Whether cos(2π/M) (equivalently ℚ(ζ_M)⁺) is constructible by square roots: φ(M) is a power
 /// of two, that is, the odd part of `M` is a product of distinct Fermat primes.
 /// `is_constructible(0)` is `false`.
-///
-/// ```
-/// use exactdq::scalar::cyclotomic::is_constructible;
-/// assert!(is_constructible(17) && is_constructible(15) && is_constructible(48));
-/// assert!(!is_constructible(7) && !is_constructible(9));
-/// ```
 #[must_use]
 pub fn is_constructible(m: u64) -> bool {
     if m == 0 {

@@ -49,17 +49,6 @@ fn isolates(p: &Poly, iv: &RootInterval) -> bool {
 /// [`Error::InvalidPolynomial`] for a constant or non-square-free polynomial or an interval that
 /// does not isolate a root; [`Error::LimitExceeded`] if `deg f · deg g` passes the degree
 /// limit; the errors of [`factor`](super::factor).
-///
-/// ```
-/// use exactdq::scalar::poly::{Poly, compositum, real_root_intervals};
-/// let f = Poly::from_ints(&[-2, 0, 1]); // √2
-/// let g = Poly::from_ints(&[-3, 0, 1]); // √3
-/// let (rf, rg) = (real_root_intervals(&f)[1].clone(), real_root_intervals(&g)[1].clone());
-/// let c = compositum(&f, &rf, &g, &rg).unwrap();
-/// assert_eq!(c.poly, Poly::from_ints(&[1, 0, -10, 0, 1])); // γ = √2 + √3
-/// // α = (γ³ − 9γ)/2 = √2.
-/// assert_eq!((&c.alpha * &c.alpha).rem(&c.poly).unwrap(), Poly::from_ints(&[2]));
-/// ```
 pub fn compositum(
     f: &Poly,
     root_f: &RootInterval,

@@ -28,18 +28,6 @@ const MAX_PRIMES: usize = 20_000;
 /// # Errors
 /// [`Error::InvalidPolynomial`] for the zero polynomial; [`Error::LimitExceeded`] if the degree
 /// or the coefficient size passes the limits, or recombination would need too many subsets.
-///
-/// ```
-/// use exactdq::scalar::poly::{Poly, factor};
-/// // x⁴ + 4 = (x² − 2x + 2)(x² + 2x + 2)
-/// let f = factor(&Poly::from_ints(&[4, 0, 0, 0, 1])).unwrap();
-/// assert_eq!(f, vec![(Poly::from_ints(&[2, -2, 1]), 1), (Poly::from_ints(&[2, 2, 1]), 1)]);
-/// // 2(x³ − 2)(x² − 3)²
-/// let g = Poly::from_ints(&[-2, 0, 0, 1]) * Poly::from_ints(&[-3, 0, 1]).pow(2);
-/// let g = g.scale(&num_rational::BigRational::from_integer(2.into()));
-/// let f = factor(&g).unwrap();
-/// assert_eq!(f, vec![(Poly::from_ints(&[-3, 0, 1]), 2), (Poly::from_ints(&[-2, 0, 0, 1]), 1)]);
-/// ```
 pub fn factor(f: &Poly) -> Result<Vec<(Poly, usize)>> {
     let l = Limits::current();
     factor_with_limits(f, l.max_degree, l.max_coefficient_bits)
@@ -116,12 +104,7 @@ fn check_limits(f: &Poly, max_degree: usize, max_bits: u64) -> Result<()> {
 ///
 /// # Errors
 /// As [`factor`].
-///
-/// ```
-/// use exactdq::scalar::poly::{Poly, is_irreducible};
-/// assert!(is_irreducible(&Poly::from_ints(&[1, 0, -10, 0, 1])).unwrap()); // x⁴ − 10x² + 1
-/// assert!(!is_irreducible(&Poly::from_ints(&[4, 0, 0, 0, 1])).unwrap()); // x⁴ + 4
-/// ```
+#[cfg(test)]
 pub fn is_irreducible(f: &Poly) -> Result<bool> {
     if f.is_constant() {
         return Ok(false);

@@ -42,15 +42,19 @@ mod trager;
 mod zpoly;
 
 #[cfg(test)]
+mod examples;
+#[cfg(test)]
 mod tests;
 
-pub use compositum::{Compositum, compositum};
-pub use factor::{factor, factor_with_limits, is_irreducible};
+pub use compositum::compositum;
+pub use factor::factor;
+#[cfg(test)]
+pub(crate) use factor::{factor_with_limits, is_irreducible};
 pub(crate) use modp::Zp;
 pub(crate) use modres::large_primes;
-pub use roots::{
-    RootInterval, cauchy_bound, count_real_roots, real_root_intervals, refine, sign_at,
-};
+pub use roots::{RootInterval, real_root_intervals, sign_at};
+#[cfg(test)]
+pub(crate) use roots::{cauchy_bound, count_real_roots, refine};
 pub use trager::sqrt_mod;
 pub(crate) use zpoly::zx_mul;
 
@@ -65,7 +69,7 @@ use std::fmt;
 /// have equal representations and `==` is equality of polynomials.
 ///
 /// ```
-/// use exactdq::scalar::poly::Poly;
+/// use exactdq::scalar::Poly;
 /// let p = Poly::from_ints(&[-2, 0, 0, 1]); // x³ − 2
 /// assert_eq!(p.degree(), Some(3));
 /// assert_eq!(p.to_string(), "x^3 - 2");

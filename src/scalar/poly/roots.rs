@@ -71,15 +71,6 @@ pub(crate) fn squarefree_ints(p: &Poly) -> Vec<BigInt> {
 }
 
 /// The exact sign of `p(x)`.
-///
-/// ```
-/// use exactdq::scalar::poly::{Poly, sign_at};
-/// use num_rational::BigRational;
-/// use std::cmp::Ordering;
-/// let p = Poly::from_ints(&[-2, 0, 1]); // x² − 2
-/// assert_eq!(sign_at(&p, &BigRational::new(7.into(), 5.into())), Ordering::Less);
-/// assert_eq!(sign_at(&p, &BigRational::new(3.into(), 2.into())), Ordering::Greater);
-/// ```
 #[must_use]
 pub fn sign_at(p: &Poly, x: &BigRational) -> Ordering {
     let (c, ints) = p.primitive_ints();
@@ -90,6 +81,7 @@ pub fn sign_at(p: &Poly, x: &BigRational) -> Ordering {
 /// Cauchy's bound `1 + max |aᵢ/aₙ|`: every complex root `z` has `|z| < bound`. Constants (and
 /// zero) give 1.
 #[must_use]
+#[cfg(test)]
 pub fn cauchy_bound(p: &Poly) -> BigRational {
     let one = BigRational::one();
     let Some(n) = p.degree() else {
@@ -206,17 +198,6 @@ fn positive_roots(p: &[BigInt]) -> Vec<RootInterval> {
 /// The intervals are pairwise disjoint; each contains exactly one root. A rational root found
 /// on the way is given exactly (`lo == hi`); other ends are never roots. The zero polynomial and
 /// constants give an empty list. The square-free part is used, so multiple roots appear once.
-///
-/// ```
-/// use exactdq::scalar::poly::{Poly, real_root_intervals};
-/// use num_rational::BigRational;
-/// let p = Poly::from_ints(&[2, 0, -3, 0, 1]); // (x² − 1)(x² − 2)
-/// let roots = real_root_intervals(&p);
-/// assert_eq!(roots.len(), 4);
-/// let one = BigRational::from_integer(1.into());
-/// assert!(roots.iter().any(|r| r.is_exact() && r.lo == one));
-/// assert!(&roots[3].lo * &roots[3].lo < BigRational::from_integer(2.into()));
-/// ```
 #[must_use]
 pub fn real_root_intervals(p: &Poly) -> Vec<RootInterval> {
     if p.is_constant() {
@@ -283,13 +264,8 @@ fn bisect_once(p: &[BigInt], iv: &RootInterval) -> RootInterval {
 }
 
 /// The number of distinct real roots.
-///
-/// ```
-/// use exactdq::scalar::poly::{Poly, count_real_roots};
-/// assert_eq!(count_real_roots(&Poly::from_ints(&[-2, 0, 0, 1])), 1); // x³ − 2
-/// assert_eq!(count_real_roots(&Poly::from_ints(&[1, 0, 1])), 0); // x² + 1
-/// ```
 #[must_use]
+#[cfg(test)]
 pub fn count_real_roots(p: &Poly) -> usize {
     real_root_intervals(p).len()
 }
@@ -300,18 +276,6 @@ pub fn count_real_roots(p: &Poly) -> usize {
 /// number of steps is `⌈log₂(w₀/width)⌉`. If a midpoint is the root, the exact interval is
 /// returned. An interval that does not isolate a root (no sign change of the square-free part
 /// of `p`), or a non-positive `width`, is returned unchanged.
-///
-/// ```
-/// use exactdq::scalar::poly::{Poly, real_root_intervals, refine};
-/// use num_rational::BigRational;
-/// let p = Poly::from_ints(&[-2, 0, 1]); // x² − 2
-/// let r = &real_root_intervals(&p)[1];
-/// let w = BigRational::new(1.into(), 1000000.into());
-/// let s = refine(&p, r, &w);
-/// assert!(s.width() <= w);
-/// assert!(&s.lo * &s.lo < BigRational::from_integer(2.into()));
-/// assert!(&s.hi * &s.hi > BigRational::from_integer(2.into()));
-/// ```
 #[must_use]
 pub fn refine(p: &Poly, iv: &RootInterval, width: &BigRational) -> RootInterval {
     if iv.is_exact() || !width.is_positive() || iv.hi < iv.lo || p.is_constant() {

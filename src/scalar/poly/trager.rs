@@ -103,18 +103,6 @@ pub(crate) fn shift_sequence(count: usize) -> impl Iterator<Item = i64> {
 /// # Errors
 /// [`Error::InvalidPolynomial`] if `f` is constant or not square-free; [`Error::LimitExceeded`] if the norm's
 /// coefficients pass the limit or its factorisation needs too many subsets.
-///
-/// ```
-/// use exactdq::scalar::poly::{Poly, sqrt_mod};
-/// // In ℚ(θ), θ² = 2: √(3 + 2θ) = ±(1 + θ), and θ itself is not a square.
-/// let f = Poly::from_ints(&[-2, 0, 1]);
-/// let y = sqrt_mod(&f, &Poly::from_ints(&[3, 2])).unwrap().unwrap();
-/// assert!(y == Poly::from_ints(&[1, 1]) || y == Poly::from_ints(&[-1, -1]));
-/// assert_eq!(sqrt_mod(&f, &Poly::x()).unwrap(), None);
-/// // 2 is a square in ℚ(√2) but 3 is not.
-/// assert!(sqrt_mod(&f, &Poly::from_ints(&[2])).unwrap().is_some());
-/// assert_eq!(sqrt_mod(&f, &Poly::from_ints(&[3])).unwrap(), None);
-/// ```
 pub fn sqrt_mod(f: &Poly, s: &Poly) -> Result<Option<Poly>> {
     let d = match f.degree() {
         Some(d) if d >= 1 => d,

@@ -38,10 +38,9 @@ impl Real {
     /// rational coefficients that has the value as a root. Its degree divides
     /// [`Real::degree`] (the degree of the field the value is stored in).
     ///
-    /// The value's real root among the polynomial's roots can be told apart with
-    /// [`real_root_intervals`](crate::scalar::poly::real_root_intervals) and
-    /// [`Real::to_f64`](crate::ToF64::to_f64); equality of values whose fields cannot be
-    /// combined is decided this way.
+    /// The value's real root among the polynomial's roots can be told apart by isolating
+    /// intervals of those roots and [`Real::to_f64`](crate::ToF64::to_f64); equality of values
+    /// whose fields cannot be combined is decided this way.
     ///
     /// # Errors
     /// The error of an invalid value; [`Error::LimitExceeded`] when the computation needs
@@ -49,7 +48,7 @@ impl Real {
     ///
     /// # Examples
     /// ```
-    /// use exactdq::scalar::{poly::Poly, Real};
+    /// use exactdq::scalar::{Poly, Real};
     /// let x = Real::sqrt_of(2) + Real::sqrt_of(3);
     /// assert_eq!(x.minimal_polynomial()?, Poly::from_ints(&[1, 0, -10, 0, 1])); // x⁴ − 10x² + 1
     /// // √2 stored in ℚ(√2, √3) is still a root of x² − 2

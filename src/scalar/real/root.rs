@@ -28,7 +28,7 @@ impl Real {
     ///
     /// # Examples
     /// ```
-    /// use exactdq::scalar::{poly::Poly, Real};
+    /// use exactdq::scalar::{Poly, Real};
     /// // the real root of x³ − 2
     /// let c = Real::root_of(&Poly::from_ints(&[-2, 0, 0, 1]), 0)?;
     /// assert_eq!(&c * &c * &c, Real::from(2));
@@ -53,7 +53,7 @@ impl Real {
     ///
     /// # Examples
     /// ```
-    /// use exactdq::scalar::{poly::Poly, Real};
+    /// use exactdq::scalar::{Poly, Real};
     /// // (x² − 1)(x² − 2): roots −√2, −1, 1, √2
     /// let p = Poly::from_ints(&[2, 0, -3, 0, 1]);
     /// assert_eq!(Real::root_of_factored(&p, 3)?, Real::sqrt_of(2));

@@ -22,6 +22,13 @@ pub mod trace;
 
 pub use algebra::{Dual, DualQuaternion, Quaternion};
 pub use error::{Error, Result};
-pub use scalar::{
-    Field, Limits, Q3, Quadratic, Rational, Real, Ring, Signed, Sqrt, ToF64, Trig, rational,
+pub use formula::{Formula, ToFormula};
+pub use geometry::{
+    Angle, Line, Plane, Vector3, first_then, point, rotation, screw, transform, transform_point,
+    translation,
 };
+pub use render::{RenderOptions, ToLatex, ToPlain, latex, plain, text};
+pub use scalar::{
+    Field, Limits, Poly, Q3, Quadratic, Rational, Real, Ring, Signed, Sqrt, ToF64, Trig, rational,
+};
+pub use trace::Derivation;

@@ -20,6 +20,7 @@ mod matrices_lines;
 #[cfg(feature = "nalgebra")]
 mod nalgebra_interop;
 mod paper;
+mod public_api;
 mod readme;
 mod real;
 mod real_canonical;

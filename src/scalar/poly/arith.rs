@@ -20,7 +20,7 @@ impl Poly {
 
     /// The polynomial times the scalar `k`.
     #[must_use]
-    pub fn scale(&self, k: &BigRational) -> Poly {
+    pub(crate) fn scale(&self, k: &BigRational) -> Poly {
         if k.is_zero() {
             return Poly::zero();
         }
@@ -31,7 +31,7 @@ impl Poly {
 
     /// The polynomial divided by its leading coefficient (zero stays zero).
     #[must_use]
-    pub fn monic(&self) -> Poly {
+    pub(crate) fn monic(&self) -> Poly {
         match self.c.last() {
             None => Poly::zero(),
             Some(l) if l.is_one() => self.clone(),
@@ -44,7 +44,7 @@ impl Poly {
 
     /// Euclidean division: `(q, r)` with `self = q·d + r` and `deg r < deg d`; `None` if `d = 0`.
     #[must_use]
-    pub fn div_rem(&self, d: &Poly) -> Option<(Poly, Poly)> {
+    pub(crate) fn div_rem(&self, d: &Poly) -> Option<(Poly, Poly)> {
         let dn = d.degree()?;
         let Some(n) = self.degree() else {
             return Some((Poly::zero(), Poly::zero()));
@@ -93,7 +93,7 @@ impl Poly {
 
     /// The remainder of the division by `d`; `None` if `d = 0`.
     #[must_use]
-    pub fn rem(&self, d: &Poly) -> Option<Poly> {
+    pub(crate) fn rem(&self, d: &Poly) -> Option<Poly> {
         let dn = d.degree()?;
         match self.degree() {
             Some(n) if n >= dn => self.div_rem(d).map(|(_, r)| r),
@@ -103,7 +103,7 @@ impl Poly {
 
     /// The formal derivative.
     #[must_use]
-    pub fn derivative(&self) -> Poly {
+    pub(crate) fn derivative(&self) -> Poly {
         Poly::from_coeffs(
             self.c
                 .iter()
@@ -116,7 +116,7 @@ impl Poly {
 
     /// The composition `self(g(x))`.
     #[must_use]
-    pub fn compose(&self, g: &Poly) -> Poly {
+    pub(crate) fn compose(&self, g: &Poly) -> Poly {
         let mut acc = Poly::zero();
         for a in self.c.iter().rev() {
             acc = &acc * g;
@@ -127,7 +127,8 @@ impl Poly {
 
     /// `self(x + a)`, the Taylor shift.
     #[must_use]
-    pub fn shift(&self, a: &BigRational) -> Poly {
+    #[cfg(test)]
+    pub(crate) fn shift(&self, a: &BigRational) -> Poly {
         let mut c = self.c.clone();
         let n = c.len();
         if a.is_zero() {
@@ -144,7 +145,8 @@ impl Poly {
 
     /// The power `selfᵉ`.
     #[must_use]
-    pub fn pow(&self, mut e: u32) -> Poly {
+    #[cfg(test)]
+    pub(crate) fn pow(&self, mut e: u32) -> Poly {
         let mut base = self.clone();
         let mut acc = Poly::one();
         while e > 0 {
@@ -161,7 +163,8 @@ impl Poly {
 
     /// `selfᵉ mod m`, by repeated squaring; `None` if `m = 0`.
     #[must_use]
-    pub fn pow_mod(&self, mut e: u64, m: &Poly) -> Option<Poly> {
+    #[cfg(test)]
+    pub(crate) fn pow_mod(&self, mut e: u64, m: &Poly) -> Option<Poly> {
         let mut base = self.rem(m)?;
         let mut acc = Poly::one().rem(m)?;
         while e > 0 {
@@ -178,14 +181,15 @@ impl Poly {
 
     /// `(self · other) mod m`; `None` if `m = 0`.
     #[must_use]
-    pub fn mul_mod(&self, other: &Poly, m: &Poly) -> Option<Poly> {
+    pub(crate) fn mul_mod(&self, other: &Poly, m: &Poly) -> Option<Poly> {
         (self * other).rem(m)
     }
 
     /// `(c, p)` with `self = c·p`, `p` having coprime integer coefficients and a positive leading
     /// coefficient (the primitive part), `c` rational (the content, signed). Zero gives `(0, 0)`.
     #[must_use]
-    pub fn content_and_primitive(&self) -> (BigRational, Poly) {
+    #[cfg(test)]
+    pub(crate) fn content_and_primitive(&self) -> (BigRational, Poly) {
         let (c, ints) = self.primitive_ints();
         (c, Poly::from_bigints(&ints))
     }
@@ -193,7 +197,7 @@ impl Poly {
     /// Like [`Poly::content_and_primitive`], with the primitive part as integer coefficients
     /// (lowest degree first).
     #[must_use]
-    pub fn primitive_ints(&self) -> (BigRational, Vec<BigInt>) {
+    pub(crate) fn primitive_ints(&self) -> (BigRational, Vec<BigInt>) {
         if self.is_zero() {
             return (BigRational::zero(), Vec::new());
         }

@@ -10,7 +10,7 @@ use num_traits::{One, Zero};
 impl Poly {
     /// The monic greatest common divisor (zero only if both are zero).
     #[must_use]
-    pub fn gcd(&self, other: &Poly) -> Poly {
+    pub(crate) fn gcd(&self, other: &Poly) -> Poly {
         let mut a = self.monic();
         let mut b = other.monic();
         while !b.is_zero() {
@@ -24,7 +24,8 @@ impl Poly {
     /// The extended gcd: `(g, s, t)` with `s·self + t·other = g`, `g` the monic gcd (zero only if
     /// both are zero). When `deg other ≥ 1` after removing `g`, `deg s < deg(other/g)`.
     #[must_use]
-    pub fn xgcd(&self, other: &Poly) -> (Poly, Poly, Poly) {
+    #[cfg(test)]
+    pub(crate) fn xgcd(&self, other: &Poly) -> (Poly, Poly, Poly) {
         if self.is_zero() && other.is_zero() {
             return (Poly::zero(), Poly::zero(), Poly::zero());
         }
@@ -55,6 +56,7 @@ impl Poly {
     }
 
     /// [`Poly::xgcd`] by the extended Euclidean algorithm over ℚ.
+    #[cfg(test)]
     pub(crate) fn xgcd_euclid(&self, other: &Poly) -> (Poly, Poly, Poly) {
         // Invariant: s0·self + t0·other = r0 and s1·self + t1·other = r1.
         let (mut r0, mut s0, mut t0) = (self.clone(), Poly::one(), Poly::zero());
@@ -76,7 +78,7 @@ impl Poly {
     /// The inverse modulo `m`: `u` with `u·self ≡ 1 (mod m)` and `deg u < deg m`; `None` if `self`
     /// and `m` are not coprime or `deg m < 1`.
     #[must_use]
-    pub fn inverse_mod(&self, m: &Poly) -> Option<Poly> {
+    pub(crate) fn inverse_mod(&self, m: &Poly) -> Option<Poly> {
         if m.degree()? < 1 {
             return None;
         }
@@ -113,7 +115,7 @@ impl Poly {
     /// The resultant `Res(self, other)`, exactly (modular: word-size primes, CRT, Hadamard's bound). It is zero iff the two have a
     /// common root (or one of them is zero); `Res(c, b) = c^deg b` for a constant `c`.
     #[must_use]
-    pub fn resultant(&self, other: &Poly) -> BigRational {
+    pub(crate) fn resultant(&self, other: &Poly) -> BigRational {
         let (Some(m), Some(n)) = (self.degree(), other.degree()) else {
             return BigRational::zero();
         };
@@ -165,14 +167,14 @@ impl Poly {
     /// The discriminant-free check: whether the polynomial has no repeated root
     /// (`gcd(f, f′)` constant). Constants are square-free.
     #[must_use]
-    pub fn is_squarefree(&self) -> bool {
+    pub(crate) fn is_squarefree(&self) -> bool {
         self.is_constant() || self.gcd(&self.derivative()).is_constant()
     }
 
     /// The square-free part: the monic product of the distinct irreducible factors
     /// (`f / gcd(f, f′)`, made monic); constants give 1, zero gives zero.
     #[must_use]
-    pub fn squarefree_part(&self) -> Poly {
+    pub(crate) fn squarefree_part(&self) -> Poly {
         if self.is_zero() {
             return Poly::zero();
         }
@@ -187,7 +189,7 @@ impl Poly {
     /// multiplicities `i`, such that `self = lc · ∏ aᵢ^i`. Only non-constant factors are listed,
     /// by increasing multiplicity. Zero and constants give an empty list.
     #[must_use]
-    pub fn squarefree_factorization(&self) -> Vec<(Poly, usize)> {
+    pub(crate) fn squarefree_factorization(&self) -> Vec<(Poly, usize)> {
         let mut out = Vec::new();
         if self.is_constant() {
             return out;

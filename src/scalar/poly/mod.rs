@@ -74,7 +74,7 @@ use std::fmt;
 /// assert_eq!(p.degree(), Some(3));
 /// assert_eq!(p.to_string(), "x^3 - 2");
 /// let q = &p * &p;
-/// assert_eq!(q.div_rem(&p), Some((p.clone(), Poly::zero())));
+/// assert_eq!(q, Poly::from_ints(&[4, 0, 0, -4, 0, 0, 1])); // x⁶ − 4x³ + 4
 /// ```
 #[derive(Clone, PartialEq, Eq, Hash, Default)]
 pub struct Poly {
@@ -171,13 +171,13 @@ impl Poly {
 
     /// Whether this is a constant (including zero).
     #[must_use]
-    pub fn is_constant(&self) -> bool {
+    pub(crate) fn is_constant(&self) -> bool {
         self.c.len() <= 1
     }
 
     /// Whether this is the constant polynomial 1.
     #[must_use]
-    pub fn is_one(&self) -> bool {
+    pub(crate) fn is_one(&self) -> bool {
         self.c.len() == 1 && self.c[0].is_one()
     }
 
@@ -189,7 +189,8 @@ impl Poly {
 
     /// Whether the leading coefficient is 1.
     #[must_use]
-    pub fn is_monic(&self) -> bool {
+    #[cfg(test)]
+    pub(crate) fn is_monic(&self) -> bool {
         self.c.last().is_some_and(One::is_one)
     }
 

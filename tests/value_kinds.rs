@@ -5,8 +5,9 @@
 
 use std::process::Command;
 
+use exactdq::formula::Layout;
 use exactdq::language::{EvalOptions, LanguageLimits, Value, evaluate, parse_file};
-use exactdq::render::{Layout, latex, plain, value_formula};
+use exactdq::render::{latex, plain, value_formula};
 use exactdq::{Real, render};
 
 /// One expression per kind of value (`point` is the dual quaternion 1 + ε(x i + y j + z k):

@@ -11,7 +11,7 @@
 //! * **Values in ℚ(θ_M)**: [`RealCyclotomic`] holds Ψ_M and the table of D_k(θ_M) mod Ψ_M, so
 //!   `2cos(2πa/M)` is a polynomial in θ_M ([`RealCyclotomic::two_cos`]); a real element of
 //!   ℤ\[ζ_M\] ([`CyclicInt`], computed in ℤ\[x\]/(x^M − 1)) becomes one through
-//!   Σ c_k ζ^k = Σ c_k D_k(θ)/2 ([`RealCyclotomic::from_cyclic`]); and √m for every square-free
+//!   Σ c_k ζ^k = Σ c_k D_k(θ)/2 ([`RealCyclotomic::embed_cyclic`]); and √m for every square-free
 //!   `m` whose conductor divides `M` is one, from Gauss sums ([`RealCyclotomic::sqrt_int`]).
 //!
 //! Everything here is exact integer arithmetic; nothing is approximated.
@@ -19,15 +19,13 @@
 mod integers;
 mod polynomials;
 
-pub use integers::{
-    FERMAT_PRIMES, conductor, factorize, is_constructible, is_prime, is_square_free, legendre,
-    real_degree, totient,
-};
+pub use integers::{FERMAT_PRIMES, conductor, factorize, is_constructible, legendre, totient};
 use integers::{divisors, mobius};
-pub use polynomials::{
-    add, compose_mod, cyclotomic_poly, dickson, eval_f64, int_poly, mul, mul_mod, psi, reduce_mod,
-    scale, trim,
-};
+#[cfg(test)]
+pub(crate) use integers::{is_prime, is_square_free, real_degree};
+pub use polynomials::{add, int_poly, mul_mod, psi, reduce_mod, scale};
+#[cfg(test)]
+pub use polynomials::{compose_mod, cyclotomic_poly, dickson, eval_f64, mul, trim};
 
 use num_bigint::BigInt;
 use num_integer::Integer;
@@ -110,6 +108,7 @@ impl CyclicInt {
 
     /// `self + other`.
     #[must_use]
+    #[cfg(test)]
     pub fn add(&self, other: &CyclicInt) -> CyclicInt {
         let mut out = self.clone();
         for (o, c) in out.coefficients.iter_mut().zip(&other.coefficients) {
@@ -129,6 +128,7 @@ impl CyclicInt {
     /// The image under ζ ↦ ζ^t (t coprime to M: a Galois automorphism; otherwise a ring map
     /// into a subring).
     #[must_use]
+    #[cfg(test)]
     pub fn galois(&self, t: i64) -> CyclicInt {
         let n = self.order() as i64;
         let mut out = CyclicInt::zero(n as usize);
@@ -142,6 +142,7 @@ impl CyclicInt {
 
     /// The same element in ℤ\[ζ_{M·s}\] (ζ_M = ζ_{Ms}^s).
     #[must_use]
+    #[cfg(test)]
     pub fn lift(&self, s: usize) -> CyclicInt {
         let mut out = CyclicInt::zero(self.order() * s);
         for (k, c) in self.coefficients.iter().enumerate() {
@@ -153,6 +154,7 @@ impl CyclicInt {
     /// Whether the element is real, x = x̄ (ζ ↦ ζ^{−1}): exactly, by reducing x − x̄ modulo the
     /// cyclotomic polynomial Φ_M (the representation modulo x^M − 1 is not unique).
     #[must_use]
+    #[cfg(test)]
     pub fn is_real(&self) -> bool {
         let diff = self.add(&self.galois(-1).scale(&BigInt::from(-1)));
         let mut p = diff.coefficients;
@@ -162,6 +164,7 @@ impl CyclicInt {
 
     /// The complex value, for numerical checks.
     #[must_use]
+    #[cfg(test)]
     pub fn eval_f64(&self) -> (f64, f64) {
         use num_traits::ToPrimitive;
         let n = self.order() as f64;
@@ -287,13 +290,7 @@ impl RealCyclotomic {
     ///
     /// # Errors
     /// [`Error::LimitExceeded`](crate::Error::LimitExceeded) past the degree limit.
-    ///
-    /// ```
-    /// use exactdq::scalar::cyclotomic::RealCyclotomic;
-    /// assert_eq!(RealCyclotomic::try_shared(7)?.degree(), 3);
-    /// assert!(RealCyclotomic::try_shared(65537).is_err()); // degree 32768
-    /// # Ok::<(), exactdq::Error>(())
-    /// ```
+    #[cfg(test)]
     pub fn try_shared(m: u64) -> crate::Result<std::sync::Arc<RealCyclotomic>> {
         let limit = crate::scalar::Limits::current().max_degree;
         let degree = real_degree(m.max(1));
@@ -356,14 +353,6 @@ impl RealCyclotomic {
     }
 
     /// 2cos(2πa/M) = D_a(θ_M) mod Ψ_M, for any integer `a`.
-    ///
-    /// ```
-    /// use exactdq::scalar::cyclotomic::{RealCyclotomic, int_poly};
-    /// let f = RealCyclotomic::new(7);
-    /// // 2cos(4π/7) = θ² − 2, 2cos(6π/7) = −θ² − θ + 1 (mod θ³ + θ² − 2θ − 1)
-    /// assert_eq!(f.two_cos(2), int_poly(&[-2, 0, 1]));
-    /// assert_eq!(f.two_cos(3), int_poly(&[1, -1, -1]));
-    /// ```
     #[must_use]
     pub fn two_cos(&self, a: i64) -> IntPoly {
         let m = self.m as i64;
@@ -378,7 +367,7 @@ impl RealCyclotomic {
     /// ℚ(θ_M): x = (x + x̄)/2 = Σ c_k D_k(θ)/2, as `(numerator polynomial, denominator 1 or 2)`.
     /// For a non-real x this is its real part. `None` when the orders differ.
     #[must_use]
-    pub fn from_cyclic(&self, x: &CyclicInt) -> Option<(IntPoly, BigInt)> {
+    pub fn embed_cyclic(&self, x: &CyclicInt) -> Option<(IntPoly, BigInt)> {
         if x.order() as u64 != self.m {
             return None;
         }
@@ -398,19 +387,10 @@ impl RealCyclotomic {
 
     /// √m for a square-free `m ≥ 1` as an integer polynomial in θ_M (reduced mod Ψ_M), when the
     /// conductor of ℚ(√m) divides `M`; `None` otherwise. √5 = 2θ_5 + 1, √2 = θ_8, √3 = θ_12.
-    ///
-    /// ```
-    /// use exactdq::scalar::cyclotomic::{RealCyclotomic, int_poly};
-    /// let f = RealCyclotomic::new(5);
-    /// let r = f.sqrt_int(5).unwrap();
-    /// assert_eq!(r, int_poly(&[1, 2])); // √5 = 1 + 2θ_5 = 1 + 4cos(2π/5)
-    /// assert_eq!(f.mul(&r, &r), int_poly(&[5]));
-    /// assert_eq!(f.sqrt_int(2), None); // the conductor of ℚ(√2) is 8
-    /// ```
     #[must_use]
     pub fn sqrt_int(&self, m: u64) -> Option<IntPoly> {
         let x = sqrt_cyclic(m, self.m as usize)?;
-        let (num, den) = self.from_cyclic(&x)?;
+        let (num, den) = self.embed_cyclic(&x)?;
         // √m is an algebraic integer and ℤ[θ_M] the ring of integers: the denominator is 1
         debug_assert!(den.is_one(), "√{m} lies in ℤ[θ]");
         if den.is_one() { Some(num) } else { None }
@@ -418,13 +398,6 @@ impl RealCyclotomic {
 
     /// Every square-free m > 1 with √m in the field (the conductor of ℚ(√m) divides M),
     /// ascending, with √m as an integer polynomial in θ_M; computed once.
-    ///
-    /// ```
-    /// use exactdq::scalar::cyclotomic::RealCyclotomic;
-    /// let f = RealCyclotomic::new(24); // ℚ(cos(π/12)) = ℚ(√2, √3)
-    /// let ms: Vec<u64> = f.quadratic_subfields().iter().map(|(m, _)| *m).collect();
-    /// assert_eq!(ms, [2, 3, 6]);
-    /// ```
     #[must_use]
     pub fn quadratic_subfields(&self) -> &[(u64, IntPoly)] {
         self.quadratic.get_or_init(|| {
@@ -447,12 +420,14 @@ impl RealCyclotomic {
 
     /// `p · q` in the field (reduced mod Ψ_M).
     #[must_use]
+    #[cfg(test)]
     pub fn mul(&self, p: &[BigInt], q: &[BigInt]) -> IntPoly {
         mul_mod(p, q, &self.psi)
     }
 
     /// The numerical value of θ_M.
     #[must_use]
+    #[cfg(test)]
     pub fn theta_f64(&self) -> f64 {
         2.0 * (std::f64::consts::TAU / self.m as f64).cos()
     }
@@ -469,5 +444,7 @@ pub fn embed_theta(n: u64, field: &RealCyclotomic) -> Option<IntPoly> {
     Some(field.two_cos((l / n) as i64))
 }
 
+#[cfg(test)]
+mod examples;
 #[cfg(test)]
 mod tests;

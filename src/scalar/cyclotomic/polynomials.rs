@@ -82,12 +82,8 @@ pub fn cyclotomic_poly(m: u64) -> IntPoly {
 /// The Dickson polynomial D_k (with parameter 1), D_k(x + 1/x) = x^k + x^{−k}, so
 /// D_k(2cos t) = 2cos(kt): D_0 = 2, D_1 = x, D_{k+1} = x·D_k − D_{k−1}. Monic of degree `k` for
 /// k ≥ 1 (its size grows like k², so keep k moderate).
-///
-/// ```
-/// use exactdq::scalar::cyclotomic::{dickson, int_poly};
-/// assert_eq!(dickson(3), int_poly(&[0, -3, 0, 1])); // 2cos 3t = (2cos t)³ − 3·2cos t
-/// ```
 #[must_use]
+#[cfg(test)]
 pub fn dickson(k: usize) -> IntPoly {
     let mut prev = int_poly(&[2]);
     if k == 0 {
@@ -119,13 +115,6 @@ fn dickson_step(prev: &mut IntPoly, cur: &mut IntPoly) {
 ///
 /// From the palindromic Φ_M of degree 2n: x^{−n}Φ_M(x) = c_n + Σ_{k≥1} c_{n+k}(x^k + x^{−k}),
 /// and x^k + x^{−k} = D_k(x + 1/x), so Ψ_M = c_n + Σ_{k=1}^{n} c_{n+k}·D_k.
-///
-/// ```
-/// use exactdq::scalar::cyclotomic::{int_poly, psi};
-/// // 2cos(2π/7) is a root of x³ + x² − 2x − 1 (so c = cos(2π/7) of 8c³ + 4c² − 4c − 1)
-/// assert_eq!(psi(7), int_poly(&[-1, -2, 1, 1]));
-/// assert_eq!(psi(5), int_poly(&[-1, 1, 1]));
-/// ```
 #[must_use]
 pub fn psi(m: u64) -> IntPoly {
     match m {
@@ -208,6 +197,7 @@ pub fn mul_mod(p: &[BigInt], q: &[BigInt], f: &[BigInt]) -> IntPoly {
 
 /// `p(x)` evaluated at the `f64` point `x` (Horner), for numerical checks.
 #[must_use]
+#[cfg(test)]
 pub fn eval_f64(p: &[BigInt], x: f64) -> f64 {
     use num_traits::ToPrimitive;
     p.iter()
@@ -218,6 +208,7 @@ pub fn eval_f64(p: &[BigInt], x: f64) -> f64 {
 /// `p(q(x))` for integer polynomials (Horner over `q`), optionally reduced mod a monic `f`
 /// after each step.
 #[must_use]
+#[cfg(test)]
 pub fn compose_mod(p: &[BigInt], q: &[BigInt], f: Option<&[BigInt]>) -> IntPoly {
     let mut acc: IntPoly = Vec::new();
     for c in p.iter().rev() {

@@ -42,15 +42,19 @@ mod trager;
 mod zpoly;
 
 #[cfg(test)]
+mod examples;
+#[cfg(test)]
 mod tests;
 
-pub use compositum::{Compositum, compositum};
-pub use factor::{factor, factor_with_limits, is_irreducible};
+pub use compositum::compositum;
+pub use factor::factor;
+#[cfg(test)]
+pub(crate) use factor::{factor_with_limits, is_irreducible};
 pub(crate) use modp::Zp;
 pub(crate) use modres::large_primes;
-pub use roots::{
-    RootInterval, cauchy_bound, count_real_roots, real_root_intervals, refine, sign_at,
-};
+pub use roots::{RootInterval, real_root_intervals, sign_at};
+#[cfg(test)]
+pub(crate) use roots::{cauchy_bound, count_real_roots, refine};
 pub use trager::sqrt_mod;
 pub(crate) use zpoly::zx_mul;
 
@@ -65,12 +69,12 @@ use std::fmt;
 /// have equal representations and `==` is equality of polynomials.
 ///
 /// ```
-/// use exactdq::scalar::poly::Poly;
+/// use exactdq::scalar::Poly;
 /// let p = Poly::from_ints(&[-2, 0, 0, 1]); // x³ − 2
 /// assert_eq!(p.degree(), Some(3));
 /// assert_eq!(p.to_string(), "x^3 - 2");
 /// let q = &p * &p;
-/// assert_eq!(q.div_rem(&p), Some((p.clone(), Poly::zero())));
+/// assert_eq!(q, Poly::from_ints(&[4, 0, 0, -4, 0, 0, 1])); // x⁶ − 4x³ + 4
 /// ```
 #[derive(Clone, PartialEq, Eq, Hash, Default)]
 pub struct Poly {
@@ -167,13 +171,13 @@ impl Poly {
 
     /// Whether this is a constant (including zero).
     #[must_use]
-    pub fn is_constant(&self) -> bool {
+    pub(crate) fn is_constant(&self) -> bool {
         self.c.len() <= 1
     }
 
     /// Whether this is the constant polynomial 1.
     #[must_use]
-    pub fn is_one(&self) -> bool {
+    pub(crate) fn is_one(&self) -> bool {
         self.c.len() == 1 && self.c[0].is_one()
     }
 
@@ -185,7 +189,8 @@ impl Poly {
 
     /// Whether the leading coefficient is 1.
     #[must_use]
-    pub fn is_monic(&self) -> bool {
+    #[cfg(test)]
+    pub(crate) fn is_monic(&self) -> bool {
         self.c.last().is_some_and(One::is_one)
     }
 

@@ -85,28 +85,6 @@ fn the_steps_and_the_value_line_spell_a_value_alike() {
             exactdq::language::value_plain(&value),
         );
         match kind {
-            // a record is the language's own: `{name: value, …}` in plain syntax and
-            // `\left\{\text{name} = …\right\}` in LaTeX on its value line; each field's value is
-            // spelled by the same path as a step's
-            "record" | "closed form" => {
-                let Value::Record(fields) = &value else {
-                    panic!("{kind}: {value:?}")
-                };
-                for (name, field) in fields {
-                    let shared = field.to_trace().expect("a field a step holds");
-                    let tex = latex(&value_formula(&shared, Layout::Paper));
-                    assert!(
-                        value_latex
-                            .contains(&format!(r"\text{{{}}} = {tex}", name.replace('_', r"\_"))),
-                        "{kind} {name}: {tex} in {value_latex}"
-                    );
-                    let p = exactdq::language::value_plain(field);
-                    assert!(
-                        value_plain.contains(&format!("{name}: {p}")),
-                        "{kind} {name}"
-                    );
-                }
-            }
             // plain syntax writes a line and a plane as the calls that make them, so that the
             // value reads back in; LaTeX and the coordinates are the step's
             "line" | "plane" => {

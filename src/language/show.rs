@@ -75,14 +75,8 @@ pub fn value_plain<T: LangScalar>(v: &Value<T>) -> String {
     match v {
         Value::Trace(shared, _) => plain(&closed_value_formula(shared, true)),
         Value::WideAngle(r) => plain(&angle_formula(r.numer().clone(), r.denom().clone())),
-        Value::Record(fields) => format!(
-            "{{{}}}",
-            fields
-                .iter()
-                .map(|(n, v)| format!("{n}: {}", value_plain(v)))
-                .collect::<Vec<_>>()
-                .join(", ")
-        ),
+        // a record as its step prints it: `(direction = (0, 0, 1), …, pitch = 0)`
+        Value::Record(fields) => plain(&closed_value_formula(&Value::trace_record(fields), true)),
         Value::Expression { plain, .. } => plain.clone(),
         // never mistaken for an exact value: `≈` does not read back in
         Value::Approx(v) => format!("≈ {}", value_plain(v.as_ref())),
@@ -96,14 +90,7 @@ pub fn value_latex<T: LangScalar>(v: &Value<T>) -> String {
     match v {
         Value::Trace(shared, _) => latex(&closed_value_formula(shared, false)),
         Value::WideAngle(r) => latex(&angle_formula(r.numer().clone(), r.denom().clone())),
-        Value::Record(fields) => format!(
-            r"\left\{{{}\right\}}",
-            fields
-                .iter()
-                .map(|(n, v)| format!(r"\text{{{}}} = {}", n.replace('_', r"\_"), value_latex(v)))
-                .collect::<Vec<_>>()
-                .join(r",\ ")
-        ),
+        Value::Record(fields) => latex(&closed_value_formula(&Value::trace_record(fields), false)),
         Value::Expression { latex, .. } => latex.clone(),
         Value::Approx(v) => format!(r"\approx {}", value_latex(v.as_ref())),
     }

@@ -470,12 +470,7 @@ impl<T: LangScalar> Value<T> {
         Some(match self {
             Value::Trace(v, _) => v.clone(),
             Value::WideAngle(_) => return None,
-            Value::Record(fields) => Shared::Record(
-                fields
-                    .iter()
-                    .filter_map(|(name, v)| Some((name.clone(), v.to_trace()?)))
-                    .collect(),
-            ),
+            Value::Record(fields) => Value::trace_record(fields),
             Value::Expression {
                 plain,
                 latex,
@@ -492,6 +487,29 @@ impl<T: LangScalar> Value<T> {
                 v.f64_coefficients().first().copied().unwrap_or(f64::NAN),
             ),
         })
+    }
+
+    /// A record as a derivation holds it (so that its value line and its step print alike);
+    /// a field with no derivation value of its own (a wide angle) is its closed form.
+    pub(crate) fn trace_record(fields: &[(String, Value<T>)]) -> Shared<T> {
+        use crate::formula::{Formula, Symbol};
+        Shared::Record(
+            fields
+                .iter()
+                .map(|(name, v)| {
+                    let field = v.to_trace().unwrap_or_else(|| {
+                        Shared::Formula(
+                            Formula::sym(Symbol::new(
+                                super::show::value_latex(v),
+                                super::show::value_plain(v),
+                            )),
+                            v.f64_coefficients().first().copied().unwrap_or(f64::NAN),
+                        )
+                    });
+                    (name.clone(), field)
+                })
+                .collect(),
+        )
     }
 
     /// The data `get` takes from the value, or a type error at `span`: "`what` must be

@@ -403,3 +403,21 @@ fn the_language_limits_are_the_callers() {
     assert!(e.render("d", "claim ((((1)))) = 1\n").contains(" --> d:1:"));
     assert!(eval("((((1))))", &Options::default()).is_ok());
 }
+
+#[test]
+fn an_error_from_the_library_api_owns_its_text_and_shows_its_caret() {
+    use exactdq::language::{Document, Options, eval, run};
+    // an evaluation error (not a reading one): the name is unbound on line 2
+    let doc = Document::new("motion.dq", "let q = rotation((0, 0, 1), pi/2)\nprint q * r\n");
+    let e = run(&doc, &Options::default()).expect_err("r is not bound");
+    assert_eq!(e.text(), Some(doc.source.as_str()));
+    assert_eq!(e.document(), Some("motion.dq"));
+    let shown = e.to_string();
+    assert!(shown.contains("--> motion.dq:2:11"), "{shown}");
+    assert!(shown.contains("print q * r"), "{shown}");
+    assert_eq!(shown, e.render("motion.dq", &doc.source));
+    // a reading error of one expression names `<expression>`
+    let e = eval("1 +", &Options::default()).expect_err("incomplete");
+    assert_eq!(e.document(), Some("<expression>"));
+    assert!(e.to_string().contains("--> <expression>:1:"), "{e}");
+}

@@ -169,7 +169,8 @@ pub const EXPRESSION: &str = "<expression>";
 pub fn eval(expr: &str, options: &Options) -> Result<Report, LangError> {
     let document = Document::new(EXPRESSION, expr);
     let program = Limits::with(options.limits, || {
-        let e = super::parse_expression(expr, &options.language_limits)?;
+        let e = super::parse_expression(expr, &options.language_limits)
+            .map_err(|e| e.with_text(expr).with_document(EXPRESSION))?;
         Ok::<_, LangError>(Program {
             stmts: vec![Stmt {
                 span: e.span,
@@ -189,25 +190,31 @@ fn report(
     mode: Mode,
     options: &Options,
 ) -> Result<Report, LangError> {
+    // every error owns the text it points into and names its document, so that it shows its
+    // caret by itself (`Display`)
+    let owned = |e: LangError| {
+        e.with_text(document.source.as_str())
+            .with_document(document.name.as_str())
+    };
     Limits::with(options.limits, || {
         let source = &document.source;
         let program = match program {
             Some(p) => p,
-            None => super::parse_file(source, &options.language_limits)?,
+            None => super::parse_file(source, &options.language_limits).map_err(owned)?,
         };
         let exact_options = EvalOptions {
             trace: options.trace,
             limits: options.language_limits.clone(),
             time_limit: options.time_limit,
         };
-        let evaluation = evaluate::<Real>(source, &program, &exact_options)?;
+        let evaluation = evaluate::<Real>(source, &program, &exact_options).map_err(owned)?;
         let check = options.check_f64.then(|| {
             let float_options = EvalOptions {
                 time_limit: options.time_limit,
                 ..EvalOptions::default()
             };
             let float = evaluate::<f64>(source, &program, &float_options);
-            f64_check(&evaluation, float.as_ref().map_err(ToString::to_string))
+            f64_check(&evaluation, float.as_ref().map_err(LangError::summary))
         });
         Ok(Report {
             document: document.clone(),

@@ -6,7 +6,7 @@
 use exactdq::geometry::{self, Angle, Matrix};
 use exactdq::language::{
     ErrorKind, EvalOptions, Evaluation, LangError, LanguageLimits, Value, Verdict, evaluate,
-    parse_file, value_plain,
+    parse_file,
 };
 use exactdq::{Dual, DualQuaternion, Quaternion, Real};
 
@@ -516,7 +516,7 @@ const ROUND_TRIP: &[&str] = &[
 fn printed_values_read_back_as_the_same_value() {
     for expr in ROUND_TRIP {
         let v = val(expr);
-        let printed = value_plain(&v);
+        let printed = v.to_plain();
         let again = val(&printed);
         // a dual quaternion whose dual part is 0 prints (and reads back) as a quaternion
         match (v.to_dual_quaternion(), again.to_dual_quaternion()) {
@@ -651,7 +651,7 @@ fn a_matrix_reads_back_from_its_rows() {
         m,
         Value::matrix(Matrix::new(2, 2, vec![r(2, 1), r(1, 1), r(4, 1), r(3, 1)]).unwrap())
     );
-    assert_eq!(value_plain(&m), "[[2, 1], [4, 3]]");
+    assert_eq!(m.to_plain(), "[[2, 1], [4, 3]]");
     let e = error("print [[1, 2], [3]]\n");
     assert_eq!(
         (e.kind, e.span.text("print [[1, 2], [3]]\n")),

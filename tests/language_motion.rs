@@ -43,9 +43,7 @@ fn fields(v: &Value<Real>) -> Vec<(String, String)> {
     let Value::Record(f) = v else {
         panic!("not a record: {v:?}")
     };
-    f.iter()
-        .map(|(n, v)| (n.clone(), exactdq::language::value_plain(v)))
-        .collect()
+    f.iter().map(|(n, v)| (n.clone(), v.to_plain())).collect()
 }
 
 #[test]

@@ -203,6 +203,9 @@ Let $\theta = \frac{\pi}{6}$, $\theta_1 = \pi$; then $\cos 2\theta = \frac{1}{2}
     assert!(matches!(v[0], Fails(_)), "{v:?}");
     // a sized delimiter is part of the claim's text
     let src = r"$$\big( 1 + 2 \big) = 3$$";
-    let text = exactdq::language::claims_text("audit.tex", src, &run(src));
+    let doc = exactdq::language::Document::new("audit.tex", src);
+    let report = exactdq::language::verify(&doc, &exactdq::language::Options::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    let text = report.to_text();
     assert!(text.contains(r"\big( 1 + 2 \big)"), "{text}");
 }

@@ -80,10 +80,7 @@ fn the_steps_and_the_value_line_spell_a_value_alike() {
         assert_eq!(Some(step.clone()), value.to_trace(), "{kind}");
         let step_latex = latex(&value_formula(&step, Layout::Paper));
         let step_plain = plain(&value_formula(&step, Layout::Paper));
-        let (value_latex, value_plain) = (
-            exactdq::language::value_latex(&value),
-            exactdq::language::value_plain(&value),
-        );
+        let (value_latex, value_plain) = (value.to_latex(), value.to_plain());
         match kind {
             // a record is the language's own: `{name: value, …}` in plain syntax and
             // `\left\{\text{name} = …\right\}` in LaTeX on its value line; each field's value is
@@ -100,7 +97,7 @@ fn the_steps_and_the_value_line_spell_a_value_alike() {
                             .contains(&format!(r"\text{{{}}} = {tex}", name.replace('_', r"\_"))),
                         "{kind} {name}: {tex} in {value_latex}"
                     );
-                    let p = exactdq::language::value_plain(field);
+                    let p = field.to_plain();
                     assert!(
                         value_plain.contains(&format!("{name}: {p}")),
                         "{kind} {name}"

@@ -184,7 +184,7 @@ pub(super) fn paper(output: PaperOutput) -> Outcome {
 /// For an error in the program `transform` made: which argument the line came from (line
 /// 1 is the point, line n + 1 the n-th motion).
 fn motion_note(t: &TransformArgs, source: &str, e: &LangError) -> String {
-    let (line, _) = language::line_col(source, e.span.start);
+    let (line, _) = e.span.line_col(source);
     match line.checked_sub(2).and_then(|n| t.motions.get(n)) {
         Some((rotate, spec)) => format!(
             "\n  = note: from `--{} {spec}`",

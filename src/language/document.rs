@@ -287,9 +287,9 @@ impl Report {
     }
 
     /// Plain text: the derivation (when traced) and a blank line, then for [`verify`] one
-    /// verdict per claim and a summary line ([`claims_text`]) and the `f64` check's line; for
-    /// [`run`] and [`eval`] every value as `name = value` ([`values_text`]), with the claims'
-    /// verdicts after them when there are claims.
+    /// verdict per claim and a summary line and the `f64` check's line; for [`run`] and
+    /// [`eval`] every value as `name = value`, with the claims' verdicts after them when there
+    /// are claims.
     #[must_use]
     pub fn to_text(&self) -> String {
         let mut out = self.steps_with_blank(Format::Text);
@@ -310,7 +310,7 @@ impl Report {
 
     /// LaTeX: for [`verify`], the derivation as an `align*` block (when traced) and the
     /// verdicts as `%` comments; for [`run`] and [`eval`], the derivation and a blank line, the
-    /// values as one `align*` block ([`values_latex`]) and the `f64` check as a `%` comment.
+    /// values as one `align*` block and the `f64` check as a `%` comment.
     #[must_use]
     pub fn to_latex(&self) -> String {
         match self.mode {
@@ -337,8 +337,8 @@ impl Report {
     }
 
     /// JSON: `{"values": [...], "claims": [...]}`, plus `"steps"` and `"definitions"` when
-    /// traced and `"f64_check"` with a cross-check ([`to_json`](super::to_json), the README's
-    /// schema).
+    /// traced and `"f64_check"` with a cross-check (the README's schema; the types of
+    /// [`render::json`](crate::render::json)).
     #[must_use]
     pub fn to_json(&self) -> String {
         to_json(

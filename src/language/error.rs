@@ -292,16 +292,11 @@ impl std::error::Error for LangError {
 
 /// The closest of `candidates` to `word` (by edit distance, transpositions counting one),
 /// when it is close enough to be a likely typo: `rotatoin` → `rotation`.
-///
-/// # Examples
-/// ```
-/// use exactdq::language::suggest;
-/// assert_eq!(suggest("rotatoin", ["rotation", "translation"]), Some("rotation".into()));
-/// assert_eq!(suggest("sqtr", ["sqrt", "sin"]), Some("sqrt".into()));
-/// assert_eq!(suggest("zzzzzz", ["sqrt", "sin"]), None);
-/// ```
 #[must_use]
-pub fn suggest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<String> {
+pub(crate) fn suggest<'a>(
+    word: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+) -> Option<String> {
     let w: Vec<char> = word.chars().collect();
     let budget = match w.len() {
         0..=2 => 1,
@@ -348,6 +343,16 @@ fn distance(a: &[char], b: &[char]) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn suggestions_are_the_likely_typos() {
+        assert_eq!(
+            suggest("rotatoin", ["rotation", "translation"]),
+            Some("rotation".into())
+        );
+        assert_eq!(suggest("sqtr", ["sqrt", "sin"]), Some("sqrt".into()));
+        assert_eq!(suggest("zzzzzz", ["sqrt", "sin"]), None);
+    }
 
     #[test]
     fn distances() {

@@ -25,19 +25,19 @@ mod rule;
 mod show;
 mod source;
 mod span;
+#[cfg(test)]
+mod tests;
 mod value;
 
 pub use ast::{ConjugateKind, Constant, Expr, ExprKind, MulOp, Program, Stmt, StmtKind};
 pub use document::{Document, EXPRESSION, Options, Outcome, Report, eval, run, verify};
-pub use error::{ErrorKind, LangError, Origin, suggest};
+pub use error::{ErrorKind, LangError, Origin};
 pub use eval::{ClaimResult, Difference, Entry, EvalOptions, Evaluation, Verdict, evaluate};
 pub use limits::{LanguageLimit, LanguageLimits};
-pub use names::{Name, greek};
-pub use report::{Format, claims_text, run_json, steps_text, to_json, values_latex, values_text};
-pub use rule::expr_formula;
-pub use show::{angle_plain, exact_strings, latex_closed, plain_closed, value_latex, value_plain};
+pub use names::Name;
+pub use report::Format;
 pub use source::parse_file;
-pub use span::{Span, line_col, line_of, snippet};
+pub use span::Span;
 pub use value::{LangScalar, Value};
 
 /// The names of the built-in functions, aliases last (`sqrt`, `cos`, …, `rotation`, …).

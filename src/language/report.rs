@@ -22,6 +22,29 @@ pub enum Format {
     Json,
 }
 
+impl<T: LangScalar> Value<T> {
+    /// The value in plain syntax that reads back in, as `exactdq run` prints it: `4/3 - sqrt(3)`,
+    /// `(1, 2, 3)`, `sqrt(3)/2 + 1/6*i + …`, a matrix as `[[…], […]]` rows.
+    ///
+    /// ```
+    /// use exactdq::language::{Document, Options, run};
+    ///
+    /// let report = run(&Document::new("a", "let v = (1, 1/2, 0)\n"), &Options::default()).unwrap();
+    /// assert_eq!(report.values()[0].value.to_plain(), "(1, 1/2, 0)");
+    /// ```
+    #[must_use]
+    pub fn to_plain(&self) -> String {
+        value_plain(self)
+    }
+
+    /// The value in LaTeX, as `exactdq run --format latex` prints it (the paper's layout for a
+    /// dual quaternion; a generator through its closed form).
+    #[must_use]
+    pub fn to_latex(&self) -> String {
+        value_latex(self)
+    }
+}
+
 /// The `f64` cross-check of a run ([`F64Check::compare`]): each exact value against the same
 /// value of the `f64` run of the same program, or why they cannot be compared.
 pub(crate) fn f64_check<T: LangScalar>(

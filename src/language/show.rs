@@ -14,17 +14,7 @@ use crate::render::{latex, plain};
 
 use super::value::{LangScalar, Value};
 
-/// The scalar `x` in self-contained plain syntax.
-///
-/// # Examples
-/// ```
-/// use exactdq::language::plain_closed;
-/// use exactdq::Real;
-/// let c = Real::cos_pi(2, 7)?;
-/// assert_eq!(plain_closed(&(c.clone() * &c)), "cos(2*pi/7)^2");
-/// assert_eq!(plain_closed(&(Real::rational(4, 3) - Real::sqrt_of(3))), "4/3 - sqrt(3)");
-/// # Ok::<(), exactdq::Error>(())
-/// ```
+/// The scalar `x` in self-contained plain syntax: `cos(2*pi/7)^2`, `4/3 - sqrt(3)`.
 #[must_use]
 pub fn plain_closed<X: ToFormula + ?Sized>(x: &X) -> String {
     plain(&closed_formula(x))
@@ -55,14 +45,6 @@ pub fn exact_strings<T: LangScalar>(v: &Value<T>) -> Vec<String> {
 }
 
 /// The angle in plain syntax: `pi/3`, `-2*pi/5`, `0`.
-///
-/// # Examples
-/// ```
-/// use exactdq::geometry::Angle;
-/// use exactdq::language::angle_plain;
-/// assert_eq!(angle_plain(Angle::frac_pi::<{ -2 }, 5>()), "-2*pi/5");
-/// assert_eq!(angle_plain(Angle::degrees(60)), "pi/3");
-/// ```
 #[must_use]
 pub fn angle_plain(a: Angle) -> String {
     plain(&angle_formula(a.numer(), a.denom()))

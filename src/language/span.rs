@@ -25,6 +25,17 @@ impl Span {
         Span::new(self.start.min(other.start), self.end.max(other.end))
     }
 
+    /// The 1-based line and column (in characters) where the span starts in `source`.
+    ///
+    /// ```
+    /// use exactdq::language::Span;
+    /// assert_eq!(Span::new(6, 7).line_col("let a\nb = 2"), (2, 1));
+    /// ```
+    #[must_use]
+    pub fn line_col(self, source: &str) -> (usize, usize) {
+        line_col(source, self.start)
+    }
+
     /// The text of the span in `source` (empty when the span is not inside it).
     #[must_use]
     pub fn text(self, source: &str) -> &str {

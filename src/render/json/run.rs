@@ -1,6 +1,7 @@
 //! The schema of what `exactdq run`, `eval`, `verify` and `transform` write with
 //! `--format json` (the README's "JSON of run, eval, verify and transform"). The language layer
-//! fills these types (`language::run_json`); they hold only strings and numbers.
+//! fills these types ([`Report::to_json`](crate::language::Report::to_json)); they hold only
+//! strings and numbers.
 
 use super::{Definition, Step, optional_magnitude, to_pretty};
 use serde::de::{MapAccess, Visitor};
@@ -15,9 +16,8 @@ use serde::{Deserialize, Deserializer, Serialize, Serializer};
 /// use exactdq::render::json::{Run, ValueBody, Verdict};
 ///
 /// let source = "let a = rotation((1, 1, 1), 2*pi/3)\nprint a^3\nclaim a^3 = -1\n";
-/// let program = exactdq::language::parse_file(source, &Default::default())?;
-/// let run = exactdq::language::evaluate::<exactdq::Real>(source, &program, &Default::default())?;
-/// let written = exactdq::language::to_json(source, &run, false, None);
+/// let doc = exactdq::language::Document::new("a", source);
+/// let written = exactdq::language::run(&doc, &Default::default())?.to_json();
 /// let read: Run = serde_json::from_str(&written)?;
 /// assert_eq!(read.values[1].name, None);
 /// let ValueBody::Coefficients { exact: Some(exact), .. } = &read.values[1].value.body else {

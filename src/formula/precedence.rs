@@ -23,8 +23,7 @@ pub(crate) enum Prec {
 
 /// How fractions are written, which decides their precedence: LaTeX stacks them by default
 /// (`\frac{a}{b}`) and can write them inline (`a/b`, see
-/// [`write_latex_with`](crate::render::write_latex_with)); plain and Unicode text always write
-/// them inline.
+/// [`latex_with`](crate::render::latex_with)); plain and Unicode text always write them inline.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum FracLayout {
     /// `\frac{a}{b}`: the braces delimit both parts.

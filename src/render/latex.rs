@@ -55,18 +55,6 @@ pub fn write_latex<W: Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Re
 ///
 /// # Errors
 /// Only the errors of `out` itself.
-///
-/// # Examples
-/// ```
-/// use exactdq::formula::{FracLayout, ToFormula};
-/// use exactdq::render::write_latex_with;
-/// use exactdq::{Q3, rational};
-/// let x = Q3::new(rational(1, 3), rational(-3, 4)).to_formula();
-/// let mut s = String::new();
-/// write_latex_with(&mut s, &x, FracLayout::Inline)?;
-/// assert_eq!(s, r"1/3 - 3\sqrt{3}/4");
-/// # Ok::<(), std::fmt::Error>(())
-/// ```
 pub fn write_latex_with<W: Write + ?Sized>(
     out: &mut W,
     formula: &Formula,
@@ -75,7 +63,7 @@ pub fn write_latex_with<W: Write + ?Sized>(
     walk::write_in(&LatexSpelling(fractions), out, formula, Slot::Top)
 }
 
-/// The LaTeX source of `formula`, with fractions stacked or inline ([`write_latex_with`]).
+/// The LaTeX source of `formula`, with fractions stacked or inline.
 #[must_use]
 pub fn latex_with(formula: &Formula, fractions: FracLayout) -> String {
     walk::render(&LatexSpelling(fractions), formula)
@@ -212,6 +200,15 @@ impl Spelling for LatexSpelling {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn writes_inline_fractions() {
+        use crate::scalar::{Q3, rational};
+        let x = Q3::new(rational(1, 3), rational(-3, 4)).to_formula();
+        let mut s = String::new();
+        assert!(write_latex_with(&mut s, &x, FracLayout::Inline).is_ok());
+        assert_eq!(s, r"1/3 - 3\sqrt{3}/4");
+    }
 
     #[test]
     fn accents_span_a_long_name_and_sit_on_one_letter() {

@@ -85,11 +85,12 @@ mod text;
 mod walk;
 
 pub use derivation::{
-    RenderOptions, definitions_latex, definitions_text, named_step_formula, named_value_formula,
-    note_latex, note_text, step_formula, value_definitions, value_formula,
+    RenderOptions, definitions_latex, definitions_text, note_latex, note_text, step_formula,
+    value_formula,
 };
 pub(crate) use derivation::{closed_formula, closed_value_formula};
 pub use document::Report;
-pub use latex::{Latex, ToLatex, latex, latex_with, write_latex, write_latex_with};
-pub use plain::{Plain, ToPlain, plain, write_plain};
-pub use text::{text, write_text};
+pub use latex::{Latex, ToLatex, latex, latex_with};
+pub(crate) use plain::write_plain;
+pub use plain::{Plain, ToPlain, plain};
+pub use text::text;

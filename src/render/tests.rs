@@ -1,5 +1,6 @@
 //! Unit tests of the formula constructors, the precedence rule and both backends.
 
+use super::latex::write_latex;
 use super::*;
 use crate::algebra::{Dual, DualQuaternion, Quaternion};
 use crate::formula::{

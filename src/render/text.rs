@@ -12,7 +12,7 @@
 //! [`plain`](super::plain).
 
 use super::walk::{self, Spelling};
-use crate::formula::{Accent, Formula, Slot, Symbol, ToFormula};
+use crate::formula::{Accent, Formula, Symbol, ToFormula};
 use std::fmt::{self, Write};
 
 /// The Unicode text of `x`.
@@ -27,14 +27,6 @@ use std::fmt::{self, Write};
 #[must_use]
 pub fn text<X: ToFormula + ?Sized>(x: &X) -> String {
     walk::render(&TextSpelling, &x.to_formula())
-}
-
-/// Writes the Unicode text of `formula` into `out`.
-///
-/// # Errors
-/// Only the errors of `out` itself.
-pub fn write_text<W: Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Result {
-    walk::write_in(&TextSpelling, out, formula, Slot::Top)
 }
 
 /// The superscript digits of a small non-negative integer, if it is one.

@@ -8,7 +8,7 @@ mod macros;
 
 pub mod algebra;
 pub mod check;
-pub mod error;
+mod error;
 mod escape;
 pub mod formula;
 pub mod geometry;

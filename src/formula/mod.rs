@@ -26,8 +26,8 @@ mod substitute;
 
 pub use convert::{Layout, ToFormula, dual_quaternion_formula};
 pub(crate) use convert::{angle_formula, matrix_formula};
-pub use definition::{GeneratorDefinition, definitions_of, merge_definitions};
-pub(crate) use definition::{ROOT_OF, stated_definitions};
+pub use definition::{GeneratorDefinition, definitions_of};
+pub(crate) use definition::{ROOT_OF, merge_definitions, stated_definitions};
 pub use precedence::FracLayout;
 pub(crate) use precedence::{Prec, Slot, needs_parens};
 pub use real::definitions;

@@ -125,8 +125,8 @@ pub fn numbered(s: &Symbol, k: usize) -> Symbol {
 /// that order (`c_1`, `c_2`; LaTeX `c_{1}`, text `c₁`); a symbol that one generator alone uses
 /// keeps its name, so a single field still reads `c`.
 ///
-/// Equal generators share one name: definitions are the same generator when they are equal
-/// ([`merge_definitions`]), which for `Real` means the same bottom field.
+/// Equal generators share one name: definitions are the same generator when they are equal,
+/// which for `Real` means the same bottom field.
 ///
 /// # Examples
 /// ```

@@ -61,9 +61,9 @@ pub use matrix::{
     Matrix3, Matrix4, from_matrix, rotation_matrix, rotor_from_matrix, to_matrix, to_matrix_with,
 };
 pub use motion::{
-    conjugate, conjugate_accent, conjugate_with, first_then, first_then_with, product,
-    product_with, rotation_about, rotation_about_with, sandwich_with, transform, transform_point,
-    transform_point_with, transform_with, translation, translation_with,
+    conjugate, conjugate_with, first_then, first_then_with, product, product_with, rotation_about,
+    rotation_about_with, sandwich_with, transform, transform_point, transform_point_with,
+    transform_with, translation, translation_with,
 };
 pub use plane::{Plane, transform_plane, transform_plane_with};
 pub use point::{is_point, point, point_coords, point_coords_with, point_with};

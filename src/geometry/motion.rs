@@ -163,7 +163,7 @@ pub fn first_then_with<T: Ring>(
 
 /// The accent a book puts on each conjugate: ᾱ (first kind), α̂ (second), α̃ (third).
 #[must_use]
-pub fn conjugate_accent(kind: Conjugate) -> Accent {
+pub(crate) fn conjugate_accent(kind: Conjugate) -> Accent {
     match kind {
         Conjugate::Quaternion => Accent::Bar,
         Conjugate::Dual => Accent::Hat,

@@ -19,8 +19,8 @@ pub use crate::shape::Line;
 /// quaternion conjugate ᾱ = r̄ + εd̄, so a point on the line moves to a point on the moved line.
 ///
 /// # Errors
-/// [`Error::NotUnit`] when, for an exact scalar, `alpha` is not a unit (as
-/// [`to_matrix`](super::to_matrix)); [`Error::Degenerate`] for a zero direction.
+/// [`Error::NotUnit`](crate::Error::NotUnit) when, for an exact scalar, `alpha` is not a unit (as
+/// [`to_matrix`](super::to_matrix)); [`Error::Degenerate`](crate::Error::Degenerate) for a zero direction.
 ///
 /// # Examples
 /// A half turn about z takes the line through (1, 0, 0) along y to the line through (−1, 0, 0)
@@ -81,7 +81,7 @@ pub fn transform_line_with<T: Ring + ToF64>(
 /// The squared distance of `point` to `line`, exactly: |p × d − m|² / |d|².
 ///
 /// # Errors
-/// [`Error::Degenerate`] when the direction is zero.
+/// [`Error::Degenerate`](crate::Error::Degenerate) when the direction is zero.
 ///
 /// # Examples
 /// ```
@@ -138,7 +138,7 @@ pub struct CommonPerpendicular<T> {
 /// [`CommonPerpendicular::parallel`]).
 ///
 /// # Errors
-/// [`Error::Degenerate`] when a direction is zero.
+/// [`Error::Degenerate`](crate::Error::Degenerate) when a direction is zero.
 ///
 /// # Examples
 /// The x axis and the line through (0, 0, 2) along y are 2 apart:

@@ -17,8 +17,8 @@ pub use crate::shape::Plane;
 /// the moved plane.
 ///
 /// # Errors
-/// [`Error::NotUnit`] when, for an exact scalar, `alpha` is not a unit (as
-/// [`to_matrix`](super::to_matrix)); [`Error::Degenerate`] for a zero normal.
+/// [`Error::NotUnit`](crate::Error::NotUnit) when, for an exact scalar, `alpha` is not a unit (as
+/// [`to_matrix`](super::to_matrix)); [`Error::Degenerate`](crate::Error::Degenerate) for a zero normal.
 ///
 /// # Examples
 /// ```

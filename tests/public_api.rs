@@ -4,11 +4,13 @@
 //! parses `src/lib.rs` with `syn`, follows every module (public or not, test modules left out)
 //! and lists each path a user of the crate can name — a `pub` item of a module reached through
 //! `pub mod`, and each name a `pub use` brings in (followed to what it names, so a re-exported
-//! module is listed with its contents). Methods and fields are not listed: the list is one
-//! line per item (`kind exactdq::path`).
+//! module is listed with its contents). Methods and fields are not listed. The list is one line
+//! per module and kind (`exactdq::geometry  fn  rotation, rotation_with, …`), the names
+//! comma-separated and wrapped at 100 columns, a continuation line indented under the names.
 //!
-//! When the test fails it prints the lines that are missing from the list and the ones it names
-//! that are gone, then the whole expected block, ready to paste into ARCHITECTURE.md.
+//! When the test fails it prints the items that are public but not listed and the listed ones
+//! that are gone (`kind exactdq::path`), then the whole expected block, ready to paste into
+//! ARCHITECTURE.md.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -355,51 +357,183 @@ fn parse(file: &Path) -> Vec<Item> {
         .items
 }
 
-/// The public API as the lines of ARCHITECTURE.md's block: `kind path`, sorted by path.
-fn expected() -> Vec<String> {
+/// The public API: `(module, kind, name)` for every path a user can name, e.g.
+/// `("exactdq::geometry", "fn", "rotation")`.
+fn expected() -> BTreeSet<(String, String, String)> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let krate = Crate::load(&root.join("src"));
     let mut out = BTreeMap::new();
     krate.public(&[], &[], &mut out, &mut BTreeSet::new());
-    // a fixed column, so that a new kind does not shift every line
     out.into_iter()
-        .map(|(path, kind)| format!("{kind:<6} {path}"))
+        .map(|(path, kind)| {
+            let (module, name) = path.rsplit_once("::").unwrap_or(("", &path));
+            (module.to_string(), kind, name.to_string())
+        })
         .collect()
 }
 
-/// The lines of the fenced block after the heading `## Public API` in ARCHITECTURE.md (none
-/// when the section or its block is missing, so the failure prints the whole block).
-fn listed() -> Vec<String> {
+/// The column the kinds start at, and the one the names start at (fixed, so that a new module
+/// or kind does not shift every line).
+const KIND_COLUMN: usize = 26;
+const NAMES_COLUMN: usize = KIND_COLUMN + 7;
+/// The width the lines are wrapped at.
+const WIDTH: usize = 100;
+
+/// The order of the kinds within a module: modules first, then the traits and types, the
+/// values, the functions.
+fn kind_rank(kind: &str) -> (usize, &str) {
+    let order = [
+        "mod", "trait", "struct", "enum", "union", "type", "const", "static", "fn",
+    ];
+    (
+        order.iter().position(|k| *k == kind).unwrap_or(order.len()),
+        kind,
+    )
+}
+
+/// The block ARCHITECTURE.md holds: one line per module and kind, `module  kind  names`, the
+/// names comma-separated and wrapped at [`WIDTH`] columns, a continuation indented to the names.
+fn block(items: &BTreeSet<(String, String, String)>) -> String {
+    let mut groups: BTreeMap<(&str, (usize, &str)), Vec<&str>> = BTreeMap::new();
+    for (module, kind, name) in items {
+        groups
+            .entry((module.as_str(), kind_rank(kind)))
+            .or_default()
+            .push(name.as_str());
+    }
+    let mut out = String::new();
+    for ((module, (_, kind)), names) in groups {
+        let mut line = format!("{module:<w$} {kind:<6} ", w = KIND_COLUMN - 1);
+        while line.chars().count() < NAMES_COLUMN {
+            line.push(' ');
+        }
+        let mut first = true;
+        for (i, name) in names.iter().enumerate() {
+            let word = if i + 1 < names.len() {
+                format!("{name},")
+            } else {
+                (*name).to_string()
+            };
+            let fits = line.chars().count() + usize::from(!first) + word.chars().count() <= WIDTH;
+            if !first && !fits {
+                out.push_str(line.trim_end());
+                out.push('\n');
+                line = " ".repeat(NAMES_COLUMN);
+                first = true;
+            }
+            if !first {
+                line.push(' ');
+            }
+            line.push_str(&word);
+            first = false;
+        }
+        out.push_str(line.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+/// The fenced block after the heading `## Public API` in ARCHITECTURE.md (empty when the
+/// section or its block is missing, so the failure prints the whole block).
+fn listed_block() -> String {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(root.join("ARCHITECTURE.md")).unwrap_or_default();
-    let block = text
-        .split_once("\n## Public API")
+    text.split_once("\n## Public API")
         .and_then(|(_, rest)| rest.split_once("```text\n"))
         .and_then(|(_, rest)| rest.split_once("```"))
-        .map_or("", |(block, _)| block);
-    block.lines().map(|l| l.trim_end().to_string()).collect()
+        .map_or(String::new(), |(block, _)| block.to_string())
+}
+
+/// The items a block lists: a line `module kind names…`, or a continuation line (indented) of
+/// more names of the line before.
+fn parse_block(block: &str) -> BTreeSet<(String, String, String)> {
+    let mut out = BTreeSet::new();
+    let mut current: Option<(String, String)> = None;
+    for line in block.lines() {
+        let mut words = line.split_whitespace();
+        if !line.starts_with(char::is_whitespace) {
+            let (module, kind) = (words.next().unwrap_or(""), words.next().unwrap_or(""));
+            current = Some((module.to_string(), kind.to_string()));
+        }
+        let Some((module, kind)) = &current else {
+            continue;
+        };
+        let names = words.collect::<Vec<_>>().join(" ");
+        for name in names.split(',').map(str::trim).filter(|n| !n.is_empty()) {
+            out.insert((module.clone(), kind.clone(), name.to_string()));
+        }
+    }
+    out
+}
+
+/// `kind path` of each item, one a line.
+fn item_lines<'a>(items: impl Iterator<Item = &'a (String, String, String)>) -> String {
+    items
+        .map(|(module, kind, name)| format!("  {kind:<6} {module}::{name}\n"))
+        .collect()
+}
+
+#[test]
+fn the_block_lists_what_it_reads() {
+    let items: BTreeSet<_> = [
+        ("exactdq", "fn", "rotation"),
+        ("exactdq", "fn", "screw"),
+        ("exactdq", "mod", "geometry"),
+        ("exactdq::geometry", "fn", "rotation"),
+    ]
+    .into_iter()
+    .map(|(m, k, n)| (m.to_string(), k.to_string(), n.to_string()))
+    .collect();
+    let text = block(&items);
+    assert!(
+        text.starts_with("exactdq                   mod    geometry\n"),
+        "{text}"
+    );
+    assert_eq!(parse_block(&text), items);
+    // a long list wraps at the width, each continuation under the names
+    let many: BTreeSet<_> = (0..40)
+        .map(|i| {
+            (
+                "exactdq".to_string(),
+                "fn".to_string(),
+                format!("name_{i:02}"),
+            )
+        })
+        .collect();
+    let text = block(&many);
+    assert!(text.lines().count() > 1, "{text}");
+    assert!(text.lines().all(|l| l.chars().count() <= WIDTH), "{text}");
+    assert!(
+        text.lines()
+            .skip(1)
+            .all(|l| l.starts_with(&" ".repeat(NAMES_COLUMN))),
+        "{text}"
+    );
+    assert_eq!(parse_block(&text), many);
 }
 
 #[test]
 fn architecture_lists_the_public_api() {
     let expected = expected();
-    let listed = listed();
-    if expected == listed {
+    let want = block(&expected);
+    let have = listed_block();
+    if want == have {
         return;
     }
-    let (want, have): (BTreeSet<_>, BTreeSet<_>) =
-        (expected.iter().collect(), listed.iter().collect());
-    let missing: Vec<_> = want.difference(&have).map(|s| s.as_str()).collect();
-    let gone: Vec<_> = have.difference(&want).map(|s| s.as_str()).collect();
+    let listed = parse_block(&have);
+    let missing = item_lines(expected.difference(&listed));
+    let gone = item_lines(listed.difference(&expected));
     panic!(
-        "ARCHITECTURE.md's `## Public API` block is out of date.\n\
-         public but not listed ({}):\n{}\n\
-         listed but not public ({}):\n{}\n\
-         the whole block, to paste between ```text and ```:\n{}\n",
-        missing.len(),
-        missing.join("\n"),
-        gone.len(),
-        gone.join("\n"),
-        expected.join("\n"),
+        "ARCHITECTURE.md's `## Public API` block is out of date{}.\n\
+         public but not listed ({}):\n{missing}\
+         listed but not public ({}):\n{gone}\
+         the whole block, to paste between ```text and ```:\n{want}",
+        if missing.is_empty() && gone.is_empty() {
+            " (the items agree, the layout does not)"
+        } else {
+            ""
+        },
+        expected.difference(&listed).count(),
+        listed.difference(&expected).count(),
     );
 }

@@ -13,7 +13,6 @@ mod json_schema;
 mod language;
 mod language_limits;
 mod language_motion;
-mod latex_reader;
 mod laws;
 mod library_ergonomics;
 mod matrices_lines;

@@ -29,12 +29,9 @@ fn book_limit_error(src: &str) -> LangError {
     let p = parse_file(src, &LanguageLimits::default()).unwrap_or_else(|e| panic!("{e}"));
     assert!(start.elapsed() < crate::cli_language::time_bound());
     let e = p
-        .stmts
-        .into_iter()
-        .find_map(|s| match s.kind {
-            exactdq::language::StmtKind::Unreadable(e) => Some(*e),
-            _ => None,
-        })
+        .unreadable()
+        .next()
+        .cloned()
         .unwrap_or_else(|| panic!("no unreadable math in {}", &src[..src.len().min(60)]));
     assert_eq!(e.kind, ErrorKind::Limit, "{e}");
     e

@@ -159,5 +159,18 @@ pub struct Stmt {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Program {
     /// The statements.
-    pub stmts: Vec<Stmt>,
+    pub(crate) stmts: Vec<Stmt>,
+}
+
+impl Program {
+    /// The errors of the book math that could not be read, in order: [`evaluate`] reports each
+    /// in place (an input error) and checks the rest of the file.
+    ///
+    /// [`evaluate`]: super::evaluate
+    pub fn unreadable(&self) -> impl Iterator<Item = &super::error::LangError> {
+        self.stmts.iter().filter_map(|s| match &s.kind {
+            StmtKind::Unreadable(e) => Some(&**e),
+            _ => None,
+        })
+    }
 }

@@ -46,7 +46,7 @@ impl ErrorKind {
 ///
 /// Like a regular expression's syntax error, it owns the text it points into
 /// ([`text`](Self::text), set by [`parse_file`](super::parse_file) and
-/// [`parse_expression`](super::parse_expression), or with [`with_text`](Self::with_text))
+/// [`eval`](super::eval), or with [`with_text`](Self::with_text))
 /// and, where known, the name of its document ([`document`](Self::document),
 /// [`with_document`](Self::with_document)); its `Display` then is [`render`](Self::render)'s,
 /// with the line and the caret. Without the text it is [`summary`](Self::summary), one line.

@@ -26,9 +26,9 @@ pub struct LanguageLimits {
 ///
 /// # Examples
 /// ```
-/// use exactdq::language::{parse_expression, LanguageLimit, LanguageLimits};
-/// let limits = LanguageLimits { max_digits: 3, ..LanguageLimits::default() };
-/// let e = parse_expression("12345", &limits).unwrap_err();
+/// use exactdq::language::{LanguageLimit, LanguageLimits, Options, eval};
+/// let language_limits = LanguageLimits { max_digits: 3, ..LanguageLimits::default() };
+/// let e = eval("12345", &Options { language_limits, ..Options::default() }).unwrap_err();
 /// assert_eq!(e.which_limit(), Some(LanguageLimit::Digits { needed: 5, max: 3 }));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -1,9 +1,9 @@
 //! The language layer: an exact expression language in two syntaxes (a plain one and the
 //! LaTeX that books print), its evaluator, and exact verification of derivations.
 //!
-//! - [`parse_file`] reads a file: plain statements (`let`, `claim`, `print`, `accent`) and
-//!   book lines (LaTeX in `$…$`, `$$…$$`, `\[…\]`, or bare lines);
-//!   [`parse_expression`] reads one plain expression (`exactdq eval`).
+//! - [`parse_file`] reads a file into a [`Program`] (its syntax tree is the crate's own): plain
+//!   statements (`let`, `claim`, `print`, `accent`) and book lines (LaTeX in `$…$`, `$$…$$`,
+//!   `\[…\]`, or bare lines).
 //! - [`evaluate`] runs a program over any scalar (exactly over [`Real`](crate::Real), or in
 //!   `f64` to cross-check), recording a derivation when asked, and checks every claim.
 //! - [`verify`], [`run`] and [`eval`] do all of it for a [`Document`] under [`Options`] (the
@@ -29,7 +29,8 @@ mod span;
 mod tests;
 mod value;
 
-pub use ast::{ConjugateKind, Constant, Expr, ExprKind, MulOp, Program, Stmt, StmtKind};
+pub(crate) use ast::Expr;
+pub use ast::Program;
 pub use document::{Document, EXPRESSION, Options, Outcome, Report, eval, run, verify};
 pub use error::{ErrorKind, LangError, Origin};
 pub use eval::{ClaimResult, Difference, Entry, EvalOptions, Evaluation, Verdict, evaluate};
@@ -50,7 +51,7 @@ pub fn function_names() -> Vec<&'static str> {
 ///
 /// # Errors
 /// A [`LangError`] with the span of the first problem.
-pub fn parse_expression(source: &str, limits: &LanguageLimits) -> Result<Expr, LangError> {
+pub(crate) fn parse_expression(source: &str, limits: &LanguageLimits) -> Result<Expr, LangError> {
     limits
         .check_input(source)
         .and_then(|()| plain::parse_expression(source, Span::new(0, source.len()), limits))

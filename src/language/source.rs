@@ -28,15 +28,15 @@ use super::{latex, plain};
 ///
 /// # Examples
 /// ```
-/// use exactdq::language::{LanguageLimits, StmtKind, parse_file};
+/// use exactdq::language::{EvalOptions, LanguageLimits, evaluate, parse_file};
 /// let src = "Let us consider the point $X = [4, 2, 2]$.\n\
 ///            $$\\alpha_r = \\cos \\frac{\\varphi}{2} + \\sin \\frac{\\varphi}{2} u_1 i.$$\n";
 /// let program = parse_file(src, &LanguageLimits::default()).unwrap();
-/// assert_eq!(program.stmts.len(), 2);
-/// let StmtKind::Chain(parts) = &program.stmts[1].kind else { panic!() };
-/// assert_eq!(parts.len(), 2);
-/// assert_eq!(parts[0].span.text(src), r"\alpha_r");
-/// assert_eq!(program.stmts[1].line, 2);
+/// assert_eq!(program.unreadable().count(), 0);
+/// let run = evaluate::<f64>(src, &program, &EvalOptions::default()).unwrap();
+/// // X is bound; α_r's definition names φ and u₁, which nothing binds
+/// assert_eq!(run.entries[0].name.as_ref().map(|n| n.plain()), Some("X".into()));
+/// assert_eq!(run.claims[0].line, 2);
 /// ```
 ///
 /// # Errors

@@ -105,6 +105,8 @@
 mod lexer;
 mod parser;
 #[cfg(test)]
+mod reader_tests;
+#[cfg(test)]
 mod tests;
 
 use super::ast::{Stmt, StmtKind};

@@ -1,12 +1,11 @@
-//! The LaTeX reader through the public API: every line of the paper's Example 1 reads, with
-//! the chains and parts a reader of the paper sees.
+//! The LaTeX reader through `parse_file`: every line of the paper's Example 1 reads, with the
+//! chains and parts a reader of the paper sees (the syntax tree is crate-internal, so these are
+//! unit tests).
 
-use exactdq::language::{
-    Constant, ErrorKind, ExprKind, LangError, LanguageLimits, MulOp, Name, Program, StmtKind,
-    parse_file,
-};
+use crate::language::ast::{Constant, Expr, ExprKind, MulOp, StmtKind};
+use crate::language::{ErrorKind, LangError, LanguageLimits, Name, Program, parse_file};
 
-const EXAMPLE_1: &str = include_str!("fixtures/paper-example-1-lines.tex");
+const EXAMPLE_1: &str = include_str!("../../../tests/fixtures/paper-example-1-lines.tex");
 
 fn read(src: &str) -> Program {
     parse_file(src, &LanguageLimits::default())
@@ -54,7 +53,7 @@ fn line(n: usize) -> &'static str {
     EXAMPLE_1.lines().nth(n - 1).unwrap_or_default()
 }
 
-fn chain(p: &Program, i: usize) -> &[exactdq::language::Expr] {
+fn chain(p: &Program, i: usize) -> &[Expr] {
     match &p.stmts[i].kind {
         StmtKind::Chain(parts) => parts,
         other => panic!("statement {i} is {other:?}"),
@@ -119,7 +118,7 @@ fn the_transformed_point_is_an_expression_and_a_chain() {
     assert_eq!(
         items[0].kind,
         ExprKind::Name(Name {
-            accent: Some(exactdq::formula::Accent::Tilde),
+            accent: Some(crate::formula::Accent::Tilde),
             ..xi_2
         })
     );
@@ -165,7 +164,7 @@ fn errors_point_at_the_problem() {
 
 #[test]
 fn the_page_of_example_1_pastes_as_it_is() {
-    let page = include_str!("fixtures/paper-example-1-page.md");
+    let page = include_str!("../../../tests/fixtures/paper-example-1-page.md");
     let p = read(page);
     // the 14 statements of the lines, then Remark 1's v = (0, 0, 0) and Remark 2's φ = 0
     assert_eq!(p.stmts.len(), 16);
@@ -174,20 +173,20 @@ fn the_page_of_example_1_pastes_as_it_is() {
 }
 
 /// `src` evaluated exactly.
-fn run(src: &str) -> exactdq::language::Evaluation<exactdq::Real> {
+fn run(src: &str) -> crate::language::Evaluation<crate::Real> {
     let program = read(src);
-    exactdq::language::evaluate(src, &program, &exactdq::language::EvalOptions::default())
+    crate::language::evaluate(src, &program, &crate::language::EvalOptions::default())
         .unwrap_or_else(|e| panic!("{}", e.render("audit.tex", src)))
 }
 
 /// The verdicts of the claims of `src`, evaluated exactly.
-fn verdicts(src: &str) -> Vec<exactdq::language::Verdict> {
+fn verdicts(src: &str) -> Vec<crate::language::Verdict> {
     run(src).claims.into_iter().map(|c| c.verdict).collect()
 }
 
 #[test]
 fn the_audit_claims_verify() {
-    use exactdq::language::Verdict::{Fails, Holds};
+    use crate::language::Verdict::{Fails, Holds};
     let src = r"$\cos 60^\circ = \frac12$, $\sin 90^{\circ} = 1$, $\cos 180° = -1$.
 Let $\theta = \frac{\pi}{6}$, $\theta_1 = \pi$; then $\cos 2\theta = \frac{1}{2}$, $\sin 2\theta_1 = 0$.";
     let v = verdicts(src);
@@ -203,8 +202,8 @@ Let $\theta = \frac{\pi}{6}$, $\theta_1 = \pi$; then $\cos 2\theta = \frac{1}{2}
     assert!(matches!(v[0], Fails(_)), "{v:?}");
     // a sized delimiter is part of the claim's text
     let src = r"$$\big( 1 + 2 \big) = 3$$";
-    let doc = exactdq::language::Document::new("audit.tex", src);
-    let report = exactdq::language::verify(&doc, &exactdq::language::Options::default())
+    let doc = crate::language::Document::new("audit.tex", src);
+    let report = crate::language::verify(&doc, &crate::language::Options::default())
         .unwrap_or_else(|e| panic!("{e}"));
     let text = report.to_text();
     assert!(text.contains(r"\big( 1 + 2 \big)"), "{text}");

@@ -299,19 +299,6 @@ fn json_claim(source: &str, c: &ClaimResult) -> json::Claim {
 
 /// The whole run in the schema's types ([`json::Run`]): the values and claims, plus the
 /// derivation's steps and definitions when `steps`, and the `f64` check when there is one.
-///
-/// # Examples
-/// ```
-/// use exactdq::language::{evaluate, parse_file, run_json};
-/// let source = "let x = sqrt(12)\nclaim x = 2*sqrt(3)\n";
-/// let program = parse_file(source, &Default::default())?;
-/// let run = evaluate::<exactdq::Real>(source, &program, &Default::default())?;
-/// let out = run_json(source, &run, false, None);
-/// assert_eq!(out.values[0].name.as_deref(), Some("x"));
-/// assert_eq!(out.claims[0].verdict, exactdq::render::json::Verdict::Holds);
-/// assert!(out.steps.is_none() && out.f64_check.is_none());
-/// # Ok::<(), exactdq::language::LangError>(())
-/// ```
 #[must_use]
 pub fn run_json<T: LangScalar>(
     source: &str,

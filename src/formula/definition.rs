@@ -113,7 +113,7 @@ impl GeneratorDefinition {
 ///
 /// The symbols stay as the values write them, so two different generators may share one
 /// (`c`); [`GeneratorNames`](super::GeneratorNames) numbers them apart.
-pub fn merge_definitions(
+pub(crate) fn merge_definitions(
     into: &mut Vec<GeneratorDefinition>,
     more: impl IntoIterator<Item = GeneratorDefinition>,
 ) {

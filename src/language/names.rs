@@ -53,7 +53,7 @@ const GREEK: &[(&str, &str, &str)] = &[
 /// The canonical name of a Greek letter given as a LaTeX command (`\varphi` → `phi`), a
 /// character (`φ` → `phi`) or already by name (`phi`); `None` for anything else.
 #[must_use]
-pub fn greek(spelling: &str) -> Option<&'static str> {
+pub(crate) fn greek(spelling: &str) -> Option<&'static str> {
     GREEK
         .iter()
         .find(|(name, latex, ch)| *latex == spelling || *ch == spelling || *name == spelling)

@@ -164,7 +164,7 @@ fn entry_name(e: &Entry<impl LangScalar>) -> Option<String> {
 
 /// The values as plain text: `name = value`, one per line (and the `f64` errors).
 #[must_use]
-pub fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64Check>) -> String {
+pub(crate) fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64Check>) -> String {
     let mut out = String::new();
     for (idx, e) in run.entries.iter().enumerate() {
         let v = value_plain(&e.value);
@@ -199,7 +199,7 @@ pub fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64Check>)
 
 /// The values as one LaTeX `align*` block.
 #[must_use]
-pub fn values_latex<T: LangScalar>(run: &Evaluation<T>) -> String {
+pub(crate) fn values_latex<T: LangScalar>(run: &Evaluation<T>) -> String {
     let mut rows = Vec::new();
     for e in &run.entries {
         let v = value_latex(&e.value);
@@ -300,7 +300,7 @@ fn json_claim(source: &str, c: &ClaimResult) -> json::Claim {
 /// The whole run in the schema's types ([`json::Run`]): the values and claims, plus the
 /// derivation's steps and definitions when `steps`, and the `f64` check when there is one.
 #[must_use]
-pub fn run_json<T: LangScalar>(
+pub(crate) fn run_json<T: LangScalar>(
     source: &str,
     run: &Evaluation<T>,
     steps: bool,
@@ -330,7 +330,7 @@ pub fn run_json<T: LangScalar>(
 /// `"definitions"` with a derivation and `"f64_check"` with a cross-check (see
 /// [`run_json`] and the README's schema).
 #[must_use]
-pub fn to_json<T: LangScalar>(
+pub(crate) fn to_json<T: LangScalar>(
     source: &str,
     run: &Evaluation<T>,
     steps: bool,
@@ -341,7 +341,7 @@ pub fn to_json<T: LangScalar>(
 
 /// The derivation as text or LaTeX (empty when nothing was recorded).
 #[must_use]
-pub fn steps_text<T: LangScalar>(run: &Evaluation<T>, format: Format) -> String {
+pub(crate) fn steps_text<T: LangScalar>(run: &Evaluation<T>, format: Format) -> String {
     if run.derivation.is_empty() {
         return String::new();
     }
@@ -361,7 +361,7 @@ pub fn steps_text<T: LangScalar>(run: &Evaluation<T>, format: Format) -> String 
 /// chain's first part), as `εi: as written -3/2 (this part), computed 3/2 (\hat{\alpha}_t)`;
 /// and a summary line. The book's value is never called "expected": it is the one in doubt.
 #[must_use]
-pub fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) -> String {
+pub(crate) fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) -> String {
     let mut out = String::new();
     let (mut holds, mut fails, mut unchecked, mut errors) = (0, 0, 0, 0);
     for c in &run.claims {

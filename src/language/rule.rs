@@ -20,7 +20,7 @@ const SIN: Symbol = Symbol::from_static(r"\sin", "sin");
 /// The formula of `e`: names as their labels, `*` as a centred dot, `/` as a fraction,
 /// juxtaposition as juxtaposition.
 #[must_use]
-pub fn expr_formula(e: &Expr) -> Formula {
+pub(crate) fn expr_formula(e: &Expr) -> Formula {
     match &e.kind {
         ExprKind::Number(r) => {
             let n = Formula::int(r.numer().clone());

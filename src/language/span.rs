@@ -45,7 +45,7 @@ impl Span {
 
 /// The 1-based line and column (in characters) of the byte offset `at` in `source`.
 #[must_use]
-pub fn line_col(source: &str, at: usize) -> (usize, usize) {
+pub(crate) fn line_col(source: &str, at: usize) -> (usize, usize) {
     let at = floor_char_boundary(source, at.min(source.len()));
     let before = &source[..at];
     let line = before.matches('\n').count() + 1;
@@ -64,7 +64,7 @@ fn floor_char_boundary(s: &str, mut at: usize) -> usize {
 /// The line of `source` holding the byte `at`, as (1-based number, text, byte offset of its
 /// start).
 #[must_use]
-pub fn line_of(source: &str, at: usize) -> (usize, &str, usize) {
+pub(crate) fn line_of(source: &str, at: usize) -> (usize, &str, usize) {
     let at = floor_char_boundary(source, at.min(source.len()));
     let start = source[..at].rfind('\n').map_or(0, |i| i + 1);
     let end = source[at..].find('\n').map_or(source.len(), |i| at + i);
@@ -84,7 +84,7 @@ pub fn line_of(source: &str, at: usize) -> (usize, &str, usize) {
 /// A span that runs past its first line is underlined to the end of that line. Long lines are
 /// cut around the span so the caret stays on screen.
 #[must_use]
-pub fn snippet(file: &str, source: &str, span: Span) -> String {
+pub(crate) fn snippet(file: &str, source: &str, span: Span) -> String {
     snippet_at(&format!("{file}:"), source, span)
 }
 

@@ -46,7 +46,7 @@ pub fn latex<X: ToFormula + ?Sized>(x: &X) -> String {
 ///
 /// # Errors
 /// Only the errors of `out` itself.
-pub fn write_latex<W: Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Result {
+pub(crate) fn write_latex<W: Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Result {
     write_latex_with(out, formula, FracLayout::Stacked)
 }
 
@@ -55,7 +55,7 @@ pub fn write_latex<W: Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Re
 ///
 /// # Errors
 /// Only the errors of `out` itself.
-pub fn write_latex_with<W: Write + ?Sized>(
+pub(crate) fn write_latex_with<W: Write + ?Sized>(
     out: &mut W,
     formula: &Formula,
     fractions: FracLayout,

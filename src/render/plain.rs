@@ -50,7 +50,7 @@ pub fn plain<X: ToFormula + ?Sized>(x: &X) -> String {
 ///
 /// # Errors
 /// Only the errors of `out` itself.
-pub fn write_plain<W: fmt::Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Result {
+pub(crate) fn write_plain<W: fmt::Write + ?Sized>(out: &mut W, formula: &Formula) -> fmt::Result {
     walk::write_in(&PlainSpelling, out, formula, Slot::Top)
 }
 

@@ -80,10 +80,7 @@ fn the_steps_and_the_value_line_spell_a_value_alike() {
         assert_eq!(Some(step.clone()), value.to_trace(), "{kind}");
         let step_latex = latex(&value_formula(&step, Layout::Paper));
         let step_plain = plain(&value_formula(&step, Layout::Paper));
-        let (value_latex, value_plain) = (
-            exactdq::language::value_latex(&value),
-            exactdq::language::value_plain(&value),
-        );
+        let (value_latex, value_plain) = (value.to_latex(), value.to_plain());
         match kind {
             // plain syntax writes a line and a plane as the calls that make them, so that the
             // value reads back in; LaTeX and the coordinates are the step's

@@ -22,6 +22,29 @@ pub enum Format {
     Json,
 }
 
+impl<T: LangScalar> Value<T> {
+    /// The value in plain syntax that reads back in, as `exactdq run` prints it: `4/3 - sqrt(3)`,
+    /// `(1, 2, 3)`, `sqrt(3)/2 + 1/6*i + …`, a matrix as `[[…], […]]` rows.
+    ///
+    /// ```
+    /// use exactdq::language::{Document, Options, run};
+    ///
+    /// let report = run(&Document::new("a", "let v = (1, 1/2, 0)\n"), &Options::default()).unwrap();
+    /// assert_eq!(report.values()[0].value.to_plain(), "(1, 1/2, 0)");
+    /// ```
+    #[must_use]
+    pub fn to_plain(&self) -> String {
+        value_plain(self)
+    }
+
+    /// The value in LaTeX, as `exactdq run --format latex` prints it (the paper's layout for a
+    /// dual quaternion; a generator through its closed form).
+    #[must_use]
+    pub fn to_latex(&self) -> String {
+        value_latex(self)
+    }
+}
+
 /// The `f64` cross-check of a run ([`F64Check::compare`]): each exact value against the same
 /// value of the `f64` run of the same program, or why they cannot be compared.
 pub(crate) fn f64_check<T: LangScalar>(
@@ -141,7 +164,7 @@ fn entry_name(e: &Entry<impl LangScalar>) -> Option<String> {
 
 /// The values as plain text: `name = value`, one per line (and the `f64` errors).
 #[must_use]
-pub fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64Check>) -> String {
+pub(crate) fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64Check>) -> String {
     let mut out = String::new();
     for (idx, e) in run.entries.iter().enumerate() {
         let v = value_plain(&e.value);
@@ -176,7 +199,7 @@ pub fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64Check>)
 
 /// The values as one LaTeX `align*` block.
 #[must_use]
-pub fn values_latex<T: LangScalar>(run: &Evaluation<T>) -> String {
+pub(crate) fn values_latex<T: LangScalar>(run: &Evaluation<T>) -> String {
     let mut rows = Vec::new();
     for e in &run.entries {
         let v = value_latex(&e.value);
@@ -276,21 +299,8 @@ fn json_claim(source: &str, c: &ClaimResult) -> json::Claim {
 
 /// The whole run in the schema's types ([`json::Run`]): the values and claims, plus the
 /// derivation's steps and definitions when `steps`, and the `f64` check when there is one.
-///
-/// # Examples
-/// ```
-/// use exactdq::language::{evaluate, parse_file, run_json};
-/// let source = "let x = sqrt(12)\nclaim x = 2*sqrt(3)\n";
-/// let program = parse_file(source, &Default::default())?;
-/// let run = evaluate::<exactdq::Real>(source, &program, &Default::default())?;
-/// let out = run_json(source, &run, false, None);
-/// assert_eq!(out.values[0].name.as_deref(), Some("x"));
-/// assert_eq!(out.claims[0].verdict, exactdq::render::json::Verdict::Holds);
-/// assert!(out.steps.is_none() && out.f64_check.is_none());
-/// # Ok::<(), exactdq::language::LangError>(())
-/// ```
 #[must_use]
-pub fn run_json<T: LangScalar>(
+pub(crate) fn run_json<T: LangScalar>(
     source: &str,
     run: &Evaluation<T>,
     steps: bool,
@@ -320,7 +330,7 @@ pub fn run_json<T: LangScalar>(
 /// `"definitions"` with a derivation and `"f64_check"` with a cross-check (see
 /// [`run_json`] and the README's schema).
 #[must_use]
-pub fn to_json<T: LangScalar>(
+pub(crate) fn to_json<T: LangScalar>(
     source: &str,
     run: &Evaluation<T>,
     steps: bool,
@@ -331,7 +341,7 @@ pub fn to_json<T: LangScalar>(
 
 /// The derivation as text or LaTeX (empty when nothing was recorded).
 #[must_use]
-pub fn steps_text<T: LangScalar>(run: &Evaluation<T>, format: Format) -> String {
+pub(crate) fn steps_text<T: LangScalar>(run: &Evaluation<T>, format: Format) -> String {
     if run.derivation.is_empty() {
         return String::new();
     }
@@ -351,7 +361,7 @@ pub fn steps_text<T: LangScalar>(run: &Evaluation<T>, format: Format) -> String 
 /// chain's first part), as `εi: as written -3/2 (this part), computed 3/2 (\hat{\alpha}_t)`;
 /// and a summary line. The book's value is never called "expected": it is the one in doubt.
 #[must_use]
-pub fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) -> String {
+pub(crate) fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangScalar>) -> String {
     let mut out = String::new();
     let (mut holds, mut fails, mut unchecked, mut errors) = (0, 0, 0, 0);
     for c in &run.claims {

@@ -25,6 +25,17 @@ impl Span {
         Span::new(self.start.min(other.start), self.end.max(other.end))
     }
 
+    /// The 1-based line and column (in characters) where the span starts in `source`.
+    ///
+    /// ```
+    /// use exactdq::language::Span;
+    /// assert_eq!(Span::new(6, 7).line_col("let a\nb = 2"), (2, 1));
+    /// ```
+    #[must_use]
+    pub fn line_col(self, source: &str) -> (usize, usize) {
+        line_col(source, self.start)
+    }
+
     /// The text of the span in `source` (empty when the span is not inside it).
     #[must_use]
     pub fn text(self, source: &str) -> &str {
@@ -34,7 +45,7 @@ impl Span {
 
 /// The 1-based line and column (in characters) of the byte offset `at` in `source`.
 #[must_use]
-pub fn line_col(source: &str, at: usize) -> (usize, usize) {
+pub(crate) fn line_col(source: &str, at: usize) -> (usize, usize) {
     let at = floor_char_boundary(source, at.min(source.len()));
     let before = &source[..at];
     let line = before.matches('\n').count() + 1;
@@ -53,7 +64,7 @@ fn floor_char_boundary(s: &str, mut at: usize) -> usize {
 /// The line of `source` holding the byte `at`, as (1-based number, text, byte offset of its
 /// start).
 #[must_use]
-pub fn line_of(source: &str, at: usize) -> (usize, &str, usize) {
+pub(crate) fn line_of(source: &str, at: usize) -> (usize, &str, usize) {
     let at = floor_char_boundary(source, at.min(source.len()));
     let start = source[..at].rfind('\n').map_or(0, |i| i + 1);
     let end = source[at..].find('\n').map_or(source.len(), |i| at + i);
@@ -73,7 +84,7 @@ pub fn line_of(source: &str, at: usize) -> (usize, &str, usize) {
 /// A span that runs past its first line is underlined to the end of that line. Long lines are
 /// cut around the span so the caret stays on screen.
 #[must_use]
-pub fn snippet(file: &str, source: &str, span: Span) -> String {
+pub(crate) fn snippet(file: &str, source: &str, span: Span) -> String {
     snippet_at(&format!("{file}:"), source, span)
 }
 

@@ -408,7 +408,10 @@ fn the_language_limits_are_the_callers() {
 fn an_error_from_the_library_api_owns_its_text_and_shows_its_caret() {
     use exactdq::language::{Document, Options, eval, run};
     // an evaluation error (not a reading one): the name is unbound on line 2
-    let doc = Document::new("motion.dq", "let q = rotation((0, 0, 1), pi/2)\nprint q * r\n");
+    let doc = Document::new(
+        "motion.dq",
+        "let q = rotation((0, 0, 1), pi/2)\nprint q * r\n",
+    );
     let e = run(&doc, &Options::default()).expect_err("r is not bound");
     assert_eq!(e.text(), Some(doc.source.as_str()));
     assert_eq!(e.document(), Some("motion.dq"));

@@ -123,23 +123,32 @@ impl LanguageLimits {
     ///
     /// # Errors
     /// A [`ErrorKind::Limit`] error.
+    #[inline]
     pub fn check_depth(&self, depth: usize, span: Span) -> Result<(), LangError> {
         if depth > self.max_depth {
-            return Err(LangError::new(
-                ErrorKind::Limit,
-                span,
-                format!(
-                    "brackets, calls and powers nest {depth} deep here, past the limit \
-                     LanguageLimits::max_depth = {}",
-                    self.max_depth
-                ),
-            )
-            .with_limit(LanguageLimit::Depth {
-                needed: depth,
-                max: self.max_depth,
-            })
-            .with_suggestion("bind inner parts to names with `let` and use the names"));
+            return Err(self.too_deep(depth, span));
         }
         Ok(())
+    }
+
+    /// The error of nesting `depth` deep at `span` (built out of line: the check is hot, the
+    /// error rare).
+    #[cold]
+    #[inline(never)]
+    fn too_deep(&self, depth: usize, span: Span) -> LangError {
+        LangError::new(
+            ErrorKind::Limit,
+            span,
+            format!(
+                "brackets, calls and powers nest {depth} deep here, past the limit \
+                 LanguageLimits::max_depth = {}",
+                self.max_depth
+            ),
+        )
+        .with_limit(LanguageLimit::Depth {
+            needed: depth,
+            max: self.max_depth,
+        })
+        .with_suggestion("bind inner parts to names with `let` and use the names")
     }
 }

@@ -238,23 +238,14 @@ impl<T: LangScalar> Evaluator<'_, T> {
         Ok(())
     }
 
-    /// An error at `span` once the time limit has passed.
+    /// An error at `span` once the time limit has passed (the check is inlined into the
+    /// evaluator's loop; building the error is not).
+    #[inline]
     pub(super) fn check_time(&self, span: Span) -> Result<(), LangError> {
         match self.deadline {
-            Some((deadline, limit)) if std::time::Instant::now() > deadline => Err(LangError::new(
-                ErrorKind::Limit,
-                span,
-                format!(
-                    "the evaluation has taken more than {} s, past the limit \
-                     EvalOptions::time_limit, before this",
-                    limit.as_secs_f64()
-                ),
-            )
-            .with_limit(crate::language::LanguageLimit::Time { max: limit })
-            .with_suggestion(
-                "keep the computation in smaller fields (fewer square roots, angles with \
-                 smaller denominators) or split it into several files",
-            )),
+            Some((deadline, limit)) if std::time::Instant::now() > deadline => {
+                Err(time_exceeded(span, limit))
+            }
             _ => Ok(()),
         }
     }
@@ -355,4 +346,24 @@ fn degree_literal(e: &Expr) -> bool {
         if matches!(n.kind, ExprKind::Number(_))
             && matches!(rest.as_slice(), [(MulOp::Implicit, d)]
                 if d.kind == ExprKind::Constant(Constant::Degree)))
+}
+
+/// The error of an evaluation past its time limit, at `span`.
+#[cold]
+#[inline(never)]
+fn time_exceeded(span: Span, limit: std::time::Duration) -> LangError {
+    LangError::new(
+        ErrorKind::Limit,
+        span,
+        format!(
+            "the evaluation has taken more than {} s, past the limit \
+             EvalOptions::time_limit, before this",
+            limit.as_secs_f64()
+        ),
+    )
+    .with_limit(crate::language::LanguageLimit::Time { max: limit })
+    .with_suggestion(
+        "keep the computation in smaller fields (fewer square roots, angles with \
+         smaller denominators) or split it into several files",
+    )
 }

@@ -13,6 +13,38 @@ use crate::geometry::{Angle, Matrix};
 use crate::language::error::ErrorKind;
 use crate::scalar::Rational;
 
+/// The angle `a` over the non-zero rational `r`, in machine words, when both fit in them.
+fn angle_over_small(a: Angle, r: &Rational) -> Option<Angle> {
+    use num_integer::Integer;
+    let n = i128::from(r.numer().to_i64()?);
+    if n == 0 {
+        return None;
+    }
+    let p = i128::from(a.numer()) * i128::from(r.denom().to_i64()?);
+    let q = i128::from(a.denom()) * n;
+    let g = p.gcd(&q);
+    Angle::pi_fraction(i64::try_from(p / g).ok()?, i64::try_from(q / g).ok()?).ok()
+}
+
+/// The angle `a` times the rational `r`, in machine words, when both fit in them (`1*pi/3`,
+/// `23*pi/180`: the common case): the value `angle(shadow_mul(…))` makes, without big rationals.
+fn angle_times_small(a: Option<Angle>, r: &Rational) -> Option<Angle> {
+    use num_integer::Integer;
+    let a = a?;
+    let p = i128::from(a.numer()) * i128::from(r.numer().to_i64()?);
+    let q = i128::from(a.denom()) * i128::from(r.denom().to_i64()?);
+    let g = p.gcd(&q);
+    if g == 0 {
+        return None;
+    }
+    Angle::pi_fraction(i64::try_from(p / g).ok()?, i64::try_from(q / g).ok()?).ok()
+}
+
+/// Whether `v` is an angle (of either width), without making its rational.
+fn is_angle<T>(v: &Value<T>) -> bool {
+    matches!(v, Value::Trace(Shared::Angle(_), _) | Value::WideAngle(_))
+}
+
 /// The rational r of the angle r·π.
 pub(super) fn angle_rational(a: Angle) -> Rational {
     Rational::new(a.numer().into(), a.denom().into())
@@ -94,32 +126,30 @@ impl<T: LangScalar> Value<T> {
 
     /// `self · rhs` (quaternion products are not commutative: the order is kept).
     pub(crate) fn mul(&self, rhs: &Self) -> OpResult<Value<T>> {
-        match (self.angle_multiple(), rhs.angle_multiple()) {
-            (Some(_), Some(_)) => {
-                return type_err(
-                    "cannot multiply two angles: π² is not an algebraic number; exact values \
-                     use π only in angles (rational multiples of π such as 2*pi/5)",
-                );
-            }
-            (Some(a), None) | (None, Some(a)) => {
-                let other = if self.angle_multiple().is_some() {
-                    rhs
-                } else {
-                    self
-                };
-                return match other.as_rational() {
-                    Some(r) => angle(shadow_mul(&a, r)),
-                    None if other.as_scalar().is_some() => type_err(
-                        "an angle times an irrational number is not a rational multiple of π; \
-                         exactdq's exact angles are rational multiples of π such as 23*pi/180",
-                    ),
-                    None => type_err(format!(
-                        "cannot multiply an angle and {}",
-                        other.kind_words()
-                    )),
-                };
-            }
-            (None, None) => {}
+        // the kinds first: an angle's rational is made only when it is needed
+        let (self_angle, rhs_angle) = (is_angle(self), is_angle(rhs));
+        if self_angle && rhs_angle {
+            return type_err(
+                "cannot multiply two angles: π² is not an algebraic number; exact values \
+                 use π only in angles (rational multiples of π such as 2*pi/5)",
+            );
+        }
+        if self_angle || rhs_angle {
+            let (ang, other) = if self_angle { (self, rhs) } else { (rhs, self) };
+            return match other.as_rational() {
+                Some(r) => match angle_times_small(ang.as_angle(), r) {
+                    Some(small) => Ok(Value::angle(small)),
+                    None => angle(shadow_mul(&ang.angle_multiple().unwrap_or_default(), r)),
+                },
+                None if other.as_scalar().is_some() => type_err(
+                    "an angle times an irrational number is not a rational multiple of π; \
+                     exactdq's exact angles are rational multiples of π such as 23*pi/180",
+                ),
+                None => type_err(format!(
+                    "cannot multiply an angle and {}",
+                    other.kind_words()
+                )),
+            };
         }
         match (self.shared(), rhs.shared()) {
             (Some(Shared::Scalar(s)), Some(Shared::Vector(v)))
@@ -151,6 +181,13 @@ impl<T: LangScalar> Value<T> {
                 });
             }
             return Ok(Value::rational(a / b));
+        }
+        // an angle over a rational in machine words (`pi/3`, `23*pi/180`): the same angle as the
+        // product by the inverse below, without computing the inverse
+        if let (Some(a), Some(q)) = (self.as_angle(), rhs.as_rational()) {
+            if let Some(small) = angle_over_small(a, q) {
+                return Ok(Value::angle(small));
+            }
         }
         // a fraction of rationals (every `p/q` written in a script): the quotient at once,
         // the same value as the product by the inverse below, without computing it in `T`
@@ -451,5 +488,41 @@ pub(crate) fn angle_parts(r: &Rational) -> OpResult<(i64, i64)> {
                  p·π/q with p and q that fit in 64 bits"
             ),
         )),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Angle, Rational, angle_over_small, angle_rational, angle_times_small};
+    use proptest::prelude::*;
+
+    /// The angle of the rational r·π, reduced, when it fits (what the big-rational path makes).
+    fn reference(r: &Rational) -> Option<Angle> {
+        use num_traits::ToPrimitive;
+        Angle::pi_fraction(r.numer().to_i64()?, r.denom().to_i64()?).ok()
+    }
+
+    proptest! {
+        #[test]
+        fn the_machine_word_angle_paths_agree_with_the_rationals(
+            p in -10_000i64..10_000, q in 1i64..10_000, n in -1_000i64..1_000, d in 1i64..1_000,
+        ) {
+            let a = Angle::pi_fraction(p, q).expect("q > 0");
+            let r = Rational::new(n.into(), d.into());
+            prop_assert_eq!(angle_times_small(Some(a), &r), reference(&(angle_rational(a) * &r)));
+            if n != 0 {
+                prop_assert_eq!(angle_over_small(a, &r), reference(&(angle_rational(a) / &r)));
+            } else {
+                prop_assert_eq!(angle_over_small(a, &r), None);
+            }
+        }
+    }
+
+    #[test]
+    fn words_that_overflow_take_the_rationals() {
+        let a = Angle::pi_fraction(i64::MAX, 1).expect("fits");
+        let r = Rational::new(3.into(), 1.into());
+        assert_eq!(angle_times_small(Some(a), &r), None);
+        assert_eq!(angle_times_small(None, &r), None);
     }
 }

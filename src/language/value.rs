@@ -479,34 +479,34 @@ impl<T: LangScalar> Value<T> {
                 Formula::sym(Symbol::new(latex.clone(), plain.clone())),
                 *approx,
             ),
-            Value::Approx(v) => Shared::Formula(
-                Formula::sym(Symbol::new(
-                    super::show::value_latex(self),
-                    super::show::value_plain(self),
-                )),
-                v.f64_coefficients().first().copied().unwrap_or(f64::NAN),
-            ),
+            Value::Approx(_) => self.closed_symbol(),
         })
+    }
+
+    /// The value as a derivation holds what it has no value of its own for: the symbol of its
+    /// printed forms, with its (first) `f64` coefficient.
+    fn closed_symbol(&self) -> Shared<T> {
+        use crate::formula::{Formula, Symbol};
+        Shared::Formula(
+            Formula::sym(Symbol::new(
+                super::show::value_latex(self),
+                super::show::value_plain(self),
+            )),
+            self.f64_coefficients().first().copied().unwrap_or(f64::NAN),
+        )
     }
 
     /// A record as a derivation holds it (so that its value line and its step print alike);
     /// a field with no derivation value of its own (a wide angle) is its closed form.
     pub(crate) fn trace_record(fields: &[(String, Value<T>)]) -> Shared<T> {
-        use crate::formula::{Formula, Symbol};
         Shared::Record(
             fields
                 .iter()
                 .map(|(name, v)| {
-                    let field = v.to_trace().unwrap_or_else(|| {
-                        Shared::Formula(
-                            Formula::sym(Symbol::new(
-                                super::show::value_latex(v),
-                                super::show::value_plain(v),
-                            )),
-                            v.f64_coefficients().first().copied().unwrap_or(f64::NAN),
-                        )
-                    });
-                    (name.clone(), field)
+                    (
+                        name.clone(),
+                        v.to_trace().unwrap_or_else(|| v.closed_symbol()),
+                    )
                 })
                 .collect(),
         )

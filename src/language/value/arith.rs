@@ -15,28 +15,25 @@ use crate::scalar::Rational;
 
 /// The angle `a` over the non-zero rational `r`, in machine words, when both fit in them.
 fn angle_over_small(a: Angle, r: &Rational) -> Option<Angle> {
-    use num_integer::Integer;
-    let n = i128::from(r.numer().to_i64()?);
-    if n == 0 {
-        return None;
-    }
-    let p = i128::from(a.numer()) * i128::from(r.denom().to_i64()?);
-    let q = i128::from(a.denom()) * n;
-    let g = p.gcd(&q);
-    Angle::pi_fraction(i64::try_from(p / g).ok()?, i64::try_from(q / g).ok()?).ok()
+    angle_scaled(a, r.denom().to_i64()?, r.numer().to_i64()?)
 }
 
 /// The angle `a` times the rational `r`, in machine words, when both fit in them (`1*pi/3`,
 /// `23*pi/180`: the common case): the value `angle(shadow_mul(…))` makes, without big rationals.
 fn angle_times_small(a: Option<Angle>, r: &Rational) -> Option<Angle> {
+    angle_scaled(a?, r.numer().to_i64()?, r.denom().to_i64()?)
+}
+
+/// The angle `a·n/d` (`d ≠ 0`), reduced in `i128`, when it fits in an [`Angle`].
+fn angle_scaled(a: Angle, n: i64, d: i64) -> Option<Angle> {
     use num_integer::Integer;
-    let a = a?;
-    let p = i128::from(a.numer()) * i128::from(r.numer().to_i64()?);
-    let q = i128::from(a.denom()) * i128::from(r.denom().to_i64()?);
-    let g = p.gcd(&q);
-    if g == 0 {
+    if d == 0 {
         return None;
     }
+    let p = i128::from(a.numer()) * i128::from(n);
+    let q = i128::from(a.denom()) * i128::from(d);
+    // q ≠ 0, so the gcd is not 0
+    let g = p.gcd(&q);
     Angle::pi_fraction(i64::try_from(p / g).ok()?, i64::try_from(q / g).ok()?).ok()
 }
 

@@ -15,14 +15,7 @@ pub(in crate::scalar::real) fn sum_of_products_quadratic(
     else {
         return None;
     };
-    let d = match (tower.bottom(), tower.generators()) {
-        (None, []) => 0,
-        (None, [g]) => match g.kind {
-            QuadKind::Prime(p) => p,
-            QuadKind::Nested => return None,
-        },
-        _ => return None,
-    };
+    let d = quadratic_radicand(tower)?;
     let (mut bx, mut by) = (0, 0);
     for (x, y, _) in terms {
         match (&x.repr, &y.repr) {
@@ -73,14 +66,7 @@ fn shared_quadratic<'a>(values: &[&'a Real]) -> Option<(&'a Arc<Tower>, u64, &'a
     let Repr::Value { tower, den, .. } = &values.first()?.repr else {
         return None;
     };
-    let d = match (tower.bottom(), tower.generators()) {
-        (None, []) => 0,
-        (None, [g]) => match g.kind {
-            QuadKind::Prime(p) => p,
-            QuadKind::Nested => return None,
-        },
-        _ => return None,
-    };
+    let d = quadratic_radicand(tower)?;
     let mut bits = 0;
     for v in values {
         match &v.repr {
@@ -149,5 +135,17 @@ fn numerator_pair<'a>(v: &'a Real, zero: &'a BigInt) -> [&'a BigInt; 2] {
             _ => [zero, zero],
         },
         Repr::Invalid(_) => [zero, zero],
+    }
+}
+
+/// The `d` of a field of degree ≤ 2: `0` for ℚ, `p` for ℚ(√p); `None` for any other field.
+fn quadratic_radicand(tower: &Tower) -> Option<u64> {
+    match (tower.bottom(), tower.generators()) {
+        (None, []) => Some(0),
+        (None, [g]) => match g.kind {
+            QuadKind::Prime(p) => Some(p),
+            QuadKind::Nested => None,
+        },
+        _ => None,
     }
 }

@@ -190,16 +190,45 @@ fn limit_error(value: String, n: u128, degree: Option<u128>) -> Error {
 fn cyclotomic_field(n: u64) -> Result<(Arc<Tower>, Arc<RealCyclotomic>)> {
     let field = RealCyclotomic::shared(n);
     let psi = field.psi().clone();
-    let roots = real_root_intervals(&Poly::from_bigints(&psi));
+    let interval = theta_interval_of(n, &psi)?;
+    let tower = Tower::with_bottom(BottomKind::Cyclotomic(n), psi, interval)?;
+    Ok((tower, field))
+}
+
+/// An isolating interval of θ = 2cos(2π/n), the largest real root of `psi` = Ψ_n: from
+/// [`theta_interval`], or by isolating Ψ_n's roots when that declines.
+pub(super) fn theta_interval_of(n: u64, psi: &[BigInt]) -> Result<(Rational, Rational)> {
+    if let Some(interval) = theta_interval(n) {
+        return Ok(interval);
+    }
+    let roots = real_root_intervals(&Poly::from_bigints(psi));
     let top = roots.last().ok_or_else(|| Error::Internal {
         what: format!("Ψ_{n} has no real root"),
     })?;
-    let tower = Tower::with_bottom(
-        BottomKind::Cyclotomic(n),
-        psi,
-        (top.lo.clone(), top.hi.clone()),
-    )?;
-    Ok((tower, field))
+    Ok((top.lo.clone(), top.hi.clone()))
+}
+
+/// An interval that isolates θ = 2cos(2π/n) among the real roots of Ψ_n, without isolating
+/// the roots: they are 2cos(2πk/n) for k coprime to n, so θ is the largest and the next one is
+/// 2cos(2πk₂/n) for the smallest k₂ > 1 coprime to n. The interval is `f64`'s θ ± r with r
+/// at most 2⁻⁴⁰ and a quarter of the gap (about 4π²(k₂² − 1)/n²), which is checked to be far
+/// above the error of `f64`'s cosine (a few 10⁻¹⁶); otherwise `None` (the caller isolates the
+/// roots of Ψ_n instead).
+fn theta_interval(n: u64) -> Option<(Rational, Rational)> {
+    if n < 5 {
+        return None;
+    }
+    let k2 = (2..n).find(|k| k.gcd(&n) == 1)?;
+    let turn = std::f64::consts::TAU / n as f64;
+    let (top, next) = (2.0 * turn.cos(), 2.0 * (turn * k2 as f64).cos());
+    if !(top - next > 1e-9) {
+        return None;
+    }
+    let radius = ((top - next) / 4.0).min(1.0 / (1u64 << 40) as f64);
+    Some((
+        Rational::from_float(top - radius)?,
+        Rational::from_float(top + radius)?,
+    ))
 }
 
 /// cos(2πk/N) = D_k(θ_N)/2 in the tower ℚ(θ_N).

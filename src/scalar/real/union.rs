@@ -319,14 +319,11 @@ fn cyclotomic_bottom(field: &RealCyclotomic, a: &Tower, b: &Tower) -> Result<Bot
             needed: format!("degree {}", psi.len() - 1),
         });
     }
-    let roots = real_root_intervals(&Poly::from_bigints(&psi));
-    let top = roots.last().ok_or_else(|| Error::Internal {
-        what: format!("Ψ_{l} has no real root"),
-    })?;
+    let interval = super::trig::theta_interval_of(l, &psi)?;
     Ok(Bottom {
         kind: BottomKind::Cyclotomic(l),
         minpoly: psi,
-        interval: (top.lo.clone(), top.hi.clone()),
+        interval,
     })
 }
 

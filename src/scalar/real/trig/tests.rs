@@ -253,3 +253,22 @@ fn the_memo_is_bounded() {
     );
     assert_eq!(memoized(&MEMO, 10_000, || Ok(1)).unwrap(), 1);
 }
+
+#[test]
+fn theta_interval_isolates_the_largest_root_of_psi() {
+    use crate::scalar::poly::{Poly, real_root_intervals};
+    // Ψ_n has degree 1 for n ≤ 4 and n = 6 (then θ is rational and needs no interval)
+    for n in (5..=90u64).filter(|&n| n != 6) {
+        let Some((lo, hi)) = super::theta_interval(n) else {
+            panic!("no interval for n = {n}");
+        };
+        let psi = crate::scalar::cyclotomic::RealCyclotomic::shared(n)
+            .psi()
+            .clone();
+        let roots = real_root_intervals(&Poly::from_bigints(&psi));
+        let inside = roots.iter().filter(|r| r.hi > lo && r.lo < hi).count();
+        let top = roots.last().unwrap();
+        assert_eq!(inside, 1, "n = {n}");
+        assert!(top.hi > lo && top.lo < hi, "n = {n}");
+    }
+}

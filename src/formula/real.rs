@@ -494,13 +494,22 @@ fn bottom_definition(field: FieldView<'_>, g: Generator<'_>) -> GeneratorDefinit
         }
         Generator::Root(root_of) => {
             let ints = root_of.polynomial();
-            // a compositum's primitive element γ = θ_a + k·θ_b, when it is one
-            let value = root_of.parts().map(|(a, b, k)| {
-                let kb = Formula::product([Formula::int(k), generator_value(b)]);
-                Formula::equals([
-                    Formula::sym(symbol.clone()),
-                    Formula::sum([generator_value(a), kb]),
-                ])
+            // a compositum's primitive element: γ = Σ c·2cos(2π/m) for real cyclotomic fields,
+            // otherwise γ = θ_a + k·θ_b
+            let cyclotomic = root_of.cyclotomic_form().map(|form| {
+                let terms = form.into_iter().map(|(m, c)| {
+                    Formula::product([Formula::int(c), generator_value(Generator::Cyclotomic(m))])
+                });
+                Formula::equals([Formula::sym(symbol.clone()), Formula::sum(terms)])
+            });
+            let value = cyclotomic.or_else(|| {
+                root_of.parts().map(|(a, b, k)| {
+                    let kb = Formula::product([Formula::int(k), generator_value(b)]);
+                    Formula::equals([
+                        Formula::sym(symbol.clone()),
+                        Formula::sum([generator_value(a), kb]),
+                    ])
+                })
             });
             GeneratorDefinition {
                 value,

@@ -126,7 +126,13 @@ fn closed_symbol(rhs: &Formula) -> Symbol {
         }
         other => format!(r"\left({}\right)", latex(other)),
     };
-    Symbol::new(tex, plain(rhs))
+    let text = match rhs {
+        Formula::Call { .. } | Formula::Sym(_) | Formula::Int(_) => plain(rhs),
+        // a sum (the primitive element of a compositum, θ_a + k·θ_b) in brackets, so that
+        // `c*θ^2` reads back as the power of the whole
+        other => format!("({})", plain(other)),
+    };
+    Symbol::new(tex, text)
 }
 
 /// A scalar shown with its generators in closed form (so an algebra value built of these is

@@ -60,6 +60,15 @@ pub(crate) fn bottom_name(b: &Bottom) -> String {
     }
 }
 
+/// The bottom as the generators of a field's name: `2cos(2π/7)`, the components of a
+/// compositum of real cyclotomic fields (`2cos(2π/7), 2cos(2π/9)`), or `θ`.
+fn bottom_generators(b: &Bottom) -> String {
+    match super::abelian::signature(&b.kind) {
+        Some(sig) if sig.len() > 1 => super::abelian::components_text(&sig),
+        _ => bottom_name(b),
+    }
+}
+
 /// `x^3 - 2x + 1` from integer coefficients, lowest degree first.
 pub(crate) fn poly_text(coeffs: &[BigInt], var: &str) -> String {
     let terms: Vec<(BigRational, String)> = coeffs
@@ -183,7 +192,7 @@ pub(crate) fn field_text(bottom: Option<&Bottom>, gens: &[QuadGen]) -> String {
     let mut parts: Vec<String> = Vec::new();
     let mut group: Vec<String> = Vec::new();
     if let Some(b) = bottom {
-        group.push(bottom_name(b));
+        group.push(bottom_generators(b));
     }
     for (i, g) in gens.iter().enumerate() {
         match g.kind {
@@ -218,7 +227,10 @@ pub(crate) fn field_text(bottom: Option<&Bottom>, gens: &[QuadGen]) -> String {
         .and_then(|k| 1usize.checked_shl(k))
         .and_then(|p| p.checked_mul(d))
         .map_or_else(|| format!("{d}·2^{}", gens.len()), |n| n.to_string());
-    let count = gens.len() + usize::from(bottom.is_some());
+    let bottom_count = bottom.map_or(0, |b| {
+        super::abelian::signature(&b.kind).map_or(1, |sig| sig.len().max(1))
+    });
+    let count = gens.len() + bottom_count;
     out.push_str(&format!("… ({count} generators, degree {degree})"));
     out
 }

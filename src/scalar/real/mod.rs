@@ -75,6 +75,7 @@
 //! `Tower::generators`, `Tower::bottom_degree`, `Tower::degree`, `Tower::id`,
 //! `Tower::with_bottom`, `Tower::truncated`, `Tower::rationals`.
 
+mod abelian;
 mod api;
 mod approx;
 mod arith;

@@ -70,15 +70,22 @@ fn direct_image(x: &Bottom, y: &Bottom) -> Option<Poly> {
 }
 
 /// `θ_y` as a polynomial in `θ_x` (degree below `deg θ_x`) when `x` is known to contain `y`:
-/// directly, or through one of the bottoms recorded in `x`.
+/// directly, by their signatures (composita of real cyclotomic fields, the `abelian` module), or
+/// through one of the bottoms recorded in `x`.
 pub(crate) fn known_image(x: &Bottom, y: &Bottom) -> Option<Poly> {
     if let Some(p) = direct_image(x, y) {
         return Some(p);
     }
+    // composita of real cyclotomic fields: by their signatures, the image from the parts
+    if let Some(p) = super::abelian::known_image(x, y) {
+        return Some(p);
+    }
     let h = Poly::from_bigints(&x.minpoly);
-    recorded(x)
-        .iter()
-        .find_map(|part| direct_image(&part.bottom, y).map(|p| compose_mod(&p, &part.image, &h)))
+    recorded(x).iter().find_map(|part| {
+        direct_image(&part.bottom, y)
+            .or_else(|| super::abelian::known_image(&part.bottom, y))
+            .map(|p| compose_mod(&p, &part.image, &h))
+    })
 }
 
 /// `p(q) mod h`, by Horner's rule reduced at every step.

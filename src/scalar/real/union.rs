@@ -10,7 +10,7 @@
 //! field built so far is not adjoined but expressed.
 
 use super::elem::El;
-use super::{Bottom, BottomKind, QuadGen, QuadKind, Tower, subfield};
+use super::{Bottom, BottomKind, QuadGen, QuadKind, Tower, abelian, subfield};
 use crate::error::{Error, Result};
 use crate::scalar::cyclotomic::{RealCyclotomic, embed_theta};
 use crate::scalar::poly::{Poly, RootInterval, compositum, real_root_intervals};
@@ -167,10 +167,43 @@ impl Embedding {
     }
 }
 
-/// The merged bottom and the image of each source bottom generator in it (`None`: no bottom).
-type BottomImage = Option<El>;
+/// The image of a source's bottom generator θ in the merged bottom.
+enum BottomImage {
+    /// The source has no bottom.
+    None,
+    /// The image of θ.
+    Theta(El),
+    /// The images of θ^0 … θ^{d−1}.
+    Powers(Vec<El>),
+}
+
+impl From<Option<El>> for BottomImage {
+    fn from(e: Option<El>) -> BottomImage {
+        e.map_or(BottomImage::None, BottomImage::Theta)
+    }
+}
+
+/// The image of a source's bottom generator, `None` without a bottom.
+type ThetaImage = Option<El>;
 
 fn merge_bottoms(a: &Tower, b: &Tower) -> Result<(Option<Bottom>, BottomImage, BottomImage)> {
+    // composita of real cyclotomic fields, from their signatures: the degree is known (and
+    // checked) first, and the images are read from the parts
+    if let (Some(x), Some(y)) = (a.bottom(), b.bottom()) {
+        if let (Some(sx), Some(sy)) = (abelian::signature(&x.kind), abelian::signature(&y.kind)) {
+            let (bottom, px, py) = abelian::merge_bottoms(a, b, x, y, &sx, &sy)?;
+            return Ok((
+                Some(bottom),
+                BottomImage::Powers(px),
+                BottomImage::Powers(py),
+            ));
+        }
+    }
+    let (bottom, ia, ib) = merge_theta(a, b)?;
+    Ok((bottom, ia.into(), ib.into()))
+}
+
+fn merge_theta(a: &Tower, b: &Tower) -> Result<(Option<Bottom>, ThetaImage, ThetaImage)> {
     let ident = |bt: &Bottom| Some(El::unit(1, bt.minpoly.len() - 1));
     match (a.bottom(), b.bottom()) {
         (None, None) => Ok((None, None, None)),
@@ -179,45 +212,56 @@ fn merge_bottoms(a: &Tower, b: &Tower) -> Result<(Option<Bottom>, BottomImage, B
         (Some(x), Some(y)) if x.kind == y.kind && x.minpoly == y.minpoly => {
             Ok((Some(x.clone()), ident(x), ident(y)))
         }
-        (Some(x), Some(y)) => match (&x.kind, &y.kind) {
-            (BottomKind::Cyclotomic(m), BottomKind::Cyclotomic(n)) => {
-                let l = m.lcm(n);
-                let field = RealCyclotomic::new(l);
-                let d = field.degree();
-                let bottom = cyclotomic_bottom(&field, a, b)?;
-                let img = |k: u64| {
-                    embed_theta(k, &field).map(|p| {
-                        let mut num = p;
-                        num.resize(d, BigInt::zero());
-                        El {
-                            num,
-                            den: BigInt::one(),
-                        }
-                    })
-                };
-                match (img(*m), img(*n)) {
-                    (Some(ia), Some(ib)) => Ok((Some(bottom), Some(ia), Some(ib))),
-                    _ => Err(Error::Internal {
-                        what: format!("θ_{m} or θ_{n} not expressible in ℚ(θ_{l})"),
-                    }),
-                }
+        (Some(x), Some(y)) => merge_other(a, b, x, y),
+    }
+}
+
+/// Two different bottoms that are not both composita of real cyclotomic fields.
+fn merge_other(
+    a: &Tower,
+    b: &Tower,
+    x: &Bottom,
+    y: &Bottom,
+) -> Result<(Option<Bottom>, ThetaImage, ThetaImage)> {
+    let ident = |bt: &Bottom| Some(El::unit(1, bt.minpoly.len() - 1));
+    match (&x.kind, &y.kind) {
+        (BottomKind::Cyclotomic(m), BottomKind::Cyclotomic(n)) => {
+            let l = m.lcm(n);
+            let field = RealCyclotomic::new(l);
+            let d = field.degree();
+            let bottom = cyclotomic_bottom(&field, a, b)?;
+            let img = |k: u64| {
+                embed_theta(k, &field).map(|p| {
+                    let mut num = p;
+                    num.resize(d, BigInt::zero());
+                    El {
+                        num,
+                        den: BigInt::one(),
+                    }
+                })
+            };
+            match (img(*m), img(*n)) {
+                (Some(ia), Some(ib)) => Ok((Some(bottom), Some(ia), Some(ib))),
+                _ => Err(Error::Internal {
+                    what: format!("θ_{m} or θ_{n} not expressible in ℚ(θ_{l})"),
+                }),
             }
-            // a field and one of its known subfields meet in the field itself
-            _ => {
-                if let Some(p) = subfield::known_image(x, y) {
-                    return Ok((Some(x.clone()), ident(x), Some(poly_el(&p, degree(x)))));
-                }
-                if let Some(p) = subfield::known_image(y, x) {
-                    return Ok((Some(y.clone()), Some(poly_el(&p, degree(y))), ident(y)));
-                }
-                // γ = θ_x + k·θ_y does not depend on which operand came first
-                if subfield::order_key(y) < subfield::order_key(x) {
-                    let (bottom, ib, ia) = primitive_element(b, a, y, x)?;
-                    return Ok((bottom, ia, ib));
-                }
-                primitive_element(a, b, x, y)
+        }
+        // a field and one of its known subfields meet in the field itself
+        _ => {
+            if let Some(p) = subfield::known_image(x, y) {
+                return Ok((Some(x.clone()), ident(x), Some(poly_el(&p, degree(x)))));
             }
-        },
+            if let Some(p) = subfield::known_image(y, x) {
+                return Ok((Some(y.clone()), Some(poly_el(&p, degree(y))), ident(y)));
+            }
+            // γ = θ_x + k·θ_y does not depend on which operand came first
+            if subfield::order_key(y) < subfield::order_key(x) {
+                let (bottom, ib, ia) = primitive_element(b, a, y, x)?;
+                return Ok((bottom, ia, ib));
+            }
+            primitive_element(a, b, x, y)
+        }
     }
 }
 
@@ -237,7 +281,7 @@ fn primitive_element(
     b: &Tower,
     x: &Bottom,
     y: &Bottom,
-) -> Result<(Option<Bottom>, BottomImage, BottomImage)> {
+) -> Result<(Option<Bottom>, ThetaImage, ThetaImage)> {
     let f = Poly::from_bigints(&x.minpoly);
     let g = Poly::from_bigints(&y.minpoly);
     let rf = RootInterval::new(x.interval.0.clone(), x.interval.1.clone());
@@ -330,10 +374,25 @@ fn cyclotomic_bottom(field: &RealCyclotomic, a: &Tower, b: &Tower) -> Result<Bot
 /// Images of a source tower's generators in the target built so far.
 struct Source<'a> {
     tower: &'a Tower,
-    /// Image of θ (over the current target basis), if the source has a bottom.
-    theta: Option<El>,
+    /// Images of the powers θ^0 … θ^{d−1} of the source's bottom generator (over the current
+    /// target basis; only `[1]` without a bottom), computed once.
+    theta_pows: Vec<El>,
     /// Images of the generators found so far.
     gens: Vec<El>,
+}
+
+/// The powers θ^0 … θ^{d−1} of the image `theta` of a source's bottom generator (of degree
+/// `d`), in the bottom of `target`.
+fn theta_powers(target: &Tower, theta: Option<El>, d: usize) -> Vec<El> {
+    let n = target.bottom_degree();
+    let mut out = vec![El::unit(0, n)];
+    if let Some(t) = theta {
+        for e in 1..d {
+            let next = target.el_mul(0, &out[e - 1], &t);
+            out.push(next);
+        }
+    }
+    out
 }
 
 fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embedding)> {
@@ -349,15 +408,20 @@ fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embed
     };
     let (bottom, ta, tb) = merge_bottoms(a, b)?;
     let mut target = Tower::intern(bottom, Vec::new(), &what())?;
+    let pows = |t: &Tower, image: BottomImage| match image {
+        BottomImage::Powers(p) => p,
+        BottomImage::Theta(theta) => theta_powers(&target, Some(theta), t.bottom_degree()),
+        BottomImage::None => theta_powers(&target, None, 1),
+    };
     let mut src = [
         Source {
             tower: a,
-            theta: ta,
+            theta_pows: pows(a, ta),
             gens: Vec::new(),
         },
         Source {
             tower: b,
-            theta: tb,
+            theta_pows: pows(b, tb),
             gens: Vec::new(),
         },
     ];
@@ -442,8 +506,8 @@ fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embed
 /// Widens every image to the new target degree (the old basis is a prefix of the new one).
 fn relift(src: &mut [Source<'_>; 2], primes: &mut [(u64, El)], n: usize) {
     for s in src.iter_mut() {
-        if let Some(t) = s.theta.take() {
-            s.theta = Some(t.widened(n));
+        for t in &mut s.theta_pows {
+            *t = std::mem::replace(t, El::zero(0)).widened(n);
         }
         for g in &mut s.gens {
             *g = std::mem::replace(g, El::zero(0)).widened(n);
@@ -462,13 +526,12 @@ fn map_element(target: &Tower, s: &Source<'_>, num: &[BigInt], den: &BigInt, lev
     let d = s.tower.bottom_degree();
     let mut acc = El::zero(n);
     // basis images built on the fly: θ^e · ∏ g_i^{b_i}
-    let theta_pows = theta_powers(target, s, d);
     for (j, c) in num.iter().enumerate() {
         if c.is_zero() {
             continue;
         }
         let (e, mask) = (j % d, j / d);
-        let mut m = theta_pows[e].clone();
+        let mut m = s.theta_pows[e].clone();
         for i in 0..level {
             if mask >> i & 1 == 1 {
                 m = target.el_mul(k, &m, &s.gens[i]);
@@ -479,28 +542,23 @@ fn map_element(target: &Tower, s: &Source<'_>, num: &[BigInt], den: &BigInt, lev
     acc.scale(&BigInt::one(), den)
 }
 
-fn theta_powers(target: &Tower, s: &Source<'_>, d: usize) -> Vec<El> {
-    let n = target.degree();
-    let k = target.generators().len();
-    let mut out = vec![El::unit(0, n)];
-    if let Some(t) = &s.theta {
-        for e in 1..d {
-            let next = target.el_mul(k, &out[e - 1], t);
-            out.push(next);
-        }
-    }
-    out
-}
-
 /// The embedding of a whole source tower into the target.
 fn embedding(target: &Tower, s: &Source<'_>, n: usize) -> Embedding {
     let m = s.tower.degree();
     let level = s.tower.generators().len();
+    let k = target.generators().len();
+    let d = s.tower.bottom_degree();
+    // θ^e · ∏ g_i^{b_i} for the basis element e + d·mask
     let images: Vec<El> = (0..m)
         .map(|j| {
-            let mut unit = vec![BigInt::zero(); m];
-            unit[j] = BigInt::one();
-            map_element(target, s, &unit, &BigInt::one(), level)
+            let (e, mask) = (j % d, j / d);
+            let mut image = s.theta_pows[e].clone();
+            for i in 0..level {
+                if mask >> i & 1 == 1 {
+                    image = target.el_mul(k, &image, &s.gens[i]);
+                }
+            }
+            image
         })
         .collect();
     // a monomial map when every image is ± one basis element

@@ -218,11 +218,37 @@ impl<'a> RootOf<'a> {
         self.parts_of().map_or(0, |(_, i, _)| i)
     }
 
-    /// How many real roots the polynomial has.
+    /// How many real roots the polynomial has (all of them for the generator of a compositum
+    /// of real cyclotomic fields, which is totally real).
     #[must_use]
     pub fn real_roots(&self) -> usize {
-        self.parts_of()
-            .map_or(0, |(p, _, _)| real_root_intervals(p).len())
+        self.parts_of().map_or(0, |(p, _, _)| {
+            if super::abelian::signature(self.kind).is_some() {
+                p.degree().unwrap_or(0)
+            } else {
+                real_root_intervals(p).len()
+            }
+        })
+    }
+
+    /// For the generator of a compositum of real cyclotomic fields, the conductors of its
+    /// components, pairwise coprime and ascending (`[7, 9]` for ℚ(2cos(2π/7), 2cos(2π/9)));
+    /// `None` for a user's own root or a compositum with one.
+    #[must_use]
+    pub fn conductors(&self) -> Option<Vec<u64>> {
+        super::abelian::signature(self.kind)
+    }
+
+    /// For the generator γ of a compositum of real cyclotomic fields, γ = Σ c·2cos(2π/m) as the
+    /// pairs `(m, c)` (the cosines of its components, or of divisors of them); `None` for a
+    /// user's own root or a compositum with one.
+    #[must_use]
+    pub fn cyclotomic_form(&self) -> Option<Vec<(u64, i64)>> {
+        super::abelian::signature(self.kind)?;
+        super::abelian::linear_form(self.kind)?
+            .into_iter()
+            .map(|(m, c)| i64::try_from(c).ok().map(|c| (m, c)))
+            .collect()
     }
 
     /// For the primitive element γ = θ_a + k·θ_b of a compositum, `(θ_a, θ_b, k)`; `None` for

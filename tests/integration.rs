@@ -3,6 +3,7 @@ mod cli_help;
 mod cli_input;
 mod cli_language;
 mod cli_statements;
+mod composita;
 mod corpus;
 mod derivation;
 mod errors;

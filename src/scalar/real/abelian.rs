@@ -331,7 +331,10 @@ const SHIFTS: [i64; 6] = [1, -1, 2, -2, 3, -3];
 /// Σ log|x_a − x_b| over the pairs of the values (sorted ascending), or `None` when two are
 /// closer than [`MIN_GAP`].
 fn separation(sorted: &[f64]) -> Option<f64> {
-    if sorted.windows(2).any(|w| !(w[1] - w[0] >= MIN_GAP)) {
+    if sorted
+        .windows(2)
+        .any(|w| (w[1] - w[0]).is_nan() || w[1] - w[0] < MIN_GAP)
+    {
         return None;
     }
     let mut log_disc = 0.0;
@@ -568,6 +571,92 @@ impl Field {
             ),
         }
     }
+}
+
+/// √q for a rational q = `num/den` > 0 in the bottom ℚ(γ) of a compositum of real cyclotomic
+/// fields (a signature of two or more components), by the conductor rule: ℚ(√f) (f the
+/// square-free part) lies in the compositum exactly when its character splits into even
+/// characters of the components. Its discriminant is a product of prime discriminants p* (±p
+/// ≡ 1 mod 4 for odd p, −4 or ±8 for 2); each must have its conductor (p, 4 or 8) dividing a
+/// component L_j, and the product d_j of those of each component must be positive (an even
+/// character); then √f = ∏_j √f_j with √f_j ∈ ℤ\[θ_{L_j}\] from Gauss sums
+/// ([`RealCyclotomic::sqrt_int`]), mapped into ℚ(γ) and multiplied there.
+///
+/// `Some(Some(root))` (the root up to sign) or `Some(None)` (not in the field) when the rule
+/// decides; `None` when it does not apply (no such signature, or a radicand beyond what
+/// `split_square` factors and not excluded by its size).
+pub(crate) fn sqrt_rational(bottom: &Bottom, num: &BigInt, den: &BigInt) -> Option<Option<El>> {
+    use crate::scalar::square_free::{TRIAL_BOUND, split_square};
+    let sig = signature(&bottom.kind)?;
+    if sig.len() < 2 || !num.is_positive() || !den.is_positive() {
+        return None;
+    }
+    let split = split_square(&(num * den));
+    if !split.is_complete() {
+        // the unfactored part has a prime factor ≥ TRIAL_BOUND, which no conductor has
+        return sig
+            .iter()
+            .all(|&l| l < u64::from(TRIAL_BOUND))
+            .then_some(None);
+    }
+    // the prime discriminants, each with its conductor
+    let odd: Vec<u64> = split.primes.iter().copied().filter(|&p| p != 2).collect();
+    let negatives = odd.iter().filter(|&&p| p % 4 == 3).count();
+    let mut parts: Vec<(u64, bool)> = odd.iter().map(|&p| (p, p % 4 == 3)).collect();
+    if split.primes.first() == Some(&2) {
+        // ±8: the sign that makes the product positive
+        parts.push((8, negatives % 2 == 1));
+    } else if negatives % 2 == 1 {
+        parts.push((4, true));
+    }
+    // per component: the sign of d_j and the square-free f_j
+    let mut negative = vec![false; sig.len()];
+    let mut free = vec![1u64; sig.len()];
+    for (conductor, neg) in parts {
+        let Some(j) = sig.iter().position(|l| l % conductor == 0) else {
+            return Some(None);
+        };
+        negative[j] ^= neg;
+        if conductor != 4 {
+            free[j] *= if conductor == 8 { 2 } else { conductor };
+        }
+    }
+    if negative.iter().any(|&n| n) {
+        return Some(None);
+    }
+    let n = bottom.minpoly.len() - 1;
+    let field = field_of(&sig).ok()?;
+    let chain = field.chain.as_ref()?;
+    let mut root: Option<El> = None;
+    for (j, &f) in free.iter().enumerate() {
+        if f == 1 {
+            continue;
+        }
+        let w = RealCyclotomic::shared(sig[j]).sqrt_int(f)?;
+        let mut parts = vec![Vec::new(); sig.len()];
+        parts[j] = w;
+        let e = chain.image(&parts).ok()?;
+        root = Some(match root {
+            None => e,
+            // (I·a)(I·b)/I = I·ab
+            Some(acc) => {
+                let mut t = kronecker::mul(&acc.num, &e.num);
+                super::arith::reduce_mod_monic(&mut t, &chain.r);
+                t.truncate(n);
+                t.resize(n, BigInt::zero());
+                El {
+                    num: exact_quotients(t, &acc.den).ok()?,
+                    den: acc.den,
+                }
+            }
+        });
+    }
+    let root = root.unwrap_or_else(|| El::unit(0, n));
+    // √q = k·√f/den
+    Some(Some(El {
+        num: root.num.into_iter().map(|c| c * &split.root).collect(),
+        den: root.den * den,
+    }))
 }
 
 /// Each entry divided by `d`, which must divide it.

@@ -165,11 +165,16 @@ fn root_in_bottom(tower: &Arc<Tower>, r: &El) -> Result<Option<El>> {
                     ));
                 }
             }
-            BottomKind::Root { .. } if d % 2 == 1 => {
+            BottomKind::Root { .. } => {
+                // a compositum of real cyclotomic fields: the conductor rule of its components
+                if let Some(found) = super::abelian::sqrt_rational(bottom, &r.num[0], &r.den) {
+                    return Ok(found);
+                }
                 // a rational that is a square in a field of odd degree is a square in ℚ
-                return Ok(None);
+                if d % 2 == 1 {
+                    return Ok(None);
+                }
             }
-            BottomKind::Root { .. } => {}
         }
     }
     // Trager's norm method decides every other case exactly

@@ -186,8 +186,10 @@ fn cyclotomic_bottoms_combine_by_lcm() {
     let (c7, s7) = Real::try_cos_sin_pi(2, 7).unwrap();
     let (c9, s9) = Real::try_cos_sin_pi(2, 9).unwrap();
     let x = &c7 + &c9;
-    // TRIG puts cos(2π/7) in ℚ(2cos(2π/7)) and cos(2π/9) in ℚ(2cos(2π/9)): lcm 63
-    assert_eq!(x.field_description(), "ℚ(2cos(2π/63))");
+    // TRIG puts cos(2π/7) in ℚ(2cos(2π/7)) and cos(2π/9) in ℚ(2cos(2π/9)): coprime
+    // conductors, so their compositum has degree 3·3 (not ℚ(2cos(2π/63)), of degree 18)
+    assert_eq!(x.field_description(), "ℚ(2cos(2π/7), 2cos(2π/9))");
+    assert_eq!(x.degree(), 9);
     assert_eq!(&x - &c9, c7);
     // and the sines in ℚ(2cos(2π/28)) and ℚ(2cos(2π/36)): lcm 252
     let y = &s7 + &s9;

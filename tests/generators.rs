@@ -365,7 +365,13 @@ fn separate_scalars_of_two_fields_are_told_apart_and_one_field_keeps_plain_c() {
     mixed.push(Step::new(
         Label::user("v"),
         Operation::Given,
-        Value::Vector([a.clone(), b.clone(), &a * &b]),
+        // (a·b would lie in ℚ(cos 2π/7, cos 2π/9), whose generator is θ: a third cyclotomic
+        // field instead)
+        Value::Vector([
+            a.clone(),
+            b.clone(),
+            &a * &Real::cos_pi(2, 21).expect("cos"),
+        ]),
     ));
     let text = mixed.to_text(&RenderOptions::default());
     assert!(text.starts_with("v = (c₁, c₂, "), "{text}");

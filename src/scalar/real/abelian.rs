@@ -54,7 +54,10 @@ use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
 mod kronecker;
+mod map;
 mod modular;
+
+pub(crate) use map::BottomMap;
 #[cfg(test)]
 mod tests;
 
@@ -154,9 +157,19 @@ pub(crate) fn linear_form(kind: &BottomKind) -> Option<Vec<(u64, BigInt)>> {
     }
 }
 
-/// The outcome of merging two bottoms with signatures: the compositum's bottom and, for each
-/// operand, the images of the powers θ^0 … θ^{d−1} of its generator in it.
-pub(crate) type Merged = (Bottom, Vec<El>, Vec<El>);
+/// How a source bottom goes into the compositum: the images of the powers θ^0 … θ^{d−1} of
+/// its generator (into a cyclotomic bottom, where they are small integers, or the same
+/// generator), or value by value ([`BottomMap`], into ℚ(γ)).
+pub(crate) enum Mapping {
+    /// The images of θ^0 … θ^{d−1}.
+    Powers(Vec<El>),
+    /// Each value mapped on its own.
+    Map(Arc<BottomMap>),
+}
+
+/// The outcome of merging two bottoms with signatures: the compositum's bottom and how each
+/// operand's bottom goes into it.
+pub(crate) type Merged = (Bottom, Mapping, Mapping);
 
 /// The compositum of two bottoms with signatures `sx`, `sy` and the images of the powers of
 /// their generators, checking the degree against the limits first.
@@ -181,9 +194,15 @@ pub(crate) fn merge_bottoms(
         )
     })?;
     let field = field_of(&sig)?;
-    let px = field.powers(x)?;
-    let py = field.powers(y)?;
-    Ok((field.bottom.clone(), px, py))
+    let mapping = |src: &Bottom| -> Result<Mapping> {
+        if field.chain.is_none() || super::subfield::same_generator(&field.bottom, src) {
+            Ok(Mapping::Powers(field.powers(src)?))
+        } else {
+            Ok(Mapping::Map(Arc::new(BottomMap::new(field.clone(), src)?)))
+        }
+    };
+    let (mx, my) = (mapping(x)?, mapping(y)?);
+    Ok((field.bottom.clone(), mx, my))
 }
 
 /// Refuses a signature whose field passes the degree limit.
@@ -253,8 +272,14 @@ struct Chain {
     conjugates: Vec<f64>,
     /// What makes the images integral, computed on first use (or why it failed).
     scale: OnceLock<std::result::Result<Scale, String>>,
-    /// The power sums of γ − c_jθ_j, per component, computed on first use.
-    others: Vec<OnceLock<Vec<BigInt>>>,
+    /// The power sums p_0 … p_{n−1} of Σ_{j∉J} c_jθ_j, by the set J of components left out
+    /// (a bit mask), computed on first use.
+    without: Mutex<HashMap<u64, Arc<Vec<BigInt>>>>,
+    /// Pascal's triangle up to row n − 1, computed on first use.
+    binomials: OnceLock<Vec<Vec<BigInt>>>,
+    /// Per component j: the rows F_j^{(e)}[t] = c_j^t·p_{e+t}(θ_j) (e < d_j, t < n), the traces
+    /// Tr_{K_j}(θ_j^e·(c_jθ_j)^t), computed on first use.
+    weighted: Vec<OnceLock<Vec<Vec<BigInt>>>>,
 }
 
 /// 1/R′ modulo R and the index of ℤ\[γ\], which turn the rational univariate representation
@@ -454,7 +479,9 @@ fn build(sig: &[u64]) -> Result<Field> {
             r,
             conjugates: sorted,
             scale: OnceLock::new(),
-            others: (0..sig.len()).map(|_| OnceLock::new()).collect(),
+            without: Mutex::new(HashMap::new()),
+            binomials: OnceLock::new(),
+            weighted: (0..sig.len()).map(|_| OnceLock::new()).collect(),
         }),
         images,
     })
@@ -512,7 +539,8 @@ impl Field {
     }
 
     /// The images of θ^0 … θ^{d−1} for the generator θ of `src` (of degree d), whose signature
-    /// refines this one's.
+    /// refines this one's: into a cyclotomic bottom, or the same generator (into ℚ(γ) values
+    /// go one by one, [`BottomMap`]).
     ///
     /// # Errors
     /// As [`Field::image`].
@@ -522,42 +550,21 @@ impl Field {
         if super::subfield::same_generator(&self.bottom, src) {
             return Ok((0..d).map(|e| El::unit(e, n)).collect());
         }
+        if self.chain.is_some() {
+            return Err(self.not_inside(src));
+        }
+        // integral: products modulo Ψ_L
         let theta = self.image(src)?;
-        let mut out = Vec::with_capacity(d);
-        out.push(El::unit(0, n));
-        match &self.chain {
-            // integral: products modulo Ψ_L
-            None => {
-                let psi = &self.bottom.minpoly;
-                for _ in 1..d {
-                    let mut num = crate::scalar::cyclotomic::mul_mod(
-                        &out[out.len() - 1].num,
-                        &theta.num,
-                        psi,
-                    );
-                    num.resize(n, BigInt::zero());
-                    out.push(El {
-                        num,
-                        den: BigInt::one(),
-                    });
-                }
-            }
-            // I·θ^{e+1} = (I·θ^e)·(I·θ)/I, exactly
-            Some(chain) => {
-                if d > 1 {
-                    out.push(theta.clone());
-                }
-                for _ in 2..d {
-                    let mut num = kronecker::mul(&out[out.len() - 1].num, &theta.num);
-                    super::arith::reduce_mod_monic(&mut num, &chain.r);
-                    num.truncate(n);
-                    num.resize(n, BigInt::zero());
-                    out.push(El {
-                        num: exact_quotients(num, &theta.den)?,
-                        den: theta.den.clone(),
-                    });
-                }
-            }
+        let psi = &self.bottom.minpoly;
+        let mut out = vec![El::unit(0, n)];
+        for _ in 1..d {
+            let mut num =
+                crate::scalar::cyclotomic::mul_mod(&out[out.len() - 1].num, &theta.num, psi);
+            num.resize(n, BigInt::zero());
+            out.push(El {
+                num,
+                den: BigInt::one(),
+            });
         }
         Ok(out)
     }
@@ -684,40 +691,37 @@ impl Chain {
     /// Σ_j w_j as an element of ℚ(γ) (coordinates over the index I), for w_j ∈ ℤ\[θ_j\]
     /// (empty: zero).
     fn image(&self, parts: &[Vec<BigInt>]) -> Result<El> {
-        let n = self.n;
-        // T_l = Tr(w·γ^l), summed over the parts
-        let mut traces = vec![BigInt::zero(); n];
+        let scale = self.scale()?;
+        let mut traces = vec![BigInt::zero(); self.n];
         for (j, w) in parts.iter().enumerate() {
             if w.iter().all(Zero::is_zero) {
                 continue;
             }
-            let sums = &self.sums[j];
-            // c_j^t·τ_t, τ_t = Tr_{K_j}(w·θ_j^t) = Σ_e w_e p_{e+t}(θ_j)
-            let cj = BigInt::from(self.c[j]);
-            let mut pow = BigInt::one();
-            let scaled: Vec<BigInt> = (0..n)
-                .map(|t| {
-                    let tau: BigInt = w
-                        .iter()
-                        .enumerate()
-                        .filter(|(_, c)| !c.is_zero())
-                        .map(|(e, c)| c * &sums[e + t])
-                        .sum();
-                    let v = tau * &pow;
-                    pow *= &cj;
-                    v
-                })
-                .collect();
-            let others = self.others[j].get_or_init(|| self.sums_without(j));
-            for (l, t) in binomial_convolution(others, &scaled, n)
-                .into_iter()
-                .enumerate()
-            {
-                traces[l] += t;
+            let mut x = w.clone();
+            x.resize(self.psis[j].len() - 1, BigInt::zero());
+            for (t, u) in traces.iter_mut().zip(self.traces(&[j], &x)) {
+                *t += u;
             }
         }
-        // Q_d = Σ_l R_{d+l+1} T_l
-        let r = &self.r;
+        Ok(self.finish(&traces, scale))
+    }
+
+    /// 1/R′ and the index (see [`Scale`]), computed once.
+    ///
+    /// # Errors
+    /// [`Error::Internal`] when they could not be found.
+    fn scale(&self) -> Result<&Scale> {
+        self.scale
+            .get_or_init(|| self.compute_scale())
+            .as_ref()
+            .map_err(|what| Error::Internal { what: what.clone() })
+    }
+
+    /// The element with traces T_l = Tr(w·γ^l) (l < n) by the rational univariate
+    /// representation: Q_d = Σ_l R_{d+l+1}·T_l, w = Q(γ)/R′(γ) = (Q·V mod R)/D, returned as
+    /// `(Q·V mod R)/(D/I)` over I (exact for an algebraic integer w; otherwise over D).
+    fn finish(&self, traces: &[BigInt], scale: &Scale) -> El {
+        let (n, r) = (self.n, &self.r);
         let q: Vec<BigInt> = (0..n)
             .map(|d| {
                 traces[..n - d]
@@ -729,41 +733,169 @@ impl Chain {
             })
             .collect();
         if q.iter().all(Zero::is_zero) {
-            return Ok(El::zero(n));
+            return El::zero(n);
         }
-        let scale = self
-            .scale
-            .get_or_init(|| self.compute_scale())
-            .as_ref()
-            .map_err(|what| Error::Internal { what: what.clone() })?;
         let mut num = kronecker::mul(&q, &scale.v);
         super::arith::reduce_mod_monic(&mut num, r);
         num.truncate(n);
         num.resize(n, BigInt::zero());
-        Ok(El {
-            num: exact_quotients(num, &scale.divisor)?,
-            den: scale.index.clone(),
+        match exact_quotients(num.clone(), &scale.divisor) {
+            Ok(num) => El {
+                num,
+                den: scale.index.clone(),
+            },
+            // not an algebraic integer: over D itself (D > 0 after the sign is moved)
+            Err(_) => {
+                let e = El {
+                    num,
+                    den: &scale.divisor * &scale.index,
+                };
+                if e.den.is_negative() {
+                    El {
+                        num: e.num.into_iter().map(|c| -c).collect(),
+                        den: -e.den,
+                    }
+                } else {
+                    e
+                }
+            }
+        }
+    }
+
+    /// The traces T_l = Tr(X·γ^l), l < n, of an element X of the tensor product of the
+    /// components `comps` (indices into the signature, ascending), X dense over the monomials
+    /// ∏ θ_j^{e_j} with the first component's exponent varying fastest.
+    ///
+    /// For a pure tensor ∏ θ_j^{e_j} the conjugates are all the products, so the trace of
+    /// ∏ θ_j^{e_j}·(Σ c_jθ_j)^l is the binomial convolution of the components' rows
+    /// F_j^{(e_j)}, and of the power sums of the components left out.
+    fn traces(&self, comps: &[usize], x: &[BigInt]) -> Vec<BigInt> {
+        let inner = self.inner_traces(comps, x);
+        let mask = comps.iter().fold(0u64, |m, &j| m | 1 << j);
+        if mask.count_ones() as usize == self.sums.len() {
+            return inner;
+        }
+        let rest = self.sums_without(mask);
+        self.convolve(&rest, &inner)
+    }
+
+    /// [`Chain::traces`] over the components `comps` alone (their own tensor product).
+    fn inner_traces(&self, comps: &[usize], x: &[BigInt]) -> Vec<BigInt> {
+        let n = self.n;
+        let (&last, rest) = comps.split_last().unwrap_or((&0, &[]));
+        let rows = self.weighted(last);
+        let d = rows.len();
+        let block = x.len() / d.max(1);
+        let mut out = vec![BigInt::zero(); n];
+        if rest.is_empty() {
+            // Σ_e x_e·F^{(e)}
+            for (e, xe) in x.iter().enumerate().take(d) {
+                if xe.is_zero() {
+                    continue;
+                }
+                for (o, f) in out.iter_mut().zip(&rows[e]) {
+                    if !f.is_zero() {
+                        *o += xe * f;
+                    }
+                }
+            }
+            return out;
+        }
+        // along the slowest axis (the last component): Σ_e F^{(e)} ⊛ traces of the slice e
+        for (e, slice) in x.chunks(block).enumerate().take(d) {
+            if slice.iter().all(Zero::is_zero) {
+                continue;
+            }
+            let below = self.inner_traces(rest, slice);
+            for (o, v) in out.iter_mut().zip(self.convolve(&rows[e], &below)) {
+                *o += v;
+            }
+        }
+        out
+    }
+
+    /// `out_s = Σ_{t ≤ s} C(s, t)·a_{s−t}·b_t` for s < n.
+    fn convolve(&self, a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
+        let n = self.n;
+        let binomials = self.binomials.get_or_init(|| {
+            let mut rows: Vec<Vec<BigInt>> = Vec::with_capacity(n);
+            for s in 0..n {
+                let mut row = vec![BigInt::one(); s + 1];
+                for t in 1..s {
+                    row[t] = &rows[s - 1][t - 1] + &rows[s - 1][t];
+                }
+                rows.push(row);
+            }
+            rows
+        });
+        binomials
+            .iter()
+            .enumerate()
+            .map(|(s, row)| {
+                let mut acc = BigInt::zero();
+                for (t, binom) in row.iter().enumerate() {
+                    let (x, y) = (&a[s - t], &b[t]);
+                    if !x.is_zero() && !y.is_zero() {
+                        acc += binom * x * y;
+                    }
+                }
+                acc
+            })
+            .collect()
+    }
+
+    /// The rows F_j^{(e)}[t] = c_j^t·p_{e+t}(θ_j) of component j.
+    fn weighted(&self, j: usize) -> &[Vec<BigInt>] {
+        self.weighted[j].get_or_init(|| {
+            let d = self.psis[j].len() - 1;
+            let cj = BigInt::from(self.c[j]);
+            let mut pows = Vec::with_capacity(self.n);
+            let mut pow = BigInt::one();
+            for _ in 0..self.n {
+                pows.push(pow.clone());
+                pow *= &cj;
+            }
+            (0..d)
+                .map(|e| {
+                    (0..self.n)
+                        .map(|t| &self.sums[j][e + t] * &pows[t])
+                        .collect()
+                })
+                .collect()
         })
     }
 
-    /// The power sums p_0 … p_n of γ − c_jθ_j, the sum of the other components.
-    fn sums_without(&self, j: usize) -> Vec<BigInt> {
+    /// The power sums p_0 … p_{n−1} of Σ_{j ∉ mask} c_jθ_j.
+    fn sums_without(&self, mask: u64) -> Arc<Vec<BigInt>> {
+        if let Some(v) = self
+            .without
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .get(&mask)
+        {
+            return v.clone();
+        }
         let n = self.n;
         let mut ps: Option<Vec<BigInt>> = None;
         for (i, sums) in self.sums.iter().enumerate() {
-            if i == j {
+            if mask >> i & 1 == 1 {
                 continue;
             }
             ps = Some(match ps {
-                None => scaled_sums(&sums[..=n], self.c[i]),
-                Some(a) => composed_sums(&a, &sums[..=n], self.c[i]),
+                None => scaled_sums(&sums[..n], self.c[i]),
+                Some(a) => composed_sums(&a, &sums[..n], self.c[i]),
             });
         }
-        ps.unwrap_or_else(|| {
-            let mut v = vec![BigInt::zero(); n + 1];
+        let v = Arc::new(ps.unwrap_or_else(|| {
+            let mut v = vec![BigInt::zero(); n];
             v[0] = BigInt::one();
             v
-        })
+        }));
+        self.without
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .insert(mask, v.clone());
+        v
     }
 
     /// V, D/I and I (see [`Scale`]), or why they could not be found.

@@ -38,7 +38,9 @@
 //!   work in place. Inverses `1/(a + bg) = (a − bg)/(a² − b²r)` down to the extended Euclidean
 //!   algorithm at the bottom.
 //! * Compositum (`union`): values of two fields are mapped into their compositum, built once
-//!   per pair of towers and cached: bottoms equal, one absent, both cyclotomic (lcm), one a
+//!   per pair of towers and cached: bottoms equal, one absent, both composita of real
+//!   cyclotomic fields (`abelian`: ℚ(θ_lcm) when the conductors share a prime, a primitive
+//!   element of the product degree when they are coprime, the degree known first), one a
 //!   subfield of the other (`subfield`: a primitive element's bottom records the bottoms it was
 //!   built from, with their exact embeddings), or a primitive element (the `poly` module's
 //!   `compositum`); generators re-adjoined in canonical

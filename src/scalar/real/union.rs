@@ -1,7 +1,10 @@
 //! The compositum of two towers, cached per pair, and the embeddings of both into it.
 //!
-//! Bottoms: equal, one absent, or both cyclotomic (then ℚ(θ_L), L = lcm, with
-//! θ_N = D_{L/N}(θ_L)); one a known subfield of the other (the `subfield` module: a compositum's
+//! Bottoms: equal, or one absent; both composita of real cyclotomic fields (the `abelian`
+//! module: from their signatures of coprime conductors, the degree checked first — a shared
+//! prime merges components into ℚ(θ_lcm), with θ_N = D_{L/N}(θ_L), coprime ones meet in a
+//! primitive element of the product degree, and the images of the generators' powers are read
+//! from their parts); one a known subfield of the other (the `subfield` module: a compositum's
 //! bottom records the bottoms it was built from) — the bigger bottom itself; otherwise a
 //! primitive element of the two (the `poly` module's `compositum`, operands in a fixed order),
 //! unless that shows one inside the other after all. The quadratic generators of both are then
@@ -32,6 +35,46 @@ pub(crate) enum Embedding {
         images: Vec<Vec<BigInt>>,
         den: BigInt,
     },
+    /// Into a compositum of real cyclotomic fields ℚ(γ): each value's bottom parts by the
+    /// `abelian` module's map (one product each), times the images of the generators.
+    Abelian(Arc<AbelianEmbedding>),
+}
+
+/// A source tower mapped into a compositum of real cyclotomic fields, value by value.
+#[derive(Debug)]
+pub(crate) struct AbelianEmbedding {
+    /// The source's bottom into the target's.
+    map: Arc<abelian::BottomMap>,
+    /// The source's bottom degree.
+    d: usize,
+    /// The image of ∏ g_i^{b_i} for each generator mask of the source.
+    gens: Vec<El>,
+    /// The target.
+    target: Arc<Tower>,
+}
+
+impl AbelianEmbedding {
+    /// `num/den` of the source in the target (of degree `n`).
+    fn apply(&self, num: &[BigInt], den: &BigInt, n: usize) -> (Vec<BigInt>, BigInt) {
+        let k = self.target.generators().len();
+        let mut acc: Option<El> = None;
+        for (mask, x) in num.chunks(self.d).enumerate() {
+            if x.iter().all(Zero::is_zero) {
+                continue;
+            }
+            let b = self.map.map(x).widened(n);
+            let term = match self.gens.get(mask) {
+                Some(g) if mask > 0 => self.target.el_mul(k, &b, g),
+                _ => b,
+            };
+            acc = Some(match acc {
+                None => term,
+                Some(a) => a.add(&term),
+            });
+        }
+        let acc = acc.unwrap_or_else(|| El::zero(n));
+        (acc.num, acc.den * den)
+    }
 }
 
 impl Embedding {
@@ -62,6 +105,7 @@ impl Embedding {
                 }
                 (out, den * l)
             }
+            Embedding::Abelian(a) => a.apply(num, den, n),
         }
     }
 }
@@ -163,6 +207,7 @@ impl Embedding {
                 images: images.clone(),
                 den: den.clone(),
             },
+            Embedding::Abelian(a) => Embedding::Abelian(a.clone()),
         }
     }
 }
@@ -175,6 +220,8 @@ enum BottomImage {
     Theta(El),
     /// The images of θ^0 … θ^{d−1}.
     Powers(Vec<El>),
+    /// Value by value, into a compositum of real cyclotomic fields.
+    Map(Arc<abelian::BottomMap>),
 }
 
 impl From<Option<El>> for BottomImage {
@@ -191,12 +238,12 @@ fn merge_bottoms(a: &Tower, b: &Tower) -> Result<(Option<Bottom>, BottomImage, B
     // checked) first, and the images are read from the parts
     if let (Some(x), Some(y)) = (a.bottom(), b.bottom()) {
         if let (Some(sx), Some(sy)) = (abelian::signature(&x.kind), abelian::signature(&y.kind)) {
-            let (bottom, px, py) = abelian::merge_bottoms(a, b, x, y, &sx, &sy)?;
-            return Ok((
-                Some(bottom),
-                BottomImage::Powers(px),
-                BottomImage::Powers(py),
-            ));
+            let (bottom, mx, my) = abelian::merge_bottoms(a, b, x, y, &sx, &sy)?;
+            let image = |m| match m {
+                abelian::Mapping::Powers(p) => BottomImage::Powers(p),
+                abelian::Mapping::Map(m) => BottomImage::Map(m),
+            };
+            return Ok((Some(bottom), image(mx), image(my)));
         }
     }
     let (bottom, ia, ib) = merge_theta(a, b)?;
@@ -374,11 +421,46 @@ fn cyclotomic_bottom(field: &RealCyclotomic, a: &Tower, b: &Tower) -> Result<Bot
 /// Images of a source tower's generators in the target built so far.
 struct Source<'a> {
     tower: &'a Tower,
-    /// Images of the powers θ^0 … θ^{d−1} of the source's bottom generator (over the current
-    /// target basis; only `[1]` without a bottom), computed once.
-    theta_pows: Vec<El>,
+    /// How the source's bottom goes into the target's.
+    bottom: SourceBottom,
     /// Images of the generators found so far.
     gens: Vec<El>,
+}
+
+/// How a source's bottom goes into the target's bottom.
+enum SourceBottom {
+    /// The images of the powers θ^0 … θ^{d−1} of its generator (over the current target
+    /// basis; only `[1]` without a bottom), computed once.
+    Powers(Vec<El>),
+    /// Value by value.
+    Map(Arc<abelian::BottomMap>),
+}
+
+impl SourceBottom {
+    /// The image of Σ x_e θ^e (integers) over the target's basis of `n` elements.
+    fn image(&self, x: &[BigInt], n: usize) -> El {
+        match self {
+            SourceBottom::Map(m) => m.map(x).widened(n),
+            SourceBottom::Powers(pows) => {
+                let mut acc: Option<El> = None;
+                for (c, p) in x.iter().zip(pows) {
+                    if c.is_zero() {
+                        continue;
+                    }
+                    let term = if c.is_one() {
+                        p.clone()
+                    } else {
+                        p.scale(c, &BigInt::one())
+                    };
+                    acc = Some(match acc {
+                        None => term,
+                        Some(a) => a.add(&term),
+                    });
+                }
+                acc.map_or_else(|| El::zero(n), |e| e.widened(n))
+            }
+        }
+    }
 }
 
 /// The powers θ^0 … θ^{d−1} of the image `theta` of a source's bottom generator (of degree
@@ -409,19 +491,22 @@ fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embed
     let (bottom, ta, tb) = merge_bottoms(a, b)?;
     let mut target = Tower::intern(bottom, Vec::new(), &what())?;
     let pows = |t: &Tower, image: BottomImage| match image {
-        BottomImage::Powers(p) => p,
-        BottomImage::Theta(theta) => theta_powers(&target, Some(theta), t.bottom_degree()),
-        BottomImage::None => theta_powers(&target, None, 1),
+        BottomImage::Powers(p) => SourceBottom::Powers(p),
+        BottomImage::Map(m) => SourceBottom::Map(m),
+        BottomImage::Theta(theta) => {
+            SourceBottom::Powers(theta_powers(&target, Some(theta), t.bottom_degree()))
+        }
+        BottomImage::None => SourceBottom::Powers(theta_powers(&target, None, 1)),
     };
     let mut src = [
         Source {
             tower: a,
-            theta_pows: pows(a, ta),
+            bottom: pows(a, ta),
             gens: Vec::new(),
         },
         Source {
             tower: b,
-            theta_pows: pows(b, tb),
+            bottom: pows(b, tb),
             gens: Vec::new(),
         },
     ];
@@ -506,8 +591,10 @@ fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embed
 /// Widens every image to the new target degree (the old basis is a prefix of the new one).
 fn relift(src: &mut [Source<'_>; 2], primes: &mut [(u64, El)], n: usize) {
     for s in src.iter_mut() {
-        for t in &mut s.theta_pows {
-            *t = std::mem::replace(t, El::zero(0)).widened(n);
+        if let SourceBottom::Powers(pows) = &mut s.bottom {
+            for t in pows {
+                *t = std::mem::replace(t, El::zero(0)).widened(n);
+            }
         }
         for g in &mut s.gens {
             *g = std::mem::replace(g, El::zero(0)).widened(n);
@@ -524,41 +611,68 @@ fn map_element(target: &Tower, s: &Source<'_>, num: &[BigInt], den: &BigInt, lev
     let n = target.degree();
     let k = target.generators().len();
     let d = s.tower.bottom_degree();
-    let mut acc = El::zero(n);
-    // basis images built on the fly: θ^e · ∏ g_i^{b_i}
-    for (j, c) in num.iter().enumerate() {
-        if c.is_zero() {
+    let mut acc: Option<El> = None;
+    // the bottom part of each generator monomial ∏ g_i^{b_i}, mapped, times its image
+    for (mask, x) in num.chunks(d).enumerate() {
+        if x.iter().all(Zero::is_zero) {
             continue;
         }
-        let (e, mask) = (j % d, j / d);
-        let mut m = s.theta_pows[e].clone();
+        let mut m = s.bottom.image(x, n);
         for i in 0..level {
             if mask >> i & 1 == 1 {
                 m = target.el_mul(k, &m, &s.gens[i]);
             }
         }
-        acc = acc.add(&m.scale(c, &BigInt::one()));
+        acc = Some(match acc {
+            None => m,
+            Some(a) => a.add(&m),
+        });
     }
-    acc.scale(&BigInt::one(), den)
+    acc.unwrap_or_else(|| El::zero(n))
+        .scale(&BigInt::one(), den)
+}
+
+/// The images of the generator monomials ∏ g_i^{b_i} of a source (by mask) in the target.
+fn generator_monomials(target: &Tower, s: &Source<'_>, n: usize) -> Vec<El> {
+    let k = target.generators().len();
+    let level = s.tower.generators().len();
+    let mut out = vec![El::unit(0, n)];
+    for i in 0..level {
+        let upper: Vec<El> = out
+            .iter()
+            .map(|m| target.el_mul(k, m, &s.gens[i]))
+            .collect();
+        out.extend(upper);
+    }
+    out
 }
 
 /// The embedding of a whole source tower into the target.
-fn embedding(target: &Tower, s: &Source<'_>, n: usize) -> Embedding {
+fn embedding(target: &Arc<Tower>, s: &Source<'_>, n: usize) -> Embedding {
     let m = s.tower.degree();
-    let level = s.tower.generators().len();
     let k = target.generators().len();
     let d = s.tower.bottom_degree();
+    let gens = generator_monomials(target, s, n);
+    let pows = match &s.bottom {
+        SourceBottom::Map(map) => {
+            return Embedding::Abelian(Arc::new(AbelianEmbedding {
+                map: map.clone(),
+                d,
+                gens,
+                target: target.clone(),
+            }));
+        }
+        SourceBottom::Powers(pows) => pows,
+    };
     // θ^e · ∏ g_i^{b_i} for the basis element e + d·mask
     let images: Vec<El> = (0..m)
         .map(|j| {
             let (e, mask) = (j % d, j / d);
-            let mut image = s.theta_pows[e].clone();
-            for i in 0..level {
-                if mask >> i & 1 == 1 {
-                    image = target.el_mul(k, &image, &s.gens[i]);
-                }
+            if mask == 0 {
+                pows[e].clone()
+            } else {
+                target.el_mul(k, &pows[e], &gens[mask])
             }
-            image
         })
         .collect();
     // a monomial map when every image is ± one basis element

@@ -58,17 +58,16 @@ struct Crt {
 
 impl Crt {
     fn add(&mut self, zp: Zp, residues: impl Iterator<Item = u64>) {
-        let pb = BigInt::from(zp.p);
-        let mm = u64::try_from(self.modulus.mod_floor(&pb)).unwrap_or(1);
-        let minv = zp.inv(mm);
+        // the values stay in 0..modulus, non-negative: remainders by one machine word
+        let rem = |x: &BigInt| u64::try_from(x % zp.p).unwrap_or(0);
+        let minv = zp.inv(rem(&self.modulus));
         for (v, r) in self.values.iter_mut().zip(residues) {
-            let vm = u64::try_from(v.mod_floor(&pb)).unwrap_or(0);
-            let t = zp.mul(zp.sub(r, vm), minv);
+            let t = zp.mul(zp.sub(r, rem(v)), minv);
             if t != 0 {
-                *v += &self.modulus * BigInt::from(t);
+                *v += &self.modulus * t;
             }
         }
-        self.modulus *= pb;
+        self.modulus *= zp.p;
     }
 
     /// The values in the balanced range (−modulus/2, modulus/2].

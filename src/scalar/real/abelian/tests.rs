@@ -123,23 +123,39 @@ fn the_field_of_a_signature_is_what_its_parts_say() {
     }
 }
 
-/// The index I of ℤ[γ] makes every image integral over I: the images of θ^e have
-/// denominator I (exact divisions; a wrong I fails them).
+/// The index I of ℤ[γ] makes every image integral over I, and the value map is
+/// multiplicative: I·θ^e = (I·θ)·(I·θ^{e−1})/I exactly, for θ = θ_13 in ℚ(θ_7, θ_11, θ_13).
 #[test]
-fn powers_have_integral_coordinates_over_the_index() {
+fn mapped_powers_have_integral_coordinates_over_the_index() {
     let field = field_of(&[7, 11, 13]).unwrap();
     let (cos, _) = Real::try_cos_sin_pi(2, 13).unwrap();
     let t13 = cos * Real::from(2);
     let src = t13.tower().unwrap().bottom().unwrap().clone();
-    let pows = field.powers(&src).unwrap();
-    assert_eq!(pows.len(), 6);
+    let map = BottomMap::new(field.clone(), &src).unwrap();
     let chain = field.chain.as_ref().unwrap();
-    let scale = chain.scale.get().unwrap().as_ref().unwrap();
+    let scale = chain.scale().unwrap();
     // I² · disc K = disc R (checked when it was computed): I has about 3040 bits here
     assert!(scale.index.bits() > 2000 && scale.index.bits() < 4000);
-    for p in &pows[1..] {
-        assert_eq!(p.den, scale.index);
+    let unit = |e: usize| {
+        let mut x = vec![BigInt::zero(); 6];
+        x[e] = BigInt::one();
+        x
+    };
+    let y1 = map.map(&unit(1));
+    assert_eq!(y1, field.image(&src).unwrap());
+    let mut prev = y1.clone();
+    for e in 2..6 {
+        let ye = map.map(&unit(e));
+        assert_eq!(ye.den, scale.index);
+        let mut t = kronecker::mul(&prev.num, &y1.num);
+        crate::scalar::real::arith::reduce_mod_monic(&mut t, &chain.r);
+        t.truncate(chain.n);
+        let want: Vec<BigInt> = ye.num.iter().map(|c| c * &scale.index).collect();
+        assert_eq!(t, want, "θ_13^{e}");
+        prev = ye;
     }
+    // θ_13^6 reduces by Ψ_13 (degree 6): the map takes Σ x_e θ^e for e < 6 only
+    assert!(field.powers(&src).is_err());
 }
 
 /// The conductor rule over a compositum: √m lies in it exactly when the prime discriminants

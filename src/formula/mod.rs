@@ -18,12 +18,14 @@ use num_bigint::BigInt;
 use num_traits::{One, Signed as _, Zero};
 use std::borrow::Cow;
 
+mod angles;
 mod convert;
 mod definition;
 mod precedence;
 mod real;
 mod substitute;
 
+pub use angles::{MAX_ANGLE_TERMS, angles_in_scope, note_angle, with_angles};
 pub use convert::{Layout, ToFormula, dual_quaternion_formula};
 pub(crate) use convert::{angle_formula, matrix_formula};
 pub use definition::{GeneratorDefinition, definitions_of};

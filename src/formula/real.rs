@@ -315,6 +315,9 @@ fn square_root_part(n: &BigInt) -> BigInt {
 /// value.
 impl ToFormula for Real {
     fn to_formula(&self) -> Formula {
+        if let Some(f) = super::angles::angle_formula(self) {
+            return f;
+        }
         match self.view() {
             None => Formula::sym(Symbol::from_static(r"\text{invalid}", "invalid")),
             Some(value) => {
@@ -325,6 +328,9 @@ impl ToFormula for Real {
     }
 
     fn definitions(&self) -> Vec<GeneratorDefinition> {
+        if super::angles::angle_formula(self).is_some() {
+            return Vec::new();
+        }
         definitions([self])
     }
 }

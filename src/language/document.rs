@@ -208,7 +208,11 @@ fn report(
             limits: options.language_limits.clone(),
             time_limit: options.time_limit,
         };
-        let evaluation = evaluate::<Real>(source, &program, &exact_options).map_err(owned)?;
+        // the angles the program gives builtins are added to the scope as they appear, so that
+        // what is printed while it runs (a claim's differences) is written in them
+        let evaluation =
+            crate::formula::with_angles(&[], || evaluate::<Real>(source, &program, &exact_options))
+                .map_err(owned)?;
         let check = options.check_f64.then(|| {
             let float_options = EvalOptions {
                 time_limit: options.time_limit,
@@ -301,20 +305,23 @@ impl Report {
     /// are claims.
     #[must_use]
     pub fn to_text(&self) -> String {
-        let mut out = self.steps_with_blank(Format::Text);
-        match self.mode {
-            Mode::Verify => {
-                out.push_str(&self.claims_text());
-                out.push_str(&self.check_line());
-            }
-            Mode::Run => {
-                out.push_str(&values_text(&self.evaluation, self.check.as_ref()));
-                if !self.evaluation.claims.is_empty() || !self.evaluation.not_claims.is_empty() {
+        self.in_angles(|| {
+            let mut out = self.steps_with_blank(Format::Text);
+            match self.mode {
+                Mode::Verify => {
                     out.push_str(&self.claims_text());
+                    out.push_str(&self.check_line());
+                }
+                Mode::Run => {
+                    out.push_str(&values_text(&self.evaluation, self.check.as_ref()));
+                    if !self.evaluation.claims.is_empty() || !self.evaluation.not_claims.is_empty()
+                    {
+                        out.push_str(&self.claims_text());
+                    }
                 }
             }
-        }
-        out
+            out
+        })
     }
 
     /// LaTeX: for [`verify`], the derivation as an `align*` block (when traced) and the
@@ -322,7 +329,7 @@ impl Report {
     /// values as one `align*` block and the `f64` check as a `%` comment.
     #[must_use]
     pub fn to_latex(&self) -> String {
-        match self.mode {
+        self.in_angles(|| match self.mode {
             Mode::Verify => {
                 let mut out = self.steps_in(Format::Latex);
                 for line in self.claims_text().lines() {
@@ -342,7 +349,7 @@ impl Report {
                 }
                 out
             }
-        }
+        })
     }
 
     /// JSON: `{"values": [...], "claims": [...]}`, plus `"steps"` and `"definitions"` when
@@ -350,12 +357,14 @@ impl Report {
     /// [`render::json`](crate::render::json)).
     #[must_use]
     pub fn to_json(&self) -> String {
-        to_json(
-            &self.document.source,
-            &self.evaluation,
-            self.traced,
-            self.check.as_ref(),
-        )
+        self.in_angles(|| {
+            to_json(
+                &self.document.source,
+                &self.evaluation,
+                self.traced,
+                self.check.as_ref(),
+            )
+        })
     }
 
     /// The last value alone, after the derivation (when traced) and before the `f64` check's
@@ -373,16 +382,18 @@ impl Report {
     /// ```
     #[must_use]
     pub fn last_value(&self, format: Format) -> String {
-        let mut out = self.steps_with_blank(format);
-        if let Some(e) = self.evaluation.entries.last() {
-            out.push_str(&match format {
-                Format::Latex => value_latex(&e.value),
-                _ => value_plain(&e.value),
-            });
-            out.push('\n');
-        }
-        out.push_str(&self.check_line());
-        out
+        self.in_angles(|| {
+            let mut out = self.steps_with_blank(format);
+            if let Some(e) = self.evaluation.entries.last() {
+                out.push_str(&match format {
+                    Format::Latex => value_latex(&e.value),
+                    _ => value_plain(&e.value),
+                });
+                out.push('\n');
+            }
+            out.push_str(&self.check_line());
+            out
+        })
     }
 
     /// A standalone LaTeX document (article + amsmath) that pdflatex compiles: `title`, a
@@ -402,19 +413,27 @@ impl Report {
     /// ```
     #[must_use]
     pub fn to_document(&self, title: &str) -> String {
-        let mut summary = format!("{}: {}", self.document.name, self.summary_line());
-        if let Some(line) = self.check_line().strip_suffix('\n') {
-            summary.push_str("; ");
-            summary.push_str(line);
-        }
-        summary.push('.');
-        crate::render::Report {
-            title: title.to_owned(),
-            summary,
-            derivation: self.evaluation.derivation.clone(),
-            cross_check: None,
-        }
-        .to_document(&RenderOptions::default())
+        self.in_angles(|| {
+            let mut summary = format!("{}: {}", self.document.name, self.summary_line());
+            if let Some(line) = self.check_line().strip_suffix('\n') {
+                summary.push_str("; ");
+                summary.push_str(line);
+            }
+            summary.push('.');
+            crate::render::Report {
+                title: title.to_owned(),
+                summary,
+                derivation: self.evaluation.derivation.clone(),
+                cross_check: None,
+            }
+            .to_document(&RenderOptions::default())
+        })
+    }
+
+    /// `f` with values of number fields printed in the program's angles
+    /// ([`Evaluation::angles`]).
+    fn in_angles<R>(&self, f: impl FnOnce() -> R) -> R {
+        crate::formula::with_angles(&self.evaluation.angles, f)
     }
 
     /// The verdicts' summary line, without its newline (`18 claims: 17 hold, 0 fail, 1 not

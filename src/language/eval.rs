@@ -132,6 +132,10 @@ pub struct Evaluation<T> {
     pub expressions: usize,
     /// The book statements that are not equalities, in order (never checked, never an error).
     pub not_claims: Vec<NotClaim>,
+    /// The exact angles given to builtins (`cos`, `sin`, `rotation`, …), as pπ/q = `(p, q)`, in
+    /// order of first use: the report prints values of number fields in them
+    /// ([`with_angles`](crate::formula::with_angles)).
+    pub angles: Vec<(i64, i64)>,
 }
 
 impl<T> Evaluation<T> {
@@ -203,13 +207,16 @@ pub fn evaluate<T: LangScalar>(
             derivation: Derivation::new(),
             expressions: 0,
             not_claims: Vec::new(),
+            angles: Vec::new(),
         },
+        angles: std::cell::RefCell::new(Vec::new()),
     };
     for stmt in &program.stmts {
         ev.statement(stmt)?;
     }
     let mut out = ev.out;
     out.derivation = ev.derivation.unwrap_or_default();
+    out.angles = ev.angles.into_inner();
     Ok(out)
 }
 
@@ -238,6 +245,9 @@ struct Evaluator<'a, T> {
     /// When the time runs out, and the time limit.
     deadline: Option<(std::time::Instant, std::time::Duration)>,
     out: Evaluation<T>,
+    /// The exact angles given to builtins so far ([`Evaluation::angles`]); the walk holds the
+    /// evaluator by shared reference.
+    angles: std::cell::RefCell<Vec<(i64, i64)>>,
 }
 
 /// The conjugate mark an accent over a name is.
@@ -259,6 +269,30 @@ fn conjugate(kind: ConjugateKind) -> Conjugate {
 }
 
 impl<T: LangScalar> Evaluator<'_, T> {
+    /// Records the exact angles among a builtin's arguments (see [`Evaluation::angles`]), and
+    /// adds them to the printing scope in force, so that what is printed while the program
+    /// runs (a claim's differences) is written in them too.
+    ///
+    /// Each angle's half comes after it: a rotation by φ is made of cos(φ/2) and sin(φ/2),
+    /// which its coefficients are then written in (a value that the whole angle writes as
+    /// well, in fewer terms, still takes the whole angle, which is tried first).
+    fn note_angles(&self, args: &[Value<T>]) {
+        for a in args {
+            let Some(angle) = a.as_angle() else { continue };
+            let half = angle.half().ok();
+            let keys = std::iter::once(angle)
+                .chain(half)
+                .map(|a| (a.numer(), a.denom()));
+            let mut angles = self.angles.borrow_mut();
+            for key in keys {
+                if !angles.contains(&key) {
+                    angles.push(key);
+                    crate::formula::note_angle(key.0, key.1);
+                }
+            }
+        }
+    }
+
     fn statement(&mut self, stmt: &Stmt) -> Result<(), LangError> {
         self.check_time(stmt.span)?;
         match &stmt.kind {
@@ -568,6 +602,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                         out: label,
                         taken: &taken,
                     };
+                    self.note_angles(&values);
                     let d = self.derivation.as_mut();
                     let spans = (*name_span, e.span);
                     return builtins::call_traced(b, spans, &values, naming, self.limits, d);

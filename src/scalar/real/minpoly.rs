@@ -264,7 +264,7 @@ fn relation_mod(
 }
 
 /// Garner's step: `residues ≡ old (mod modulus)` and `≡ rel (mod p)` afterwards.
-fn crt(residues: &mut [BigInt], modulus: &BigInt, rel: &[u64], zp: Zp) {
+pub(super) fn crt(residues: &mut [BigInt], modulus: &BigInt, rel: &[u64], zp: Zp) {
     let minv = zp.inv(zp.reduce(modulus));
     for (v, &r) in residues.iter_mut().zip(rel) {
         let t = zp.mul(zp.sub(r, zp.reduce(v)), minv);
@@ -276,7 +276,7 @@ fn crt(residues: &mut [BigInt], modulus: &BigInt, rel: &[u64], zp: Zp) {
 
 /// The fraction `r/s` with `r ≡ v·s (mod m)` and `|r|, s ≤ √(m/2)`, if there is one (then it
 /// is unique): half of the extended Euclidean algorithm on `(m, v)`.
-fn rational_reconstruction(v: &BigInt, m: &BigInt) -> Option<BigRational> {
+pub(super) fn rational_reconstruction(v: &BigInt, m: &BigInt) -> Option<BigRational> {
     let bound = (m >> 1u32).sqrt();
     let (mut r0, mut r1) = (m.clone(), v.mod_floor(m));
     let (mut s0, mut s1) = (BigInt::zero(), BigInt::one());

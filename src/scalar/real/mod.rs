@@ -82,6 +82,7 @@ mod coeffs;
 mod compare;
 mod describe;
 mod elem;
+mod express;
 mod interval;
 mod limits;
 mod minpoly;
@@ -97,6 +98,7 @@ mod view;
 
 pub use api::Term;
 pub(crate) use describe::rational_text;
+pub use express::{AnglePower, AngleTerm, MAX_ANGLE_DEGREE};
 pub use limits::Limits;
 pub use view::{FieldView, Generator, RealView, RootOf, SquareRoot};
 

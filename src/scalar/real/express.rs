@@ -1,0 +1,615 @@
+//! A value written in the user's angles: the polynomial of lowest degree in cos and sin of
+//! given angles (times square roots of primes) that equals it, found by exact linear algebra
+//! over the value's field.
+//!
+//! # How
+//! The value `x` lies in a field `K` of degree `n` (its tower). Each angle `a` the caller names
+//! contributes the generators cos a and sin a that lie in `K` (embedded into `K`'s basis
+//! through the compositum machinery; a generator outside `K` cannot occur in a representation
+//! of `x` over `K` and is left out), and the square roots √p of the primes `p` of `K`'s own
+//! square-root generators, and of the primes up to 13 whose roots `K` contains, make the
+//! coefficients' surds. The monomials — ∏ cos^{e_i} a_i · sin^{f_i} a_i (f_i ≤ 1 when both are
+//! generators, because sin² = 1 − cos²) times a product of distinct surds — are ordered by
+//! their total degree in cos and sin, then surd-free first, then by exponents; every monomial
+//! is an integer coordinate vector over `K`'s basis (`Tower::mul_vec`).
+//!
+//! Modulo a word-size prime the monomials are added one at a time to an echelon form, and a
+//! monomial that is a combination of earlier ones is skipped; after each degree, `x` is
+//! reduced. When it reduces to zero, `x` is a combination of the monomials kept, and that
+//! combination is unique (they are independent), so it is the representation of least degree
+//! with the earliest monomials: the same value in the same field always gets the same one.
+//! The rational coefficients come from the residues of further primes by the Chinese
+//! remainder theorem and rational reconstruction, and the result is **verified exactly**
+//! (`Σ c_j m_j = x` in `K`): the answer never rests on a probability. A prime for which a
+//! kept monomial becomes dependent is skipped.
+
+use super::minpoly::{crt, rational_reconstruction};
+use super::union::union;
+use super::{QuadKind, Real, Tower};
+use crate::scalar::poly::{Zp, large_primes};
+use crate::scalar::{Rational, Trig};
+use num_bigint::BigInt;
+use num_integer::Integer;
+use num_traits::{One, Zero};
+use std::collections::HashMap;
+use std::sync::Arc;
+
+/// The highest total degree in cos and sin that [`Real::in_angles`] tries.
+pub const MAX_ANGLE_DEGREE: u32 = 12;
+
+/// The most surd primes (√p) that coefficients may combine; the first ones are the field's
+/// own square-root generators.
+const MAX_SURD_PRIMES: usize = 4;
+
+/// Small primes whose roots are offered as surds when the field contains them (√2, √3, √5 lie
+/// in many real cyclotomic fields).
+const SMALL_PRIMES: [u64; 6] = [2, 3, 5, 7, 11, 13];
+
+/// One power of an angle's cosine and sine in an [`AngleTerm`]: cos^`cos`(a)·sin^`sin`(a) for
+/// the angle at index `angle` of the list given to [`Real::in_angles`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct AnglePower {
+    /// The angle's index in the list given.
+    pub angle: usize,
+    /// The exponent of its cosine.
+    pub cos: u32,
+    /// The exponent of its sine.
+    pub sin: u32,
+}
+
+/// One term of a value written in angles: `coefficient · √surd · ∏ powers`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct AngleTerm {
+    /// The rational coefficient (never zero).
+    pub coefficient: Rational,
+    /// The square-free surd √`surd` (1: none).
+    pub surd: u64,
+    /// The angles' powers, by angle index (none: a constant term).
+    pub powers: Vec<AnglePower>,
+}
+
+impl AngleTerm {
+    /// The term's total degree in cos and sin.
+    #[must_use]
+    pub fn degree(&self) -> u32 {
+        self.powers.iter().map(|p| p.cos + p.sin).sum()
+    }
+}
+
+/// An exact coordinate vector over a tower's basis: `num / den`.
+#[derive(Clone)]
+struct Coords {
+    num: Vec<BigInt>,
+    den: BigInt,
+}
+
+/// `x`'s coordinates over `k`'s basis, when `x` lies in `k` (its field is `k` or a subfield
+/// the compositum machinery embeds into `k`); `None` otherwise or for an invalid value.
+fn coordinates_in(x: &Real, k: &Arc<Tower>) -> Option<Coords> {
+    let tx = x.tower()?;
+    let (num, den) = x.coefficients()?;
+    let n = k.degree();
+    if Arc::ptr_eq(tx, k) {
+        return Some(Coords {
+            num: num.to_vec(),
+            den: den.clone(),
+        });
+    }
+    if tx.is_rationals() {
+        let mut v = vec![BigInt::zero(); n];
+        v[0] = num.first().cloned().unwrap_or_default();
+        return Some(Coords {
+            num: v,
+            den: den.clone(),
+        });
+    }
+    // a subfield's degree divides the field's; two cyclotomic bottoms nest by their conductors
+    if n % tx.degree() != 0 {
+        return None;
+    }
+    if let (Some(a), Some(b)) = (tx.bottom(), k.bottom()) {
+        if let (super::BottomKind::Cyclotomic(m), super::BottomKind::Cyclotomic(big)) =
+            (&a.kind, &b.kind)
+        {
+            if big % m != 0 {
+                return None;
+            }
+        }
+    }
+    // the field `k` exists, so embedding a subfield into it never passes the limits that made
+    // it; a field that is no subfield is refused as soon as it would grow past `k`'s degree
+    let current = super::Limits::current();
+    let limits = super::Limits {
+        max_degree: n,
+        ..current
+    };
+    let u = super::Limits::with(limits, || union(tx, k)).ok()?;
+    if !Arc::ptr_eq(&u.tower, k) {
+        return None;
+    }
+    let (num, den) = u.left.apply(num, den, n);
+    Some(Coords { num, den })
+}
+
+/// A generator of the representation: cos or sin of one angle, or a surd.
+struct Generators {
+    /// Per angle: (cos, sin) over `K`, each when it lies in `K`.
+    trig: Vec<(Option<Coords>, Option<Coords>)>,
+    /// The surd primes and their roots over `K`.
+    surds: Vec<(u64, Coords)>,
+}
+
+impl Generators {
+    fn new(k: &Arc<Tower>, angles: &[(i64, i64)]) -> Generators {
+        let mut seen: Vec<(i128, i128)> = Vec::new();
+        let mut trig = Vec::with_capacity(angles.len());
+        for &(p, q) in angles {
+            let key = turn(p, q);
+            let pair = match key {
+                Some(key) if !seen.contains(&key) => {
+                    seen.push(key);
+                    trig_pair(k, p, q)
+                }
+                // a repeated angle, or one that cannot be an angle: contributes nothing
+                _ => (None, None),
+            };
+            trig.push(pair);
+        }
+        let mut primes: Vec<u64> = k
+            .generators()
+            .iter()
+            .filter_map(|g| match g.kind {
+                QuadKind::Prime(p) => Some(p),
+                QuadKind::Nested => None,
+            })
+            .collect();
+        for p in SMALL_PRIMES {
+            if primes.len() >= MAX_SURD_PRIMES {
+                break;
+            }
+            if !primes.contains(&p) {
+                primes.push(p);
+            }
+        }
+        let surds = primes
+            .into_iter()
+            .filter_map(|p| {
+                let root = Real::sqrt_of(i64::try_from(p).ok()?);
+                coordinates_in(&root, k).map(|c| (p, c))
+            })
+            .take(MAX_SURD_PRIMES)
+            .collect();
+        Generators { trig, surds }
+    }
+}
+
+/// pπ/q as a reduced fraction of a turn in `[0, 1)`, `None` for q = 0.
+fn turn(p: i64, q: i64) -> Option<(i128, i128)> {
+    if q == 0 {
+        return None;
+    }
+    let (mut num, mut den) = (i128::from(p), 2 * i128::from(q));
+    if den < 0 {
+        (num, den) = (-num, -den);
+    }
+    let g = num.gcd(&den).max(1);
+    Some(((num / g).rem_euclid(den / g), den / g))
+}
+
+/// cos and sin of pπ/q over `K`, each when it lies in `K` and is not a radical (a
+/// constructible value keeps its radical form, so it is no generator).
+fn trig_pair(k: &Arc<Tower>, p: i64, q: i64) -> (Option<Coords>, Option<Coords>) {
+    let Ok((c, s)) = Real::try_cos_sin_pi(p, q) else {
+        return (None, None);
+    };
+    let radical = |x: &Real| x.tower().is_none_or(|t| t.bottom().is_none());
+    if radical(&c) && radical(&s) {
+        return (None, None);
+    }
+    (coordinates_in(&c, k), coordinates_in(&s, k))
+}
+
+/// A monomial: per angle (cos exponent, sin exponent), and a mask over the surds.
+#[derive(Clone, PartialEq, Eq, Hash)]
+struct Monomial {
+    exps: Vec<(u32, u32)>,
+    surds: usize,
+}
+
+/// The trigonometric exponent vectors of total degree `d`, in order: by angle, cos before sin.
+fn exponent_vectors(gens: &Generators, d: u32) -> Vec<Vec<(u32, u32)>> {
+    fn go(
+        gens: &Generators,
+        i: usize,
+        left: u32,
+        cur: &mut Vec<(u32, u32)>,
+        out: &mut Vec<Vec<(u32, u32)>>,
+    ) {
+        if i == gens.trig.len() {
+            if left == 0 {
+                out.push(cur.clone());
+            }
+            return;
+        }
+        let (c, s) = &gens.trig[i];
+        // with both generators sin's exponent is at most 1 (sin² = 1 − cos²)
+        let max_sin = match (c.is_some(), s.is_some()) {
+            (_, false) => 0,
+            (true, true) => 1.min(left),
+            (false, true) => left,
+        };
+        // the higher powers of this angle first, so that cos a comes before cos b
+        for total in (0..=left).rev() {
+            for sin in 0..=max_sin.min(total) {
+                let cos = total - sin;
+                if cos > 0 && c.is_none() {
+                    continue;
+                }
+                cur.push((cos, sin));
+                go(gens, i + 1, left - total, cur, out);
+                cur.pop();
+            }
+        }
+    }
+    let mut out = Vec::new();
+    go(gens, 0, d, &mut Vec::new(), &mut out);
+    out
+}
+
+/// The monomials' exact coordinates, computed once each (a monomial is a smaller one times
+/// one generator).
+struct Values<'a> {
+    tower: &'a Tower,
+    gens: &'a Generators,
+    cache: HashMap<Monomial, Coords>,
+}
+
+impl Values<'_> {
+    fn one(&self) -> Coords {
+        let mut num = vec![BigInt::zero(); self.tower.degree()];
+        num[0] = BigInt::one();
+        Coords {
+            num,
+            den: BigInt::one(),
+        }
+    }
+
+    fn times(&self, a: &Coords, b: &Coords) -> Coords {
+        Coords {
+            num: self.tower.mul_vec(&a.num, &b.num),
+            den: &a.den * &b.den,
+        }
+    }
+
+    fn get(&mut self, m: &Monomial) -> Option<Coords> {
+        if let Some(c) = self.cache.get(m) {
+            return Some(c.clone());
+        }
+        // peel one factor: the last surd, else the last non-zero exponent (sin before cos)
+        let value = if m.surds != 0 {
+            let top = usize::BITS - 1 - m.surds.leading_zeros();
+            let smaller = Monomial {
+                exps: m.exps.clone(),
+                surds: m.surds & !(1 << top),
+            };
+            let rest = self.get(&smaller)?;
+            let root = &self.gens.surds.get(top as usize)?.1;
+            self.times(&rest, root)
+        } else if let Some(i) = m.exps.iter().rposition(|&(c, s)| c + s > 0) {
+            let mut exps = m.exps.clone();
+            let (c, s) = exps[i];
+            let pair = &self.gens.trig[i];
+            let factor = if s > 0 {
+                exps[i].1 -= 1;
+                pair.1.clone()?
+            } else {
+                exps[i].0 -= 1;
+                pair.0.clone()?
+            };
+            let _ = c;
+            let rest = self.get(&Monomial { exps, surds: 0 })?;
+            self.times(&rest, &factor)
+        } else {
+            self.one()
+        };
+        self.cache.insert(m.clone(), value.clone());
+        Some(value)
+    }
+}
+
+/// `v mod p` of exact coordinates (`None` when p divides the denominator).
+fn residues(zp: Zp, c: &Coords) -> Option<Vec<u64>> {
+    let d = zp.reduce(&c.den);
+    if d == 0 {
+        return None;
+    }
+    let dinv = zp.inv(d);
+    Some(c.num.iter().map(|x| zp.mul(zp.reduce(x), dinv)).collect())
+}
+
+/// An echelon form modulo `p` over the columns kept so far.
+struct Echelon {
+    zp: Zp,
+    /// (row with a 1 at `pivot`, the combination of kept columns it equals, pivot)
+    rows: Vec<(Vec<u64>, Vec<u64>, usize)>,
+}
+
+impl Echelon {
+    fn new(zp: Zp) -> Echelon {
+        Echelon {
+            zp,
+            rows: Vec::new(),
+        }
+    }
+
+    /// Reduces `v` by the rows; returns the residual and the combination subtracted.
+    fn reduce(&self, mut v: Vec<u64>) -> (Vec<u64>, Vec<u64>) {
+        let zp = self.zp;
+        let mut comb = vec![0u64; self.rows.len()];
+        for (rv, rc, pivot) in &self.rows {
+            let f = v[*pivot];
+            if f == 0 {
+                continue;
+            }
+            for (x, y) in v.iter_mut().zip(rv) {
+                if *y != 0 {
+                    *x = zp.sub(*x, zp.mul(f, *y));
+                }
+            }
+            for (x, y) in comb.iter_mut().zip(rc) {
+                if *y != 0 {
+                    *x = (*x + zp.mul(f, *y)) % zp.p;
+                }
+            }
+        }
+        (v, comb)
+    }
+
+    /// Adds column `v` (the next kept column) if it is independent; whether it was.
+    fn push(&mut self, v: Vec<u64>) -> bool {
+        let zp = self.zp;
+        let k = self.rows.len();
+        let (mut v, comb) = self.reduce(v);
+        let Some(pivot) = v.iter().position(|&x| x != 0) else {
+            return false;
+        };
+        // v_reduced = column_k − Σ comb_j·(kept columns)
+        let mut c: Vec<u64> = comb.iter().map(|&x| zp.sub(0, x)).collect();
+        c.push(1);
+        let inv = zp.inv(v[pivot]);
+        for x in v.iter_mut().chain(c.iter_mut()) {
+            *x = zp.mul(*x, inv);
+        }
+        for (_, rc, _) in &mut self.rows {
+            rc.resize(k + 1, 0);
+        }
+        self.rows.push((v, c, pivot));
+        true
+    }
+
+    /// The coefficients over the kept columns of `x`, if it lies in their span.
+    fn solve(&self, x: Vec<u64>) -> Option<Vec<u64>> {
+        let (residual, comb) = self.reduce(x);
+        residual.iter().all(|&r| r == 0).then_some(comb)
+    }
+}
+
+impl Real {
+    /// The value as a polynomial of lowest degree in cos and sin of `angles` (each pπ/q as
+    /// `(p, q)`), with rational coefficients times square roots of primes, or `None` when
+    /// there is none up to degree [`MAX_ANGLE_DEGREE`] (or the value is invalid, or its field
+    /// has no number-field generator: a rational or a radical keeps its radical form).
+    ///
+    /// The representation is exact (verified in the value's field) and the same for equal
+    /// values of one field: the monomials are taken in a fixed order (total degree, then
+    /// without surds first) and a monomial that is a combination of earlier ones is never
+    /// used, so the coefficients are unique. An angle whose cosine and sine are radicals
+    /// (π/3, π/5) is no generator; cos or sin of an angle that does not lie in the value's
+    /// field cannot be needed and is left out.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::scalar::{Real, Trig};
+    /// // cos(π/9) computed as 2cos²(π/18) − 1, written in the angle π/9
+    /// let c = Real::cos_pi(1, 18)?;
+    /// let x = Real::from(2) * &c * &c - Real::from(1);
+    /// let terms = x.in_angles(&[(1, 9)]).unwrap();
+    /// assert_eq!(terms.len(), 1);
+    /// assert_eq!((terms[0].powers[0].cos, terms[0].powers[0].sin), (1, 0));
+    /// assert_eq!(terms[0].coefficient, exactdq::rational(1, 1));
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    #[must_use]
+    pub fn in_angles(&self, angles: &[(i64, i64)]) -> Option<Vec<AngleTerm>> {
+        let mut x = self.clone();
+        x.reduce();
+        let k = x.tower()?.clone();
+        k.bottom()?;
+        let (num, den) = x.coefficients()?;
+        let target = Coords {
+            num: num.to_vec(),
+            den: den.clone(),
+        };
+        let gens = Generators::new(&k, angles);
+        if gens.trig.iter().all(|(c, s)| c.is_none() && s.is_none()) {
+            return None;
+        }
+        let mut values = Values {
+            tower: &k,
+            gens: &gens,
+            cache: HashMap::new(),
+        };
+        let n = k.degree();
+        let mut primes = large_primes();
+        let zp = loop {
+            let zp = Zp { p: primes.next()? };
+            if zp.reduce(&target.den) != 0 {
+                break zp;
+            }
+        };
+        let mut echelon = Echelon::new(zp);
+        let mut kept: Vec<Monomial> = Vec::new();
+        let surd_masks = 1usize << gens.surds.len();
+        let mut trig_by_degree: Vec<Vec<Vec<(u32, u32)>>> = Vec::new();
+        let max_weight = MAX_ANGLE_DEGREE + gens.surds.len() as u32;
+        for w in 0..=max_weight {
+            let before = kept.len();
+            for surd_count in 0..=w.min(gens.surds.len() as u32) {
+                let d = (w - surd_count) as usize;
+                if d > MAX_ANGLE_DEGREE as usize {
+                    continue;
+                }
+                while trig_by_degree.len() <= d {
+                    let next = trig_by_degree.len() as u32;
+                    trig_by_degree.push(exponent_vectors(&gens, next));
+                }
+                for surds in (0..surd_masks).filter(|m| m.count_ones() == surd_count) {
+                    for exps in &trig_by_degree[d] {
+                        if kept.len() == n {
+                            break;
+                        }
+                        let m = Monomial {
+                            exps: exps.clone(),
+                            surds,
+                        };
+                        let Some(r) = values.get(&m).and_then(|c| residues(zp, &c)) else {
+                            continue;
+                        };
+                        if echelon.push(r) {
+                            kept.push(m);
+                        }
+                    }
+                }
+            }
+            if kept.len() == before && w > 0 {
+                continue;
+            }
+            let Some(first) = residues(zp, &target).and_then(|t| echelon.solve(t)) else {
+                continue;
+            };
+            if let Some(c) = lift(&mut values, &kept, &target, zp, first, &mut primes) {
+                // shown by trigonometric monomial (in the order they were tried), each with its
+                // surds after it: 4√7/7 − √42/14 + cos b + …
+                let ordinal: HashMap<&Vec<(u32, u32)>, usize> = trig_by_degree
+                    .iter()
+                    .flatten()
+                    .enumerate()
+                    .map(|(i, e)| (e, i))
+                    .collect();
+                let mut order: Vec<usize> = (0..kept.len()).collect();
+                order.sort_by_key(|&i| (ordinal.get(&kept[i].exps).copied(), kept[i].surds));
+                let kept: Vec<Monomial> = order.iter().map(|&i| kept[i].clone()).collect();
+                let c: Vec<Rational> = order.iter().map(|&i| c[i].clone()).collect();
+                return Some(terms(&kept, &c, &gens));
+            }
+        }
+        None
+    }
+}
+
+/// The exact rational coefficients over `kept` from the residues `first` modulo `zp`, by
+/// further primes, verified exactly; `None` when reconstruction does not settle.
+fn lift(
+    values: &mut Values<'_>,
+    kept: &[Monomial],
+    target: &Coords,
+    zp: Zp,
+    first: Vec<u64>,
+    primes: &mut impl Iterator<Item = u64>,
+) -> Option<Vec<Rational>> {
+    let columns: Vec<Coords> = kept.iter().map(|m| values.get(m)).collect::<Option<_>>()?;
+    let mut residues_acc = vec![BigInt::zero(); kept.len()];
+    let mut modulus = BigInt::one();
+    crt(&mut residues_acc, &modulus, &first, zp);
+    modulus *= zp.p;
+    let mut previous: Option<Vec<Rational>> = None;
+    for _ in 0..64 {
+        let candidate: Option<Vec<Rational>> = residues_acc
+            .iter()
+            .map(|v| rational_reconstruction(v, &modulus))
+            .collect();
+        if let Some(c) = candidate {
+            if previous.as_ref() == Some(&c) || modulus.bits() > 256 {
+                if verify(values.tower, &columns, &c, target) {
+                    return Some(c);
+                }
+            }
+            previous = Some(c);
+        }
+        // the next prime for which every kept column stays independent
+        let sol = loop {
+            let zp = Zp { p: primes.next()? };
+            let mut e = Echelon::new(zp);
+            let Some(rs) = columns
+                .iter()
+                .map(|c| residues(zp, c))
+                .collect::<Option<Vec<_>>>()
+            else {
+                continue;
+            };
+            if !rs.into_iter().all(|r| e.push(r)) {
+                continue;
+            }
+            let Some(t) = residues(zp, target) else {
+                continue;
+            };
+            if let Some(s) = e.solve(t) {
+                break (zp, s);
+            }
+            // not in the span modulo this prime: then it is not in the span at all
+            return None;
+        };
+        crt(&mut residues_acc, &modulus, &sol.1, sol.0);
+        modulus *= sol.0.p;
+    }
+    None
+}
+
+/// Whether `Σ c_j·columns_j = target` exactly.
+fn verify(tower: &Tower, columns: &[Coords], c: &[Rational], target: &Coords) -> bool {
+    // Σ c_j·num_j/den_j = num/den ⇔ Σ (c_j·L/den_j)·num_j·den = L·num, L the lcm of all
+    let l = columns.iter().zip(c).fold(BigInt::one(), |l, (col, cj)| {
+        l.lcm(&(&col.den * cj.denom()))
+    });
+    let mut sum = vec![BigInt::zero(); tower.degree()];
+    for (col, cj) in columns.iter().zip(c) {
+        if cj.is_zero() {
+            continue;
+        }
+        let w = cj.numer() * (&l / (&col.den * cj.denom())) * &target.den;
+        for (s, x) in sum.iter_mut().zip(&col.num) {
+            if !x.is_zero() {
+                *s += &w * x;
+            }
+        }
+    }
+    sum.iter().zip(&target.num).all(|(s, t)| *s == &l * t)
+}
+
+/// The non-zero terms, in the kept order.
+fn terms(kept: &[Monomial], c: &[Rational], gens: &Generators) -> Vec<AngleTerm> {
+    kept.iter()
+        .zip(c)
+        .filter(|(_, cj)| !cj.is_zero())
+        .map(|(m, cj)| AngleTerm {
+            coefficient: cj.clone(),
+            surd: gens
+                .surds
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| m.surds >> i & 1 == 1)
+                .map(|(_, (p, _))| *p)
+                .product(),
+            powers: m
+                .exps
+                .iter()
+                .enumerate()
+                .filter(|(_, (c, s))| c + s > 0)
+                .map(|(angle, &(cos, sin))| AnglePower { angle, cos, sin })
+                .collect(),
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests;

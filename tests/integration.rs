@@ -1,3 +1,4 @@
+mod angles;
 mod cli;
 mod cli_help;
 mod cli_input;

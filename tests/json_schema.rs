@@ -144,9 +144,9 @@ fn a_derivations_json_has_no_report_keys() {
 #[test]
 fn run_reads_back_with_steps_definitions_and_the_f64_check() {
     let src = "let a = rotation((1, 1, 1), 2*pi/3)\nprint a^3\nclaim a^3 = -1\n\
-               let c = rotation((0, 0, 1), 2*pi/7)\n";
+               let c = rotation((0, 0, 1), 2*pi/7)\nlet r = sqrt(3 + cos(2*pi/7))\n";
     let plain: Run = read_back(&run_binary(&["run", "-", "--format", "json"], src, 0));
-    assert_eq!(plain.values.len(), 3);
+    assert_eq!(plain.values.len(), 4);
     assert_eq!(plain.values[1].name, None);
     assert_eq!(
         exact(&plain.values[1]),
@@ -158,8 +158,11 @@ fn run_reads_back_with_steps_definitions_and_the_f64_check() {
         (&plain.steps, &plain.definitions, &plain.f64_check),
         (&None, &None, &None)
     );
-    // self-contained exact strings: cos(2π/7) in closed form, no generator name
-    assert!(exact(value(&plain, "c")).iter().any(|s| s.contains("cos(")));
+    // the rotation in the angles it was written in (its half angle π/7)
+    assert_eq!(exact(value(&plain, "c"))[0], "cos(pi/7)");
+    // self-contained exact strings: a value with no form in the angles writes its field's
+    // generator in closed form, no generator name
+    assert_eq!(exact(value(&plain, "r"))[0], "sqrt(3 + cos(2*pi/7))");
 
     let full: Run = read_back(&run_binary(
         &["run", "-", "--steps", "--check-f64", "--format", "json"],
@@ -172,12 +175,12 @@ fn run_reads_back_with_steps_definitions_and_the_f64_check() {
     // the steps write the field's generator as `c`, and the definitions say what it is
     let defs = full.definitions.as_ref().unwrap();
     assert_eq!(defs.len(), 1, "{defs:?}");
-    assert_eq!(defs[0].definition.plain, "c = cos(pi/14)");
+    assert_eq!(defs[0].definition.plain, "c = cos(2*pi/7)");
     assert_eq!(defs[0].root_index + 1, defs[0].real_roots);
     assert!(
         defs[0]
             .float
-            .is_some_and(|x| (x - (std::f64::consts::PI / 14.0).cos()).abs() < 1e-15)
+            .is_some_and(|x| (x - (2.0 * std::f64::consts::PI / 7.0).cos()).abs() < 1e-15)
     );
     assert!(
         full.values

@@ -44,7 +44,10 @@ thread_local! {
 /// // cos(π/9) computed from the half angle π/18
 /// let c = Real::cos_pi(1, 18)?;
 /// let x = Real::from(2) * &c * &c - Real::from(1);
-/// assert_eq!(plain(&x), "-1 + 2*cos(pi/18)^2");
+/// // over its field's generator c = cos(π/18) (which x.definitions() defines) …
+/// assert_eq!(plain(&x), "-1 + 2*c^2");
+/// // … or in the angle π/9, and then with nothing to define
+/// assert!(with_angles(&[(1, 9)], || x.definitions()).is_empty());
 /// assert_eq!(with_angles(&[(1, 9)], || plain(&x)), "cos(pi/9)");
 /// # Ok::<(), exactdq::Error>(())
 /// ```

@@ -273,13 +273,14 @@ impl<T: LangScalar> Evaluator<'_, T> {
     /// adds them to the printing scope in force, so that what is printed while the program
     /// runs (a claim's differences) is written in them too.
     ///
-    /// Each angle's half comes after it: a rotation by φ is made of cos(φ/2) and sin(φ/2),
-    /// which its coefficients are then written in (a value that the whole angle writes as
-    /// well, in fewer terms, still takes the whole angle, which is tried first).
-    fn note_angles(&self, args: &[Value<T>]) {
+    /// For a motion's angle (`halves`: `rotation`, `screw`), its half comes after it: a
+    /// rotation by φ is made of cos(φ/2) and sin(φ/2), which its coefficients are then written
+    /// in (a value that the whole angle writes as well still takes the whole angle, which is
+    /// tried first).
+    fn note_angles(&self, args: &[Value<T>], halves: bool) {
         for a in args {
             let Some(angle) = a.as_angle() else { continue };
-            let half = angle.half().ok();
+            let half = if halves { angle.half().ok() } else { None };
             let keys = std::iter::once(angle)
                 .chain(half)
                 .map(|a| (a.numer(), a.denom()));
@@ -602,7 +603,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                         out: label,
                         taken: &taken,
                     };
-                    self.note_angles(&values);
+                    self.note_angles(&values, b.uses_half_angles());
                     let d = self.derivation.as_mut();
                     let spans = (*name_span, e.span);
                     return builtins::call_traced(b, spans, &values, naming, self.limits, d);

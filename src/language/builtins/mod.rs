@@ -261,6 +261,14 @@ impl Builtin {
             .is_some_and(|s| matches!(s.traced, Traced::Yes(_)))
     }
 
+    /// Whether this function makes a motion of its angle argument, whose coefficients are
+    /// cos and sin of half the angle (`rotation`, `screw`).
+    pub(crate) fn uses_half_angles(self) -> bool {
+        specs()
+            .get(self.0)
+            .is_some_and(|s| matches!(s.name, "rotation" | "screw"))
+    }
+
     /// The label a traced call with `n` arguments gives its result when nothing names it
     /// (α_r for a rotation, α_t for a translation, ξ̃ for a moved point).
     pub(crate) fn default_out(self, n: usize) -> Label {

@@ -84,7 +84,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 Task::Call(e, name_span, n, b) => {
                     let start = values.len().checked_sub(n).ok_or_else(missing)?;
                     let given = values.split_off(start);
-                    self.note_angles(&given);
+                    self.note_angles(&given, b.uses_half_angles());
                     values.push(builtins::call(b, name_span, e.span, &given, self.limits)?);
                 }
                 Task::Enter(params, body, depth) => {

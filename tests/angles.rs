@@ -162,11 +162,20 @@ fn two_rotations_by_whole_degrees_compose_at_the_default_limits() {
     ]);
     let xyz = coordinates(&out);
     assert_eq!(xyz.len(), 3);
-    assert!(xyz.iter().all(|c| c.contains("cos(23*pi/180)*cos(37*pi/180)")), "{out}");
+    assert!(
+        xyz.iter()
+            .all(|c| c.contains("cos(23*pi/180)*cos(37*pi/180)")),
+        "{out}"
+    );
     let cases: Vec<(String, String)> = xyz
         .into_iter()
         .enumerate()
-        .map(|(i, s)| (s, format!("rot((0,1,1), 37, rot((1,2,3), 23, (4,2,2)))[{i}]")))
+        .map(|(i, s)| {
+            (
+                s,
+                format!("rot((0,1,1), 37, rot((1,2,3), 23, (4,2,2)))[{i}]"),
+            )
+        })
         .collect();
     sympy_proves(&cases);
 }
@@ -184,10 +193,15 @@ fn latex_steps_and_json_use_the_same_forms() {
     let (code, steps, _) = exactdq(&[&args[..], &["--steps"]].concat());
     assert_eq!(code, 0);
     assert!(
-        steps.contains("α_1 = cos(φ/2) + sin(φ/2)(û_1 i + û_2 j + û_3 k) = cos(23π/360) + √14/14 sin(23π/360)i"),
+        steps.contains(
+            "α_1 = cos(φ/2) + sin(φ/2)(û_1 i + û_2 j + û_3 k) = cos(23π/360) + √14/14 sin(23π/360)i"
+        ),
         "{steps}"
     );
-    assert!(!steps.contains("where"), "no generator needs a definition:\n{steps}");
+    assert!(
+        !steps.contains("where"),
+        "no generator needs a definition:\n{steps}"
+    );
     let (code, tex_steps, _) = exactdq(&[&args[..], &["--steps", "--format", "latex"]].concat());
     assert_eq!(code, 0);
     assert!(tex_steps.contains(r"\cos\frac{23\pi}{360}"), "{tex_steps}");
@@ -207,7 +221,8 @@ fn a_claim_in_the_angles_holds() {
     let (code, out, err) = exactdq_with_input(&["verify", "-"], src);
     assert_eq!(code, 0, "{out}{err}");
     // a failing claim shows its values in the angles too
-    let bad = "let p = transform(rotation((0, 0, 1), 20deg), (1, 0, 0))\nclaim p = (cos(pi/9), 0, 0)\n";
+    let bad =
+        "let p = transform(rotation((0, 0, 1), 20deg), (1, 0, 0))\nclaim p = (cos(pi/9), 0, 0)\n";
     let (code, out, _) = exactdq_with_input(&["verify", "-"], bad);
     assert_eq!(code, 1, "{out}");
     assert!(out.contains("sin(pi/9)"), "{out}");

@@ -154,8 +154,10 @@ fn a_number_field_element_is_self_contained_in_json() {
     // each in the angles it was written in; in one program, in the angles of both
     assert_eq!(eval("2*cos(2*pi/7)^2 - 1"), "-1 + 2*cos(2*pi/7)^2");
     assert_eq!(eval("cos(4*pi/7)"), "cos(4*pi/7)");
-    let (code, out, _) =
-        exactdq_with_input(&["run", "-"], "print 2*cos(2*pi/7)^2 - 1\nprint cos(4*pi/7)\n");
+    let (code, out, _) = exactdq_with_input(
+        &["run", "-"],
+        "print 2*cos(2*pi/7)^2 - 1\nprint cos(4*pi/7)\n",
+    );
     assert_eq!((code, out.as_str()), (0, "cos(4*pi/7)\ncos(4*pi/7)\n"));
 }
 

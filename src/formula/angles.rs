@@ -12,7 +12,7 @@
 //! more than [`MAX_ANGLE_TERMS`] terms), the value prints as before.
 
 use super::{Formula, Symbol};
-use crate::scalar::{AngleTerm, Rational, Real};
+use crate::scalar::{AngleBasis, AngleTerm, Rational, Real};
 use num_bigint::BigInt;
 use num_integer::Integer;
 use num_traits::{One, Signed as _};
@@ -22,10 +22,14 @@ use std::collections::HashMap;
 /// The most terms a value written in angles may have; a longer form is not shown.
 pub const MAX_ANGLE_TERMS: usize = 32;
 
-/// The angles in force and what was already written in them.
-#[derive(Default)]
+/// The least degree of a radical's field for which the angles are tried: below it radical
+/// forms are short (`sqrt(3)/2`, `(sqrt(6) + sqrt(2))/4`) and stay.
+const MIN_RADICAL_DEGREE: usize = 8;
+
+/// The angles in force, what each field needs to write values in them, and what was already
+/// written.
 struct Scope {
-    angles: Vec<(i64, i64)>,
+    basis: AngleBasis,
     cache: HashMap<Real, Option<Formula>>,
 }
 
@@ -53,7 +57,7 @@ thread_local! {
 /// ```
 pub fn with_angles<R>(angles: &[(i64, i64)], f: impl FnOnce() -> R) -> R {
     let scope = Scope {
-        angles: angles.to_vec(),
+        basis: AngleBasis::new(angles),
         cache: HashMap::new(),
     };
     let previous = SCOPE.with(|s| s.replace(Some(scope)));
@@ -62,12 +66,27 @@ pub fn with_angles<R>(angles: &[(i64, i64)], f: impl FnOnce() -> R) -> R {
     out
 }
 
-/// Adds the angle pπ/q to the scope in force (nothing outside a scope, or when it is there).
-pub fn note_angle(p: i64, q: i64) {
+/// Empties the scope in force (nothing outside a scope): the language's evaluator does so at
+/// each statement, whose values are printed in the statement's own angles.
+pub(crate) fn clear_angles() {
     SCOPE.with(|s| {
         if let Some(scope) = s.borrow_mut().as_mut() {
-            if !scope.angles.contains(&(p, q)) {
-                scope.angles.push((p, q));
+            if !scope.basis.angles().is_empty() {
+                scope.basis = AngleBasis::new(&[]);
+                scope.cache.clear();
+            }
+        }
+    });
+}
+
+/// Adds the angle pπ/q to the scope in force (nothing outside a scope, or when it is there).
+pub(crate) fn note_angle(p: i64, q: i64) {
+    SCOPE.with(|s| {
+        if let Some(scope) = s.borrow_mut().as_mut() {
+            if !scope.basis.angles().contains(&(p, q)) {
+                let mut angles = scope.basis.angles().to_vec();
+                angles.push((p, q));
+                scope.basis = AngleBasis::new(&angles);
                 scope.cache.clear();
             }
         }
@@ -80,38 +99,41 @@ pub fn angles_in_scope() -> Vec<(i64, i64)> {
     SCOPE.with(|s| {
         s.borrow()
             .as_ref()
-            .map(|s| s.angles.clone())
+            .map(|s| s.basis.angles().to_vec())
             .unwrap_or_default()
     })
 }
 
 /// `x` written in the angles in force, when there is such a form.
 pub(crate) fn angle_formula(x: &Real) -> Option<Formula> {
-    let angles = SCOPE.with(|s| {
-        let scope = s.borrow();
-        let scope = scope.as_ref()?;
-        if scope.angles.is_empty() {
+    SCOPE.with(|s| {
+        let mut scope = s.borrow_mut();
+        let scope = scope.as_mut()?;
+        if scope.basis.angles().is_empty() {
             return None;
         }
-        Some(match scope.cache.get(x) {
-            Some(known) => Err(known.clone()),
-            None => Ok(scope.angles.clone()),
-        })
-    })?;
-    let angles = match angles {
-        Err(known) => return known,
-        Ok(angles) => angles,
-    };
-    let formula = x
-        .in_angles(&angles)
-        .filter(|t| t.len() <= MAX_ANGLE_TERMS)
-        .map(|t| terms_formula(&t, &angles));
-    SCOPE.with(|s| {
-        if let Some(scope) = s.borrow_mut().as_mut() {
-            scope.cache.insert(x.clone(), formula.clone());
+        if let Some(known) = scope.cache.get(x) {
+            return known.clone();
         }
-    });
-    formula
+        // a radical keeps its form unless it is long (a field of degree 8 or more) and the
+        // angles write it shorter: cos(π/60) rather than four nested roots
+        let radical = x.view().is_some_and(|v| v.field().generator().is_none());
+        if radical && x.degree() < MIN_RADICAL_DEGREE {
+            return None;
+        }
+        let formula = scope
+            .basis
+            .express(x)
+            .filter(|t| t.len() <= MAX_ANGLE_TERMS)
+            .map(|t: Vec<AngleTerm>| terms_formula(&t, scope.basis.angles()))
+            .filter(|f| {
+                !radical
+                    || super::real::plain_len(f)
+                        < super::real::plain_len(&super::real::canonical_formula(x))
+            });
+        scope.cache.insert(x.clone(), formula.clone());
+        formula
+    })
 }
 
 /// The sum of the terms, each `coefficient·√surd·cos…·sin…`.

@@ -25,7 +25,8 @@ mod precedence;
 mod real;
 mod substitute;
 
-pub use angles::{MAX_ANGLE_TERMS, angles_in_scope, note_angle, with_angles};
+pub use angles::{MAX_ANGLE_TERMS, angles_in_scope, with_angles};
+pub(crate) use angles::{clear_angles, note_angle};
 pub use convert::{Layout, ToFormula, dual_quaternion_formula};
 pub(crate) use convert::{angle_formula, matrix_formula};
 pub use definition::{GeneratorDefinition, definitions_of};

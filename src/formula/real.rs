@@ -292,7 +292,7 @@ impl<'a> View<'a> {
 }
 
 /// The length of the plain form, the measure of which of two forms is simpler.
-fn plain_len(f: &Formula) -> usize {
+pub(super) fn plain_len(f: &Formula) -> usize {
     let mut out = String::new();
     let _ = crate::render::write_plain(&mut out, f);
     out.chars().count()
@@ -318,13 +318,7 @@ impl ToFormula for Real {
         if let Some(f) = super::angles::angle_formula(self) {
             return f;
         }
-        match self.view() {
-            None => Formula::sym(Symbol::from_static(r"\text{invalid}", "invalid")),
-            Some(value) => {
-                let view = View::new(value.field());
-                view.element(view.gens.len(), value.numerators(), value.denominator())
-            }
-        }
+        canonical_formula(self)
     }
 
     fn definitions(&self) -> Vec<GeneratorDefinition> {
@@ -332,6 +326,18 @@ impl ToFormula for Real {
             return Vec::new();
         }
         definitions([self])
+    }
+}
+
+/// The value over its field's basis (radicals, the bottom generator), whatever angles are in
+/// force.
+pub(super) fn canonical_formula(x: &Real) -> Formula {
+    match x.view() {
+        None => Formula::sym(Symbol::from_static(r"\text{invalid}", "invalid")),
+        Some(value) => {
+            let view = View::new(value.field());
+            view.element(view.gens.len(), value.numerators(), value.denominator())
+        }
     }
 }
 

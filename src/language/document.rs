@@ -149,6 +149,10 @@ pub fn run(document: &Document, options: &Options) -> Result<Report, LangError> 
     report(document, None, Mode::Run, options)
 }
 
+/// The most angles (with the halves of motions' angles) a program may write for its steps to
+/// be printed in them ([`Report`]'s outputs).
+pub const MAX_SHARED_ANGLES: usize = 8;
+
 /// The name [`eval`]'s report and errors give the expression.
 pub const EXPRESSION: &str = "<expression>";
 
@@ -386,8 +390,10 @@ impl Report {
             let mut out = self.steps_with_blank(format);
             if let Some(e) = self.evaluation.entries.last() {
                 out.push_str(&match format {
-                    Format::Latex => value_latex(&e.value),
-                    _ => value_plain(&e.value),
+                    Format::Latex => {
+                        crate::formula::with_angles(&e.angles, || value_latex(&e.value))
+                    }
+                    _ => crate::formula::with_angles(&e.angles, || value_plain(&e.value)),
                 });
                 out.push('\n');
             }
@@ -432,8 +438,19 @@ impl Report {
 
     /// `f` with values of number fields printed in the program's angles
     /// ([`Evaluation::angles`]).
+    ///
+    /// Each value line is printed in its own value's angles ([`Entry::angles`]); the rest (the
+    /// steps, a claim's differences) in the whole program's, unless it wrote more than
+    /// [`MAX_SHARED_ANGLES`] angles: then which of them a step's value came from is not known,
+    /// and the steps keep the field's generator rather than guess.
     fn in_angles<R>(&self, f: impl FnOnce() -> R) -> R {
-        crate::formula::with_angles(&self.evaluation.angles, f)
+        let all = &self.evaluation.angles;
+        let shared: &[(i64, i64)] = if all.len() <= MAX_SHARED_ANGLES {
+            all
+        } else {
+            &[]
+        };
+        crate::formula::with_angles(shared, f)
     }
 
     /// The verdicts' summary line, without its newline (`18 claims: 17 hold, 0 fail, 1 not

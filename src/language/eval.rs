@@ -42,6 +42,10 @@ pub struct Entry<T> {
     pub line: usize,
     /// The statement.
     pub span: Span,
+    /// The exact angles this value came from, as pπ/q = `(p, q)`: those its statement gave a
+    /// builtin and those of the names it read, in order; the report prints the value in them
+    /// ([`with_angles`](crate::formula::with_angles)).
+    pub angles: Vec<(i64, i64)>,
 }
 
 /// One component that differs in a failed claim.
@@ -210,6 +214,8 @@ pub fn evaluate<T: LangScalar>(
             angles: Vec::new(),
         },
         angles: std::cell::RefCell::new(Vec::new()),
+        stmt_angles: std::cell::RefCell::new(Vec::new()),
+        name_angles: HashMap::new(),
     };
     for stmt in &program.stmts {
         ev.statement(stmt)?;
@@ -248,6 +254,18 @@ struct Evaluator<'a, T> {
     /// The exact angles given to builtins so far ([`Evaluation::angles`]); the walk holds the
     /// evaluator by shared reference.
     angles: std::cell::RefCell<Vec<(i64, i64)>>,
+    /// The angles the statement being evaluated has used so far (given to builtins, or those
+    /// of the names it read).
+    stmt_angles: std::cell::RefCell<Vec<(i64, i64)>>,
+    /// The angles each bound name's value came from.
+    name_angles: HashMap<Name, Vec<(i64, i64)>>,
+}
+
+/// Adds `a` to `angles` unless it is there.
+fn add_angle(angles: &mut Vec<(i64, i64)>, a: (i64, i64)) {
+    if !angles.contains(&a) {
+        angles.push(a);
+    }
 }
 
 /// The conjugate mark an accent over a name is.
@@ -288,13 +306,32 @@ impl<T: LangScalar> Evaluator<'_, T> {
             for key in keys {
                 if !angles.contains(&key) {
                     angles.push(key);
-                    crate::formula::note_angle(key.0, key.1);
                 }
+                add_angle(&mut self.stmt_angles.borrow_mut(), key);
+                crate::formula::note_angle(key.0, key.1);
             }
         }
     }
 
+    /// Evaluates `stmt`, and records on the values it made (and the names it bound) the angles
+    /// they came from.
     fn statement(&mut self, stmt: &Stmt) -> Result<(), LangError> {
+        let before = self.out.entries.len();
+        self.stmt_angles.borrow_mut().clear();
+        // what this statement prints while it runs is written in its own angles
+        crate::formula::clear_angles();
+        let result = self.statement_body(stmt);
+        let angles = self.stmt_angles.take();
+        for e in &mut self.out.entries[before..] {
+            e.angles.clone_from(&angles);
+            if let Some(n) = &e.name {
+                self.name_angles.insert(n.clone(), angles.clone());
+            }
+        }
+        result
+    }
+
+    fn statement_body(&mut self, stmt: &Stmt) -> Result<(), LangError> {
         self.check_time(stmt.span)?;
         match &stmt.kind {
             StmtKind::Notation(settings) => {
@@ -333,6 +370,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     value: v,
                     line: stmt.line,
                     span: stmt.span,
+                    angles: Vec::new(),
                 });
                 Ok(())
             }
@@ -401,6 +439,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 value: v,
                 line: stmt.line,
                 span: stmt.span,
+                angles: Vec::new(),
             });
             return Ok(());
         }
@@ -448,6 +487,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 value: p,
                 line: stmt.line,
                 span: stmt.span,
+                angles: Vec::new(),
             });
         }
         Ok(())
@@ -554,6 +594,15 @@ impl<T: LangScalar> Evaluator<'_, T> {
     }
 
     fn lookup(&self, name: &Name, span: Span) -> Result<Value<T>, LangError> {
+        for n in [name.clone(), name.unaccented()] {
+            if let Some(angles) = self.name_angles.get(&n) {
+                let mut mine = self.stmt_angles.borrow_mut();
+                for &a in angles {
+                    add_angle(&mut mine, a);
+                    crate::formula::note_angle(a.0, a.1);
+                }
+            }
+        }
         if let Some(v) = self.env.get(&*self.key(name)) {
             return Ok(v.clone());
         }

@@ -167,7 +167,7 @@ fn entry_name(e: &Entry<impl LangScalar>) -> Option<String> {
 pub(crate) fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64Check>) -> String {
     let mut out = String::new();
     for (idx, e) in run.entries.iter().enumerate() {
-        let v = value_plain(&e.value);
+        let v = crate::formula::with_angles(&e.angles, || value_plain(&e.value));
         match entry_name(e) {
             Some(n) => {
                 let _ = write!(out, "{n} = {v}");
@@ -202,7 +202,7 @@ pub(crate) fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64
 pub(crate) fn values_latex<T: LangScalar>(run: &Evaluation<T>) -> String {
     let mut rows = Vec::new();
     for e in &run.entries {
-        let v = value_latex(&e.value);
+        let v = crate::formula::with_angles(&e.angles, || value_latex(&e.value));
         rows.push(match &e.name {
             Some(n) => format!("{} &= {v}", crate::render::latex(&n.label().formula())),
             None => format!("&{v}"),
@@ -220,7 +220,7 @@ fn run_value<T: LangScalar>(e: &Entry<T>, error: Option<f64>) -> json::RunValue 
     json::RunValue {
         name: e.name.as_ref().map(ToString::to_string),
         line: e.line,
-        value: json_value(&e.value),
+        value: crate::formula::with_angles(&e.angles, || json_value(&e.value)),
         f64_error: error,
     }
 }

@@ -44,8 +44,8 @@ pub use poly::Poly;
 pub use quadratic::{Q3, Quadratic};
 pub use rational::{Rational, rational, try_rational};
 pub use real::{
-    AnglePower, AngleTerm, FieldView, Generator, Limits, MAX_ANGLE_DEGREE, Real, RealView, RootOf,
-    SquareRoot, Term,
+    AngleBasis, AnglePower, AngleTerm, FieldView, Generator, Limits, MAX_ANGLE_DEGREE, Real,
+    RealView, RootOf, SquareRoot, Term,
 };
 pub(crate) use round::ratio_to_f64;
 pub(crate) use trig::pi_fraction_text;

@@ -151,6 +151,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
             value: v,
             line: stmt.line,
             span: stmt.span,
+            angles: Vec::new(),
         });
         self.compare_parts(stmt, parts, &values, &missing, &errors, def)?;
         // the claims read `name = part`: point them at the name the definition bound

@@ -107,14 +107,25 @@ fn coordinates_in(x: &Real, k: &Arc<Tower>) -> Option<Coords> {
     if n % tx.degree() != 0 {
         return None;
     }
-    if let (Some(a), Some(b)) = (tx.bottom(), k.bottom()) {
-        if let (super::BottomKind::Cyclotomic(m), super::BottomKind::Cyclotomic(big)) =
-            (&a.kind, &b.kind)
-        {
-            if big % m != 0 {
-                return None;
+    // a bottom generator lies in no tower of radicals over ℚ (a cyclotomic bottom is used only
+    // where the cosine has no radical form, a user's root only where it is no radical), and
+    // ℚ(θ_m) lies in ℚ(θ_M) only for m | M: decided here, before any compositum is built
+    // nested radicals over a number field's bottom would be found only by factoring (Trager):
+    // a constructible cosine is not written in the angles of a field that has a bottom
+    let nested = tx.generators().iter().any(|g| g.kind == QuadKind::Nested);
+    match (tx.bottom(), k.bottom()) {
+        (Some(_), None) => return None,
+        (None, Some(_)) if nested => return None,
+        (Some(a), Some(b)) => match (&a.kind, &b.kind) {
+            (super::BottomKind::Cyclotomic(m), super::BottomKind::Cyclotomic(big)) => {
+                if big % m != 0 {
+                    return None;
+                }
             }
-        }
+            (super::BottomKind::Cyclotomic(_), _) | (_, super::BottomKind::Cyclotomic(_)) => {}
+            _ => {}
+        },
+        _ => {}
     }
     // the field `k` exists, so embedding a subfield into it never passes the limits that made
     // it; a field that is no subfield is refused as soon as it would grow past `k`'s degree
@@ -131,10 +142,12 @@ fn coordinates_in(x: &Real, k: &Arc<Tower>) -> Option<Coords> {
     Some(Coords { num, den })
 }
 
-/// A generator of the representation: cos or sin of one angle, or a surd.
+/// The generators of the representation in one field: cos and sin of the angles that have one
+/// in it, and the surds.
 struct Generators {
-    /// Per angle: (cos, sin) over `K`, each when it lies in `K`.
-    trig: Vec<(Option<Coords>, Option<Coords>)>,
+    /// Per angle that has a generator in `K`: its index in the caller's list, and (cos, sin)
+    /// over `K`, each when it lies in `K`.
+    trig: Vec<(usize, Option<Coords>, Option<Coords>)>,
     /// The surd primes and their roots over `K`.
     surds: Vec<(u64, Coords)>,
 }
@@ -142,18 +155,17 @@ struct Generators {
 impl Generators {
     fn new(k: &Arc<Tower>, angles: &[(i64, i64)]) -> Generators {
         let mut seen: Vec<(i128, i128)> = Vec::new();
-        let mut trig = Vec::with_capacity(angles.len());
-        for &(p, q) in angles {
-            let key = turn(p, q);
-            let pair = match key {
-                Some(key) if !seen.contains(&key) => {
-                    seen.push(key);
-                    trig_pair(k, p, q)
-                }
-                // a repeated angle, or one that cannot be an angle: contributes nothing
-                _ => (None, None),
-            };
-            trig.push(pair);
+        let mut trig = Vec::new();
+        for (index, &(p, q)) in angles.iter().enumerate() {
+            let Some(key) = turn(p, q) else { continue };
+            if seen.contains(&key) {
+                continue;
+            }
+            seen.push(key);
+            let (c, s) = trig_pair(k, p, q);
+            if c.is_some() || s.is_some() {
+                trig.push((index, c, s));
+            }
         }
         let mut primes: Vec<u64> = k
             .generators()
@@ -196,17 +208,21 @@ fn turn(p: i64, q: i64) -> Option<(i128, i128)> {
     Some(((num / g).rem_euclid(den / g), den / g))
 }
 
-/// cos and sin of pπ/q over `K`, each when it lies in `K` and is not a radical (a
-/// constructible value keeps its radical form, so it is no generator).
+/// cos and sin of pπ/q over `K`, each when it lies in `K` and is irrational (a rational
+/// value is a coefficient, not a generator).
 fn trig_pair(k: &Arc<Tower>, p: i64, q: i64) -> (Option<Coords>, Option<Coords>) {
     let Ok((c, s)) = Real::try_cos_sin_pi(p, q) else {
         return (None, None);
     };
-    let radical = |x: &Real| x.tower().is_none_or(|t| t.bottom().is_none());
-    if radical(&c) && radical(&s) {
-        return (None, None);
-    }
-    (coordinates_in(&c, k), coordinates_in(&s, k))
+    let irrational = |x: &Real| x.tower().is_some_and(|t| !t.is_rationals());
+    let of = |x: &Real| {
+        if irrational(x) {
+            coordinates_in(x, k)
+        } else {
+            None
+        }
+    };
+    (of(&c), of(&s))
 }
 
 /// A monomial: per angle (cos exponent, sin exponent), and a mask over the surds.
@@ -231,7 +247,7 @@ fn exponent_vectors(gens: &Generators, d: u32) -> Vec<Vec<(u32, u32)>> {
             }
             return;
         }
-        let (c, s) = &gens.trig[i];
+        let (_, c, s) = &gens.trig[i];
         // with both generators sin's exponent is at most 1 (sin² = 1 − cos²)
         let max_sin = match (c.is_some(), s.is_some()) {
             (_, false) => 0,
@@ -258,13 +274,13 @@ fn exponent_vectors(gens: &Generators, d: u32) -> Vec<Vec<(u32, u32)>> {
 
 /// The monomials' exact coordinates, computed once each (a monomial is a smaller one times
 /// one generator).
-struct Values<'a> {
-    tower: &'a Tower,
-    gens: &'a Generators,
+struct Values {
+    tower: Arc<Tower>,
+    gens: Generators,
     cache: HashMap<Monomial, Coords>,
 }
 
-impl Values<'_> {
+impl Values {
     fn one(&self) -> Coords {
         let mut num = vec![BigInt::zero(); self.tower.degree()];
         num[0] = BigInt::one();
@@ -293,20 +309,18 @@ impl Values<'_> {
                 surds: m.surds & !(1 << top),
             };
             let rest = self.get(&smaller)?;
-            let root = &self.gens.surds.get(top as usize)?.1;
-            self.times(&rest, root)
+            let root = self.gens.surds.get(top as usize)?.1.clone();
+            self.times(&rest, &root)
         } else if let Some(i) = m.exps.iter().rposition(|&(c, s)| c + s > 0) {
             let mut exps = m.exps.clone();
-            let (c, s) = exps[i];
-            let pair = &self.gens.trig[i];
-            let factor = if s > 0 {
+            let (_, cos, sin) = &self.gens.trig[i];
+            let factor = if exps[i].1 > 0 {
                 exps[i].1 -= 1;
-                pair.1.clone()?
+                sin.clone()?
             } else {
                 exps[i].0 -= 1;
-                pair.0.clone()?
+                cos.clone()?
             };
-            let _ = c;
             let rest = self.get(&Monomial { exps, surds: 0 })?;
             self.times(&rest, &factor)
         } else {
@@ -394,18 +408,236 @@ impl Echelon {
     }
 }
 
+/// What one field's values are written on: its generators, the monomials kept so far (in
+/// order, each independent of those before it modulo `zp`) and their echelon form; built
+/// weight by weight as values need it and shared by every value of the field.
+struct FieldBasis {
+    values: Values,
+    zp: Zp,
+    echelon: Echelon,
+    kept: Vec<Monomial>,
+    /// The trigonometric exponent vectors by total degree, as far as they were needed.
+    trig_by_degree: Vec<Vec<Vec<(u32, u32)>>>,
+    /// The next weight to add.
+    next_weight: u32,
+}
+
+impl FieldBasis {
+    fn new(k: &Arc<Tower>, angles: &[(i64, i64)]) -> FieldBasis {
+        let gens = Generators::new(k, angles);
+        FieldBasis {
+            values: Values {
+                tower: k.clone(),
+                gens,
+                cache: HashMap::new(),
+            },
+            zp: Zp { p: FIRST_PRIME },
+            echelon: Echelon::new(Zp { p: FIRST_PRIME }),
+            kept: Vec::new(),
+            trig_by_degree: Vec::new(),
+            next_weight: 0,
+        }
+    }
+
+    fn max_weight(&self) -> u32 {
+        MAX_ANGLE_DEGREE + self.values.gens.surds.len() as u32
+    }
+
+    /// Adds the monomials of the next weight (weight = total degree in cos and sin plus the
+    /// number of surds; fewer surds first, then the exponents' order); whether any was new.
+    fn add_weight(&mut self) -> bool {
+        let w = self.next_weight;
+        self.next_weight += 1;
+        let n = self.values.tower.degree();
+        let nsurds = self.values.gens.surds.len() as u32;
+        let before = self.kept.len();
+        for surd_count in 0..=w.min(nsurds) {
+            let d = (w - surd_count) as usize;
+            if d > MAX_ANGLE_DEGREE as usize {
+                continue;
+            }
+            while self.trig_by_degree.len() <= d {
+                let next = self.trig_by_degree.len() as u32;
+                let v = exponent_vectors(&self.values.gens, next);
+                self.trig_by_degree.push(v);
+            }
+            let masks: Vec<usize> = (0..1usize << nsurds)
+                .filter(|m| m.count_ones() == surd_count)
+                .collect();
+            for surds in masks {
+                for i in 0..self.trig_by_degree[d].len() {
+                    if self.kept.len() == n {
+                        return self.kept.len() > before;
+                    }
+                    let m = Monomial {
+                        exps: self.trig_by_degree[d][i].clone(),
+                        surds,
+                    };
+                    let Some(r) = self.values.get(&m).and_then(|c| residues(self.zp, &c)) else {
+                        continue;
+                    };
+                    if self.echelon.push(r) {
+                        self.kept.push(m);
+                    }
+                }
+            }
+        }
+        self.kept.len() > before
+    }
+
+    /// `x`'s terms: the unique combination of the kept monomials, found with the fewest
+    /// weights (adding them as needed), lifted and verified exactly.
+    fn express(&mut self, target: &Coords) -> Option<Vec<AngleTerm>> {
+        if self.values.gens.trig.is_empty() {
+            return None;
+        }
+        let t = residues(self.zp, target)?;
+        loop {
+            if let Some(first) = self.echelon.solve(t.clone()) {
+                if let Some(c) = self.lift(target, &first) {
+                    return Some(self.terms(&c));
+                }
+            }
+            // not in the span of the monomials so far (or, rarely, a residue that misled)
+            loop {
+                if self.next_weight > self.max_weight()
+                    || self.kept.len() == self.values.tower.degree()
+                {
+                    return None;
+                }
+                if self.add_weight() {
+                    break;
+                }
+            }
+        }
+    }
+
+    /// The exact coefficients over the kept monomials from their residues `first` modulo the
+    /// first prime: on the monomials those residues use (then, if that fails, on all), by
+    /// further primes, verified exactly.
+    fn lift(&mut self, target: &Coords, first: &[u64]) -> Option<Vec<Rational>> {
+        let support: Vec<usize> = (0..first.len()).filter(|&j| first[j] != 0).collect();
+        let all: Vec<usize> = (0..first.len()).collect();
+        for cols in [support, all] {
+            let columns: Vec<Coords> = cols
+                .iter()
+                .map(|&j| self.values.get(&self.kept[j]))
+                .collect::<Option<_>>()?;
+            let residue: Vec<u64> = cols.iter().map(|&j| first[j]).collect();
+            if let Some(c) = lift(&self.values.tower, &columns, target, self.zp, residue) {
+                let mut out = vec![Rational::zero(); first.len()];
+                for (&j, cj) in cols.iter().zip(c) {
+                    out[j] = cj;
+                }
+                return Some(out);
+            }
+        }
+        None
+    }
+
+    /// The non-zero terms, by trigonometric monomial (in the order they were tried), each
+    /// with its surds after it: 4√7/7 − √42/14 + cos b + …
+    fn terms(&self, c: &[Rational]) -> Vec<AngleTerm> {
+        let ordinal: HashMap<&Vec<(u32, u32)>, usize> = self
+            .trig_by_degree
+            .iter()
+            .flatten()
+            .enumerate()
+            .map(|(i, e)| (e, i))
+            .collect();
+        let mut order: Vec<usize> = (0..c.len()).filter(|&j| !c[j].is_zero()).collect();
+        order.sort_by_key(|&j| (ordinal.get(&self.kept[j].exps).copied(), self.kept[j].surds));
+        let gens = &self.values.gens;
+        order
+            .into_iter()
+            .map(|j| {
+                let m = &self.kept[j];
+                AngleTerm {
+                    coefficient: c[j].clone(),
+                    surd: gens
+                        .surds
+                        .iter()
+                        .enumerate()
+                        .filter(|(i, _)| m.surds >> i & 1 == 1)
+                        .map(|(_, (p, _))| *p)
+                        .product(),
+                    powers: m
+                        .exps
+                        .iter()
+                        .zip(&gens.trig)
+                        .filter(|((c, s), _)| c + s > 0)
+                        .map(|(&(cos, sin), (angle, _, _))| AnglePower {
+                            angle: *angle,
+                            cos,
+                            sin,
+                        })
+                        .collect(),
+                }
+            })
+            .collect()
+    }
+}
+
+/// The first prime of the echelon forms (a prime below 2³², so products fit in 64 bits).
+const FIRST_PRIME: u64 = 4_294_967_291;
+
+/// Values written in a fixed list of angles ([`Real::in_angles`]), with what each field
+/// needs computed once and kept: the generators' coordinates, the monomials and their
+/// echelon form. Printing many values of one field (the coordinates of a point, the
+/// coefficients of a motion) then costs one reduction each.
+pub struct AngleBasis {
+    angles: Vec<(i64, i64)>,
+    fields: HashMap<u64, FieldBasis>,
+}
+
+impl AngleBasis {
+    /// A basis over the angles pπ/q given as `(p, q)`.
+    #[must_use]
+    pub fn new(angles: &[(i64, i64)]) -> AngleBasis {
+        AngleBasis {
+            angles: angles.to_vec(),
+            fields: HashMap::new(),
+        }
+    }
+
+    /// The angles, as given.
+    #[must_use]
+    pub fn angles(&self) -> &[(i64, i64)] {
+        &self.angles
+    }
+
+    /// `x` written in the angles: [`Real::in_angles`].
+    pub fn express(&mut self, x: &Real) -> Option<Vec<AngleTerm>> {
+        let mut x = x.clone();
+        x.reduce();
+        let k = x.tower()?.clone();
+        if k.is_rationals() {
+            return None;
+        }
+        let (num, den) = x.coefficients()?;
+        let target = Coords {
+            num: num.to_vec(),
+            den: den.clone(),
+        };
+        let angles = &self.angles;
+        self.fields
+            .entry(k.id())
+            .or_insert_with(|| FieldBasis::new(&k, angles))
+            .express(&target)
+    }
+}
+
 impl Real {
     /// The value as a polynomial of lowest degree in cos and sin of `angles` (each pπ/q as
     /// `(p, q)`), with rational coefficients times square roots of primes, or `None` when
-    /// there is none up to degree [`MAX_ANGLE_DEGREE`] (or the value is invalid, or its field
-    /// has no number-field generator: a rational or a radical keeps its radical form).
+    /// there is none up to degree [`MAX_ANGLE_DEGREE`] (or the value is invalid or rational).
     ///
     /// The representation is exact (verified in the value's field) and the same for equal
-    /// values of one field: the monomials are taken in a fixed order (total degree, then
-    /// without surds first) and a monomial that is a combination of earlier ones is never
-    /// used, so the coefficients are unique. An angle whose cosine and sine are radicals
-    /// (π/3, π/5) is no generator; cos or sin of an angle that does not lie in the value's
-    /// field cannot be needed and is left out.
+    /// values of one field: the monomials are taken in a fixed order (total degree plus the
+    /// number of surds, then fewer surds first) and a monomial that is a combination of
+    /// earlier ones is never used, so the coefficients are unique. cos or sin of an angle that
+    /// does not lie in the value's field cannot be needed and is left out. To write many
+    /// values, an [`AngleBasis`] keeps what each field needs.
     ///
     /// # Examples
     /// ```
@@ -421,108 +653,26 @@ impl Real {
     /// ```
     #[must_use]
     pub fn in_angles(&self, angles: &[(i64, i64)]) -> Option<Vec<AngleTerm>> {
-        let mut x = self.clone();
-        x.reduce();
-        let k = x.tower()?.clone();
-        k.bottom()?;
-        let (num, den) = x.coefficients()?;
-        let target = Coords {
-            num: num.to_vec(),
-            den: den.clone(),
-        };
-        let gens = Generators::new(&k, angles);
-        if gens.trig.iter().all(|(c, s)| c.is_none() && s.is_none()) {
-            return None;
-        }
-        let mut values = Values {
-            tower: &k,
-            gens: &gens,
-            cache: HashMap::new(),
-        };
-        let n = k.degree();
-        let mut primes = large_primes();
-        let zp = loop {
-            let zp = Zp { p: primes.next()? };
-            if zp.reduce(&target.den) != 0 {
-                break zp;
-            }
-        };
-        let mut echelon = Echelon::new(zp);
-        let mut kept: Vec<Monomial> = Vec::new();
-        let surd_masks = 1usize << gens.surds.len();
-        let mut trig_by_degree: Vec<Vec<Vec<(u32, u32)>>> = Vec::new();
-        let max_weight = MAX_ANGLE_DEGREE + gens.surds.len() as u32;
-        for w in 0..=max_weight {
-            let before = kept.len();
-            for surd_count in 0..=w.min(gens.surds.len() as u32) {
-                let d = (w - surd_count) as usize;
-                if d > MAX_ANGLE_DEGREE as usize {
-                    continue;
-                }
-                while trig_by_degree.len() <= d {
-                    let next = trig_by_degree.len() as u32;
-                    trig_by_degree.push(exponent_vectors(&gens, next));
-                }
-                for surds in (0..surd_masks).filter(|m| m.count_ones() == surd_count) {
-                    for exps in &trig_by_degree[d] {
-                        if kept.len() == n {
-                            break;
-                        }
-                        let m = Monomial {
-                            exps: exps.clone(),
-                            surds,
-                        };
-                        let Some(r) = values.get(&m).and_then(|c| residues(zp, &c)) else {
-                            continue;
-                        };
-                        if echelon.push(r) {
-                            kept.push(m);
-                        }
-                    }
-                }
-            }
-            if kept.len() == before && w > 0 {
-                continue;
-            }
-            let Some(first) = residues(zp, &target).and_then(|t| echelon.solve(t)) else {
-                continue;
-            };
-            if let Some(c) = lift(&mut values, &kept, &target, zp, first, &mut primes) {
-                // shown by trigonometric monomial (in the order they were tried), each with its
-                // surds after it: 4√7/7 − √42/14 + cos b + …
-                let ordinal: HashMap<&Vec<(u32, u32)>, usize> = trig_by_degree
-                    .iter()
-                    .flatten()
-                    .enumerate()
-                    .map(|(i, e)| (e, i))
-                    .collect();
-                let mut order: Vec<usize> = (0..kept.len()).collect();
-                order.sort_by_key(|&i| (ordinal.get(&kept[i].exps).copied(), kept[i].surds));
-                let kept: Vec<Monomial> = order.iter().map(|&i| kept[i].clone()).collect();
-                let c: Vec<Rational> = order.iter().map(|&i| c[i].clone()).collect();
-                return Some(terms(&kept, &c, &gens));
-            }
-        }
-        None
+        AngleBasis::new(angles).express(self)
     }
 }
 
-/// The exact rational coefficients over `kept` from the residues `first` modulo `zp`, by
-/// further primes, verified exactly; `None` when reconstruction does not settle.
+/// The exact rational coefficients on `columns` (independent modulo `zp`) from their residues
+/// `first` modulo `zp`, by further primes, verified exactly; `None` when reconstruction does
+/// not settle or the target is not in their span.
 fn lift(
-    values: &mut Values<'_>,
-    kept: &[Monomial],
+    tower: &Tower,
+    columns: &[Coords],
     target: &Coords,
     zp: Zp,
     first: Vec<u64>,
-    primes: &mut impl Iterator<Item = u64>,
 ) -> Option<Vec<Rational>> {
-    let columns: Vec<Coords> = kept.iter().map(|m| values.get(m)).collect::<Option<_>>()?;
-    let mut residues_acc = vec![BigInt::zero(); kept.len()];
+    let mut residues_acc = vec![BigInt::zero(); columns.len()];
     let mut modulus = BigInt::one();
     crt(&mut residues_acc, &modulus, &first, zp);
     modulus *= zp.p;
     let mut previous: Option<Vec<Rational>> = None;
+    let mut primes = large_primes().filter(|&p| p != zp.p);
     for _ in 0..64 {
         let candidate: Option<Vec<Rational>> = residues_acc
             .iter()
@@ -530,19 +680,19 @@ fn lift(
             .collect();
         if let Some(c) = candidate {
             if previous.as_ref() == Some(&c) || modulus.bits() > 256 {
-                if verify(values.tower, &columns, &c, target) {
+                if verify(tower, columns, &c, target) {
                     return Some(c);
                 }
             }
             previous = Some(c);
         }
-        // the next prime for which every kept column stays independent
-        let sol = loop {
-            let zp = Zp { p: primes.next()? };
-            let mut e = Echelon::new(zp);
+        // the next prime for which every column stays independent
+        let (zq, sol) = loop {
+            let zq = Zp { p: primes.next()? };
+            let mut e = Echelon::new(zq);
             let Some(rs) = columns
                 .iter()
-                .map(|c| residues(zp, c))
+                .map(|c| residues(zq, c))
                 .collect::<Option<Vec<_>>>()
             else {
                 continue;
@@ -550,17 +700,17 @@ fn lift(
             if !rs.into_iter().all(|r| e.push(r)) {
                 continue;
             }
-            let Some(t) = residues(zp, target) else {
+            let Some(t) = residues(zq, target) else {
                 continue;
             };
-            if let Some(s) = e.solve(t) {
-                break (zp, s);
+            match e.solve(t) {
+                Some(s) => break (zq, s),
+                // not in their span modulo this prime: then not at all
+                None => return None,
             }
-            // not in the span modulo this prime: then it is not in the span at all
-            return None;
         };
-        crt(&mut residues_acc, &modulus, &sol.1, sol.0);
-        modulus *= sol.0.p;
+        crt(&mut residues_acc, &modulus, &sol, zq);
+        modulus *= zq.p;
     }
     None
 }
@@ -584,31 +734,6 @@ fn verify(tower: &Tower, columns: &[Coords], c: &[Rational], target: &Coords) ->
         }
     }
     sum.iter().zip(&target.num).all(|(s, t)| *s == &l * t)
-}
-
-/// The non-zero terms, in the kept order.
-fn terms(kept: &[Monomial], c: &[Rational], gens: &Generators) -> Vec<AngleTerm> {
-    kept.iter()
-        .zip(c)
-        .filter(|(_, cj)| !cj.is_zero())
-        .map(|(m, cj)| AngleTerm {
-            coefficient: cj.clone(),
-            surd: gens
-                .surds
-                .iter()
-                .enumerate()
-                .filter(|(i, _)| m.surds >> i & 1 == 1)
-                .map(|(_, (p, _))| *p)
-                .product(),
-            powers: m
-                .exps
-                .iter()
-                .enumerate()
-                .filter(|(_, (c, s))| c + s > 0)
-                .map(|(angle, &(cos, sin))| AnglePower { angle, cos, sin })
-                .collect(),
-        })
-        .collect()
 }
 
 #[cfg(test)]

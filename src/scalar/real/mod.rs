@@ -98,7 +98,7 @@ mod view;
 
 pub use api::Term;
 pub(crate) use describe::rational_text;
-pub use express::{AnglePower, AngleTerm, MAX_ANGLE_DEGREE};
+pub use express::{AngleBasis, AnglePower, AngleTerm, MAX_ANGLE_DEGREE};
 pub use limits::Limits;
 pub use view::{FieldView, Generator, RealView, RootOf, SquareRoot};
 

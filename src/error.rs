@@ -172,7 +172,7 @@ pub enum Error {
 /// Which bound an [`Error::LimitExceeded`] passed: the setting in force and, where it is
 /// known, how much was needed, as numbers (the error's message says it in words).
 ///
-/// Its `Display` is the limit as the message names it (`Limits::max_degree = 128`, or a fixed
+/// Its `Display` is the limit as the message names it (`Limits::max_degree = 256`, or a fixed
 /// bound followed by `(fixed)`).
 ///
 /// # Examples
@@ -268,7 +268,7 @@ impl fmt::Display for Limit {
     }
 }
 
-/// A limit equals the text its `Display` writes (`Limits::max_degree = 128`).
+/// A limit equals the text its `Display` writes (`Limits::max_degree = 256`).
 impl PartialEq<str> for Limit {
     fn eq(&self, other: &str) -> bool {
         /// Consumes the expected text while the limit writes itself, failing at a difference.

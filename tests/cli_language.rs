@@ -594,7 +594,7 @@ fn transform_refuses_bad_arguments() {
             "1,0,0:1",
             "type error: the angle must be a rational multiple of π",
         ),
-        ("1,2,3:23deg", "limit exceeded: "),
+        ("8,3,2:23deg", "limit exceeded: "),
     ] {
         let (code, out, err) = exactdq(&["transform", "--point", "1,2,3", "--rotate", arg]);
         assert_eq!((code, out.as_str()), (2, ""), "{arg}");
@@ -717,8 +717,8 @@ fn errors_show_the_line_a_caret_what_was_expected_and_a_suggestion() {
 // ---------------------------------------------------------------- limits
 
 /// How long a limit may take to answer: 2 s for a release build; the debug build's exact
-/// arithmetic is about ten times slower (`rotation((1, 2, 3), 23*pi/180)` takes 0.15 s in
-/// release, 1.5 s in debug before it reports the degree).
+/// arithmetic is about ten times slower (`rotation((1, 2, 3), pi/360)` takes 0.1 s in release,
+/// about 1 s in debug before it reports the degree 384).
 pub(crate) fn time_bound() -> Duration {
     Duration::from_secs(if cfg!(debug_assertions) { 10 } else { 2 })
 }
@@ -736,11 +736,11 @@ fn limits_answer_quickly_through_the_binary() {
         (vec!["eval", "2^100000"], "", "max_exponent"),
         (vec!["eval", "(10^1000)^1000"], "", "max_coefficient_bits"),
         (
-            vec!["eval", "rotation((1, 2, 3), 23*pi/180)", "--check-f64"],
+            vec!["eval", "rotation((8, 3, 2), 23*pi/180)", "--check-f64"],
             "",
-            "needs degree 192",
+            "needs degree 384",
         ),
-        (vec!["eval", "cos(2*pi/257)"], "", "max_degree"),
+        (vec!["eval", "cos(2*pi/263)"], "", "max_degree"),
         (vec!["run", "-"], &squares, "max_coefficient_bits"),
     ];
     for (args, stdin, needle) in &cases {

@@ -568,18 +568,43 @@ fn an_exponent_over_one_thousand_is_refused() {
     }
 }
 
+/// A rotation by 23° about (8, 3, 2): cos(23π/360) lives in ℚ(2cos(2π/720)) (degree 96) and
+/// the axis, of length √77, needs √7 and √11 on top, degree 384, past the default limit of 256.
+const DEGREE_384: &str = "rotation((8, 3, 2), 23*pi/180)";
+/// A rotation by 23° about (1, 2, 3): ℚ(2cos(2π/720), √7), degree 192.
 const DEGREE_192: &str = "rotation((1, 2, 3), 23*pi/180)";
 
 #[test]
-fn a_field_degree_over_128_is_refused_and_max_degree_raises_it() {
+fn a_field_degree_over_the_limit_is_refused_and_max_degree_raises_it() {
+    // at the default limit, 256
+    let first = "limit exceeded: rotation by 23π/180 about (8, 3, 2): combining values of ℚ(2cos(2π/720)) and ℚ(√7, √11) in ℚ(2cos(2π/720), √7, √11) needs degree 384, past the limit Limits::max_degree = 256; raise it with Limits::set (or Limits::with for one computation), or keep the computation in a smaller field";
+    limit_error(
+        &["eval", DEGREE_384],
+        "",
+        first,
+        &caret_at(1, DEGREE_384.len()),
+    );
+    let (_, _, err) = exactdq_with_input(&["eval", DEGREE_384], "");
+    assert!(
+        err.ends_with(
+            "  = help: raise the limit from the command line with --max-degree N (now 256)\n"
+        ),
+        "{err}"
+    );
+    // a lower limit set on the command line is the one the error names and the advice quotes
     let first = |limit: u32| {
         format!(
             "limit exceeded: rotation by 23π/180 about (1, 2, 3): combining values of ℚ(2cos(2π/720)) and ℚ(√2, √7) in ℚ(2cos(2π/720), √7) needs degree 192, past the limit Limits::max_degree = {limit}; raise it with Limits::set (or Limits::with for one computation), or keep the computation in a smaller field"
         )
     };
     let caret = caret_at(1, DEGREE_192.len());
-    limit_error(&["eval", DEGREE_192], "", &first(128), &caret);
-    let (_, _, err) = exactdq_with_input(&["eval", DEGREE_192], "");
+    limit_error(
+        &["eval", DEGREE_192, "--max-degree", "128"],
+        "",
+        &first(128),
+        &caret,
+    );
+    let (_, _, err) = exactdq_with_input(&["eval", DEGREE_192, "--max-degree", "128"], "");
     assert!(
         err.ends_with(
             "  = help: raise the limit from the command line with --max-degree N (now 128)\n"
@@ -592,23 +617,26 @@ fn a_field_degree_over_128_is_refused_and_max_degree_raises_it() {
         &first(191),
         &caret,
     );
-    // with --max-degree 192 the rotation is made: a unit dual quaternion that fixes its axis and
-    // is cos(φ/2) + sin(φ/2)·u/|u| written out
+    // with --max-degree 192 (and at the default) the rotation is made: a unit dual quaternion
+    // that fixes its axis and is cos(φ/2) + sin(φ/2)·u/|u| written out
     let src = format!(
         "let a = {DEGREE_192}\nclaim norm(a) = 1\nclaim transform(a, (1, 2, 3)) = (1, 2, 3)\nclaim a = cos(23*pi/360) + sin(23*pi/360)*(i + 2*j + 3*k)/sqrt(14)\n"
     );
-    let (code, out, err) = exactdq_with_input(&["verify", "-", "--max-degree", "192"], &src);
-    assert_eq!(
-        (code, out.as_str(), err.as_str()),
-        (
-            0,
-            "✓ -:2  norm(a) = 1  [part 2 of 2]\n\
-             ✓ -:3  transform(a, (1, 2, 3)) = (1, 2, 3)  [part 2 of 2]\n\
-             ✓ -:4  a = cos(23*pi/360) + sin(23*pi/360)*(i + 2*j + 3*k)/sqrt(14)  [part 2 of 2]\n\
-             3 claims: 3 hold, 0 fail, 0 not checked\n",
-            ""
-        )
-    );
+    for raised in [&["--max-degree", "192"][..], &[]] {
+        let (code, out, err) = exactdq_with_input(&[&["verify", "-"][..], raised].concat(), &src);
+        assert_eq!(
+            (code, out.as_str(), err.as_str()),
+            (
+                0,
+                "✓ -:2  norm(a) = 1  [part 2 of 2]\n\
+                 ✓ -:3  transform(a, (1, 2, 3)) = (1, 2, 3)  [part 2 of 2]\n\
+                 ✓ -:4  a = cos(23*pi/360) + sin(23*pi/360)*(i + 2*j + 3*k)/sqrt(14)  [part 2 of 2]\n\
+                 3 claims: 3 hold, 0 fail, 0 not checked\n",
+                ""
+            ),
+            "{raised:?}"
+        );
+    }
     let (code, out, _) = exactdq_with_input(&["eval", DEGREE_192, "--max-degree", "192"], "");
     assert_eq!(code, 0);
     assert!(out.contains("cos(pi/360)"), "{out}");

@@ -243,25 +243,26 @@ fn a_radicand_that_cannot_be_factored() {
 #[test]
 fn limits_name_the_limit_and_the_geometric_value() {
     let r = |n: i64| Real::from(n);
-    // the rotation by 23° about (1, 2, 3) needs ℚ(2cos(2π/720), √7), degree 192
-    let e = rotation([r(1), r(2), r(3)], Angle::degrees(23)).unwrap_err();
+    // the rotation by 23° about (8, 3, 2), whose length is √77, needs ℚ(2cos(2π/720), √7, √11),
+    // degree 384
+    let e = rotation([r(8), r(3), r(2)], Angle::degrees(23)).unwrap_err();
     assert!(matches!(e.root(), Error::LimitExceeded { .. }), "{e:?}");
     assert_eq!(
         e.to_string(),
-        "rotation by 23π/180 about (1, 2, 3): combining values of ℚ(2cos(2π/720)) and ℚ(√2, √7) \
-         in ℚ(2cos(2π/720), √7) needs degree 192, past the limit Limits::max_degree = 128; raise \
-         it with Limits::set (or Limits::with for one computation), or keep the computation in a \
-         smaller field"
+        "rotation by 23π/180 about (8, 3, 2): combining values of ℚ(2cos(2π/720)) and ℚ(√7, √11) \
+         in ℚ(2cos(2π/720), √7, √11) needs degree 384, past the limit Limits::max_degree = 256; \
+         raise it with Limits::set (or Limits::with for one computation), or keep the computation \
+         in a smaller field"
     );
     assert_eq!(
         std::error::Error::source(&e).map(|s| s.to_string()),
         Some(e.root().to_string())
     );
     // through a point: the rotation itself is what fails, and says so
-    let e = rotation_about([r(1), r(2), r(3)], Angle::degrees(23), [r(1), r(0), r(0)]).unwrap_err();
+    let e = rotation_about([r(8), r(3), r(2)], Angle::degrees(23), [r(1), r(0), r(0)]).unwrap_err();
     assert!(
         e.to_string()
-            .starts_with("rotation by 23π/180 about (1, 2, 3): "),
+            .starts_with("rotation by 23π/180 about (8, 3, 2): "),
         "{e}"
     );
     // a coefficient past the size limit names the limit's field
@@ -322,22 +323,22 @@ fn long_field_names_are_abbreviated() {
 #[test]
 fn a_limit_error_carries_its_limit_as_data() {
     let r = |n: i64| Real::from(n);
-    // the rotation by 23° about (1, 2, 3) needs degree 192, past the default 128
-    let e = rotation([r(1), r(2), r(3)], Angle::degrees(23)).unwrap_err();
+    // the rotation by 23° about (8, 3, 2) needs degree 384, past the default 256
+    let e = rotation([r(8), r(3), r(2)], Angle::degrees(23)).unwrap_err();
     let Error::LimitExceeded { limit, needed, .. } = e.root() else {
         panic!("{e:?}")
     };
     assert_eq!(
         *limit,
         Limit::Degree {
-            needed: Some(192),
-            max: 128
+            needed: Some(384),
+            max: 256
         }
     );
-    assert_eq!((limit.max(), limit.is_fixed()), (128, false));
-    assert_eq!(needed, "degree 192");
+    assert_eq!((limit.max(), limit.is_fixed()), (256, false));
+    assert_eq!(needed, "degree 384");
     // its text is the limit the message names
-    assert_eq!(limit.to_string(), "Limits::max_degree = 128");
+    assert_eq!(limit.to_string(), "Limits::max_degree = 256");
     assert!(
         e.to_string().contains(&format!("past the limit {limit};")),
         "{e}"

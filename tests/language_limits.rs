@@ -82,10 +82,12 @@ fn oversized_inputs_stop_with_a_limit_error() {
             .message
             .contains("max_coefficient_bits")
     );
-    let e = limit_error("print rotation((1, 2, 3), 23*pi/180)\n");
-    assert!(e.message.contains("degree 192"), "{e}");
+    // 23° about (8, 3, 2), of length √77: ℚ(2cos(2π/720), √7, √11), degree 384
+    let e = limit_error("print rotation((8, 3, 2), 23*pi/180)\n");
+    assert!(e.message.contains("degree 384"), "{e}");
+    // cos and sin of 2π/263 in ℚ(ζ_1052)⁺, degree 262
     assert!(
-        limit_error("print cos(2*pi/257)\n")
+        limit_error("print cos(2*pi/263)\n")
             .message
             .contains("max_degree")
     );
@@ -262,10 +264,10 @@ fn a_limit_error_says_which_limit_its_setting_and_what_was_needed() {
     );
     // a value past a field limit: the library's typed limit, through the error's context
     assert_eq!(
-        which("print rotation((1, 2, 3), 23*pi/180)\n"),
+        which("print rotation((8, 3, 2), 23*pi/180)\n"),
         Some(LanguageLimit::Field(Limit::Degree {
-            needed: Some(192),
-            max: 128
+            needed: Some(384),
+            max: 256
         }))
     );
     assert!(
@@ -283,7 +285,7 @@ fn a_limit_error_says_which_limit_its_setting_and_what_was_needed() {
 
 #[test]
 fn a_field_limit_error_keeps_the_library_error_as_its_source() {
-    let e = limit_error("print rotation((1, 2, 3), 23*pi/180)\n");
+    let e = limit_error("print rotation((8, 3, 2), 23*pi/180)\n");
     // the language error → the library error with its context → the limit error itself
     let source = std::error::Error::source(&e).expect("a source");
     let library = source.downcast_ref::<Error>().expect("an exactdq::Error");

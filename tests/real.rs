@@ -428,23 +428,23 @@ fn rotation_about_1_2_3_and_1_1_1() {
         n >>= 1;
     }
     assert_eq!(power, -DualQuaternion::<Real>::identity());
-    // about (1, 2, 3) it needs √7 too: degree 192, past the default limit of 128 …
-    let e = rotation([r(1), r(2), r(3)], Angle::degrees(23)).unwrap_err();
-    assert!(
-        e.to_string()
-            .contains("past the limit Limits::max_degree = 128"),
-        "{e}"
-    );
-    // … and fine with a higher one
-    let wide = Limits {
-        max_degree: 256,
+    // about (1, 2, 3) it needs √7 too: degree 192, within the default limit of 256 …
+    let m = rotation([r(1), r(2), r(3)], Angle::degrees(23)).unwrap();
+    assert_eq!(m.real.w.degree(), 192);
+    assert!(m.is_unit());
+    // … and refused under a lower one
+    let narrow = Limits {
+        max_degree: 128,
         ..Limits::current()
     };
-    let m = Limits::with(wide, || {
-        rotation([r(1), r(2), r(3)], Angle::degrees(23)).unwrap()
+    let e = Limits::with(narrow, || {
+        rotation([r(1), r(2), r(3)], Angle::degrees(23)).unwrap_err()
     });
-    assert_eq!(m.real.w.degree(), 192);
-    assert!(Limits::with(wide, || m.is_unit()));
+    assert!(
+        e.to_string()
+            .contains("needs degree 192, past the limit Limits::max_degree = 128"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -565,14 +565,14 @@ fn reducible_polynomial() {
     );
     let e = Real::root_of(&Poly::from_ints(&[7]), 0).unwrap_err();
     assert!(matches!(e, Error::InvalidPolynomial { .. }), "{e}");
-    let mut big = vec![0i64; 200];
+    let mut big = vec![0i64; 300];
     big[0] = -2;
     big.push(1);
     let e = Real::root_of(&Poly::from_ints(&big), 0).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "the root number 0 of x^200 - 2 in ℚ(θ) needs a polynomial of degree 200, past the limit \
-         Limits::max_degree = 128; raise it with Limits::set (or Limits::with for one \
+        "the root number 0 of x^300 - 2 in ℚ(θ) needs a polynomial of degree 300, past the limit \
+         Limits::max_degree = 256; raise it with Limits::set (or Limits::with for one \
          computation), or keep the computation in a smaller field"
     );
 }

@@ -26,20 +26,20 @@ fn hash(x: &Real) -> u64 {
     h.finish()
 }
 
-/// √3 + √5 + … + √17: with √2 it fills a field of degree 128, the default limit.
+/// √3 + √5 + … + √19: with √2 it fills a field of degree 256, the default limit.
 fn rest() -> Real {
-    s(3) + s(5) + s(7) + s(11) + s(13) + s(17)
+    s(3) + s(5) + s(7) + s(11) + s(13) + s(17) + s(19)
 }
 
-/// √2 stored in ℚ(√2, √3, …, √17) (degree 128).
-fn sqrt2_in_degree_128() -> Real {
+/// √2 stored in ℚ(√2, √3, …, √19) (degree 256).
+fn sqrt2_in_degree_256() -> Real {
     let rest = rest();
     (s(2) + &rest) - &rest
 }
 
-/// √2 stored in ℚ(√2, √19).
-fn sqrt2_with_19() -> Real {
-    (s(2) + s(19)) - s(19)
+/// √2 stored in ℚ(√2, √23).
+fn sqrt2_with_23() -> Real {
+    (s(2) + s(23)) - s(23)
 }
 
 /// `x` rounded to a multiple of 10⁻⁴⁰, as a rational.
@@ -67,11 +67,11 @@ fn motion_coefficient_of_degree_128() -> Real {
 
 #[test]
 fn equal_values_of_fields_that_cannot_be_combined() {
-    let a = sqrt2_in_degree_128();
-    let b = sqrt2_with_19();
-    assert_eq!(a.degree(), 128);
+    let a = sqrt2_in_degree_256();
+    let b = sqrt2_with_23();
+    assert_eq!(a.degree(), 256);
     assert_eq!(b.degree(), 4);
-    // the compositum (degree 256) is past the limit: the difference cannot be formed …
+    // the compositum (degree 512) is past the limit: the difference cannot be formed …
     let e = (&a - &b).check().unwrap_err();
     assert!(matches!(e, Error::LimitExceeded { .. }), "{e}");
     // … and yet the values compare exactly
@@ -91,18 +91,18 @@ fn equal_values_of_fields_that_cannot_be_combined() {
 
 #[test]
 fn order_of_values_of_fields_that_cannot_be_combined() {
-    let a = sqrt2_in_degree_128();
-    let s19 = s(19);
-    assert!((&a - &s19).check().is_err());
-    assert_ne!(a, s19);
-    assert_eq!(a.cmp(&s19), Ordering::Less);
-    assert_eq!(s19.cmp(&a), Ordering::Greater);
-    let mut v = [s(19), a.clone(), r(5), r(1)];
+    let a = sqrt2_in_degree_256();
+    let s23 = s(23);
+    assert!((&a - &s23).check().is_err());
+    assert_ne!(a, s23);
+    assert_eq!(a.cmp(&s23), Ordering::Less);
+    assert_eq!(s23.cmp(&a), Ordering::Greater);
+    let mut v = [s(23), a.clone(), r(5), r(1)];
     v.sort();
     let f: Vec<f64> = v.iter().map(ToF64::to_f64).collect();
-    assert_eq!(f, [1.0, 2f64.sqrt(), 19f64.sqrt(), 5.0]);
+    assert_eq!(f, [1.0, 2f64.sqrt(), 23f64.sqrt(), 5.0]);
     assert_eq!(v[1], a);
-    assert_eq!(v[2], s(19));
+    assert_eq!(v[2], s(23));
 }
 
 #[test]
@@ -150,17 +150,17 @@ fn sorting_a_mixed_vector() {
     let invalid_sqrt = s(-3);
     let mut v = vec![
         invalid_div.clone(),
-        s(19),
-        sqrt2_in_degree_128(),
+        s(23),
+        sqrt2_in_degree_256(),
         w.clone(),
         r(5),
         invalid_sqrt.clone(),
         c.clone(),
         q(-1, 3),
         plastic.clone(),
-        -sqrt2_with_19(),
+        -sqrt2_with_23(),
         r(1),
-        sqrt2_with_19(),
+        sqrt2_with_23(),
     ];
     v.sort();
     let valid = &v[..10];
@@ -195,11 +195,11 @@ fn pool() -> Vec<Real> {
         r(0),
         q(1, 2),
         s(2),
-        sqrt2_in_degree_128(),
-        sqrt2_with_19(),
-        -sqrt2_with_19(),
+        sqrt2_in_degree_256(),
+        sqrt2_with_23(),
+        -sqrt2_with_23(),
         (&c + s(2)) - &c,
-        s(19),
+        s(23),
         c.clone(),
         (&c + s(3)) - s(3),
         w.clone(),
@@ -250,7 +250,7 @@ fn eq_ord_and_hash_agree() {
         }
     }
     let distinct: std::collections::HashSet<Real> = v.into_iter().collect();
-    // 0, 1/2, √2 (four copies), −√2, √19, cos(2π/7) (two), w (two), ∛2, and four errors
+    // 0, 1/2, √2 (four copies), −√2, √23, cos(2π/7) (two), w (two), ∛2, and four errors
     assert_eq!(distinct.len(), 12);
 }
 

@@ -210,10 +210,11 @@ fn limits_and_bad_angles() {
     assert!(matches!(e, Error::LimitExceeded { .. }), "{e}");
     let text = e.to_string();
     assert!(
-        text.contains("cos(π/65537)") && text.contains("128"),
+        text.contains("cos(π/65537)") && text.contains("Limits::max_degree = 256"),
         "{text}"
     );
-    let e = Real::try_cos_sin_pi(1, 257).unwrap_err();
+    // cos and sin of π/263 in ℚ(ζ_1052)⁺, degree 262
+    let e = Real::try_cos_sin_pi(1, 263).unwrap_err();
     assert!(matches!(e, Error::LimitExceeded { .. }), "{e}");
     // a huge prime denominator answers at once too
     assert!(Real::try_cos_sin_pi(1, 2_305_843_009_213_693_951).is_err());
@@ -235,7 +236,7 @@ fn limits_and_bad_angles() {
     assert!(Limits::with(tight, || Real::try_cos_sin_pi(1, 8)).is_ok());
 }
 
-/// cos(2π/257) by Gauss periods: degree 128, the default limit; seconds in a release build,
+/// cos(2π/257) by Gauss periods: degree 128; seconds in a release build,
 /// so not part of the default run (`cargo test --release -- --ignored trig::fermat_257`).
 #[test]
 #[ignore]

@@ -351,24 +351,28 @@ fn the_library_api_prints_what_the_binary_prints() {
 fn the_field_limits_are_scoped_to_the_call() {
     use exactdq::language::{Document, Options, eval, run};
     let before = exactdq::Limits::current();
-    let rotation = "rotation((1, 2, 3), 23*pi/180)";
-    // degree 192: past the default limit, 128
-    let e = eval(rotation, &Options::default()).unwrap_err();
-    assert!(e.message.contains("needs degree 192"), "{}", e.message);
+    // nine square roots, ℚ(√2, √3, …, √23) of degree 512: past the default limit, 256
+    let sum = "sqrt(2) + sqrt(3) + sqrt(5) + sqrt(7) + sqrt(11) + sqrt(13) + sqrt(17) + sqrt(19)";
+    let x = format!("{sum} + sqrt(23)");
+    let e = eval(&x, &Options::default()).unwrap_err();
+    assert!(e.message.contains("needs degree 512"), "{}", e.message);
     assert!(
-        e.message.contains("Limits::max_degree = 128"),
+        e.message.contains("Limits::max_degree = 256"),
         "{}",
         e.message
     );
     let raised = Options {
         limits: exactdq::Limits {
-            max_degree: 192,
+            max_degree: 512,
             ..exactdq::Limits::default()
         },
         ..Options::default()
     };
-    let doc = Document::new("r.txt", format!("let a = {rotation}\nclaim norm(a) = 1\n"));
-    let report = run(&doc, &raised).expect("degree 192 is allowed");
+    let doc = Document::new(
+        "r.txt",
+        format!("let x = {x}\nclaim x - sqrt(23) = {sum}\n"),
+    );
+    let report = run(&doc, &raised).expect("degree 512 is allowed");
     assert!(report.passed());
     assert_eq!(exactdq::Limits::current(), before);
     // a tighter limit, too, for this call only

@@ -17,14 +17,14 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// # Examples
 /// ```
 /// use exactdq::scalar::{Limits, Real};
-/// assert_eq!(Limits::current().max_degree, 128);
+/// assert_eq!(Limits::current().max_degree, 256);
 /// let tight = Limits { max_degree: 2, ..Limits::current() };
 /// let e = Limits::with(tight, || (Real::sqrt_of(2) + Real::sqrt_of(3)).check());
 /// assert!(e.unwrap_err().to_string().contains("Limits::max_degree = 2"));
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Limits {
-    /// The largest degree over ℚ of a field (default 128).
+    /// The largest degree over ℚ of a field (default 256).
     pub max_degree: usize,
     /// The largest bit length of a numerator or denominator (default 2²⁰).
     pub max_coefficient_bits: u64,
@@ -33,18 +33,24 @@ pub struct Limits {
 impl Default for Limits {
     fn default() -> Self {
         Limits {
-            max_degree: 128,
-            max_coefficient_bits: 1 << 20,
+            max_degree: DEFAULT_MAX_DEGREE,
+            max_coefficient_bits: DEFAULT_MAX_COEFFICIENT_BITS,
         }
     }
 }
 
-static GLOBAL_DEGREE: AtomicU64 = AtomicU64::new(128);
-static GLOBAL_BITS: AtomicU64 = AtomicU64::new(1 << 20);
+/// The default [`Limits::max_degree`]: a rotation by any whole number of degrees about an
+/// integer axis (a field of degree up to 192) is computed, in milliseconds.
+const DEFAULT_MAX_DEGREE: usize = 256;
+/// The default [`Limits::max_coefficient_bits`].
+const DEFAULT_MAX_COEFFICIENT_BITS: u64 = 1 << 20;
+
+static GLOBAL_DEGREE: AtomicU64 = AtomicU64::new(DEFAULT_MAX_DEGREE as u64);
+static GLOBAL_BITS: AtomicU64 = AtomicU64::new(DEFAULT_MAX_COEFFICIENT_BITS);
 
 /// The smallest coefficient bound ever in force anywhere: sizes up to it pass without looking
 /// the current limits up (the arithmetic's fast path).
-static SMALLEST_BITS: AtomicU64 = AtomicU64::new(1 << 20);
+static SMALLEST_BITS: AtomicU64 = AtomicU64::new(DEFAULT_MAX_COEFFICIENT_BITS);
 
 thread_local! {
     static OVERRIDE: Cell<Option<Limits>> = const { Cell::new(None) };

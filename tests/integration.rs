@@ -38,4 +38,5 @@ mod twins;
 mod validators;
 mod value_kinds;
 mod verify;
+mod whole_degrees;
 mod workloads;

@@ -193,9 +193,7 @@ fn latex_steps_and_json_use_the_same_forms() {
     let (code, steps, _) = exactdq(&[&args[..], &["--steps"]].concat());
     assert_eq!(code, 0);
     assert!(
-        steps.contains(
-            "α_1 = cos(φ/2) + sin(φ/2)(û_1 i + û_2 j + û_3 k) = cos(23π/360) + √14/14 sin(23π/360)i"
-        ),
+        steps.contains("= cos(23π/360) + √14/14 sin(23π/360)i + √14/7 sin(23π/360)j"),
         "{steps}"
     );
     assert!(

@@ -151,14 +151,19 @@ fn a_number_field_element_is_self_contained_in_json() {
     assert_eq!(letters, "", "{s}");
     assert!(!out.contains("\"definitions\""), "{out}");
     assert_eq!(eval("cos(2*pi/7)"), "cos(2*pi/7)");
-    // each in the angles it was written in; in one program, in the angles of both
+    // each in the angles it came from, also in one program
     assert_eq!(eval("2*cos(2*pi/7)^2 - 1"), "-1 + 2*cos(2*pi/7)^2");
     assert_eq!(eval("cos(4*pi/7)"), "cos(4*pi/7)");
-    let (code, out, _) = exactdq_with_input(
-        &["run", "-"],
-        "print 2*cos(2*pi/7)^2 - 1\nprint cos(4*pi/7)\n",
+    let src =
+        "let c = cos(2*pi/7)\nprint 2*c^2 - 1\nprint cos(4*pi/7)\nprint cos(4*pi/7) + 2*c^2\n";
+    let (code, out, _) = exactdq_with_input(&["run", "-"], src);
+    assert_eq!(
+        (code, out.as_str()),
+        (
+            0,
+            "c = cos(2*pi/7)\n-1 + 2*cos(2*pi/7)^2\ncos(4*pi/7)\n1 + 2*cos(4*pi/7)\n"
+        )
     );
-    assert_eq!((code, out.as_str()), (0, "cos(4*pi/7)\ncos(4*pi/7)\n"));
 }
 
 const VALUES: &str = "\

@@ -31,7 +31,7 @@ sqrt(4/9) | 2/3 | 2/3
 sqrt(3 + 2*sqrt(2)) | 1 + sqrt(2) | 1 + sqrt(2)
 cos(pi/3) | 1/2 | 1/2
 cos(2*pi/5) | -1/4 + sqrt(5)/4 | (sqrt(5) - 1)/4
-cos(4*pi/7) | -1 + 2*cos(2*pi/7)^2 | 2*cos(2*pi/7)^2 - 1
+cos(4*pi/7) | cos(4*pi/7) | 2*cos(2*pi/7)^2 - 1
 sin(pi/6) | 1/2 | 1/2
 sin(pi/4) | sqrt(2)/2 | 1/sqrt(2)
 sin(-pi/2) | -1 | -1
@@ -639,7 +639,7 @@ fn a_field_degree_over_the_limit_is_refused_and_max_degree_raises_it() {
     }
     let (code, out, _) = exactdq_with_input(&["eval", DEGREE_192, "--max-degree", "192"], "");
     assert_eq!(code, 0);
-    assert!(out.contains("cos(pi/360)"), "{out}");
+    assert!(out.contains("cos(23*pi/360)"), "{out}");
 }
 
 #[test]

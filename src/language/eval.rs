@@ -321,7 +321,12 @@ impl<T: LangScalar> Evaluator<'_, T> {
         // what this statement prints while it runs is written in its own angles
         crate::formula::clear_angles();
         let result = self.statement_body(stmt);
-        let angles = self.stmt_angles.take();
+        // in the order the program first wrote them, whatever order the statement read them in
+        let mut angles = self.stmt_angles.take();
+        {
+            let all = self.angles.borrow();
+            angles.sort_by_key(|a| all.iter().position(|b| b == a));
+        }
         for e in &mut self.out.entries[before..] {
             e.angles.clone_from(&angles);
             if let Some(n) = &e.name {

@@ -221,7 +221,7 @@ fn theta_interval(n: u64) -> Option<(Rational, Rational)> {
     let k2 = (2..n).find(|k| k.gcd(&n) == 1)?;
     let turn = std::f64::consts::TAU / n as f64;
     let (top, next) = (2.0 * turn.cos(), 2.0 * (turn * k2 as f64).cos());
-    if !(top - next > 1e-9) {
+    if top - next <= 1e-9 {
         return None;
     }
     let radius = ((top - next) / 4.0).min(1.0 / (1u64 << 40) as f64);

@@ -94,6 +94,26 @@ pub trait Ring:
     /// one common denominator). It never changes any value. The default does nothing.
     fn normalize_many(_values: &mut [Self]) {}
 
+    /// A representation hint for results: each value is moved into the smallest field that
+    /// holds it. It never changes a value. The default does nothing (`f64`, [`Rational`] and
+    /// [`Quadratic`] have one field each); [`Real`] overrides it with
+    /// [`Real::in_smallest_field`], which the geometry applies to the points, coordinates and
+    /// matrices it returns (a point moved by a rotation by θ is computed with cos(θ/2) and
+    /// sin(θ/2) and needs only cos θ and sin θ), not to intermediate values.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::{Real, Ring};
+    /// // cos(π/9) = 2cos²(π/18) − 1, computed in ℚ(cos(π/18)) of degree 6
+    /// let c = Real::cos_pi(1, 18)?;
+    /// let mut v = [Real::from(2) * &c * &c - Real::from(1), Real::from(3)];
+    /// Real::move_to_smallest_fields(&mut v);
+    /// assert_eq!(v[0], Real::cos_pi(1, 9)?);
+    /// assert_eq!(v[0].degree(), 3);
+    /// # Ok::<(), exactdq::Error>(())
+    /// ```
+    fn move_to_smallest_fields(_values: &mut [Self]) {}
+
     /// A short plain-text form of the value for error messages (`1/2`, `4/3 - 1·√3`).
     /// Rendering proper (LaTeX, the paper's layout) is the `render` layer's job.
     fn describe(&self) -> String {

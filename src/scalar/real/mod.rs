@@ -87,6 +87,7 @@ mod interval;
 mod limits;
 mod minpoly;
 mod ops;
+mod reduce;
 mod root;
 mod sqrt;
 mod subfield;

@@ -231,6 +231,10 @@ impl Ring for Real {
     fn describe(&self) -> String {
         self.describe_value()
     }
+    /// [`Real::in_smallest_field`] for each value.
+    fn move_to_smallest_fields(values: &mut [Self]) {
+        super::reduce::move_to_smallest_fields(values);
+    }
     fn check(&self) -> Result<()> {
         match &self.repr {
             Repr::Invalid(e) => Err((**e).clone()),

@@ -30,6 +30,7 @@ mod real;
 mod real_canonical;
 mod real_derivation;
 mod real_order;
+mod reduce;
 mod render;
 mod repository;
 mod screws_powers;

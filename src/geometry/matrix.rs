@@ -166,7 +166,12 @@ pub fn to_matrix_with<T: Ring + ToF64>(
     names: &Names<1>,
     trace: &mut impl Trace<T>,
 ) -> Result<Matrix4<T>> {
-    let (r, t) = rotation_and_translation(alpha)?;
+    let (mut r, mut t) = rotation_and_translation(alpha)?;
+    // the entries in the smallest fields that hold them (cos θ, not cos(θ/2))
+    for row in &mut r {
+        T::move_to_smallest_fields(row);
+    }
+    T::move_to_smallest_fields(&mut t);
     let [input] = &names.inputs;
     let (l_r, l_t) = (Label::new(names::R), Label::new(names::VECTOR_T));
     trace.step(|| {

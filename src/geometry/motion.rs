@@ -439,7 +439,10 @@ pub fn sandwich_with<T: Ring>(
     names: &Names<3>,
     trace: &mut impl Trace<T>,
 ) -> DualQuaternion<T> {
-    let out = &(alpha * xi) * alpha_tilde;
+    // the result in the smallest field that holds it: the half angles of a rotation are gone
+    let mut c = (&(alpha * xi) * alpha_tilde).into_coefficients();
+    T::move_to_smallest_fields(&mut c);
+    let out = DualQuaternion::from_coefficients(c);
     trace.step(|| {
         Step::new(
             names.out.clone(),
@@ -522,6 +525,9 @@ pub fn transform_point_with<T: Ring>(
         m(&s, &p[i]) + m(&up, u[i]) + m(&w2, &up_cross[i]) + t.double()
     });
     T::normalize_many(&mut out);
+    // each coordinate in the smallest field that holds it: a rotation by θ is made of cos(θ/2)
+    // and sin(θ/2), the point needs only cos θ and sin θ (half the degree)
+    T::move_to_smallest_fields(&mut out);
     check_all(&out)?;
     trace.step(|| {
         Step::new(

@@ -115,6 +115,11 @@ fn coords<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> 
         .with_suggestion("move a point with transform(q, p), which gives the vector directly"));
     }
     let names = names_for(&default_names::READ_BACK, labels, args, trace);
+    // the coordinates in the smallest fields that hold them (a point moved by a rotation is
+    // computed with the half angle's cosine and sine)
+    let mut c = q.into_coefficients();
+    T::move_to_smallest_fields(&mut c[5..]);
+    let q = crate::algebra::DualQuaternion::from_coefficients(c);
     Ok(Value::vector(geometry::point_coords_with(
         &q, &names, trace,
     )))

@@ -19,7 +19,10 @@
 //! 3. **Membership** y ∈ ℚ(θ_N) for y ∈ ℤ[θ_M]: θ_N = D_{M/N}(θ_M) (Dickson), so y ∈ ℚ(θ_N) ⇔
 //!    y = Σ c_i θ_N^i, a linear system V c = y with V's columns θ_N^i mod Ψ_M (`Change`, built
 //!    once per (M, N) and cached). ℤ[θ_N] is the ring of integers of ℚ(θ_N), so a solution is an
-//!    integer vector. It is solved modulo word-size primes (a square subsystem picked per prime,
+//!    integer vector. When n = m/q for a prime q | n, θ_n^i = D_q(θ_m)^i is monic of degree
+//!    q·i < deg Ψ_m: V is in echelon form with unit pivots and the system is solved exactly
+//!    by back substitution (a row no later column can change that is not zero ends it). The
+//!    step 720 → 360 of a half angle is of this kind. Otherwise it is solved modulo word-size primes (a square subsystem picked per prime,
 //!    the whole system checked: an inconsistency modulo one prime proves y is outside, which is
 //!    how most candidates end, at the first prime), the solutions combined by the Chinese
 //!    remainder theorem (`minpoly`'s `crt`) and lifted to symmetric residues, and a lift that a
@@ -146,8 +149,8 @@ fn smallest(tower: &Arc<Tower>, num: &[BigInt], den: &BigInt) -> Option<Real> {
 
 /// The bottom ℚ(θ_N), θ_N = 2cos(2π/N), as [`Real::cos_pi`] builds it.
 fn cyclotomic_bottom(n: u64) -> Option<Bottom> {
-    let field = RealCyclotomic::shared(n);
-    let psi = field.psi().clone();
+    // Ψ_N alone: the table of cosines of ℚ(θ_N) is not needed here
+    let psi = cyclotomic::psi(n);
     let interval = super::trig::theta_interval_of(n, &psi).ok()?;
     Some(Bottom {
         kind: BottomKind::Cyclotomic(n),
@@ -309,15 +312,15 @@ fn in_radicals(n: u64, parts: &Parts, den: &BigInt) -> Option<Real> {
             let mut term = Real::from(0);
             for (x, p) in c.iter().zip(&powers) {
                 if !x.is_zero() {
-                    term = term + Real::from(x.clone()) * p;
+                    term += Real::from(x.clone()) * p;
                 }
             }
             for (i, g) in roots.iter().enumerate() {
                 if m >> i & 1 == 1 {
-                    term = term * g;
+                    term *= g;
                 }
             }
-            acc = acc + term;
+            acc += term;
         }
         acc
     };
@@ -343,6 +346,11 @@ struct Change {
     dn: usize,
     /// `columns[i]` = θ_n^i mod Ψ_m, `dm` integers.
     columns: Vec<Vec<BigInt>>,
+    /// When V is in column echelon form with unit pivots (column i ends at row `echelon[i].0`
+    /// with the entry ±1, `.1` says whether −1, the rows increasing): the system is solved
+    /// exactly by back substitution, no primes needed. This is the case n = m/q for a prime
+    /// q | n (then θ_n^i = D_q(θ_m)^i is monic of degree q·i < dm, no reduction mod Ψ_m).
+    echelon: Option<Vec<(usize, bool)>>,
     /// The solver modulo the `i`-th of [`large_primes`] (`None`: V has a smaller rank there).
     solvers: Mutex<Vec<Option<Arc<Solver>>>>,
 }
@@ -369,7 +377,7 @@ fn change_of_basis(m: u64, n: u64) -> Option<Arc<Change>> {
     let field = RealCyclotomic::shared(m);
     let psi = field.psi();
     let dm = field.degree();
-    let dn = RealCyclotomic::shared(n).degree();
+    let dn = real_degree(n);
     let theta = embed_theta(n, &field)?;
     let mut columns: Vec<Vec<BigInt>> = Vec::with_capacity(dn);
     let mut power = vec![BigInt::one()];
@@ -379,10 +387,12 @@ fn change_of_basis(m: u64, n: u64) -> Option<Arc<Change>> {
         columns.push(column);
         power = cyclotomic::mul_mod(&power, &theta, psi);
     }
+    let echelon = echelon_of(&columns);
     let change = Arc::new(Change {
         dm,
         dn,
         columns,
+        echelon,
         solvers: Mutex::new(Vec::new()),
     });
     let mut map = lock();
@@ -390,6 +400,34 @@ fn change_of_basis(m: u64, n: u64) -> Option<Arc<Change>> {
         map.clear();
     }
     Some(map.entry((m, n)).or_insert(change).clone())
+}
+
+/// The pivots of `columns` when they form a column echelon form with unit pivots: column `i`
+/// ends (its last non-zero entry) at a row above the end of column `i − 1`, with the entry ±1.
+fn echelon_of(columns: &[Vec<BigInt>]) -> Option<Vec<(usize, bool)>> {
+    let mut pivots: Vec<(usize, bool)> = Vec::with_capacity(columns.len());
+    for col in columns {
+        let row = col.iter().rposition(|x| !x.is_zero())?;
+        if pivots.last().is_some_and(|&(r, _)| r >= row) {
+            return None;
+        }
+        let negative = if col[row].is_one() {
+            false
+        } else if (-&col[row]).is_one() {
+            true
+        } else {
+            return None;
+        };
+        pivots.push((row, negative));
+    }
+    Some(pivots)
+}
+
+/// The degree φ(n)/2 of ℚ(θ_n) (1 for n ≤ 2).
+fn real_degree(n: u64) -> usize {
+    usize::try_from(cyclotomic::totient(n) / 2)
+        .unwrap_or(usize::MAX)
+        .max(1)
 }
 
 /// `V c ≡ y (mod p)`: the rows `rows` of V form an invertible square matrix with inverse
@@ -537,6 +575,31 @@ impl Change {
         s
     }
 
+    /// The exact solution of `V c = y` for V in echelon form (`pivots`), from the last column
+    /// down; `None` as soon as a row that no later column can change is not zero.
+    fn back_substitute(&self, pivots: &[(usize, bool)], y: &[BigInt]) -> Option<Vec<BigInt>> {
+        let mut rest = y.to_vec();
+        let mut c = vec![BigInt::zero(); self.dn];
+        let mut top = self.dm; // the rows from `top` on are already zero
+        for (i, &(row, negative)) in pivots.iter().enumerate().rev() {
+            if rest[row + 1..top].iter().any(|x| !x.is_zero()) {
+                return None;
+            }
+            let x = std::mem::take(&mut rest[row]);
+            let x = if negative { -x } else { x };
+            if !x.is_zero() {
+                for (r, v) in rest[..row].iter_mut().zip(&self.columns[i]) {
+                    if !v.is_zero() {
+                        *r -= &x * v;
+                    }
+                }
+            }
+            c[i] = x;
+            top = row;
+        }
+        rest[..top].iter().all(Zero::is_zero).then_some(c)
+    }
+
     /// Whether `Σ c_i·θ_n^i = y` exactly.
     fn holds(&self, c: &[BigInt], y: &[BigInt]) -> bool {
         (0..self.dm).all(|r| {
@@ -554,6 +617,16 @@ impl Change {
     /// `None` as soon as one has none (one is outside ℚ(θ_n)), or when the solutions would pass
     /// a size bound (then the search keeps the bigger field).
     fn solve_all(&self, ys: &[&[BigInt]]) -> Option<Vec<Vec<BigInt>>> {
+        if let Some(pivots) = &self.echelon {
+            return ys.iter().map(|y| self.back_substitute(pivots, y)).collect();
+        }
+        self.solve_modular(ys)
+    }
+
+    /// [`Change::solve_all`] modulo word-size primes: each solution by the Chinese remainder
+    /// theorem, lifted to symmetric residues, and checked exactly once a further prime leaves
+    /// it unchanged.
+    fn solve_modular(&self, ys: &[&[BigInt]]) -> Option<Vec<Vec<BigInt>>> {
         let dn = self.dn;
         let bits = ys
             .iter()

@@ -186,6 +186,23 @@ fn the_change_of_basis_rejects_outsiders_and_finds_insiders() {
     let theta9: Vec<BigInt> = [2, 0, -4, 0, 1, 0].into_iter().map(BigInt::from).collect();
     let c = change.solve_all(&[&theta9]).unwrap();
     assert_eq!(c, vec![vec![BigInt::zero(), BigInt::one(), BigInt::zero()]]);
+    assert!(change.echelon.is_none());
+    // ℚ(θ_360) in ℚ(θ_720): θ_360 = θ_720² − 2, an echelon form, solved exactly; the modular
+    // solution agrees
+    let change = change_of_basis(720, 360).unwrap();
+    assert_eq!((change.dm, change.dn), (96, 48));
+    assert!(change.echelon.is_some());
+    let x = wide(|| lowest(&(cos(1, 180) * r(3) - cos(7, 90) * cos(1, 360) * cos(7, 360))));
+    let field = x.tower().unwrap().clone();
+    assert_eq!(conductor(&x), Some(720));
+    let (num, _) = x.coefficients().unwrap();
+    assert_eq!(num.len(), field.degree());
+    let exact = change.solve_all(&[num]).unwrap();
+    assert_eq!(change.solve_modular(&[num]).unwrap(), exact);
+    let outside = wide(|| cos(1, 360) * r(5) + cos(1, 180));
+    let (num, _) = outside.coefficients().unwrap();
+    assert!(change.solve_all(&[num]).is_none());
+    assert!(change.solve_modular(&[num]).is_none());
     // residues of negative numbers
     assert_eq!(residue(&BigInt::from(-1), 7), 6);
     assert_eq!(residue(&(BigInt::one() << 200u32), 1_000_003), {
@@ -204,9 +221,9 @@ fn combination(terms: &[(i64, u8, u8, bool)]) -> Real {
     for &(c, a, b, root) in terms {
         let mut term = r(c) * cos(i64::from(a), 360) * cos(i64::from(b), 360);
         if root {
-            term = term * s(7);
+            term *= s(7);
         }
-        acc = acc + term;
+        acc += term;
     }
     acc
 }

@@ -619,11 +619,41 @@ impl AngleBasis {
             num: num.to_vec(),
             den: den.clone(),
         };
+        if let Some(t) = self.express_in(&k, &target) {
+            return Some(t);
+        }
+        // a value moved to its smallest field (a point moved by a rotation, without the half
+        // angle) may lie in a field the angles' cosines and sines do not: it is written in the
+        // compositum with them, when that fits the limits
+        let mut big = k.clone();
+        for &(p, q) in &self.angles {
+            let Ok((c, s)) = Real::try_cos_sin_pi(p, q) else {
+                continue;
+            };
+            for t in [c.tower(), s.tower()].into_iter().flatten() {
+                if t.is_rationals() {
+                    continue;
+                }
+                match union(&big, t) {
+                    Ok(u) => big = u.tower.clone(),
+                    Err(_) => return None,
+                }
+            }
+        }
+        if Arc::ptr_eq(&big, &k) {
+            return None;
+        }
+        let coords = coordinates_in(&x, &big)?;
+        self.express_in(&big, &coords)
+    }
+
+    /// `target` (coordinates over `k`) written in the angles, over `k`.
+    fn express_in(&mut self, k: &Arc<Tower>, target: &Coords) -> Option<Vec<AngleTerm>> {
         let angles = &self.angles;
         self.fields
             .entry(k.id())
-            .or_insert_with(|| FieldBasis::new(&k, angles))
-            .express(&target)
+            .or_insert_with(|| FieldBasis::new(k, angles))
+            .express(target)
     }
 }
 

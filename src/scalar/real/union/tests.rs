@@ -1,6 +1,6 @@
 use super::{Embedding, union};
-use crate::scalar::cyclotomic::RealCyclotomic;
 use crate::scalar::ToF64;
+use crate::scalar::cyclotomic::RealCyclotomic;
 use crate::scalar::real::{BottomKind, Real};
 use num_bigint::BigInt;
 use num_integer::Integer;
@@ -84,13 +84,7 @@ fn eval_poly(coeffs: &[BigInt], x: &Real) -> Real {
 /// the image, which has θ's value), and the union is the same whichever side came first.
 #[test]
 fn coprime_cyclotomic_bottoms_meet_in_a_compositum_of_the_product_degree() {
-    for (m, n, degree) in [
-        (7, 9, 9),
-        (9, 7, 9),
-        (7, 11, 15),
-        (13, 9, 18),
-        (7, 36, 18),
-    ] {
+    for (m, n, degree) in [(7, 9, 9), (9, 7, 9), (7, 11, 15), (13, 9, 18), (7, 36, 18)] {
         let (tm, tn) = (theta(m), theta(n));
         let (a, b) = (tm.tower().unwrap(), tn.tower().unwrap());
         let u = union(a, b).unwrap();

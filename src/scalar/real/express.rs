@@ -113,18 +113,14 @@ fn coordinates_in(x: &Real, k: &Arc<Tower>) -> Option<Coords> {
     // nested radicals over a number field's bottom would be found only by factoring (Trager):
     // a constructible cosine is not written in the angles of a field that has a bottom
     let nested = tx.generators().iter().any(|g| g.kind == QuadKind::Nested);
+    let cyclotomic_apart = |a: &super::Bottom, b: &super::Bottom| match (&a.kind, &b.kind) {
+        (super::BottomKind::Cyclotomic(m), super::BottomKind::Cyclotomic(big)) => big % m != 0,
+        _ => false,
+    };
     match (tx.bottom(), k.bottom()) {
         (Some(_), None) => return None,
         (None, Some(_)) if nested => return None,
-        (Some(a), Some(b)) => match (&a.kind, &b.kind) {
-            (super::BottomKind::Cyclotomic(m), super::BottomKind::Cyclotomic(big)) => {
-                if big % m != 0 {
-                    return None;
-                }
-            }
-            (super::BottomKind::Cyclotomic(_), _) | (_, super::BottomKind::Cyclotomic(_)) => {}
-            _ => {}
-        },
+        (Some(a), Some(b)) if cyclotomic_apart(a, b) => return None,
         _ => {}
     }
     // the field `k` exists, so embedding a subfield into it never passes the limits that made
@@ -709,10 +705,10 @@ fn lift(
             .map(|v| rational_reconstruction(v, &modulus))
             .collect();
         if let Some(c) = candidate {
-            if previous.as_ref() == Some(&c) || modulus.bits() > 256 {
-                if verify(tower, columns, &c, target) {
-                    return Some(c);
-                }
+            if (previous.as_ref() == Some(&c) || modulus.bits() > 256)
+                && verify(tower, columns, &c, target)
+            {
+                return Some(c);
             }
             previous = Some(c);
         }

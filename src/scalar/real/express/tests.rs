@@ -15,18 +15,18 @@ fn rebuild(terms: &[AngleTerm], angles: &[(i64, i64)]) -> Real {
     for t in terms {
         let mut x = Real::from(t.coefficient.clone());
         if t.surd != 1 {
-            x = x * Real::sqrt_of(t.surd as i64);
+            x *= Real::sqrt_of(t.surd as i64);
         }
         for pw in &t.powers {
             let (p, q) = angles[pw.angle];
             for _ in 0..pw.cos {
-                x = x * cos(p, q);
+                x *= cos(p, q);
             }
             for _ in 0..pw.sin {
-                x = x * sin(p, q);
+                x *= sin(p, q);
             }
         }
-        sum = sum + x;
+        sum += x;
     }
     sum
 }

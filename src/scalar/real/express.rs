@@ -604,6 +604,12 @@ impl AngleBasis {
 
     /// `x` written in the angles: [`Real::in_angles`].
     pub fn express(&mut self, x: &Real) -> Option<Vec<AngleTerm>> {
+        // a form without any cos or sin is a radical, which keeps its own form
+        self.express_any(x)
+            .filter(|t| t.iter().any(|t| !t.powers.is_empty()))
+    }
+
+    fn express_any(&mut self, x: &Real) -> Option<Vec<AngleTerm>> {
         let mut x = x.clone();
         x.reduce();
         let k = x.tower()?.clone();

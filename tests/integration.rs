@@ -1,3 +1,4 @@
+mod angles;
 mod cli;
 mod cli_help;
 mod cli_input;
@@ -30,6 +31,7 @@ mod real;
 mod real_canonical;
 mod real_derivation;
 mod real_order;
+mod reduce;
 mod render;
 mod repository;
 mod screws_powers;
@@ -39,4 +41,5 @@ mod twins;
 mod validators;
 mod value_kinds;
 mod verify;
+mod whole_degrees;
 mod workloads;

@@ -42,6 +42,10 @@ pub struct Entry<T> {
     pub line: usize,
     /// The statement.
     pub span: Span,
+    /// The exact angles this value came from, as pπ/q = `(p, q)`: those its statement gave a
+    /// builtin and those of the names it read, in order; the report prints the value in them
+    /// ([`with_angles`](crate::formula::with_angles)).
+    pub angles: Vec<(i64, i64)>,
 }
 
 /// One component that differs in a failed claim.
@@ -132,6 +136,10 @@ pub struct Evaluation<T> {
     pub expressions: usize,
     /// The book statements that are not equalities, in order (never checked, never an error).
     pub not_claims: Vec<NotClaim>,
+    /// The exact angles given to builtins (`cos`, `sin`, `rotation`, …), as pπ/q = `(p, q)`, in
+    /// order of first use: the report prints values of number fields in them
+    /// ([`with_angles`](crate::formula::with_angles)).
+    pub angles: Vec<(i64, i64)>,
 }
 
 impl<T> Evaluation<T> {
@@ -203,13 +211,18 @@ pub fn evaluate<T: LangScalar>(
             derivation: Derivation::new(),
             expressions: 0,
             not_claims: Vec::new(),
+            angles: Vec::new(),
         },
+        angles: std::cell::RefCell::new(Vec::new()),
+        stmt_angles: std::cell::RefCell::new(Vec::new()),
+        name_angles: HashMap::new(),
     };
     for stmt in &program.stmts {
         ev.statement(stmt)?;
     }
     let mut out = ev.out;
     out.derivation = ev.derivation.unwrap_or_default();
+    out.angles = ev.angles.into_inner();
     Ok(out)
 }
 
@@ -238,6 +251,21 @@ struct Evaluator<'a, T> {
     /// When the time runs out, and the time limit.
     deadline: Option<(std::time::Instant, std::time::Duration)>,
     out: Evaluation<T>,
+    /// The exact angles given to builtins so far ([`Evaluation::angles`]); the walk holds the
+    /// evaluator by shared reference.
+    angles: std::cell::RefCell<Vec<(i64, i64)>>,
+    /// The angles the statement being evaluated has used so far (given to builtins, or those
+    /// of the names it read).
+    stmt_angles: std::cell::RefCell<Vec<(i64, i64)>>,
+    /// The angles each bound name's value came from.
+    name_angles: HashMap<Name, Vec<(i64, i64)>>,
+}
+
+/// Adds `a` to `angles` unless it is there.
+fn add_angle(angles: &mut Vec<(i64, i64)>, a: (i64, i64)) {
+    if !angles.contains(&a) {
+        angles.push(a);
+    }
 }
 
 /// The conjugate mark an accent over a name is.
@@ -259,7 +287,56 @@ fn conjugate(kind: ConjugateKind) -> Conjugate {
 }
 
 impl<T: LangScalar> Evaluator<'_, T> {
+    /// Records the exact angles among a builtin's arguments (see [`Evaluation::angles`]), and
+    /// adds them to the printing scope in force, so that what is printed while the program
+    /// runs (a claim's differences) is written in them too.
+    ///
+    /// For a motion's angle (`halves`: `rotation`, `screw`), its half comes after it: a
+    /// rotation by φ is made of cos(φ/2) and sin(φ/2), which its coefficients are then written
+    /// in (a value that the whole angle writes as well still takes the whole angle, which is
+    /// tried first).
+    fn note_angles(&self, args: &[Value<T>], halves: bool) {
+        for a in args {
+            let Some(angle) = a.as_angle() else { continue };
+            let half = if halves { angle.half().ok() } else { None };
+            let keys = std::iter::once(angle)
+                .chain(half)
+                .map(|a| (a.numer(), a.denom()));
+            let mut angles = self.angles.borrow_mut();
+            for key in keys {
+                if !angles.contains(&key) {
+                    angles.push(key);
+                }
+                add_angle(&mut self.stmt_angles.borrow_mut(), key);
+                crate::formula::note_angle(key.0, key.1);
+            }
+        }
+    }
+
+    /// Evaluates `stmt`, and records on the values it made (and the names it bound) the angles
+    /// they came from.
     fn statement(&mut self, stmt: &Stmt) -> Result<(), LangError> {
+        let before = self.out.entries.len();
+        self.stmt_angles.borrow_mut().clear();
+        // what this statement prints while it runs is written in its own angles
+        crate::formula::clear_angles();
+        let result = self.statement_body(stmt);
+        // in the order the program first wrote them, whatever order the statement read them in
+        let mut angles = self.stmt_angles.take();
+        {
+            let all = self.angles.borrow();
+            angles.sort_by_key(|a| all.iter().position(|b| b == a));
+        }
+        for e in &mut self.out.entries[before..] {
+            e.angles.clone_from(&angles);
+            if let Some(n) = &e.name {
+                self.name_angles.insert(n.clone(), angles.clone());
+            }
+        }
+        result
+    }
+
+    fn statement_body(&mut self, stmt: &Stmt) -> Result<(), LangError> {
         self.check_time(stmt.span)?;
         match &stmt.kind {
             StmtKind::Notation(settings) => {
@@ -298,6 +375,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     value: v,
                     line: stmt.line,
                     span: stmt.span,
+                    angles: Vec::new(),
                 });
                 Ok(())
             }
@@ -366,6 +444,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 value: v,
                 line: stmt.line,
                 span: stmt.span,
+                angles: Vec::new(),
             });
             return Ok(());
         }
@@ -413,6 +492,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 value: p,
                 line: stmt.line,
                 span: stmt.span,
+                angles: Vec::new(),
             });
         }
         Ok(())
@@ -519,6 +599,15 @@ impl<T: LangScalar> Evaluator<'_, T> {
     }
 
     fn lookup(&self, name: &Name, span: Span) -> Result<Value<T>, LangError> {
+        for n in [name.clone(), name.unaccented()] {
+            if let Some(angles) = self.name_angles.get(&n) {
+                let mut mine = self.stmt_angles.borrow_mut();
+                for &a in angles {
+                    add_angle(&mut mine, a);
+                    crate::formula::note_angle(a.0, a.1);
+                }
+            }
+        }
         if let Some(v) = self.env.get(&*self.key(name)) {
             return Ok(v.clone());
         }
@@ -568,6 +657,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                         out: label,
                         taken: &taken,
                     };
+                    self.note_angles(&values, b.uses_half_angles());
                     let d = self.derivation.as_mut();
                     let spans = (*name_span, e.span);
                     return builtins::call_traced(b, spans, &values, naming, self.limits, d);

@@ -85,10 +85,12 @@ mod coeffs;
 mod compare;
 mod describe;
 mod elem;
+mod express;
 mod interval;
 mod limits;
 mod minpoly;
 mod ops;
+mod reduce;
 mod root;
 mod sqrt;
 mod subfield;
@@ -100,6 +102,7 @@ mod view;
 
 pub use api::Term;
 pub(crate) use describe::rational_text;
+pub use express::{AngleBasis, AnglePower, AngleTerm, MAX_ANGLE_DEGREE};
 pub use limits::Limits;
 pub use view::{FieldView, Generator, RealView, RootOf, SquareRoot};
 

@@ -374,13 +374,14 @@ fn a_rational_power_is_labelled_alpha_to_the_t() {
 
 #[test]
 fn sclerp_falls_back_to_f64_past_the_limits_and_checks_units_for_every_t() {
-    // (π/2)·37/100 needs cos(37π/400), past the degree limit: an f64 approximation, not an error
+    // (π/2)·371/1000 needs cos(371π/4000), of degree 1600, past the degree limit: an f64
+    // approximation, not an error
     let (code, out, err) = exactdq_with_input(
         &["run", "-"],
-        "print sclerp(1, rotation((0, 0, 1), pi/2), 0.37)\n",
+        "print sclerp(1, rotation((0, 0, 1), pi/2), 0.371)\n",
     );
     assert_eq!((code, err.as_str()), (0, ""), "{out}");
-    let angle = 0.37 * std::f64::consts::FRAC_PI_4;
+    let angle = 0.371 * std::f64::consts::FRAC_PI_4;
     let want = format!("{} + {}*k", angle.cos(), angle.sin());
     // an approximation is marked `≈`, so it never reads back as an exact value
     let approx = out

@@ -117,7 +117,7 @@ fn the_binary_prints_the_image_in_the_full_angle() {
     ];
     let (code, out, err) = exactdq_with_input(&args, "");
     assert_eq!((code, err.as_str()), (0, ""));
-    assert!(out.contains("cos(pi/180)"), "{out}");
+    assert!(out.contains("cos(23*pi/180)"), "{out}");
     assert!(!out.contains("pi/360"), "{out}");
     // about a third of the 8.5 KB it was in ℚ(cos(π/360), √7)
     assert!(out.len() < 4000, "{} bytes", out.len());
@@ -138,5 +138,5 @@ fn the_binary_prints_the_image_in_the_full_angle() {
             .unwrap_or_else(|| panic!("no {name} in {out}"))
     };
     assert_eq!(value("p"), value("q"));
-    assert!(value("m").contains("cos(pi/180)"), "{out}");
+    assert!(value("m").contains("cos(23*pi/180)"), "{out}");
 }

@@ -51,7 +51,7 @@ pub use factor::factor;
 #[cfg(test)]
 pub(crate) use factor::{factor_with_limits, is_irreducible};
 pub(crate) use modp::Zp;
-pub(crate) use modres::large_primes;
+pub(crate) use modres::{large_primes, reduce as reduce_mod};
 pub use roots::{RootInterval, real_root_intervals, sign_at};
 #[cfg(test)]
 pub(crate) use roots::{cauchy_bound, count_real_roots, refine};

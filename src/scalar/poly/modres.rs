@@ -89,7 +89,8 @@ fn resultant_mod(zp: Zp, a: &[u64], b: &[u64]) -> u64 {
     }
 }
 
-fn reduce(a: &[BigInt], p: u64) -> Vec<u64> {
+/// `x mod p` for every entry, without trailing zeros.
+pub(crate) fn reduce(a: &[BigInt], p: u64) -> Vec<u64> {
     let pb = BigInt::from(p);
     let mut v: Vec<u64> = a
         .iter()

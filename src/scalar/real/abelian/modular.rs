@@ -2,23 +2,9 @@
 //! number of primes from a bound on the result (not Hadamard's, which is several times larger
 //! here) and an exact check of the result.
 
-use crate::scalar::poly::{Zp, large_primes};
+use crate::scalar::poly::{Zp, large_primes, reduce_mod as reduce};
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Zero};
-
-/// `x mod p` for every entry, without trailing zeros.
-fn reduce(a: &[BigInt], p: u64) -> Vec<u64> {
-    let pb = BigInt::from(p);
-    let mut v: Vec<u64> = a
-        .iter()
-        .map(|c| u64::try_from(c.mod_floor(&pb)).unwrap_or(0))
-        .collect();
-    while v.last() == Some(&0) {
-        v.pop();
-    }
-    v
-}
 
 /// `(s, res)` over 𝔽ₚ for `deg a < deg b` (true degrees): `res = Res(b, a)`, and `s` with
 /// `s·a ≡ 1 (mod b)` when `res ≠ 0` — one Euclidean remainder sequence of `b` and `a`, keeping

@@ -152,6 +152,15 @@ pub enum Error {
         /// Why, and what to do instead.
         reason: String,
     },
+    /// A run passed its [`Budget`](crate::budget::Budget): it took longer than its time, its
+    /// memory grew past its bound, or it was cancelled ([`crate::budget`]).
+    BudgetExceeded {
+        /// What was being computed, in words that follow "while" (`"factoring a polynomial
+        /// over ℚ"`).
+        what: String,
+        /// Which bound, with its setting.
+        exceeded: crate::budget::Exceeded,
+    },
     /// An internal invariant did not hold; please report it as a bug.
     Internal {
         /// What was found.
@@ -418,6 +427,25 @@ impl fmt::Display for Error {
                     )
                 }
             }
+            Error::BudgetExceeded { what, exceeded } => match exceeded {
+                crate::budget::Exceeded::Time { max } => write!(
+                    f,
+                    "the run took longer than its time budget of {} while {what}; give it \
+                     more time (Budget::time), or keep the computation in smaller fields",
+                    crate::budget::seconds(*max)
+                ),
+                crate::budget::Exceeded::Memory { used, max } => write!(
+                    f,
+                    "the run needed {} more memory, past its budget of {}, while {what}; \
+                     give it more memory (Budget::memory), or keep the computation in \
+                     smaller fields",
+                    crate::budget::bytes(*used),
+                    crate::budget::bytes(*max)
+                ),
+                crate::budget::Exceeded::Cancelled => {
+                    write!(f, "the run was cancelled while {what}")
+                }
+            },
             Error::ReduciblePolynomial { poly, factors } => write!(
                 f,
                 "the polynomial {poly} is not irreducible over ℚ: {poly} = {factors}; give one \

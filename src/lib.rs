@@ -7,6 +7,7 @@
 mod macros;
 
 pub mod algebra;
+pub mod budget;
 pub mod check;
 mod error;
 mod escape;
@@ -21,6 +22,7 @@ mod shape;
 pub mod trace;
 
 pub use algebra::{Dual, DualQuaternion, Quaternion};
+pub use budget::Budget;
 pub use error::{Error, Limit, Result};
 pub use formula::{Formula, ToFormula};
 pub use geometry::{

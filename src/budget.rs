@@ -455,11 +455,15 @@ fn status_kib(status: &str, key: &str) -> Option<u64> {
 
 /// A duration as a message writes it: `10 s`, `0.25 s`.
 pub(crate) fn seconds(d: Duration) -> String {
-    let s = d.as_secs_f64();
     if d.subsec_nanos() == 0 {
-        format!("{} s", d.as_secs())
+        return format!("{} s", d.as_secs());
+    }
+    let digits = format!("{:.6}", d.as_secs_f64());
+    let digits = digits.trim_end_matches('0').trim_end_matches('.');
+    if digits == "0" {
+        format!("{} ns", d.as_nanos())
     } else {
-        format!("{} s", (s * 1000.0).round() / 1000.0)
+        format!("{digits} s")
     }
 }
 
@@ -616,6 +620,8 @@ mod tests {
     fn messages_write_seconds_and_binary_units() {
         assert_eq!(seconds(Duration::from_secs(10)), "10 s");
         assert_eq!(seconds(Duration::from_millis(250)), "0.25 s");
+        assert_eq!(seconds(Duration::from_micros(1)), "0.000001 s");
+        assert_eq!(seconds(Duration::from_nanos(20)), "20 ns");
         assert_eq!(bytes(1 << 30), "1 GiB");
         assert_eq!(bytes(3 << 29), "1.5 GiB");
         assert_eq!(bytes(512 << 20), "512 MiB");

@@ -691,11 +691,10 @@ fn an_evaluation_past_ten_seconds_is_stopped() {
     let took = start.elapsed();
     assert_eq!((code, out.as_str()), (2, ""), "{err}");
     let lines: Vec<&str> = err.lines().collect();
-    assert_eq!(
-        lines.first().copied(),
-        Some(
-            "limit exceeded: the evaluation has taken more than 10 s, past the limit EvalOptions::time_limit, before this"
-        ),
+    assert!(
+        lines.first().is_some_and(|l| l.starts_with(
+            "limit exceeded: the run took longer than its time budget of 10 s while "
+        )),
         "{err}"
     );
     assert!(
@@ -703,7 +702,13 @@ fn an_evaluation_past_ten_seconds_is_stopped() {
         "{err}"
     );
     assert!(
-        lines.iter().any(|l| l.ends_with("| ^^^^^^^^^^^^^^^^^^^^")),
+        lines.iter().any(|l| l.ends_with("|         ^^^^^^^^^^^^")),
+        "{err}"
+    );
+    assert!(
+        lines.iter().any(|l| l.contains(
+            "help: give it more time from the command line with --time-limit SECONDS (now 10 s)"
+        )),
         "{err}"
     );
     assert!(took >= Duration::from_secs(10), "{took:?}");

@@ -242,7 +242,7 @@ fn check(src: &str) -> Result<(), TestCaseError> {
         let opts = EvalOptions {
             trace,
             limits: limits.clone(),
-            time_limit: None,
+            budget: exactdq::Budget::unlimited(),
         };
         if let Err(e) = evaluate::<Real>(src, &program, &opts) {
             span_inside(src, &e)?;

@@ -165,7 +165,7 @@ fn the_evaluator_survives_the_deepest_accepted_input_on_a_small_stack() {
                     let opts = EvalOptions {
                         trace,
                         limits: LanguageLimits::default(),
-                        time_limit: None,
+                        budget: exactdq::Budget::unlimited(),
                     };
                     let _ = evaluate::<Real>(src, &program, &opts);
                     let _ = evaluate::<f64>(src, &program, &opts);
@@ -187,14 +187,21 @@ fn a_time_limit_stops_a_long_evaluation() {
     let src = "let a = cos(2*pi/7)\nlet a = inv(a + 1/3)\n".repeat(200);
     let program = parse_file(&src, &LanguageLimits::default()).unwrap();
     let opts = EvalOptions {
-        time_limit: Some(std::time::Duration::from_micros(1)),
+        budget: exactdq::Budget {
+            time: Some(std::time::Duration::from_micros(1)),
+            ..exactdq::Budget::unlimited()
+        },
         ..EvalOptions::default()
     };
     let start = Instant::now();
     let e = evaluate::<Real>(&src, &program, &opts).unwrap_err();
     assert!(start.elapsed() < crate::cli_language::time_bound());
     assert_eq!(e.kind, ErrorKind::Limit, "{e}");
-    assert!(e.message.contains("EvalOptions::time_limit"), "{e}");
+    assert!(
+        e.message
+            .starts_with("the run took longer than its time budget of 0.000001 s while "),
+        "{e}"
+    );
     assert_eq!(
         e.which_limit(),
         Some(LanguageLimit::Time {

@@ -64,7 +64,7 @@ fn step_and_value(expr: &str) -> (exactdq::trace::Value<Real>, Value<Real>) {
     let opts = EvalOptions {
         trace: true,
         limits,
-        time_limit: None,
+        budget: exactdq::Budget::unlimited(),
     };
     let out = evaluate::<Real>(&source, &program, &opts).expect("evaluates");
     let step = out.derivation.steps().last().expect("a step").value.clone();

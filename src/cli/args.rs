@@ -10,6 +10,7 @@ use clap_complete::Shell;
 
 use super::{Command, Options, PaperOutput, Program, Subcommand, TransformArgs, help};
 use exactdq::Limits;
+use exactdq::budget;
 use exactdq::language::Format;
 
 /// What `exactdq` and `exactdq paper` print without a flag: LaTeX.
@@ -155,28 +156,150 @@ struct OptionArgs {
     #[arg(
         long,
         value_name = "N",
-        value_parser = positive::<usize>,
-        help = format!("Allow number fields up to degree N (default {})", Limits::default().max_degree)
+        value_parser = degree,
+        help = format!(
+            "Allow number fields up to degree N (default {}, at most {})",
+            Limits::default().max_degree,
+            Limits::CEILING_DEGREE
+        )
     )]
     max_degree: Option<usize>,
     /// Allow coefficients up to N bits
     #[arg(
         long,
         value_name = "N",
-        value_parser = positive::<u64>,
+        value_parser = bits,
         help = format!(
-            "Allow coefficients up to N bits (default {})",
-            Limits::default().max_coefficient_bits
+            "Allow coefficients up to N bits (default {}, at most 2^{})",
+            Limits::default().max_coefficient_bits,
+            Limits::CEILING_BITS.trailing_zeros()
         )
     )]
     max_bits: Option<u64>,
+    /// Stop a run after this many seconds
+    #[arg(
+        long = "time-limit",
+        value_name = "SECONDS",
+        value_parser = seconds,
+        help = format!(
+            "Stop after SECONDS (default {}, at most {})",
+            budget::DEFAULT_TIME.as_secs(),
+            budget::MAX_TIME.as_secs()
+        )
+    )]
+    time_limit: Option<std::time::Duration>,
+    /// Stop a run whose memory grows past SIZE
+    #[arg(
+        long = "max-memory",
+        value_name = "SIZE",
+        value_parser = memory,
+        help = "Stop when memory grows past SIZE, e.g. 512M, 2G (default 1G, at most 1T)"
+    )]
+    max_memory: Option<u64>,
 }
 
-/// A positive whole number, for `--max-degree` and `--max-bits`.
-fn positive<N: std::str::FromStr + PartialOrd + From<u8>>(v: &str) -> Result<N, String> {
-    match v.parse::<N>() {
-        Ok(n) if n >= N::from(1) => Ok(n),
-        _ => Err("expected a positive whole number, e.g. 256".to_owned()),
+/// A whole number from 1 to `max`, for `--max-degree` and `--max-bits`.
+fn at_most<N>(v: &str, max: N, example: &str) -> Result<N, String>
+where
+    N: std::str::FromStr + PartialOrd + From<u8> + std::fmt::Display + Copy,
+{
+    let digits = v.trim();
+    if !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit()) {
+        return match digits.parse::<N>() {
+            Ok(n) if n >= N::from(1) && n <= max => Ok(n),
+            Ok(n) if n < N::from(1) => {
+                Err(format!("expected a positive whole number, e.g. {example}"))
+            }
+            _ => Err(format!(
+                "{} is past the ceiling {max} (what one run can reach on this machine); \
+                 use at most {max}",
+                abbreviated(digits)
+            )),
+        };
+    }
+    Err(format!("expected a positive whole number, e.g. {example}"))
+}
+
+/// `--max-degree`: 1 to [`Limits::CEILING_DEGREE`].
+fn degree(v: &str) -> Result<usize, String> {
+    at_most(v, Limits::CEILING_DEGREE, "256")
+}
+
+/// `--max-bits`: 1 to [`Limits::CEILING_BITS`].
+fn bits(v: &str) -> Result<u64, String> {
+    at_most(v, Limits::CEILING_BITS, "4194304")
+}
+
+/// A number's digits, shortened in the middle past 24 of them.
+fn abbreviated(digits: &str) -> String {
+    if digits.len() <= 24 {
+        return digits.to_owned();
+    }
+    format!(
+        "{}…{} ({} digits)",
+        &digits[..8],
+        &digits[digits.len() - 8..],
+        digits.len()
+    )
+}
+
+/// `--time-limit`: seconds, whole or decimal (`2`, `0.5`), more than 0 and at most
+/// [`budget::MAX_TIME`].
+fn seconds(v: &str) -> Result<std::time::Duration, String> {
+    let t = v.trim();
+    let ok = !t.is_empty()
+        && t.bytes().all(|b| b.is_ascii_digit() || b == b'.')
+        && t.bytes().filter(|&b| b == b'.').count() <= 1
+        && t.len() <= 20;
+    let secs = if ok { t.parse::<f64>().ok() } else { None };
+    match secs {
+        Some(s) if s > 0.0 && s <= budget::MAX_TIME.as_secs_f64() => {
+            let d = std::time::Duration::from_secs_f64(s);
+            if d.is_zero() {
+                Err("expected more than 0 seconds, e.g. 10 or 0.5".to_owned())
+            } else {
+                Ok(d)
+            }
+        }
+        Some(s) if s > 0.0 => Err(format!(
+            "{t} s is past the ceiling of {} s (one day)",
+            budget::MAX_TIME.as_secs()
+        )),
+        _ => Err("expected a number of seconds more than 0, e.g. 10 or 0.5".to_owned()),
+    }
+}
+
+/// The largest `--max-memory`: 1 TiB.
+const MAX_MEMORY: u64 = 1 << 40;
+
+/// `--max-memory`: bytes, or a number with a unit K, M, G, T (binary: 1K = 1024 bytes; `KiB`,
+/// `MB`, … are read alike), from 1 MiB to 1 TiB.
+fn memory(v: &str) -> Result<u64, String> {
+    let t = v.trim();
+    let split = t.find(|c: char| !c.is_ascii_digit()).unwrap_or(t.len());
+    let (digits, unit) = t.split_at(split);
+    let shift = match unit.trim().to_ascii_lowercase().as_str() {
+        "" | "b" => Some(0),
+        "k" | "kb" | "kib" => Some(10),
+        "m" | "mb" | "mib" => Some(20),
+        "g" | "gb" | "gib" => Some(30),
+        "t" | "tb" | "tib" => Some(40),
+        _ => None,
+    };
+    let example = "e.g. 512M or 2G";
+    let (Some(shift), false) = (shift, digits.is_empty()) else {
+        return Err(format!(
+            "expected a size in bytes or with a unit K, M, G or T, {example}"
+        ));
+    };
+    let n = digits
+        .parse::<u64>()
+        .ok()
+        .and_then(|n| n.checked_mul(1 << shift));
+    match n {
+        Some(n) if (1 << 20..=MAX_MEMORY).contains(&n) => Ok(n),
+        Some(n) if n < 1 << 20 => Err(format!("{t} is less than 1M; {example}")),
+        _ => Err(format!("{t} is past the ceiling of 1T; {example}")),
     }
 }
 
@@ -204,6 +327,8 @@ impl From<OptionArgs> for Options {
             check_f64: o.check_f64,
             max_degree: o.max_degree,
             max_bits: o.max_bits,
+            time_limit: o.time_limit,
+            max_memory: o.max_memory,
         }
     }
 }

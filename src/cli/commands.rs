@@ -6,10 +6,10 @@ use std::io::Read as _;
 use std::process::ExitCode;
 
 use super::{Options, PaperOutput, Subcommand, TransformArgs};
-use exactdq::Limits;
 use exactdq::language::{
     self, Document, EXPRESSION, Format, LangError, Outcome as Verdicts, Report, eval, run, verify,
 };
+use exactdq::{Budget, Limits};
 
 /// What a command printed and its exit status.
 pub(super) struct Outcome {
@@ -55,12 +55,62 @@ fn read(file: &str) -> Result<String, String> {
     })
 }
 
-/// How long one evaluation may take ([`language::Options::time_limit`]): no input hangs the
-/// tool.
-const TIME_LIMIT: std::time::Duration = std::time::Duration::from_secs(10);
+/// The run's budget: `--time-limit` and `--max-memory`, or the defaults (10 s, 1 GiB). The
+/// whole command runs under it — reading, evaluating and writing the output — so no input
+/// hangs the tool or takes gigabytes.
+fn budget(options: Options) -> Budget {
+    Budget {
+        time: Some(options.time_limit.unwrap_or(exactdq::budget::DEFAULT_TIME)),
+        memory: Some(
+            options
+                .max_memory
+                .unwrap_or(exactdq::budget::DEFAULT_MEMORY),
+        ),
+        cancel: None,
+    }
+}
+
+/// Runs `command` under the run's budget; past it, the error with how to raise the limit.
+fn within_budget(options: Options, command: impl FnOnce() -> Outcome) -> Outcome {
+    match budget(options).run(command) {
+        Ok(outcome) => outcome,
+        Err(e) => {
+            let advice = match e {
+                exactdq::Error::BudgetExceeded {
+                    exceeded: exactdq::budget::Exceeded::Memory { .. },
+                    ..
+                } => memory_advice(options),
+                _ => time_advice(options),
+            };
+            input_error(format!(
+                "exactdq: {e}
+  = help: {advice}
+"
+            ))
+        }
+    }
+}
+
+fn time_advice(options: Options) -> String {
+    let now = options.time_limit.unwrap_or(exactdq::budget::DEFAULT_TIME);
+    format!(
+        "give it more time from the command line with --time-limit SECONDS (now {} s)",
+        now.as_secs_f64()
+    )
+}
+
+fn memory_advice(options: Options) -> String {
+    let now = options
+        .max_memory
+        .unwrap_or(exactdq::budget::DEFAULT_MEMORY);
+    format!(
+        "give it more memory from the command line with --max-memory SIZE, e.g. 2G (now {} MiB)",
+        now >> 20
+    )
+}
 
 /// The library's options for the command line's: the field limits raised by `--max-degree`
-/// and `--max-bits` (for this call only), the time limit.
+/// and `--max-bits` (for this call only); the budget is the enclosing run's.
 fn library_options(options: Options) -> language::Options {
     let mut limits = Limits::current();
     if let Some(d) = options.max_degree {
@@ -73,18 +123,23 @@ fn library_options(options: Options) -> language::Options {
         trace: options.steps,
         check_f64: options.check_f64,
         limits,
-        time_limit: Some(TIME_LIMIT),
+        budget: Budget::unlimited(),
         ..language::Options::default()
     }
 }
 
 /// A field-limit error, with how to raise the limit from the command line (the setting it
 /// names is the one the call ran with, carried by the error's typed limit).
-fn with_cli_advice(e: LangError) -> LangError {
+fn with_cli_advice(e: LangError, options: Options) -> LangError {
+    use exactdq::{Limit, language::LanguageLimit};
+    match e.which_limit() {
+        Some(LanguageLimit::Time { .. }) => return e.with_suggestion(time_advice(options)),
+        Some(LanguageLimit::Memory { .. }) => return e.with_suggestion(memory_advice(options)),
+        _ => {}
+    }
     if e.suggestion.is_some() {
         return e;
     }
-    use exactdq::{Limit, language::LanguageLimit};
     let advice = match e.which_limit() {
         Some(LanguageLimit::Field(Limit::Degree { max, .. })) => {
             format!("raise the limit from the command line with --max-degree N (now {max})")
@@ -106,8 +161,12 @@ fn status(report: &Report) -> u8 {
     }
 }
 
-/// Runs a language command.
+/// Runs a language command, within the run's budget.
 pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
+    within_budget(options, || execute_within(sub, options))
+}
+
+fn execute_within(sub: &Subcommand, options: Options) -> Outcome {
     let library = library_options(options);
     let document = match sub {
         Subcommand::Verify(f) | Subcommand::Run(f) => match read(f) {
@@ -128,7 +187,7 @@ pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
     let report = match report {
         Ok(r) => r,
         Err(e) => {
-            let e = with_cli_advice(e);
+            let e = with_cli_advice(e, options);
             let mut shown = e.render(&document.name, &document.source);
             if let Subcommand::Transform(t) = sub {
                 shown.push_str(&motion_note(t, &document.source, &e));
@@ -165,6 +224,10 @@ pub(super) fn paper(output: PaperOutput) -> Outcome {
         check_f64: true,
         ..Options::default()
     };
+    within_budget(options, || paper_within(output, options))
+}
+
+fn paper_within(output: PaperOutput, options: Options) -> Outcome {
     let document = Document::new(EXAMPLE_1_NAME, EXAMPLE_1);
     let report = match verify(&document, &library_options(options)) {
         Ok(r) => r,

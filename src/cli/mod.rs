@@ -90,6 +90,11 @@ pub struct Options {
     /// `--max-bits N`: the largest coefficient size in bits
     /// ([`Limits::max_coefficient_bits`](exactdq::Limits)).
     pub max_bits: Option<u64>,
+    /// `--time-limit SECONDS`: the run's time ([`Budget::time`](exactdq::Budget::time)).
+    pub time_limit: Option<std::time::Duration>,
+    /// `--max-memory SIZE`: the run's memory in bytes
+    /// ([`Budget::memory`](exactdq::Budget::memory)).
+    pub max_memory: Option<u64>,
 }
 
 /// The arguments of `transform`: the point and the motions in the order given.

@@ -4,7 +4,7 @@
 //! the `f64` cross-check, says whether the document passed, and writes itself as text, LaTeX,
 //! JSON or a standalone LaTeX document — exactly what `exactdq` prints.
 
-use std::time::Duration;
+use super::span::Span;
 
 use super::ast::{Program, Stmt, StmtKind};
 use super::error::LangError;
@@ -52,8 +52,12 @@ pub struct Options {
     /// The field limits (degree, coefficient size), in force for this call only
     /// ([`Limits::with`]); `Limits::default()` unless set (`--max-degree`, `--max-bits`).
     pub limits: Limits,
-    /// How long each evaluation may take ([`EvalOptions::time_limit`]); `None`: no bound.
-    pub time_limit: Option<Duration>,
+    /// The time and memory the whole call may take, the `f64` cross-check included
+    /// ([`Budget`](crate::Budget), default 10 s and 1 GiB; `--time-limit`, `--max-memory`):
+    /// past it, a [`ErrorKind::Limit`](super::ErrorKind::Limit) error naming what was being
+    /// computed. Writing the [`Report`] is outside it: run it under
+    /// [`Budget::run`](crate::Budget::run) to bound that too.
+    pub budget: crate::Budget,
 }
 
 /// What a [`Report`] reports on: the claims of a verified document, or the values of a run.
@@ -201,7 +205,7 @@ fn report(
         e.with_text(document.source.as_str())
             .with_document(document.name.as_str())
     };
-    Limits::with(options.limits, || {
+    let whole = || {
         let source = &document.source;
         let program = match program {
             Some(p) => p,
@@ -210,7 +214,7 @@ fn report(
         let exact_options = EvalOptions {
             trace: options.trace,
             limits: options.language_limits.clone(),
-            time_limit: options.time_limit,
+            budget: crate::Budget::unlimited(),
         };
         // the angles the program gives builtins are added to the scope as they appear, so that
         // what is printed while it runs (a claim's differences) is written in them
@@ -219,19 +223,33 @@ fn report(
                 .map_err(owned)?;
         let check = options.check_f64.then(|| {
             let float_options = EvalOptions {
-                time_limit: options.time_limit,
+                budget: crate::Budget::unlimited(),
                 ..EvalOptions::default()
             };
             let float = evaluate::<f64>(source, &program, &float_options);
-            f64_check(&evaluation, float.as_ref().map_err(LangError::summary))
+            match float {
+                // the budget stops the whole call, the cross-check too
+                Err(e) if super::eval::stops_the_run(&e) => Err(owned(e)),
+                float => Ok(f64_check(
+                    &evaluation,
+                    float.as_ref().map_err(LangError::summary),
+                )),
+            }
         });
         Ok(Report {
             document: document.clone(),
             mode,
             traced: options.trace,
             evaluation,
-            check,
+            check: check.transpose()?,
         })
+    };
+    Limits::with(options.limits, || match options.budget.run(whole) {
+        Ok(report) => report,
+        Err(e) => {
+            let end = document.source.len();
+            Err(owned(LangError::from_math(Span::new(end, end), e)))
+        }
     })
 }
 

@@ -293,6 +293,13 @@ impl LangError {
         }
         match self.source.as_deref().map(crate::Error::root) {
             Some(crate::Error::LimitExceeded { limit, .. }) => Some(LanguageLimit::Field(*limit)),
+            Some(crate::Error::BudgetExceeded { exceeded, .. }) => Some(match *exceeded {
+                crate::budget::Exceeded::Time { max } => LanguageLimit::Time { max },
+                crate::budget::Exceeded::Memory { used, max } => {
+                    LanguageLimit::Memory { used, max }
+                }
+                _ => LanguageLimit::Cancelled,
+            }),
             _ => None,
         }
     }
@@ -346,7 +353,7 @@ impl LangError {
 
 fn is_limit(e: &crate::Error) -> bool {
     match e {
-        crate::Error::LimitExceeded { .. } => true,
+        crate::Error::LimitExceeded { .. } | crate::Error::BudgetExceeded { .. } => true,
         crate::Error::Context { error, .. } => is_limit(error),
         _ => false,
     }

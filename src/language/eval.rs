@@ -23,11 +23,13 @@ pub struct EvalOptions {
     pub trace: bool,
     /// The input limits (exponents, nesting).
     pub limits: LanguageLimits,
-    /// How long the evaluation may take (`None`: no bound, the default). The clock is read
-    /// between operations, so a single long operation (an inverse in a field of degree 100
-    /// takes seconds) can overrun it by its own length; past it, a [`ErrorKind::Limit`]
-    /// error at the expression being evaluated. `exactdq` sets 10 s.
-    pub time_limit: Option<std::time::Duration>,
+    /// The time and memory the evaluation may take ([`Budget`](crate::Budget); the default
+    /// is 10 s and 1 GiB). It is checked inside the arithmetic, so it holds within
+    /// milliseconds for every operation; past it, a [`ErrorKind::Limit`] error at the
+    /// expression being evaluated ([`LanguageLimit::Time`](super::LanguageLimit::Time),
+    /// [`Memory`](super::LanguageLimit::Memory)). Inside an enclosing
+    /// [`Budget::run`](crate::Budget::run), both hold.
+    pub budget: crate::Budget,
 }
 
 /// A value the program produced: one per `let` (one per name taken apart), `print` and book
@@ -202,9 +204,6 @@ pub fn evaluate<T: LangScalar>(
         failed: HashMap::new(),
         derivation: options.trace.then(Derivation::new),
         limits: &options.limits,
-        deadline: options
-            .time_limit
-            .and_then(|t| Some((std::time::Instant::now().checked_add(t)?, t))),
         out: Evaluation {
             entries: Vec::new(),
             claims: Vec::new(),
@@ -217,13 +216,32 @@ pub fn evaluate<T: LangScalar>(
         stmt_angles: std::cell::RefCell::new(Vec::new()),
         name_angles: HashMap::new(),
     };
-    for stmt in &program.stmts {
-        ev.statement(stmt)?;
+    let walked = options.budget.run(|| -> Result<(), LangError> {
+        for stmt in &program.stmts {
+            match crate::budget::guard(|| ev.statement(stmt)) {
+                Ok(r) => r?,
+                Err(e) => return Err(walk::budget_error(stmt.span, e)),
+            }
+        }
+        Ok(())
+    });
+    match walked {
+        Ok(r) => r?,
+        Err(e) => {
+            let end = program.stmts.last().map_or(Span::new(0, 0), |s| s.span);
+            return Err(walk::budget_error(end, e));
+        }
     }
     let mut out = ev.out;
     out.derivation = ev.derivation.unwrap_or_default();
     out.angles = ev.angles.into_inner();
     Ok(out)
+}
+
+/// Whether `e` is the run's budget running out (time, memory, a cancel): it stops the whole
+/// run, never only a part of it.
+pub(crate) fn stops_the_run(e: &LangError) -> bool {
+    notation::is_time_limit(e)
 }
 
 mod claims;
@@ -248,8 +266,6 @@ struct Evaluator<'a, T> {
     failed: HashMap<Name, usize>,
     derivation: Option<Derivation<T>>,
     limits: &'a LanguageLimits,
-    /// When the time runs out, and the time limit.
-    deadline: Option<(std::time::Instant, std::time::Duration)>,
     out: Evaluation<T>,
     /// The exact angles given to builtins so far ([`Evaluation::angles`]); the walk holds the
     /// evaluator by shared reference.

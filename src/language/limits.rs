@@ -71,12 +71,23 @@ pub enum LanguageLimit {
         /// The setting in force.
         max: usize,
     },
-    /// [`EvalOptions::time_limit`](super::EvalOptions::time_limit): the evaluation took
-    /// longer than `max`.
+    /// [`Budget::time`](crate::Budget::time) ([`Options::budget`](super::Options::budget)):
+    /// the run took longer than `max`.
     Time {
         /// The setting in force.
         max: std::time::Duration,
     },
+    /// [`Budget::memory`](crate::Budget::memory): the run's memory grew by `used` bytes, past
+    /// `max`.
+    Memory {
+        /// The growth seen, in bytes.
+        used: u64,
+        /// The setting in force, in bytes.
+        max: u64,
+    },
+    /// [`Budget::cancel`](crate::Budget::cancel) was tripped: the run was stopped from
+    /// outside.
+    Cancelled,
     /// A value passed a field limit ([`Limits`](crate::Limits)) or a fixed bound of the
     /// library: the [`Limit`](crate::Limit) of the error behind this one.
     Field(crate::Limit),

@@ -55,6 +55,7 @@ pub fn pi_fraction_to_f64(p: i64, q: i64) -> f64 {
     // enough for 53 bits of p·π/q, with a margin; doubled while the ends round apart
     let mut bits = 64 + p.bits() + q.bits();
     loop {
+        crate::budget::check("approximating π");
         let (lo, hi) = pi_enclosure(bits);
         let den = &q << bits;
         let (a, b) = (

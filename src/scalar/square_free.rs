@@ -144,6 +144,7 @@ fn split_u64(n: u64) -> (u64, u64) {
     let (mut rest, mut k, mut m) = (n, 1u64, 1u64);
     let mut p = 2u64;
     while p.saturating_mul(p).saturating_mul(p) <= rest {
+        crate::budget::check("factoring a radicand");
         if rest % p == 0 {
             let mut odd = false;
             while rest % p == 0 {

@@ -132,6 +132,7 @@ fn totient(mut n: i128) -> Option<i128> {
     let mut result = n;
     let mut p = 2;
     while p * p <= n {
+        crate::budget::check("factoring an angle's denominator");
         if p > 1_000_000 {
             return None;
         }

@@ -4,6 +4,7 @@
 use std::collections::HashSet;
 
 use super::{Evaluator, conjugate};
+use crate::language::LanguageLimit;
 use crate::language::ast::{Expr, ExprKind, Mark, Program, Reading, StmtKind};
 use crate::language::error::{AmbiguousReading, ErrorKind, LangError, ambiguous};
 use crate::language::names::Name;
@@ -62,9 +63,13 @@ fn why(e: &LangError) -> String {
     format!("{}: {}", e.kind.title(), e.message)
 }
 
-/// Whether `e` is the evaluator's time limit (which stops the run, never a reading's failure).
+/// Whether `e` is the run's budget (time, memory, a cancel), which stops the run, never a
+/// reading's failure.
 pub(super) fn is_time_limit(e: &LangError) -> bool {
-    e.message.contains("EvalOptions::time_limit")
+    matches!(
+        e.which_limit(),
+        Some(LanguageLimit::Time { .. } | LanguageLimit::Memory { .. } | LanguageLimit::Cancelled)
+    )
 }
 
 impl<T: LangScalar> Evaluator<'_, T> {

@@ -27,6 +27,16 @@ impl<T: LangScalar> Evaluator<'_, T> {
     /// of a 2 MiB stack at 35 nested `-(`). The work runs in the order a recursive evaluator
     /// would: the same values are computed and the same first error is reported.
     pub(super) fn eval<'e>(&'e self, e: &'e Expr, depth: usize) -> Result<Value<T>, LangError> {
+        // a spent budget stops the arithmetic deep inside an operation; it is an error of
+        // the expression being evaluated
+        match crate::budget::guard(|| self.walk(e, depth)) {
+            Ok(r) => r,
+            Err(err) => Err(budget_error(e.span, err)),
+        }
+    }
+
+    /// [`eval`](Self::eval), without the budget's boundary.
+    fn walk<'e>(&'e self, e: &'e Expr, depth: usize) -> Result<Value<T>, LangError> {
         let mut tasks = vec![Task::Visit(e, depth)];
         let mut values: Vec<Value<T>> = Vec::new();
         // the innermost call's parameters (a body sees only its own, never its caller's)
@@ -452,16 +462,14 @@ impl<T: LangScalar> Evaluator<'_, T> {
         Ok(())
     }
 
-    /// An error at `span` once the time limit has passed (the check is inlined into the
-    /// evaluator's loop; building the error is not).
+    /// Stops the evaluation once the run's budget is spent (the budget's [`check`]: it
+    /// unwinds to the closest [`eval`](Self::eval), which makes the error at its expression).
+    ///
+    /// [`check`]: crate::budget::check
     #[inline]
-    pub(super) fn check_time(&self, span: Span) -> Result<(), LangError> {
-        match self.deadline {
-            Some((deadline, limit)) if std::time::Instant::now() > deadline => {
-                Err(time_exceeded(span, limit))
-            }
-            _ => Ok(()),
-        }
+    pub(super) fn check_time(&self, _span: Span) -> Result<(), LangError> {
+        crate::budget::check("evaluating the program");
+        Ok(())
     }
 
     /// An integer exponent within the limits.
@@ -596,23 +604,17 @@ fn degree_literal(e: &Expr) -> bool {
                 if d.kind == ExprKind::Constant(Constant::Degree)))
 }
 
-/// The error of an evaluation past its time limit, at `span`.
+/// The error of a run whose budget ran out (`e`, [`Error::BudgetExceeded`]) while it evaluated
+/// the text at `span`.
+///
+/// [`Error::BudgetExceeded`]: crate::Error::BudgetExceeded
 #[cold]
 #[inline(never)]
-fn time_exceeded(span: Span, limit: std::time::Duration) -> LangError {
-    LangError::new(
-        ErrorKind::Limit,
-        span,
-        format!(
-            "the evaluation has taken more than {} s, past the limit \
-             EvalOptions::time_limit, before this",
-            limit.as_secs_f64()
-        ),
-    )
-    .with_limit(crate::language::LanguageLimit::Time { max: limit })
-    .with_suggestion(
-        "keep the computation in smaller fields (fewer square roots, angles with \
-         smaller denominators) or split it into several files",
+pub(super) fn budget_error(span: Span, e: crate::Error) -> LangError {
+    LangError::from_math(span, e).with_suggestion(
+        "keep the computation in smaller fields (fewer square roots, angles with smaller \
+         denominators), split it into several files, or give the run a larger budget \
+         (Options::budget)",
     )
 }
 

@@ -91,6 +91,7 @@ pub fn factorize(n: u64) -> Vec<(u64, u32)> {
     }
     let mut stack = vec![n];
     while let Some(m) = stack.pop() {
+        crate::budget::check("factoring a conductor");
         if m == 1 {
             continue;
         }

@@ -45,6 +45,7 @@ impl Poly {
     /// Euclidean division: `(q, r)` with `self = q·d + r` and `deg r < deg d`; `None` if `d = 0`.
     #[must_use]
     pub(crate) fn div_rem(&self, d: &Poly) -> Option<(Poly, Poly)> {
+        crate::budget::check("dividing polynomials");
         let dn = d.degree()?;
         let Some(n) = self.degree() else {
             return Some((Poly::zero(), Poly::zero()));
@@ -117,6 +118,7 @@ impl Poly {
     /// The composition `self(g(x))`.
     #[must_use]
     pub(crate) fn compose(&self, g: &Poly) -> Poly {
+        crate::budget::check("composing polynomials");
         let mut acc = Poly::zero();
         for a in self.c.iter().rev() {
             acc = &acc * g;
@@ -129,6 +131,7 @@ impl Poly {
     #[must_use]
     #[cfg(test)]
     pub(crate) fn shift(&self, a: &BigRational) -> Poly {
+        crate::budget::check("shifting a polynomial");
         let mut c = self.c.clone();
         let n = c.len();
         if a.is_zero() {
@@ -266,6 +269,7 @@ pub(crate) fn from_scaled(c: Vec<BigInt>, den: &BigInt) -> Poly {
 }
 
 fn mul_coeffs(a: &[BigRational], b: &[BigRational]) -> Poly {
+    crate::budget::check("multiplying polynomials");
     if a.is_empty() || b.is_empty() {
         return Poly::zero();
     }

@@ -55,6 +55,7 @@ pub fn compositum(
     g: &Poly,
     root_g: &RootInterval,
 ) -> Result<Compositum> {
+    crate::budget::check("building a compositum");
     let (m, n) = match (f.degree(), g.degree()) {
         (Some(m), Some(n)) if m >= 1 && n >= 1 => (m, n),
         _ => {
@@ -121,6 +122,7 @@ pub fn compositum(
 /// encloses and expresses). The roles of `f` and `g` matter for `k ≠ 1`: `∏ᵢ g(x − k αᵢ)` has
 /// the roots `βⱼ + k αᵢ` instead.
 fn shifted_resultant(f: &Poly, g: &Poly, k: i64) -> Poly {
+    crate::budget::check("building a compositum");
     let d = f.degree().unwrap_or(0) * g.degree().unwrap_or(0);
     let kq = BigRational::from_integer(BigInt::from(k));
     let values: Vec<BigRational> = (0..=d)

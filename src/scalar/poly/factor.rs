@@ -227,6 +227,7 @@ fn zassenhaus(
     what: &str,
     degrees: Option<&dyn Fn(usize) -> bool>,
 ) -> Result<Vec<Zx>> {
+    crate::budget::check("factoring a polynomial over ℚ");
     let n = f.len() - 1;
     let lc = &f[n];
     // Degrees a factor can have, from every prime tried (subset sums of modular degrees).
@@ -289,6 +290,7 @@ fn zassenhaus(
     let p = BigInt::from(zp.p);
     let mut m = p.clone();
     while m.bits() <= bound_bits {
+        crate::budget::check("lifting modular factors");
         m = &m * &m;
     }
     let lifted = lift(f, &mod_factors, zp, &m);
@@ -323,6 +325,7 @@ fn recombine(
     let mut s = 1;
     let half: BigInt = m >> 1u32;
     while 2 * s <= remaining.len() {
+        crate::budget::check("recombining modular factors");
         let r = remaining.len();
         let lc = f.last().cloned().unwrap_or_else(BigInt::one);
         let lcf0 = &lc * &f[0];
@@ -337,6 +340,7 @@ fn recombine(
         let mut changed = 0;
         let mut found: Option<(Vec<usize>, Zx, Zx)> = None;
         loop {
+            crate::budget::check("recombining modular factors");
             for j in changed..s {
                 prefix[j + 1] = (&prefix[j] * &remaining[idx[j]][0]).mod_floor(m);
             }
@@ -410,6 +414,7 @@ fn trace_ok(lc: &BigInt, fs: &[Zx], idx: &[usize], m: &BigInt, half: &BigInt, bi
 /// Tests the subset `idx` (which passed the constant-term test): `Some((g, f/g))` if its
 /// product, times `lc(f)` and balanced mod M, gives a true factor `g`.
 fn try_subset(f: &[BigInt], fs: &[Zx], idx: &[usize], m: &BigInt) -> Option<(Zx, Zx)> {
+    crate::budget::check("recombining modular factors");
     let lc = f.last()?;
     let mut v: Zx = vec![lc.clone()];
     for &i in idx {

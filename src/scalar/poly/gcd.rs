@@ -14,6 +14,7 @@ impl Poly {
         let mut a = self.monic();
         let mut b = other.monic();
         while !b.is_zero() {
+            crate::budget::check("computing a polynomial gcd");
             let r = a.rem(&b).unwrap_or_default();
             a = b;
             b = r.monic();
@@ -62,6 +63,7 @@ impl Poly {
         let (mut r0, mut s0, mut t0) = (self.clone(), Poly::one(), Poly::zero());
         let (mut r1, mut s1, mut t1) = (other.clone(), Poly::zero(), Poly::one());
         while let Some((q, r)) = r0.div_rem(&r1) {
+            crate::budget::check("computing a polynomial gcd");
             let s = &s0 - &(&q * &s1);
             let t = &t0 - &(&q * &t1);
             r0 = std::mem::replace(&mut r1, r);
@@ -142,6 +144,7 @@ impl Poly {
         let mut b = other.clone();
         let mut acc = BigRational::one();
         loop {
+            crate::budget::check("computing a resultant");
             let (m, n) = (a.degree().unwrap_or(0), b.degree().unwrap_or(0));
             if n == 0 {
                 return acc * pow_q(&b.leading(), m);
@@ -202,6 +205,7 @@ impl Poly {
         let mut i = 1;
         // Each round removes one multiplicity layer; deg b strictly drops to 0.
         while !b.is_constant() && i <= f.c.len() {
+            crate::budget::check("computing a square-free factorisation");
             let dd = &c - &b.derivative();
             let a = b.gcd(&dd);
             b = b.div_rem(&a).map(|(q, _)| q).unwrap_or_default();

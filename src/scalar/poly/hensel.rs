@@ -59,6 +59,7 @@ fn zx_sub(a: &[BigInt], b: &[BigInt]) -> Zx {
 
 /// `(q, r)` with `a ≡ q b + r (mod m)`, `b` monic modulo `m`; results reduced into `[0, m)`.
 fn divrem_monic_mod(a: &[BigInt], b: &[BigInt], m: &BigInt) -> (Zx, Zx) {
+    crate::budget::check("lifting a factorisation modulo a prime power");
     let mut r = reduce(a, m);
     let db = b.len() - 1;
     if r.len() < b.len() {
@@ -89,6 +90,7 @@ fn to_zx(a: &[u64]) -> Zx {
 /// One quadratic Hensel step: from `f ≡ g h`, `s g + t h ≡ 1 (mod m)`, `h` monic, to the same
 /// modulo `m²`.
 fn step(f: &[BigInt], g: &Zx, h: &Zx, s: &Zx, t: &Zx, m: &BigInt) -> (Zx, Zx, Zx, Zx) {
+    crate::budget::check("lifting a factorisation modulo a prime power");
     let m2 = m * m;
     let e = reduce(&zx_sub(f, &zx_mul(g, h)), &m2);
     let (q, r) = divrem_monic_mod(&zx_mul(s, &e), h, &m2);
@@ -125,6 +127,7 @@ pub(crate) fn lift(f: &[BigInt], factors: &[Fp], zp: Zp, big_m: &BigInt) -> Zx2 
     let (mut g, mut h, mut s, mut t) = (to_zx(&g0), to_zx(&h0), to_zx(&s0), to_zx(&t0));
     let mut m = p;
     while &m < big_m {
+        crate::budget::check("lifting a factorisation modulo a prime power");
         (g, h, s, t) = step(f, &g, &h, &s, &t, &m);
         m = &m * &m;
     }

@@ -83,6 +83,7 @@ impl Zp {
     }
 
     pub(crate) fn poly_mul(self, a: &[u64], b: &[u64]) -> Fp {
+        crate::budget::check("multiplying polynomials modulo a prime");
         if a.is_empty() || b.is_empty() {
             return Vec::new();
         }
@@ -117,6 +118,7 @@ impl Zp {
 
     /// `(q, r)` with `a = q b + r`; `b` non-zero.
     pub(crate) fn divrem(self, a: &[u64], b: &[u64]) -> (Fp, Fp) {
+        crate::budget::check("dividing polynomials modulo a prime");
         let Some(&lb) = b.last() else {
             return (Vec::new(), a.to_vec());
         };
@@ -153,6 +155,7 @@ impl Zp {
         let mut a = a.to_vec();
         let mut b = b.to_vec();
         while !b.is_empty() {
+            crate::budget::check("computing a gcd modulo a prime");
             let r = self.rem(&a, &b);
             a = b;
             b = r;
@@ -165,6 +168,7 @@ impl Zp {
         let (mut r0, mut s0, mut t0) = (a.to_vec(), vec![1u64], Vec::new());
         let (mut r1, mut s1, mut t1) = (b.to_vec(), Vec::new(), vec![1u64]);
         while !r1.is_empty() {
+            crate::budget::check("computing a gcd modulo a prime");
             let (q, r) = self.divrem(&r0, &r1);
             let s = self.poly_sub(&s0, &self.poly_mul(&q, &s1));
             let t = self.poly_sub(&t0, &self.poly_mul(&q, &t1));
@@ -233,6 +237,7 @@ impl Zp {
         let mut h = self.rem(&x, &f);
         let mut d = 0;
         while f.len() > 1 {
+            crate::budget::check("factoring a polynomial modulo a prime");
             d += 1;
             if 2 * d > f.len() - 1 {
                 let deg = f.len() - 1;
@@ -266,12 +271,14 @@ impl Zp {
         // generator.
         let mut budget = 64 * n + 1000;
         while let Some(g) = todo.pop() {
+            crate::budget::check("factoring a polynomial modulo a prime");
             if g.len() - 1 == d {
                 done.push(g);
                 continue;
             }
             let mut split = None;
             while budget > 0 {
+                crate::budget::check("factoring a polynomial modulo a prime");
                 budget -= 1;
                 let a: Fp = {
                     let mut a: Fp = (0..g.len() - 1).map(|_| rng.next() % self.p).collect();

@@ -68,6 +68,7 @@ fn resultant_mod(zp: Zp, a: &[u64], b: &[u64]) -> u64 {
     let mut b = b.to_vec();
     let mut acc = 1u64;
     loop {
+        crate::budget::check("computing a resultant modulo a prime");
         let (m, n) = (a.len() - 1, b.len() - 1);
         if n == 0 {
             return zp.mul(acc, zp.pow(b[0], m as u64));

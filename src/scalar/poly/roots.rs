@@ -158,6 +158,7 @@ fn positive_roots(p: &[BigInt]) -> Vec<RootInterval> {
         }
     };
     while let Some((r, c, k)) = stack.pop() {
+        crate::budget::check("isolating the real roots of a polynomial");
         if r.is_empty() {
             // A marker for an exact root at a midpoint, ordered between the two halves.
             out.push(RootInterval::exact(to_orig(&c, -k)));
@@ -236,6 +237,7 @@ fn separate(p: &[BigInt], v: &mut [RootInterval]) {
         // Each round halves one interval; both roots are at positive distance from the shared
         // end, so this ends; 2¹⁶ rounds is far beyond any separation bound met in practice.
         while left.hi == right.lo && turn < 1 << 16 {
+            crate::budget::check("separating two real roots");
             if turn % 2 == 0 {
                 *left = bisect_once(p, left);
             } else {

@@ -15,6 +15,7 @@ use num_traits::{One, Signed, Zero};
 /// `n = len − 1`, the forward differences `Δʲ` of `L·values` are integers and
 /// `n!·L·P(x) = Σⱼ (n!/j!) Δʲ · x(x − 1)…(x − j + 1)`, evaluated in Newton–Horner form.
 pub(crate) fn interpolate(values: &[BigRational]) -> Poly {
+    crate::budget::check("interpolating a norm");
     let Some(n) = values.len().checked_sub(1) else {
         return Poly::zero();
     };
@@ -62,6 +63,7 @@ pub(crate) fn interpolate(values: &[BigRational]) -> Poly {
 
 /// `∏ᵢ g(αᵢ)` over the roots `αᵢ` of the monic `f`: the norm of `g mod f` from ℚ\[t\]/(f).
 pub(crate) fn norm(f: &Poly, g: &Poly) -> BigRational {
+    crate::budget::check("computing a norm over a number field");
     match g.rem(f) {
         Some(r) => f.resultant(&r),
         None => BigRational::zero(),
@@ -104,6 +106,7 @@ pub(crate) fn shift_sequence(count: usize) -> impl Iterator<Item = i64> {
 /// [`Error::InvalidPolynomial`] if `f` is constant or not square-free; [`Error::LimitExceeded`] if the norm's
 /// coefficients pass the limit or its factorisation needs too many subsets.
 pub fn sqrt_mod(f: &Poly, s: &Poly) -> Result<Option<Poly>> {
+    crate::budget::check("taking a square root over a number field");
     let d = match f.degree() {
         Some(d) if d >= 1 => d,
         _ => {

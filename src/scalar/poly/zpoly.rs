@@ -11,6 +11,7 @@ use std::cmp::Ordering;
 /// products on a common denominator, Hensel lifting, the number-field towers and the cyclotomic
 /// helpers all call it.
 pub(crate) fn zx_mul(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
+    crate::budget::check("multiplying polynomials");
     if a.is_empty() || b.is_empty() {
         return Vec::new();
     }
@@ -34,6 +35,7 @@ pub(crate) fn zx_mul(a: &[BigInt], b: &[BigInt]) -> Vec<BigInt> {
 /// The sign of `p(x)` for a rational `x`, with integer arithmetic only: the sign of the
 /// homogenised value `Σ pᵢ aⁱ b^{n−i}` for `x = a/b`, `b > 0` (a power of two is a shift).
 pub(crate) fn sign_at_rational(p: &[BigInt], x: &BigRational) -> Ordering {
+    crate::budget::check("evaluating a polynomial");
     let Some(n) = p.len().checked_sub(1) else {
         return Ordering::Equal;
     };
@@ -88,6 +90,7 @@ pub(crate) fn sign_of(a: &BigInt) -> Ordering {
 
 /// `p(x + 1)` in place (Taylor shift by one, additions only).
 pub(crate) fn shift_one(p: &mut [BigInt]) {
+    crate::budget::check("isolating the real roots of a polynomial");
     let n = p.len();
     for i in 0..n {
         for j in (i..n.saturating_sub(1)).rev() {

@@ -102,6 +102,7 @@ pub(crate) fn merge(a: &[u64], b: &[u64]) -> Signature {
         let mut l = m;
         // everything that shares a prime with the growing lcm joins it
         loop {
+            crate::budget::check("building a compositum of cyclotomic fields");
             let before = out.len();
             out.retain(|&x| {
                 if x.gcd(&l) > 1 {

@@ -142,6 +142,7 @@ impl Enclosures<'_> {
                 let radicand = g.radicand.clone();
                 let mut extra: u64 = 8;
                 loop {
+                    crate::budget::check("approximating a value");
                     let r = self.combination(&radicand, &BigInt::one(), bits + extra)?;
                     if r.lo().is_positive() {
                         let s = r.sqrt().ok_or_else(|| Error::Internal {
@@ -214,6 +215,7 @@ impl Enclosures<'_> {
         let factors = (d - 1 + k) as u64;
         let mut extra = 4 + 2 * u64::from(64 - (factors + 1).leading_zeros()) + factors * size;
         loop {
+            crate::budget::check("approximating a value");
             let w = bits + extra;
             self.check_extra(extra, || {
                 format!("the basis of {}", self.tower.field_description())
@@ -273,6 +275,7 @@ impl Enclosures<'_> {
         let start = (bits + max_bits + n_bits + 3).saturating_sub(den.bits().saturating_sub(1));
         let mut w = start;
         loop {
+            crate::budget::check("approximating a value");
             let basis = self.basis(last + 1, w)?;
             let mut sum = Interval::from_int(BigInt::zero()).with_prec(w + 3);
             for &j in &nonzero {
@@ -395,6 +398,7 @@ pub(crate) fn sign_coefficients(tower: &Tower, num: &[BigInt], den: &BigInt) -> 
     with_cache(tower, |enc| {
         let mut bits = START_PRECISION;
         loop {
+            crate::budget::check("approximating a value");
             let iv = enc.combination(num, den, bits)?;
             if let Some(s) = iv.sign() {
                 if s != Ordering::Equal {
@@ -434,6 +438,7 @@ pub(crate) fn to_f64(x: &Real) -> f64 {
     with_cache(tower, |enc| {
         let mut bits: u64 = 64;
         loop {
+            crate::budget::check("approximating a value");
             let Ok(iv) = enc.combination(num, den, bits) else {
                 return f64::NAN;
             };
@@ -511,6 +516,7 @@ pub(crate) fn to_decimal(x: &Real, digits: usize) -> Result<String> {
     with_cache(tower, |enc| {
         let mut bits = digit_bits + START_PRECISION;
         loop {
+            crate::budget::check("approximating a value");
             let iv = &enc.combination(num, den, bits)?.mul_int(&scale) + &half;
             if let Some(n) = iv.floor() {
                 return Ok(decimal_text(&n, digits));
@@ -560,6 +566,7 @@ pub(crate) fn floor_scaled(x: &Real, bits: u64) -> BigInt {
     with_cache(tower, |enc| {
         let mut prec = bits + START_PRECISION;
         loop {
+            crate::budget::check("approximating a value");
             let Ok(iv) = enc.combination(num, den, prec) else {
                 return BigInt::zero();
             };

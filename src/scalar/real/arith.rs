@@ -47,6 +47,7 @@ impl Tower {
     /// The product in the field made of the bottom and the first `k` generators (vectors of
     /// length `d·2^k`).
     pub(crate) fn mul_level(&self, a: &[BigInt], b: &[BigInt], k: usize) -> Vec<BigInt> {
+        crate::budget::check("multiplying two values");
         if k == 0 {
             return self.mul_bottom(a, b);
         }
@@ -152,6 +153,7 @@ impl Tower {
 
     /// [`Self::inv_vec`] at level `k`: 1/(a₀ + a₁g) = (a₀ − a₁g)/(a₀² − a₁²r).
     fn inv_level(&self, a: &[BigInt], k: usize) -> Option<(Vec<BigInt>, BigInt)> {
+        crate::budget::check("inverting a value");
         if k == 0 {
             return self.inv_bottom(a);
         }
@@ -176,6 +178,7 @@ impl Tower {
     /// The inverse in the bottom, by the extended Euclidean algorithm modulo the minimal
     /// polynomial.
     fn inv_bottom(&self, a: &[BigInt]) -> Option<(Vec<BigInt>, BigInt)> {
+        crate::budget::check("inverting a value");
         let Some(bottom) = &self.bottom else {
             if a[0].is_zero() {
                 return None;
@@ -198,6 +201,7 @@ impl Tower {
 /// Reduces `t` (lowest degree first) modulo the monic polynomial `f` in place; afterwards the
 /// entries from `deg f` on are zero.
 pub(crate) fn reduce_mod_monic(t: &mut [BigInt], f: &[BigInt]) {
+    crate::budget::check("reducing a product modulo a minimal polynomial");
     let d = f.len() - 1;
     for i in (d..t.len()).rev() {
         if t[i].is_zero() {

@@ -85,6 +85,7 @@ fn same_root(roots: &[RootInterval], a: &Real, b: &Real) -> bool {
     let cap = precision_cap();
     let mut bits = START_BITS;
     loop {
+        crate::budget::check("comparing two values");
         let (Ok(x), Ok(y)) = (approx::enclose(a, bits), approx::enclose(b, bits)) else {
             return false;
         };
@@ -106,6 +107,7 @@ pub(super) fn order_distinct(a: &Real, b: &Real) -> Ordering {
     let cap = precision_cap();
     let mut bits = START_BITS;
     loop {
+        crate::budget::check("comparing two values");
         let (Ok(x), Ok(y)) = (approx::enclose(a, bits), approx::enclose(b, bits)) else {
             // an enclosure past the limits (not reached within them): the correctly rounded f64s
             return a.to_f64().total_cmp(&b.to_f64());

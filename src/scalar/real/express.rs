@@ -489,6 +489,7 @@ impl FieldBasis {
         }
         let t = residues(self.zp, target)?;
         loop {
+            crate::budget::check("writing a value in its angles");
             if let Some(first) = self.echelon.solve(t.clone()) {
                 if let Some(c) = self.lift(target, &first) {
                     return Some(self.terms(&c));
@@ -496,6 +497,7 @@ impl FieldBasis {
             }
             // not in the span of the monomials so far (or, rarely, a residue that misled)
             loop {
+                crate::budget::check("writing a value in its angles");
                 if self.next_weight > self.max_weight()
                     || self.kept.len() == self.values.tower.degree()
                 {

@@ -14,6 +14,11 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// The process-wide setting is read with [`Limits::current`] and changed with [`Limits::set`];
 /// [`Limits::with`] overrides it for one computation on the current thread.
 ///
+/// A setting past the hard ceilings [`Limits::CEILING_DEGREE`] and
+/// [`Limits::CEILING_BITS`] — what a field or a number can reach on one machine within a
+/// [`Budget`](crate::Budget)'s memory — counts as the ceiling: `max_degree: usize::MAX` is
+/// degree 16384.
+///
 /// # Examples
 /// ```
 /// use exactdq::scalar::{Limits, Real};
@@ -57,13 +62,25 @@ thread_local! {
 }
 
 impl Limits {
-    /// The limits in force on this thread.
+    /// The hard ceiling of [`Limits::max_degree`]: 16384. A field of that degree holds a
+    /// value in 16384 coefficients, and the linear algebra over it needs tables of its square;
+    /// larger settings count as this one (and the command line refuses them).
+    pub const CEILING_DEGREE: usize = 1 << 14;
+    /// The hard ceiling of [`Limits::max_coefficient_bits`]: 2²⁸ bits (32 MiB for one
+    /// numerator); larger settings count as this one.
+    pub const CEILING_BITS: u64 = 1 << 28;
+
+    /// The limits in force on this thread (each at most its ceiling).
     pub fn current() -> Limits {
-        OVERRIDE.with(|o| o.get()).unwrap_or_else(|| Limits {
+        let l = OVERRIDE.with(|o| o.get()).unwrap_or_else(|| Limits {
             max_degree: usize::try_from(GLOBAL_DEGREE.load(Ordering::Relaxed))
                 .unwrap_or(usize::MAX),
             max_coefficient_bits: GLOBAL_BITS.load(Ordering::Relaxed),
-        })
+        });
+        Limits {
+            max_degree: l.max_degree.min(Limits::CEILING_DEGREE),
+            max_coefficient_bits: l.max_coefficient_bits.min(Limits::CEILING_BITS),
+        }
     }
 
     /// Sets the process-wide limits (threads inside [`Limits::with`] keep their override).

@@ -185,6 +185,7 @@ impl<'a> Powers<'a> {
     /// `y^k`, or the bit length that passes the limit.
     fn get(&mut self, k: usize) -> std::result::Result<&[BigInt], u64> {
         while self.exact.len() <= k {
+            crate::budget::check("computing a minimal polynomial");
             let last = self.exact.last().map_or(&[][..], Vec::as_slice);
             let next = self.tower.mul_vec(last, self.y);
             let bits = next.iter().map(BigInt::bits).max().unwrap_or(0);
@@ -281,6 +282,7 @@ pub(super) fn rational_reconstruction(v: &BigInt, m: &BigInt) -> Option<BigRatio
     let (mut r0, mut r1) = (m.clone(), v.mod_floor(m));
     let (mut s0, mut s1) = (BigInt::zero(), BigInt::one());
     while r1 > bound {
+        crate::budget::check("computing a minimal polynomial");
         let q = &r0 / &r1;
         let r2 = &r0 - &q * &r1;
         let s2 = &s0 - &q * &s1;

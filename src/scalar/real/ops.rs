@@ -127,6 +127,7 @@ fn add_parts(
 }
 
 fn add_real(a: &Real, b: &Real, sub: bool) -> Real {
+    crate::budget::check("adding two values");
     match align(a, b) {
         Err(inv) => inv,
         Ok(Aligned::Same(t, na, da, nb, db)) => {
@@ -162,6 +163,7 @@ fn mul_den(da: &BigInt, db: &BigInt) -> BigInt {
 }
 
 fn mul_real(a: &Real, b: &Real) -> Real {
+    crate::budget::check("multiplying two values");
     // 0·x = 0 and 1·x = x without arithmetic (unit quaternions are full of zeros and ones)
     if let (
         Repr::Value {

@@ -50,6 +50,7 @@ pub(crate) fn sqrt_in(tower: &Arc<Tower>, k: usize, r: &El) -> Result<Option<El>
 
 /// Some square root (of either sign) of `r` in level `k`.
 fn root_in(tower: &Arc<Tower>, k: usize, r: &El) -> Result<Option<El>> {
+    crate::budget::check("taking a square root");
     let n = r.num.len();
     if r.is_zero() {
         return Ok(Some(El::zero(n)));
@@ -126,6 +127,7 @@ fn root_in(tower: &Arc<Tower>, k: usize, r: &El) -> Result<Option<El>> {
 
 /// Square roots in the bottom ℚ(θ).
 fn root_in_bottom(tower: &Arc<Tower>, r: &El) -> Result<Option<El>> {
+    crate::budget::check("taking a square root");
     let Some(bottom) = tower.bottom() else {
         // ℚ: handled by the rational test
         return Ok(None);
@@ -281,6 +283,7 @@ impl Real {
     /// √x when it is not in x's field: denested through a simpler radicand when the level's
     /// norm is a square, otherwise a new nested generator.
     fn sqrt_outside(&self, t: &Arc<Tower>, level: usize, x: &El) -> Result<Real> {
+        crate::budget::check("taking a square root");
         let what = format!("√({})", self.describe_value());
         let n = x.num.len();
         if level > 0 {

@@ -329,6 +329,7 @@ fn primitive_element(
     x: &Bottom,
     y: &Bottom,
 ) -> Result<(Option<Bottom>, ThetaImage, ThetaImage)> {
+    crate::budget::check("combining two fields");
     let f = Poly::from_bigints(&x.minpoly);
     let g = Poly::from_bigints(&y.minpoly);
     let rf = RootInterval::new(x.interval.0.clone(), x.interval.1.clone());
@@ -478,6 +479,7 @@ fn theta_powers(target: &Tower, theta: Option<El>, d: usize) -> Vec<El> {
 }
 
 fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embedding)> {
+    crate::budget::check("combining two fields");
     if Arc::ptr_eq(a, b) {
         return Ok((a.clone(), Embedding::Identity, Embedding::Identity));
     }
@@ -608,6 +610,7 @@ fn relift(src: &mut [Source<'_>; 2], primes: &mut [(u64, El)], n: usize) {
 /// The image in `target` of the element `num/den` of the source's level `level`, from the
 /// images of its generators.
 fn map_element(target: &Tower, s: &Source<'_>, num: &[BigInt], den: &BigInt, level: usize) -> El {
+    crate::budget::check("moving a value into a larger field");
     let n = target.degree();
     let k = target.generators().len();
     let d = s.tower.bottom_degree();
@@ -649,6 +652,7 @@ fn generator_monomials(target: &Tower, s: &Source<'_>, n: usize) -> Vec<El> {
 
 /// The embedding of a whole source tower into the target.
 fn embedding(target: &Arc<Tower>, s: &Source<'_>, n: usize) -> Embedding {
+    crate::budget::check("combining two fields");
     let m = s.tower.degree();
     let k = target.generators().len();
     let d = s.tower.bottom_degree();

@@ -14,6 +14,7 @@ fn inverse_and_resultant(zp: Zp, a: &[u64], b: &[u64]) -> Option<(Vec<u64>, u64)
     let (mut u0, mut u1): (Vec<u64>, Vec<u64>) = (Vec::new(), vec![1]);
     let mut acc = 1u64;
     loop {
+        crate::budget::check("reconstructing a value from its residues");
         let (m, n) = (r0.len().checked_sub(1)?, r1.len().checked_sub(1)?);
         if n == 0 {
             let c = r1[0];
@@ -93,6 +94,7 @@ pub(super) fn inverse(a: &[BigInt], m: &[BigInt], bits: u64) -> Option<(Vec<BigI
     let mut skipped = 0u64;
     for _ in 0..4 {
         while crt.modulus.bits() <= target {
+            crate::budget::check("reconstructing a value from its residues");
             let p = primes.next()?;
             if (last % p).is_zero() {
                 continue;

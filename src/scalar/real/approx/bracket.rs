@@ -106,6 +106,7 @@ impl Bracket {
     /// Bisects at dyadic points until `hi − lo ≤ 2^(−bits)`.
     fn bisect(&mut self, f: &[BigInt], bits: u64) {
         while !self.narrow(bits) {
+            crate::budget::check("narrowing a value's interval");
             let c = dyadic_middle(&self.lo, &self.hi);
             let s = poly_sign_at(f, &c);
             if s == Sign::NoSign {
@@ -140,6 +141,7 @@ impl Bracket {
             true
         };
         loop {
+            crate::budget::check("narrowing a value's interval");
             let next = k.saturating_mul(2).min(final_k).max(k + 1).min(final_k);
             x <<= next - k;
             k = next;
@@ -194,6 +196,7 @@ impl Bracket {
     pub(super) fn refine(&mut self, f: &[BigInt], bits: u64) {
         self.bisect(f, bits.min(NEWTON_START));
         while !self.narrow(bits) {
+            crate::budget::check("narrowing a value's interval");
             if self.newton(f, bits) {
                 continue;
             }

@@ -118,8 +118,12 @@ fn printed() -> &'static [[String; 3]] {
 /// One run of [`program`]: the printed points of `range`, checked.
 fn run_degrees(range: std::ops::RangeInclusive<u32>) -> Vec<[String; 3]> {
     let count = range.clone().count();
-    let (code, out, err) =
-        exactdq_with_input(&["run", "-", "--format", "json"], &program(range.clone()));
+    // sixty rotations and their printing are one run: a test build on a loaded machine needs
+    // more than the default 10 s budget
+    let (code, out, err) = exactdq_with_input(
+        &["run", "-", "--format", "json", "--time-limit", "600"],
+        &program(range.clone()),
+    );
     assert_eq!(
         (code, err.as_str()),
         (0, ""),

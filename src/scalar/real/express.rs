@@ -23,6 +23,7 @@
 //! (`Σ c_j m_j = x` in `K`): the answer never rests on a probability. A prime for which a
 //! kept monomial becomes dependent is skipped.
 
+use super::abelian;
 use super::minpoly::{crt, rational_reconstruction};
 use super::union::union;
 use super::{QuadKind, Real, Tower};
@@ -117,10 +118,21 @@ fn coordinates_in(x: &Real, k: &Arc<Tower>) -> Option<Coords> {
         (super::BottomKind::Cyclotomic(m), super::BottomKind::Cyclotomic(big)) => big % m != 0,
         _ => false,
     };
+    // two abelian bottoms: when their compositum is larger than `k`'s bottom, the value is
+    // not written over `k` (an abelian value could lie in `k` only through a radical of
+    // `k`'s, which a printer need not find: building that compositum means deciding square
+    // roots over a bottom of high degree)
+    let abelian_apart = |a: &super::Bottom, b: &super::Bottom| match (
+        abelian::signature(&a.kind),
+        abelian::signature(&b.kind),
+    ) {
+        (Some(sa), Some(sb)) => abelian::degree(&abelian::merge(&sa, &sb)) != abelian::degree(&sb),
+        _ => false,
+    };
     match (tx.bottom(), k.bottom()) {
         (Some(_), None) => return None,
         (None, Some(_)) if nested => return None,
-        (Some(a), Some(b)) if cyclotomic_apart(a, b) => return None,
+        (Some(a), Some(b)) if cyclotomic_apart(a, b) || abelian_apart(a, b) => return None,
         _ => {}
     }
     // the field `k` exists, so embedding a subfield into it never passes the limits that made
@@ -628,7 +640,19 @@ impl AngleBasis {
         }
         // a value moved to its smallest field (a point moved by a rotation, without the half
         // angle) may lie in a field the angles' cosines and sines do not: it is written in the
-        // compositum with them, when that fits the limits
+        // compositum with them, when that fits the limits. Such a field is a bottom with
+        // square roots of primes; a field with nested radicals is not widened (each would be
+        // decided anew over the wider bottom, by factoring in high degree), and the
+        // compositum may be at most four times the value's field, so that printing stays a
+        // small part of the work
+        if k.generators().iter().any(|g| g.kind == QuadKind::Nested) {
+            return None;
+        }
+        let current = super::Limits::current();
+        let limits = super::Limits {
+            max_degree: current.max_degree.min(k.degree().saturating_mul(4)),
+            ..current
+        };
         let mut big = k.clone();
         for &(p, q) in &self.angles {
             let Ok((c, s)) = Real::try_cos_sin_pi(p, q) else {
@@ -638,7 +662,7 @@ impl AngleBasis {
                 if t.is_rationals() {
                     continue;
                 }
-                match union(&big, t) {
+                match super::Limits::with(limits, || union(&big, t)) {
                     Ok(u) => big = u.tower.clone(),
                     Err(_) => return None,
                 }

@@ -570,7 +570,18 @@ fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embed
             // the radicand, mapped from the source's level i into the target
             let r = map_element(&target, &src[si], &g.radicand, &BigInt::one(), i);
             let k = target.generators().len();
-            let img = match super::sqrt::sqrt_in(&target, k, &r)? {
+            // a tower's generator √r is no element of the field F below it; when the target T
+            // (which holds F) has odd degree over F, √r is not in T either, since F(√r) would
+            // be a subfield of even degree over F: it is adjoined without looking for a square
+            // root (over a bottom of high degree, a factorisation of high degree)
+            let below = src[si].tower.bottom_degree() << i;
+            let odd_over_below = target.degree() % below == 0 && (target.degree() / below) % 2 == 1;
+            let known = if odd_over_below {
+                None
+            } else {
+                super::sqrt::sqrt_in(&target, k, &r)?
+            };
+            let img = match known {
                 Some(e) => e,
                 None => {
                     let (radicand, scale) = super::sqrt::integral_radicand(&r);

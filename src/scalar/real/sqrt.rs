@@ -268,7 +268,9 @@ impl Real {
         if top == 0 {
             return sqrt_rational(&reduced_rational(&num[0], den));
         }
-        let t = tower.truncated(level, &format!("√({})", self.describe_value()))?;
+        let t = Tower::named(tower.truncated(level, ""), || {
+            format!("√({})", self.describe_value())
+        })?;
         let n = t.degree();
         let x = El {
             num: num[..n].to_vec(),
@@ -284,7 +286,7 @@ impl Real {
     /// norm is a square, otherwise a new nested generator.
     fn sqrt_outside(&self, t: &Arc<Tower>, level: usize, x: &El) -> Result<Real> {
         crate::budget::check("taking a square root");
-        let what = format!("√({})", self.describe_value());
+        let what = || format!("√({})", self.describe_value());
         let n = x.num.len();
         if level > 0 {
             let half = n / 2;
@@ -306,7 +308,7 @@ impl Real {
                 .sub(&t.el_mul(k, &s, &t.el_mul(k, &r1, &r1)));
             if let Some(dd) = sqrt_in(t, k, &disc)? {
                 // √x = √c·(1 + r₁·g/(2c)) with c = (r₀ ± d)/2 in the level below
-                let below = t.truncated(k, &what)?;
+                let below = Tower::named(t.truncated(k, ""), what)?;
                 for cand in [r0.add(&dd), r0.sub(&dd)] {
                     let c = cand.scale(&BigInt::one(), &BigInt::from(2));
                     if c.is_zero() {
@@ -336,7 +338,7 @@ impl Real {
         }
         // a new generator √r' over the value's field
         let (radicand, scale) = integral_radicand(x);
-        let top = t.adjoin(QuadKind::Nested, radicand, &what)?;
+        let top = Tower::named(t.adjoin(QuadKind::Nested, radicand, ""), what)?;
         let m = top.degree();
         let mut num = vec![BigInt::zero(); m];
         num[n] = scale.numer().clone();

@@ -77,6 +77,26 @@ impl Tower {
         Tower::intern(Some(bottom), Vec::new(), "a field generator")
     }
 
+    /// `r` with the value named in a degree-limit error written by `what`, which is called only
+    /// then: the towers' constructors are given `""` for the value, so that the (long) text of
+    /// a value is written only when it is shown.
+    pub(crate) fn named<T>(r: Result<T>, what: impl FnOnce() -> String) -> Result<T> {
+        r.map_err(|e| match e {
+            Error::LimitExceeded {
+                value,
+                field,
+                limit,
+                needed,
+            } if value.is_empty() => Error::LimitExceeded {
+                value: what(),
+                field,
+                limit,
+                needed,
+            },
+            other => other,
+        })
+    }
+
     /// The interned tower with this bottom and these generators.
     ///
     /// `what` names the value that needs the field, for the limit error.

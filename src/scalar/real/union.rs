@@ -491,7 +491,7 @@ fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embed
         )
     };
     let (bottom, ta, tb) = merge_bottoms(a, b)?;
-    let mut target = Tower::intern(bottom, Vec::new(), &what())?;
+    let mut target = Tower::named(Tower::intern(bottom, Vec::new(), ""), what)?;
     let pows = |t: &Tower, image: BottomImage| match image {
         BottomImage::Powers(p) => SourceBottom::Powers(p),
         BottomImage::Map(m) => SourceBottom::Map(m),
@@ -539,7 +539,7 @@ fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embed
             Some(e) => e,
             None => {
                 let old_n = target.degree();
-                target = target.adjoin(QuadKind::Prime(p), r.num, &what())?;
+                target = Tower::named(target.adjoin(QuadKind::Prime(p), r.num, ""), what)?;
                 relift(&mut src, &mut images_of_primes, target.degree());
                 El::unit(old_n, target.degree())
             }
@@ -586,7 +586,7 @@ fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embed
                 None => {
                     let (radicand, scale) = super::sqrt::integral_radicand(&r);
                     let old_n = target.degree();
-                    target = target.adjoin(QuadKind::Nested, radicand, &what())?;
+                    target = Tower::named(target.adjoin(QuadKind::Nested, radicand, ""), what)?;
                     let n = target.degree();
                     relift(&mut src, &mut images_of_primes, n);
                     El::unit(old_n, n).scale(scale.numer(), scale.denom())

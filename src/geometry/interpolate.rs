@@ -71,10 +71,16 @@ pub(crate) fn require_unit_approx<T: Ring + ToF64>(q: &DualQuaternion<T>) -> Res
 /// ```
 pub fn log(q: &DualQuaternion<f64>) -> Result<DualQuaternion<f64>> {
     check_unit(q)?;
-    let q = canonical(q);
+    Ok(log_of(&canonical(q)))
+}
+
+/// The logarithm of the unit `q` itself (θ/2 ∈ [0, π], not reduced to ±q): the branch whose
+/// exponential is `q`, for every q but −1 + εd (there θ/2 = π and the axis is undetermined:
+/// this gives 0 rotation, and [`pow_f64`] refuses it).
+fn log_of(q: &DualQuaternion<f64>) -> DualQuaternion<f64> {
     let v = q.real.vector();
     let s = norm(&v);
-    let half = s.atan2(q.real.w); // θ/2 ∈ [0, π/2]
+    let half = s.atan2(q.real.w); // θ/2 ∈ [0, π/2] for a canonical q, [0, π] for any
     let k = if s > 0.0 { half / s } else { 1.0 }; // 1 / sinc(θ/2)
     let a = v.map(|c| c * k);
     // d_w = −(a·b) sinc|a| and d⃗ = sinc|a| b + (a·b) K(|a|) a
@@ -82,10 +88,10 @@ pub fn log(q: &DualQuaternion<f64>) -> Result<DualQuaternion<f64>> {
     let kk = cos_minus_sinc_over_square(half);
     let d = q.dual.vector();
     let b: [f64; 3] = std::array::from_fn(|i| (d[i] - ab * kk * a[i]) * k);
-    Ok(DualQuaternion::new(
+    DualQuaternion::new(
         Quaternion::from_parts(0.0, a),
         Quaternion::from_parts(0.0, b),
-    ))
+    )
 }
 
 /// The exponential of the dual quaternion `x` (any, not only pure): for x = σ + ετ + a + εb
@@ -128,13 +134,15 @@ pub fn exp(x: &DualQuaternion<f64>) -> DualQuaternion<f64> {
 }
 
 /// The power qᵗ = exp(t log q) of the unit dual quaternion `q` for a real `t`: the screw of q
-/// with t·θ and t·h (θ ∈ [0, π], of the canonical one of ±q, as [`log`]).
+/// with t·θ and t·h, of `q` itself (not of −q: θ ∈ [0, 2π], sin(θ/2) ≥ 0, as the exact
+/// [`pow_rational`](super::pow_rational) takes it).
 ///
-/// `pow_f64(q, 0.0)` is the identity exactly and `pow_f64(q, 1.0)` is q or −q (the same
-/// motion), up to rounding. A non-finite `t` gives non-finite coefficients.
+/// `pow_f64(q, 0.0)` is the identity exactly and `pow_f64(q, 1.0)` is q, up to rounding. A
+/// non-finite `t` gives non-finite coefficients.
 ///
 /// # Errors
-/// As [`log`].
+/// As [`log`]; [`Error::NoExactPower`] when the real part of `q` is −1 (a full turn about an
+/// axis `q` does not determine) and `t` is not an integer.
 ///
 /// # Examples
 /// ```
@@ -148,8 +156,27 @@ pub fn exp(x: &DualQuaternion<f64>) -> DualQuaternion<f64> {
 /// # Ok::<(), exactdq::Error>(())
 /// ```
 pub fn pow_f64(q: &DualQuaternion<f64>, t: f64) -> Result<DualQuaternion<f64>> {
-    let x = log(q)?;
-    Ok(exp(&x.scale(&t)))
+    check_unit(q)?;
+    let v = q.real.vector();
+    if v == [0.0; 3] && q.real.w < 0.0 {
+        // −1 + εd = −(1 − εd): (−1)ⁿ (1 − ε n d) for an integer n, otherwise no one power
+        if t.fract() == 0.0 && t.is_finite() {
+            let sign = if (t / 2.0).fract() == 0.0 { 1.0 } else { -1.0 };
+            let d = q.dual.vector().map(|c| -sign * c * t);
+            return Ok(DualQuaternion::new(
+                Quaternion::from_parts(sign, [0.0; 3]),
+                Quaternion::from_parts(0.0, d),
+            ));
+        }
+        return Err(Error::NoExactPower {
+            motion: motion_text(q),
+            exponent: t.to_string(),
+            reason: "the real part of q is −1, a full turn about an axis that q does not \
+                     determine, and for a t that is not an integer qᵗ depends on that axis"
+                .into(),
+        });
+    }
+    Ok(exp(&log_of(q).scale(&t)))
 }
 
 /// The screw-linear interpolation from `a` (t = 0) to `b` (t = 1): a · (a⁻¹ b)ᵗ, the motion

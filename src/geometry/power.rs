@@ -2,7 +2,7 @@
 //! angle is a rational multiple of π (then qᵗ is the screw with the angle t·θ and the
 //! displacement t·h, whose cosines come from [`Trig`]).
 
-use super::chasles::{HalfAngle, ScrewAxis, canonical, motion_text, not_unit};
+use super::chasles::{HalfAngle, ScrewAxis, motion_text, not_unit};
 use super::screw::screw_from_half_angle;
 use super::{Angle, check_all, in_context, names};
 use crate::algebra::{DualQuaternion, Quaternion};
@@ -88,12 +88,14 @@ pub fn pow_int_with<T: Field>(
 /// The power qᵗ of the unit dual quaternion `q` for a rational `t`, exactly: the screw of `q`
 /// ([`screw_params`](super::screw_params)) with the angle t·θ and the displacement t·h.
 ///
-/// qᵗ is the principal power: θ ∈ [0, π] is the angle of the canonical one of ±q (its first
-/// non-zero real coefficient positive), so `pow_rational(q, t) == pow_rational(-q, t)`, and for
-/// an integer t it is (±q)ᵗ, which may differ from [`pow_int`] by the sign (the same motion).
-/// For a half turn (θ = π) the direction is the canonical one of
-/// [`screw_params`](super::screw_params). For a translation by v (θ = 0) it is the
-/// translation by t·v; no square root is needed in any case.
+/// qᵗ is the power of `q` itself, not of −q (the same motion, but not the same dual
+/// quaternion): with q = cos(θ/2) + sin(θ/2) û + ε(…), sin(θ/2) ≥ 0 and so θ ∈ [0, 2π] (a
+/// real part w < 0 is an angle past π), qᵗ is the screw with t·θ and t·h about the same line.
+/// So `pow_rational(q, 1/n)` raised to n is q, `pow_rational(q, a) · pow_rational(q, b)` is
+/// `pow_rational(q, a + b)`, and for an integer t it is [`pow_int`]. For a half turn (θ = π)
+/// the direction is the canonical one of [`screw_params`](super::screw_params). For a
+/// translation by v (θ = 0) it is the translation by t·v; no square root is needed in any
+/// case.
 ///
 /// # Errors
 /// [`Error::NotUnit`] for a non-unit `q` (exact scalars); [`Error::NoExactPower`] when the
@@ -101,7 +103,9 @@ pub fn pow_int_with<T: Field>(
 /// [`MAX_PI_DENOMINATOR`](super::MAX_PI_DENOMINATOR) — whatever `t` is (for an integer use
 /// [`pow_int`]); for `f64` always, as its angles are never recognised (use
 /// [`pow_f64`](super::pow_f64)); [`Error::InvalidAngle`] when t·θ/2 has a denominator beyond
-/// 64 bits; the scalar's errors, inside [`Error::Context`].
+/// 64 bits; [`Error::NoExactPower`] too when the real part of `q` is −1 (a full turn, θ = 2π,
+/// about an axis `q` does not determine) and t is not an integer; the scalar's errors, inside
+/// [`Error::Context`].
 ///
 /// # Examples
 /// The cube root of a rotation by 2π/5 about (1, 2, 2) is the rotation by 2π/15:
@@ -149,16 +153,39 @@ fn principal_power<T: Trig + Signed + ToF64>(
     q: &DualQuaternion<T>,
     t: &Rational,
 ) -> Result<DualQuaternion<T>> {
-    let q = canonical(q);
+    // the power of q itself, not of −q: q = cos φ + sin φ û + ε(…) with φ = θ/2 ∈ [0, π] and
+    // sin φ ≥ 0, so θ ∈ [0, 2π] and (for a fixed û) qᵃ qᵇ = qᵃ⁺ᵇ
     let tt = T::from_rational(t);
-    let half = HalfAngle::of(&q);
+    let half = HalfAngle::of(q);
     if half.sin_squared.is_zero() {
-        // q = 1 + εd: the translation by 2d⃗, and qᵗ = 1 + ε t d
-        return Ok(DualQuaternion::new(Quaternion::one(), q.dual.scale(&tt)).normalized());
+        if half.cos.sign() != std::cmp::Ordering::Less {
+            // q = 1 + εd: the translation by 2d⃗, and qᵗ = 1 + ε t d
+            return Ok(DualQuaternion::new(Quaternion::one(), q.dual.scale(&tt)).normalized());
+        }
+        // q = −1 + εd = −(1 − εd): a full turn (θ = 2π) about an axis q does not determine
+        if t.is_integer() {
+            // (−1)ⁿ (1 − ε n d)
+            let n_d = q.dual.scale(&tt);
+            let power = DualQuaternion::new(-Quaternion::one(), n_d).normalized();
+            return Ok(if t.to_integer().is_even() {
+                -power
+            } else {
+                power
+            });
+        }
+        return Err(Error::NoExactPower {
+            motion: motion_text(q),
+            exponent: t.to_string(),
+            reason: "the real part of q is −1, a full turn (θ = 2π) about an axis that q does \
+                     not determine, and for a t that is not an integer qᵗ depends on that axis \
+                     (every rotation by t·2π about it is one); write the motion as \
+                     rotation(axis, t*2*pi), or use an integer exponent"
+                .into(),
+        });
     }
     let Some(angle) = half.pi_multiple() else {
         return Err(Error::NoExactPower {
-            motion: motion_text(&q),
+            motion: motion_text(q),
             exponent: t.to_string(),
             reason: format!(
                 "exactdq computes qᵗ exactly only when t is an integer or the angle θ of q is \
@@ -171,8 +198,17 @@ fn principal_power<T: Trig + Signed + ToF64>(
         });
     };
     let h = angle.half()?;
-    let s = T::try_cos_sin_pi(h.numer(), h.denom())?.1;
-    let axis = ScrewAxis::new(&q, &s)?;
+    let (c, s) = T::try_cos_sin_pi(h.numer(), h.denom())?;
+    // cos θ decided θ up to θ ↔ 2π − θ, which the sign of cos(θ/2) = w tells apart: the f64
+    // guess is confirmed exactly
+    if c != half.cos {
+        return Err(Error::NoExactPower {
+            motion: motion_text(q),
+            exponent: t.to_string(),
+            reason: "the half-angle of this motion could not be decided exactly".into(),
+        });
+    }
+    let axis = ScrewAxis::new(q, &s)?;
     let scaled = scale_angle(angle, t)?.half()?;
     let (c2, s2) = T::try_cos_sin_pi(scaled.numer(), scaled.denom())?;
     check_all([&c2, &s2])?;
@@ -287,7 +323,12 @@ mod tests {
         )
         .unwrap();
         assert_eq!(half, expect);
-        assert_eq!(pow_rational(&-&q, &rational(1, 2)).unwrap(), expect);
+        // −q is the same motion, but its square root is another dual quaternion: one whose
+        // square is −q (the angle 2π − π/3 about −x, halved)
+        let minus = -&q;
+        let root = pow_rational(&minus, &rational(1, 2)).unwrap();
+        assert_ne!(root, expect);
+        assert_eq!(pow_int(&root, 2).unwrap(), minus);
         // a huge integer exponent: 6001 sixths of a turn is one sixth (mod 2 turns, 4π)
         let big = pow_rational(&q, &rational(6001, 1)).unwrap();
         let params = screw_params(&big).unwrap();

@@ -602,6 +602,8 @@ fn environment(text: &str) -> (Option<(bool, &'static str)>, usize) {
     }
 }
 
+#[cfg(test)]
+mod fuzz;
 mod rst;
 #[cfg(test)]
 mod tests;

@@ -22,7 +22,7 @@ pub(crate) mod products;
 mod shadow;
 pub(crate) mod tuples;
 
-pub(crate) use arith::angle_parts;
+pub(crate) use arith::{angle_parts, reduced_angle};
 
 /// The constructors of the values a derivation step also holds, one per kind: `Value::Trace`
 /// of the kind, with no rational beside it.

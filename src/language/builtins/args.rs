@@ -4,7 +4,7 @@
 use super::super::error::{ErrorKind, LangError};
 use super::super::rule::evaluated_step;
 use super::super::span::Span;
-use super::super::value::{LangScalar, Value, angle_parts, at};
+use super::super::value::{LangScalar, Value, at, reduced_angle};
 use crate::algebra::DualQuaternion;
 use crate::formula::{Formula, Symbol};
 use crate::geometry::Angle;
@@ -45,11 +45,10 @@ pub(super) fn want_angle<T: LangScalar>(v: &Value<T>, span: Span) -> Result<Angl
     match v.as_angle() {
         Some(a) => Ok(a),
         None if v.as_rational().is_some_and(num_traits::Zero::is_zero) => Ok(Angle::zero()),
-        // an angle past 64 bits: the limit error that says so
+        // an angle past 64 bits: reduced modulo 4π (the same rotation), or the limit error
         None if v.angle_multiple().is_some() => {
             let r = v.angle_multiple().unwrap_or_default();
-            let (p, q) = at(span, angle_parts(&r))?;
-            Angle::pi_fraction(p, q).map_err(|e| LangError::from_math(span, e))
+            at(span, reduced_angle(&r))
         }
         None => {
             let what = match v.as_scalar() {

@@ -12,7 +12,7 @@ use crate::formula::{Formula, Symbol, ToFormula};
 use crate::geometry::{self, names as default_names};
 use crate::language::error::{ErrorKind, LangError};
 use crate::language::span::Span;
-use crate::language::value::{LangScalar, Value};
+use crate::language::value::{LangScalar, Value, at};
 use crate::scalar::Rational;
 use crate::trace::{Label, Names, Operation, Step, Trace};
 
@@ -89,6 +89,10 @@ fn pow<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
             ));
         }
     };
+    // a number to a fractional power is a real number (or no real number), not a motion's power
+    if !t.is_integer() && args[0].as_scalar().is_some() {
+        return scalar_power(&args[0], &t, max_exponent, span);
+    }
     let names_int = |trace: &mut _| names_for(&default_names::POW_INT, labels, args, trace);
     if t.is_integer() {
         let n = num_traits::ToPrimitive::to_i64(&t.to_integer())
@@ -123,6 +127,111 @@ fn pow<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     Ok(Value::dual_quaternion(
         geometry::pow_rational_with(&q, &t, &names, trace).map_err(math(span))?,
     ))
+}
+
+/// x^(p/q) for a number x and a rational p/q that is not an integer: the real power, decided
+/// on x's rational when it has one (so both runs take the same branch). A negative x has a
+/// real power only for an odd q ((−8)^(1/3) = −2); `pow(-1, 1/2)` is a math error (not real).
+/// Exact for q = 2 (a square root) and when x is the q-th power of a rational.
+fn scalar_power<T: LangScalar>(
+    x: &Value<T>,
+    t: &Rational,
+    max_exponent: u32,
+    span: Span,
+) -> Out<T> {
+    use num_integer::Integer;
+    use num_traits::{Signed as _, ToPrimitive};
+    let sign = match (x.as_rational(), x.as_scalar()) {
+        (Some(r), _) => r.numer().sign(),
+        (None, Some(v)) => match v.sign() {
+            std::cmp::Ordering::Less => num_bigint::Sign::Minus,
+            std::cmp::Ordering::Equal => num_bigint::Sign::NoSign,
+            std::cmp::Ordering::Greater => num_bigint::Sign::Plus,
+        },
+        (None, None) => num_bigint::Sign::NoSign,
+    };
+    let (p, q) = (t.numer(), t.denom());
+    let fail = |kind, message: String| Err(LangError::new(kind, span, message));
+    if sign == num_bigint::Sign::NoSign {
+        return if p.is_negative() {
+            fail(
+                ErrorKind::Math,
+                format!("0 has no power {t}: a negative power of 0 divides by zero"),
+            )
+        } else {
+            Ok(Value::rational(Rational::zero()))
+        };
+    }
+    let negative = sign == num_bigint::Sign::Minus;
+    if negative && q.is_even() {
+        return Err(LangError::new(
+            ErrorKind::Math,
+            span,
+            format!(
+                "a negative number to the power {t} is not real: its denominator {q} is even, \
+                 and an even root of a negative number is imaginary"
+            ),
+        )
+        .with_suggestion(
+            "for the rotation by an angle, use pow(rotation(axis, angle), t); for a real \
+             power take a positive base",
+        ));
+    }
+    let magnitude = if negative { x.neg() } else { x.clone() };
+    let exponent = p
+        .to_i64()
+        .filter(|n| n.unsigned_abs() <= u64::from(max_exponent))
+        .ok_or_else(|| {
+            LangError::new(
+                ErrorKind::Limit,
+                span,
+                format!(
+                    "the numerator {p} of the exponent is past the limit \
+                     LanguageLimits::max_exponent = {max_exponent}"
+                ),
+            )
+        })?;
+    // the q-th root of |x|
+    let root = if let Some(r) = magnitude.as_rational().filter(|r| !r.is_one()) {
+        let root = q.to_u32().and_then(|k| {
+            let (n, d) = (r.numer().nth_root(k), r.denom().nth_root(k));
+            (num_traits::Pow::pow(&n, k) == *r.numer() && num_traits::Pow::pow(&d, k) == *r.denom())
+                .then(|| Rational::new(n, d))
+        });
+        match root {
+            Some(root) => Value::rational(root),
+            None if q == &num_bigint::BigInt::from(2) => at(span, magnitude.sqrt())?,
+            None => {
+                return fail(
+                    ErrorKind::Math,
+                    format!(
+                        "{r} to the power {t} is not exact here: a number's fractional power is \
+                         exact for a square root (denominator 2) or when the number is a {q}th \
+                         power of a rational"
+                    ),
+                );
+            }
+        }
+    } else if magnitude.as_rational().is_some_and(One::is_one) {
+        Value::rational(Rational::one())
+    } else if q == &num_bigint::BigInt::from(2) {
+        at(span, magnitude.sqrt())?
+    } else {
+        return fail(
+            ErrorKind::Math,
+            format!(
+                "an irrational number to the power {t} is not exact here: a number's fractional \
+                 power is exact for a square root (denominator 2)"
+            ),
+        );
+    };
+    let power = at(span, root.pow(exponent))?;
+    // an odd root of a negative number is negative; its p-th power has the sign (−1)ᵖ
+    Ok(if negative && p.is_odd() {
+        power.neg()
+    } else {
+        power
+    })
 }
 
 /// `sclerp(a, b, t)`: exact when the result is algebraic (a·(a⁻¹b)ᵗ with the angle of a⁻¹b a

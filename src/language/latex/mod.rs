@@ -157,6 +157,8 @@
 //! known one only when it looks like a typo of it (`\alpah` → `\alpha`); `\log`, `\sinh`, …
 //! say which functions there are.
 
+#[cfg(test)]
+mod fuzz;
 mod lexer;
 mod parser;
 #[cfg(test)]

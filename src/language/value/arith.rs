@@ -309,10 +309,7 @@ impl<T: LangScalar> Value<T> {
     pub(crate) fn cos_sin(&self) -> OpResult<(Value<T>, Value<T>)> {
         let a = match self {
             Value::Trace(Shared::Angle(a), _) => *a,
-            Value::WideAngle(r) => {
-                angle_parts(r)?;
-                return type_err("an angle past 64 bits");
-            }
+            Value::WideAngle(r) => reduced_angle(r)?,
             Value::Trace(Shared::Scalar(_), Some(r)) if r.is_zero() => Angle::zero(),
             Value::Trace(Shared::Scalar(_), _) => {
                 return type_err(
@@ -495,6 +492,36 @@ fn capital(s: &str) -> String {
 
 fn zip3<T: Clone>(a: &[T; 3], b: &[T; 3], f: impl Fn(&T, &T) -> T) -> [T; 3] {
     [f(&a[0], &b[0]), f(&a[1], &b[1]), f(&a[2], &b[2])]
+}
+
+/// The angle `r·π` as an [`Angle`], reduced modulo 4π first (r ↦ r − 4k into (−2, 2]), which
+/// changes neither its cosine and sine nor the rotation by it (whose half-angle moves by a
+/// multiple of 2π): `10^20*pi/3` is the angle 4π/3. A limit error when the reduced denominator
+/// does not fit in 64 bits (no reduction shortens it).
+pub(crate) fn reduced_angle(r: &Rational) -> OpResult<Angle> {
+    use num_integer::Integer;
+    if let Ok((p, q)) = angle_parts(r) {
+        return Angle::pi_fraction(p, q)
+            .map_err(|e| super::OpError::new(ErrorKind::Limit, e.to_string()));
+    }
+    let (numer, denom) = (r.numer(), r.denom());
+    let four = denom * 4u8;
+    let mut p = numer.mod_floor(&four);
+    if p > denom * 2u8 {
+        p -= &four;
+    }
+    match (p.to_i64(), denom.to_i64()) {
+        (Some(p), Some(q)) => Angle::pi_fraction(p, q)
+            .map_err(|e| super::OpError::new(ErrorKind::Limit, e.to_string())),
+        _ => Err(super::OpError::new(
+            ErrorKind::Limit,
+            format!(
+                "the angle {r}·π has a denominator past 64 bits (reducing it modulo 4π does not \
+                 shorten a denominator); exact angles are p·π/q with p and q that fit in 64 \
+                 bits"
+            ),
+        )),
+    }
 }
 
 /// `(p, q)` of the angle `r·π` as `i64`s.

@@ -60,7 +60,7 @@ struct Budget {
 fn budget() -> &'static Budget {
     static B: OnceLock<Budget> = OnceLock::new();
     B.get_or_init(|| {
-        for memory in ["512MiB", "512M", "536870912"] {
+        for memory in ["512MiB", "512M", "512MB", "536870912"] {
             let flags = vec![
                 "--time-limit".to_string(),
                 "2".to_string(),
@@ -368,7 +368,8 @@ fn limits_past_the_machine_are_refused() {
 }
 
 /// needs: lead (refuse fields before building them). `claim cos(pi/127) = cos(pi/113)`: 19 s
-/// and 4.9 GB before the degree error.
+/// and 4.9 GB before the degree error; the claim is false, so a quick ✗ (exit 1) is the right
+/// answer too.
 #[test]
 fn a_claim_between_two_large_fields_is_refused_quickly() {
     let path = file("fields.dq", "claim cos(pi/127) = cos(pi/113)\n");
@@ -377,7 +378,7 @@ fn a_claim_between_two_large_fields_is_refused_quickly() {
         "verify",
         &[path_str(&path)],
         None,
-        Expect::Exit(2),
+        Expect::OneOf(&[1, 2]),
     );
 }
 
@@ -489,11 +490,12 @@ fn the_deepest_accepted_nesting_runs_and_one_more_is_refused() {
             Expect::Exit(0),
         );
     }
+    // (through standard input: one argument of 200 KB is past the kernel's limit)
     bomb(
         "nesting 100,000",
-        "eval",
-        &[&nest(100_000)],
-        None,
+        "run",
+        &["-"],
+        Some(&format!("print {}\n", nest(100_000))),
         Expect::Exit(2),
     );
     let latex = format!(
@@ -649,6 +651,26 @@ fn a_rotate_flag_with_a_degree_unit_is_read_as_written() {
         Expect::OneOf(&[0, 2]),
     );
     assert!(!o.stderr.contains("(60*)"), "{}", o.stderr);
+}
+
+/// needs: output (abbreviated numbers in limit messages). A 301-digit exponent is refused
+/// with its number abbreviated, not printed whole.
+#[test]
+fn a_limit_message_abbreviates_a_huge_number() {
+    let o = bomb(
+        "a 301-digit exponent",
+        "eval",
+        &["2^(10^300)"],
+        None,
+        Expect::Exit(2),
+    );
+    let longest = o
+        .stderr
+        .split(|c: char| !c.is_ascii_digit())
+        .map(str::len)
+        .max()
+        .unwrap_or(0);
+    assert!(longest <= 40, "a {longest}-digit number in: {}", o.stderr);
 }
 
 /// Junk of every kind on standard input: invalid UTF-8, NULs, lone surrogates' bytes, a huge

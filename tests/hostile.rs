@@ -263,8 +263,9 @@ fn bomb(name: &str, command: &str, args: &[&str], stdin: Option<&str>, expect: E
         }
     }
     if code == 2 {
+        // `eval` and `run` say why on standard error; `verify`'s report may say it in place
         assert!(
-            !o.stderr.trim().is_empty(),
+            !o.stderr.trim().is_empty() || !o.stdout.trim().is_empty(),
             "exit 2 without a message: {context}"
         );
     }

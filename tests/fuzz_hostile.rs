@@ -1,7 +1,7 @@
 //! Fuzzing the evaluator with mutated real programs: the paper's Example 1 file, its book
 //! lines and small plain programs (motions, powers, wide angles, claims), each mutated (a
 //! token of the language inserted, a range deleted or doubled, a number replaced by a large
-//! one), then read and evaluated exactly and in `f64`, traced and not, under a time budget.
+//! one), then read and evaluated exactly and in `f64`, traced and not, under a 2 s budget.
 //! Nothing may panic, and every error is a typed `LangError` whose span lies inside the input
 //! on character boundaries (or the budget's error, naming what it stopped).
 
@@ -129,21 +129,20 @@ fn check(src: &str) -> Result<(), TestCaseError> {
         Ok(p) => p,
         Err(e) => return span_inside(src, &e),
     };
-    let budget = Budget {
-        time: Some(Duration::from_secs(2)),
-        ..Budget::unlimited()
-    };
     for trace in [false, true] {
+        // a budget that runs out is an answer too: a typed error with its span
         let opts = EvalOptions {
             trace,
             limits: limits.clone(),
-            time_limit: None,
+            budget: Budget {
+                time: Some(Duration::from_secs(2)),
+                ..Budget::unlimited()
+            },
         };
-        // a budget that runs out is an answer too (the suite in tests/hostile.rs bounds it)
-        if let Ok(Err(e)) = budget.run(|| evaluate::<Real>(src, &program, &opts)) {
+        if let Err(e) = evaluate::<Real>(src, &program, &opts) {
             span_inside(src, &e)?;
         }
-        if let Ok(Err(e)) = budget.run(|| evaluate::<f64>(src, &program, &opts)) {
+        if let Err(e) = evaluate::<f64>(src, &program, &opts) {
             span_inside(src, &e)?;
         }
     }

@@ -451,30 +451,40 @@ fn twelve_prints_of_a_huge_value_answer_within_the_budget() {
 }
 
 /// needs: share (values shared, not copied). A 4 KB file that builds one big value and binds it
-/// to 300 names, also traced: 3.2 GB in 2.9 s before.
+/// to 300 names (3.2 GB in 2.9 s before, with a 5 MB value). Here the value is (1+√2)^100000
+/// times a dual quaternion (8 coefficients of 130 KB): copied per name, `verify` peaks at
+/// 160 MB; shared, it must stay under 100 MiB. With `--steps` (every binding a step) the
+/// budget's bounds hold.
 #[test]
 fn one_big_value_bound_to_300_names_stays_small() {
     let mut program = String::from(
-        "let a = (1+sqrt(2))^1000\nlet b = a^800\nlet q = b*(1 + i + j + k + eps*(1 + i + j + k))\n",
+        "let a = (1+sqrt(2))^1000\nlet b = a^100\nlet q = b*(1 + i + j + k + eps*(1 + i + j + k))\n",
     );
     for n in 0..300 {
         program.push_str(&format!("let c{n} = q\n"));
     }
+    program.push_str("claim c299 = q\n");
     assert!(program.len() < 4096 + 1024, "{} bytes", program.len());
     let path = file("names.dq", &program);
-    for steps in [false, true] {
-        let mut args = vec![path_str(&path)];
-        if steps {
-            args.insert(0, "--steps");
-        }
-        bomb(
-            &format!("one big value bound to 300 names, steps {steps}"),
-            "run",
-            &args,
-            None,
-            Expect::OneOf(&[0, 2]),
-        );
-    }
+    let o = bomb(
+        "one big value bound to 300 names, verify",
+        "verify",
+        &[path_str(&path)],
+        None,
+        Expect::OneOf(&[0, 2]),
+    );
+    assert!(
+        o.peak_kib < 100 * 1024,
+        "300 names of one value peak at {} KiB: copied, not shared",
+        o.peak_kib
+    );
+    bomb(
+        "one big value bound to 300 names, verify --steps",
+        "verify",
+        &["--steps", path_str(&path)],
+        None,
+        Expect::OneOf(&[0, 2]),
+    );
 }
 
 /// needs: stack (depth). The deepest bracket nesting the readers accept evaluates, one more

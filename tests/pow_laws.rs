@@ -69,7 +69,7 @@ fn config(cases: u32) -> Config {
 }
 
 proptest! {
-    #![proptest_config(config(24))]
+    #![proptest_config(config(64))]
 
     /// qᵃ · qᵇ = qᵃ⁺ᵇ: every power is of the same logarithm of q.
     #[test]

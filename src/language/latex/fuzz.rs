@@ -211,7 +211,7 @@ fn check(src: &str, stmts: &[Stmt], within: Span) -> Result<(), TestCaseError> {
 
 proptest! {
     #![proptest_config(ProptestConfig {
-        cases: 320,
+        cases: 640,
         failure_persistence: None,
         ..ProptestConfig::default()
     })]

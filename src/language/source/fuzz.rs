@@ -130,7 +130,7 @@ fn error_inside(src: &str, e: &LangError) -> Result<(), TestCaseError> {
 
 proptest! {
     #![proptest_config(ProptestConfig {
-        cases: 384,
+        cases: 1024,
         failure_persistence: None,
         ..ProptestConfig::default()
     })]

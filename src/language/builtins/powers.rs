@@ -91,7 +91,22 @@ fn pow<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
     };
     // a number to a fractional power is a real number (or no real number), not a motion's power
     if !t.is_integer() && args[0].as_scalar().is_some() {
-        return scalar_power(&args[0], &t, max_exponent, span);
+        let value = scalar_power(&args[0], &t, max_exponent, span)?;
+        if trace.enabled()
+            && let Some(v) = value.to_trace()
+        {
+            let mut names = names_for(&default_names::POW_RATIONAL, labels, args, trace);
+            if names.out == default_names::POW_INT.out {
+                names.out = default_names::POW_RATIONAL.out.clone();
+            }
+            let [input] = &names.inputs;
+            trace.step(|| {
+                Step::new(names.out.clone(), Operation::Power, v)
+                    .with_rule(Formula::pow(input.formula(), t.to_formula()))
+                    .with_inputs([input.clone()])
+            });
+        }
+        return Ok(value);
     }
     let names_int = |trace: &mut _| names_for(&default_names::POW_INT, labels, args, trace);
     if t.is_integer() {

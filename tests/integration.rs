@@ -6,6 +6,7 @@ mod cli_language;
 mod cli_statements;
 mod composita;
 mod corpus;
+mod deep_inputs;
 mod derivation;
 mod errors;
 mod fuzz_language;

@@ -60,10 +60,17 @@ pub fn with_angles<R>(angles: &[(i64, i64)], f: impl FnOnce() -> R) -> R {
         basis: AngleBasis::new(angles),
         cache: HashMap::new(),
     };
-    let previous = SCOPE.with(|s| s.replace(Some(scope)));
-    let out = f();
-    SCOPE.with(|s| *s.borrow_mut() = previous);
-    out
+    /// Puts the previous scope back when dropped, also when `f` unwinds (a spent budget,
+    /// [`crate::budget::check`]), so that no scope outlives its call.
+    struct Restore(Option<Option<Scope>>);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            let previous = self.0.take().flatten();
+            SCOPE.with(|s| *s.borrow_mut() = previous);
+        }
+    }
+    let _restore = Restore(Some(SCOPE.with(|s| s.replace(Some(scope)))));
+    f()
 }
 
 /// Empties the scope in force (nothing outside a scope): the language's evaluator does so at

@@ -9,6 +9,17 @@
 //! Parentheses are not stored: each backend asks `needs_parens` (the one place where
 //! precedence is decided) whether a child needs them in its slot.
 //!
+//! # Depth
+//!
+//! The walks over a tree (the backends, the line breaker, [`Formula::substitute`], dropping)
+//! recurse once per level, so every tree the crate builds from input is kept shallow: a sum or
+//! a product is one flat list however long, a long chain of divisions is written flat
+//! (`crate::language`'s rule builder), and the nesting left comes from what the input nests
+//! (brackets, calls, powers, unary minus), which the readers bound by
+//! [`LanguageLimits::max_depth`](crate::language::LanguageLimits::max_depth) (200); a value's
+//! tree is as deep as its field's tower, a few levels. A tree built by hand may be as deep as
+//! its builder likes, but the walks need stack in proportion.
+//!
 //! This module sits below the trace layer (a derivation step's rule is a `Formula` over named
 //! inputs) and knows only the number and algebra types; the backends that spell a tree
 //! (LaTeX, plain syntax, Unicode text) are in [`render`](crate::render); a user imports these

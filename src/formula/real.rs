@@ -184,6 +184,7 @@ impl<'a> View<'a> {
     fn flat_terms(&self, num: &[BigInt], den: &BigInt, mask_offset: usize) -> Vec<Formula> {
         let mut out = Vec::new();
         for (j, c) in num.iter().enumerate() {
+            crate::budget::check("printing a value");
             if c.is_zero() {
                 continue;
             }
@@ -293,6 +294,7 @@ impl<'a> View<'a> {
 
 /// The length of the plain form, the measure of which of two forms is simpler.
 pub(super) fn plain_len(f: &Formula) -> usize {
+    crate::budget::check("printing a value");
     let mut out = String::new();
     let _ = crate::render::write_plain(&mut out, f);
     out.chars().count()

@@ -46,55 +46,7 @@ pub(crate) fn expr_formula(e: &Expr) -> Formula {
                 if *minus { f.negate() } else { f }
             }),
         )),
-        ExprKind::Product(first, rest) => {
-            let mut acc = match (&first.kind, rest.first()) {
-                // `22.5°` stays a decimal: `45/2°` would read as 45/(2°)
-                (ExprKind::Number(r), Some((_, d)))
-                    if d.kind == ExprKind::Constant(Constant::Degree) =>
-                {
-                    decimal(r).unwrap_or_else(|| expr_formula(first))
-                }
-                _ => expr_formula(first),
-            };
-            let mut implicit: Vec<Formula> = Vec::new();
-            let mut dotted: Vec<Formula> = Vec::new();
-            for (op, f) in rest {
-                // a degree stands after its number however it was joined: `30*deg` is 30°
-                let op = match (&f.kind, op) {
-                    (ExprKind::Constant(Constant::Degree), MulOp::Mul) => &MulOp::Implicit,
-                    _ => op,
-                };
-                let f = expr_formula(f);
-                match op {
-                    MulOp::Implicit => {
-                        if implicit.is_empty() {
-                            implicit.push(acc.clone());
-                        }
-                        implicit.push(f);
-                        acc = Formula::product(implicit.clone());
-                    }
-                    MulOp::Cross => {
-                        acc = infix(acc, (r"\times", "×"), f);
-                        implicit.clear();
-                        dotted.clear();
-                    }
-                    MulOp::Mul | MulOp::Dot => {
-                        if dotted.is_empty() {
-                            dotted.push(acc.clone());
-                        }
-                        dotted.push(f);
-                        acc = Formula::dot(dotted.clone());
-                        implicit.clear();
-                    }
-                    MulOp::Div => {
-                        acc = Formula::frac(acc, f);
-                        implicit.clear();
-                        dotted.clear();
-                    }
-                }
-            }
-            acc
-        }
+        ExprKind::Product(first, rest) => product_chain(first, rest),
         ExprKind::Pow(b, x) => Formula::pow(expr_formula(b), expr_formula(x)),
         ExprKind::Call { name, args, .. } => {
             let arg = |i: usize| args.get(i).map_or_else(Formula::zero, expr_formula);
@@ -167,20 +119,157 @@ pub(crate) fn expr_formula(e: &Expr) -> Formula {
     }
 }
 
-/// `a op b` with the operator `op` (LaTeX, text and plain): an operand that is a sum or a
-/// negation in parentheses.
-fn infix(a: Formula, (op_latex, op_text): (&str, &str), b: Formula) -> Formula {
-    let wrap = |f: Formula| match f {
-        Formula::Sum(_) | Formula::Neg(_) => Formula::group(f),
-        f => f,
+/// The most nodes a product chain may nest (a division, or a change between implicit, explicit
+/// and cross products, each wraps what came before): a longer chain (`2/2/2/…`, 500,000
+/// divisions fit in the largest input) is shown flat, as one group, so that no formula built
+/// from the input is deeper than about this many nodes per bracket the readers accept
+/// ([`LanguageLimits::max_depth`](super::LanguageLimits::max_depth)).
+const CHAIN_DEPTH: usize = 8;
+
+/// How an operand joins the chain before it: the kind of product, after a degree's `*` is read
+/// as juxtaposition.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Join {
+    Implicit,
+    Dot,
+    Div,
+    Cross,
+}
+
+/// The joins of a product chain's operands, a degree standing after its number however it was
+/// joined (`30*deg` is 30°).
+fn joins(rest: &[(MulOp, Expr)]) -> impl Iterator<Item = (Join, &Expr)> {
+    rest.iter().map(|(op, f)| {
+        let join = match (&f.kind, op) {
+            (ExprKind::Constant(Constant::Degree), MulOp::Mul | MulOp::Implicit) => Join::Implicit,
+            (_, MulOp::Implicit) => Join::Implicit,
+            (_, MulOp::Mul | MulOp::Dot) => Join::Dot,
+            (_, MulOp::Div) => Join::Div,
+            (_, MulOp::Cross) => Join::Cross,
+        };
+        (join, f)
+    })
+}
+
+/// The formula of the product chain `first op f op f …`, left to right: a run of juxtaposed
+/// factors is one implicit product, a run joined by `*` or `\cdot` one explicit product, a run
+/// of cross products one `a × b × c`, and each division a fraction of all that came before.
+/// A chain that would nest deeper than [`CHAIN_DEPTH`] is written flat ([`flat_chain`]).
+/// Linear in the chain's length.
+fn product_chain(first: &Expr, rest: &[(MulOp, Expr)]) -> Formula {
+    // how deep the nested form would be: a node per division and per change of join
+    let mut depth = 0usize;
+    let mut last = None;
+    for (join, _) in joins(rest) {
+        if join == Join::Div || last != Some(join) {
+            depth += 1;
+        }
+        last = Some(join);
+    }
+    let head = match (&first.kind, rest.first()) {
+        // `22.5°` stays a decimal: `45/2°` would read as 45/(2°)
+        (ExprKind::Number(r), Some((_, d))) if d.kind == ExprKind::Constant(Constant::Degree) => {
+            decimal(r).unwrap_or_else(|| expr_formula(first))
+        }
+        _ => expr_formula(first),
     };
-    let (a, b) = (wrap(a), wrap(b));
+    if depth > CHAIN_DEPTH {
+        return flat_chain(head, rest);
+    }
+    // the run being built: its join and its operands, the first of which is what came before
+    let mut acc = head;
+    let mut run: Option<(Join, Vec<Formula>)> = None;
+    let close = |run: &mut Option<(Join, Vec<Formula>)>, acc: Formula| match run.take() {
+        Some((Join::Implicit, fs)) => Formula::product(fs),
+        Some((Join::Dot, fs)) => Formula::dot(fs),
+        Some((_, fs)) => infix(&fs, (r"\times", "×")),
+        None => acc,
+    };
+    for (join, f) in joins(rest) {
+        let f = expr_formula(f);
+        if join == Join::Div {
+            acc = close(&mut run, acc);
+            acc = Formula::frac(acc, f);
+            continue;
+        }
+        match &mut run {
+            Some((j, fs)) if *j == join => fs.push(f),
+            _ => {
+                acc = close(&mut run, acc);
+                run = Some((join, vec![acc.clone(), f]));
+            }
+        }
+    }
+    close(&mut run, acc)
+}
+
+/// A long product chain written flat, as it was written, in one group: `(a/b·c/d)`. Each
+/// operand is in parentheses where it binds looser than a product (after `/`, looser than a
+/// power); juxtaposed operands stay one implicit product. Linear in the chain's length, and
+/// only as deep as one operand.
+fn flat_chain(head: Formula, rest: &[(MulOp, Expr)]) -> Formula {
+    use crate::formula::FracLayout;
+    let mut parts: Vec<(Join, Vec<Formula>)> = vec![(Join::Implicit, vec![head])];
+    for (join, f) in joins(rest) {
+        crate::budget::check("showing a product");
+        let f = expr_formula(f);
+        match (join, parts.last_mut()) {
+            (Join::Implicit, Some((Join::Implicit, run))) => run.push(f),
+            _ => parts.push((join, vec![f])),
+        }
+    }
+    let (mut l, mut p, mut t) = (String::new(), String::new(), String::new());
+    for (idx, (join, run)) in parts.into_iter().enumerate() {
+        let (sl, sp, st) = match join {
+            Join::Implicit if idx == 0 => ("", "", ""),
+            // juxtaposition after a division or another product: an explicit product sign,
+            // so that it reads left to right
+            Join::Implicit | Join::Dot => (r" \cdot ", "*", "·"),
+            Join::Div => ("/", "/", "/"),
+            Join::Cross => (r" \times ", " × ", " × "),
+        };
+        let f = Formula::product(run);
+        let slot = if join == Join::Div {
+            crate::formula::Slot::FracDen
+        } else {
+            crate::formula::Slot::Factor
+        };
+        let f = if crate::formula::needs_parens(&f, slot, FracLayout::Inline) {
+            Formula::group(f)
+        } else {
+            f
+        };
+        l.push_str(sl);
+        l.push_str(&latex(&f));
+        p.push_str(sp);
+        p.push_str(&plain(&f));
+        t.push_str(st);
+        t.push_str(&text(&f));
+    }
+    Formula::group(Formula::sym(Symbol::new(l, p).with_text(t)))
+}
+
+/// `a op b op c …` with the operator `op` (LaTeX, text and plain): an operand that is a sum or
+/// a negation in parentheses.
+fn infix(operands: &[Formula], (op_latex, op_text): (&str, &str)) -> Formula {
+    let wrap = |f: &Formula| match f {
+        Formula::Sum(_) | Formula::Neg(_) => Formula::group(f.clone()),
+        f => f.clone(),
+    };
+    let (mut l, mut p, mut t) = (Vec::new(), Vec::new(), Vec::new());
+    for f in operands {
+        crate::budget::check("showing a product");
+        let f = wrap(f);
+        l.push(latex(&f));
+        p.push(plain(&f));
+        t.push(text(&f));
+    }
     Formula::sym(
         Symbol::new(
-            format!("{} {op_latex} {}", latex(&a), latex(&b)),
-            format!("{} {op_text} {}", plain(&a), plain(&b)),
+            l.join(&format!(" {op_latex} ")),
+            p.join(&format!(" {op_text} ")),
         )
-        .with_text(format!("{} {op_text} {}", text(&a), text(&b))),
+        .with_text(t.join(&format!(" {op_text} "))),
     )
 }
 
@@ -289,6 +378,72 @@ mod tests {
                 "{src}"
             );
         }
+    }
+
+    /// How many levels `f` nests (a leaf is one).
+    fn depth(f: &Formula) -> usize {
+        match f {
+            Formula::Sum(v) | Formula::Product(v) | Formula::Dot(v) | Formula::Equals(v) => {
+                1 + v.iter().map(depth).max().unwrap_or(0)
+            }
+            Formula::Tuple { items, .. } => 1 + items.iter().map(depth).max().unwrap_or(0),
+            Formula::Neg(x)
+            | Formula::Sqrt(x)
+            | Formula::Accent(_, x)
+            | Formula::Group(x)
+            | Formula::Call { arg: x, .. } => 1 + depth(x),
+            Formula::Frac { num: a, den: b }
+            | Formula::Pow { base: a, exp: b }
+            | Formula::Sub { base: a, script: b } => 1 + depth(a).max(depth(b)),
+            _ => 1,
+        }
+    }
+
+    #[test]
+    fn a_short_product_chain_nests_as_written() {
+        for (src, t, l, p) in [
+            ("2/3/5", "2/3/5", r"\frac{\frac{2}{3}}{5}", "2/3/5"),
+            (
+                "2*3/5*7",
+                "2·3/5·7",
+                r"\frac{2 \cdot 3}{5} \cdot 7",
+                "2*3/5*7",
+            ),
+            ("2/(3*5)", "2/(3·5)", r"\frac{2}{3 \cdot 5}", "2/(3*5)"),
+        ] {
+            let f = formula(src);
+            assert_eq!(
+                (text(&f), latex(&f), plain(&f)),
+                (t.into(), l.into(), p.into()),
+                "{src}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_long_product_chain_is_flat() {
+        // more than CHAIN_DEPTH divisions: one group, written as it was
+        let src = (1..=12)
+            .map(|k| k.to_string())
+            .collect::<Vec<_>>()
+            .join("/");
+        let f = formula(&src);
+        assert_eq!(plain(&f), format!("({src})"));
+        assert_eq!(latex(&f), format!(r"\left({src}\right)"));
+        assert!(depth(&f) <= 3, "{f:?}");
+        // an operand that binds looser than a power is in parentheses after `/`, one looser
+        // than a product after `*`
+        let src = format!("(1 + 2)*{}/(3*4)/(-5)", "6/".repeat(10) + "7");
+        assert_eq!(
+            plain(&formula(&src)),
+            format!("((1 + 2)*{}/(3*4)/(-5))", "6/".repeat(10) + "7")
+        );
+        // a chain of 200,000 divisions (the largest input holds 500,000) is built in one pass
+        // and is as shallow
+        let long = vec!["2"; 200_000].join("/");
+        let f = formula(&long);
+        assert_eq!(depth(&f), 2);
+        assert_eq!(plain(&f).len(), long.len() + 2);
     }
 
     #[test]

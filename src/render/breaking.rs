@@ -6,19 +6,26 @@
 
 use crate::formula::{Delim, Formula, FracLayout, Prec, Slot, Symbol, needs_parens};
 
+/// What the budget's message says the line breaker was doing ([`crate::budget::check`]).
+const BREAKING: &str = "breaking a formula into lines";
+
 /// The estimated width of `f` set in display math, in digits.
 pub(crate) fn width(f: &Formula, l: FracLayout) -> f64 {
     let paren = |child: &Formula, min: Prec| {
         if child.precedence(l) < min { 2.0 } else { 0.0 }
     };
     match f {
-        Formula::Int(n) => n.to_string().len() as f64,
+        Formula::Int(n) => digits_width(n),
         Formula::Decimal(s) => decimal_width(s),
         Formula::Sym(s) => symbol_width(s.text()),
         Formula::Sum(terms) => {
             let mut w = 0.0;
             for (idx, t) in terms.iter().enumerate() {
-                let (neg, m) = t.clone().into_sign();
+                crate::budget::check(BREAKING);
+                let (neg, m) = match t.negated_operand() {
+                    Some(m) => (true, m),
+                    None => (false, std::borrow::Cow::Borrowed(t)),
+                };
                 if idx > 0 || neg {
                     w += if idx > 0 { 2.6 } else { 1.6 };
                 }
@@ -53,6 +60,20 @@ pub(crate) fn width(f: &Formula, l: FracLayout) -> f64 {
         } => items.iter().map(|x| width(x, l)).fold(0.0, f64::max) + 2.4,
         Formula::Tuple { items, .. } => items.iter().map(|x| width(x, l) + 1.6).sum::<f64>() + 2.4,
     }
+}
+
+/// The width of an integer: its digits, estimated from its bits (on the wide side by at most
+/// one digit) so that a huge integer is not converted to digits to be measured; a sign counts as
+/// a digit.
+fn digits_width(n: &num_bigint::BigInt) -> f64 {
+    // log10(2) rounded up: ⌊bits·log10(2)⌋ + 1 digits at most
+    let digits = (n.bits() as f64 * 0.301_030_0).floor() + 1.0;
+    let sign = if n.sign() == num_bigint::Sign::Minus {
+        1.0
+    } else {
+        0.0
+    };
+    digits + sign
 }
 
 /// The width of a decimal literal: its characters, or for an exponent form (`1.2e-300`, set
@@ -99,6 +120,7 @@ pub(crate) fn split_sum(value: &Formula, budget: f64, l: FracLayout) -> Vec<Vec<
     let mut current: Vec<Formula> = Vec::new();
     let mut used = 0.0;
     for term in terms {
+        crate::budget::check(BREAKING);
         let w = width(term, l) + 2.6;
         if !current.is_empty() && used + w > budget {
             lines.push(std::mem::take(&mut current));
@@ -223,6 +245,7 @@ fn flatten(f: &Formula, lead: &'static str, budget: f64, l: FracLayout, out: &mu
             // an explicit product of long names (`\mathrm{world\_from\_camera} \cdot …`) is
             // broken before a `\cdot`
             for (idx, factor) in fs.iter().enumerate() {
+                crate::budget::check(BREAKING);
                 let lead = if idx == 0 { lead } else { DOT };
                 let body = latex(&Formula::Dot(vec![factor.clone()]));
                 out.push(Tok::Item {
@@ -255,6 +278,7 @@ fn flatten(f: &Formula, lead: &'static str, budget: f64, l: FracLayout, out: &mu
             // broken inside, on rows of its own (the next item starts a new row)
             let mut after_broken = false;
             for (idx, item) in items.iter().enumerate() {
+                crate::budget::check(BREAKING);
                 let lead = if idx == 0 { "" } else { ", " };
                 let broken = width(item, l) + lead_width(lead) > budget;
                 if broken || after_broken {
@@ -282,6 +306,7 @@ fn flatten_terms(
     out: &mut Vec<Tok>,
 ) {
     for (idx, t) in terms.iter().enumerate() {
+        crate::budget::check(BREAKING);
         let (sign, _) = signed(t, l);
         let (lead, term) = match (idx, t.clone().into_sign()) {
             (0, (true, m)) => {
@@ -328,6 +353,7 @@ pub(crate) fn break_term(term: &Formula, budget: f64, l: FracLayout) -> Option<V
     };
     let mut force = false;
     for tok in toks {
+        crate::budget::check(BREAKING);
         match tok {
             Tok::Open { lead, text, width } => {
                 if force && rows.has_content {

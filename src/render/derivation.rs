@@ -41,6 +41,9 @@ pub(crate) use crate::formula::angle_formula;
 
 mod value;
 
+/// What the budget's message says the renderer was doing ([`crate::budget::check`]).
+const STEPS: &str = "rendering the steps";
+
 pub(crate) use value::{closed_formula, closed_value_formula};
 pub use value::{named_value_formula, value_definitions, value_formula};
 
@@ -51,6 +54,7 @@ pub(crate) fn steps_definitions<'s, T: ToFormula + 's>(
 ) -> Vec<GeneratorDefinition> {
     let mut out = Vec::new();
     for step in steps {
+        crate::budget::check(STEPS);
         merge_definitions(&mut out, value_definitions(&step.value));
     }
     out
@@ -228,6 +232,7 @@ pub(crate) fn align_rows<T: ToFormula>(
     opts: &RenderOptions,
     names: &GeneratorNames,
 ) -> Vec<String> {
+    crate::budget::check(STEPS);
     align_rows_of(&step.label, step.rule.as_ref(), &step.value, opts, names)
 }
 
@@ -272,6 +277,7 @@ pub(crate) fn formula_rows(lead: &str, f: &Formula, budget: f64, l: FracLayout) 
     let mut rows = Vec::new();
     let is_sum = matches!(f, Formula::Sum(_));
     for (idx, line) in split_sum(f, budget, l).into_iter().enumerate() {
+        crate::budget::check(STEPS);
         // a single term too wide for a row is broken inside its parentheses or tuple
         let pieces = match line.as_slice() {
             [term] => break_term(term, budget, l),
@@ -444,6 +450,7 @@ impl<T: ToFormula> Derivation<T> {
         let names = self.generator_names();
         let mut out = String::new();
         for step in self.steps() {
+            crate::budget::check(STEPS);
             out.push_str(&text(&named_step_formula(step, opts.layout, &names)));
             if let Operation::Conjugate(_) = step.operation {
                 out.push_str("    [");

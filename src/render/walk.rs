@@ -6,10 +6,19 @@
 //! product signs, symbols, fractions, roots, scripts, accents and the size prefix of
 //! delimiters (`\left(` in LaTeX). Every hook defaults to the plain syntax's spelling, so a
 //! backend states only where it differs.
+//!
+//! The walker recurses once per level of the tree, which the trees built from input keep to a
+//! few levels per bracket the readers accept (see [the formula module](crate::formula), "Depth");
+//! the long lists (terms, factors, items) are loops, with a budget check at each head.
 
 use crate::formula::{Accent, Delim, Formula, FracLayout, Slot, Symbol, needs_parens};
 use num_traits::Signed as _;
 use std::fmt::{self, Write};
+
+/// What the budget's message says the walker was doing ([`crate::budget::check`]).
+const RENDERING: &str = "rendering a formula";
+/// The same, before an integer is converted to its digits.
+const PRINTING: &str = "printing a number";
 
 /// How a backend spells the pieces of a [`Formula`]; the walker ([`write_in`]) does the rest.
 pub(super) trait Spelling: Sized {
@@ -155,6 +164,7 @@ fn joined<S: Spelling, W: Write + ?Sized>(
     slot: Slot,
 ) -> fmt::Result {
     for (idx, item) in items.iter().enumerate() {
+        crate::budget::check(RENDERING);
         if idx > 0 {
             out.write_str(sep)?;
         }
@@ -184,6 +194,7 @@ fn matrix_environment<S: Spelling, W: Write + ?Sized>(
 ) -> fmt::Result {
     out.write_str(r"\begin{pmatrix} ")?;
     for (idx, row) in rows.iter().enumerate() {
+        crate::budget::check(RENDERING);
         if idx > 0 {
             out.write_str(r" \\ ")?;
         }
@@ -203,6 +214,7 @@ fn product<S: Spelling, W: Write + ?Sized>(
 ) -> fmt::Result {
     let mut prev = None;
     for (idx, factor) in factors.iter().enumerate() {
+        crate::budget::check(RENDERING);
         if !S::LOOKS_AROUND {
             if idx > 0 {
                 out.write_str(sp.times(None, None))?;
@@ -227,16 +239,24 @@ pub(super) fn write_bare<S: Spelling, W: Write + ?Sized>(
     f: &Formula,
 ) -> fmt::Result {
     match f {
+        // converting a huge integer to digits is one call that cannot stop (num-bigint's
+        // `to_string` of 240,000 digits takes seconds): the check before it bounds the overshoot
+        // to one conversion
         Formula::Int(n) if n.is_negative() => {
+            crate::budget::check(PRINTING);
             out.write_str(S::MINUS)?;
             write!(out, "{}", -n)
         }
-        Formula::Int(n) => write!(out, "{n}"),
+        Formula::Int(n) => {
+            crate::budget::check(PRINTING);
+            write!(out, "{n}")
+        }
         Formula::Decimal(s) => sp.decimal(out, s),
         Formula::Sym(s) => out.write_str(sp.symbol(s)),
         Formula::Sum(terms) if terms.is_empty() => out.write_char('0'),
         Formula::Sum(terms) => {
             for (idx, term) in terms.iter().enumerate() {
+                crate::budget::check(RENDERING);
                 let negated = term.negated_operand();
                 match (idx, negated.is_some()) {
                     (0, false) => {}

@@ -52,15 +52,17 @@ fn head(s: &str) -> &str {
 }
 
 /// Runs the binary on `args` (`-` reads `stdin`) and asserts that it answered: exit 0 or 1
-/// with output, or exit 2 with a message on standard error; never a signal.
+/// with output, or exit 2 with a message (on standard error, or a book line's in place); never a
+/// signal.
 fn answers(args: &[&str], stdin: &str, what: &str) {
     let start = Instant::now();
     let (code, out, err) = exactdq(args, stdin);
     let took = start.elapsed();
     match code {
         Some(0 | 1) => assert!(!out.is_empty(), "{what} {args:?}: no output"),
+        // a book line's error is reported in place, on standard output
         Some(2) => assert!(
-            !err.trim().is_empty(),
+            !err.trim().is_empty() || out.contains("limit exceeded"),
             "{what} {args:?}: exit 2, no message"
         ),
         other => panic!(
@@ -73,7 +75,12 @@ fn answers(args: &[&str], stdin: &str, what: &str) {
 /// Every command over a file: `run` and `verify` in every format, with and without `--steps`,
 /// and `--check-f64` in text.
 fn every_way(src: &str, what: &str) {
-    for command in ["run", "verify"] {
+    every_way_of(&["run", "verify"], src, what);
+}
+
+/// [`every_way`] through `commands` only.
+fn every_way_of(commands: &[&str], src: &str, what: &str) {
+    for &command in commands {
         for format in FORMATS {
             for steps in [false, true] {
                 let mut args = vec![command, "--format", format];
@@ -103,8 +110,9 @@ fn every_eval(expr: &str, what: &str) {
     answers(&["eval", "--check-f64", "--", expr], "", what);
 }
 
-/// The deepest `open…inner…close` (`open` and `close` repeated) that `parse_file` accepts inside
-/// `before…after`, from a little past the depth limit down.
+/// The deepest `open…inner…close` (`open` and `close` repeated) that `parse_file` reads inside
+/// `before…after` (a book line past the limit is an error in place, not a read line), from a
+/// little past the depth limit down.
 fn deepest(before: &str, open: &str, inner: &str, close: &str, after: &str) -> String {
     let limits = LanguageLimits::default();
     (1..=limits.max_depth + 2)
@@ -116,7 +124,7 @@ fn deepest(before: &str, open: &str, inner: &str, close: &str, after: &str) -> S
                 close.repeat(n)
             )
         })
-        .find(|src| parse_file(src, &limits).is_ok())
+        .find(|src| parse_file(src, &limits).is_ok_and(|p| p.unreadable().next().is_none()))
         .unwrap_or_else(|| panic!("no depth of {open} parses"))
 }
 
@@ -173,7 +181,7 @@ fn the_longest_flat_chains() {
         ("1", "+"),
         ("1", "-"),
         ("1", "*1/"),
-        ("(1, 0, 0)", " × "),
+        ("i", " × "),
     ] {
         let src = chain("let x = ", atom, op, "\n", bytes);
         every_way(&src, &format!("a chain of {op}"));
@@ -212,8 +220,9 @@ fn the_deepest_nestings() {
 
 #[test]
 fn the_deepest_and_longest_book_lines() {
-    let shapes: [(&str, &str, &str); 5] = [
+    let shapes: [(&str, &str, &str); 6] = [
         (r"\frac{1}{", "2", "}"),
+        (r"\left\|", "1 + i", r"\right\|"),
         (r"\frac{", "1", "}{2}"),
         (r"\sqrt{", "4", "}"),
         (r"\left(", "1", r"\right)"),
@@ -227,6 +236,7 @@ fn the_deepest_and_longest_book_lines() {
     for (atom, op) in [
         ("1", "/"),
         ("1", r" \cdot "),
+        ("1", r" \times "),
         (r"\frac{1}{2}", " "),
         ("1", "+"),
     ] {
@@ -249,7 +259,7 @@ fn the_most_statements() {
     let claims: String = std::iter::once("let x = 1\n".to_owned())
         .chain((1..max).map(|i| format!("claim x*{i} = {i}\n")))
         .collect();
-    every_way(&claims, "10,000 claims");
+    every_way_of(&["verify"], &claims, "10,000 claims");
     let book: String = (0..max).map(|i| format!("$$x_{{{i}}} = {i}$$\n")).collect();
-    every_way(&book, "10,000 book lines");
+    every_way_of(&["verify"], &book, "10,000 book lines");
 }

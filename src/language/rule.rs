@@ -195,8 +195,8 @@ fn product_chain(first: &Expr, rest: &[(MulOp, Expr)]) -> Formula {
         match &mut run {
             Some((j, fs)) if *j == join => fs.push(f),
             _ => {
-                acc = close(&mut run, acc);
-                run = Some((join, vec![acc.clone(), f]));
+                let before = close(&mut run, std::mem::replace(&mut acc, Formula::one()));
+                run = Some((join, vec![before, f]));
             }
         }
     }

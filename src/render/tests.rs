@@ -495,3 +495,54 @@ mod derivations {
         );
     }
 }
+
+/// A spent time budget stops the walker and the line breaker at their next term, with the
+/// error naming what they were doing; outside a budget they run to the end.
+#[test]
+fn a_spent_budget_stops_rendering_and_breaking() {
+    use crate::budget::Budget;
+    use std::time::{Duration, Instant};
+    let big =
+        Formula::sum((1..200_000).map(|k| Formula::product([int(k), Formula::sym(Symbol::I)])));
+    let quick = Budget {
+        time: Some(Duration::from_millis(20)),
+        ..Budget::unlimited()
+    };
+    let whats = [
+        "rendering a formula",
+        "printing a number",
+        "breaking a formula into lines",
+        "rendering the steps",
+    ];
+    for (kind, work) in [
+        ("plain", Box::new(|| drop(plain(&big))) as Box<dyn Fn()>),
+        ("latex", Box::new(|| drop(latex(&big)))),
+        (
+            "rows",
+            Box::new(|| {
+                drop(super::derivation::formula_rows(
+                    "x &= ",
+                    &big,
+                    52.0,
+                    FracLayout::Stacked,
+                ))
+            }),
+        ),
+    ] {
+        let start = Instant::now();
+        // many times over, which would take minutes without the budget
+        let e = quick
+            .run(|| {
+                for _ in 0..10_000 {
+                    work();
+                }
+            })
+            .unwrap_err();
+        assert!(start.elapsed() < Duration::from_secs(5), "{kind}");
+        let crate::Error::BudgetExceeded { what, .. } = &e else {
+            panic!("{kind}: {e}")
+        };
+        assert!(whats.contains(&what.as_str()), "{kind}: {what}");
+    }
+    assert!(plain(&big).ends_with(" + 199999*i"));
+}

@@ -196,9 +196,11 @@ fn the_longest_flat_chains() {
 
 #[test]
 fn the_deepest_nestings() {
-    let shapes: [(&str, &str, &str); 9] = [
+    let shapes: [(&str, &str, &str); 10] = [
         ("(", "1", ")"),
-        ("(1/1/1/1/1/1/1/1/1/", "1", ")"),
+        // eight divisions a level: the most a chain nests before it is written flat
+        ("(1/1/1/1/1/1/1/1/", "1", ")"),
+        ("(1*1/1*1/1*1/1*1/", "1", ")"),
         ("2^(", "1", ")"),
         ("-(", "1", ")"),
         ("-", "1", ""),

@@ -330,7 +330,8 @@ impl Report {
 
     /// LaTeX: for [`verify`], the derivation as an `align*` block (when traced) and the
     /// verdicts as `%` comments; for [`run`] and [`eval`], the derivation and a blank line, the
-    /// values as one `align*` block and the `f64` check as a `%` comment.
+    /// values as one `align*` block, the claims (and the book lines not read) as `%` comments
+    /// when there are any, and the `f64` check as a `%` comment.
     #[must_use]
     pub fn to_latex(&self) -> String {
         self.in_angles(|| match self.mode {
@@ -346,6 +347,15 @@ impl Report {
             Mode::Run => {
                 let mut out = self.steps_with_blank(Format::Latex);
                 out.push_str(&values_latex(&self.evaluation));
+                // the claims (and the book lines not read) as in text, so that an error in
+                // place is not lost
+                if !self.evaluation.claims.is_empty() || !self.evaluation.not_claims.is_empty() {
+                    for line in self.claims_text().lines() {
+                        out.push_str("% ");
+                        out.push_str(line);
+                        out.push('\n');
+                    }
+                }
                 let check = self.check_line();
                 if !check.is_empty() {
                     out.push_str("% ");

@@ -165,6 +165,7 @@ impl<T: ToFormula + ToF64> Report<T> {
             let block = block_options(steps.iter().map(|s| &s.label), opts);
             let mut after = None;
             for (idx, step) in steps.iter().enumerate() {
+                crate::budget::check("rendering the steps");
                 let mut notes: Vec<String> = Vec::new();
                 if let Operation::Conjugate(kind) = step.operation {
                     notes.push(format!("the {}", note_latex(&conjugate_note(kind), l)));

@@ -141,7 +141,10 @@ impl<T: ToFormula + ToF64> Derivation<T> {
             .iter()
             .zip(&holders)
             .enumerate()
-            .map(|(i, (s, h))| step(i, s, &names, h, &generators))
+            .map(|(i, (s, h))| {
+                crate::budget::check("rendering the steps");
+                step(i, s, &names, h, &generators)
+            })
             .collect()
     }
 

@@ -60,13 +60,13 @@ pub fn with_angles<R>(angles: &[(i64, i64)], f: impl FnOnce() -> R) -> R {
         basis: AngleBasis::new(angles),
         cache: HashMap::new(),
     };
-    /// Puts the previous scope back when dropped, also when `f` unwinds (a spent budget,
-    /// [`crate::budget::check`]), so that no scope outlives its call.
+    /// Puts the enclosing scope back, also when `f` unwinds (a spent budget).
     struct Restore(Option<Option<Scope>>);
     impl Drop for Restore {
         fn drop(&mut self) {
-            let previous = self.0.take().flatten();
-            SCOPE.with(|s| *s.borrow_mut() = previous);
+            if let Some(previous) = self.0.take() {
+                SCOPE.with(|s| *s.borrow_mut() = previous);
+            }
         }
     }
     let _restore = Restore(Some(SCOPE.with(|s| s.replace(Some(scope)))));

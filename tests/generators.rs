@@ -261,7 +261,7 @@ fn the_json_carries_the_renamed_symbols_and_every_exact_string_evaluates_to_its_
         let strings = array(field(j, "exact"));
         let float: Vec<f64> = array(field(j, "f64")).iter().map(number).collect();
         assert_eq!(strings.len(), float.len());
-        if let Value::Angle { .. } = step.value {
+        if let Value::Angle { .. } = *step.value {
             continue;
         }
         for ((e, f), c) in strings.iter().zip(&float).zip(step.value.coefficients()) {

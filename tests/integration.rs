@@ -35,6 +35,7 @@ mod reduce;
 mod render;
 mod repository;
 mod screws_powers;
+mod shared_values;
 mod support;
 mod trig;
 mod twins;

@@ -35,6 +35,7 @@ fn val(expr: &str) -> Value<Real> {
         .last()
         .unwrap_or_else(|| panic!("{expr}: no value"))
         .value
+        .as_ref()
         .clone()
 }
 
@@ -191,7 +192,7 @@ fn transform_takes_a_vector_or_a_point_dual_quaternion() {
                print transform(alpha, (4, 2, 2))\n\
                print transform(alpha, point((4, 2, 2)))\n";
     let out = run(src).unwrap();
-    assert_eq!(out.entries[1].value, Value::vector(image.clone()));
+    assert_eq!(*out.entries[1].value, Value::vector(image.clone()));
     let Some(xi) = out.entries[2].value.as_dual_quaternion() else {
         panic!("{:?}", out.entries[2].value)
     };

@@ -415,7 +415,7 @@ fn the_pitch_is_always_a_closed_form() {
     let r = run(
         "print screw_params(screw((0, 0, 1), pi/3, 5/2))\nprint screw_params(rotation((0, 0, 1), pi/3))\n",
     );
-    let pitch = |i: usize| match &r.entries[i].value {
+    let pitch = |i: usize| match &*r.entries[i].value {
         Value::Record(f) => f[5].1.clone(),
         other => panic!("{other:?}"),
     };

@@ -29,7 +29,7 @@ fn last_value(src: &str) -> Value<Real> {
         .unwrap_or_else(|e| panic!("{}", e.render("t", src)));
     e.entries
         .last()
-        .map(|entry| entry.value.clone())
+        .map(|entry| Value::clone(&entry.value))
         .unwrap_or_else(|| panic!("no value in {src}"))
 }
 

@@ -175,7 +175,7 @@ fn the_json_parses_and_its_numbers_are_the_exact_values_rounded() {
     for (step, j) in steps.iter().zip(json_steps) {
         let exact = array(field(j, "exact"));
         let float: Vec<f64> = array(field(j, "f64")).iter().map(number).collect();
-        match &step.value {
+        match &*step.value {
             Value::Angle(a) => {
                 assert_eq!(exact.len(), 1);
                 assert_eq!(

@@ -30,7 +30,7 @@ fn about_agrees<T: Trig + Sqrt + std::fmt::Debug>(u: [i64; 3], angle: Angle, p: 
                 Some(Operation::Composition)
             );
             assert_eq!(
-                d.steps().last().map(|s| &s.value),
+                d.steps().last().map(|s| &*s.value),
                 Some(&exactdq::trace::Value::DualQuaternion(a))
             );
             d.len()

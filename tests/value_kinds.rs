@@ -67,8 +67,8 @@ fn step_and_value(expr: &str) -> (exactdq::trace::Value<Real>, Value<Real>) {
         time_limit: None,
     };
     let out = evaluate::<Real>(&source, &program, &opts).expect("evaluates");
-    let step = out.derivation.steps().last().expect("a step").value.clone();
-    let value = out.entries.last().expect("a value").value.clone();
+    let step = exactdq::trace::Value::clone(&out.derivation.steps().last().expect("a step").value);
+    let value = Value::clone(&out.entries.last().expect("a value").value);
     (step, value)
 }
 

@@ -317,7 +317,13 @@ impl Report {
                     out.push_str(&self.check_line());
                 }
                 Mode::Run => {
-                    out.push_str(&values_text(&self.evaluation, self.check.as_ref()));
+                    // one buffer: the values' text can be most of a large report
+                    let values = values_text(&self.evaluation, self.check.as_ref());
+                    if out.is_empty() {
+                        out = values;
+                    } else {
+                        out.push_str(&values);
+                    }
                     if !self.evaluation.claims.is_empty() || !self.evaluation.not_claims.is_empty()
                     {
                         out.push_str(&self.claims_text());

@@ -2,6 +2,7 @@
 //! records a derivation when asked.
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 use super::ast::{ConjugateKind, Expr, ExprKind, Mark, Program, Stmt, StmtKind};
 use super::builtins;
@@ -14,7 +15,7 @@ use super::span::Span;
 use super::value::{LangScalar, Value};
 use crate::algebra::Conjugate;
 use crate::formula::{Accent, Formula};
-use crate::trace::{Derivation, Label, Value as Shared};
+use crate::trace::{Derivation, Label, Operation, Step, Value as Shared};
 
 /// How to evaluate.
 #[derive(Clone, Debug, Default)]
@@ -32,12 +33,29 @@ pub struct EvalOptions {
 
 /// A value the program produced: one per `let` (one per name taken apart), `print` and book
 /// definition, in order.
+///
+/// The value is shared, not copied: the entry of `let c = q` (and of `print q`) holds the very
+/// value `q` was bound to, and so does the name `c` for the rest of the program, so memory grows
+/// with the values a program computes, not with the names it gives them.
+///
+/// # Examples
+/// ```
+/// use exactdq::language::{evaluate, parse_file, EvalOptions, LanguageLimits};
+/// use exactdq::Real;
+/// use std::sync::Arc;
+/// let src = "let q = rotation((1, 2, 3), pi/3)\nlet c = q\nprint c\n";
+/// let program = parse_file(src, &LanguageLimits::default())?;
+/// let run = evaluate::<Real>(src, &program, &EvalOptions::default())?;
+/// assert!(Arc::ptr_eq(&run.entries[0].value, &run.entries[1].value));
+/// assert!(Arc::ptr_eq(&run.entries[0].value, &run.entries[2].value));
+/// # Ok::<(), exactdq::language::LangError>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Entry<T> {
     /// The name bound, or `None` for `print`.
     pub name: Option<Name>,
-    /// The value.
-    pub value: Value<T>,
+    /// The value, shared with the name it is bound to (and with every other name bound to it).
+    pub value: Arc<Value<T>>,
     /// The line of the statement.
     pub line: usize,
     /// The statement.
@@ -216,6 +234,7 @@ pub fn evaluate<T: LangScalar>(
         angles: std::cell::RefCell::new(Vec::new()),
         stmt_angles: std::cell::RefCell::new(Vec::new()),
         name_angles: HashMap::new(),
+        step_values: HashMap::new(),
     };
     for stmt in &program.stmts {
         ev.statement(stmt)?;
@@ -233,8 +252,9 @@ mod walk;
 
 struct Evaluator<'a, T> {
     source: &'a str,
-    /// The bound names, each under its [`key`](Evaluator::key).
-    env: HashMap<Name, Value<T>>,
+    /// The bound names, each under its [`key`](Evaluator::key): shared with the entries, and
+    /// among names bound to one another (`let c = q`).
+    env: HashMap<Name, Arc<Value<T>>>,
     /// The notation in force.
     notation: Notation,
     /// Whether decorated names are looked up apart from the plain ones (`notation \mathbf =
@@ -259,6 +279,10 @@ struct Evaluator<'a, T> {
     stmt_angles: std::cell::RefCell<Vec<(i64, i64)>>,
     /// The angles each bound name's value came from.
     name_angles: HashMap<Name, Vec<(i64, i64)>>,
+    /// The derivation's value of each bound value that a step holds, by the bound value's
+    /// address (the bound value is kept here, so no address is reused): the steps of
+    /// `let c = q` share it.
+    step_values: HashMap<*const Value<T>, (Arc<Value<T>>, Arc<Shared<T>>)>,
 }
 
 /// Adds `a` to `angles` unless it is there.
@@ -433,12 +457,14 @@ impl<T: LangScalar> Evaluator<'_, T> {
     fn bind(
         &mut self,
         names: &[Name],
-        v: Value<T>,
+        v: Arc<Value<T>>,
         stmt: &Stmt,
         span: Span,
     ) -> Result<(), LangError> {
         if names.len() == 1 {
-            self.env.insert(self.key(&names[0]).into_owned(), v.clone());
+            // the name and its entry share the value
+            self.env
+                .insert(self.key(&names[0]).into_owned(), Arc::clone(&v));
             self.out.entries.push(Entry {
                 name: Some(names[0].clone()),
                 value: v,
@@ -486,7 +512,8 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     d.given(n.label(), tv);
                 }
             }
-            self.env.insert(self.key(n).into_owned(), p.clone());
+            let p = Arc::new(p);
+            self.env.insert(self.key(n).into_owned(), Arc::clone(&p));
             self.out.entries.push(Entry {
                 name: Some(n.clone()),
                 value: p,
@@ -508,7 +535,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
             && self
                 .env
                 .get(&*self.key(&name.unaccented()))
-                .is_some_and(Value::is_algebra)
+                .is_some_and(|v| v.is_algebra())
     }
 
     /// The name as the environment holds it: without its decoration unless decorated names
@@ -590,7 +617,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 name.unaccented(),
                 self.env
                     .get(&*self.key(&name.unaccented()))
-                    .map_or("a value", Value::kind_words)
+                    .map_or("a value", |v| v.kind_words())
             ));
         } else {
             err = err.with_suggestion(format!("bind it first: `let {} = …`", name.plain()));
@@ -598,7 +625,9 @@ impl<T: LangScalar> Evaluator<'_, T> {
         Err(err)
     }
 
-    fn lookup(&self, name: &Name, span: Span) -> Result<Value<T>, LangError> {
+    /// Adds the angles the value of `name` (or of the name without its accent) came from to
+    /// the statement's.
+    fn note_name_angles(&self, name: &Name) {
         for n in [name.clone(), name.unaccented()] {
             if let Some(angles) = self.name_angles.get(&n) {
                 let mut mine = self.stmt_angles.borrow_mut();
@@ -608,8 +637,14 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 }
             }
         }
+    }
+
+    /// The value of `name`, to compute with (a copy of the bound value, which the computation
+    /// may consume; [`shared_name`](Self::shared_name) shares it instead).
+    fn lookup(&self, name: &Name, span: Span) -> Result<Value<T>, LangError> {
+        self.note_name_angles(name);
         if let Some(v) = self.env.get(&*self.key(name)) {
-            return Ok(v.clone());
+            return Ok((**v).clone());
         }
         if let (Some(accent), Some(v)) = (name.accent, self.env.get(&*self.key(&name.unaccented())))
         {
@@ -626,9 +661,63 @@ impl<T: LangScalar> Evaluator<'_, T> {
         ))
     }
 
+    /// The bound value itself when `e` is a bound name alone (`q` in `let c = q`, `print q`):
+    /// shared, not copied.
+    fn shared_name(&self, e: &Expr) -> Option<Arc<Value<T>>> {
+        let ExprKind::Name(name) = &e.kind else {
+            return None;
+        };
+        let v = Arc::clone(self.env.get(&*self.key(name))?);
+        self.note_name_angles(name);
+        Some(v)
+    }
+
     /// Evaluates a `let` or definition right-hand side, recording its step when tracing under
-    /// `label`.
-    fn top(&mut self, e: &Expr, label: Option<Label>) -> Result<Value<T>, LangError> {
+    /// `label`. A bound name alone is its value, shared (nothing is copied); anything else is a
+    /// new value.
+    fn top(&mut self, e: &Expr, label: Option<Label>) -> Result<Arc<Value<T>>, LangError> {
+        if let Some(v) = self.shared_name(e) {
+            if let (Some(label), true) = (label, self.derivation.is_some()) {
+                if let Some(tv) = self.step_value(&v) {
+                    // `c = q = …`: a name's rule is never its value's text, so the value is not
+                    // rendered to find out (as `evaluated_step` does)
+                    let step = Step::shared(label, Operation::Evaluated, tv);
+                    if let Some(d) = self.derivation.as_mut() {
+                        d.push(step.with_rule(expr_formula(e)));
+                    }
+                }
+            }
+            return Ok(v);
+        }
+        let before = self.derivation.as_ref().map_or(0, Derivation::len);
+        let v = Arc::new(self.top_new(e, label)?);
+        // the step just recorded for the value holds it: later steps of names bound to it
+        // share that step's value
+        if let (Some(d), Value::Trace(inner, _)) = (&self.derivation, &*v) {
+            if let Some(step) = d.steps().last().filter(|_| d.len() > before) {
+                if *step.value == *inner {
+                    let shared = (Arc::clone(&v), Arc::clone(&step.value));
+                    self.step_values.insert(Arc::as_ptr(&v), shared);
+                }
+            }
+        }
+        Ok(v)
+    }
+
+    /// The derivation's value for the bound value `v`: the one a step already holds, or a new
+    /// one that later steps will share.
+    fn step_value(&mut self, v: &Arc<Value<T>>) -> Option<Arc<Shared<T>>> {
+        if let Some((_, t)) = self.step_values.get(&Arc::as_ptr(v)) {
+            return Some(Arc::clone(t));
+        }
+        let t = Arc::new(v.to_trace()?);
+        self.step_values
+            .insert(Arc::as_ptr(v), (Arc::clone(v), Arc::clone(&t)));
+        Some(t)
+    }
+
+    /// [`top`](Self::top) for an expression that is not a bound name alone.
+    fn top_new(&mut self, e: &Expr, label: Option<Label>) -> Result<Value<T>, LangError> {
         let (Some(label), true) = (label, self.derivation.is_some()) else {
             return self.eval(e, 0);
         };
@@ -669,5 +758,86 @@ impl<T: LangScalar> Evaluator<'_, T> {
             d.push(evaluated_step(label, expr_formula(e), tv));
         }
         Ok(v)
+    }
+}
+
+#[cfg(test)]
+mod sharing_tests {
+    use super::*;
+    use crate::Real;
+    use crate::language::parse_file;
+
+    fn run(src: &str, trace: bool) -> Evaluation<Real> {
+        let program = parse_file(src, &LanguageLimits::default()).expect("a program");
+        let options = EvalOptions {
+            trace,
+            ..EvalOptions::default()
+        };
+        evaluate::<Real>(src, &program, &options).expect("it runs")
+    }
+
+    #[test]
+    fn a_binding_shares_the_value_it_names() {
+        let out = run(
+            "let q = rotation((1, 2, 3), pi/3)\nlet c = q\nlet d = c\nprint d\nlet e = q*1\n",
+            false,
+        );
+        let [q, c, d, p, e] = &out.entries[..] else {
+            panic!("five entries: {:?}", out.entries.len());
+        };
+        for other in [c, d, p] {
+            assert!(Arc::ptr_eq(&q.value, &other.value));
+        }
+        // the entries are all that hold it once the run is over: nothing was copied
+        assert_eq!(Arc::strong_count(&q.value), 4);
+        // a computed value is a value of its own, equal but not the same
+        assert!(!Arc::ptr_eq(&q.value, &e.value));
+        assert_eq!(q.value, e.value);
+        assert_eq!(Arc::strong_count(&e.value), 1);
+    }
+
+    #[test]
+    fn a_shared_binding_keeps_its_angles_and_its_step() {
+        let out = run("let q = rotation((0, 0, 1), pi/3)\nlet c = q\n", true);
+        assert_eq!(out.entries[1].angles, out.entries[0].angles);
+        assert!(!out.entries[1].angles.is_empty());
+        let step = out.derivation.find("c").expect("c's step");
+        assert_eq!(step.operation, Operation::Evaluated);
+        assert_eq!(
+            step.rule.as_ref().map(crate::render::plain).as_deref(),
+            Some("q")
+        );
+        assert_eq!(Some(&*step.value), out.entries[1].value.to_trace().as_ref());
+    }
+
+    #[test]
+    fn the_steps_of_names_for_one_value_share_it() {
+        let out = run(
+            "let q = rotation((1, 2, 3), pi/3)*(1 + sqrt(2))\nlet c = q\nlet d = c\n",
+            true,
+        );
+        let steps = out.derivation.steps();
+        let [.., q, c, d] = steps else {
+            panic!("at least three steps: {}", steps.len());
+        };
+        assert_eq!(q.label.id(), "q");
+        assert!(Arc::ptr_eq(&q.value, &c.value));
+        assert!(Arc::ptr_eq(&q.value, &d.value));
+        assert_eq!(
+            d.rule.as_ref().map(crate::render::plain).as_deref(),
+            Some("c")
+        );
+    }
+
+    #[test]
+    fn a_name_taken_apart_and_a_conjugate_are_values_of_their_own() {
+        let out = run("let v = (1, 2, 3)\nlet (x, y, z) = v\nlet q = i\n", false);
+        assert_eq!(out.entries.len(), 5);
+        assert_eq!(
+            out.entries[2].value.as_rational(),
+            Some(&crate::rational(2, 1))
+        );
+        let conj = run("let q = 1 + i\nlet c = conj1(q)\n", false);
+        assert!(!Arc::ptr_eq(&conj.entries[0].value, &conj.entries[1].value));
     }
 }

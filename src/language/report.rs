@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use super::eval::{ClaimResult, Entry, Evaluation, Verdict};
 use super::show::{exact_strings, value_latex, value_plain};
 use super::span::Span;
+use super::value::once::PerValue;
 use super::value::{LangScalar, Value};
 use crate::check::{Compared, F64Check};
 use crate::render::{RenderOptions, json};
@@ -62,6 +63,8 @@ pub(crate) fn f64_check<T: LangScalar>(
             exact.entries.len()
         ));
     }
+    // each shared value is rounded once (`let c = q` holds `q`'s value)
+    let mut rounded = PerValue::new();
     F64Check::compare(
         exact
             .entries
@@ -73,7 +76,7 @@ pub(crate) fn f64_check<T: LangScalar>(
                     .name
                     .as_ref()
                     .map_or_else(|| format!("value {}", n + 1), |m| format!("`{m}`")),
-                exact: e.value.f64_coefficients(),
+                exact: rounded.get(&e.value, &[], |v| v.f64_coefficients()).clone(),
                 float: f.value.f64_coefficients(),
                 same_kind: same_kind(&e.value, &f.value),
                 // an infinite coefficient is a closed form's ∞ (a record's pitch) or an overflow
@@ -166,8 +169,12 @@ fn entry_name(e: &Entry<impl LangScalar>) -> Option<String> {
 #[must_use]
 pub(crate) fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64Check>) -> String {
     let mut out = String::new();
+    // each shared value is printed once (`let c = q` holds `q`'s value)
+    let mut texts = PerValue::new();
     for (idx, e) in run.entries.iter().enumerate() {
-        let v = crate::formula::with_angles(&e.angles, || value_plain(&e.value));
+        let v = texts.get(&e.value, &e.angles, |v| {
+            crate::formula::with_angles(&e.angles, || value_plain(v))
+        });
         match entry_name(e) {
             Some(n) => {
                 let _ = write!(out, "{n} = {v}");
@@ -201,8 +208,11 @@ pub(crate) fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64
 #[must_use]
 pub(crate) fn values_latex<T: LangScalar>(run: &Evaluation<T>) -> String {
     let mut rows = Vec::new();
+    let mut texts = PerValue::new();
     for e in &run.entries {
-        let v = crate::formula::with_angles(&e.angles, || value_latex(&e.value));
+        let v = texts.get(&e.value, &e.angles, |v| {
+            crate::formula::with_angles(&e.angles, || value_latex(v))
+        });
         rows.push(match &e.name {
             Some(n) => format!("{} &= {v}", crate::render::latex(&n.label().formula())),
             None => format!("&{v}"),
@@ -216,11 +226,19 @@ pub(crate) fn values_latex<T: LangScalar>(run: &Evaluation<T>) -> String {
 
 /// One value of the run as the schema's object: its name, line and value (and the `f64`
 /// run's error).
-fn run_value<T: LangScalar>(e: &Entry<T>, error: Option<f64>) -> json::RunValue {
+fn run_value<T: LangScalar>(
+    e: &Entry<T>,
+    error: Option<f64>,
+    values: &mut PerValue<T, json::Value>,
+) -> json::RunValue {
     json::RunValue {
         name: e.name.as_ref().map(ToString::to_string),
         line: e.line,
-        value: crate::formula::with_angles(&e.angles, || json_value(&e.value)),
+        value: values
+            .get(&e.value, &e.angles, |v| {
+                crate::formula::with_angles(&e.angles, || json_value(v))
+            })
+            .clone(),
         f64_error: error,
     }
 }
@@ -321,12 +339,14 @@ pub(crate) fn run_json<T: LangScalar>(
     steps: bool,
     check: Option<&F64Check>,
 ) -> json::Run {
+    // each shared value is written once (`let c = q` holds `q`'s value)
+    let mut values = PerValue::new();
     json::Run {
         values: run
             .entries
             .iter()
             .enumerate()
-            .map(|(i, e)| run_value(e, check.and_then(|c| c.errors.get(i).copied())))
+            .map(|(i, e)| run_value(e, check.and_then(|c| c.errors.get(i).copied()), &mut values))
             .collect(),
         claims: run.claims.iter().map(|c| json_claim(source, c)).collect(),
         steps: steps.then(|| run.derivation.json_steps()),

@@ -18,6 +18,7 @@ mod arith;
 pub(crate) mod inverse_trig;
 mod norms;
 mod notated;
+pub(crate) mod once;
 pub(crate) mod products;
 mod shadow;
 pub(crate) mod tuples;

@@ -202,7 +202,7 @@ mod tests {
             Step::new(Label::user("c"), Operation::Product, Value::Scalar(3))
         });
         assert_eq!(d.len(), 3);
-        assert_eq!(d.find("b").map(|s| &s.value), Some(&Value::Scalar(2)));
+        assert_eq!(d.find("b").map(|s| &*s.value), Some(&Value::Scalar(2)));
         d.rename_last(Label::user("z"), None);
         assert!(d.find("c").is_none());
         assert!(d.find("z").is_some());

@@ -1,5 +1,7 @@
 //! A derivation step, its value, the operation that produced it, and notes.
 
+use std::sync::Arc;
+
 use super::Label;
 use crate::algebra::{Conjugate, Dual, DualQuaternion, Quaternion};
 use crate::formula::Formula;
@@ -17,8 +19,10 @@ pub struct Step<T> {
     pub inputs: Vec<Label>,
     /// The operation that produced the value.
     pub operation: Operation,
-    /// The exact value.
-    pub value: Value<T>,
+    /// The exact value, shared: steps that hold the same value (the language's `let c = q`
+    /// after `let q = …`, traced) hold one copy of it ([`Step::shared`]). It compares with a
+    /// plain [`Value`] (`step.value == Value::Scalar(2)`).
+    pub value: Arc<Value<T>>,
     /// A remark shown with the step (for example where a book's label differs from the
     /// conjugate actually used).
     pub note: Option<Note>,
@@ -32,6 +36,24 @@ impl<T> Step<T> {
     /// A step with no rule, inputs or note.
     #[must_use]
     pub fn new(label: Label, operation: Operation, value: Value<T>) -> Self {
+        Step::shared(label, operation, Arc::new(value))
+    }
+
+    /// A step with no rule, inputs or note, holding a value other steps (or the caller) hold
+    /// too: nothing is copied.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::trace::{Label, Operation, Step, Value};
+    /// use std::sync::Arc;
+    /// let v = Arc::new(Value::Vector([1, 2, 3]));
+    /// let a = Step::shared(Label::user("a"), Operation::Given, Arc::clone(&v));
+    /// let b = Step::shared(Label::user("b"), Operation::Evaluated, Arc::clone(&v));
+    /// assert!(Arc::ptr_eq(&a.value, &b.value));
+    /// assert_eq!(b.value, Value::Vector([1, 2, 3]));
+    /// ```
+    #[must_use]
+    pub fn shared(label: Label, operation: Operation, value: Arc<Value<T>>) -> Self {
         Step {
             label,
             rule: None,
@@ -69,6 +91,13 @@ impl<T> Step<T> {
     pub fn with_note(mut self, note: Note) -> Self {
         self.note = Some(note);
         self
+    }
+}
+
+/// A shared step value compares with a plain one: `step.value == Value::Scalar(2)`.
+impl<T: PartialEq> PartialEq<Value<T>> for Arc<Value<T>> {
+    fn eq(&self, other: &Value<T>) -> bool {
+        **self == *other
     }
 }
 

@@ -108,7 +108,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     _ => None,
                 };
                 let v = if label.is_some() {
-                    self.top(p, label)
+                    self.top(p, label).map(std::sync::Arc::unwrap_or_clone)
                 } else {
                     self.eval(p, 0)
                 };
@@ -142,10 +142,14 @@ impl<T: LangScalar> Evaluator<'_, T> {
             }
             return self.compare_parts(stmt, parts, &values, &missing, &errors, 0);
         };
-        let v = values[def]
-            .clone()
-            .unwrap_or_else(|| Value::rational(crate::rational(0, 1)));
-        self.env.insert(self.key(&name).into_owned(), v.clone());
+        let v = std::sync::Arc::new(
+            values[def]
+                .clone()
+                .unwrap_or_else(|| Value::rational(crate::rational(0, 1))),
+        );
+        // the name and its entry share the value
+        self.env
+            .insert(self.key(&name).into_owned(), std::sync::Arc::clone(&v));
         self.out.entries.push(Entry {
             name: Some(name),
             value: v,

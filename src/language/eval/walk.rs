@@ -372,7 +372,9 @@ impl<T: LangScalar> Evaluator<'_, T> {
         if span.text(self.source) != "e" {
             return None;
         }
-        self.env.get(&Name::from_plain("e")).cloned()
+        self.env
+            .get(&Name::from_plain("e"))
+            .map(|v| Value::clone(v))
     }
 
     /// The notation in force.

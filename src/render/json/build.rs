@@ -74,7 +74,7 @@ fn step<T: ToFormula + ToF64>(
         })
         .collect();
     // a record says which entries of `exact` and `f64` are which field
-    let fields = match &step.value {
+    let fields = match &*step.value {
         Value::Record(fields) => Some(
             fields
                 .iter()

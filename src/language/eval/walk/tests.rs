@@ -161,7 +161,7 @@ fn value(src: &str) -> Value<Real> {
     run(src)
         .entries
         .last()
-        .map(|e| e.value.clone())
+        .map(|e| Value::clone(&e.value))
         .unwrap_or_else(|| panic!("{src}: no value"))
 }
 

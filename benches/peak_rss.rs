@@ -6,17 +6,22 @@
 //! ```
 //!
 //! Each workload runs the release binary once per sample (3 samples; the table shows the
-//! median time and the largest peak). The peak is the child's `VmHWM` (its resident set's
+//! median time and the largest peak); a run still going after 60 s is stopped and shown with
+//! exit `-1`. `EXACTDQ_BIN=/path/to/exactdq` measures another build of the binary (an older
+//! commit, for a before/after table). The peak is the child's `VmHWM` (its resident set's
 //! high-water mark), read from `/proc/<pid>/status` every millisecond while it runs: the last
 //! reading before the process exits, so growth in its final millisecond is not seen (the
 //! largest allocations of these workloads are held until the report is printed). Where
 //! `/proc` cannot be read (not Linux), the peak is shown as `-`.
 //!
-//! The `copies-N` workloads are `let a = (1+sqrt(2))^1000`, `let b = a^K`,
+//! The `copies` workloads are `let a = (1+sqrt(2))^1000`, `let b = a^K`,
 //! `let q = b*rotation((1,2,3),pi/3)*translation((1,2,3))` and then `let cI = q` for `I` below
-//! `N`: one value of several hundred kilobytes (degree 8, coefficients of tens of thousands of
-//! digits) bound to `N` names. Shared values keep `copies-300`'s peak within a few megabytes of
-//! `copies-1`'s; a copy per name would add `N` times the value.
+//! `N`: one value (degree 8; with `K = 700` coefficients of 268,000 digits, about 2 MB) bound to
+//! `N` names — the issue's reproducer. `verify` evaluates it and prints no values, so its peak is
+//! the values held; `run` prints every value (`K = 70`, since printing one such value takes a
+//! minute with `K = 700`), so its peak also holds the report's text, which is `N` times the
+//! value's. Shared values keep `verify`'s `N = 300` peak within a few megabytes of `N = 1`'s; a
+//! copy per name (and per entry) added `2N` times the value.
 
 use std::io::Read;
 use std::process::{Command, Stdio};
@@ -44,6 +49,7 @@ fn vm_hwm(pid: u32) -> Option<u64> {
 /// Runs `args` once: wall time, peak RSS in KiB (when `/proc` has it), exit status, bytes of
 /// standard output.
 fn measure(exe: &str, args: &[String]) -> (Duration, Option<u64>, i32, usize) {
+    const PATIENCE: Duration = Duration::from_secs(60);
     let start = Instant::now();
     let mut child = Command::new(exe)
         .args(args)
@@ -67,6 +73,11 @@ fn measure(exe: &str, args: &[String]) -> (Duration, Option<u64>, i32, usize) {
         if let Some(status) = child.try_wait().expect("wait for exactdq") {
             break status;
         }
+        if start.elapsed() > PATIENCE {
+            // the child this bench started, by its handle
+            let _ = child.kill();
+            break child.wait().expect("wait for exactdq");
+        }
         std::thread::sleep(Duration::from_millis(1));
     };
     let elapsed = start.elapsed();
@@ -75,9 +86,11 @@ fn measure(exe: &str, args: &[String]) -> (Duration, Option<u64>, i32, usize) {
 }
 
 fn main() {
-    // `cargo bench` passes `--bench`; `cargo test --benches` passes nothing: run one sample
+    // `cargo bench` passes `--bench`; `cargo test --benches` passes nothing and runs a debug
+    // binary: then one sample of the quick workloads, to see that the bench works
     let quick = !std::env::args().any(|a| a == "--bench");
-    let exe = env!("CARGO_BIN_EXE_exactdq");
+    let exe = std::env::var("EXACTDQ_BIN").unwrap_or_else(|_| env!("CARGO_BIN_EXE_exactdq").into());
+    let exe = exe.as_str();
     let root = env!("CARGO_MANIFEST_DIR");
     let example = format!("{root}/examples/paper-example-1.tex");
     let dir = std::env::temp_dir().join(format!("exactdq-peak-rss-{}", std::process::id()));
@@ -129,14 +142,14 @@ fn main() {
             "readme-eval-cos",
             s(&["eval", "cos(pi/7)*cos(pi/9)*cos(pi/11)"]),
         ),
-        ("copies-small-1 (b = a^70)", s(&["run", &small_1])),
-        ("copies-small-300 (b = a^70)", s(&["run", &small_300])),
+        ("verify copies K=700 N=1", s(&["verify", &copies_1])),
+        ("verify copies K=700 N=300", s(&["verify", &copies_300])),
         (
-            "copies-small-300 --steps",
-            s(&["run", &small_300, "--steps"]),
+            "verify copies K=70 N=300 --steps",
+            s(&["verify", &small_300, "--steps"]),
         ),
-        ("copies-1 (b = a^700)", s(&["run", &copies_1])),
-        ("copies-300 (b = a^700)", s(&["run", &copies_300])),
+        ("run copies K=70 N=1", s(&["run", &small_1])),
+        ("run copies K=70 N=300", s(&["run", &small_300])),
     ];
     let samples = if quick { 1 } else { 3 };
     println!(
@@ -144,6 +157,9 @@ fn main() {
         "workload", "time", "peak RSS", "exit", "stdout"
     );
     for (name, args) in &workloads {
+        if quick && (name.contains("K=") || name.contains("steps")) {
+            continue;
+        }
         let mut times = Vec::new();
         let mut peak: Option<u64> = None;
         let mut code = 0;

@@ -282,8 +282,12 @@ struct Evaluator<'a, T> {
     /// The derivation's value of each bound value that a step holds, by the bound value's
     /// address (the bound value is kept here, so no address is reused): the steps of
     /// `let c = q` share it.
-    step_values: HashMap<*const Value<T>, (Arc<Value<T>>, Arc<Shared<T>>)>,
+    step_values: HashMap<*const Value<T>, StepValue<T>>,
 }
+
+/// A bound value (kept alive, so that its address, the key, is not reused) and the
+/// derivation's value the steps of names bound to it share.
+type StepValue<T> = (Arc<Value<T>>, Arc<Shared<T>>);
 
 /// Adds `a` to `angles` unless it is there.
 fn add_angle(angles: &mut Vec<(i64, i64)>, a: (i64, i64)) {

@@ -179,7 +179,7 @@ pub(crate) fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64
             Some(n) => {
                 let _ = write!(out, "{n} = {v}");
             }
-            None => out.push_str(&v),
+            None => out.push_str(v),
         }
         if let Some(err) = check.and_then(|c| c.errors.get(idx)) {
             let _ = write!(out, "    # f64: largest |error| {err:.3e}");

@@ -329,6 +329,7 @@ fn primitive_element(
     x: &Bottom,
     y: &Bottom,
 ) -> Result<(Option<Bottom>, ThetaImage, ThetaImage)> {
+    crate::budget::check("combining two fields");
     let f = Poly::from_bigints(&x.minpoly);
     let g = Poly::from_bigints(&y.minpoly);
     let rf = RootInterval::new(x.interval.0.clone(), x.interval.1.clone());
@@ -478,6 +479,7 @@ fn theta_powers(target: &Tower, theta: Option<El>, d: usize) -> Vec<El> {
 }
 
 fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embedding)> {
+    crate::budget::check("combining two fields");
     if Arc::ptr_eq(a, b) {
         return Ok((a.clone(), Embedding::Identity, Embedding::Identity));
     }
@@ -489,7 +491,7 @@ fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embed
         )
     };
     let (bottom, ta, tb) = merge_bottoms(a, b)?;
-    let mut target = Tower::intern(bottom, Vec::new(), &what())?;
+    let mut target = Tower::named(Tower::intern(bottom, Vec::new(), ""), what)?;
     let pows = |t: &Tower, image: BottomImage| match image {
         BottomImage::Powers(p) => SourceBottom::Powers(p),
         BottomImage::Map(m) => SourceBottom::Map(m),
@@ -537,7 +539,7 @@ fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embed
             Some(e) => e,
             None => {
                 let old_n = target.degree();
-                target = target.adjoin(QuadKind::Prime(p), r.num, &what())?;
+                target = Tower::named(target.adjoin(QuadKind::Prime(p), r.num, ""), what)?;
                 relift(&mut src, &mut images_of_primes, target.degree());
                 El::unit(old_n, target.degree())
             }
@@ -568,12 +570,23 @@ fn build(a: &Arc<Tower>, b: &Arc<Tower>) -> Result<(Arc<Tower>, Embedding, Embed
             // the radicand, mapped from the source's level i into the target
             let r = map_element(&target, &src[si], &g.radicand, &BigInt::one(), i);
             let k = target.generators().len();
-            let img = match super::sqrt::sqrt_in(&target, k, &r)? {
+            // a tower's generator √r is no element of the field F below it; when the target T
+            // (which holds F) has odd degree over F, √r is not in T either, since F(√r) would
+            // be a subfield of even degree over F: it is adjoined without looking for a square
+            // root (over a bottom of high degree, a factorisation of high degree)
+            let below = src[si].tower.bottom_degree() << i;
+            let odd_over_below = target.degree() % below == 0 && (target.degree() / below) % 2 == 1;
+            let known = if odd_over_below {
+                None
+            } else {
+                super::sqrt::sqrt_in(&target, k, &r)?
+            };
+            let img = match known {
                 Some(e) => e,
                 None => {
                     let (radicand, scale) = super::sqrt::integral_radicand(&r);
                     let old_n = target.degree();
-                    target = target.adjoin(QuadKind::Nested, radicand, &what())?;
+                    target = Tower::named(target.adjoin(QuadKind::Nested, radicand, ""), what)?;
                     let n = target.degree();
                     relift(&mut src, &mut images_of_primes, n);
                     El::unit(old_n, n).scale(scale.numer(), scale.denom())
@@ -608,6 +621,7 @@ fn relift(src: &mut [Source<'_>; 2], primes: &mut [(u64, El)], n: usize) {
 /// The image in `target` of the element `num/den` of the source's level `level`, from the
 /// images of its generators.
 fn map_element(target: &Tower, s: &Source<'_>, num: &[BigInt], den: &BigInt, level: usize) -> El {
+    crate::budget::check("moving a value into a larger field");
     let n = target.degree();
     let k = target.generators().len();
     let d = s.tower.bottom_degree();
@@ -649,6 +663,7 @@ fn generator_monomials(target: &Tower, s: &Source<'_>, n: usize) -> Vec<El> {
 
 /// The embedding of a whole source tower into the target.
 fn embedding(target: &Arc<Tower>, s: &Source<'_>, n: usize) -> Embedding {
+    crate::budget::check("combining two fields");
     let m = s.tower.degree();
     let k = target.generators().len();
     let d = s.tower.bottom_degree();

@@ -110,7 +110,7 @@ fn eval(src: &str) -> Result<Value<Real>, LangError> {
     let limits = LanguageLimits::default();
     let program = parse_file(&text, &limits)?;
     let run = evaluate::<Real>(&text, &program, &EvalOptions::default())?;
-    Ok(run.entries.last().expect("one print").value.clone())
+    Ok(Value::clone(&run.entries.last().expect("one print").value))
 }
 
 /// `print src` in the `f64` run: it must not fail where the exact run succeeds.
@@ -119,7 +119,7 @@ fn eval_f64(src: &str) -> Result<Value<f64>, LangError> {
     let limits = LanguageLimits::default();
     let program = parse_file(&text, &limits)?;
     let run = evaluate::<f64>(&text, &program, &EvalOptions::default())?;
-    Ok(run.entries.last().expect("one print").value.clone())
+    Ok(Value::clone(&run.entries.last().expect("one print").value))
 }
 
 /// Whether `a - b` evaluates to zero (every coefficient), exactly.

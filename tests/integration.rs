@@ -39,6 +39,7 @@ mod reduce;
 mod render;
 mod repository;
 mod screws_powers;
+mod shared_values;
 mod support;
 mod trig;
 mod twins;

@@ -66,8 +66,12 @@ pub(crate) fn width(f: &Formula, l: FracLayout) -> f64 {
 /// one digit) so that a huge integer is not converted to digits to be measured; a sign counts as
 /// a digit.
 fn digits_width(n: &num_bigint::BigInt) -> f64 {
-    // n < 2^bits has at most ⌊bits·log10(2)⌋ + 1 digits, and n ≥ 2^(bits-1) at least one less
-    let digits = (n.bits() as f64 * std::f64::consts::LOG10_2).floor() + 1.0;
+    // up to 128 bits the digits are counted exactly; beyond, n < 2^bits has at most
+    // ⌊bits·log10(2)⌋ + 1 digits, and n ≥ 2^(bits-1) at least one less
+    let digits = match u128::try_from(n.magnitude()) {
+        Ok(m) => f64::from(m.checked_ilog10().unwrap_or(0) + 1),
+        Err(_) => (n.bits() as f64 * std::f64::consts::LOG10_2).floor() + 1.0,
+    };
     let sign = if n.sign() == num_bigint::Sign::Minus {
         1.0
     } else {

@@ -1,5 +1,6 @@
 //! Escaping of user-supplied text for every output: LaTeX math (names and symbols), LaTeX text
-//! (titles and notes) and plain-syntax identifiers (`serde_json` escapes JSON strings).
+//! (titles and notes), plain-syntax identifiers, visible control characters in plain text
+//! ([`visible`]) and in JSON text ([`json_visible`]).
 //!
 //! Nothing a user types can reach a LaTeX document as a command: every character that LaTeX
 //! interprets is spelled as itself (`\input{secrets.tex}` shows the backslash and the braces),
@@ -182,7 +183,7 @@ fn text_special(c: char) -> Option<&'static str> {
         '\u{2013}' => "--",
         '\u{2014}' => "---",
         '\u{2026}' => r"\dots{}",
-        '\n' | '\t' | '\r' => " ",
+        '\n' | '\t' => " ",
         _ => return None,
     })
 }
@@ -361,6 +362,76 @@ pub(crate) fn plain_identifier(name: &str) -> String {
     out
 }
 
+/// Whether `c` would act on a terminal, a text viewer or a LaTeX reader instead of showing as
+/// itself: a control character (C0, DEL, C1: `\r`, ESC, NUL, U+0085), a line or paragraph
+/// separator (U+2028, U+2029), or a bidirectional control (U+061C, U+200E, U+200F, the
+/// embeddings and overrides U+202A–U+202E, the isolates U+2066–U+2069). The tab is not one:
+/// it moves the cursor, never the text around it.
+pub(crate) fn acts(c: char) -> bool {
+    (c.is_control() && c != '\t')
+        || matches!(
+            c,
+            '\u{2028}'
+                | '\u{2029}'
+                | '\u{061C}'
+                | '\u{200E}'
+                | '\u{200F}'
+                | '\u{202A}'..='\u{202E}'
+                | '\u{2066}'..='\u{2069}'
+        )
+}
+
+/// How plain text shows the character `c` that [`acts`]: `\r` as `␍`, any other as its code
+/// point, `\u{1b}`.
+pub(crate) fn push_visible(out: &mut String, c: char) {
+    if c == '\r' {
+        out.push('\u{240D}');
+    } else {
+        let _ = std::fmt::Write::write_fmt(out, format_args!("\\u{{{:x}}}", c as u32));
+    }
+}
+
+/// Text from the input (a file name, a book line, a name, a message quoting the input) made
+/// safe to print: every character that [`acts`] is made visible — `\r` as `␍`, the others as
+/// `\u{…}` (`\u{1b}` for ESC, `\u{202e}` for a right-to-left override) — so that no input can
+/// move the cursor, colour the terminal, reorder a line, start a new line (in a report, or in
+/// a LaTeX `%` comment) or hide text. Borrowed when there is nothing to change.
+pub(crate) fn visible(text: &str) -> std::borrow::Cow<'_, str> {
+    if !text.chars().any(acts) {
+        return std::borrow::Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len() + 8);
+    for c in text.chars() {
+        if acts(c) {
+            push_visible(&mut out, c);
+        } else {
+            out.push(c);
+        }
+    }
+    std::borrow::Cow::Owned(out)
+}
+
+/// JSON text with every character that [`acts`] and that `serde_json` writes as itself (DEL,
+/// the C1 controls, the separators U+2028/U+2029, the bidirectional controls) written as a JSON
+/// escape, `\u202e`: the strings read back the same, and the text itself holds no control
+/// character. (Outside strings JSON holds only ASCII, so this changes only strings.)
+pub(crate) fn json_visible(json: String) -> String {
+    // serde_json escapes U+0000–U+001F itself; the JSON text's own newlines are among them
+    let json_escaped = |c: char| acts(c) && u32::from(c) >= 0x7F;
+    if !json.chars().any(|c| json_escaped(c)) {
+        return json;
+    }
+    let mut out = String::with_capacity(json.len() + 16);
+    for c in json.chars() {
+        if json_escaped(c) {
+            let _ = std::fmt::Write::write_fmt(&mut out, format_args!("\\u{:04x}", c as u32));
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -414,6 +485,22 @@ mod tests {
              \\DeclareUnicodeCharacter{0432}{\\ensuremath{\\langle}U+0432\\ensuremath{\\rangle}\\hskip0pt plus1pt\\relax}\n"
         );
         assert_eq!(unicode_declarations("Kureš α"), "");
+    }
+
+    #[test]
+    fn control_characters_become_visible() {
+        assert_eq!(visible("plain φ\tx"), "plain φ\tx");
+        assert!(matches!(visible("plain"), std::borrow::Cow::Borrowed(_)));
+        assert_eq!(
+            visible("a\r\\input{s}\n\u{1b}[31m\0\u{85}\u{2028}\u{202e}\u{2066}\u{7f}"),
+            "a␍\\input{s}\\u{a}\\u{1b}[31m\\u{0}\\u{85}\\u{2028}\\u{202e}\\u{2066}\\u{7f}"
+        );
+        assert_eq!(
+            json_visible("{\n\"a\": \"x\u{202e}\u{85}\u{7f}\\u001b\"}".to_owned()),
+            "{\n\"a\": \"x\\u202e\\u0085\\u007f\\u001b\"}"
+        );
+        // in LaTeX text a carriage return is shown, not a line end
+        assert_eq!(latex_text("a\rb"), r"a$\langle$U+000D$\rangle$b");
     }
 
     #[test]

@@ -9,6 +9,7 @@ use super::{Options, PaperOutput, Subcommand, TransformArgs};
 use exactdq::Limits;
 use exactdq::language::{
     self, Document, EXPRESSION, Format, LangError, Outcome as Verdicts, Report, eval, run, verify,
+    visible,
 };
 
 /// What a command printed and its exit status.
@@ -45,11 +46,13 @@ fn read(file: &str) -> Result<String, String> {
             .map_err(|e| format!("exactdq: cannot read standard input: {e}\n"))?;
         buf
     } else {
-        std::fs::read(file).map_err(|e| format!("exactdq: cannot read `{file}`: {e}\n"))?
+        std::fs::read(file)
+            .map_err(|e| format!("exactdq: cannot read `{}`: {e}\n", visible(file)))?
     };
     String::from_utf8(bytes).map_err(|e| {
         format!(
-            "exactdq: `{file}` is not UTF-8 text (invalid byte at offset {})\n",
+            "exactdq: `{}` is not UTF-8 text (invalid byte at offset {})\n",
+            visible(file),
             e.utf8_error().valid_up_to()
         )
     })
@@ -109,15 +112,19 @@ fn status(report: &Report) -> u8 {
 /// Runs a language command.
 pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
     let library = library_options(options);
+    let mut transform = None;
     let document = match sub {
         Subcommand::Verify(f) | Subcommand::Run(f) => match read(f) {
             Ok(source) => Document::new(f.as_str(), source),
             Err(e) => return input_error(e),
         },
         Subcommand::Eval(expr) => Document::new(EXPRESSION, expr.as_str()),
-        Subcommand::Transform(t) => match transform_program(t) {
-            Ok(source) => Document::new("<transform>", source),
-            Err(e) => return input_error(format!("exactdq: {e}\n")),
+        Subcommand::Transform(t) => match transform_mapped(t, &library) {
+            Ok(program) => {
+                transform = Some(program);
+                Document::new("<transform>", transform.as_ref().map_or("", |p| &p.source))
+            }
+            Err(e) => return input_error(e),
         },
     };
     let report = match sub {
@@ -129,10 +136,10 @@ pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
         Ok(r) => r,
         Err(e) => {
             let e = with_cli_advice(e);
-            let mut shown = e.render(&document.name, &document.source);
-            if let Subcommand::Transform(t) = sub {
-                shown.push_str(&motion_note(t, &document.source, &e));
-            }
+            let shown = match &transform {
+                Some(program) => program.render(&e),
+                None => e.render(&document.name, &document.source),
+            };
             return input_error(format!("{shown}\n"));
         }
     };
@@ -181,25 +188,92 @@ pub(super) fn paper(output: PaperOutput) -> Outcome {
     }
 }
 
-/// For an error in the program `transform` made: which argument the line came from (line
-/// 1 is the point, line n + 1 the n-th motion).
-fn motion_note(t: &TransformArgs, source: &str, e: &LangError) -> String {
-    let (line, _) = e.span.line_col(source);
-    match line.checked_sub(2).and_then(|n| t.motions.get(n)) {
-        Some((rotate, spec)) => format!(
-            "\n  = note: from `--{} {spec}`",
-            if *rotate { "rotate" } else { "translate" }
-        ),
-        None if line == 1 => format!(
-            "\n  = note: from `--point {}`",
-            t.point.as_deref().unwrap_or_default()
-        ),
-        None => String::new(),
+/// One command-line argument of `exactdq transform` as the user typed it (`--rotate
+/// 1,0,0:60deg`), and where its pieces (a component, an angle) stand in the program made from
+/// it: an error in the program is shown in the argument, with the caret under what was typed.
+struct Argument {
+    /// The argument as typed, with its flag: `--rotate 1,0,0:60deg`.
+    text: String,
+    /// The line of the program made from it (1: the point; n + 1: the n-th motion).
+    line: usize,
+    /// Each piece: (start and end in the program, start in `text`).
+    pieces: Vec<(usize, usize, usize)>,
+    /// Where the value (after the flag) starts in `text`.
+    value_start: usize,
+}
+
+impl Argument {
+    fn new(flag: &str, value: &str, line: usize) -> Argument {
+        Argument {
+            text: format!("{flag} {value}"),
+            line,
+            pieces: Vec::new(),
+            value_start: flag.len() + 1,
+        }
+    }
+
+    /// Appends `piece` (which starts at `at` in the value) to the program `out`, recording it.
+    fn push(&mut self, out: &mut String, piece: &str, at: usize) {
+        self.pieces
+            .push((out.len(), out.len() + piece.len(), self.value_start + at));
+        out.push_str(piece);
+    }
+
+    /// `span` of the program in this argument: the same text when it lies in one piece, the
+    /// place after a piece when it starts right after it, else the whole value.
+    fn span_of(&self, span: language::Span) -> language::Span {
+        match self
+            .pieces
+            .iter()
+            .find(|&&(start, end, _)| start <= span.start && span.end <= end)
+        {
+            Some(&(start, _, at)) => {
+                language::Span::new(at + span.start - start, at + span.end - start)
+            }
+            // what the program adds right after a piece (`)` after `3*`): just after it
+            None => match self.pieces.iter().find(|&&(_, end, _)| span.start == end) {
+                Some(&(start, end, at)) => {
+                    language::Span::new(at + end - start, at + end - start)
+                }
+                None => language::Span::new(self.value_start, self.text.len()),
+            },
+        }
     }
 }
 
-/// Splits `text` at commas outside parentheses.
-fn split_top(text: &str) -> Vec<&str> {
+/// The program `exactdq transform` evaluates, and where its arguments are in it.
+pub(super) struct TransformProgram {
+    /// The program.
+    pub source: String,
+    /// The arguments it was made from.
+    arguments: Vec<Argument>,
+}
+
+impl TransformProgram {
+    /// The error `e` of the program, shown in the argument its line was made from (the caret
+    /// under what the user typed); an error of a line the user did not write is shown in the
+    /// program.
+    fn render(&self, e: &LangError) -> String {
+        let (line, _) = e.span.line_col(&self.source);
+        match self.arguments.iter().find(|a| a.line == line) {
+            Some(a) => {
+                let mut e = e.clone();
+                e.span = a.span_of(e.span);
+                e.render("<command line>", &a.text)
+            }
+            None => e.render("<transform>", &self.source),
+        }
+    }
+}
+
+/// `text` without the blanks around it, and where it starts in `text`.
+fn trimmed(text: &str) -> (&str, usize) {
+    let t = text.trim_start();
+    (t.trim_end(), text.len() - t.len())
+}
+
+/// Splits `text` at commas outside parentheses: each part with its start in `text`.
+fn split_top(text: &str) -> Vec<(&str, usize)> {
     let mut parts = Vec::new();
     let (mut depth, mut start) = (0i32, 0);
     for (i, c) in text.char_indices() {
@@ -207,51 +281,80 @@ fn split_top(text: &str) -> Vec<&str> {
             '(' | '[' => depth += 1,
             ')' | ']' => depth -= 1,
             ',' if depth == 0 => {
-                parts.push(&text[start..i]);
+                parts.push((&text[start..i], start));
                 start = i + 1;
             }
             _ => {}
         }
     }
-    parts.push(&text[start..]);
+    parts.push((&text[start..], start));
     parts
 }
 
-/// `X,Y,Z` as the plain vector `(X, Y, Z)`.
-fn vector(what: &str, text: &str) -> Result<String, String> {
+/// `X,Y,Z` (starting at `at` in the argument) as the plain vector `(X, Y, Z)`, appended to
+/// `out`.
+fn vector(
+    what: &str,
+    text: &str,
+    at: usize,
+    arg: &mut Argument,
+    out: &mut String,
+) -> Result<(), String> {
     let parts = split_top(text);
-    if parts.len() != 3 || parts.iter().any(|p| p.trim().is_empty()) {
+    if parts.len() != 3 || parts.iter().any(|(p, _)| p.trim().is_empty()) {
         return Err(format!(
             "{what} `{text}` must be three comma-separated numbers, e.g. 4,2,2 or 1/3,2/3,2/3"
         ));
     }
-    for p in &parts {
+    for (p, _) in &parts {
         if p.contains('\n') || p.contains('#') {
             return Err(format!(
                 "{what} `{text}`: a component cannot hold a newline or #"
             ));
         }
     }
-    Ok(format!(
-        "({})",
-        parts
-            .iter()
-            .map(|p| p.trim())
-            .collect::<Vec<_>>()
-            .join(", ")
-    ))
+    out.push('(');
+    for (n, (p, start)) in parts.into_iter().enumerate() {
+        if n > 0 {
+            out.push_str(", ");
+        }
+        let (p, lead) = trimmed(p);
+        arg.push(out, p, at + start + lead);
+    }
+    out.push(')');
+    Ok(())
 }
 
 /// An angle: a plain expression, read as the language reads it — in radians with `pi`
-/// (`pi/3`), or in degrees (`60deg`, `60°`, `22.5deg`, `x*deg`).
-fn angle(text: &str) -> Result<String, String> {
-    let t = text.trim();
+/// (`pi/3`), or in degrees (`60deg`, `60°`, `22.5deg`, `x*deg`) — and one expression on its
+/// own, returned with where it starts in `text`: it is read alone first (`options`), so that an error in it is shown in the argument
+/// (`--rotate 1,0,0:60*` puts the caret after the `*`) and it cannot reach the rest of the
+/// program (`60deg), X, (1`).
+fn angle<'a>(
+    text: &'a str,
+    at: usize,
+    arg: &Argument,
+    options: &language::Options,
+) -> Result<(&'a str, usize), String> {
+    let (t, lead) = trimmed(text);
     if t.is_empty() || t.contains('\n') || t.contains('#') {
         return Err(format!(
-            "the angle `{text}` must be an expression such as pi/3 or 60deg"
+            "exactdq: the angle `{}` of `{}` must be an expression such as pi/3 or 60deg\n",
+            visible(text),
+            visible(&arg.text)
         ));
     }
-    Ok(t.to_string())
+    match eval(t, options) {
+        Ok(_) => Ok((t, lead)),
+        Err(mut e) => {
+            let shift = arg.value_start + at + lead;
+            e.span = language::Span::new(e.span.start + shift, e.span.end + shift);
+            Err(format!(
+                "{}\n",
+                with_cli_advice(e).render("<command line>", &arg.text)
+            ))
+        }
+    }
 }
 
 /// The program `exactdq transform` evaluates: the point, each motion in the order given, their
@@ -261,34 +364,65 @@ fn angle(text: &str) -> Result<String, String> {
 /// A message when an argument does not have the expected shape.
 ///
 /// (`tests::transform_writes_one_let_per_motion` shows one.)
+#[cfg(test)]
 pub fn transform_program(t: &TransformArgs) -> Result<String, String> {
+    transform_mapped(t, &language::Options::default())
+        .map(|p| p.source)
+        .map_err(|e| e.trim_start_matches("exactdq: ").trim_end().to_owned())
+}
+
+/// [`transform_program`] with where its arguments are in it, each angle read alone with
+/// `options` first. The error is the whole message to print.
+fn transform_mapped(
+    t: &TransformArgs,
+    options: &language::Options,
+) -> Result<TransformProgram, String> {
+    let shape = |e: String| format!("exactdq: {}\n", visible(&e));
     let point = t
         .point
         .as_deref()
-        .ok_or("`transform` needs `--point X,Y,Z`")?;
-    let mut out = format!("let X = {}\n", vector("--point", point)?);
+        .ok_or_else(|| shape("`transform` needs `--point X,Y,Z`".into()))?;
+    let mut arguments = Vec::new();
+    let mut out = String::from("let X = ");
+    let mut arg = Argument::new("--point", point, 1);
+    vector("--point", point, 0, &mut arg, &mut out).map_err(shape)?;
+    out.push('\n');
+    arguments.push(arg);
     for (n, (rotate, spec)) in t.motions.iter().enumerate() {
         let n = n + 1;
         if *rotate {
+            let mut arg = Argument::new("--rotate", spec, n + 1);
             let (axis, rest) = spec.split_once(':').ok_or_else(|| {
-                format!("--rotate `{spec}` must be AXIS:ANGLE or AXIS:ANGLE@POINT, e.g. 1,0,0:pi/2")
+                shape(format!(
+                    "--rotate `{spec}` must be AXIS:ANGLE or AXIS:ANGLE@POINT, e.g. 1,0,0:pi/2"
+                ))
             })?;
+            let angle_at = axis.len() + 1;
             let (ang, through) = match rest.split_once('@') {
                 Some((a, p)) => (a, Some(p)),
                 None => (rest, None),
             };
-            let axis = vector("the axis of --rotate", axis)?;
-            let ang = angle(ang)?;
-            match through {
-                Some(p) => {
-                    let p = vector("the point after @ of --rotate", p)?;
-                    out.push_str(&format!("let alpha_{n} = rotation({axis}, {ang}, {p})\n"));
-                }
-                None => out.push_str(&format!("let alpha_{n} = rotation({axis}, {ang})\n")),
+            let (ang, lead) =
+                angle(ang, angle_at, &arg, options)?;
+            let ang_at = angle_at + lead;
+            out.push_str(&format!("let alpha_{n} = rotation("));
+            vector("the axis of --rotate", axis, 0, &mut arg, &mut out).map_err(shape)?;
+            out.push_str(", ");
+            arg.push(&mut out, ang, ang_at);
+            if let Some(p) = through {
+                out.push_str(", ");
+                let p_at = angle_at + rest.len() - p.len();
+                vector("the point after @ of --rotate", p, p_at, &mut arg, &mut out)
+                    .map_err(shape)?;
             }
+            out.push_str(")\n");
+            arguments.push(arg);
         } else {
-            let v = vector("--translate", spec)?;
-            out.push_str(&format!("let alpha_{n} = translation({v})\n"));
+            let mut arg = Argument::new("--translate", spec, n + 1);
+            out.push_str(&format!("let alpha_{n} = translation("));
+            vector("--translate", spec, 0, &mut arg, &mut out).map_err(shape)?;
+            out.push_str(")\n");
+            arguments.push(arg);
         }
     }
     let composed = match t.motions.len() {
@@ -301,7 +435,10 @@ pub fn transform_program(t: &TransformArgs) -> Result<String, String> {
     };
     out.push_str(&format!("let alpha = {composed}\n"));
     out.push_str("let \\tilde{X} = transform(alpha, X)\n");
-    Ok(out)
+    Ok(TransformProgram {
+        source: out,
+        arguments,
+    })
 }
 
 #[cfg(test)]

@@ -118,8 +118,28 @@ Example (bash; the README says where each shell looks):
 /// `anstream`, which drops them where they do not belong): clap's, with its closing hint naming
 /// the whole command (`try 'exactdq verify --help'`), because a bare `--help` given to
 /// `cargo run --release --example paper --` would be read by cargo.
+///
+/// When an argument holds a character that would act on the terminal (a control character,
+/// a line separator, a bidirectional control), clap's message, which quotes it, is rendered
+/// without styles and with those characters made visible ([`exactdq::language::visible`]:
+/// `\r` as `␍`, ESC as `\u{1b}`), so that no argument can drive the terminal.
 pub(super) fn error_text(program: &Program, argv: &[OsString], e: &clap::Error) -> String {
-    let text = e.render().ansi().to_string();
+    let hostile = argv.iter().any(|a| {
+        let a = a.to_string_lossy();
+        exactdq::language::visible(&a) != a
+    });
+    let text = if hostile {
+        e.render()
+            .to_string()
+            .split_inclusive('\n')
+            .map(|line| match line.strip_suffix('\n') {
+                Some(l) => format!("{}\n", exactdq::language::visible(l)),
+                None => exactdq::language::visible(line).into_owned(),
+            })
+            .collect()
+    } else {
+        e.render().ansi().to_string()
+    };
     let sub = argv
         .iter()
         .skip(1)

@@ -96,8 +96,8 @@ impl Symbol {
     /// A symbol named by user text, escaped for every backend: in LaTeX every character that
     /// LaTeX would interpret is shown as itself (a name like `\input{secrets.tex}` or
     /// `}\end{document}` appears as text), in plain syntax the name becomes an identifier
-    /// (other characters turn into `_`), and the text spelling is the name without control
-    /// characters.
+    /// (other characters turn into `_u…`), and the text spelling is the name with its control
+    /// characters made visible (`\r` as `␍`, ESC as `\u{1b}`; bidirectional controls too).
     ///
     /// # Examples
     /// ```
@@ -110,11 +110,10 @@ impl Symbol {
     /// ```
     #[must_use]
     pub fn user(name: &str) -> Self {
-        let text: String = name.chars().filter(|c| !c.is_control()).collect();
         Symbol {
-            latex: Cow::Owned(crate::escape::latex_math_name(&text)),
-            plain: Cow::Owned(crate::escape::plain_identifier(&text)),
-            text: Cow::Owned(text),
+            latex: Cow::Owned(crate::escape::latex_math_name(name)),
+            plain: Cow::Owned(crate::escape::plain_identifier(name)),
+            text: Cow::Owned(crate::escape::visible(name).into_owned()),
         }
     }
 

@@ -311,22 +311,29 @@ impl LangError {
         self.render_in(Some(file), source)
     }
 
-    /// The error on one line, without its place: `kind: message (expected …); suggestion`.
+    /// The error on one line, without its place: `kind: message (expected …); suggestion`
+    /// (what acts made visible, as in [`render`](Self::render)).
     #[must_use]
     pub fn summary(&self) -> String {
-        let mut out = format!("{}: {}", self.kind.title(), self.message);
+        use crate::escape::visible;
+        let mut out = format!("{}: {}", self.kind.title(), visible(&self.message));
         if let Some(e) = &self.expected {
-            out.push_str(&format!(" (expected {e})"));
+            out.push_str(&format!(" (expected {})", visible(e)));
         }
         if let Some(s) = &self.suggestion {
-            out.push_str(&format!("; {s}"));
+            out.push_str(&format!("; {}", visible(s)));
         }
         out
     }
 
     /// [`render`](Self::render), naming the document `file` when there is one.
+    ///
+    /// What comes from the input — the file name, the line, the message, what was expected and
+    /// the suggestion, which may quote it — is shown with what acts made visible
+    /// ([`crate::escape::visible`]: `\r` as `␍`, ESC as `\u{1b}`).
     fn render_in(&self, file: Option<&str>, source: &str) -> String {
-        let mut out = format!("{}: {}\n", self.kind.title(), self.message);
+        use crate::escape::visible;
+        let mut out = format!("{}: {}\n", self.kind.title(), visible(&self.message));
         out.push_str(&match file {
             Some(file) => snippet(file, source, self.span),
             None => snippet_unnamed(source, self.span),
@@ -335,10 +342,10 @@ impl LangError {
         let (line, _) = super::span::line_col(source, self.span.start);
         let pad = " ".repeat(line.to_string().len() + 1);
         if let Some(e) = &self.expected {
-            out.push_str(&format!("\n{pad}= expected {e}"));
+            out.push_str(&format!("\n{pad}= expected {}", visible(e)));
         }
         if let Some(s) = &self.suggestion {
-            out.push_str(&format!("\n{pad}= help: {s}"));
+            out.push_str(&format!("\n{pad}= help: {}", visible(s)));
         }
         out
     }
@@ -373,7 +380,9 @@ impl std::error::Error for LangError {
 }
 
 /// The closest of `candidates` to `word` (by edit distance, transpositions counting one),
-/// when it is close enough to be a likely typo: `rotatoin` → `rotation`.
+/// when it is close enough to be a likely typo: `rotatoin` → `rotation`. A candidate that
+/// would replace as many characters as the shorter of the two has (`X` → `i`, `let` → `e`) is
+/// no typo's fix, unless the two differ only in case (`Pi` → `pi`).
 #[must_use]
 pub(crate) fn suggest<'a>(
     word: &str,
@@ -389,7 +398,10 @@ pub(crate) fn suggest<'a>(
         .into_iter()
         .filter(|c| *c != word)
         .map(|c| (distance(&w, &c.chars().collect::<Vec<_>>()), c))
-        .filter(|&(d, _)| d <= budget)
+        .filter(|&(d, c)| {
+            d <= budget
+                && (d < w.len().min(c.chars().count()) || c.to_lowercase() == word.to_lowercase())
+        })
         .min_by_key(|&(d, c)| (d, c.len()))
         .map(|(_, c)| c.to_string())
 }
@@ -434,6 +446,11 @@ mod tests {
         );
         assert_eq!(suggest("sqtr", ["sqrt", "sin"]), Some("sqrt".into()));
         assert_eq!(suggest("zzzzzz", ["sqrt", "sin"]), None);
+        // replacing the whole word is no typo's fix; a different case is
+        assert_eq!(suggest("X", ["i", "e"]), None);
+        assert_eq!(suggest("let", ["e", "pi"]), None);
+        assert_eq!(suggest("x", ["X", "i"]), Some("X".into()));
+        assert_eq!(suggest("pu", ["pi"]), Some("pi".into()));
     }
 
     #[test]

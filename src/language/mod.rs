@@ -40,7 +40,7 @@ pub use eval::{
 pub use limits::{LanguageLimit, LanguageLimits};
 pub use names::Name;
 pub use notation::{Decorated, Notation, Power, Setting, TupleOrder, VectorProduct, Words};
-pub use report::Format;
+pub use report::{Format, visible};
 pub use source::parse_file;
 pub use span::Span;
 pub use value::{LangScalar, Value};

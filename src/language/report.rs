@@ -22,6 +22,24 @@ pub enum Format {
     Json,
 }
 
+/// Text from the input (a file name, a book line, a name) as every output prints it: each
+/// control character (C0, DEL, C1 such as U+0085), line separator (U+2028, U+2029) and
+/// bidirectional control (U+061C, U+200E, U+200F, U+202A–U+202E, U+2066–U+2069) made visible,
+/// a carriage return as `␍` and the others by code point (`\u{1b}`), so that input cannot move
+/// the cursor, colour a terminal, reorder a line or start a new line of a report (or end a
+/// LaTeX `%` comment). Tabs stay. Borrowed when nothing changes.
+///
+/// ```
+/// use exactdq::language::visible;
+/// assert_eq!(visible("a\r\\input{secrets.tex}"), "a␍\\input{secrets.tex}");
+/// assert_eq!(visible("\u{1b}[31mred\u{202e}"), "\\u{1b}[31mred\\u{202e}");
+/// assert_eq!(visible("plain\ttext, 数学"), "plain\ttext, 数学");
+/// ```
+#[must_use]
+pub fn visible(text: &str) -> std::borrow::Cow<'_, str> {
+    crate::escape::visible(text)
+}
+
 impl<T: LangScalar> Value<T> {
     /// The value in plain syntax that reads back in, as `exactdq run` prints it: `4/3 - sqrt(3)`,
     /// `(1, 2, 3)`, `sqrt(3)/2 + 1/6*i + …`, a matrix as `[[…], […]]` rows.
@@ -53,7 +71,7 @@ pub(crate) fn f64_check<T: LangScalar>(
 ) -> F64Check {
     let float = match float {
         Ok(f) => f,
-        Err(e) => return F64Check::failed(format!("the f64 run failed: {e}")),
+        Err(e) => return F64Check::failed(format!("the f64 run failed: {}", visible(&e))),
     };
     if float.entries.len() != exact.entries.len() {
         return F64Check::failed(format!(
@@ -72,7 +90,10 @@ pub(crate) fn f64_check<T: LangScalar>(
                 what: e
                     .name
                     .as_ref()
-                    .map_or_else(|| format!("value {}", n + 1), |m| format!("`{m}`")),
+                    .map_or_else(
+                        || format!("value {}", n + 1),
+                        |m| format!("`{}`", visible(&m.to_string())),
+                    ),
                 exact: e.value.f64_coefficients(),
                 float: f.value.f64_coefficients(),
                 same_kind: same_kind(&e.value, &f.value),
@@ -143,7 +164,8 @@ fn same_trace_kind<T, U>(a: &crate::trace::Value<T>, b: &crate::trace::Value<U>)
     }
 }
 
-/// The source text of `span`, on one line and cut to `max` characters.
+/// The source text of `span`, on one line and cut to `max` characters, as it is: for JSON,
+/// whose writer escapes what acts ([`crate::escape::json_visible`]).
 fn excerpt(source: &str, span: Span, max: usize) -> String {
     let t: String = span
         .text(source)
@@ -158,8 +180,17 @@ fn excerpt(source: &str, span: Span, max: usize) -> String {
     }
 }
 
+/// [`excerpt`] for text (and a LaTeX `%` comment): what acts made visible
+/// ([`visible`]), so that no book line starts a new line or moves the cursor.
+fn shown(source: &str, span: Span, max: usize) -> String {
+    visible(&excerpt(source, span, max)).into_owned()
+}
+
+/// The entry's name, for text: what acts made visible.
 fn entry_name(e: &Entry<impl LangScalar>) -> Option<String> {
-    e.name.as_ref().map(ToString::to_string)
+    e.name
+        .as_ref()
+        .map(|n| visible(&n.to_string()).into_owned())
 }
 
 /// The values as plain text: `name = value`, one per line (and the `f64` errors).
@@ -170,9 +201,9 @@ pub(crate) fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64
         let v = crate::formula::with_angles(&e.angles, || value_plain(&e.value));
         match entry_name(e) {
             Some(n) => {
-                let _ = write!(out, "{n} = {v}");
+                let _ = write!(out, "{n} = {}", visible(&v));
             }
-            None => out.push_str(&v),
+            None => out.push_str(&visible(&v)),
         }
         if let Some(err) = check.and_then(|c| c.errors.get(idx)) {
             let _ = write!(out, "    # f64: largest |error| {err:.3e}");
@@ -182,7 +213,7 @@ pub(crate) fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64
     if let Some(c) = check {
         match &c.failure {
             Some(f) => {
-                let _ = writeln!(out, "# f64 check: {f}");
+                let _ = writeln!(out, "# f64 check: {}", visible(f));
             }
             None => {
                 let _ = writeln!(
@@ -360,7 +391,7 @@ pub(crate) fn to_json<T: LangScalar>(
     steps: bool,
     check: Option<&F64Check>,
 ) -> String {
-    run_json(source, run, steps, check).to_pretty()
+    crate::escape::json_visible(run_json(source, run, steps, check).to_pretty())
 }
 
 /// The derivation as text or LaTeX (empty when nothing was recorded).
@@ -398,14 +429,14 @@ pub(crate) fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangSc
                 out,
                 "  line {}: not a claim ({}): {}",
                 n.line,
-                n.reason,
-                excerpt(source, n.span, 60)
+                visible(&n.reason),
+                shown(source, n.span, 60)
             );
         }
     };
     for c in &run.claims {
         list_not_claims(&mut out, c.line);
-        let reference = excerpt(source, c.reference, 30);
+        let reference = shown(source, c.reference, 30);
         let relation = if matches!(c.verdict, Verdict::Fails(_)) {
             "≠"
         } else {
@@ -415,13 +446,13 @@ pub(crate) fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangSc
         let claim = if c.part.start < c.reference.start {
             format!(
                 "{} {relation} {}",
-                excerpt(source, c.part, 60),
-                excerpt(source, c.reference, 30)
+                shown(source, c.part, 60),
+                shown(source, c.reference, 30)
             )
         } else {
-            format!("{reference} {relation} {}", excerpt(source, c.part, 60))
+            format!("{reference} {relation} {}", shown(source, c.part, 60))
         };
-        let at = format!("{file}:{}", c.line);
+        let at = format!("{}:{}", visible(file), c.line);
         let of = format!("[part {} of {}]", c.index + 1, c.parts);
         match &c.verdict {
             Verdict::Holds => {
@@ -435,7 +466,9 @@ pub(crate) fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangSc
                     let _ = writeln!(
                         out,
                         "    {}: as written {} (this part), computed {} ({reference})",
-                        d.component, d.as_written, d.computed
+                        visible(&d.component),
+                        visible(&d.as_written),
+                        visible(&d.computed)
                     );
                 }
             }
@@ -444,12 +477,13 @@ pub(crate) fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangSc
                 let _ = writeln!(
                     out,
                     "? {at}  {claim}  {of}  not checked: it uses {}, which nobody bound",
-                    names.join(", ")
+                    visible(&names.join(", "))
                 );
             }
             Verdict::Error(message) => {
                 errors += 1;
-                let text = excerpt(source, c.part, 60);
+                let text = shown(source, c.part, 60);
+                let message = visible(message);
                 let _ = writeln!(out, "! {at}  {text}  {of}  not checked: {message}");
             }
             Verdict::Ambiguous(readings) => {
@@ -464,7 +498,13 @@ pub(crate) fn claims_text(file: &str, source: &str, run: &Evaluation<impl LangSc
                         Ok(v) => v.clone(),
                         Err(why) => format!("cannot be evaluated, {why}"),
                     };
-                    let _ = writeln!(out, "    {}: {value} (pick it: {})", r.meaning, r.notation);
+                    let _ = writeln!(
+                        out,
+                        "    {}: {} (pick it: {})",
+                        visible(&r.meaning),
+                        visible(&value),
+                        visible(&r.notation)
+                    );
                 }
             }
         }

@@ -323,11 +323,21 @@ fn classify(trimmed: &str) -> Line {
     }
 }
 
-/// Every line as (span trimmed of whitespace, 1-based number).
+/// The byte-order mark, U+FEFF: skipped at the start of a file, an error anywhere else.
+const BOM: char = '\u{FEFF}';
+
+/// Every line as (span trimmed of whitespace, 1-based number); the first without a
+/// byte-order mark ([`BOM`]) before it.
 fn lines(source: &str) -> impl Iterator<Item = (Span, usize)> + '_ {
     let mut start = 0;
     source.split('\n').enumerate().map(move |(n, raw)| {
-        let lead = raw.len() - raw.trim_start().len();
+        // a byte-order mark opening the file (editors on Windows write one) is not text
+        let bom = if n == 0 && raw.starts_with(BOM) {
+            BOM.len_utf8()
+        } else {
+            0
+        };
+        let lead = raw.len() - raw[bom..].trim_start().len();
         let span = Span::new(start + lead, start + raw.trim_end().len().max(lead));
         start += raw.len() + 1;
         (span, n + 1)

@@ -93,7 +93,39 @@ pub(crate) fn snippet_unnamed(source: &str, span: Span) -> String {
     snippet_at("", source, span)
 }
 
+/// The columns `c` takes in a terminal: two for an East Asian wide or fullwidth character
+/// (`数`), none for a combining mark or a zero-width character (`◌́`, U+200B), one otherwise.
+fn columns(c: char) -> usize {
+    unicode_width::UnicodeWidthChar::width(c).unwrap_or(0)
+}
+
+/// One character of a snippet's source line as the snippet prints it: a character that
+/// [acts](crate::escape::acts) made visible (`\r` as `␍`, ESC as `\u{1b}`), any other as
+/// itself; and the blank the caret line puts under it — a tab under a tab, so that the carets
+/// line up however wide the terminal's tabs, else as many spaces as it takes columns.
+fn push_shown(line: &mut String, lead: &mut String, c: char) -> usize {
+    if crate::escape::acts(c) {
+        let before = line.len();
+        crate::escape::push_visible(line, c);
+        let width = line[before..].chars().count(); // ASCII, or `␍`: one column each
+        lead.extend(std::iter::repeat_n(' ', width));
+        width
+    } else if c == '\t' {
+        line.push('\t');
+        lead.push('\t');
+        1
+    } else {
+        line.push(c);
+        let width = columns(c);
+        lead.extend(std::iter::repeat_n(' ', width));
+        width
+    }
+}
+
 /// [`snippet`] with `place` (`paper.tex:`, or nothing) before the line and column.
+///
+/// The file name and the line are shown with what [acts](crate::escape::acts) made visible,
+/// and the carets are placed by display columns ([`columns`]), not by characters.
 fn snippet_at(place: &str, source: &str, span: Span) -> String {
     let (number, text, line_start) = line_of(source, span.start);
     let (_, col) = line_col(source, span.start);
@@ -116,22 +148,25 @@ fn snippet_at(place: &str, source: &str, span: Span) -> String {
         .unwrap_or(chars.len());
     let from = first.saturating_sub(60);
     let to = (last + 60).min(chars.len());
-    let shown: String = chars[from..to].iter().map(|&(_, c)| c).collect();
     let prefix = if from > 0 { "…" } else { "" };
     let suffix = if to < chars.len() { "…" } else { "" };
-    // the caret line copies the tabs of the text before the span, so the carets line up
-    let lead: String = prefix
-        .chars()
-        .map(|_| ' ')
-        .chain(
-            chars[from..first]
-                .iter()
-                .map(|&(_, c)| if c == '\t' { '\t' } else { ' ' }),
-        )
-        .collect();
-    // a very long span (a 2000-digit number) is underlined for 80 characters, then `…`
-    let width = (last - first).max(1);
+    let mut shown = String::new();
+    let mut lead = String::from(if from > 0 { " " } else { "" });
+    for &(_, c) in &chars[from..first] {
+        push_shown(&mut shown, &mut lead, c);
+    }
+    let mut under = String::new(); // the blanks under the span: only their width counts
+    let mut width = 0;
+    for &(_, c) in &chars[first..last] {
+        width += push_shown(&mut shown, &mut under, c);
+    }
+    for &(_, c) in &chars[last..to] {
+        push_shown(&mut shown, &mut String::new(), c);
+    }
+    // a very long span (a 2000-digit number) is underlined for 80 columns, then `…`
+    let width = width.max(1);
     let (width, more) = if width > 80 { (80, "…") } else { (width, "") };
+    let place = crate::escape::visible(place);
     let gutter = number.to_string().len();
     let mut out = String::new();
     let _ = writeln!(out, "{:gutter$}--> {place}{number}:{col}", "");
@@ -170,6 +205,34 @@ mod tests {
         let at = src.find("foo").unwrap();
         let s = snippet("f", src, Span::new(at, at + 3));
         assert!(s.ends_with("\n  |      \t \t^^^"), "{s:?}");
+    }
+
+    #[test]
+    fn carets_count_columns_after_wide_and_combining_characters() {
+        // 数学 takes four columns, é (e and a combining acute) one
+        let src = "let 数学 = 2 +* 3";
+        let at = src.find('*').unwrap();
+        let s = snippet("f", src, Span::new(at, at + 1));
+        assert!(s.ends_with("\n  |              ^"), "{s}");
+        let src = "let e\u{301} = 2 +* 3";
+        let at = src.find('*').unwrap();
+        let s = snippet("f", src, Span::new(at, at + 1));
+        assert!(s.ends_with("\n  |             ^"), "{s}");
+        // a wide character under the span gets two carets
+        let src = "let a = 数";
+        let s = snippet("f", src, Span::new(8, src.len()));
+        assert!(s.ends_with("\n  |         ^^"), "{s}");
+    }
+
+    #[test]
+    fn control_characters_in_the_line_and_the_name_are_shown() {
+        let src = "let a = \u{1b}[31m\r + b";
+        let at = src.find('b').unwrap();
+        let s = snippet("x\ry\u{1b}", src, Span::new(at, at + 1));
+        assert_eq!(
+            s,
+            " --> x␍y\\u{1b}:1:16\n  |\n1 | let a = \\u{1b}[31m␍ + b\n  |                      ^"
+        );
     }
 
     #[test]

@@ -166,12 +166,13 @@ pub fn named_step_formula<T: ToFormula>(
     Formula::equals(sides)
 }
 
-/// A note as text: the text parts as they are, the formulas in Unicode text.
+/// A note as text: the text parts as they are (control characters made visible, `␍`,
+/// `\u{1b}`), the formulas in Unicode text.
 pub fn note_text(note: &Note) -> String {
     note.parts()
         .iter()
         .map(|p| match p {
-            NotePart::Text(t) => t.chars().filter(|c| !c.is_control()).collect(),
+            NotePart::Text(t) => crate::escape::visible(t).into_owned(),
             NotePart::Math(f) => text(f),
         })
         .collect()

@@ -97,7 +97,10 @@ fn pow<T: LangScalar, S: Trace<T>>(c: &Call<'_, T>, trace: &mut S) -> Out<T> {
                 LangError::new(
                     ErrorKind::Limit,
                     span,
-                    format!("the exponent {t} is past the limit LanguageLimits::max_exponent = {max_exponent}"),
+                    format!(
+                        "the exponent {} is past the limit LanguageLimits::max_exponent = {max_exponent}",
+                        crate::scalar::real::rational_text(&t)
+                    ),
                 )
                 .with_limit(crate::language::LanguageLimit::Exponent {
                     needed: num_traits::ToPrimitive::to_u64(t.to_integer().magnitude()),

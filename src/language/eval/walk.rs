@@ -477,7 +477,10 @@ impl<T: LangScalar> Evaluator<'_, T> {
             return Err(LangError::new(
                 ErrorKind::Type,
                 span,
-                format!("the exponent {r} is not an integer"),
+                format!(
+                    "the exponent {} is not an integer",
+                    crate::scalar::real::rational_text(&r)
+                ),
             )
             .with_suggestion("only integer powers are exact here; for a square root use sqrt(x)"));
         }
@@ -487,7 +490,10 @@ impl<T: LangScalar> Evaluator<'_, T> {
             _ => Err(LangError::new(
                 ErrorKind::Limit,
                 span,
-                format!("the exponent {r} is past the limit LanguageLimits::max_exponent = {max}"),
+                format!(
+                    "the exponent {} is past the limit LanguageLimits::max_exponent = {max}",
+                    crate::scalar::real::rational_text(&r)
+                ),
             )
             .with_limit(crate::language::LanguageLimit::Exponent {
                 needed: r.to_integer().magnitude().to_u64(),

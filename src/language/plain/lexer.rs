@@ -343,6 +343,10 @@ impl<'a> Lexer<'a> {
             '²' => err.with_suggestion("write ^2 for a square"),
             '³' => err.with_suggestion("write ^3 for a cube"),
             '$' => err.with_suggestion("LaTeX math belongs in book lines, not in plain statements"),
+            '\u{FEFF}' => err.with_suggestion(
+                "this is a byte-order mark (U+FEFF, invisible), allowed only at the very start of \
+                 a file: delete it",
+            ),
             _ => err,
         }
     }

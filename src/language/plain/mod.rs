@@ -125,6 +125,19 @@ pub(crate) fn parse_expression(
     limits: &LanguageLimits,
 ) -> Result<Expr, LangError> {
     let mut p = Parser::new(source, span, limits);
+    // `let a = 2`, `let*a`: a statement where one expression is read
+    let first = p.peek()?.clone();
+    let word = first.span.text(source);
+    if first.tok == Tok::Ident && KEYWORDS.contains(&word) {
+        return Err(LangError::syntax(
+            first.span,
+            format!("`{word}` starts a statement, and this is read as one expression"),
+            "an expression",
+        )
+        .with_suggestion(
+            "give only the expression here (sqrt(2)^2); statements belong in a file for `run`",
+        ));
+    }
     let e = p.expr()?;
     finish(&mut p, "an operator or the end of the expression")?;
     Ok(e)

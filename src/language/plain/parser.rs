@@ -292,7 +292,26 @@ impl<'a> Parser<'a> {
             _ => next.span.text(src),
         };
         let number = matches!(prev.kind, ExprKind::Number(_));
-        let help = if number && b == "deg" {
+        let adjacent = next.span.start == prev.span.end;
+        // `1_000`: the number `1`, then the name `_000`
+        let separated = b
+            .strip_prefix('_')
+            .filter(|rest| rest.starts_with(|c: char| c.is_ascii_digit()))
+            .filter(|rest| rest.chars().all(|c| c.is_ascii_digit() || c == '_'));
+        let keyword = [a, b]
+            .into_iter()
+            .find(|w| super::KEYWORDS.contains(w));
+        let help = if let (true, true, Some(rest)) = (number, adjacent, separated) {
+            let digits: String = format!("{a}{rest}").chars().filter(|&c| c != '_').collect();
+            return Err(LangError::syntax(
+                prev.span.to(next.span),
+                format!("`{a}{b}` is not a number: the plain syntax has no digit separators"),
+                "a number",
+            )
+            .with_suggestion(format!("write {digits}")));
+        } else if let Some(word) = keyword {
+            format!("`{word}` is a keyword: it starts a statement, at the start of its line")
+        } else if number && b == "deg" {
             format!("write {a}{b} with no space: a degree unit stands directly after its number")
         } else if number && next.tok == Tok::Ident && b.starts_with("deg") {
             format!("write {a}deg for {a} degrees")
@@ -338,6 +357,18 @@ impl<'a> Parser<'a> {
                 Ok(Primary::Expr(Expr::new(
                     ExprKind::Product(Box::new(number), vec![(MulOp::Implicit, degree)]),
                     tok.span.to(unit),
+                )))
+            }
+            // `print let`, `1 + claim`: a keyword is no name (in a plain statement; a book
+            // line's words are the book's)
+            Tok::Ident if !self.book && super::KEYWORDS.contains(&text) => {
+                Err(LangError::syntax(
+                    tok.span,
+                    format!("`{text}` is a keyword, not a value"),
+                    "an expression",
+                )
+                .with_suggestion(format!(
+                    "`{text}` starts a statement, at the start of its line"
                 )))
             }
             Tok::Ident | Tok::Latex(_) | Tok::LatexConstant(_) => {

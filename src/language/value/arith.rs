@@ -504,8 +504,9 @@ pub(crate) fn angle_parts(r: &Rational) -> OpResult<(i64, i64)> {
         _ => Err(super::OpError::new(
             ErrorKind::Limit,
             format!(
-                "the angle {r}·π has a numerator or denominator past 64 bits; exact angles are \
-                 p·π/q with p and q that fit in 64 bits"
+                "the angle {}·π has a numerator or denominator past 64 bits; exact angles are \
+                 p·π/q with p and q that fit in 64 bits",
+                crate::scalar::real::rational_text(r)
             ),
         )),
     }

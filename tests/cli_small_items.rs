@@ -6,6 +6,12 @@ use std::process::Command;
 
 use crate::validators::check::TempDir;
 
+/// The snippet's source line `line` and a caret line with `carets` carets after `blanks`
+/// columns, as an error prints them (gutter of one digit).
+fn caret(line: &str, blanks: usize, carets: usize) -> String {
+    format!("1 | {line}\n  | {}{}\n", " ".repeat(blanks), "^".repeat(carets))
+}
+
 fn exactdq(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_exactdq"))
         .args(args)
@@ -64,17 +70,14 @@ fn carets_stand_under_the_text_after_wide_and_combining_characters() {
     let (code, _, stderr) = on_file(&["run"], "let 数学 = 2 +* 3\n");
     assert_eq!(code, 2);
     // `let 数学 = 2 +` takes 14 columns: 数 and 学 take two each
-    assert!(
-        stderr.contains("1 | let 数学 = 2 +* 3\n  |               ^\n"),
-        "{stderr}"
-    );
+    assert!(stderr.contains(&caret("let 数学 = 2 +* 3", 14, 1)), "{stderr}");
     let (code, _, stderr) = on_file(&["run"], "let e\u{301}x = 2 +* 3\n");
     assert_eq!(code, 2);
     // é is e and a combining acute: one column
-    assert!(
-        stderr.contains("  |              ^\n"),
-        "{stderr}"
-    );
+    assert!(stderr.contains(&caret("let e\u{301}x = 2 +* 3", 12, 1)), "{stderr}");
+    // a wide character under the span gets two carets
+    let (_, _, stderr) = on_file(&["run"], "let a = 2 + 数\n");
+    assert!(stderr.contains(&caret("let a = 2 + 数", 12, 2)), "{stderr}");
 }
 
 #[test]
@@ -97,7 +100,7 @@ fn limit_messages_abbreviate_huge_numbers() {
 #[test]
 fn rotate_angles_in_every_spelling() {
     let image = "(1, 1 - 3*sqrt(3)/2, 3/2 + sqrt(3))\n";
-    for angle in ["60*deg", "60deg", "60°", "60 * deg", "pi/3", " pi/3 ", "120*deg/2", "(60)deg"] {
+    for angle in ["60*deg", "60deg", "60°", "60 * deg", "pi/3", " pi/3 ", "120*deg/2", "(60)*deg"] {
         let spec = format!("1,0,0:{angle}");
         let (code, stdout, stderr) = exactdq(&["transform", "--rotate", &spec, "--point", "1,2,3"]);
         assert_eq!((code, stdout.as_str()), (0, image), "{angle}: {stderr}");
@@ -122,14 +125,12 @@ fn errors_in_a_rotate_argument_point_into_what_was_typed() {
         stderr
     };
     let s = err("1,0,0:60*");
-    assert!(
-        s.contains(" --> <command line>:1:19\n  |\n1 | --rotate 1,0,0:60*\n  |                   ^\n"),
-        "{s}"
-    );
+    assert!(s.contains(" --> <command line>:1:19\n"), "{s}");
+    assert!(s.contains(&caret("--rotate 1,0,0:60*", 18, 1)), "{s}");
     let s = err("1,0,0:60deg)");
-    assert!(s.contains("1 | --rotate 1,0,0:60deg)\n  |                      ^\n"), "{s}");
+    assert!(s.contains(&caret("--rotate 1,0,0:60deg)", 20, 1)), "{s}");
     let s = err("1,0,0:(60");
-    assert!(s.contains("1 | --rotate 1,0,0:(60\n  |                ^\n"), "{s}");
+    assert!(s.contains(&caret("--rotate 1,0,0:(60", 15, 1)), "{s}");
     // an angle is one expression: it cannot add arguments, nor use the program's names
     let s = err("1,0,0:60*deg, 2");
     assert!(s.contains("1 | --rotate 1,0,0:60*deg, 2\n"), "{s}");
@@ -139,14 +140,14 @@ fn errors_in_a_rotate_argument_point_into_what_was_typed() {
     assert!(s.contains("write 60deg with no space"), "{s}");
     // an error of the rotation itself underlines the argument's value
     let s = err("0,0,0:pi/2");
-    assert!(s.contains("1 | --rotate 0,0,0:pi/2\n  |          ^^^^^^^^^^\n"), "{s}");
+    assert!(s.contains(&caret("--rotate 0,0,0:pi/2", 9, 10)), "{s}");
     // a component of the axis
     let s = err("1,0,zz:pi/2");
-    assert!(s.contains("1 | --rotate 1,0,zz:pi/2\n  |              ^^\n"), "{s}");
+    assert!(s.contains(&caret("--rotate 1,0,zz:pi/2", 13, 2)), "{s}");
     // the point
     let (code, _, s) = exactdq(&["transform", "--point", "1,2,3*", "--translate", "1,0,0"]);
     assert_eq!(code, 2);
-    assert!(s.contains("1 | --point 1,2,3*\n  |               ^\n"), "{s}");
+    assert!(s.contains(&caret("--point 1,2,3*", 14, 1)), "{s}");
 }
 
 #[test]

@@ -9,7 +9,11 @@ use crate::validators::check::TempDir;
 /// The snippet's source line `line` and a caret line with `carets` carets after `blanks`
 /// columns, as an error prints them (gutter of one digit).
 fn caret(line: &str, blanks: usize, carets: usize) -> String {
-    format!("1 | {line}\n  | {}{}\n", " ".repeat(blanks), "^".repeat(carets))
+    format!(
+        "1 | {line}\n  | {}{}\n",
+        " ".repeat(blanks),
+        "^".repeat(carets)
+    )
 }
 
 fn exactdq(args: &[&str]) -> (i32, String, String) {
@@ -42,8 +46,7 @@ fn on_file(args: &[&str], content: &str) -> (i32, String, String) {
 
 #[test]
 fn a_byte_order_mark_opens_a_file_and_nowhere_else() {
-    let (code, stdout, stderr) =
-        on_file(&["verify"], "\u{feff}let a = sqrt(2)\nclaim a^2 = 2\n");
+    let (code, stdout, stderr) = on_file(&["verify"], "\u{feff}let a = sqrt(2)\nclaim a^2 = 2\n");
     assert_eq!(
         (code, stdout.as_str(), stderr.as_str()),
         (
@@ -60,7 +63,8 @@ fn a_byte_order_mark_opens_a_file_and_nowhere_else() {
     assert_eq!(code, 2);
     assert!(
         stderr.contains("unexpected character `\\u{feff}`")
-            && stderr.contains("byte-order mark (U+FEFF, invisible), allowed only at the very start"),
+            && stderr
+                .contains("byte-order mark (U+FEFF, invisible), allowed only at the very start"),
         "{stderr}"
     );
 }
@@ -70,11 +74,17 @@ fn carets_stand_under_the_text_after_wide_and_combining_characters() {
     let (code, _, stderr) = on_file(&["run"], "let 数学 = 2 +* 3\n");
     assert_eq!(code, 2);
     // `let 数学 = 2 +` takes 14 columns: 数 and 学 take two each
-    assert!(stderr.contains(&caret("let 数学 = 2 +* 3", 14, 1)), "{stderr}");
+    assert!(
+        stderr.contains(&caret("let 数学 = 2 +* 3", 14, 1)),
+        "{stderr}"
+    );
     let (code, _, stderr) = on_file(&["run"], "let e\u{301}x = 2 +* 3\n");
     assert_eq!(code, 2);
     // é is e and a combining acute: one column
-    assert!(stderr.contains(&caret("let e\u{301}x = 2 +* 3", 12, 1)), "{stderr}");
+    assert!(
+        stderr.contains(&caret("let e\u{301}x = 2 +* 3", 12, 1)),
+        "{stderr}"
+    );
     // a wide character under the span gets two carets
     let (_, _, stderr) = on_file(&["run"], "let a = 2 + 数\n");
     assert!(stderr.contains(&caret("let a = 2 + 数", 12, 2)), "{stderr}");
@@ -82,7 +92,12 @@ fn carets_stand_under_the_text_after_wide_and_combining_characters() {
 
 #[test]
 fn limit_messages_abbreviate_huge_numbers() {
-    for expr in ["cos(2^1000*pi/3)", "sin(pi/10^300)", "2^(10^300)", "cos(10^300*deg)"] {
+    for expr in [
+        "cos(2^1000*pi/3)",
+        "sin(pi/10^300)",
+        "2^(10^300)",
+        "cos(10^300*deg)",
+    ] {
         let (code, _, stderr) = exactdq(&["eval", expr]);
         assert_eq!(code, 2, "{expr}: {stderr}");
         let first = stderr.lines().next().unwrap_or_default();
@@ -100,7 +115,16 @@ fn limit_messages_abbreviate_huge_numbers() {
 #[test]
 fn rotate_angles_in_every_spelling() {
     let image = "(1, 1 - 3*sqrt(3)/2, 3/2 + sqrt(3))\n";
-    for angle in ["60*deg", "60deg", "60°", "60 * deg", "pi/3", " pi/3 ", "120*deg/2", "(60)*deg"] {
+    for angle in [
+        "60*deg",
+        "60deg",
+        "60°",
+        "60 * deg",
+        "pi/3",
+        " pi/3 ",
+        "120*deg/2",
+        "(60)*deg",
+    ] {
         let spec = format!("1,0,0:{angle}");
         let (code, stdout, stderr) = exactdq(&["transform", "--rotate", &spec, "--point", "1,2,3"]);
         assert_eq!((code, stdout.as_str()), (0, image), "{angle}: {stderr}");
@@ -121,7 +145,10 @@ fn errors_in_a_rotate_argument_point_into_what_was_typed() {
     let err = |spec: &str| {
         let (code, stdout, stderr) = exactdq(&["transform", "--rotate", spec, "--point", "1,2,3"]);
         assert_eq!((code, stdout.as_str()), (2, ""), "{spec}: {stderr}");
-        assert!(!stderr.contains("alpha_"), "{spec}: the generated program shows\n{stderr}");
+        assert!(
+            !stderr.contains("alpha_"),
+            "{spec}: the generated program shows\n{stderr}"
+        );
         stderr
     };
     let s = err("1,0,0:60*");
@@ -135,7 +162,10 @@ fn errors_in_a_rotate_argument_point_into_what_was_typed() {
     let s = err("1,0,0:60*deg, 2");
     assert!(s.contains("1 | --rotate 1,0,0:60*deg, 2\n"), "{s}");
     let s = err("1,0,0:X");
-    assert!(s.contains("`X` is not bound") && !s.contains("did you mean"), "{s}");
+    assert!(
+        s.contains("`X` is not bound") && !s.contains("did you mean"),
+        "{s}"
+    );
     let s = err("1,0,0:60 deg");
     assert!(s.contains("write 60deg with no space"), "{s}");
     // an error of the rotation itself underlines the argument's value
@@ -155,7 +185,8 @@ fn suggestions_are_code_that_reads() {
     let (code, _, s) = exactdq(&["eval", "1_000"]);
     assert_eq!(code, 2);
     assert!(
-        s.contains("no digit separators") && s.contains("= help: write 1000\n") || s.ends_with("= help: write 1000\n"),
+        s.contains("no digit separators") && s.contains("= help: write 1000\n")
+            || s.ends_with("= help: write 1000\n"),
         "{s}"
     );
     assert!(!s.contains("1*_000"), "{s}");
@@ -165,18 +196,33 @@ fn suggestions_are_code_that_reads() {
     let (code, _, s) = exactdq(&["eval", "let*a"]);
     assert_eq!(code, 2);
     assert!(s.contains("`let` starts a statement"), "{s}");
-    assert!(!s.contains("did you mean") && !s.contains("let*a\n  = help: write"), "{s}");
+    assert!(
+        !s.contains("did you mean") && !s.contains("let*a\n  = help: write"),
+        "{s}"
+    );
     let (_, _, s) = exactdq(&["eval", "let 数学 = 2 +* 3"]);
-    assert!(s.contains("`let` starts a statement") && !s.contains("write let*"), "{s}");
+    assert!(
+        s.contains("`let` starts a statement") && !s.contains("write let*"),
+        "{s}"
+    );
     // in a file, a keyword inside an expression is no value
     let (code, _, s) = on_file(&["run"], "let a = 1\nprint let*a\n");
     assert_eq!(code, 2);
-    assert!(s.contains("`let` is a keyword") && !s.contains("did you mean `e`"), "{s}");
+    assert!(
+        s.contains("`let` is a keyword") && !s.contains("did you mean `e`"),
+        "{s}"
+    );
     let (_, _, s) = on_file(&["run"], "let a = 1\nprint a let\n");
-    assert!(s.contains("`let` is a keyword") && !s.contains("write a*let"), "{s}");
+    assert!(
+        s.contains("`let` is a keyword") && !s.contains("write a*let"),
+        "{s}"
+    );
     // the suggestions that stay are code that reads: `2pi` → `2*pi`
     let (_, _, s) = exactdq(&["eval", "2pi"]);
-    let help = s.lines().find_map(|l| l.trim().strip_prefix("= help: write ")).unwrap_or_default();
+    let help = s
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("= help: write "))
+        .unwrap_or_default();
     let (code, out, e) = exactdq(&["eval", help]);
     assert_eq!(code, 0, "{help}: {e}");
     assert_eq!(out, "2*pi\n");

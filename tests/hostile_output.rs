@@ -103,7 +103,10 @@ fn compile_without_reading(what: &str, latex: &str) {
         "{what}: the log names secrets.tex\n{latex}"
     );
     let text = pdftotext(&compiled.pdf);
-    assert!(!text.contains(MARKER), "{what}: the PDF shows the secret\n{text}");
+    assert!(
+        !text.contains(MARKER),
+        "{what}: the PDF shows the secret\n{text}"
+    );
     assert!(
         !dir.path().join("pwned").exists(),
         "{what}: \\write18 ran\n{latex}"
@@ -176,7 +179,10 @@ fn hostile_file_names_and_book_lines_are_visible_in_text_and_json() {
         "{stdout}"
     );
     let (_, stdout, _) = exactdq(dir.path(), &["verify", HOSTILE_NAMES[4]]);
-    assert!(stdout.contains("e\\u{1b}[31mred\\u{1b}[0m.txt:4"), "{stdout}");
+    assert!(
+        stdout.contains("e\\u{1b}[31mred\\u{1b}[0m.txt:4"),
+        "{stdout}"
+    );
 }
 
 #[test]
@@ -198,7 +204,10 @@ fn errors_show_hostile_names_and_lines_visibly() {
             stderr.contains(" --> h␍\\input{secrets.tex}\\u{1b}[2J.txt:2:9"),
             "{stderr}"
         );
-        assert!(stderr.contains("2 | let b = \\u{1b}[31m a␍ + 1"), "{stderr}");
+        assert!(
+            stderr.contains("2 | let b = \\u{1b}[31m a␍ + 1"),
+            "{stderr}"
+        );
     }
     // a file that cannot be read
     let (code, _, stderr) = exactdq(dir.path(), &["run", "missing\r\u{1b}[31m.txt"]);
@@ -252,7 +261,13 @@ fn hostile_expressions_cannot_steer_latex() {
     // a hostile motion argument is an error that shows it visibly
     let (code, stdout, stderr) = exactdq(
         dir.path(),
-        &["transform", "--rotate", "0,0,1:pi/2\r\u{1b}[31m", "--point", "1,2,3"],
+        &[
+            "transform",
+            "--rotate",
+            "0,0,1:pi/2\r\u{1b}[31m",
+            "--point",
+            "1,2,3",
+        ],
     );
     assert_eq!((code, stdout.as_str()), (2, ""), "{stderr}");
     assert_no_raw_controls("transform's error", &stderr);
@@ -289,7 +304,12 @@ fn the_standalone_document_of_a_hostile_file_reads_nothing() {
 fn usage_errors_quote_hostile_arguments_visibly() {
     let dir = TempDir::new("hostile-usage");
     for args in [
-        &["verify", "x.txt", "--format", "\u{1b}[31mlatex\r\\input{secrets.tex}"][..],
+        &[
+            "verify",
+            "x.txt",
+            "--format",
+            "\u{1b}[31mlatex\r\\input{secrets.tex}",
+        ][..],
         &["run", "--\u{1b}[2Jsteps", "x.txt"][..],
         &["verfy\u{202e}", "x.txt"][..],
     ] {

@@ -232,9 +232,7 @@ impl Argument {
             }
             // what the program adds right after a piece (`)` after `3*`): just after it
             None => match self.pieces.iter().find(|&&(_, end, _)| span.start == end) {
-                Some(&(start, end, at)) => {
-                    language::Span::new(at + end - start, at + end - start)
-                }
+                Some(&(start, end, at)) => language::Span::new(at + end - start, at + end - start),
                 None => language::Span::new(self.value_start, self.text.len()),
             },
         }
@@ -402,8 +400,7 @@ fn transform_mapped(
                 Some((a, p)) => (a, Some(p)),
                 None => (rest, None),
             };
-            let (ang, lead) =
-                angle(ang, angle_at, &arg, options)?;
+            let (ang, lead) = angle(ang, angle_at, &arg, options)?;
             let ang_at = angle_at + lead;
             out.push_str(&format!("let alpha_{n} = rotation("));
             vector("the axis of --rotate", axis, 0, &mut arg, &mut out).map_err(shape)?;

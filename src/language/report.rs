@@ -87,13 +87,10 @@ pub(crate) fn f64_check<T: LangScalar>(
             .zip(&float.entries)
             .enumerate()
             .map(|(n, (e, f))| Compared {
-                what: e
-                    .name
-                    .as_ref()
-                    .map_or_else(
-                        || format!("value {}", n + 1),
-                        |m| format!("`{}`", visible(&m.to_string())),
-                    ),
+                what: e.name.as_ref().map_or_else(
+                    || format!("value {}", n + 1),
+                    |m| format!("`{}`", visible(&m.to_string())),
+                ),
                 exact: e.value.f64_coefficients(),
                 float: f.value.f64_coefficients(),
                 same_kind: same_kind(&e.value, &f.value),

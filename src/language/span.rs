@@ -213,15 +213,18 @@ mod tests {
         let src = "let 数学 = 2 +* 3";
         let at = src.find('*').unwrap();
         let s = snippet("f", src, Span::new(at, at + 1));
-        assert!(s.ends_with("\n  |              ^"), "{s}");
+        let under = |blanks: usize, carets: usize| {
+            format!("\n  | {}{}", " ".repeat(blanks), "^".repeat(carets))
+        };
+        assert!(s.ends_with(&under(14, 1)), "{s}");
         let src = "let e\u{301} = 2 +* 3";
         let at = src.find('*').unwrap();
         let s = snippet("f", src, Span::new(at, at + 1));
-        assert!(s.ends_with("\n  |             ^"), "{s}");
+        assert!(s.ends_with(&under(11, 1)), "{s}");
         // a wide character under the span gets two carets
         let src = "let a = 数";
         let s = snippet("f", src, Span::new(8, src.len()));
-        assert!(s.ends_with("\n  |         ^^"), "{s}");
+        assert!(s.ends_with(&under(8, 2)), "{s}");
     }
 
     #[test]
@@ -231,7 +234,10 @@ mod tests {
         let s = snippet("x\ry\u{1b}", src, Span::new(at, at + 1));
         assert_eq!(
             s,
-            " --> x␍y\\u{1b}:1:16\n  |\n1 | let a = \\u{1b}[31m␍ + b\n  |                      ^"
+            format!(
+                " --> x␍y\\u{{1b}}:1:18\n  |\n1 | let a = \\u{{1b}}[31m␍ + b\n  | {}^",
+                " ".repeat(22)
+            )
         );
     }
 

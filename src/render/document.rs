@@ -398,9 +398,8 @@ impl<T: ToFormula + ToF64> Report<T> {
     }
 }
 
-/// The text on one line, without control characters.
+/// The text on one line: its control characters (and line separators, bidirectional
+/// controls) made visible, `␍`, `\u{1b}` ([`crate::escape::visible`]).
 fn one_line(s: &str) -> String {
-    s.chars()
-        .map(|c| if c.is_control() { ' ' } else { c })
-        .collect()
+    crate::escape::visible(s).into_owned()
 }

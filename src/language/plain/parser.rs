@@ -298,9 +298,7 @@ impl<'a> Parser<'a> {
             .strip_prefix('_')
             .filter(|rest| rest.starts_with(|c: char| c.is_ascii_digit()))
             .filter(|rest| rest.chars().all(|c| c.is_ascii_digit() || c == '_'));
-        let keyword = [a, b]
-            .into_iter()
-            .find(|w| super::KEYWORDS.contains(w));
+        let keyword = [a, b].into_iter().find(|w| super::KEYWORDS.contains(w));
         let help = if let (true, true, Some(rest)) = (number, adjacent, separated) {
             let digits: String = format!("{a}{rest}").chars().filter(|&c| c != '_').collect();
             return Err(LangError::syntax(
@@ -361,16 +359,14 @@ impl<'a> Parser<'a> {
             }
             // `print let`, `1 + claim`: a keyword is no name (in a plain statement; a book
             // line's words are the book's)
-            Tok::Ident if !self.book && super::KEYWORDS.contains(&text) => {
-                Err(LangError::syntax(
-                    tok.span,
-                    format!("`{text}` is a keyword, not a value"),
-                    "an expression",
-                )
-                .with_suggestion(format!(
-                    "`{text}` starts a statement, at the start of its line"
-                )))
-            }
+            Tok::Ident if !self.book && super::KEYWORDS.contains(&text) => Err(LangError::syntax(
+                tok.span,
+                format!("`{text}` is a keyword, not a value"),
+                "an expression",
+            )
+            .with_suggestion(format!(
+                "`{text}` starts a statement, at the start of its line"
+            ))),
             Tok::Ident | Tok::Latex(_) | Tok::LatexConstant(_) => {
                 self.bump()?;
                 let constant = match &tok.tok {

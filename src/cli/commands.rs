@@ -6,11 +6,11 @@ use std::io::Read as _;
 use std::process::ExitCode;
 
 use super::{Options, PaperOutput, Subcommand, TransformArgs};
-use exactdq::Limits;
 use exactdq::language::{
     self, Document, EXPRESSION, Format, LangError, Outcome as Verdicts, Report, eval, run, verify,
     visible,
 };
+use exactdq::{Budget, Limits};
 
 /// What a command printed and its exit status.
 pub(super) struct Outcome {
@@ -58,12 +58,62 @@ fn read(file: &str) -> Result<String, String> {
     })
 }
 
-/// How long one evaluation may take ([`language::Options::time_limit`]): no input hangs the
-/// tool.
-const TIME_LIMIT: std::time::Duration = std::time::Duration::from_secs(10);
+/// The run's budget: `--time-limit` and `--max-memory`, or the defaults (10 s, 1 GiB). The
+/// whole command runs under it — reading, evaluating and writing the output — so no input
+/// hangs the tool or takes gigabytes.
+fn budget(options: Options) -> Budget {
+    Budget {
+        time: Some(options.time_limit.unwrap_or(exactdq::budget::DEFAULT_TIME)),
+        memory: Some(
+            options
+                .max_memory
+                .unwrap_or(exactdq::budget::DEFAULT_MEMORY),
+        ),
+        cancel: None,
+    }
+}
+
+/// Runs `command` under the run's budget; past it, the error with how to raise the limit.
+fn within_budget(options: Options, command: impl FnOnce() -> Outcome) -> Outcome {
+    match budget(options).run(command) {
+        Ok(outcome) => outcome,
+        Err(e) => {
+            let advice = match e {
+                exactdq::Error::BudgetExceeded {
+                    exceeded: exactdq::budget::Exceeded::Memory { .. },
+                    ..
+                } => memory_advice(options),
+                _ => time_advice(options),
+            };
+            input_error(format!(
+                "exactdq: {e}
+  = help: {advice}
+"
+            ))
+        }
+    }
+}
+
+fn time_advice(options: Options) -> String {
+    let now = options.time_limit.unwrap_or(exactdq::budget::DEFAULT_TIME);
+    format!(
+        "give it more time from the command line with --time-limit SECONDS (now {} s)",
+        now.as_secs_f64()
+    )
+}
+
+fn memory_advice(options: Options) -> String {
+    let now = options
+        .max_memory
+        .unwrap_or(exactdq::budget::DEFAULT_MEMORY);
+    format!(
+        "give it more memory from the command line with --max-memory SIZE, e.g. 2G (now {} MiB)",
+        now >> 20
+    )
+}
 
 /// The library's options for the command line's: the field limits raised by `--max-degree`
-/// and `--max-bits` (for this call only), the time limit.
+/// and `--max-bits` (for this call only); the budget is the enclosing run's.
 fn library_options(options: Options) -> language::Options {
     let mut limits = Limits::current();
     if let Some(d) = options.max_degree {
@@ -76,18 +126,23 @@ fn library_options(options: Options) -> language::Options {
         trace: options.steps,
         check_f64: options.check_f64,
         limits,
-        time_limit: Some(TIME_LIMIT),
+        budget: Budget::unlimited(),
         ..language::Options::default()
     }
 }
 
 /// A field-limit error, with how to raise the limit from the command line (the setting it
 /// names is the one the call ran with, carried by the error's typed limit).
-fn with_cli_advice(e: LangError) -> LangError {
+fn with_cli_advice(e: LangError, options: Options) -> LangError {
+    use exactdq::{Limit, language::LanguageLimit};
+    match e.which_limit() {
+        Some(LanguageLimit::Time { .. }) => return e.with_suggestion(time_advice(options)),
+        Some(LanguageLimit::Memory { .. }) => return e.with_suggestion(memory_advice(options)),
+        _ => {}
+    }
     if e.suggestion.is_some() {
         return e;
     }
-    use exactdq::{Limit, language::LanguageLimit};
     let advice = match e.which_limit() {
         Some(LanguageLimit::Field(Limit::Degree { max, .. })) => {
             format!("raise the limit from the command line with --max-degree N (now {max})")
@@ -109,8 +164,12 @@ fn status(report: &Report) -> u8 {
     }
 }
 
-/// Runs a language command.
+/// Runs a language command, within the run's budget.
 pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
+    within_budget(options, || execute_within(sub, options))
+}
+
+fn execute_within(sub: &Subcommand, options: Options) -> Outcome {
     let library = library_options(options);
     let mut transform = None;
     let document = match sub {
@@ -119,7 +178,7 @@ pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
             Err(e) => return input_error(e),
         },
         Subcommand::Eval(expr) => Document::new(EXPRESSION, expr.as_str()),
-        Subcommand::Transform(t) => match transform_mapped(t, &library) {
+        Subcommand::Transform(t) => match transform_mapped(t, &library, options) {
             Ok(program) => {
                 transform = Some(program);
                 Document::new("<transform>", transform.as_ref().map_or("", |p| &p.source))
@@ -135,7 +194,7 @@ pub(super) fn execute(sub: &Subcommand, options: Options) -> Outcome {
     let report = match report {
         Ok(r) => r,
         Err(e) => {
-            let e = with_cli_advice(e);
+            let e = with_cli_advice(e, options);
             let shown = match &transform {
                 Some(program) => program.render(&e),
                 None => e.render(&document.name, &document.source),
@@ -172,6 +231,10 @@ pub(super) fn paper(output: PaperOutput) -> Outcome {
         check_f64: true,
         ..Options::default()
     };
+    within_budget(options, || paper_within(output, options))
+}
+
+fn paper_within(output: PaperOutput, options: Options) -> Outcome {
     let document = Document::new(EXAMPLE_1_NAME, EXAMPLE_1);
     let report = match verify(&document, &library_options(options)) {
         Ok(r) => r,
@@ -325,14 +388,16 @@ fn vector(
 
 /// An angle: a plain expression, read as the language reads it — in radians with `pi`
 /// (`pi/3`), or in degrees (`60deg`, `60°`, `22.5deg`, `x*deg`) — and one expression on its
-/// own, returned with where it starts in `text`: it is read alone first (`options`), so that an error in it is shown in the argument
-/// (`--rotate 1,0,0:60*` puts the caret after the `*`) and it cannot reach the rest of the
-/// program (`60deg), X, (1`).
+/// own, returned with where it starts in `text`: it is read alone first (`options`; the
+/// command line's `cli` for the advice on limits), so that an error in it is shown in the
+/// argument (`--rotate 1,0,0:60*` puts the caret after the `*`) and it cannot reach the rest
+/// of the program (`60deg), X, (1`).
 fn angle<'a>(
     text: &'a str,
     at: usize,
     arg: &Argument,
     options: &language::Options,
+    cli: Options,
 ) -> Result<(&'a str, usize), String> {
     let (t, lead) = trimmed(text);
     if t.is_empty() || t.contains('\n') || t.contains('#') {
@@ -349,7 +414,7 @@ fn angle<'a>(
             e.span = language::Span::new(e.span.start + shift, e.span.end + shift);
             Err(format!(
                 "{}\n",
-                with_cli_advice(e).render("<command line>", &arg.text)
+                with_cli_advice(e, cli).render("<command line>", &arg.text)
             ))
         }
     }
@@ -364,7 +429,7 @@ fn angle<'a>(
 /// (`tests::transform_writes_one_let_per_motion` shows one.)
 #[cfg(test)]
 pub fn transform_program(t: &TransformArgs) -> Result<String, String> {
-    transform_mapped(t, &language::Options::default())
+    transform_mapped(t, &language::Options::default(), Options::default())
         .map(|p| p.source)
         .map_err(|e| e.trim_start_matches("exactdq: ").trim_end().to_owned())
 }
@@ -374,6 +439,7 @@ pub fn transform_program(t: &TransformArgs) -> Result<String, String> {
 fn transform_mapped(
     t: &TransformArgs,
     options: &language::Options,
+    cli: Options,
 ) -> Result<TransformProgram, String> {
     let shape = |e: String| format!("exactdq: {}\n", visible(&e));
     let point = t
@@ -400,7 +466,7 @@ fn transform_mapped(
                 Some((a, p)) => (a, Some(p)),
                 None => (rest, None),
             };
-            let (ang, lead) = angle(ang, angle_at, &arg, options)?;
+            let (ang, lead) = angle(ang, angle_at, &arg, options, cli)?;
             let ang_at = angle_at + lead;
             out.push_str(&format!("let alpha_{n} = rotation("));
             vector("the axis of --rotate", axis, 0, &mut arg, &mut out).map_err(shape)?;

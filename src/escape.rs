@@ -418,7 +418,7 @@ pub(crate) fn visible(text: &str) -> std::borrow::Cow<'_, str> {
 pub(crate) fn json_visible(json: String) -> String {
     // serde_json escapes U+0000–U+001F itself; the JSON text's own newlines are among them
     let json_escaped = |c: char| acts(c) && u32::from(c) >= 0x7F;
-    if !json.chars().any(|c| json_escaped(c)) {
+    if !json.chars().any(json_escaped) {
         return json;
     }
     let mut out = String::with_capacity(json.len() + 16);

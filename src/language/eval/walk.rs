@@ -487,7 +487,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 span,
                 format!(
                     "the exponent {} is not an integer",
-                    crate::scalar::real::rational_text(&r)
+                    crate::scalar::real::rational_text(r)
                 ),
             )
             .with_suggestion("only integer powers are exact here; for a square root use sqrt(x)"));
@@ -500,7 +500,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                 span,
                 format!(
                     "the exponent {} is past the limit LanguageLimits::max_exponent = {max}",
-                    crate::scalar::real::rational_text(&r)
+                    crate::scalar::real::rational_text(r)
                 ),
             )
             .with_limit(crate::language::LanguageLimit::Exponent {

@@ -213,9 +213,8 @@ fn a_misplaced_degree_unit_in_transform_points_at_its_argument() {
     assert_eq!(
         err,
         "syntax error: `deg` follows `30` with no operator: the plain syntax has no implicit multiplication\n \
-         --> <transform>:2:38\n  |\n2 | let alpha_1 = rotation((0, 0, 1), 30 deg)\n  |                                      ^^^\n  \
-         = expected an operator\n  = help: write 30deg with no space: a degree unit stands directly after its number\n  \
-         = note: from `--rotate 0,0,1:30 deg`\n"
+         --> <command line>:1:19\n  |\n1 | --rotate 0,0,1:30 deg\n  |                   ^^^\n  \
+         = expected an operator\n  = help: write 30deg with no space: a degree unit stands directly after its number\n"
     );
     for (angle, says) in [
         ("30°°", "syntax error: `30°°` has two degree units"),

@@ -402,9 +402,8 @@ fn angle<'a>(
     let (t, lead) = trimmed(text);
     if t.is_empty() || t.contains('\n') || t.contains('#') {
         return Err(format!(
-            "exactdq: the angle `{}` of `{}` must be an expression such as pi/3 or 60deg\n",
-            visible(text),
-            visible(&arg.text)
+            "exactdq: the angle `{}` must be an expression such as pi/3 or 60deg\n",
+            visible(text)
         ));
     }
     match eval(t, options) {

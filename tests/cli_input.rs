@@ -225,8 +225,9 @@ fn a_misplaced_degree_unit_in_transform_points_at_its_argument() {
         let (code, out, err) = exactdq(&["transform", "--point", "1,0,0", "--rotate", &rotate]);
         assert_eq!((code, out.as_str()), (2, ""), "{angle}");
         assert!(err.starts_with(says), "{angle}: {err}");
+        // shown in the argument as typed
         assert!(
-            err.contains(&format!("= note: from `--rotate {rotate}`")),
+            err.contains(&format!("1 | --rotate {rotate}\n")),
             "{angle}: {err}"
         );
     }

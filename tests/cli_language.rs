@@ -611,8 +611,9 @@ fn transform_refuses_bad_arguments() {
         let (code, out, err) = exactdq(&["transform", "--point", "1,2,3", "--rotate", arg]);
         assert_eq!((code, out.as_str()), (2, ""), "{arg}");
         assert!(err.starts_with(needle), "{arg}: {err}");
+        // shown in the argument as typed
         assert!(
-            err.contains(&format!("from `--rotate {arg}`")),
+            err.contains(&format!("1 | --rotate {arg}\n")),
             "{arg}: {err}"
         );
     }

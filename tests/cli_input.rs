@@ -213,9 +213,8 @@ fn a_misplaced_degree_unit_in_transform_points_at_its_argument() {
     assert_eq!(
         err,
         "syntax error: `deg` follows `30` with no operator: the plain syntax has no implicit multiplication\n \
-         --> <transform>:2:38\n  |\n2 | let alpha_1 = rotation((0, 0, 1), 30 deg)\n  |                                      ^^^\n  \
-         = expected an operator\n  = help: write 30deg with no space: a degree unit stands directly after its number\n  \
-         = note: from `--rotate 0,0,1:30 deg`\n"
+         --> <command line>:1:19\n  |\n1 | --rotate 0,0,1:30 deg\n  |                   ^^^\n  \
+         = expected an operator\n  = help: write 30deg with no space: a degree unit stands directly after its number\n"
     );
     for (angle, says) in [
         ("30°°", "syntax error: `30°°` has two degree units"),
@@ -226,8 +225,9 @@ fn a_misplaced_degree_unit_in_transform_points_at_its_argument() {
         let (code, out, err) = exactdq(&["transform", "--point", "1,0,0", "--rotate", &rotate]);
         assert_eq!((code, out.as_str()), (2, ""), "{angle}");
         assert!(err.starts_with(says), "{angle}: {err}");
+        // shown in the argument as typed
         assert!(
-            err.contains(&format!("= note: from `--rotate {rotate}`")),
+            err.contains(&format!("1 | --rotate {rotate}\n")),
             "{angle}: {err}"
         );
     }

@@ -205,7 +205,7 @@ pub(crate) fn values_text<T: LangScalar>(run: &Evaluation<T>, check: Option<&F64
         });
         match entry_name(e) {
             Some(n) => {
-                let _ = write!(out, "{n} = {}", visible(&v));
+                let _ = write!(out, "{n} = {}", visible(v));
             }
             None => out.push_str(&visible(v)),
         }

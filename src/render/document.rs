@@ -399,8 +399,14 @@ impl<T: ToFormula + ToF64> Report<T> {
     }
 }
 
-/// The text on one line: its control characters (and line separators, bidirectional
-/// controls) made visible, `␍`, `\u{1b}` ([`crate::escape::visible`]).
+/// The text on one line: tabs and line feeds as spaces, every other control character (and
+/// line separators, bidirectional controls) made visible, `␍`, `\u{1b}`
+/// ([`crate::escape::visible`]).
 fn one_line(s: &str) -> String {
-    crate::escape::visible(s).into_owned()
+    // tabs and line feeds are white space on one line; every other control is made visible
+    let spaced: String = s
+        .chars()
+        .map(|c| if matches!(c, '\t' | '\n') { ' ' } else { c })
+        .collect();
+    crate::escape::visible(&spaced).into_owned()
 }

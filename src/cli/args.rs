@@ -193,7 +193,7 @@ struct OptionArgs {
         long = "max-memory",
         value_name = "SIZE",
         value_parser = memory,
-        help = "Stop when memory grows past SIZE (e.g. 2G; default 1G, at most 1T)"
+        help = "Stop past SIZE of memory, e.g. 2G (default 1G, at most 1T)"
     )]
     max_memory: Option<u64>,
 }

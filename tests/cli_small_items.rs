@@ -93,10 +93,10 @@ fn carets_stand_under_the_text_after_wide_and_combining_characters() {
 #[test]
 fn limit_messages_abbreviate_huge_numbers() {
     for expr in [
-        "cos(2^1000*pi/3)",
+        "cos(pi/2^1000)",
         "sin(pi/10^300)",
         "2^(10^300)",
-        "cos(10^300*deg)",
+        "rotation((1, 0, 0), pi/3^700)",
     ] {
         let (code, _, stderr) = exactdq(&["eval", expr]);
         assert_eq!(code, 2, "{expr}: {stderr}");

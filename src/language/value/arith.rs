@@ -516,9 +516,10 @@ pub(crate) fn reduced_angle(r: &Rational) -> OpResult<Angle> {
         _ => Err(super::OpError::new(
             ErrorKind::Limit,
             format!(
-                "the angle {r}·π has a denominator past 64 bits (reducing it modulo 4π does not \
+                "the angle {}·π has a denominator past 64 bits (reducing it modulo 4π does not \
                  shorten a denominator); exact angles are p·π/q with p and q that fit in 64 \
-                 bits"
+                 bits",
+                crate::scalar::real::rational_text(r)
             ),
         )),
     }

@@ -7,7 +7,7 @@
 
 use exactdq::Real;
 use exactdq::budget::Budget;
-use exactdq::language::{EvalOptions, LangError, LanguageLimits, evaluate, parse_file};
+use exactdq::language::{EvalOptions, LanguageLimits, evaluate, parse_file};
 use proptest::prelude::*;
 use proptest::test_runner::Config;
 use std::time::Duration;
@@ -109,19 +109,7 @@ fn mutated() -> impl Strategy<Value = String> {
         })
 }
 
-fn span_inside(src: &str, e: &LangError) -> Result<(), TestCaseError> {
-    prop_assert!(
-        e.span.start <= e.span.end
-            && e.span.end <= src.len()
-            && src.is_char_boundary(e.span.start)
-            && src.is_char_boundary(e.span.end),
-        "span {:?} of {} bytes: {e}",
-        e.span,
-        src.len()
-    );
-    let _ = e.render("fuzz", src);
-    Ok(())
-}
+use crate::fuzz_language::span_inside;
 
 fn check(src: &str) -> Result<(), TestCaseError> {
     let limits = LanguageLimits::default();

@@ -214,7 +214,8 @@ fn statements() -> impl Strategy<Value = String> {
     prop::collection::vec(stmt, 1..6).prop_map(|s| s.concat())
 }
 
-fn span_inside(src: &str, e: &LangError) -> Result<(), TestCaseError> {
+/// Whether `e`'s span lies inside `src`, on character boundaries, and `e` renders.
+pub(crate) fn span_inside(src: &str, e: &LangError) -> Result<(), TestCaseError> {
     prop_assert!(
         e.span.start <= e.span.end && e.span.end <= src.len(),
         "span {:?} outside {} bytes: {e}",

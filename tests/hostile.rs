@@ -102,12 +102,7 @@ static RUNS: AtomicUsize = AtomicUsize::new(0);
 static WORST_MS: AtomicUsize = AtomicUsize::new(0);
 static WORST_KIB: AtomicUsize = AtomicUsize::new(0);
 
-/// `VmHWM` of `pid` in KiB, when it can be read.
-fn high_water_kib(pid: u32) -> Option<u64> {
-    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
-    line.split_whitespace().nth(1)?.parse().ok()
-}
+use crate::support::vm_hwm as high_water_kib;
 
 /// A fresh directory for one bomb's files.
 fn scratch() -> PathBuf {

@@ -20,12 +20,7 @@ fn copies(n: usize) -> String {
     s
 }
 
-/// The high-water mark of the process's resident set, in KiB.
-fn vm_hwm(pid: u32) -> Option<u64> {
-    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
-    line.split_whitespace().nth(1)?.parse().ok()
-}
+use crate::support::vm_hwm;
 
 /// Runs `exactdq ARGS FILE` on `program`: its exit status, standard output, wall time and peak
 /// resident set in KiB (`None` where `/proc` cannot be read).

@@ -337,3 +337,11 @@ pub fn motion() -> impl Strategy<Value = Motion> {
             translation,
         })
 }
+
+/// The high-water mark of process `pid`'s resident set (`VmHWM` of `/proc/<pid>/status`), in
+/// KiB, when it can be read: the peak memory of a child the tests run.
+pub fn vm_hwm(pid: u32) -> Option<u64> {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
+}

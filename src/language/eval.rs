@@ -260,7 +260,14 @@ pub fn evaluate<T: LangScalar>(
 /// Whether `e` is the run's budget running out (time, memory, a cancel): it stops the whole
 /// run, never only a part of it.
 pub(crate) fn stops_the_run(e: &LangError) -> bool {
-    notation::is_time_limit(e)
+    matches!(
+        e.which_limit(),
+        Some(
+            super::LanguageLimit::Time { .. }
+                | super::LanguageLimit::Memory { .. }
+                | super::LanguageLimit::Cancelled
+        )
+    )
 }
 
 mod claims;
@@ -381,7 +388,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
     }
 
     fn statement_body(&mut self, stmt: &Stmt) -> Result<(), LangError> {
-        self.check_time(stmt.span)?;
+        crate::budget::check("evaluating the program");
         match &stmt.kind {
             StmtKind::Notation(settings) => {
                 for s in settings {
@@ -449,7 +456,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                         // (`\cos(0.087)`, radians) is listed with why, and changes no verdict
                         Err(err)
                             if matches!(err.kind, ErrorKind::Type | ErrorKind::Math)
-                                && !notation::is_time_limit(&err) =>
+                                && !stops_the_run(&err) =>
                         {
                             self.out.not_claims.push(NotClaim {
                                 line: stmt.line,

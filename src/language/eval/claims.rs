@@ -1,7 +1,7 @@
 //! Book chains and claims: which part is the reference, a definition's name, the verdict on
 //! every other part, and the components in which two values differ.
 
-use super::notation::is_time_limit;
+use super::stops_the_run;
 use super::{ClaimResult, Difference, Entry, Evaluator, Verdict, conjugate, mark_of};
 use crate::language::ast::{Expr, ExprKind, Mark, MulOp, Stmt};
 use crate::language::error::{ErrorKind, LangError};
@@ -116,7 +116,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                     Ok(v) => values.push(Some(v)),
                     // the time limit stops the run; any other error, a field limit too, is this
                     // part's, reported in place
-                    Err(e) if is_time_limit(&e) => return Err(e),
+                    Err(e) if stops_the_run(&e) => return Err(e),
                     Err(e) => {
                         values.push(None);
                         errors[idx] = Some(e);

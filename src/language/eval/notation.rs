@@ -4,7 +4,6 @@
 use std::collections::HashSet;
 
 use super::{Evaluator, conjugate};
-use crate::language::LanguageLimit;
 use crate::language::ast::{Expr, ExprKind, Mark, Program, Reading, StmtKind};
 use crate::language::error::{AmbiguousReading, ErrorKind, LangError, ambiguous};
 use crate::language::names::Name;
@@ -63,15 +62,6 @@ fn why(e: &LangError) -> String {
     format!("{}: {}", e.kind.title(), e.message)
 }
 
-/// Whether `e` is the run's budget (time, memory, a cancel), which stops the run, never a
-/// reading's failure.
-pub(super) fn is_time_limit(e: &LangError) -> bool {
-    matches!(
-        e.which_limit(),
-        Some(LanguageLimit::Time { .. } | LanguageLimit::Memory { .. } | LanguageLimit::Cancelled)
-    )
-}
-
 impl<T: LangScalar> Evaluator<'_, T> {
     /// The value `mark` (`^*`, `\overline`, …) gives `v` under the notation in force: a
     /// number is its own conjugate; a quaternion's conj1 and conj3 are q̄, its conj2 q; a dual
@@ -113,7 +103,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
         let mut results = Vec::with_capacity(readings.len());
         for r in readings {
             match self.eval(&r.expr, depth) {
-                Err(e) if is_time_limit(&e) => return Err(e),
+                Err(e) if super::stops_the_run(&e) => return Err(e),
                 other => results.push(other),
             }
         }

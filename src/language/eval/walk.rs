@@ -46,7 +46,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
             match task {
                 Task::Visit(e, depth) => {
                     self.limits.check_depth(depth, e.span)?;
-                    self.check_time(e.span)?;
+                    crate::budget::check("evaluating the program");
                     self.visit(e, depth + 1, frames.last(), &mut tasks, &mut values)?;
                 }
                 Task::Combine(e, idx) => {
@@ -461,16 +461,6 @@ impl<T: LangScalar> Evaluator<'_, T> {
         };
         tasks.push(Task::Call(e, name_span, args.len(), b));
         tasks.extend(args.iter().rev().map(|a| Task::Visit(a, depth)));
-        Ok(())
-    }
-
-    /// Stops the evaluation once the run's budget is spent (the budget's [`check`]: it
-    /// unwinds to the closest [`eval`](Self::eval), which makes the error at its expression).
-    ///
-    /// [`check`]: crate::budget::check
-    #[inline]
-    pub(super) fn check_time(&self, _span: Span) -> Result<(), LangError> {
-        crate::budget::check("evaluating the program");
         Ok(())
     }
 

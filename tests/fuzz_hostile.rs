@@ -126,6 +126,7 @@ fn check(src: &str) -> Result<(), TestCaseError> {
                 time: Some(Duration::from_secs(2)),
                 ..Budget::unlimited()
             },
+            ..EvalOptions::default()
         };
         if let Err(e) = evaluate::<Real>(src, &program, &opts) {
             span_inside(src, &e)?;

@@ -244,6 +244,7 @@ fn check(src: &str) -> Result<(), TestCaseError> {
             trace,
             limits: limits.clone(),
             budget: exactdq::Budget::unlimited(),
+            ..EvalOptions::default()
         };
         if let Err(e) = evaluate::<Real>(src, &program, &opts) {
             span_inside(src, &e)?;

@@ -166,6 +166,7 @@ fn the_evaluator_survives_the_deepest_accepted_input_on_a_small_stack() {
                         trace,
                         limits: LanguageLimits::default(),
                         budget: exactdq::Budget::unlimited(),
+                        ..EvalOptions::default()
                     };
                     let _ = evaluate::<Real>(src, &program, &opts);
                     let _ = evaluate::<f64>(src, &program, &opts);

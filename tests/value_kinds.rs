@@ -65,6 +65,7 @@ fn step_and_value(expr: &str) -> (exactdq::trace::Value<Real>, Value<Real>) {
         trace: true,
         limits,
         budget: exactdq::Budget::unlimited(),
+        ..EvalOptions::default()
     };
     let out = evaluate::<Real>(&source, &program, &opts).expect("evaluates");
     let step = exactdq::trace::Value::clone(&out.derivation.steps().last().expect("a step").value);

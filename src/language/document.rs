@@ -4,7 +4,10 @@
 //! the `f64` cross-check, says whether the document passed, and writes itself as text, LaTeX,
 //! JSON or a standalone LaTeX document — exactly what `exactdq` prints.
 
+use std::sync::Arc;
+
 use super::span::Span;
+use super::value::Value;
 
 use super::ast::{Program, Stmt, StmtKind};
 use super::error::LangError;
@@ -58,6 +61,12 @@ pub struct Options {
     /// computed. Writing the [`Report`] is outside it: run it under
     /// [`Budget::run`](crate::Budget::run) to bound that too.
     pub budget: crate::Budget,
+    /// The notation in force from the document's first line ([`Notation::read`]: what
+    /// `\cdot`, `\hat`, a 4-tuple mean), as if a `notation` statement stood before it; the
+    /// default unless set.
+    ///
+    /// [`Notation::read`]: super::Notation::read
+    pub notation: super::Notation,
 }
 
 /// What a [`Report`] reports on: the claims of a verified document, or the values of a run.
@@ -191,6 +200,93 @@ pub fn eval(expr: &str, options: &Options) -> Result<Report, LangError> {
     report(&document, Some(program), Mode::Run, options)
 }
 
+/// Evaluates one plain-syntax expression in which the names of `bound` (plain identifiers)
+/// stand for their values, and returns its value as an [`Entry`] (with the exact angles the
+/// expression gave its builtins, to print it in: the angles of the bound values are the
+/// caller's to add). The values are shared, not copied, so a caller holding computed values
+/// (a notebook, a binding) computes with them by name, with every rule and error of the
+/// language. `options`' limits, budget and notation hold; its `trace` and `check_f64` are not
+/// used (the value alone is returned).
+///
+/// # Errors
+/// As [`eval`]; the error holds `expr`, named [`EXPRESSION`].
+///
+/// # Examples
+/// ```
+/// use exactdq::language::{Options, eval_with};
+/// let options = Options::default();
+/// let q = eval_with("rotation((0, 0, 1), pi/2)", &[], &options)?;
+/// assert_eq!(q.angles, [(1, 2), (1, 4)]);
+/// let q2 = eval_with("q * q", &[("q", q.value.clone())], &options)?;
+/// assert_eq!(q2.value.to_plain(), "k");
+/// let e = eval_with("q * v", &[("q", q.value)], &options).unwrap_err();
+/// assert!(e.to_string().starts_with("unknown name: `v` is not bound"));
+/// # Ok::<(), exactdq::language::LangError>(())
+/// ```
+pub fn eval_with(
+    expr: &str,
+    bound: &[(&str, Arc<Value<Real>>)],
+    options: &Options,
+) -> Result<Entry<Real>, LangError> {
+    let owned = |e: LangError| e.with_text(expr).with_document(EXPRESSION);
+    let run = || {
+        let e = super::parse_expression(expr, &options.language_limits).map_err(owned)?;
+        let program = Program {
+            stmts: vec![Stmt {
+                span: e.span,
+                kind: StmtKind::Print(e),
+                line: 1,
+            }],
+        };
+        let eval_options = EvalOptions {
+            trace: false,
+            limits: options.language_limits.clone(),
+            budget: crate::Budget::unlimited(),
+            notation: options.notation.clone(),
+        };
+        let mut run = super::eval::evaluate_with::<Real>(expr, &program, &eval_options, bound)
+            .map_err(owned)?;
+        run.entries.pop().ok_or_else(|| {
+            owned(LangError::new(
+                super::ErrorKind::Type,
+                Span::new(0, expr.len()),
+                "the expression has no value",
+            ))
+        })
+    };
+    Limits::with(options.limits, || match options.budget.run(run) {
+        Ok(value) => value,
+        Err(e) => Err(owned(LangError::from_math(
+            Span::new(expr.len(), expr.len()),
+            e,
+        ))),
+    })
+}
+
+/// Compares two values exactly, as a claim compares its parts: the components that differ
+/// (empty when `a` and `b` are equal), each with `a`'s value as *computed* and `b`'s as
+/// *as written*. Values of different algebra kinds compare at their common kind (the scalar 1
+/// equals the quaternion 1).
+///
+/// # Errors
+/// A type error when the values cannot be compared (a vector and a quaternion, an `f64`
+/// approximation).
+///
+/// # Examples
+/// ```
+/// use exactdq::language::{Options, compare, eval_with};
+/// let o = Options::default();
+/// let a = eval_with("cos(pi/6)", &[], &o)?.value;
+/// let b = eval_with("sqrt(3)/2", &[], &o)?.value;
+/// assert!(compare(&a, &b)?.is_empty());
+/// let c = eval_with("1/2", &[], &o)?.value;
+/// assert_eq!(compare(&a, &c)?[0].as_written, "1/2");
+/// # Ok::<(), exactdq::language::LangError>(())
+/// ```
+pub fn compare(a: &Value<Real>, b: &Value<Real>) -> Result<Vec<super::Difference>, LangError> {
+    super::eval::differences(a, b).map_err(|e| e.at(Span::new(0, 0)))
+}
+
 /// Reads (unless `program` is given), evaluates and cross-checks `document`, all with the
 /// field limits of `options` in force.
 fn report(
@@ -209,12 +305,16 @@ fn report(
         let source = &document.source;
         let program = match program {
             Some(p) => p,
-            None => super::parse_file(source, &options.language_limits).map_err(owned)?,
+            None => {
+                super::source::parse_file_in(source, &options.language_limits, &options.notation)
+                    .map_err(owned)?
+            }
         };
         let exact_options = EvalOptions {
             trace: options.trace,
             limits: options.language_limits.clone(),
             budget: crate::Budget::unlimited(),
+            notation: options.notation.clone(),
         };
         // the angles the program gives builtins are added to the scope as they appear, so that
         // what is printed while it runs (a claim's differences) is written in them
@@ -224,6 +324,7 @@ fn report(
         let check = options.check_f64.then(|| {
             let float_options = EvalOptions {
                 budget: crate::Budget::unlimited(),
+                notation: options.notation.clone(),
                 ..EvalOptions::default()
             };
             let float = evaluate::<f64>(source, &program, &float_options);

@@ -31,6 +31,9 @@ pub struct EvalOptions {
     /// [`Memory`](super::LanguageLimit::Memory)). Inside an enclosing
     /// [`Budget::run`](crate::Budget::run), both hold.
     pub budget: crate::Budget,
+    /// The notation in force from the first statement ([`Notation::read`]; the default
+    /// unless set); the program's `notation` statements change it from there.
+    pub notation: Notation,
 }
 
 /// A value the program produced: one per `let` (one per name taken apart), `print` and book
@@ -212,11 +215,43 @@ pub fn evaluate<T: LangScalar>(
     program: &Program,
     options: &EvalOptions,
 ) -> Result<Evaluation<T>, LangError> {
+    evaluate_with(source, program, options, &[])
+}
+
+/// [`evaluate`] with the names `bound` bound to their values before the first statement, as
+/// if by `let` (each name a plain identifier, [`Name::from_plain`]); the values are shared,
+/// not copied, and no entry or step is recorded for them.
+///
+/// # Errors
+/// As [`evaluate`].
+///
+/// # Examples
+/// ```
+/// use exactdq::language::{evaluate_with, parse_file, EvalOptions, LanguageLimits, Value};
+/// use exactdq::{rational, Real};
+/// use std::sync::Arc;
+/// let half = Arc::new(Value::<Real>::rational(rational(1, 2)));
+/// let src = "print 2*h + 1\n";
+/// let program = parse_file(src, &LanguageLimits::default())?;
+/// let run = evaluate_with::<Real>(src, &program, &EvalOptions::default(), &[("h", half)])?;
+/// assert_eq!(run.entries[0].value.as_rational(), Some(&rational(2, 1)));
+/// # Ok::<(), exactdq::language::LangError>(())
+/// ```
+pub fn evaluate_with<T: LangScalar>(
+    source: &str,
+    program: &Program,
+    options: &EvalOptions,
+    bound: &[(&str, Arc<Value<T>>)],
+) -> Result<Evaluation<T>, LangError> {
+    let env = bound
+        .iter()
+        .map(|(name, v)| (Name::from_plain(name), Arc::clone(v)))
+        .collect();
     let mut ev = Evaluator {
         source,
-        env: HashMap::new(),
-        notation: Notation::default(),
-        distinct: false,
+        env,
+        notation: options.notation.clone(),
+        distinct: options.notation.decorated == Some(super::Decorated::Distinct),
         conflicts: notation::decorated_conflicts(program),
         functions: functions::Functions::new(),
         failed: HashMap::new(),
@@ -268,6 +303,15 @@ pub(crate) fn stops_the_run(e: &LangError) -> bool {
                 | super::LanguageLimit::Cancelled
         )
     )
+}
+
+/// The components that differ between `a` (the computed value) and `b` (as written), as a
+/// claim compares them ([`compare`](super::compare)).
+pub(crate) fn differences<T: LangScalar>(
+    a: &Value<T>,
+    b: &Value<T>,
+) -> super::value::OpResult<Vec<Difference>> {
+    claims::claim_differences(a, b)
 }
 
 mod claims;

@@ -32,10 +32,13 @@ mod value;
 
 pub(crate) use ast::Expr;
 pub use ast::{ConjugateKind, Mark, Program};
-pub use document::{Document, EXPRESSION, Options, Outcome, Report, eval, run, verify};
+pub use document::{
+    Document, EXPRESSION, Options, Outcome, Report, compare, eval, eval_with, run, verify,
+};
 pub use error::{AmbiguousReading, ErrorKind, LangError, Origin};
 pub use eval::{
     ClaimResult, Difference, Entry, EvalOptions, Evaluation, NotClaim, Verdict, evaluate,
+    evaluate_with,
 };
 pub use limits::{LanguageLimit, LanguageLimits};
 pub use names::Name;

@@ -5,6 +5,7 @@
 //! can decide (`k^11`, `cos(x)` without a backslash, an undeclared `e`) makes the claims that
 //! depend on it *ambiguous* until a `notation` line decides.
 
+use crate::language::LangError;
 use crate::language::ast::{ConjugateKind, Mark};
 
 /// The order of a quaternion written as a 4-tuple.
@@ -143,6 +144,37 @@ impl Notation {
         self.times.unwrap_or(VectorProduct::Cross)
     }
 
+    /// The notation that `text` sets on top of the default: settings as a `notation`
+    /// statement writes them after its keyword (`\cdot = dot, \hat = conj2`), one line or
+    /// more, or whole `notation …` and `accent …` statements; what [`Options::notation`]
+    /// takes, so that a document is read in it from its first line.
+    ///
+    /// # Errors
+    /// A syntax error at the setting that is not one (an unknown key or value), with the
+    /// keys or values there are; the error holds `text`, named `<notation>`.
+    ///
+    /// # Examples
+    /// ```
+    /// use exactdq::language::{ConjugateKind, Mark, Notation, VectorProduct};
+    /// let n = Notation::read("\\cdot = cross, \\hat = conj3")?;
+    /// assert_eq!(n.cdot(), VectorProduct::Cross);
+    /// assert_eq!(n.conjugate(Mark::Hat), ConjugateKind::Third);
+    /// let e = Notation::read("\\cdot = wedge").unwrap_err();
+    /// assert!(e.to_string().starts_with("syntax error: `wedge` is not a value of `\\cdot`"));
+    /// # Ok::<(), exactdq::language::LangError>(())
+    /// ```
+    ///
+    /// [`Options::notation`]: crate::language::Options::notation
+    pub fn read(text: &str) -> Result<Notation, LangError> {
+        let settings = super::plain::notation_settings(text, &super::LanguageLimits::default())
+            .map_err(|e| e.with_text(text).with_document("<notation>"))?;
+        let mut n = Notation::default();
+        for s in &settings {
+            n.apply(s);
+        }
+        Ok(n)
+    }
+
     /// This notation with `setting` applied.
     pub fn apply(&mut self, setting: &Setting) {
         match setting {
@@ -175,6 +207,27 @@ fn mark_index(mark: Mark) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn read_takes_settings_statements_and_comments() {
+        let n = Notation::read(
+            "tuple = xyzw, \\cdot = cross\n# why\n\nnotation \\times = dot\naccent \\bar = conj3\n",
+        )
+        .unwrap();
+        assert_eq!(n.tuple, TupleOrder::Xyzw);
+        assert_eq!(n.cdot, Some(VectorProduct::Cross));
+        assert_eq!(n.times, Some(VectorProduct::Dot));
+        assert_eq!(n.conjugate(Mark::Bar), ConjugateKind::Third);
+        assert_eq!(Notation::read("").unwrap(), Notation::default());
+        // another statement is refused where it stands, on its own line
+        let e = Notation::read("tuple = xyzw\nlet x = 1\n").unwrap_err();
+        assert_eq!((e.span.start, e.span.end), (13, 16));
+        assert!(e.to_string().contains("not a `let` statement"), "{e}");
+        assert!(e.to_string().contains("--> <notation>:2:1"), "{e}");
+        // a bad value points at itself
+        let e = Notation::read("tuple = xyzw, \\cdot = wedge").unwrap_err();
+        assert_eq!(e.span.text("tuple = xyzw, \\cdot = wedge"), "wedge");
+    }
 
     #[test]
     fn defaults_and_settings() {

@@ -62,6 +62,21 @@ impl<T: LangScalar> Value<T> {
     pub fn to_latex(&self) -> String {
         value_latex(self)
     }
+
+    /// Each coefficient in plain syntax (SymPy's `sympify` reads it), in the order of
+    /// [`coefficients`](Self::coefficients): the `exact` strings of the JSON output (an angle
+    /// as `pi/3`, a closed form as itself; an `f64` approximation has none).
+    ///
+    /// ```
+    /// use exactdq::language::{Options, eval_with};
+    /// let q = eval_with("rotation((0, 0, 1), pi/3)", &[], &Options::default())?;
+    /// assert_eq!(q.value.exact_strings(), ["sqrt(3)/2", "0", "0", "1/2", "0", "0", "0", "0"]);
+    /// # Ok::<(), exactdq::language::LangError>(())
+    /// ```
+    #[must_use]
+    pub fn exact_strings(&self) -> Vec<String> {
+        exact_strings(self)
+    }
 }
 
 /// The `f64` cross-check of a run ([`F64Check::compare`]): each exact value against the same

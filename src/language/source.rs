@@ -65,23 +65,35 @@ pub fn parse_file(source: &str, limits: &LanguageLimits) -> Result<Program, Lang
 
 /// [`parse_file`], its error without the text.
 fn read_file(source: &str, limits: &LanguageLimits) -> Result<Program, LangError> {
-    read_file_with(source, limits, plain::parse_statement)
+    read_file_with(source, limits, plain::parse_statement, &Notation::default())
+}
+
+/// [`parse_file`] with `notation` in force from the first line
+/// ([`Options::notation`](super::Options::notation)).
+pub(crate) fn parse_file_in(
+    source: &str,
+    limits: &LanguageLimits,
+    notation: &Notation,
+) -> Result<Program, LangError> {
+    read_file_with(source, limits, plain::parse_statement, notation)
+        .map_err(|e| e.with_text(source))
 }
 
 /// The reader of one plain statement line (the plain syntax's; tests give their own).
 type PlainReader = fn(&str, Span, usize, &LanguageLimits) -> Result<Stmt, LangError>;
 
-/// [`read_file`] with `plain` reading the plain statements: math segments with nothing but
+/// [`read_file`] with `plain` reading the plain statements, starting in `notation`: math segments with nothing but
 /// prose between them are read together (a display may continue the chain of the one
 /// before), each in the [`Notation`] that the `notation` statements before it set.
 fn read_file_with(
     source: &str,
     limits: &LanguageLimits,
     plain: PlainReader,
+    notation: &Notation,
 ) -> Result<Program, LangError> {
     limits.check_input(source)?;
     let mut stmts = Vec::new();
-    let mut notation = Notation::default();
+    let mut notation = notation.clone();
     let mut math: Vec<(Span, usize)> = Vec::new();
     for seg in segments(source)? {
         match seg.kind {

@@ -327,7 +327,7 @@ pub(super) fn same_value<T: LangScalar>(a: &Value<T>, b: &Value<T>) -> bool {
 }
 
 /// The components that differ between the reference `r` and the part `v`, in plain syntax.
-fn claim_differences<T: LangScalar>(
+pub(super) fn claim_differences<T: LangScalar>(
     r: &Value<T>,
     v: &Value<T>,
 ) -> crate::language::value::OpResult<Vec<Difference>> {

@@ -143,6 +143,46 @@ pub(crate) fn parse_expression(
     Ok(e)
 }
 
+/// The settings of a notation text (what [`Notation::read`](super::Notation::read) reads):
+/// one line or more, each the settings of a `notation` statement (`\cdot = dot, \hat =
+/// conj2`), a whole `notation …` or `accent …` statement, empty, or a `#` comment.
+pub(crate) fn notation_settings(
+    source: &str,
+    limits: &LanguageLimits,
+) -> Result<Vec<Setting>, LangError> {
+    limits.check_input(source)?;
+    let mut settings = Vec::new();
+    let mut start = 0;
+    for (n, text) in source.split('\n').enumerate() {
+        let span = Span::new(start, start + text.len());
+        start = span.end + 1;
+        let trimmed = text.trim();
+        if trimmed.is_empty() || trimmed.starts_with('#') {
+            continue;
+        }
+        let word = trimmed.split(|c: char| !c.is_alphanumeric()).next();
+        let kind = if matches!(word, Some("notation" | "accent")) {
+            let stmt = parse_statement(source, span, n + 1, limits)?;
+            stmt.kind
+        } else if matches!(word, Some(w) if KEYWORDS.contains(&w)) {
+            let at = text.len() - text.trim_start().len();
+            let w = word.unwrap_or_default();
+            return Err(LangError::syntax(
+                Span::new(span.start + at, span.start + at + w.len()),
+                format!("a notation has settings, not a `{w}` statement"),
+                "KEY = VALUE",
+            )
+            .with_suggestion("write settings such as \\cdot = dot, \\hat = conj2"));
+        } else {
+            notation::notation_statement(source, span)?
+        };
+        if let StmtKind::Notation(s) = kind {
+            settings.extend(s);
+        }
+    }
+    Ok(settings)
+}
+
 /// One plain statement line in `source[span]` starting on `line`.
 pub(crate) fn parse_statement(
     source: &str,

@@ -207,7 +207,13 @@ fn with_notation(
 #[test]
 fn notation_statements_apply_from_their_line_on() {
     let src = "$k^11$\nnotation power = whole\n$k^11$\nnotation power = tex\n$k^11 e$\nnotation dual = e\n$e$";
-    let p = read_file_with(src, &LanguageLimits::default(), with_notation).unwrap();
+    let p = read_file_with(
+        src,
+        &LanguageLimits::default(),
+        with_notation,
+        &Notation::default(),
+    )
+    .unwrap();
     let kinds: Vec<&str> = p
         .stmts
         .iter()

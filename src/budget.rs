@@ -2,8 +2,9 @@
 //!
 //! A [`Budget`] bounds how long a computation may take, how much the process's resident memory
 //! may grow while it runs, and lets another thread stop it ([`Cancel`]). [`Budget::run`] runs
-//! a closure under it: a watchdog thread sleeps until the deadline and reads the resident
-//! memory every few milliseconds, and when a bound is passed it trips a flag. The loops that do
+//! a closure under it: a watchdog thread (one for the process, shared by every run) sleeps
+//! until the deadline and reads the resident memory every few milliseconds, and when a bound
+//! is passed it trips the run's flag. The loops that do
 //! the work — field arithmetic, factoring, composita, comparisons, products, the renderer and
 //! the printer — call [`check`] at their heads: one thread-local read and one relaxed atomic
 //! load while the budget holds. Once the flag is tripped, `check` unwinds to the closest
@@ -185,6 +186,12 @@ struct Shared {
     baseline: Option<u64>,
     /// The enclosing run's state: a nested run stops when the outer one does.
     parent: Option<Arc<Shared>>,
+    /// The token that cancels the run.
+    cancel: Option<Cancel>,
+    /// When the time bound is passed.
+    deadline: Option<Instant>,
+    /// Set when the run has ended: the watchdog forgets it.
+    finished: AtomicBool,
 }
 
 impl Shared {
@@ -347,35 +354,31 @@ impl Budget {
                 None
             },
             parent,
+            cancel: self.cancel.clone(),
+            deadline: self.time.and_then(|t| start.checked_add(t)),
+            finished: AtomicBool::new(false),
         });
         if let Some(c) = &self.cancel
             && c.is_cancelled()
         {
             shared.trip(CANCELLED);
         }
-        let (stop_tx, stop_rx) = std::sync::mpsc::channel::<()>();
-        let watched = shared.clone();
-        let cancel = self.cancel.clone();
-        let watchdog = std::thread::Builder::new()
-            .name("exactdq-budget".into())
-            .spawn(move || watch(&watched, cancel.as_ref(), start, &stop_rx));
+        watchdog::watch(&shared);
         let previous = SCOPE.with(|s| s.replace(Some(shared.clone())));
-        /// Puts the enclosing scope back, also when `f` unwinds.
-        struct Restore(Option<Option<Arc<Shared>>>);
+        /// Puts the enclosing scope back and lets the watchdog forget the run, also when `f`
+        /// unwinds.
+        struct Restore(Option<Option<Arc<Shared>>>, Arc<Shared>);
         impl Drop for Restore {
             fn drop(&mut self) {
+                self.1.finished.store(true, Ordering::Relaxed);
                 if let Some(p) = self.0.take() {
                     SCOPE.with(|s| *s.borrow_mut() = p);
                 }
             }
         }
-        let restore = Restore(Some(previous));
+        let restore = Restore(Some(previous), shared.clone());
         let r = guard(f);
         drop(restore);
-        drop(stop_tx);
-        if let Ok(handle) = watchdog {
-            let _ = handle.join();
-        }
         let peak = shared.peak.load(Ordering::Relaxed);
         let usage = Usage {
             elapsed: start.elapsed(),
@@ -385,57 +388,140 @@ impl Budget {
     }
 }
 
-/// The watchdog: trips `shared` at the deadline, when the memory grows past its bound, when
-/// the token is cancelled or the enclosing run stops; ends when the run does.
-fn watch(
-    shared: &Shared,
-    cancel: Option<&Cancel>,
-    start: Instant,
-    stop: &std::sync::mpsc::Receiver<()>,
-) {
-    let deadline = shared.time.and_then(|t| start.checked_add(t));
-    let polls = shared.memory.is_some() || cancel.is_some() || shared.parent.is_some();
-    loop {
-        let now = Instant::now();
-        if deadline.is_some_and(|d| now >= d) {
-            shared.trip(TIME);
-        }
-        if let (Some(base), Some(max)) = (shared.baseline, shared.memory)
-            && let Some(rss) = resident_bytes()
-        {
-            let used = rss.saturating_sub(base);
-            let peak = shared.peak.fetch_max(used, Ordering::Relaxed).max(used);
-            if peak > max {
-                shared.trip(MEMORY);
+/// The watchdog: one thread for the whole process, started with the first bounded run, that
+/// watches every run in force (on every thread, nested ones too) and trips each at its
+/// deadline, when the memory grows past its bound, when its token is cancelled or its
+/// enclosing run stops. Between runs it sleeps, so that a run costs no thread of its own: a
+/// run registers itself and the watchdog wakes to take it into account.
+mod watchdog {
+    use super::{Arc, Duration, Exceeded, Instant, Ordering, POLL, RUNNING, Shared};
+    use super::{CANCELLED, MEMORY, TIME, resident_bytes};
+    use std::sync::atomic::AtomicU64;
+    use std::sync::{Condvar, Mutex, OnceLock, PoisonError};
+
+    /// The runs in force, and the signal that one was added.
+    struct Dog {
+        runs: Mutex<Vec<Arc<Shared>>>,
+        wake: Condvar,
+        /// How many runs were ever added (changed under the lock): a run added while the
+        /// watchdog was checking is seen before it sleeps again.
+        added: AtomicU64,
+    }
+
+    /// The watchdog, started on first use; `None` when its thread could not be started (the
+    /// runs are then not watched: only a token cancelled before the start stops them).
+    fn dog() -> Option<&'static Dog> {
+        static DOG: OnceLock<Option<&'static Dog>> = OnceLock::new();
+        *DOG.get_or_init(|| {
+            let dog: &'static Dog = Box::leak(Box::new(Dog {
+                runs: Mutex::new(Vec::new()),
+                wake: Condvar::new(),
+                added: AtomicU64::new(0),
+            }));
+            std::thread::Builder::new()
+                .name("exactdq-budget".into())
+                .spawn(move || patrol(dog))
+                .ok()
+                .map(|_| dog)
+        })
+    }
+
+    /// Has the watchdog watch `run` until it is finished.
+    pub(super) fn watch(run: &Arc<Shared>) {
+        let Some(dog) = dog() else { return };
+        let mut runs = dog.runs.lock().unwrap_or_else(PoisonError::into_inner);
+        runs.retain(|r| !r.finished.load(Ordering::Relaxed));
+        runs.push(Arc::clone(run));
+        dog.added.fetch_add(1, Ordering::Relaxed);
+        drop(runs);
+        dog.wake.notify_one();
+    }
+
+    /// The watchdog's loop: checks every run, then sleeps until the next deadline or poll, or
+    /// until a run is added.
+    fn patrol(dog: &Dog) {
+        let mut runs = dog.runs.lock().unwrap_or_else(PoisonError::into_inner);
+        loop {
+            runs.retain(|r| !r.finished.load(Ordering::Relaxed));
+            // a run already tripped only waits for its end: nothing to watch
+            if !runs.iter().any(|r| running(r)) {
+                runs = dog.wake.wait(runs).unwrap_or_else(PoisonError::into_inner);
+                continue;
             }
+            let watched: Vec<Arc<Shared>> = runs.clone();
+            let seen = dog.added.load(Ordering::Relaxed);
+            drop(runs);
+            let wait = check_all(&watched);
+            drop(watched);
+            runs = dog.runs.lock().unwrap_or_else(PoisonError::into_inner);
+            if dog.added.load(Ordering::Relaxed) != seen {
+                continue;
+            }
+            runs = dog
+                .wake
+                .wait_timeout(runs, wait)
+                .unwrap_or_else(PoisonError::into_inner)
+                .0;
         }
-        if cancel.is_some_and(Cancel::is_cancelled) {
-            shared.trip(CANCELLED);
-        }
-        if let Some(p) = &shared.parent
-            && let Some(why) = p.exceeded()
+    }
+
+    /// Whether `r` is still running and unstopped.
+    fn running(r: &Shared) -> bool {
+        r.tripped.load(Ordering::Relaxed) == RUNNING && !r.finished.load(Ordering::Relaxed)
+    }
+
+    /// Checks each run (its deadline, memory, token and enclosing run) and returns how long
+    /// the watchdog may sleep.
+    fn check_all(runs: &[Arc<Shared>]) -> Duration {
+        let now = Instant::now();
+        // the resident memory is read once for all the runs that bound it
+        let rss = if runs
+            .iter()
+            .any(|r| running(r) && r.memory.is_some() && r.baseline.is_some())
         {
-            shared.trip(match why {
-                Exceeded::Time { .. } => TIME,
-                Exceeded::Memory { .. } => MEMORY,
-                Exceeded::Cancelled => CANCELLED,
-            });
-        }
-        let wait = match deadline {
-            Some(d) if polls => d.saturating_duration_since(now).min(POLL),
-            Some(d) => d.saturating_duration_since(now),
-            None => POLL,
-        };
-        // A tripped run only waits for its end.
-        let wait = if shared.tripped.load(Ordering::Relaxed) == RUNNING {
-            wait.max(Duration::from_micros(100))
+            resident_bytes()
         } else {
-            Duration::from_secs(3600)
+            None
         };
-        match stop.recv_timeout(wait) {
-            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {}
-            _ => return,
+        let mut wait = Duration::from_secs(3600);
+        for run in runs {
+            if !running(run) {
+                continue;
+            }
+            if run.deadline.is_some_and(|d| now >= d) {
+                run.trip(TIME);
+            }
+            if let (Some(base), Some(max), Some(rss)) = (run.baseline, run.memory, rss) {
+                let used = rss.saturating_sub(base);
+                let peak = run.peak.fetch_max(used, Ordering::Relaxed).max(used);
+                if peak > max {
+                    run.trip(MEMORY);
+                }
+            }
+            if run.cancel.as_ref().is_some_and(super::Cancel::is_cancelled) {
+                run.trip(CANCELLED);
+            }
+            if let Some(p) = &run.parent
+                && let Some(why) = p.exceeded()
+            {
+                run.trip(match why {
+                    Exceeded::Time { .. } => TIME,
+                    Exceeded::Memory { .. } => MEMORY,
+                    Exceeded::Cancelled => CANCELLED,
+                });
+            }
+            if run.tripped.load(Ordering::Relaxed) != RUNNING {
+                continue;
+            }
+            let polls = run.memory.is_some() || run.cancel.is_some() || run.parent.is_some();
+            let next = match run.deadline {
+                Some(d) if polls => d.saturating_duration_since(now).min(POLL),
+                Some(d) => d.saturating_duration_since(now),
+                None => POLL,
+            };
+            wait = wait.min(next.max(Duration::from_micros(100)));
         }
+        wait
     }
 }
 

@@ -349,7 +349,7 @@ impl Budget {
             time: self.time,
             memory: self.memory,
             baseline: if self.memory.is_some() {
-                resident_bytes()
+                recent_resident_bytes()
             } else {
                 None
             },
@@ -395,7 +395,7 @@ impl Budget {
 /// run registers itself and the watchdog wakes to take it into account.
 mod watchdog {
     use super::{Arc, Duration, Exceeded, Instant, Ordering, POLL, RUNNING, Shared};
-    use super::{CANCELLED, MEMORY, TIME, resident_bytes};
+    use super::{CANCELLED, MEMORY, TIME};
     use std::sync::atomic::AtomicU64;
     use std::sync::{Condvar, Mutex, OnceLock, PoisonError};
 
@@ -406,6 +406,10 @@ mod watchdog {
         /// How many runs were ever added (changed under the lock): a run added while the
         /// watchdog was checking is seen before it sleeps again.
         added: AtomicU64,
+        /// When the watchdog will wake next, in microseconds since [`super::epoch`]
+        /// (`u64::MAX`: only when a run is added; 0: it is awake): a run that needs it no
+        /// sooner does not wake it.
+        next_wake: AtomicU64,
     }
 
     /// The watchdog, started on first use; `None` when its thread could not be started (the
@@ -417,6 +421,7 @@ mod watchdog {
                 runs: Mutex::new(Vec::new()),
                 wake: Condvar::new(),
                 added: AtomicU64::new(0),
+                next_wake: AtomicU64::new(u64::MAX),
             }));
             std::thread::Builder::new()
                 .name("exactdq-budget".into())
@@ -433,8 +438,21 @@ mod watchdog {
         runs.retain(|r| !r.finished.load(Ordering::Relaxed));
         runs.push(Arc::clone(run));
         dog.added.fetch_add(1, Ordering::Relaxed);
+        // when the run first needs looking at: its deadline, or its first poll
+        let polls = run.memory.is_some() || run.cancel.is_some() || run.parent.is_some();
+        let due = [
+            run.deadline.map(super::micros),
+            polls.then(|| super::micros(Instant::now() + POLL)),
+        ]
+        .into_iter()
+        .flatten()
+        .min()
+        .unwrap_or(u64::MAX);
+        let wakes_in_time = due >= dog.next_wake.load(Ordering::Relaxed);
         drop(runs);
-        dog.wake.notify_one();
+        if !wakes_in_time {
+            dog.wake.notify_one();
+        }
     }
 
     /// The watchdog's loop: checks every run, then sleeps until the next deadline or poll, or
@@ -445,7 +463,9 @@ mod watchdog {
             runs.retain(|r| !r.finished.load(Ordering::Relaxed));
             // a run already tripped only waits for its end: nothing to watch
             if !runs.iter().any(|r| running(r)) {
+                dog.next_wake.store(u64::MAX, Ordering::Relaxed);
                 runs = dog.wake.wait(runs).unwrap_or_else(PoisonError::into_inner);
+                dog.next_wake.store(0, Ordering::Relaxed);
                 continue;
             }
             let watched: Vec<Arc<Shared>> = runs.clone();
@@ -457,11 +477,14 @@ mod watchdog {
             if dog.added.load(Ordering::Relaxed) != seen {
                 continue;
             }
+            dog.next_wake
+                .store(super::micros(Instant::now() + wait), Ordering::Relaxed);
             runs = dog
                 .wake
                 .wait_timeout(runs, wait)
                 .unwrap_or_else(PoisonError::into_inner)
                 .0;
+            dog.next_wake.store(0, Ordering::Relaxed);
         }
     }
 
@@ -479,7 +502,7 @@ mod watchdog {
             .iter()
             .any(|r| running(r) && r.memory.is_some() && r.baseline.is_some())
         {
-            resident_bytes()
+            super::recent_resident_bytes()
         } else {
             None
         };
@@ -523,6 +546,45 @@ mod watchdog {
         }
         wait
     }
+}
+
+/// The last reading of the resident memory ([`sampled_resident_bytes`]) and when it was
+/// taken, in microseconds since [`epoch`] (0: never).
+static SAMPLE: (AtomicU64, AtomicU64) = (AtomicU64::new(0), AtomicU64::new(0));
+
+/// The instant readings are timed from.
+fn epoch() -> Instant {
+    static EPOCH: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();
+    *EPOCH.get_or_init(Instant::now)
+}
+
+/// `t` in microseconds since [`epoch`].
+fn micros(t: Instant) -> u64 {
+    u64::try_from(t.saturating_duration_since(epoch()).as_micros()).unwrap_or(u64::MAX)
+}
+
+/// [`resident_bytes`], recorded as the latest sample.
+fn sampled_resident_bytes() -> Option<u64> {
+    let rss = resident_bytes()?;
+    let at = u64::try_from(epoch().elapsed().as_micros())
+        .unwrap_or(u64::MAX)
+        .max(1);
+    SAMPLE.0.store(rss, Ordering::Relaxed);
+    SAMPLE.1.store(at, Ordering::Relaxed);
+    Some(rss)
+}
+
+/// The resident memory as a run's baseline: the watchdog's latest sample when it is younger
+/// than one poll (while bounded runs follow one another, the watchdog reads it every
+/// [`POLL`]), else a fresh reading — reading `/proc` is most of what starting a run costs.
+fn recent_resident_bytes() -> Option<u64> {
+    let at = SAMPLE.1.load(Ordering::Relaxed);
+    let now = micros(Instant::now());
+    let fresh = u64::try_from(POLL.as_micros()).unwrap_or(u64::MAX);
+    if at != 0 && now.saturating_sub(at) < fresh {
+        return Some(SAMPLE.0.load(Ordering::Relaxed));
+    }
+    sampled_resident_bytes()
 }
 
 /// The process's resident memory in bytes (`VmRSS` of `/proc/self/status`), where it can be

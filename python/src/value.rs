@@ -171,20 +171,17 @@ fn binary(
 
 #[pymethods]
 impl PyValue {
-    /// A value from one string in exactdq's plain syntax (`"rotation((0, 0, 1), pi/2)"`), or
-    /// from an int, a Fraction, a SymPy expression or another value.
+    /// The base class is not constructed itself: a value is made by `exactdq.eval(text)`, by
+    /// a function (`rotation`, …) or by the class of its kind (`Quaternion(w, x, y, z)`), so
+    /// that it is an instance of that class.
     #[new]
-    fn new(py: Python<'_>, x: &Bound<'_, PyAny>) -> PyResult<PyClassInitializer<Self>> {
-        let arg = args::read(x)?.ok_or_else(|| args::type_error(x))?;
-        let entry = compute(py, &value_options(), move |o| {
-            let mut b = Bindings::default();
-            let t = b.text(&arg, "x", o)?;
-            b.eval(&t, o)
-        })?;
-        Ok(PyClassInitializer::from(PyValue {
-            value: entry.value,
-            angles: entry.angles,
-        }))
+    #[pyo3(signature = (*_args))]
+    fn new(_args: &Bound<'_, PyTuple>) -> PyResult<PyClassInitializer<Self>> {
+        Err(PyTypeError::new_err(
+            "Value is the base class of exactdq's values: make one with exactdq.eval(\"…\"), a \
+             function such as exactdq.rotation, or the class of its kind (Scalar, Quaternion, \
+             DualNumber, DualQuaternion, Vector, Matrix)",
+        ))
     }
 
     /// The kind: `"scalar"`, `"quaternion"`, `"dual"`, `"dual_quaternion"`, `"vector"`,

@@ -183,6 +183,9 @@ def test_constructors() -> None:
         dq.Quaternion("sqrt((1, 2, 3))")
     with pytest.raises(TypeError):
         dq.Record()
+    with pytest.raises(TypeError, match="base class"):
+        dq.Value("1")
+    assert isinstance(dq.eval("1"), dq.Scalar) and isinstance(dq.eval("1"), dq.Value)
 
 
 def test_operators_with_every_kind_of_number() -> None:

@@ -24,17 +24,26 @@ def test_ctrl_c_raises_keyboard_interrupt_quickly() -> None:
         sent.append(time.perf_counter())
         os.kill(os.getpid(), signal.SIGINT)
 
+    # Python's own Ctrl-C handler, which raises KeyboardInterrupt: a process started in the
+    # background by a shell (as CI may start this one) inherits SIGINT ignored, and Python then
+    # installs no handler
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.5, interrupt)
     start = time.perf_counter()
     timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        dq.eval(SLOW, limits=dq.Limits(time=60))
-    stopped = time.perf_counter()
-    timer.join()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            dq.eval(SLOW, limits=dq.Limits(time=60))
+        stopped = time.perf_counter()
+    finally:
+        timer.join()
+        signal.signal(signal.SIGINT, previous)
     assert sent, "the timer did not fire"
     # stopped within a fraction of a second of the signal, not at the 60 s budget
     assert stopped - sent[0] < 2.0, f"took {stopped - sent[0]:.2f} s after Ctrl-C"
     assert stopped - start < 10
+    # measured, for the record: printed with -s
+    print(f"KeyboardInterrupt {1000 * (stopped - sent[0]):.0f} ms after SIGINT")
     # and exactdq works again afterwards
     assert dq.eval("1 + 1") == 2
 

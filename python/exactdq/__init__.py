@@ -70,6 +70,7 @@ __all__ = [
     "rotation",
     "run",
     "screw_params",
+    "set_limits",
     "sin",
     "sqrt",
     "transform",
@@ -142,18 +143,44 @@ class Limits:
 # `typing` is not imported at run time, which would triple the import's cost
 
 
+# the limits `set_limits` made the default (None: the command line's)
+_default_limits: Optional[Limits] = None
+
+
+def set_limits(limits: LimitsLike = None) -> Optional[Limits]:
+    """Makes ``limits`` (a :class:`Limits` or a dict; ``None``: the command line's defaults)
+    the limits of everything that does not give its own: every value operation (operators,
+    functions, constructors) and every ``verify``, ``run`` and ``eval`` called without
+    ``limits=``. Process-wide, for every thread. Returns the limits it replaces.
+    """
+    global _default_limits
+    previous = _default_limits
+    if limits is None:
+        _native.set_value_limits(None)
+        _default_limits = None
+        return previous
+    new = limits if isinstance(limits, Limits) else Limits(**_checked_keys(limits))
+    _native.set_value_limits(new._native_tuple())
+    _default_limits = new
+    return previous
+
+
+def _checked_keys(limits: Mapping[str, Any]) -> Mapping[str, Any]:
+    unknown = set(limits) - {"time", "memory", "degree", "bits"}
+    if unknown:
+        raise TypeError(
+            f"unknown limits {sorted(unknown)}: the limits are time, memory, degree, bits"
+        )
+    return limits
+
+
 def _limits(limits: LimitsLike) -> Optional[Tuple[Optional[float], Optional[int], int, int]]:
     if limits is None:
-        return None
+        return None if _default_limits is None else _default_limits._native_tuple()
     if isinstance(limits, Limits):
         return limits._native_tuple()
     if isinstance(limits, Mapping):
-        unknown = set(limits) - {"time", "memory", "degree", "bits"}
-        if unknown:
-            raise TypeError(
-                f"unknown limits {sorted(unknown)}: the limits are time, memory, degree, bits"
-            )
-        return Limits(**limits)._native_tuple()
+        return Limits(**_checked_keys(limits))._native_tuple()
     raise TypeError(f"limits = {limits!r}: give an exactdq.Limits or a dict")
 
 

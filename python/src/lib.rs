@@ -163,6 +163,22 @@ fn call(
     value::wrap(py, entry)
 }
 
+/// Sets the limits of every value operation (operators, functions, constructors), or resets
+/// them to the defaults with `None`.
+#[pyfunction]
+#[pyo3(signature = (limits))]
+fn set_value_limits(py: Python<'_>, limits: Option<PyLimits>) -> PyResult<()> {
+    let set = match limits {
+        Some(l) => {
+            let o = options(py, Some(l), None, false, false)?;
+            Some((o.budget, o.limits))
+        }
+        None => None,
+    };
+    value::set_value_limits(set);
+    Ok(())
+}
+
 /// The names of the language's builtin functions.
 #[pyfunction]
 fn function_names() -> Vec<&'static str> {
@@ -185,6 +201,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(eval, m)?)?;
     m.add_function(wrap_pyfunction!(call, m)?)?;
     m.add_function(wrap_pyfunction!(function_names, m)?)?;
+    m.add_function(wrap_pyfunction!(set_value_limits, m)?)?;
     m.add("DEFAULT_TIME", exactdq::budget::DEFAULT_TIME.as_secs_f64())?;
     m.add("DEFAULT_MEMORY", exactdq::budget::DEFAULT_MEMORY)?;
     m.add("DEFAULT_DEGREE", Limits::default().max_degree)?;

@@ -54,9 +54,32 @@ pub(crate) struct PyMatrix;
 #[pyclass(module = "exactdq", name = "Record", extends = PyValue, frozen)]
 pub(crate) struct PyRecord;
 
-/// The options values are computed under: the defaults (10 s, 1 GiB, degree 256).
+/// The budget and field limits values are computed under, when `exactdq.set_limits` set
+/// them (else the defaults: 10 s, 1 GiB, degree 256, 2²⁰ bits).
+static VALUE_LIMITS: std::sync::RwLock<Option<(exactdq::Budget, exactdq::Limits)>> =
+    std::sync::RwLock::new(None);
+
+/// Sets (or, with `None`, resets) the limits of every value operation.
+pub(crate) fn set_value_limits(limits: Option<(exactdq::Budget, exactdq::Limits)>) {
+    *VALUE_LIMITS
+        .write()
+        .unwrap_or_else(std::sync::PoisonError::into_inner) = limits;
+}
+
+/// The options values are computed under.
 pub(crate) fn value_options() -> Options {
-    Options::default()
+    let set = VALUE_LIMITS
+        .read()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+        .clone();
+    match set {
+        Some((budget, limits)) => Options {
+            budget,
+            limits,
+            ..Options::default()
+        },
+        None => Options::default(),
+    }
 }
 
 /// The Python object for `entry`'s value, of the class its kind has.

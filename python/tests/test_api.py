@@ -314,3 +314,23 @@ def test_limits() -> None:
         dq.eval("1", limits={"memory": "1K"})
     with pytest.raises(TypeError, match="unknown limits"):
         dq.eval("1", limits={"seconds": 3})
+
+
+def test_set_limits_applies_to_values_and_documents() -> None:
+    try:
+        assert dq.set_limits({"degree": 4}) is None
+        with pytest.raises(dq.LimitError) as e:
+            dq.cos("2*pi/17")
+        assert e.value.limit == "degree"
+        with pytest.raises(dq.LimitError):
+            dq.Scalar(1) * "cos(2*pi/17)"
+        with pytest.raises(dq.LimitError):
+            dq.eval("cos(2*pi/17)")
+        # a call's own limits win
+        assert dq.eval("cos(2*pi/17)", limits={"degree": 16}).kind == "scalar"
+        with pytest.raises(ValueError, match="not a field degree limit"):
+            dq.set_limits({"degree": 0})
+        assert dq.set_limits(None) == dq.Limits(degree=4)
+    finally:
+        dq.set_limits(None)
+    assert dq.cos("2*pi/17").plain() == "cos(2*pi/17)"

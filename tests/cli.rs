@@ -54,7 +54,7 @@ fn the_paper_is_verify_of_the_embedded_example_file() {
     let (_, plain, _) = exactdq(&["--plain"]);
     assert!(plain.ends_with(
         "18 claims: 17 hold, 0 fail, 1 not checked\n\
-         f64 check: largest absolute error 6.106e-16 over 20 values\n"
+         f64 check: largest absolute error 4.441e-16 over 20 values\n"
     ));
     let (_, tex, _) = exactdq(&["--tex"]);
     assert!(tex.starts_with("\\documentclass"));

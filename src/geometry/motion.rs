@@ -460,8 +460,9 @@ pub fn sandwich_with<T: Ring>(
 ///
 /// It equals the point read back from the sandwich α ξ α̃ ([`transform`]), computed without
 /// forming the two dual quaternion products: for a unit α,
-/// α ξ α̃ = 1 + ε(r p r̄ + 2·vec(d r̄)), and
-/// r p r̄ = (w² − |u|²) p + 2 (u·p) u + 2w (u × p) for r = w + u.
+/// α ξ α̃ = 1 + ε(r p r̄ + 2·vec(d r̄)), and, r = w + u being a unit quaternion,
+/// r p r̄ = p + w t + u × t with t = 2 (u × p). In `f64` (where unit length is not checked)
+/// the result is within a few units in the last place of the sandwich's for a unit `alpha`.
 ///
 /// # Errors
 /// [`Error::NotUnit`] when, for an exact scalar, `alpha` is not a unit dual quaternion (then
@@ -513,16 +514,15 @@ pub fn transform_point_with<T: Ring>(
             m(a[0], b[1]) - m(a[1], b[0]),
         ]
     };
-    // r p r̄ = (w² − |u|²) p + 2 (u·p) u + 2w (u × p)
-    let s = m(w, w) - m(u[0], u[0]) - m(u[1], u[1]) - m(u[2], u[2]);
-    let up = (m(u[0], &p[0]) + m(u[1], &p[1]) + m(u[2], &p[2])).double();
-    let w2 = w.double();
-    let up_cross = cross(u, [&p[0], &p[1], &p[2]]);
+    // for a unit r (checked above for exact scalars): r p r̄ = p + w t + u × t, t = 2 (u × p):
+    // 15 products where the general (w² − |u|²) p + 2 (u·p) u + 2w (u × p) takes 22
+    let t = cross(u, [&p[0], &p[1], &p[2]]).map(|x| x.double());
+    let ut = cross(u, [&t[0], &t[1], &t[2]]);
     // vec(d r̄) = w·d⃗ − d_w·u − d⃗ × u, and the translation is twice that
     let du_cross = cross(dv, u);
     let mut out: Vector3<T> = std::array::from_fn(|i| {
-        let t = m(w, dv[i]) - m(&d.w, u[i]) - &du_cross[i];
-        m(&s, &p[i]) + m(&up, u[i]) + m(&w2, &up_cross[i]) + t.double()
+        let shift = m(w, dv[i]) - m(&d.w, u[i]) - &du_cross[i];
+        m(w, &t[i]) + &p[i] + &ut[i] + shift.double()
     });
     T::normalize_many(&mut out);
     // each coordinate in the smallest field that holds it: a rotation by θ is made of cos(θ/2)

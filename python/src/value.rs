@@ -93,7 +93,7 @@ pub(crate) fn wrap_value(
     value: Arc<Value<Real>>,
     angles: Vec<(i64, i64)>,
 ) -> PyResult<Py<PyAny>> {
-    let kind = kind_of(&value);
+    let kind = value.kind();
     let base = PyClassInitializer::from(PyValue { value, angles });
     Ok(match kind {
         "scalar" => Bound::new(py, base.add_subclass(PyScalar))?
@@ -119,11 +119,6 @@ pub(crate) fn wrap_value(
             .unbind(),
         _ => Bound::new(py, base)?.into_any().unbind(),
     })
-}
-
-/// The kind as JSON names it (`scalar`, `dual_quaternion`, `angle`, `record`, …).
-fn kind_of(v: &Value<Real>) -> &'static str {
-    v.kind()
 }
 
 /// Computes `name(args…)` (a builtin of the language) and wraps the result.
@@ -166,12 +161,6 @@ fn written(py: Python<'_>, v: &PyValue, how: fn(&Value<Real>) -> String) -> PyRe
     })
 }
 
-/// The argument of an operator, or `None` for a type the operator does not take (Python then
-/// tries the other operand's method, and raises its `TypeError`).
-fn operand(other: &Bound<'_, PyAny>) -> PyResult<Option<Arg>> {
-    args::read(other)
-}
-
 /// The argument of `self`.
 fn me(slf: &Bound<'_, PyValue>) -> Arg {
     let v = slf.get();
@@ -186,7 +175,7 @@ fn binary(
     template: &'static str,
 ) -> PyResult<Py<PyAny>> {
     let py = slf.py();
-    match operand(other)? {
+    match args::read(other)? {
         Some(b) => operate(py, template, me(slf), Some(b)),
         None => Ok(py.NotImplemented()),
     }
@@ -211,7 +200,7 @@ impl PyValue {
     /// `"matrix"`, `"record"`, `"angle"`, …
     #[getter]
     fn kind(&self) -> &'static str {
-        kind_of(&self.value)
+        self.value.kind()
     }
 
     /// The coefficients in plain syntax (SymPy's `sympify` reads them), in the order of
@@ -234,7 +223,7 @@ impl PyValue {
     #[getter]
     fn f64(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
         let floats = self.value.f64_coefficients();
-        if kind_of(&self.value) == "scalar" && floats.len() == 1 {
+        if self.value.kind() == "scalar" && floats.len() == 1 {
             return Ok(pyo3::types::PyFloat::new(py, floats[0]).into_any().unbind());
         }
         let tuple = PyTuple::new(py, &floats)?;
@@ -379,7 +368,7 @@ impl PyValue {
                 "pow() with a modulus is not defined here",
             ));
         }
-        match operand(exponent)? {
+        match args::read(exponent)? {
             Some(b) => operate(py, "{a}^{b}", me(slf), Some(b)),
             None => Ok(py.NotImplemented()),
         }
@@ -389,7 +378,7 @@ impl PyValue {
     /// cannot be compared (a vector and a quaternion) are unequal.
     fn __eq__(slf: &Bound<'_, Self>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
         let py = slf.py();
-        let Some(b) = operand(other)? else {
+        let Some(b) = args::read(other)? else {
             return Ok(py.NotImplemented());
         };
         let a = Arc::clone(&slf.get().value);
@@ -399,21 +388,15 @@ impl PyValue {
                 other => Bindings::default().eval_arg(other, o)?,
             };
             match exactdq::language::compare(&a, &b) {
-                Ok(d) => Ok(Some(d.is_empty())),
-                Err(e) if e.kind == ErrorKind::Type => Ok(None),
+                Ok(d) => Ok(d.is_empty()),
+                Err(e) if e.kind == ErrorKind::Type => Ok(false),
                 Err(e) => Err(e),
             }
         })?;
-        Ok(match same {
-            Some(s) => pyo3::types::PyBool::new(py, s)
-                .to_owned()
-                .into_any()
-                .unbind(),
-            None => pyo3::types::PyBool::new(py, false)
-                .to_owned()
-                .into_any()
-                .unbind(),
-        })
+        Ok(pyo3::types::PyBool::new(py, same)
+            .to_owned()
+            .into_any()
+            .unbind())
     }
 
     fn __ne__(slf: &Bound<'_, Self>, other: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
@@ -605,7 +588,7 @@ fn construct(
         }
         b.eval(&expr, o)
     })?;
-    let got = kind_of(&entry.value);
+    let got = entry.value.kind();
     if got != kind {
         return Err(PyTypeError::new_err(format!(
             "{class}(…) made a {got}, not a {kind}: pass {}",

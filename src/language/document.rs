@@ -186,18 +186,22 @@ pub const EXPRESSION: &str = "<expression>";
 /// ```
 pub fn eval(expr: &str, options: &Options) -> Result<Report, LangError> {
     let document = Document::new(EXPRESSION, expr);
-    let program = Limits::with(options.limits, || {
-        let e = super::parse_expression(expr, &options.language_limits)
-            .map_err(|e| e.with_text(expr).with_document(EXPRESSION))?;
-        Ok::<_, LangError>(Program {
-            stmts: vec![Stmt {
-                span: e.span,
-                kind: StmtKind::Print(e),
-                line: 1,
-            }],
-        })
-    })?;
+    let program = Limits::with(options.limits, || expression_program(expr, options))?;
     report(&document, Some(program), Mode::Run, options)
+}
+
+/// The program `print expr` of one plain-syntax expression; its error holds `expr`, named
+/// [`EXPRESSION`].
+fn expression_program(expr: &str, options: &Options) -> Result<Program, LangError> {
+    let e = super::parse_expression(expr, &options.language_limits)
+        .map_err(|e| e.with_text(expr).with_document(EXPRESSION))?;
+    Ok(Program {
+        stmts: vec![Stmt {
+            span: e.span,
+            kind: StmtKind::Print(e),
+            line: 1,
+        }],
+    })
 }
 
 /// Evaluates one plain-syntax expression in which the names of `bound` (plain identifiers)
@@ -230,14 +234,7 @@ pub fn eval_with(
 ) -> Result<Entry<Real>, LangError> {
     let owned = |e: LangError| e.with_text(expr).with_document(EXPRESSION);
     let run = || {
-        let e = super::parse_expression(expr, &options.language_limits).map_err(owned)?;
-        let program = Program {
-            stmts: vec![Stmt {
-                span: e.span,
-                kind: StmtKind::Print(e),
-                line: 1,
-            }],
-        };
+        let program = expression_program(expr, options)?;
         let eval_options = EvalOptions {
             trace: false,
             limits: options.language_limits.clone(),

@@ -418,7 +418,9 @@ pub(crate) fn visible(text: &str) -> std::borrow::Cow<'_, str> {
 pub(crate) fn json_visible(json: String) -> String {
     // serde_json escapes U+0000–U+001F itself; the JSON text's own newlines are among them
     let json_escaped = |c: char| acts(c) && u32::from(c) >= 0x7F;
-    if !json.chars().any(json_escaped) {
+    // every such character is at or above U+007F, so text of bytes below 0x7F has none (the
+    // usual case, checked a word at a time)
+    if json.bytes().all(|b| b < 0x7F) || !json.chars().any(json_escaped) {
         return json;
     }
     let mut out = String::with_capacity(json.len() + 16);

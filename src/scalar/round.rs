@@ -8,6 +8,11 @@
 use num_bigint::{BigInt, Sign};
 use num_traits::{ToPrimitive, Zero};
 
+/// `n` as an `f64` when it is below 2^53, so exactly.
+fn small_f64(n: &num_bigint::BigUint) -> Option<f64> {
+    n.to_u64().filter(|v| *v < 1 << 53).map(|v| v as f64)
+}
+
 /// The `f64` nearest to `num / den` (round to nearest, ties to even).
 ///
 /// A zero denominator gives `±inf` (or NaN for `0/0`), as IEEE division does.
@@ -27,6 +32,11 @@ pub fn ratio_to_f64(num: &BigInt, den: &BigInt) -> f64 {
     let negative = (num.sign() == Sign::Minus) != (den.sign() == Sign::Minus);
     let n = num.magnitude();
     let d = den.magnitude();
+    // both below 2^53: exact as f64, and IEEE division rounds their quotient correctly
+    if let (Some(a), Some(b)) = (small_f64(n), small_f64(d)) {
+        let q = a / b;
+        return if negative { -q } else { q };
+    }
     // Scale so that the integer quotient q = floor(n·2^s / d) has 55 or 56 bits.
     let shift = 55 - (n.bits() as i64 - d.bits() as i64);
     let (q, r) = if shift >= 0 {
@@ -84,6 +94,27 @@ mod tests {
 
     fn r(n: i128, d: i128) -> f64 {
         ratio_to_f64(&BigInt::from(n), &BigInt::from(d))
+    }
+
+    #[test]
+    fn word_quotients_round_as_the_big_integer_route() {
+        // below 2^53 both are exact f64s and one division rounds; scaled by 2^70 the same
+        // quotient takes the route of big integers
+        let big = |n: i128| BigInt::from(n) << 70u32;
+        let top = (1i128 << 53) - 1;
+        for (n, d) in [
+            (1, 3),
+            (-2, 7),
+            (top, 3),
+            (-top, top - 2),
+            (5, top),
+            (top, 1),
+        ] {
+            let slow = ratio_to_f64(&big(n), &big(d));
+            assert_eq!(r(n, d).to_bits(), slow.to_bits(), "{n}/{d}");
+        }
+        // 2^53 + 1 is not an f64: the big-integer route, ties to even
+        assert_eq!(r((1 << 53) + 1, 1), 9_007_199_254_740_992.0);
     }
 
     #[test]

@@ -166,11 +166,27 @@ fn dual_quaternion_products_are_the_formula_reduced() {
         BigInt::from(2 * 3 * 7 * 97),
         (BigInt::from(2 * 3 * 5) << 200u32) * 89,
     ];
+    // one-limb numerators as large as a limb holds, with both signs (summed by `dot_sums`
+    // on either side; with d = 7, d·|x₁| overflows a word and the sums are accumulated)
+    let words = |k: usize| -> [[BigInt; 2]; 8] {
+        let w = [
+            BigInt::from(u64::MAX),
+            -BigInt::from(u64::MAX),
+            BigInt::from(1u64 << 63),
+            BigInt::from(-3),
+            BigInt::zero(),
+        ];
+        std::array::from_fn(|c| [w[(c + k) % 5].clone(), w[(2 * c + k + 1) % 5].clone()])
+    };
     for d in [0, 3, 7] {
         for (a, b) in [
             (pick(0), pick(3)),
             (small(2), small(5)),
             (pick(1), small(1)),
+            (small(3), pick(2)),
+            (words(0), pick(4)),
+            (pick(5), words(2)),
+            (words(1), words(3)),
         ] {
             for da in &dens {
                 for db in &dens {

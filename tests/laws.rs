@@ -494,6 +494,29 @@ proptest! {
     }
 
     #[test]
+    fn products_by_value_are_the_products_by_reference(
+        a in dual_quaternion_q3(),
+        b in dual_quaternion_q3_large(),
+        c in dual_quaternion_q3(),
+    ) {
+        // products are normalized (one denominator each), which is what the by-value forms
+        // write into; the first factors may not be, and then those forms fall back
+        let (x, y) = (&a * &b, &b * &c);
+        for (p, q) in [(&x, &y), (&y, &x), (&a, &y), (&x, &c)] {
+            let want = p * q;
+            prop_assert_eq!(&(p.clone() * q), &want, "α * &β");
+            prop_assert_eq!(&(p * q.clone()), &want, "&α * β");
+            prop_assert_eq!(&(p.clone() * q.clone()), &want, "α * β");
+            let mut m = p.clone();
+            m *= q;
+            prop_assert_eq!(&m, &want, "α *= &β");
+            let mut m = p.clone();
+            m *= q.clone();
+            prop_assert_eq!(&m, &want, "α *= β");
+        }
+    }
+
+    #[test]
     fn dual_quaternion_conjugates(a in dual_quaternion_q3(), b in dual_quaternion_q3()) {
         let ab = &a * &b;
         prop_assert_eq!(
@@ -756,4 +779,38 @@ proptest! {
         let image = ok(transform_point(&alpha, e1), "α(e₁)")?;
         prop_assert_eq!(image, [c, s, Q3::zero()]);
     }
+}
+
+/// A chain of motions over `Real` composed by value (each product written into the running
+/// composite's memory; the translations in ℚ, the rotations in ℚ(√3), the last ones in ℚ(√2),
+/// where the composite's field has degree 4 and the product by reference is the fallback) is
+/// the chain composed by reference, on either side.
+#[test]
+fn real_chains_by_value_are_the_chains_by_reference() {
+    use exactdq::Real;
+    let q = |n: i64, d: i64| Real::from_rational(&exactdq::rational(n, d));
+    let mut motions = Vec::new();
+    for k in 0..40i64 {
+        let axis = [q(1, 3), q(-2, 3), q(2, 3)];
+        // ℚ(√3) for the first 35 rotations, then ℚ(√2) joins (a field of degree 4)
+        let angle = match k % 3 {
+            _ if k >= 35 => Angle::frac_pi::<1, 2>(),
+            0 => Angle::frac_pi::<1, 3>(),
+            1 => Angle::frac_pi::<2, 3>(),
+            _ => Angle::frac_pi::<1, 1>(),
+        };
+        motions.push(rotation(axis, angle).expect("a unit axis"));
+        motions.push(translation([q(k, 1), q(-1, 2), q(3, 1 + k)]));
+    }
+    let (mut left, mut right) = (DualQuaternion::identity(), DualQuaternion::identity());
+    let (mut left_ref, mut right_ref) = (DualQuaternion::identity(), DualQuaternion::identity());
+    for d in &motions {
+        left = d * left;
+        left_ref = d * &left_ref;
+        right *= d;
+        right_ref = &right_ref * d;
+    }
+    assert_eq!(left, left_ref);
+    assert_eq!(right, right_ref);
+    assert_eq!(left.coefficients(), left_ref.coefficients());
 }

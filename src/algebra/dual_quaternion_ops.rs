@@ -10,7 +10,10 @@
 //! - unary `−DualQuaternion`.
 //!
 //! The canonical implementation of each operator takes both operands by reference; the other
-//! forms are derived by `forward_binop!` / `forward_neg!`.
+//! forms are derived by `forward_binop!` / `forward_neg!`, except the product's: given an
+//! operand by value, it writes the product into that operand's memory when the scalar can
+//! ([`Ring::dual_quaternion_product_into`]), so a chain `m = d * m` allocates nothing for `m`.
+//! The values are the same either way.
 
 use super::{DualQuaternion, Quaternion};
 use crate::scalar::Ring;
@@ -94,7 +97,78 @@ impl<'b, T: Ring> Mul<&'b DualQuaternion<T>> for &DualQuaternion<T> {
         DualQuaternion::new(real, dual).normalized()
     }
 }
-forward_binop!([T: Ring] DualQuaternion<T>, DualQuaternion<T>, Mul, mul, MulAssign, mul_assign; T: Ring);
+
+impl<T: Ring> DualQuaternion<T> {
+    /// `self · other` (when `self_on_left`) or `other · self` into `self`, reusing its memory,
+    /// when the scalar can ([`Ring::dual_quaternion_product_into`]); `false`, and `self`
+    /// unchanged, otherwise.
+    #[inline]
+    fn product_into(&mut self, other: &DualQuaternion<T>, self_on_left: bool) -> bool {
+        let (r, d) = (&other.real, &other.dual);
+        let (mr, md) = (&mut self.real, &mut self.dual);
+        T::dual_quaternion_product_into(
+            [&r.w, &r.x, &r.y, &r.z, &d.w, &d.x, &d.y, &d.z],
+            [
+                &mut mr.w, &mut mr.x, &mut mr.y, &mut mr.z, &mut md.w, &mut md.x, &mut md.y,
+                &mut md.z,
+            ],
+            self_on_left,
+        )
+    }
+}
+
+/// The product with the left operand by value: its memory holds the result when the scalar
+/// can reuse it (`Q3`, `Real` in ℚ(√p)), so `m = m * d` allocates nothing for `m`.
+impl<'r, T: Ring> Mul<&'r DualQuaternion<T>> for DualQuaternion<T> {
+    type Output = DualQuaternion<T>;
+    #[inline]
+    fn mul(mut self, rhs: &'r DualQuaternion<T>) -> DualQuaternion<T> {
+        if self.product_into(rhs, true) {
+            self
+        } else {
+            &self * rhs
+        }
+    }
+}
+
+/// The product with the right operand by value: its memory holds the result when the scalar
+/// can reuse it, so a chain `m = d * m` allocates nothing for `m`.
+impl<T: Ring> Mul<DualQuaternion<T>> for &DualQuaternion<T> {
+    type Output = DualQuaternion<T>;
+    #[inline]
+    fn mul(self, mut rhs: DualQuaternion<T>) -> DualQuaternion<T> {
+        if rhs.product_into(self, false) {
+            rhs
+        } else {
+            self * &rhs
+        }
+    }
+}
+
+/// Both operands by value: the left one's memory is reused.
+impl<T: Ring> Mul<DualQuaternion<T>> for DualQuaternion<T> {
+    type Output = DualQuaternion<T>;
+    #[inline]
+    fn mul(self, rhs: DualQuaternion<T>) -> DualQuaternion<T> {
+        self * &rhs
+    }
+}
+
+impl<T: Ring> core::ops::MulAssign<DualQuaternion<T>> for DualQuaternion<T> {
+    #[inline]
+    fn mul_assign(&mut self, rhs: DualQuaternion<T>) {
+        *self *= &rhs;
+    }
+}
+
+impl<'r, T: Ring> core::ops::MulAssign<&'r DualQuaternion<T>> for DualQuaternion<T> {
+    #[inline]
+    fn mul_assign(&mut self, rhs: &'r DualQuaternion<T>) {
+        if !self.product_into(rhs, true) {
+            *self = &*self * rhs;
+        }
+    }
+}
 
 // (r + εd)·t = rt + ε dt
 impl<'b, T: Ring> Mul<&'b T> for &DualQuaternion<T> {

@@ -260,6 +260,118 @@ pub(crate) fn dual_quaternion_product(
     db: &BigInt,
     d: u64,
 ) -> ([[BigInt; 2]; 8], BigInt) {
+    dual_quaternion_sums(a, da, b, db, d).into_parts()
+}
+
+/// The product of [`dual_quaternion_product`], before its numerators become big integers: they
+/// can be written into integers that exist already ([`Product::write`]), whose memory is then
+/// reused.
+// a product is a value on the stack that is consumed at once; boxing the larger variant would
+// allocate for every product of small values
+#[allow(clippy::large_enum_variant)]
+pub(crate) enum Product {
+    /// Computed in machine words (small values): the numerators and the denominator.
+    Words([[BigInt; 2]; 8], BigInt),
+    /// Summed and reduced in limbs.
+    Limbs(Reduced),
+}
+
+/// The sixteen numerators of a product in limbs, reduced, and its denominator; the buffers go
+/// back to the thread's scratch space when it is dropped.
+pub(crate) struct Reduced {
+    limbs: Vec<u64>,
+    halves: Vec<u32>,
+    signs: [bool; 16],
+    lens: [usize; 16],
+    width: usize,
+    den: BigInt,
+}
+
+impl Reduced {
+    /// Numerator `k`'s sign and magnitude.
+    fn numerator(&self, k: usize) -> (bool, &[u64]) {
+        let at = start(k, self.width);
+        (self.signs[k], &self.limbs[at..at + self.lens[k]])
+    }
+}
+
+impl Drop for Reduced {
+    fn drop(&mut self) {
+        let (limbs, halves) = (
+            std::mem::take(&mut self.limbs),
+            std::mem::take(&mut self.halves),
+        );
+        SCRATCH.with(|cell| {
+            if let Ok(mut scratch) = cell.try_borrow_mut() {
+                if scratch.limbs.capacity() < limbs.capacity() {
+                    scratch.limbs = limbs;
+                }
+                if scratch.halves.capacity() < halves.capacity() {
+                    scratch.halves = halves;
+                }
+            }
+        });
+    }
+}
+
+impl Product {
+    /// The numerators as big integers, and the denominator.
+    pub(crate) fn into_parts(self) -> ([[BigInt; 2]; 8], BigInt) {
+        match self {
+            Product::Words(nums, den) => (nums, den),
+            Product::Limbs(mut r) => {
+                let mut halves = std::mem::take(&mut r.halves);
+                let nums = std::array::from_fn(|c| {
+                    std::array::from_fn(|h| {
+                        let (negative, mag) = r.numerator(2 * c + h);
+                        from_magnitude(negative, mag, &mut halves)
+                    })
+                });
+                r.halves = halves;
+                (nums, std::mem::take(&mut r.den))
+            }
+        }
+    }
+
+    /// Writes coefficient `c`'s two numerators into the `c`-th item's first two integers and
+    /// the denominator into every item's third, reusing the integers' memory.
+    pub(crate) fn write<'o>(
+        self,
+        out: impl IntoIterator<Item = (&'o mut BigInt, &'o mut BigInt, &'o mut BigInt)>,
+    ) {
+        match self {
+            Product::Words(nums, den) => {
+                for ((x0, x1, d), [n0, n1]) in out.into_iter().zip(nums) {
+                    (*x0, *x1) = (n0, n1);
+                    d.clone_from(&den);
+                }
+            }
+            Product::Limbs(mut r) => {
+                let mut halves = std::mem::take(&mut r.halves);
+                for (c, (x0, x1, d)) in out.into_iter().enumerate() {
+                    for (h, x) in [x0, x1].into_iter().enumerate() {
+                        let (negative, mag) = r.numerator(2 * c + h);
+                        assign_magnitude(x, negative, mag, &mut halves);
+                    }
+                    d.clone_from(&r.den);
+                }
+                r.halves = halves;
+            }
+        }
+    }
+}
+
+/// [`dual_quaternion_product`] as a [`Product`].
+///
+/// Everything happens in one buffer of limbs: the sixteen sums, the remainders that find the
+/// common factors and the exact divisions by them.
+pub(crate) fn dual_quaternion_sums(
+    a: &[Pair<'_>; 8],
+    da: &BigInt,
+    b: &[Pair<'_>; 8],
+    db: &BigInt,
+    d: u64,
+) -> Product {
     let bits = |v: &[Pair<'_>; 8]| {
         v.iter()
             .map(|[x0, x1]| x0.bits().max(x1.bits()))
@@ -268,89 +380,87 @@ pub(crate) fn dual_quaternion_product(
     };
     let d_bits = u64::from(u64::BITS - d.leading_zeros());
     let (bits_a, bits_b) = (bits(a), bits(b));
-    if let Some(done) = small_product(a, da, b, db, d, bits_a + bits_b + d_bits) {
-        return done;
+    if let Some((nums, den)) = small_product(a, da, b, db, d, bits_a + bits_b + d_bits) {
+        return Product::Words(nums, den);
     }
     let width = width_for(bits_a, bits_b, 16, d_bits);
-    let run = |scratch: &mut Scratch| {
-        scratch.limbs.resize(24 * width, 0);
-        let mut signs = [false; 16];
-        let mut lens = [0usize; 16];
-        for (c, chunk) in scratch.limbs.chunks_exact_mut(3 * width).enumerate() {
-            let (ra, rest) = chunk.split_at_mut(width);
-            let (rad, rb) = rest.split_at_mut(width);
-            let (mut sa, mut sad, mut sb) = (
-                Accumulator::over(ra),
-                Accumulator::over(rad),
-                Accumulator::over(rb),
-            );
-            // the real part from r₁r₂; the dual part from r₁d₂ and d₁r₂
-            let parts: &[(usize, usize)] = if c < 4 { &[(0, 0)] } else { &[(0, 4), (4, 0)] };
-            let mut scaled = false;
-            for &(pa, pb) in parts {
-                for &(i, j, neg) in &HAMILTON[c % 4] {
-                    let ([x0, x1], [y0, y1]) = (a[pa + i], b[pb + j]);
-                    sa.add_product(x0, y0, neg);
-                    // d·x₁y₁ straight into the first sum when d·(the short factor) is one limb
-                    if !sa.add_product_times(x1, y1, d, neg) {
-                        sad.add_product(x1, y1, neg);
-                        scaled = true;
-                    }
-                    sb.add_product(x0, y1, neg);
-                    sb.add_product(x1, y0, neg);
+    // the thread's buffers, taken for the product's lifetime (given back when it is dropped)
+    let (mut limbs, halves) = SCRATCH.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut scratch) => (
+            std::mem::take(&mut scratch.limbs),
+            std::mem::take(&mut scratch.halves),
+        ),
+        Err(_) => (Vec::new(), Vec::new()),
+    });
+    // each sum clears its own limbs (`Accumulator::over`)
+    limbs.resize(24 * width, 0);
+    let mut signs = [false; 16];
+    let mut lens = [0usize; 16];
+    for (c, chunk) in limbs.chunks_exact_mut(3 * width).enumerate() {
+        let (ra, rest) = chunk.split_at_mut(width);
+        let (rad, rb) = rest.split_at_mut(width);
+        let (mut sa, mut sad, mut sb) = (
+            Accumulator::over(ra),
+            Accumulator::over(rad),
+            Accumulator::over(rb),
+        );
+        // the real part from r₁r₂; the dual part from r₁d₂ and d₁r₂
+        let parts: &[(usize, usize)] = if c < 4 { &[(0, 0)] } else { &[(0, 4), (4, 0)] };
+        let mut scaled = false;
+        for &(pa, pb) in parts {
+            for &(i, j, neg) in &HAMILTON[c % 4] {
+                let ([x0, x1], [y0, y1]) = (a[pa + i], b[pb + j]);
+                sa.add_product(x0, y0, neg);
+                // d·x₁y₁ straight into the first sum when d·(the short factor) is one limb
+                if !sa.add_product_times(x1, y1, d, neg) {
+                    sad.add_product(x1, y1, neg);
+                    scaled = true;
                 }
-            }
-            if scaled {
-                sa.add_scaled(&sad, d);
-            }
-            (signs[2 * c], lens[2 * c]) = sa.make_magnitude();
-            (signs[2 * c + 1], lens[2 * c + 1]) = sb.make_magnitude();
-        }
-        let mut den = if da.is_one() {
-            db.clone()
-        } else if db.is_one() {
-            da.clone()
-        } else {
-            da * db
-        };
-        let limbs = &mut scratch.limbs;
-        match u64::try_from(&den) {
-            Ok(1) => {}
-            Ok(small) => {
-                let g = gcd_with(small, limbs, &lens, width);
-                if g > 1 {
-                    divide_all(g, limbs, &mut lens, width, &mut den);
-                }
-            }
-            Err(_) => {
-                for modulus in fraction::SMALL_PRIME_PRODUCTS {
-                    loop {
-                        let g = fraction::gcd_u64(modulus, fraction::rem_u64(&den, modulus));
-                        let g = gcd_with(g, limbs, &lens, width);
-                        if g == 1 {
-                            break;
-                        }
-                        divide_all(g, limbs, &mut lens, width, &mut den);
-                    }
-                }
+                sb.add_product(x0, y1, neg);
+                sb.add_product(x1, y0, neg);
             }
         }
-        let halves = &mut scratch.halves;
-        let out: [[BigInt; 2]; 8] = std::array::from_fn(|c| {
-            std::array::from_fn(|h| {
-                let k = 2 * c + h;
-                let at = start(k, width);
-                from_magnitude(signs[k], &limbs[at..at + lens[k]], halves)
-            })
-        });
-        (out, den)
+        if scaled {
+            sa.add_scaled(&sad, d);
+        }
+        (signs[2 * c], lens[2 * c]) = sa.make_magnitude();
+        (signs[2 * c + 1], lens[2 * c + 1]) = sb.make_magnitude();
+    }
+    let mut den = if da.is_one() {
+        db.clone()
+    } else if db.is_one() {
+        da.clone()
+    } else {
+        da * db
     };
-    SCRATCH.with(|cell| match cell.try_borrow_mut() {
-        Ok(mut scratch) => run(&mut scratch),
-        Err(_) => run(&mut Scratch {
-            limbs: Vec::new(),
-            halves: Vec::new(),
-        }),
+    match u64::try_from(&den) {
+        Ok(1) => {}
+        Ok(small) => {
+            let g = gcd_with(small, &limbs, &lens, width);
+            if g > 1 {
+                divide_all(g, &mut limbs, &mut lens, width, &mut den);
+            }
+        }
+        Err(_) => {
+            for modulus in fraction::SMALL_PRIME_PRODUCTS {
+                loop {
+                    let g = fraction::gcd_u64(modulus, fraction::rem_u64(&den, modulus));
+                    let g = gcd_with(g, &limbs, &lens, width);
+                    if g == 1 {
+                        break;
+                    }
+                    divide_all(g, &mut limbs, &mut lens, width, &mut den);
+                }
+            }
+        }
+    }
+    Product::Limbs(Reduced {
+        limbs,
+        halves,
+        signs,
+        lens,
+        width,
+        den,
     })
 }
 
@@ -481,9 +591,20 @@ fn powers_of_the_base(m: u64, out: &mut [u64]) {
     let m128 = u128::from(m);
     let base = ((1u128 << 64) % m128) as u64;
     let mut w = 1 % m;
-    for o in out.iter_mut() {
-        *o = w;
-        w = ((u128::from(w) * u128::from(base)) % m128) as u64;
+    if base == 1 {
+        // m divides 2⁶⁴ − 1 (3, 5, 15, 17, …): every weight is 1
+        out.fill(w);
+    } else if m <= u64::from(u32::MAX) {
+        // w·base < m² fits in a word: a division of words, not of 128 bits
+        for o in out.iter_mut() {
+            *o = w;
+            w = w * base % m;
+        }
+    } else {
+        for o in out.iter_mut() {
+            *o = w;
+            w = ((u128::from(w) * u128::from(base)) % m128) as u64;
+        }
     }
 }
 
@@ -554,11 +675,35 @@ fn from_magnitude(negative: bool, mag: &[u64], halves: &mut Vec<u32>) -> BigInt 
         BigUint::from(one)
     } else {
         // num-bigint builds from 32-bit digits (one allocation, the result's)
-        halves.clear();
-        halves.extend(mag.iter().flat_map(|&l| [l as u32, (l >> 32) as u32]));
+        split_limbs(mag, halves);
         BigUint::from_slice(halves)
     };
     BigInt::from_biguint(sign, magnitude)
+}
+
+/// `halves` = the limbs `mag` as 32-bit digits, least significant first.
+fn split_limbs(mag: &[u64], halves: &mut Vec<u32>) {
+    halves.resize(2 * mag.len(), 0);
+    for (pair, &l) in halves.chunks_exact_mut(2).zip(mag) {
+        pair[0] = l as u32;
+        pair[1] = (l >> 32) as u32;
+    }
+}
+
+/// `*out = ±mag` ([`from_magnitude`]), in the memory `out` already has when it is enough.
+fn assign_magnitude(out: &mut BigInt, negative: bool, mag: &[u64], halves: &mut Vec<u32>) {
+    let sign = match (mag.is_empty(), negative) {
+        (true, _) => {
+            *out = BigInt::ZERO;
+            return;
+        }
+        (false, true) => Sign::Minus,
+        (false, false) => Sign::Plus,
+    };
+    let (_, mut magnitude) = std::mem::take(out).into_parts();
+    split_limbs(mag, halves);
+    magnitude.assign_from_slice(halves);
+    *out = BigInt::from_biguint(sign, magnitude);
 }
 
 #[cfg(test)]

@@ -143,6 +143,19 @@ pub trait Ring:
         None
     }
 
+    /// [`Ring::dual_quaternion_product`] with one operand given mutably, whose memory the
+    /// product reuses: writes `owned · other` (when `owned_on_left`) or `other · owned` into
+    /// `owned` and returns `true`, or leaves `owned` as it is and returns `false` (the default)
+    /// for the algebra to compute it. In a chain `m = d * m` the composite's big integers then
+    /// hold the next composite, and no memory is allocated or freed for it.
+    fn dual_quaternion_product_into(
+        _other: [&Self; 8],
+        _owned: [&mut Self; 8],
+        _owned_on_left: bool,
+    ) -> bool {
+        false
+    }
+
     /// `Ok(())` for a usable value; the error an invalid value carries otherwise.
     ///
     /// Infallible operators (`+`, `×`) of a scalar whose fields grow at run time

@@ -446,6 +446,38 @@ impl<const D: i64> Ring for Quadratic<D> {
         Some(nums.map(|[p, q]| Quadratic::from_parts_unreduced(p, q, den.clone())))
     }
 
+    /// The same product, written into the owned operand's integers.
+    fn dual_quaternion_product_into(
+        other: [&Self; 8],
+        owned: [&mut Self; 8],
+        owned_on_left: bool,
+    ) -> bool {
+        let shared = |v: &[&Self; 8]| v.iter().all(|x| x.den == v[0].den);
+        let product = {
+            let mine: [&Self; 8] = owned.each_ref().map(|x| &**x);
+            if D <= 0 || !shared(&other) || !shared(&mine) {
+                return false;
+            }
+            let (a, b) = if owned_on_left {
+                (mine, other)
+            } else {
+                (other, mine)
+            };
+            accumulate::dual_quaternion_sums(
+                &a.map(|x| [&x.a, &x.b]),
+                &a[0].den,
+                &b.map(|y| [&y.a, &y.b]),
+                &b[0].den,
+                D.unsigned_abs(),
+            )
+        };
+        product.write(owned.map(|x| {
+            let Quadratic { a, b, den } = x;
+            (a, b, den)
+        }));
+        true
+    }
+
     /// `3 + 2·√2`, `-1/2·√3`.
     fn describe(&self) -> String {
         use crate::scalar::real::rational_text as text;

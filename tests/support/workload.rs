@@ -265,7 +265,8 @@ pub fn build<T: Trig + Sqrt>(w: &Workload) -> Result<Vec<DualQuaternion<T>>, Str
 pub fn compose_all<T: Ring>(dqs: &[DualQuaternion<T>]) -> DualQuaternion<T> {
     let mut m = DualQuaternion::identity();
     for d in dqs {
-        m = d * &m;
+        // by value: the composite's memory holds the next composite
+        m = d * m;
     }
     m
 }

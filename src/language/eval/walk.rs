@@ -59,7 +59,7 @@ impl<T: LangScalar> Evaluator<'_, T> {
                         }
                         ExprKind::Product(_, rest) => {
                             let (op, f) = rest.get(idx).ok_or_else(missing)?;
-                            let r = products::product(&acc, &v, *op, self.notation());
+                            let r = products::product_owned(acc, &v, *op, self.notation());
                             match at(f.span, r) {
                                 Ok(v) => v,
                                 Err(err) if *op == MulOp::Div && degree_literal(f) => {

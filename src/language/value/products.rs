@@ -46,6 +46,24 @@ pub(crate) fn product<T: LangScalar>(
     }
 }
 
+/// [`product`] with the left operand by value: two dual quaternions multiply in the left
+/// one's memory (a chain `d₉₉₉ * … * d₀` allocates nothing for its running product); any
+/// other operands as [`product`] multiplies them.
+pub(crate) fn product_owned<T: LangScalar>(
+    a: Value<T>,
+    b: &Value<T>,
+    op: MulOp,
+    n: &Notation,
+) -> OpResult<Value<T>> {
+    match (a, b) {
+        (
+            Value::Trace(Shared::DualQuaternion(x), _),
+            Value::Trace(Shared::DualQuaternion(y), _),
+        ) if matches!(op, MulOp::Mul | MulOp::Implicit) => Ok(Value::dual_quaternion(x * y)),
+        (a, b) => product(&a, b, op, n),
+    }
+}
+
 /// The matrix `m` (of 3 columns) times the column vector `v`: a vector for a 3×3 matrix, an
 /// r×1 matrix otherwise.
 pub(crate) fn matrix_vector<T: LangScalar>(m: &Matrix<T>, v: &[T; 3]) -> OpResult<Value<T>> {

@@ -17,7 +17,12 @@ fn weighted_remainders_are_the_big_integer_remainders() {
     for m in [
         1u64,
         2,
+        3,
         6,
+        15,
+        17,
+        641,
+        6_700_417,
         462,
         223_092_870,
         4_132_280_413,
@@ -206,6 +211,62 @@ fn dual_quaternion_products_are_the_formula_reduced() {
                     }
                 }
             }
+        }
+    }
+}
+
+#[test]
+fn gcds_with_numerators_in_limbs_are_the_big_integer_gcds() {
+    let two = |k: u32| BigInt::from(1) << k;
+    let sets: Vec<Vec<BigInt>> = vec![
+        vec![
+            BigInt::from(12),
+            BigInt::from(18),
+            BigInt::from(0),
+            BigInt::from(30),
+        ],
+        vec![two(130) * 9, two(70) * 27, two(200) * 3],
+        vec![two(64), two(65) * 5, BigInt::from(0)],
+        vec![
+            big("340282366920938463463374607431768211457") * 6,
+            BigInt::from(4),
+        ],
+        vec![BigInt::from(0)],
+    ];
+    for nums in &sets {
+        let width = nums
+            .iter()
+            .map(|n| n.bits().div_ceil(64) as usize)
+            .max()
+            .unwrap_or(1)
+            .max(1);
+        let mut limbs = vec![0u64; 24 * width];
+        let mut lens = [0usize; 16];
+        for (k, n) in nums.iter().enumerate() {
+            let at = start(k, width);
+            let digits: Vec<u64> = n.magnitude().iter_u64_digits().collect();
+            limbs[at..at + digits.len()].copy_from_slice(&digits);
+            lens[k] = digits.len();
+        }
+        for g in [
+            1u64,
+            2,
+            6,
+            12,
+            64,
+            96,
+            2 * 3 * 5 * 7 * 11 * 13,
+            1 << 63,
+            u64::MAX,
+        ] {
+            let want = nums
+                .iter()
+                .fold(BigInt::from(g), |acc, n| num_integer::Integer::gcd(&acc, n));
+            assert_eq!(
+                BigInt::from(gcd_with(g, &limbs, &lens, width)),
+                want,
+                "gcd({g}, {nums:?})"
+            );
         }
     }
 }

@@ -18,7 +18,10 @@ use std::sync::Arc;
 
 mod fused;
 
-pub(super) use fused::{dual_quaternion_product_quadratic, sum_of_products_quadratic};
+pub(super) use fused::{
+    dual_quaternion_product_quadratic, dual_quaternion_product_quadratic_into,
+    sum_of_products_quadratic,
+};
 
 /// Both operands in one tower: `(tower, num_a, den_a, num_b, den_b)` (borrowed when possible).
 pub(super) enum Aligned<'a> {

@@ -228,6 +228,14 @@ impl Ring for Real {
     fn dual_quaternion_product(a: [&Self; 8], b: [&Self; 8]) -> Option<[Self; 8]> {
         super::ops::dual_quaternion_product_quadratic(a, b)
     }
+    /// The same product, written into the owned operand's integers.
+    fn dual_quaternion_product_into(
+        other: [&Self; 8],
+        owned: [&mut Self; 8],
+        owned_on_left: bool,
+    ) -> bool {
+        super::ops::dual_quaternion_product_quadratic_into(other, owned, owned_on_left)
+    }
     fn describe(&self) -> String {
         self.describe_value()
     }

@@ -91,6 +91,79 @@ pub(in crate::scalar::real) fn dual_quaternion_product_quadratic(
     a: [&Real; 8],
     b: [&Real; 8],
 ) -> Option<[Real; 8]> {
+    let (tower, product) = quadratic_product(a, b)?;
+    let (nums, den) = product.into_parts();
+    let two = tower.degree() == 2;
+    Some(nums.map(|[p, q]| {
+        let num = if two {
+            Coeffs::two(p, q)
+        } else {
+            Coeffs::one(p)
+        };
+        Real::raw(tower.clone(), num, den.clone())
+    }))
+}
+
+/// [`dual_quaternion_product_quadratic`] written into `owned`'s integers (see
+/// [`Ring::dual_quaternion_product_into`]); `false`, and `owned` as it was, when that product
+/// is `None`.
+pub(in crate::scalar::real) fn dual_quaternion_product_quadratic_into(
+    other: [&Real; 8],
+    owned: [&mut Real; 8],
+    owned_on_left: bool,
+) -> bool {
+    // the owned values' coefficients are written in place: two of them inline
+    let inline = |v: &Real| {
+        matches!(
+            &v.repr,
+            Repr::Value {
+                num: Coeffs::Inline { .. },
+                ..
+            }
+        )
+    };
+    if !owned.iter().all(|v| inline(v)) {
+        return false;
+    }
+    let (tower, product) = {
+        let mine: [&Real; 8] = owned.each_ref().map(|x| &**x);
+        let (a, b) = if owned_on_left {
+            (mine, other)
+        } else {
+            (other, mine)
+        };
+        match quadratic_product(a, b) {
+            Some((tower, product)) => (tower.clone(), product),
+            None => return false,
+        }
+    };
+    let two = tower.degree() == 2;
+    // every value was checked to be inline above, so all eight are written
+    product.write(owned.into_iter().filter_map(|v| match &mut v.repr {
+        Repr::Value {
+            tower: t,
+            num: Coeffs::Inline { len, data },
+            den,
+        } => {
+            if !Arc::ptr_eq(t, &tower) {
+                *t = tower.clone();
+            }
+            *len = if two { 2 } else { 1 };
+            let [x0, x1] = data;
+            Some((x0, x1, den))
+        }
+        _ => None,
+    }));
+    true
+}
+
+/// The field and the [`accumulate::Product`] of two dual quaternions in one field of degree
+/// ≤ 2, each with one shared denominator; `None` for any other operands, and when an
+/// intermediate value of the product-by-product route could pass the coefficient-size limit.
+fn quadratic_product<'a>(
+    a: [&'a Real; 8],
+    b: [&'a Real; 8],
+) -> Option<(&'a Arc<Tower>, accumulate::Product)> {
     let (tower_a, d_a, da, ba) = shared_quadratic(&a)?;
     let (tower_b, d_b, db, bb) = shared_quadratic(&b)?;
     // one field, or ℚ with ℚ(√p) (a translation times a rotation): ℚ's values are x + 0·√p
@@ -109,21 +182,14 @@ pub(in crate::scalar::real) fn dual_quaternion_product_quadratic(
         return None;
     }
     let zero = BigInt::ZERO;
-    let (nums, den) = accumulate::dual_quaternion_product(
+    let product = accumulate::dual_quaternion_sums(
         &a.map(|x| numerator_pair(x, &zero)),
         da,
         &b.map(|y| numerator_pair(y, &zero)),
         db,
         d,
     );
-    Some(nums.map(|[p, q]| {
-        let num = if d == 0 {
-            Coeffs::one(p)
-        } else {
-            Coeffs::two(p, q)
-        };
-        Real::raw(tower.clone(), num, den.clone())
-    }))
+    Some((tower, product))
 }
 
 /// The numerators of a value of degree ≤ 2 as a pair (`zero` for the missing one).

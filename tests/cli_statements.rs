@@ -701,8 +701,11 @@ fn an_evaluation_past_ten_seconds_is_stopped() {
         lines.iter().any(|l| l.ends_with("| let a = inv(a + 1/3)")),
         "{err}"
     );
+    // the expression that was running, or the whole statement when the time ran out between
+    // two of them (the check at a statement's start; more likely on a loaded machine)
     assert!(
-        lines.iter().any(|l| l.ends_with("|         ^^^^^^^^^^^^")),
+        lines.iter().any(|l| l.ends_with("|         ^^^^^^^^^^^^")
+            || l.ends_with("| ^^^^^^^^^^^^^^^^^^^^")),
         "{err}"
     );
     assert!(

@@ -368,14 +368,16 @@ pub(crate) fn quadratic_plain(x: &Real) -> Option<String> {
         use std::fmt::Write as _;
         let (n, d) = (n.abs(), d.clone());
         let q = ratio(n, d);
+        // a machine word is written as one (num-bigint's `Display` converts by radix first)
+        let (num, den) = (Int(q.numer()), Int(q.denom()));
         // `n*sqrt(p)/d`, with the 1s left out as the formula leaves them out
         let _ = match (surd, q.numer().is_one(), q.denom().is_one()) {
-            (None, _, true) => write!(out, "{}", q.numer()),
-            (None, _, false) => write!(out, "{}/{}", q.numer(), q.denom()),
+            (None, _, true) => write!(out, "{num}"),
+            (None, _, false) => write!(out, "{num}/{den}"),
             (Some(p), true, true) => write!(out, "sqrt({p})"),
-            (Some(p), false, true) => write!(out, "{}*sqrt({p})", q.numer()),
-            (Some(p), true, false) => write!(out, "sqrt({p})/{}", q.denom()),
-            (Some(p), false, false) => write!(out, "{}*sqrt({p})/{}", q.numer(), q.denom()),
+            (Some(p), false, true) => write!(out, "{num}*sqrt({p})"),
+            (Some(p), true, false) => write!(out, "sqrt({p})/{den}"),
+            (Some(p), false, false) => write!(out, "{num}*sqrt({p})/{den}"),
         };
     };
     match (a.is_zero(), b.is_zero() || p.is_none()) {
@@ -402,6 +404,18 @@ pub(crate) fn quadratic_plain(x: &Real) -> Option<String> {
         }
     }
     Some(out)
+}
+
+/// An integer written as a machine word when it is one.
+struct Int<'a>(&'a BigInt);
+
+impl std::fmt::Display for Int<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match i64::try_from(self.0) {
+            Ok(v) => write!(f, "{v}"),
+            Err(_) => write!(f, "{}", self.0),
+        }
+    }
 }
 
 /// `Σ c_e·x^e`, highest degree first, from integer coefficients (low to high).

@@ -260,7 +260,23 @@ pub(crate) fn dual_quaternion_product(
     db: &BigInt,
     d: u64,
 ) -> ([[BigInt; 2]; 8], BigInt) {
-    dual_quaternion_sums(a, da, b, db, d).into_parts()
+    // small values straight to their results, without a `Product` in between
+    let (bits_a, bits_b, d_bits) = sizes(a, b, d);
+    match small_product(a, da, b, db, d, bits_a + bits_b + d_bits) {
+        Some(done) => done,
+        None => Product::Limbs(limb_sums(a, da, b, db, d, (bits_a, bits_b, d_bits))).into_parts(),
+    }
+}
+
+/// The largest numerator's bits of `a` and of `b`, and the bits of `d`.
+fn sizes(a: &[Pair<'_>; 8], b: &[Pair<'_>; 8], d: u64) -> (u64, u64, u64) {
+    let bits = |v: &[Pair<'_>; 8]| {
+        v.iter()
+            .map(|[x0, x1]| x0.bits().max(x1.bits()))
+            .max()
+            .unwrap_or(0)
+    };
+    (bits(a), bits(b), u64::from(u64::BITS - d.leading_zeros()))
 }
 
 /// The product of [`dual_quaternion_product`], before its numerators become big integers: they
@@ -372,17 +388,23 @@ pub(crate) fn dual_quaternion_sums(
     db: &BigInt,
     d: u64,
 ) -> Product {
-    let bits = |v: &[Pair<'_>; 8]| {
-        v.iter()
-            .map(|[x0, x1]| x0.bits().max(x1.bits()))
-            .max()
-            .unwrap_or(0)
-    };
-    let d_bits = u64::from(u64::BITS - d.leading_zeros());
-    let (bits_a, bits_b) = (bits(a), bits(b));
-    if let Some((nums, den)) = small_product(a, da, b, db, d, bits_a + bits_b + d_bits) {
-        return Product::Words(nums, den);
+    let (bits_a, bits_b, d_bits) = sizes(a, b, d);
+    match small_product(a, da, b, db, d, bits_a + bits_b + d_bits) {
+        Some((nums, den)) => Product::Words(nums, den),
+        None => Product::Limbs(limb_sums(a, da, b, db, d, (bits_a, bits_b, d_bits))),
     }
+}
+
+/// The sums and the reduction of [`dual_quaternion_sums`] in limbs (`sizes` as [`sizes`]
+/// gives them).
+fn limb_sums(
+    a: &[Pair<'_>; 8],
+    da: &BigInt,
+    b: &[Pair<'_>; 8],
+    db: &BigInt,
+    d: u64,
+    (bits_a, bits_b, d_bits): (u64, u64, u64),
+) -> Reduced {
     let width = width_for(bits_a, bits_b, 16, d_bits);
     // the thread's buffers, taken for the product's lifetime (given back when it is dropped)
     let (mut limbs, halves) = SCRATCH.with(|cell| match cell.try_borrow_mut() {
@@ -454,14 +476,14 @@ pub(crate) fn dual_quaternion_sums(
             }
         }
     }
-    Product::Limbs(Reduced {
+    Reduced {
         limbs,
         halves,
         signs,
         lens,
         width,
         den,
-    })
+    }
 }
 
 /// [`dual_quaternion_product`] in machine words, for the everyday case of small values (the

@@ -91,14 +91,20 @@ pub(in crate::scalar::real) fn dual_quaternion_product_quadratic(
     a: [&Real; 8],
     b: [&Real; 8],
 ) -> Option<[Real; 8]> {
-    let (tower, product) = quadratic_product(a, b)?;
-    let (nums, den) = product.into_parts();
-    let two = tower.degree() == 2;
+    let (tower, d, da, db) = quadratic_operands(&a, &b)?;
+    let zero = BigInt::ZERO;
+    let (nums, den) = accumulate::dual_quaternion_product(
+        &a.map(|x| numerator_pair(x, &zero)),
+        da,
+        &b.map(|y| numerator_pair(y, &zero)),
+        db,
+        d,
+    );
     Some(nums.map(|[p, q]| {
-        let num = if two {
-            Coeffs::two(p, q)
-        } else {
+        let num = if d == 0 {
             Coeffs::one(p)
+        } else {
+            Coeffs::two(p, q)
         };
         Real::raw(tower.clone(), num, den.clone())
     }))
@@ -132,10 +138,18 @@ pub(in crate::scalar::real) fn dual_quaternion_product_quadratic_into(
         } else {
             (other, mine)
         };
-        match quadratic_product(a, b) {
-            Some((tower, product)) => (tower.clone(), product),
-            None => return false,
-        }
+        let Some((tower, d, da, db)) = quadratic_operands(&a, &b) else {
+            return false;
+        };
+        let zero = BigInt::ZERO;
+        let product = accumulate::dual_quaternion_sums(
+            &a.map(|x| numerator_pair(x, &zero)),
+            da,
+            &b.map(|y| numerator_pair(y, &zero)),
+            db,
+            d,
+        );
+        (tower.clone(), product)
     };
     let two = tower.degree() == 2;
     // every value was checked to be inline above, so all eight are written
@@ -157,15 +171,16 @@ pub(in crate::scalar::real) fn dual_quaternion_product_quadratic_into(
     true
 }
 
-/// The field and the [`accumulate::Product`] of two dual quaternions in one field of degree
-/// ≤ 2, each with one shared denominator; `None` for any other operands, and when an
-/// intermediate value of the product-by-product route could pass the coefficient-size limit.
-fn quadratic_product<'a>(
-    a: [&'a Real; 8],
-    b: [&'a Real; 8],
-) -> Option<(&'a Arc<Tower>, accumulate::Product)> {
-    let (tower_a, d_a, da, ba) = shared_quadratic(&a)?;
-    let (tower_b, d_b, db, bb) = shared_quadratic(&b)?;
+/// The field `(tower, d)` of two dual quaternions in one field of degree ≤ 2 (or ℚ with
+/// ℚ(√p)), each with one shared denominator, and those denominators; `None` for any other
+/// operands, and when an intermediate value of the product-by-product route could pass the
+/// coefficient-size limit.
+fn quadratic_operands<'a>(
+    a: &[&'a Real; 8],
+    b: &[&'a Real; 8],
+) -> Option<(&'a Arc<Tower>, u64, &'a BigInt, &'a BigInt)> {
+    let (tower_a, d_a, da, ba) = shared_quadratic(a)?;
+    let (tower_b, d_b, db, bb) = shared_quadratic(b)?;
     // one field, or ℚ with ℚ(√p) (a translation times a rotation): ℚ's values are x + 0·√p
     let (tower, d) = match (d_a, d_b) {
         _ if Arc::ptr_eq(tower_a, tower_b) => (tower_a, d_a),
@@ -181,15 +196,7 @@ fn quadratic_product<'a>(
     {
         return None;
     }
-    let zero = BigInt::ZERO;
-    let product = accumulate::dual_quaternion_sums(
-        &a.map(|x| numerator_pair(x, &zero)),
-        da,
-        &b.map(|y| numerator_pair(y, &zero)),
-        db,
-        d,
-    );
-    Some((tower, product))
+    Some((tower, d, da, db))
 }
 
 /// The numerators of a value of degree ≤ 2 as a pair (`zero` for the missing one).

@@ -95,41 +95,44 @@ impl<'s> Accumulator<'s> {
         if d == 0 {
             return;
         }
-        let acc = &mut self.limbs[offset..];
+        // the width holds the whole sum, so the buffer from `offset` is at least as long as
+        // `long`: the zip below stops with `long`, and `rest` goes on where it stopped
+        let mut rest = self.limbs[offset..].iter_mut();
         let d = u128::from(d);
         let mut carry: u128 = 0;
-        let mut k = 0;
         if negative {
             // subtract the product limb by limb: borrow is 0 or 1, carry the product's high part
             let mut borrow = false;
-            for x in long.iter_u64_digits() {
+            for (x, a) in long.iter_u64_digits().zip(&mut rest) {
                 let p = u128::from(x) * d + carry;
                 carry = p >> 64;
-                let (r, b1) = acc[k].overflowing_sub(p as u64);
+                let (r, b1) = a.overflowing_sub(p as u64);
                 let (r, b2) = r.overflowing_sub(u64::from(borrow));
-                acc[k] = r;
+                *a = r;
                 borrow = b1 | b2;
-                k += 1;
             }
-            let mut rest = carry + u128::from(borrow);
-            while rest != 0 && k < acc.len() {
-                let (r, b) = acc[k].overflowing_sub(rest as u64);
-                acc[k] = r;
-                rest = (rest >> 64) + u128::from(b);
-                k += 1;
+            let mut owed = carry + u128::from(borrow);
+            for a in rest {
+                if owed == 0 {
+                    break;
+                }
+                let (r, b) = a.overflowing_sub(owed as u64);
+                *a = r;
+                owed = (owed >> 64) + u128::from(b);
             }
         } else {
-            for x in long.iter_u64_digits() {
-                let s = u128::from(x) * d + u128::from(acc[k]) + carry;
-                acc[k] = s as u64;
+            for (x, a) in long.iter_u64_digits().zip(&mut rest) {
+                let s = u128::from(x) * d + u128::from(*a) + carry;
+                *a = s as u64;
                 carry = s >> 64;
-                k += 1;
             }
-            while carry != 0 && k < acc.len() {
-                let s = u128::from(acc[k]) + carry;
-                acc[k] = s as u64;
+            for a in rest {
+                if carry == 0 {
+                    break;
+                }
+                let s = u128::from(*a) + carry;
+                *a = s as u64;
                 carry = s >> 64;
-                k += 1;
             }
         }
     }
@@ -549,10 +552,12 @@ fn small_product(
         Err(_) => BigInt::from(n),
     };
     if g == 1 {
-        return Some((nums.map(|pair| pair.map(big)), BigInt::from(den)));
+        // (`from_fn` over indices: the numbers are `Copy`, and `map` compiles to a drain)
+        let out = std::array::from_fn(|c| [big(nums[c][0]), big(nums[c][1])]);
+        return Some((out, BigInt::from(den)));
     }
     let gi = i128::from(g);
-    let out = nums.map(|pair| pair.map(|n| big(n / gi)));
+    let out = std::array::from_fn(|c| [big(nums[c][0] / gi), big(nums[c][1] / gi)]);
     Some((out, BigInt::from(den / g)))
 }
 

@@ -74,13 +74,22 @@ fn shared_quadratic<'a>(values: &[&'a Real]) -> Option<(&'a Arc<Tower>, u64, &'a
                 tower: t,
                 num,
                 den: e,
-            } if Arc::ptr_eq(t, tower) && e == den => {
+            } if Arc::ptr_eq(t, tower) && same(e, den) => {
                 bits = num.iter().map(BigInt::bits).fold(bits, u64::max);
             }
             _ => return None,
         }
     }
     Some((tower, d, den, bits))
+}
+
+/// `a == b`, compared as machine words when both are one (no comparison of digit slices).
+#[inline]
+fn same(a: &BigInt, b: &BigInt) -> bool {
+    match (u64::try_from(a), u64::try_from(b)) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => a == b,
+    }
 }
 
 /// The product of two dual quaternions in one field of degree ≤ 2, each with one shared
@@ -100,7 +109,10 @@ pub(in crate::scalar::real) fn dual_quaternion_product_quadratic(
         db,
         d,
     );
-    Some(nums.map(|[p, q]| {
+    // moved out one by one (`map` on an array of non-`Copy` values compiles to a drain)
+    let mut nums = nums.into_iter();
+    Some(std::array::from_fn(|_| {
+        let [p, q] = nums.next().unwrap_or_default();
         let num = if d == 0 {
             Coeffs::one(p)
         } else {

@@ -146,6 +146,14 @@ impl<const D: i64> Quadratic<D> {
     fn from_parts_unreduced(a: BigInt, b: BigInt, den: BigInt) -> Self {
         Quadratic { a, b, den }
     }
+
+    /// Whether a dual-quaternion product of `a` and `b` can be summed in machine words
+    /// (`accumulate`): a real quadratic field, and one denominator shared by each operand's
+    /// eight coefficients (normalized dual quaternions).
+    fn summable(a: &[&Self; 8], b: &[&Self; 8]) -> bool {
+        let shared = |v: &[&Self; 8]| v.iter().all(|x| x.den == v[0].den);
+        D > 0 && shared(a) && shared(b)
+    }
 }
 
 /// # Parts and field operations
@@ -432,8 +440,7 @@ impl<const D: i64> Ring for Quadratic<D> {
     /// quaternions), the whole product is summed, reduced and divided in machine words
     /// (`accumulate::dual_quaternion_product`); otherwise the algebra's formula.
     fn dual_quaternion_product(a: [&Self; 8], b: [&Self; 8]) -> Option<[Self; 8]> {
-        let shared = |v: &[&Self; 8]| v.iter().all(|x| x.den == v[0].den);
-        if D <= 0 || !shared(&a) || !shared(&b) {
+        if !Self::summable(&a, &b) {
             return None;
         }
         let (nums, den) = accumulate::dual_quaternion_product(
@@ -452,10 +459,9 @@ impl<const D: i64> Ring for Quadratic<D> {
         owned: [&mut Self; 8],
         owned_on_left: bool,
     ) -> bool {
-        let shared = |v: &[&Self; 8]| v.iter().all(|x| x.den == v[0].den);
         let product = {
             let mine: [&Self; 8] = owned.each_ref().map(|x| &**x);
-            if D <= 0 || !shared(&other) || !shared(&mine) {
+            if !Self::summable(&mine, &other) {
                 return false;
             }
             let (a, b) = if owned_on_left {

@@ -30,7 +30,11 @@ pub(in crate::scalar::real) fn sum_of_products_quadratic(
                     num: ny,
                     den: ey,
                 },
-            ) if Arc::ptr_eq(tx, tower) && Arc::ptr_eq(ty, tower) && ex == dx && ey == dy => {
+            ) if Arc::ptr_eq(tx, tower)
+                && Arc::ptr_eq(ty, tower)
+                && same(ex, dx)
+                && same(ey, dy) =>
+            {
                 bx = nx.iter().map(BigInt::bits).fold(bx, u64::max);
                 by = ny.iter().map(BigInt::bits).fold(by, u64::max);
             }
@@ -143,7 +147,7 @@ pub(in crate::scalar::real) fn dual_quaternion_product_quadratic_into(
     if !owned.iter().all(|v| inline(v)) {
         return false;
     }
-    let (tower, product) = {
+    let (tower, d, product) = {
         let mine: [&Real; 8] = owned.each_ref().map(|x| &**x);
         let (a, b) = if owned_on_left {
             (mine, other)
@@ -161,9 +165,8 @@ pub(in crate::scalar::real) fn dual_quaternion_product_quadratic_into(
             db,
             d,
         );
-        (tower.clone(), product)
+        (tower.clone(), d, product)
     };
-    let two = tower.degree() == 2;
     // every value was checked to be inline above, so all eight are written
     product.write(owned.into_iter().filter_map(|v| match &mut v.repr {
         Repr::Value {
@@ -174,7 +177,8 @@ pub(in crate::scalar::real) fn dual_quaternion_product_quadratic_into(
             if !Arc::ptr_eq(t, &tower) {
                 *t = tower.clone();
             }
-            *len = if two { 2 } else { 1 };
+            // ℚ keeps one coefficient, ℚ(√p) two (as the product by reference makes them)
+            *len = if d == 0 { 1 } else { 2 };
             let [x0, x1] = data;
             Some((x0, x1, den))
         }
